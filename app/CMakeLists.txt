@@ -1,2 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(viewport)
+add_subdirectory(gui)

@@ -7,6 +7,11 @@
 # The template sees @GEOCOVER_PLUGIN_ID@, @GEOCOVER_PLUGIN_KIND@, @GEOCOVER_PLUGIN_VERSION@,
 # @GEOCOVER_PLUGIN_API_VERSION@, @GEOCOVER_PLUGIN_DISPLAY_NAME@ and @GEOCOVER_PLUGIN_DESCRIPTION@;
 # the source names the generated file: Q_PLUGIN_METADATA(IID ... FILE "<id>.json").
+# geocover_plugins builds every plugin (programs and tests that load them depend on it).
+if(NOT TARGET geocover_plugins)
+    add_custom_target(geocover_plugins)
+endif()
+
 function(geocover_add_plugin target)
     cmake_parse_arguments(PLUGIN "" "ID;KIND;CLASS_NAME;DISPLAY_NAME;DESCRIPTION"
                           "SOURCES;LIBRARIES" ${ARGN})
@@ -28,6 +33,7 @@ function(geocover_add_plugin target)
     # Qt 6.4 drops sources passed to qt_add_plugin itself (BUILD-NOTES): add them afterwards.
     qt_add_plugin(${target} SHARED CLASS_NAME ${PLUGIN_CLASS_NAME})
     target_sources(${target} PRIVATE ${PLUGIN_SOURCES})
+    add_dependencies(geocover_plugins ${target})
     # qt_add_plugin does not turn moc on, and without moc there is no Q_PLUGIN_METADATA section:
     # QPluginLoader would refuse the module ("metadata not found"). moc finds <id>.json through
     # the include path and AUTOMOC rebuilds when it changes.

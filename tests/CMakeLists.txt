@@ -36,3 +36,11 @@ if(GEOCOVER_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
 add_subdirectory(viewport)
+
+# libFuzzer targets (clang only; the asan preset turns them on).
+option(GEOCOVER_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(GEOCOVER_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+endif()
+add_subdirectory(gui_widgets)
+add_subdirectory(gui)

@@ -1,3 +1,10 @@
+# The document's criteria over the plugin manager, shared by the CLI and the GUI.
+add_library(geocover_criterion_provider STATIC plugin_criterion_provider.cpp)
+add_library(geocover::criterionprovider ALIAS geocover_criterion_provider)
+target_include_directories(geocover_criterion_provider PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(geocover_criterion_provider PUBLIC geocover::document geocover::pluginapi)
+geocover_set_warnings(geocover_criterion_provider)
+
 # geocover-cli: the headless command line over the same core as the GUI (SPEC §7).
 add_executable(geocover_cli
     main.cpp
@@ -15,7 +22,6 @@ add_executable(geocover_cli
     commands/export_command.cpp
     commands/results_command.cpp
     commands/project_command.cpp
-    plugin_criterion_provider.cpp
     coverage_output.cpp
     planning_options.cpp
 )
@@ -24,6 +30,6 @@ target_include_directories(geocover_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(geocover_cli PRIVATE GEOCOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(geocover_cli PRIVATE
     geocover::geometry geocover::io geocover::samples geocover::planning geocover::document
-    geocover::pluginapi Qt6::Core)
+    geocover::pluginapi geocover::criterionprovider Qt6::Core)
 geocover_set_warnings(geocover_cli)
 install(TARGETS geocover_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

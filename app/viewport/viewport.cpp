@@ -151,6 +151,8 @@ void Viewport::connectInput() {
     connect(in, &InputHandler::leftClicked, this, [this](QPoint at) {
         if (const auto ref = pickViewpoint(at))
             emit viewpointClicked(*ref);
+        else if (const auto hit = pickPanel(at))
+            emit panelClicked(*hit);
     });
     connect(in, &InputHandler::hovered, this, [this](QPoint at) {
         const auto hit = pickPanel(at);

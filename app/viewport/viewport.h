@@ -106,6 +106,8 @@ signals:
     void cursorOnPanel(std::optional<geocover::geometry::Vec3> position);
     /// Left click on a camera glyph.
     void viewpointClicked(geocover::viewport::ViewpointRef ref);
+    /// Left click on the panel where no camera glyph is (the main window's pick mode).
+    void panelClicked(geocover::geometry::SurfacePoint point);
 
 protected:
     void resizeEvent(QResizeEvent* event) override;

@@ -17,6 +17,7 @@ add_library(geocover_pluginapi STATIC
     src/plugin_kind.cpp
     src/plugin_manager.cpp
     src/plugin_metadata.cpp
+    src/program_files.cpp
 )
 add_library(geocover::pluginapi ALIAS geocover_pluginapi)
 target_include_directories(geocover_pluginapi PUBLIC

@@ -11,6 +11,7 @@
 #include "viewport/view_camera.h"
 #include "viewport/viewport.h"
 #include "viewport/widget_grab.h"
+#include "pixel_colours.h"
 #include "viewport_fixtures.h"
 
 #include <QApplication>
@@ -25,73 +26,12 @@
 
 using namespace geocover;
 using namespace geocover::viewport;
+using namespace geocover::viewport::test;
 
 namespace {
 
 constexpr int kWidth = 1200;
 constexpr int kHeight = 800;
-
-struct Colour {
-    double r, g, b;
-    double min() const { return std::min({r, g, b}); }
-    double max() const { return std::max({r, g, b}); }
-};
-
-Colour at(const QImage& image, int x, int y) {
-    const QColor c =
-        image.pixelColor(std::clamp(x, 0, image.width() - 1), std::clamp(y, 0, image.height() - 1));
-    return {c.redF(), c.greenF(), c.blueF()};
-}
-
-bool isCyan(const Colour& c) {
-    return c.g > 0.55 && c.b > 0.55 && c.r < 0.35;
-}
-bool isGreen(const Colour& c) {
-    return c.g > 0.6 && c.r < 0.45 && c.b < 0.5;
-}
-bool isYellow(const Colour& c) {
-    return c.r > 0.75 && c.g > 0.6 && c.b < 0.35;
-}
-bool isRed(const Colour& c) {
-    return c.r > 0.7 && c.g < 0.3 && c.b < 0.3;
-}
-bool isBlue(const Colour& c) {
-    return c.b > c.r + 0.15 && c.b > c.g + 0.05;
-}
-bool isWhitish(const Colour& c) {
-    return c.min() > 0.6;
-}
-bool isOrange(const Colour& c) {
-    return c.r > 0.75 && c.g > 0.25 && c.g < 0.6 && c.b < 0.2;
-}
-/// Orange as a shaded arrow head shows it (darker on its flanks).
-bool isShadedOrange(const Colour& c) {
-    return c.r > 0.45 && c.r > 1.5 * c.g && c.g > c.b + 0.08;
-}
-bool isMagenta(const Colour& c) {
-    return c.r > 0.75 && c.b > 0.6 && c.g < 0.45;
-}
-bool isNeutralGrey(const Colour& c) {
-    return c.max() - c.min() < 0.08 && c.min() > 0.2 && c.max() < 0.97;
-}
-
-std::size_t count(const QImage& image, const std::function<bool(const Colour&)>& test) {
-    std::size_t n = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            n += test(at(image, x, y)) ? 1 : 0;
-    return n;
-}
-
-/// Whether a pixel within `radius` of p passes the test.
-bool near(const QImage& image, QPointF p, int radius,
-          const std::function<bool(const Colour&)>& test) {
-    for (int dy = -radius; dy <= radius; ++dy)
-        for (int dx = -radius; dx <= radius; ++dx)
-            if (test(at(image, int(p.x()) + dx, int(p.y()) + dy)))
-                return true;
-    return false;
-}
 
 QString outputPath(const QString& name) {
     return QDir(QStringLiteral(GEOCOVER_RENDER_OUTPUT_DIR)).filePath(name);

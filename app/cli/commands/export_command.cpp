@@ -5,11 +5,10 @@
 #include "geometry/error.h"
 #include "pluginapi/plugin_manager.h"
 #include "pluginapi/post_plugin.h"
+#include "pluginapi/program_files.h"
 
 #include <QDir>
 #include <QFileInfo>
-#include <QSaveFile>
-#include <memory>
 
 namespace geocover::cli {
 namespace {
@@ -24,27 +23,6 @@ pluginapi::PostPlugin* findPost(CliContext& context, const QString& id) {
     throw InputError(("unknown post-processor '" + id + "' (known: " +
                       (known.isEmpty() ? QStringLiteral("none loaded") : known.join(", ")) + ")")
                          .toStdString());
-}
-
-/// Every file is written to a temporary beside its target first and only renamed into place
-/// once all of them are complete, so a failure leaves neither half a program nor a mix of old
-/// and new files of the same program.
-QStringList writeAll(const std::vector<pluginapi::PostFile>& files, const QDir& dir) {
-    std::vector<std::unique_ptr<QSaveFile>> pending;
-    QStringList written;
-    for (const pluginapi::PostFile& f : files) {
-        const QString path = dir.filePath(f.name);
-        auto file = std::make_unique<QSaveFile>(path);
-        if (!file->open(QIODevice::WriteOnly) || file->write(f.content) != f.content.size())
-            throw InputError((path + ": cannot write (" + file->errorString() + ")").toStdString());
-        pending.push_back(std::move(file));
-        written << path;
-    }
-    for (const auto& file : pending)
-        if (!file->commit())
-            throw InputError(
-                (file->fileName() + ": cannot write (" + file->errorString() + ")").toStdString());
-    return written;
 }
 
 } // namespace
@@ -90,7 +68,7 @@ int runExportCommand(CliContext& context) {
     const QFileInfo target(parser.value(output));
     const std::vector<pluginapi::PostFile> files = plugin->generate(
         pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()}, values);
-    const QStringList written = writeAll(files, target.absoluteDir());
+    const QStringList written = pluginapi::writeProgramFiles(files, target.absoluteDir());
 
     printJson(QJsonObject{{"post", id},
                           {"planner", travel.planner},

@@ -1,0 +1,69 @@
+#pragma once
+
+#include "document/project_data.h"
+#include "viewport/view_types.h"
+#include "widgets/viewpoints_model.h"
+
+#include <QObject>
+#include <QUuid>
+#include <map>
+#include <optional>
+
+namespace geocover::document {
+class Document;
+}
+namespace geocover::planning {
+struct CoverageResult;
+}
+namespace geocover::viewport {
+class Viewport;
+}
+
+namespace geocover::gui {
+
+/// Keeps the viewport's view objects in step with the document (FreeCAD's ViewProviders): one
+/// view per saved set, the current session's start frame and preview, the travel path and the
+/// coverage heat map, each rebuilt from the document's fine-grained signals. The viewport never
+/// sees the document and owns none of its data.
+///
+/// Everything is drawn in the panel frame (the frame the mesh, start points and nodes are kept
+/// in); the travel path, which the planner makes in the world frame, is moved back into it.
+class DocumentBinder : public QObject {
+    Q_OBJECT
+public:
+    DocumentBinder(document::Document& document, viewport::Viewport& viewport,
+                   QObject* parent = nullptr);
+
+    /// Length of each geodesic preview line at the start point (paper §2.2).
+    void setPreviewLineLength(double mm);
+    double previewLineLength() const { return m_lineLengthMm; }
+
+    /// Shows a coverage evaluation as the heat map (one colour per face); nullptr clears it.
+    void showCoverage(const planning::CoverageResult* coverage);
+
+    /// Translation between the viewport's references and the document's viewpoint keys.
+    std::optional<viewport::ViewpointRef> refFor(const ViewpointKey& address) const;
+    std::optional<ViewpointKey> keyFor(const viewport::ViewpointRef& ref) const;
+
+    /// Everything again from scratch (after documentReset, or on demand).
+    void rebuild();
+
+private:
+    void updatePanel();
+    void updateStartFrame();
+    void updatePreview();
+    void updateSet(document::SetId id);
+    void removeSet(document::SetId id);
+    void updateTravelPath();
+    bool isCurrent(int sessionId) const;
+
+    document::Document& m_document;
+    viewport::Viewport& m_viewport;
+    std::map<document::SetId, QUuid> m_setViews;
+    /// The preview result that was just saved as a set: not drawn again in green on top of its
+    /// yellow copy while the preview is recomputed.
+    const void* m_savedResult = nullptr;
+    double m_lineLengthMm = 200.0;
+};
+
+} // namespace geocover::gui

@@ -1,0 +1,286 @@
+#include "gui/main_window.h"
+
+#include "document/document.h"
+#include "gui/connect_all.h"
+#include "gui/document_binder.h"
+#include "gui/panel_loader.h"
+#include "gui/parameters_dock.h"
+#include "gui/recent_files.h"
+#include "gui/task_progress.h"
+#include "plugin_criterion_provider.h"
+#include "pluginapi/plugin_manager.h"
+#include "viewport/viewport.h"
+#include "widgets/message_log.h"
+#include "widgets/project_tree.h"
+#include "widgets/viewpoints_model.h"
+#include "widgets/viewpoints_view.h"
+
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QMenu>
+#include <QDockWidget>
+#include <QLabel>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
+
+namespace geocover::gui {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_plugins(std::make_unique<pluginapi::PluginManager>()) {
+    setObjectName("mainWindow");
+    m_plugins->discover();
+    m_criteria = std::make_unique<cli::PluginCriterionProvider>(*m_plugins);
+    m_document = std::make_unique<document::Document>(m_criteria.get());
+    m_document->setAutoPreview(true);
+
+    m_viewport = new viewport::Viewport(this);
+    m_viewport->setObjectName("viewport");
+    setCentralWidget(m_viewport);
+    m_binder = new DocumentBinder(*m_document, *m_viewport, this);
+    m_loader = new PanelLoader(*m_plugins, m_criteria.get(), this);
+
+    m_actions = createWindowActions(*this, *m_document->undoStack());
+    createDocks();
+    createStatusBar();
+    fillPluginMenus();
+    m_recent = new RecentFiles(m_settings, m_actions.recentMenu, this);
+    connect(m_recent, &RecentFiles::fileChosen, this, [this](const QString& f) { openPath(f); });
+
+    connectFileActions();
+    connectViewActions();
+    connectPlanActions();
+    connectTravelAndHelpActions();
+    connectDocument();
+    connectSelection();
+    applyPreferences();
+    restoreWindowState();
+    updateTitle();
+    updateStatus();
+    syncPlanMenus();
+    for (const pluginapi::PluginRecord& record : m_plugins->plugins())
+        if (record.state != pluginapi::PluginRecord::State::Loaded)
+            m_messages->append(MessageLog::Level::Warning,
+                               tr("Plugin %1 not loaded: %2").arg(record.file, record.error));
+    if (!m_viewport->hasRendering())
+        m_messages->append(MessageLog::Level::Warning,
+                           tr("No 3-D view: %1").arg(m_viewport->renderingUnavailableReason()));
+}
+
+MainWindow::~MainWindow() {
+    // Stop background work before the document and the plugins it uses go away.
+    m_document->cancelAllPreviews();
+    m_document->cancelAutoCoverage();
+    if (m_coverageCancel)
+        *m_coverageCancel = true;
+    if (m_coverageWatcher)
+        m_coverageWatcher->waitForFinished();
+    delete m_loader;
+    m_loader = nullptr;
+    delete m_binder;
+    m_binder = nullptr;
+}
+
+QDockWidget* MainWindow::addDock(QWidget* content, const QString& title, const char* name,
+                                 Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(QString::fromLatin1(name)); // saveState() keys docks by object name
+    dock->setWidget(content);
+    addDockWidget(area, dock);
+    m_actions.docksMenu->addAction(dock->toggleViewAction());
+    return dock;
+}
+
+void MainWindow::createDocks() {
+    m_projectTree = new ProjectTree(m_document.get(), this);
+    QDockWidget* project = addDock(m_projectTree, tr("Project"), "projectDock",
+                                   Qt::LeftDockWidgetArea);
+    m_parameters = new ParametersPanel(*m_document, *m_plugins, this);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(m_parameters);
+    scroll->setWidgetResizable(true);
+    QDockWidget* parameters =
+        addDock(scroll, tr("Parameters"), "parametersDock", Qt::LeftDockWidgetArea);
+    tabifyDockWidget(project, parameters);
+    project->raise();
+    m_viewpoints = new ViewpointsView(m_document.get(), this);
+    addDock(m_viewpoints, tr("Viewpoints"), "viewpointsDock", Qt::BottomDockWidgetArea);
+    m_history = new QUndoView(m_document->undoStack(), this);
+    m_history->setEmptyLabel(tr("<empty project>"));
+    addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
+    m_messages = new MessageLog(this);
+    QDockWidget* messages =
+        addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
+    QDockWidget* viewpoints = findChild<QDockWidget*>("viewpointsDock");
+    tabifyDockWidget(viewpoints, messages);
+    viewpoints->raise();
+    // The viewport is the work area: side and bottom docks start narrow (restoreState may
+    // override with the user's own layout).
+    resizeDocks({viewpoints}, {170}, Qt::Vertical);
+    resizeDocks({project, findChild<QDockWidget*>("historyDock")}, {330, 220}, Qt::Horizontal);
+    connect(m_parameters, &ParametersPanel::problem, this, &MainWindow::report);
+}
+
+void MainWindow::createStatusBar() {
+    m_cursorLabel = new QLabel(this);
+    m_cursorLabel->setToolTip(tr("Panel point under the cursor"));
+    m_nodesLabel = new QLabel(this);
+    m_nodesLabel->setToolTip(tr("Viewpoints in the preview and in the saved sets"));
+    m_coverageLabel = new QLabel(this);
+    m_coverageLabel->setToolTip(tr("Coverage of the saved sets at the last evaluation"));
+    m_unitsLabel = new QLabel(this);
+    m_unitsLabel->setToolTip(tr("Unit of lengths (the panel was imported in this unit)"));
+    m_progress = new TaskProgress(this);
+    statusBar()->addWidget(m_cursorLabel, 1);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_nodesLabel);
+    statusBar()->addPermanentWidget(m_coverageLabel);
+    statusBar()->addPermanentWidget(m_unitsLabel);
+    connect(m_viewport, &viewport::Viewport::cursorOnPanel, this,
+            [this](std::optional<geometry::Vec3> p) {
+                m_cursorLabel->setText(p ? tr("X %1  Y %2  Z %3 mm")
+                                               .arg(p->x(), 0, 'f', 1)
+                                               .arg(p->y(), 0, 'f', 1)
+                                               .arg(p->z(), 0, 'f', 1)
+                                         : QString());
+            });
+}
+
+void MainWindow::connectViewActions() {
+    const WindowActions& a = m_actions;
+    viewport::Viewport* v = m_viewport;
+    connect(a.viewFront, &QAction::triggered, v, &viewport::Viewport::viewFront);
+    connect(a.viewTop, &QAction::triggered, v, &viewport::Viewport::viewTop);
+    connect(a.viewSide, &QAction::triggered, v, &viewport::Viewport::viewSide);
+    connect(a.viewIso, &QAction::triggered, v, &viewport::Viewport::viewIso);
+    connect(a.fitToPanel, &QAction::triggered, v, &viewport::Viewport::fitToPanel);
+    connect(a.showGrid, &QAction::toggled, v, &viewport::Viewport::setGridVisible);
+    connect(a.showAxes, &QAction::toggled, v, &viewport::Viewport::setAxesVisible);
+    connect(a.showFootprints, &QAction::toggled, v, &viewport::Viewport::setFootprintsVisible);
+    connect(a.showCameras, &QAction::toggled, v, &viewport::Viewport::setCamerasVisible);
+    connect(a.showGeodesics, &QAction::toggled, v, &viewport::Viewport::setGeodesicsVisible);
+    connect(a.showHeatMap, &QAction::toggled, v, &viewport::Viewport::setHeatMapVisible);
+    v->setGeodesicsVisible(a.showGeodesics->isChecked());
+}
+
+void MainWindow::connectDocument() {
+    using document::Document;
+    Document* d = m_document.get();
+    connect(d, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(d, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(d, &Document::autosaveFailed, this, &MainWindow::report);
+    connect(d, &Document::previewFailed, this,
+            [this](int, const QString& message) { report(tr("Preview: %1").arg(message)); });
+    connectAll(d, this, [this] { updateStatus(); }, &Document::previewStateChanged,
+               &Document::setAdded, &Document::setRemoved, &Document::setChanged,
+               &Document::documentReset, &Document::panelChanged,
+               &Document::currentSessionChanged);
+    // A coverage evaluation is of the sets and mesh it was computed on.
+    connectAll(
+        d, this,
+        [this] {
+            if (!m_coverage || m_document->isAutoCoverageRunning())
+                return;
+            m_coverage.reset();
+            m_binder->showCoverage(nullptr);
+            updateStatus();
+        },
+        &Document::documentReset, &Document::panelChanged, &Document::setAdded,
+        &Document::setRemoved, &Document::cameraChanged);
+    connectAll(d, this, [this] { syncPlanMenus(); }, &Document::documentReset,
+               &Document::sessionChanged, &Document::currentSessionChanged,
+               &Document::outerSideChanged, &Document::travelSettingsChanged,
+               &Document::exportSettingsChanged);
+}
+
+void MainWindow::connectSelection() {
+    connect(m_viewpoints, &ViewpointsView::viewpointSelected, this,
+            [this](std::optional<ViewpointKey> key) {
+                m_viewport->setHighlightedViewpoint(key ? m_binder->refFor(*key) : std::nullopt);
+            });
+    connect(m_viewport, &viewport::Viewport::viewpointClicked, this,
+            [this](viewport::ViewpointRef ref) { showViewpoint(m_binder->keyFor(ref)); });
+    connect(m_projectTree, &ProjectTree::sessionActivated, this,
+            [this](int id) { m_document->setCurrentSession(id); });
+}
+
+void MainWindow::showViewpoint(const std::optional<ViewpointKey>& key) {
+    m_viewport->setHighlightedViewpoint(key ? m_binder->refFor(*key) : std::nullopt);
+    m_viewpoints->selectViewpoint(key);
+}
+
+void MainWindow::updateStatus() {
+    const document::Document& d = *m_document;
+    std::size_t saved = 0;
+    for (const auto& set : d.sets())
+        saved += set.nodeCount();
+    const document::Preview& preview = d.preview(d.currentSession());
+    const std::size_t previewNodes = preview.result ? preview.result->nodes.size() : 0;
+    m_nodesLabel->setText(tr("Preview %1 · saved %2 in %3 sets")
+                              .arg(previewNodes)
+                              .arg(saved)
+                              .arg(d.sets().size()));
+    m_coverageLabel->setText(m_coverage ? tr("Coverage %1 %").arg(m_coverage->coverage * 100.0,
+                                                                  0, 'f', 1)
+                                        : tr("Coverage —"));
+    m_unitsLabel->setText(tr("Units: mm"));
+    if (d.hasPanel() && d.panel().units != QLatin1String("mm"))
+        m_unitsLabel->setText(tr("Units: mm (imported from %1)").arg(d.panel().units));
+}
+
+QString MainWindow::statusSummary() const {
+    return QStringList{m_cursorLabel->text(), m_nodesLabel->text(), m_coverageLabel->text(),
+                       m_unitsLabel->text()}
+        .join(QStringLiteral(" | "));
+}
+
+void MainWindow::report(const QString& message) {
+    m_messages->append(MessageLog::Level::Warning, message);
+    statusBar()->showMessage(message, 8000);
+}
+
+void MainWindow::fail(const QString& title, const QString& message) {
+    m_messages->append(MessageLog::Level::Error, message);
+    m_prompts.showError(this, title, message);
+}
+
+void MainWindow::restoreWindowState() {
+    resize(1400, 900);
+    restoreGeometry(m_settings.value("window/geometry").toByteArray());
+    restoreState(m_settings.value("window/state").toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeKeepChanges()) {
+        event->ignore();
+        return;
+    }
+    m_settings.setValue("window/geometry", saveGeometry());
+    m_settings.setValue("window/state", saveState());
+    m_document->discardRecoveryFile(); // the user chose: saved, or discarded on purpose
+    event->accept();
+}
+
+bool MainWindow::waitForIdle(int timeoutMs) {
+    QElapsedTimer timer;
+    timer.start();
+    const auto left = [&] {
+        return timeoutMs < 0 ? -1 : std::max<int>(0, timeoutMs - int(timer.elapsed()));
+    };
+    if (!m_loader->waitForFinished(left()))
+        return false;
+    while (m_document->isPreviewRunning() || m_document->isAutoCoverageRunning() ||
+           m_coverageWatcher) {
+        if (timeoutMs >= 0 && timer.elapsed() > timeoutMs)
+            return false;
+        m_document->waitForPreview(50);
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    // Auto preview is coalesced through the event loop: let a queued request start and finish.
+    QCoreApplication::processEvents();
+    return m_document->waitForPreview(left());
+}
+
+} // namespace geocover::gui

@@ -1,0 +1,294 @@
+// MainWindow: projects and panel files, export, preferences (File and Edit menus).
+#include "gui/main_window.h"
+
+#include "document/document.h"
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "gui/document_binder.h"
+#include "gui/panel_loader.h"
+#include "gui/recent_files.h"
+#include "gui/task_progress.h"
+#include "gui/travel_runner.h"
+#include "io/mesh_reader.h"
+#include "pluginapi/criterion_plugin.h"
+#include "pluginapi/importer_plugin.h"
+#include "pluginapi/plugin_manager.h"
+#include "samples/samples.h"
+#include "viewport/viewport.h"
+#include "widgets/message_log.h"
+#include "widgets/preferences_dialog.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QFileInfo>
+#include <QMenu>
+#include <QStatusBar>
+#include <QUndoStack>
+
+namespace geocover::gui {
+namespace {
+
+const char* const kProjectFilter = QT_TRANSLATE_NOOP("MainWindow", "GeoCover projects (*.cppproj)");
+
+QString patterns(const QStringList& extensions) {
+    QStringList list;
+    for (const QString& e : extensions)
+        list << QStringLiteral("*.") + e.toLower();
+    return list.join(' ');
+}
+
+} // namespace
+
+void MainWindow::fillPluginMenus() {
+    // Import: every built-in mesh format, then each importer plugin's formats.
+    QStringList all;
+    const auto addImport = [this, &all](const QString& format, const QStringList& extensions) {
+        const QString filter = tr("%1 files (%2)").arg(format, patterns(extensions));
+        QAction* action = m_actions.importMenu->addAction(tr("%1…").arg(format));
+        action->setStatusTip(tr("Import a %1 panel").arg(format));
+        connect(action, &QAction::triggered, this, [this, filter] { importDialog(filter); });
+        all << extensions;
+    };
+    for (const std::string& e : io::readableExtensions())
+        addImport(QString::fromStdString(e).toUpper(), {QString::fromStdString(e)});
+    for (const auto& [record, importer] : m_plugins->instancesOf<pluginapi::ImporterPlugin>())
+        addImport(importer->formatName(), importer->fileExtensions());
+    const QString anyFilter = tr("Panels (%1)").arg(patterns(all));
+    connect(m_actions.importAny, &QAction::triggered, this,
+            [this, anyFilter] { importDialog(anyFilter); });
+
+    for (const samples::SampleInfo& sample : samples::sampleCatalog()) {
+        const QString name = QString::fromStdString(sample.name);
+        QAction* action = m_actions.sampleMenu->addAction(name);
+        action->setStatusTip(QString::fromStdString(sample.description));
+        connect(action, &QAction::triggered, this, [this, name] { openSample(name); });
+    }
+    for (const auto& [record, plugin] : m_plugins->instancesOf<pluginapi::CriterionPlugin>())
+        addChoice(m_actions.criterionMenu, m_actions.criterionGroup, record->meta.displayName,
+                  record->meta.id);
+    for (const PluginChoice& c : travelPlanners(*m_plugins))
+        addChoice(m_actions.plannerMenu, m_actions.plannerGroup, c.name, c.id);
+    for (const PluginChoice& c : postProcessors(*m_plugins))
+        addChoice(m_actions.postMenu, m_actions.postGroup, c.name, c.id);
+}
+
+void MainWindow::connectFileActions() {
+    const WindowActions& a = m_actions;
+    connect(a.newProject, &QAction::triggered, this, &MainWindow::newProject);
+    connect(a.open, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(a.save, &QAction::triggered, this, &MainWindow::save);
+    connect(a.saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+    connect(a.exportProgram, &QAction::triggered, this, &MainWindow::exportProgramDialog);
+    connect(a.quit, &QAction::triggered, this, &MainWindow::close);
+    connect(a.preferences, &QAction::triggered, this, &MainWindow::showPreferences);
+    connect(m_loader, &PanelLoader::finished, this, &MainWindow::loadFinished);
+    connect(m_loader, &PanelLoader::stageChanged, this,
+            [this](const QString& stage) { m_progress->setProgress(-1.0, stage); });
+}
+
+void MainWindow::updateTitle() {
+    const QString path = m_document->filePath();
+    const QString name = path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+    setWindowFilePath(path);
+    // "[*]" is where Qt puts the modified mark.
+    setWindowTitle(tr("%1[*] — GeoCover").arg(name));
+    setWindowModified(m_document->isModified());
+}
+
+bool MainWindow::maybeKeepChanges() {
+    if (!m_document->isModified())
+        return true;
+    const auto answer = m_prompts.ask(
+        this, tr("Unsaved changes"),
+        tr("The project has unsaved changes. Save them before closing it?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newProject() {
+    if (!maybeKeepChanges())
+        return;
+    m_loader->cancel();
+    m_document->discardRecoveryFile();
+    m_document->clear();
+}
+
+void MainWindow::openDialog() {
+    const QString path = m_prompts.chooseFile(
+        this, {UserPrompts::FileMode::Open, tr("Open Project or Panel"),
+               tr(kProjectFilter) + QStringLiteral(";;") + tr("All files (*)"),
+               m_settings.value("lastDirectory").toString()});
+    if (!path.isEmpty())
+        openPath(path);
+}
+
+void MainWindow::importDialog(const QString& filter) {
+    const QString path = m_prompts.chooseFile(
+        this, {UserPrompts::FileMode::Open, tr("Import Panel"),
+               filter + QStringLiteral(";;") + tr("All files (*)"),
+               m_settings.value("lastDirectory").toString()});
+    if (!path.isEmpty())
+        openPath(path);
+}
+
+bool MainWindow::openPath(const QString& path) {
+    const QFileInfo info(path);
+    m_settings.setValue("lastDirectory", info.absolutePath());
+    if (info.suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
+        if (!maybeKeepChanges())
+            return false;
+        startLoad([this, path] { m_loader->loadProject(path); }, tr("Opening project"));
+    } else {
+        // A panel import is an undoable edit of the open project: no prompt.
+        const QString units = m_settings.value("preferences/importUnits", "mm").toString();
+        startLoad([this, path, units] { m_loader->loadMesh(path, units); },
+                  tr("Importing panel"));
+    }
+    return true;
+}
+
+void MainWindow::openSample(const QString& name) {
+    startLoad([this, name] { m_loader->loadSample(name); }, tr("Building sample panel"));
+}
+
+void MainWindow::startLoad(const std::function<void()>& begin, const QString& title) {
+    m_progress->begin(title, [this] { m_loader->cancel(); });
+    begin();
+}
+
+void MainWindow::loadFinished(const LoadOutcome& outcome) {
+    m_progress->finish();
+    switch (outcome.kind) {
+    case LoadOutcome::Kind::Cancelled:
+        statusBar()->showMessage(tr("Loading cancelled"), 5000);
+        m_pendingStart.reset();
+        return;
+    case LoadOutcome::Kind::Failed:
+        m_pendingStart.reset();
+        fail(tr("Cannot open"), outcome.error);
+        return;
+    case LoadOutcome::Kind::Panel:
+        m_document->importPanel(outcome.mesh, outcome.path, outcome.units, outcome.sha256);
+        for (const QString& w : outcome.warnings)
+            m_messages->append(MessageLog::Level::Warning, w);
+        m_messages->append(MessageLog::Level::Info,
+                           tr("Imported %1: %2 triangles").arg(outcome.path).arg(outcome.triangles));
+        if (!outcome.path.startsWith(QLatin1String("sample:")))
+            m_recent->add(outcome.path);
+        break;
+    case LoadOutcome::Kind::Project:
+        m_document->adopt(std::move(*LoadOutcome(outcome).project), outcome.path);
+        m_messages->append(MessageLog::Level::Info, tr("Opened %1").arg(outcome.path));
+        m_recent->add(outcome.path);
+        break;
+    }
+    if (m_pendingStart) {
+        const GuiOptions options = *m_pendingStart;
+        m_pendingStart.reset();
+        applyStartOptions(options);
+    }
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    try {
+        m_document->save();
+        m_recent->add(m_document->filePath());
+        statusBar()->showMessage(tr("Saved %1").arg(m_document->filePath()), 5000);
+        return true;
+    } catch (const InputError& e) {
+        fail(tr("Cannot save"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::saveAs() {
+    QString path = m_prompts.chooseFile(
+        this, {UserPrompts::FileMode::Save, tr("Save Project As"), tr(kProjectFilter),
+               m_document->filePath().isEmpty() ? m_settings.value("lastDirectory").toString()
+                                                : m_document->filePath()});
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".cppproj");
+    try {
+        m_document->save(path);
+        m_recent->add(path);
+        m_settings.setValue("lastDirectory", QFileInfo(path).absolutePath());
+        statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+        return true;
+    } catch (const InputError& e) {
+        fail(tr("Cannot save"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+void MainWindow::exportProgramDialog() {
+    try {
+        if (m_document->travelSettings().result.isEmpty())
+            planPath(); // plan with the chosen planner first
+        if (m_document->travelSettings().result.isEmpty())
+            return;     // planning failed and was reported
+        const document::TravelResult travel = document::travelFromJson(
+            m_document->travelSettings().result, tr("travel plan"));
+        const QString postId = m_document->exportSettings().postId;
+        const QString suffix = programSuffix(*m_plugins, postId);
+        const QString path = m_prompts.chooseFile(
+            this, {UserPrompts::FileMode::Save, tr("Export Program (%1)").arg(postId),
+                   tr("%1 programs (*.%2)").arg(postId, suffix),
+                   m_settings.value("lastDirectory").toString()});
+        if (path.isEmpty())
+            return;
+        const QStringList written = exportProgram(*m_document, *m_plugins, travel, path);
+        m_messages->append(MessageLog::Level::Info,
+                           tr("Exported %1 file(s): %2").arg(written.size()).arg(written.join(", ")));
+        statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+    } catch (const InputError& e) {
+        fail(tr("Cannot export"), QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::showPreferences() {
+    PreferencesDialog dialog(this);
+    dialog.setPreferences(Preferences::load(m_settings));
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const Preferences before = Preferences::load(m_settings);
+    dialog.preferences().save(m_settings);
+    applyPreferences();
+    if (dialog.preferences().language != before.language)
+        statusBar()->showMessage(tr("The new language applies when GeoCover is started again"),
+                                 8000);
+}
+
+void MainWindow::applyPreferences() {
+    const Preferences p = Preferences::load(m_settings);
+    m_document->setAutosaveInterval(p.autosaveMinutes * 60 * 1000);
+    m_document->setAutoPreview(p.autoPreview);
+    m_binder->setPreviewLineLength(p.previewLineLengthMm);
+}
+
+void MainWindow::offerRecovery() {
+    const std::vector<document::RecoveryFile> found = document::Document::findRecoveryFiles();
+    if (found.empty())
+        return;
+    const document::RecoveryFile& newest = found.front();
+    const auto answer = m_prompts.ask(
+        this, tr("Recover unsaved work"),
+        tr("GeoCover found unsaved work from %1. Recover it?")
+            .arg(QLocale().toString(newest.modified, QLocale::ShortFormat)),
+        QMessageBox::Yes | QMessageBox::No);
+    try {
+        if (answer == QMessageBox::Yes)
+            m_document->recover(newest.path);
+        else
+            QFile::remove(newest.path);
+    } catch (const InputError& e) {
+        fail(tr("Cannot recover"), QString::fromStdString(e.what()));
+    }
+}
+
+} // namespace geocover::gui

@@ -1,0 +1,322 @@
+// MainWindow: the semi-automatic workflow of paper §2 (Plan menu), travel and help.
+#include "gui/main_window.h"
+
+#include "document/document.h"
+#include "document/path_json.h"
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "gui/document_binder.h"
+#include "gui/panel_loader.h"
+#include "gui/task_progress.h"
+#include "gui/travel_runner.h"
+#include "planning/cancel.h"
+#include "pluginapi/criterion_plugin.h"
+#include "pluginapi/plugin_manager.h"
+#include "viewport/viewport.h"
+#include "widgets/about_plugins_dialog.h"
+#include "widgets/message_log.h"
+#include "widgets/shortcuts_dialog.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace geocover::gui {
+
+void MainWindow::connectPlanActions() {
+    const WindowActions& a = m_actions;
+    connect(m_viewport, &viewport::Viewport::startPointPicked, this, &MainWindow::pickStart);
+    connect(m_viewport, &viewport::Viewport::panelClicked, this,
+            [this](const geometry::SurfacePoint& p) {
+                if (!m_actions.pickStart->isChecked())
+                    return;
+                m_actions.pickStart->setChecked(false);
+                pickStart(p);
+            });
+    connect(a.pickStart, &QAction::toggled, this, [this](bool on) {
+        if (on)
+            statusBar()->showMessage(tr("Click on the panel to place the start point"));
+        else
+            statusBar()->clearMessage();
+    });
+    connect(m_viewport, &viewport::Viewport::startDirectionRotated, this,
+            &MainWindow::rotateStart);
+    connect(a.newSession, &QAction::triggered, this, [this] {
+        m_document->addSession();
+        statusBar()->showMessage(tr("New start session: right-click the panel to place it"),
+                                 5000);
+    });
+    connect(a.generatePreview, &QAction::triggered, this, &MainWindow::generatePreview);
+    connect(a.saveSet, &QAction::triggered, this, &MainWindow::saveSet);
+    connect(a.pfUp, &QAction::triggered, this, [this] { stepPf(+1); });
+    connect(a.pfDown, &QAction::triggered, this, [this] { stepPf(-1); });
+    connect(a.criterionGroup, &QActionGroup::triggered, this,
+            [this](QAction* action) { chooseCriterion(action->data().toString()); });
+    connect(a.autoCoverage, &QAction::triggered, this, &MainWindow::startAutoCoverage);
+    connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
+    connect(a.flipOuterSide, &QAction::triggered, this, [this](bool flipped) {
+        if (m_document->hasPanel())
+            m_document->setOuterSideFlipped(flipped);
+        else
+            syncPlanMenus();
+    });
+    connect(m_document.get(), &document::Document::autoCoverageProgress, this,
+            [this](int sets, double coverage) {
+                m_progress->setProgress(coverage, tr("%1 sets, %2 % covered")
+                                                      .arg(sets)
+                                                      .arg(coverage * 100.0, 0, 'f', 1));
+            });
+    connect(m_document.get(), &document::Document::autoCoverageFinished, this,
+            [this](bool finished, const QString& message) {
+                m_progress->finish();
+                const auto& outcome = m_document->lastAutoCoverage();
+                m_messages->append(
+                    finished ? MessageLog::Level::Info : MessageLog::Level::Warning,
+                    finished ? tr("Automatic coverage: %1 sets added, %2 % covered (%3)")
+                                   .arg(outcome.setsAdded)
+                                   .arg(outcome.coverage.coverage * 100.0, 0, 'f', 1)
+                                   .arg(message)
+                             : tr("Automatic coverage stopped: %1").arg(message));
+                if (finished) {
+                    m_coverage = outcome.coverage;
+                    m_binder->showCoverage(&*m_coverage);
+                    updateStatus();
+                }
+            });
+}
+
+void MainWindow::connectTravelAndHelpActions() {
+    const WindowActions& a = m_actions;
+    connect(a.planPath, &QAction::triggered, this, &MainWindow::planPath);
+    connect(a.plannerGroup, &QActionGroup::triggered, this, [this](QAction* action) {
+        document::TravelSettings settings = m_document->travelSettings();
+        if (settings.plannerId == action->data().toString())
+            return;
+        settings.plannerId = action->data().toString();
+        settings.parameters = {}; // the new planner's defaults
+        settings.result = {};     // a path of the old planner is not this planner's
+        m_document->setTravelSettings(settings);
+    });
+    connect(a.postGroup, &QActionGroup::triggered, this, [this](QAction* action) {
+        document::ExportSettings settings = m_document->exportSettings();
+        if (settings.postId == action->data().toString())
+            return;
+        settings.postId = action->data().toString();
+        settings.parameters = {};
+        m_document->setExportSettings(settings);
+    });
+    connect(a.shortcuts, &QAction::triggered, this, [this] {
+        ShortcutsDialog dialog(m_actions.byMenu, this);
+        dialog.exec();
+    });
+    connect(a.aboutPlugins, &QAction::triggered, this, [this] {
+        AboutPluginsDialog dialog(*m_plugins, this);
+        dialog.exec();
+    });
+    connect(a.about, &QAction::triggered, this, [this] {
+        QMessageBox::about(
+            this, tr("About GeoCover"),
+            tr("<h3>GeoCover %1</h3><p>Camera viewpoints and robot paths for the "
+               "non-destructive inspection of curved panels, after Bauer et al., with "
+               "straightest geodesics on the triangle mesh.</p>")
+                .arg(QStringLiteral(GEOCOVER_VERSION)));
+    });
+    connect(a.aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
+}
+
+int MainWindow::ensureSession() {
+    if (m_document->session(m_document->currentSession()))
+        return m_document->currentSession();
+    return m_document->addSession();
+}
+
+void MainWindow::pickStart(const geometry::SurfacePoint& point) {
+    if (!m_document->hasPanel())
+        return;
+    const int id = ensureSession();
+    try {
+        m_document->setStartPoint(id, point);
+    } catch (const InputError& e) {
+        report(QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::rotateStart(double deltaDeg) {
+    const document::StartSession* session = m_document->session(m_document->currentSession());
+    if (session && session->start)
+        m_document->rotateStart(session->id, deltaDeg);
+}
+
+void MainWindow::generatePreview() {
+    const document::StartSession* session = m_document->session(m_document->currentSession());
+    if (!session || !session->start) {
+        report(tr("Place a start point first: right-click on the panel"));
+        return;
+    }
+    if (!m_document->requestPreview(session->id))
+        report(tr("Preview: %1").arg(m_document->preview(session->id).error));
+}
+
+void MainWindow::saveSet() {
+    try {
+        const document::SetId id = m_document->savePreview(m_document->currentSession());
+        statusBar()->showMessage(tr("Saved %1").arg(m_document->set(id)->name), 5000);
+    } catch (const InputError& e) {
+        report(QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::stepPf(int steps) {
+    if (m_document->session(m_document->currentSession()))
+        m_document->stepProjectionFactor(m_document->currentSession(), steps);
+}
+
+void MainWindow::chooseCriterion(const QString& id) {
+    try {
+        m_document->setCriterion(ensureSession(), id, {});
+    } catch (const InputError& e) {
+        report(QString::fromStdString(e.what()));
+        syncPlanMenus();
+    }
+}
+
+void MainWindow::startAutoCoverage() {
+    if (!m_document->hasPanel() || m_progress->isRunning())
+        return;
+    document::AutoCoverageRequest request;
+    if (const auto* s = m_document->session(m_document->currentSession())) {
+        request.criterionId = s->criterionId;
+        request.criterionParameters = s->criterionParameters;
+        request.projectionFactor = s->projectionFactor;
+    } else {
+        const auto criteria = m_plugins->instancesOf<pluginapi::CriterionPlugin>();
+        if (criteria.empty())
+            return fail(tr("Automatic coverage"), tr("No criterion plugin is loaded"));
+        request.criterionId = criteria.front().first->meta.id;
+        request.projectionFactor = m_document->camera().projectionFactor;
+    }
+    request.targetCoverage = m_settings.value("preferences/targetCoverage", 0.95).toDouble();
+    try {
+        m_document->requestAutoCoverage(request);
+        m_progress->begin(tr("Automatic coverage"), [this] { m_document->cancelAutoCoverage(); });
+    } catch (const InputError& e) {
+        fail(tr("Automatic coverage"), QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::startCoverageEvaluation() {
+    if (!m_document->hasPanel() || m_progress->isRunning())
+        return;
+    const std::vector<planning::ViewpointPose> poses =
+        m_document->plan(document::PlanFrame::Panel, true).viewpoints();
+    if (poses.empty())
+        return report(tr("Coverage: there are no visible saved viewpoints"));
+    auto mesh = m_document->panelMesh();
+    const planning::CameraModel camera = m_document->camera();
+    planning::CoverageOptions options;
+    options.bothSides = false;
+    auto cancel = std::make_shared<std::atomic_bool>(false);
+    m_coverageCancel = cancel;
+    m_coverageWatcher = new QFutureWatcher<CoverageRun>(this);
+    connect(m_coverageWatcher, &QFutureWatcherBase::finished, this,
+            &MainWindow::coverageFinished);
+    m_progress->begin(tr("Evaluating coverage"), [cancel] { *cancel = true; });
+    // Progress comes from a worker thread: queued to this window, which waits for the worker
+    // before it is destroyed.
+    const auto keepGoing = [this, cancel](double fraction) {
+        QMetaObject::invokeMethod(this, [this, fraction] { m_progress->setProgress(fraction); });
+        return !*cancel;
+    };
+    m_coverageWatcher->setFuture(QtConcurrent::run(
+        [mesh, poses, camera, options, keepGoing]() -> CoverageRun {
+            try {
+                return {planning::evaluateCoverage(*mesh, poses, camera, options, keepGoing), {}};
+            } catch (const planning::Cancelled&) {
+                return {};
+            } catch (const InputError& e) {
+                return {std::nullopt, QString::fromStdString(e.what())};
+            }
+        }));
+}
+
+void MainWindow::coverageFinished() {
+    auto* watcher = m_coverageWatcher;
+    m_coverageWatcher = nullptr;
+    watcher->deleteLater();
+    m_progress->finish();
+    CoverageRun run = watcher->result();
+    if (!run.error.isEmpty())
+        return fail(tr("Coverage"), run.error);
+    if (!run.result) {
+        statusBar()->showMessage(tr("Coverage evaluation cancelled"), 5000);
+        return;
+    }
+    m_coverage = std::move(run.result);
+    m_binder->showCoverage(&*m_coverage);
+    m_messages->append(MessageLog::Level::Info,
+                       tr("Coverage %1 %, mean overlap %2, %3 uncovered regions")
+                           .arg(m_coverage->coverage * 100.0, 0, 'f', 1)
+                           .arg(m_coverage->meanOverlap, 0, 'f', 2)
+                           .arg(m_coverage->uncovered.size()));
+    updateStatus();
+}
+
+void MainWindow::planPath() {
+    try {
+        const document::TravelResult travel = planDocumentTravel(*m_document, *m_plugins);
+        document::TravelSettings settings = m_document->travelSettings();
+        settings.parameters = QJsonObject::fromVariantMap(travel.parameters);
+        settings.result = document::travelToJson(travel);
+        m_document->setTravelSettings(settings);
+        m_messages->append(MessageLog::Level::Info,
+                           tr("Travel path (%1): %2 viewpoints, %3 mm, %4 s")
+                               .arg(travel.planner)
+                               .arg(travel.path.order.size())
+                               .arg(travel.path.lengthMm, 0, 'f', 0)
+                               .arg(travel.path.cycleTimeS, 0, 'f', 1));
+        if (travel.path.blockedLinks > 0)
+            report(tr("%1 link(s) of the travel path still cross the panel")
+                       .arg(travel.path.blockedLinks));
+    } catch (const InputError& e) {
+        fail(tr("Travel"), QString::fromStdString(e.what()));
+    } catch (const planning::Cancelled&) {
+    }
+}
+
+void MainWindow::syncPlanMenus() {
+    const document::StartSession* session = m_document->session(m_document->currentSession());
+    for (QAction* action : m_actions.criterionGroup->actions())
+        action->setChecked(session && action->data().toString() == session->criterionId);
+    for (QAction* action : m_actions.plannerGroup->actions())
+        action->setChecked(action->data().toString() == m_document->travelSettings().plannerId);
+    for (QAction* action : m_actions.postGroup->actions())
+        action->setChecked(action->data().toString() == m_document->exportSettings().postId);
+    m_actions.flipOuterSide->setChecked(m_document->outerSideFlipped());
+}
+
+void MainWindow::applyStartOptions(const GuiOptions& options) {
+    if (m_loader->isRunning()) {
+        m_pendingStart = options; // applied by loadFinished()
+        return;
+    }
+    if (!m_document->hasPanel())
+        return;
+    const geometry::PanelMesh& mesh = *m_document->panelMesh();
+    const document::StartSession* current = m_document->session(m_document->currentSession());
+    if (options.start) {
+        pickStart(geometry::locateOnSurface(mesh, *options.start));
+    } else if (options.preview && !(current && current->start)) {
+        // The paper's first start: the panel's top, straight above the middle of its footprint.
+        const geometry::Vec3 c = mesh.bounds().center();
+        pickStart(geometry::locateOnSurface(mesh, {c.x(), c.y(), mesh.bounds().max.z() + 1.0}));
+    }
+    if (options.angleDeg)
+        if (const auto* s = m_document->session(m_document->currentSession()))
+            m_document->setStartAngle(s->id, *options.angleDeg);
+    if (options.preview)
+        generatePreview();
+}
+
+} // namespace geocover::gui

@@ -1,0 +1,76 @@
+#pragma once
+
+#include "document/project_data.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QThreadPool>
+#include <atomic>
+#include <memory>
+#include <optional>
+
+namespace geocover::document {
+class CriterionProvider;
+}
+namespace geocover::pluginapi {
+class PluginManager;
+}
+
+namespace geocover::gui {
+
+/// What a background load produced: a panel ready for Document::importPanel, or a whole
+/// project for Document::adopt, or the one-line reason it failed.
+struct LoadOutcome {
+    enum class Kind { Panel, Project, Failed, Cancelled };
+    Kind kind = Kind::Failed;
+    QString path; ///< the file (or "sample:NAME")
+    std::shared_ptr<const geometry::PanelMesh> mesh;
+    QString units, sha256;
+    QStringList warnings; ///< import warnings for the Messages dock
+    std::optional<document::ProjectData> project;
+    QString error;
+    std::size_t triangles = 0;
+};
+
+/// Loads panels and projects off the GUI thread (file reading, STEP tessellation, clean-up,
+/// topology and the Embree scene), so the window stays responsive on a 5-million-triangle
+/// file. One load at a time; a new one cancels the old. Cancel cannot interrupt a reader that is
+/// mid-file (OpenCASCADE, assimp), so a cancelled load finishes in the background and its result
+/// is dropped; the GUI is free at once.
+class PanelLoader : public QObject {
+    Q_OBJECT
+public:
+    PanelLoader(const pluginapi::PluginManager& plugins,
+                const document::CriterionProvider* criteria, QObject* parent = nullptr);
+    ~PanelLoader() override;
+
+    /// A mesh file in `units` (formats without units), through the importer plugins.
+    void loadMesh(const QString& path, const QString& units);
+    /// A built-in reference panel.
+    void loadSample(const QString& name);
+    /// A .cppproj.
+    void loadProject(const QString& path);
+    void cancel();
+    bool isRunning() const { return m_running; }
+    /// Waits for the running load and delivers it (tests, screenshot mode). False on timeout.
+    bool waitForFinished(int timeoutMs = -1);
+
+signals:
+    void stageChanged(const QString& stage);
+    void finished(const geocover::gui::LoadOutcome& outcome);
+
+private:
+    void start(std::function<LoadOutcome(const std::atomic_bool& cancelled)> work);
+    void deliver(QFutureWatcher<LoadOutcome>* watcher);
+
+    const pluginapi::PluginManager& m_plugins;
+    const document::CriterionProvider* m_criteria;
+    QFutureWatcher<LoadOutcome>* m_watcher = nullptr;
+    std::shared_ptr<std::atomic_bool> m_cancelled;
+    bool m_running = false;
+    QThreadPool m_pool; ///< its own, so the destructor can wait for a dropped load too
+};
+
+} // namespace geocover::gui

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "document/path_json.h"
+#include "pluginapi/parameter_schema.h"
+
+#include <QString>
+#include <QStringList>
+
+namespace geocover::document {
+class Document;
+}
+namespace geocover::pluginapi {
+class PluginManager;
+}
+
+namespace geocover::gui {
+
+/// The travel planners and post-processors the window offers (loaded plugins, by id).
+struct PluginChoice {
+    QString id;
+    QString name;
+};
+std::vector<PluginChoice> travelPlanners(const pluginapi::PluginManager& plugins);
+std::vector<PluginChoice> postProcessors(const pluginapi::PluginManager& plugins);
+
+/// Plans the path through every saved viewpoint (world frame) with the document's planner and
+/// its stored values; with link=checked the links are checked against the placed panel.
+/// Throws InputError naming the planner or parameter at fault, or when there is nothing to plan.
+document::TravelResult planDocumentTravel(const document::Document& document,
+                                          const pluginapi::PluginManager& plugins);
+
+/// Writes the program of `travel` with the document's post-processor and its stored values to
+/// `mainFile` and its sub-programs beside it (all or nothing). Returns the paths written.
+QStringList exportProgram(const document::Document& document,
+                          const pluginapi::PluginManager& plugins,
+                          const document::TravelResult& travel, const QString& mainFile);
+
+/// The main file's extension of a post-processor ("src", "mod", "nc"); empty if unknown.
+QString programSuffix(const pluginapi::PluginManager& plugins, const QString& postId);
+
+} // namespace geocover::gui

@@ -1,0 +1,55 @@
+#include "preferences.h"
+
+#include <QSettings>
+#include <cmath>
+
+namespace geocover::gui {
+
+namespace {
+
+const QString kLanguageKey = QStringLiteral("preferences/language");
+const QString kAutosaveKey = QStringLiteral("preferences/autosaveMinutes");
+const QString kAutoPreviewKey = QStringLiteral("preferences/autoPreview");
+const QString kLineLengthKey = QStringLiteral("preferences/previewLineLengthMm");
+
+bool knownLanguage(const QString& language) {
+    if (language.isEmpty())
+        return true;
+    for (const char* known : kPreferenceLanguages)
+        if (language == QLatin1String(known))
+            return true;
+    return false;
+}
+
+} // namespace
+
+Preferences Preferences::load(QSettings& settings) {
+    Preferences p;
+    // Settings files are edited by hand and outlive versions: a bad entry falls back to the
+    // default instead of reaching the program.
+    const QString language = settings.value(kLanguageKey, p.language).toString().trimmed();
+    if (knownLanguage(language))
+        p.language = language;
+    bool ok = false;
+    const int minutes = settings.value(kAutosaveKey, p.autosaveMinutes).toInt(&ok);
+    if (ok && minutes >= 0 && minutes <= kMaxAutosaveMinutes)
+        p.autosaveMinutes = minutes;
+    const QVariant preview = settings.value(kAutoPreviewKey, p.autoPreview);
+    const QString previewText = preview.toString().trimmed().toLower();
+    if (previewText == QLatin1String("true") || previewText == QLatin1String("false"))
+        p.autoPreview = previewText == QLatin1String("true");
+    const double length = settings.value(kLineLengthKey, p.previewLineLengthMm).toDouble(&ok);
+    if (ok && std::isfinite(length) && length >= kMinPreviewLineLengthMm &&
+        length <= kMaxPreviewLineLengthMm)
+        p.previewLineLengthMm = length;
+    return p;
+}
+
+void Preferences::save(QSettings& settings) const {
+    settings.setValue(kLanguageKey, language);
+    settings.setValue(kAutosaveKey, autosaveMinutes);
+    settings.setValue(kAutoPreviewKey, autoPreview);
+    settings.setValue(kLineLengthKey, previewLineLengthMm);
+}
+
+} // namespace geocover::gui

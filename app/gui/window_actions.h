@@ -1,0 +1,85 @@
+#pragma once
+
+#include <QList>
+#include <QPair>
+#include <QString>
+
+class QAction;
+class QActionGroup;
+class QMainWindow;
+class QMenu;
+class QToolBar;
+class QUndoStack;
+
+namespace geocover::gui {
+
+/// Every command of the main window, made once and shared by menus, toolbars and shortcuts
+/// (the main window connects them). Names follow the menus: File, Edit, View, Plan, Travel, Help.
+struct WindowActions {
+    // File
+    QAction* newProject = nullptr;
+    QAction* open = nullptr;
+    QMenu* recentMenu = nullptr;
+    QMenu* importMenu = nullptr; ///< "All supported…" first, then one entry per format
+    QMenu* sampleMenu = nullptr; ///< the built-in reference panels
+    QAction* importAny = nullptr;
+    QAction* save = nullptr;
+    QAction* saveAs = nullptr;
+    QAction* exportProgram = nullptr;
+    QAction* quit = nullptr;
+    // Edit
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    QAction* preferences = nullptr;
+    // View
+    QMenu* docksMenu = nullptr;
+    QAction* viewFront = nullptr;
+    QAction* viewTop = nullptr;
+    QAction* viewSide = nullptr;
+    QAction* viewIso = nullptr;
+    QAction* fitToPanel = nullptr;
+    QAction* showGrid = nullptr;
+    QAction* showAxes = nullptr;
+    QAction* showFootprints = nullptr;
+    QAction* showCameras = nullptr;
+    QAction* showGeodesics = nullptr;
+    QAction* showHeatMap = nullptr;
+    // Plan
+    QAction* pickStart = nullptr; ///< checkable: the next left click on the panel places it
+    QAction* newSession = nullptr;
+    QAction* generatePreview = nullptr;
+    QAction* saveSet = nullptr;
+    QAction* pfUp = nullptr;
+    QAction* pfDown = nullptr;
+    QMenu* criterionMenu = nullptr;
+    QActionGroup* criterionGroup = nullptr; ///< one checkable action per criterion, data = id
+    QAction* autoCoverage = nullptr;
+    QAction* evaluateCoverage = nullptr;
+    QAction* flipOuterSide = nullptr;
+    // Travel
+    QAction* planPath = nullptr;
+    QMenu* plannerMenu = nullptr;
+    QActionGroup* plannerGroup = nullptr; ///< data = planner id
+    QMenu* postMenu = nullptr;
+    QActionGroup* postGroup = nullptr; ///< data = post-processor id
+    // Help
+    QAction* shortcuts = nullptr;
+    QAction* aboutPlugins = nullptr;
+    QAction* about = nullptr;
+    QAction* aboutQt = nullptr;
+
+    /// Every action with a shortcut or in a menu, grouped by menu title (Help → Keyboard
+    /// shortcuts lists them).
+    QList<QPair<QString, QList<QAction*>>> byMenu;
+};
+
+/// Makes the actions, the menu bar and the toolbars of `window`; Undo and Redo come from the
+/// undo stack (their text names the command: "Undo Move start point"). The import, sample,
+/// criterion, planner and post-processor entries are filled in by the main window from what is
+/// loaded.
+WindowActions createWindowActions(QMainWindow& window, QUndoStack& undoStack);
+
+/// Adds a checkable entry with `data` to a menu and its exclusive group.
+QAction* addChoice(QMenu* menu, QActionGroup* group, const QString& text, const QString& data);
+
+} // namespace geocover::gui
