@@ -42,3 +42,5 @@ if(GEOCOVER_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+
+include(GeocoverPackaging)

@@ -15,7 +15,9 @@ GEOCOVER_PACKAGES=(
   libeigen3-dev libassimp-dev libembree-dev libnanoflann-dev libtbb-dev libbenchmark-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev
-  xvfb xauth libgl1-mesa-dri dpkg-dev file
+  xvfb xauth libgl1-mesa-dri dpkg-dev file desktop-file-utils
+  # sanitize.sh: clang with its sanitizer and libFuzzer runtimes, llvm-symbolizer for the reports.
+  clang libclang-rt-14-dev llvm-14
 )
 
 geocover_install_packages() {

@@ -1,4 +1,1234 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
+<context>
+    <name>GuiOptions</name>
+    <message>
+        <source>GeoCover: camera viewpoints and robot paths for NDT inspection.</source>
+        <translation>GeoCover: Kamerablickpunkte und Roboterbahnen für die zerstörungsfreie Prüfung (ZfP).</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>GeoCover projects (*.cppproj)</source>
+        <translation>GeoCover-Projekte (*.cppproj)</translation>
+    </message>
+</context>
+<context>
+    <name>PanelLoader</name>
+    <message>
+        <source>not enough memory to load this file</source>
+        <translation>nicht genug Arbeitsspeicher, um diese Datei zu laden</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Neu</translation>
+    </message>
+    <message>
+        <source>Start an empty project</source>
+        <translation>Ein leeres Projekt beginnen</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open a project or a panel file</source>
+        <translation>Ein Projekt oder eine Bauteildatei öffnen</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Zu&amp;letzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Import Panel</source>
+        <translation>Bauteil &amp;importieren</translation>
+    </message>
+    <message>
+        <source>All Supported Formats…</source>
+        <translation>Alle unterstützten Formate…</translation>
+    </message>
+    <message>
+        <source>Import a panel mesh or CAD file (STL, OBJ, PLY, STEP…)</source>
+        <translation>Ein Bauteilnetz oder eine CAD-Datei importieren (STL, OBJ, PLY, STEP…)</translation>
+    </message>
+    <message>
+        <source>Import Sa&amp;mple Panel</source>
+        <translation>Beis&amp;pielbauteil importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Das Projekt speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Save the project under a new name</source>
+        <translation>Das Projekt unter einem neuen Namen speichern</translation>
+    </message>
+    <message>
+        <source>&amp;Export Program…</source>
+        <translation>Programm e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <source>Write the robot or machine program of the travel path</source>
+        <translation>Das Roboter- oder Maschinenprogramm des Verfahrwegs schreiben</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>Quit GeoCover</source>
+        <translation>GeoCover beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>Language, autosave and preview settings</source>
+        <translation>Einstellungen für Sprache, automatisches Speichern und Vorschau</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Docks</source>
+        <translation>An&amp;dockfenster</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>&amp;Vorne</translation>
+    </message>
+    <message>
+        <source>Look along +Y</source>
+        <translation>Blick entlang +Y</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>&amp;Oben</translation>
+    </message>
+    <message>
+        <source>Look down −Z</source>
+        <translation>Blick nach unten entlang −Z</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>&amp;Seite</translation>
+    </message>
+    <message>
+        <source>Look along −X</source>
+        <translation>Blick entlang −X</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric</source>
+        <translation>&amp;Isometrisch</translation>
+    </message>
+    <message>
+        <source>Look from +X, −Y, +Z</source>
+        <translation>Blick aus Richtung +X, −Y, +Z</translation>
+    </message>
+    <message>
+        <source>Fit to &amp;Panel</source>
+        <translation>An &amp;Bauteil anpassen</translation>
+    </message>
+    <message>
+        <source>Frame the whole panel</source>
+        <translation>Das ganze Bauteil einpassen</translation>
+    </message>
+    <message>
+        <source>&amp;Grid</source>
+        <translation>&amp;Gitter</translation>
+    </message>
+    <message>
+        <source>Show the floor grid</source>
+        <translation>Das Bodengitter anzeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Axes</source>
+        <translation>&amp;Achsen</translation>
+    </message>
+    <message>
+        <source>Show the X/Y/Z axes</source>
+        <translation>Die X/Y/Z-Achsen anzeigen</translation>
+    </message>
+    <message>
+        <source>F&amp;ootprints</source>
+        <translation>Aufnahme&amp;flächen</translation>
+    </message>
+    <message>
+        <source>Show the camera footprints on the panel</source>
+        <translation>Die Aufnahmeflächen der Kamera auf dem Bauteil anzeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Cameras</source>
+        <translation>&amp;Kameras</translation>
+    </message>
+    <message>
+        <source>Show the camera frusta</source>
+        <translation>Die Sichtpyramiden der Kameras anzeigen</translation>
+    </message>
+    <message>
+        <source>G&amp;eodesics</source>
+        <translation>G&amp;eodäten</translation>
+    </message>
+    <message>
+        <source>Show the geodesics that reached the nodes</source>
+        <translation>Die Geodäten anzeigen, die die Knoten erreicht haben</translation>
+    </message>
+    <message>
+        <source>Coverage &amp;Heat Map</source>
+        <translation>Abdeckungs-&amp;Heatmap</translation>
+    </message>
+    <message>
+        <source>Colour the panel by how many viewpoints see it</source>
+        <translation>Das Bauteil danach einfärben, von wie vielen Blickpunkten es gesehen wird</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planen</translation>
+    </message>
+    <message>
+        <source>&amp;Pick Start Point</source>
+        <translation>Startpunkt &amp;setzen</translation>
+    </message>
+    <message>
+        <source>Click on the panel to place the start point (a right click places it at any time)</source>
+        <translation>Auf das Bauteil klicken, um den Startpunkt zu setzen (ein Rechtsklick setzt ihn jederzeit)</translation>
+    </message>
+    <message>
+        <source>&amp;New Start Session</source>
+        <translation>&amp;Neue Startsitzung</translation>
+    </message>
+    <message>
+        <source>Start another set from a new start point</source>
+        <translation>Einen weiteren Satz von einem neuen Startpunkt aus beginnen</translation>
+    </message>
+    <message>
+        <source>&amp;Generate Preview</source>
+        <translation>&amp;Vorschau erzeugen</translation>
+    </message>
+    <message>
+        <source>Run node insertion from the start point</source>
+        <translation>Die Knoteneinfügung ab dem Startpunkt ausführen</translation>
+    </message>
+    <message>
+        <source>&amp;Save Set</source>
+        <translation>Satz s&amp;peichern</translation>
+    </message>
+    <message>
+        <source>Keep the preview as a saved set</source>
+        <translation>Die Vorschau als gespeicherten Satz übernehmen</translation>
+    </message>
+    <message>
+        <source>pf &amp;+0.05</source>
+        <translation>pf &amp;+0,05</translation>
+    </message>
+    <message>
+        <source>Projection factor up: fewer viewpoints, less overlap</source>
+        <translation>Projektionsfaktor erhöhen: weniger Blickpunkte, weniger Überlappung</translation>
+    </message>
+    <message>
+        <source>pf &amp;−0.05</source>
+        <translation>pf &amp;−0,05</translation>
+    </message>
+    <message>
+        <source>Projection factor down: more viewpoints, more overlap</source>
+        <translation>Projektionsfaktor verringern: mehr Blickpunkte, mehr Überlappung</translation>
+    </message>
+    <message>
+        <source>Stoppage &amp;Criterion</source>
+        <translation>Abbruch&amp;kriterium</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic Coverage</source>
+        <translation>&amp;Automatische Abdeckung</translation>
+    </message>
+    <message>
+        <source>Add sets until the panel is covered</source>
+        <translation>Sätze hinzufügen, bis das Bauteil abgedeckt ist</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate Coverage</source>
+        <translation>Abdeckung a&amp;uswerten</translation>
+    </message>
+    <message>
+        <source>Compute the coverage of the saved sets (heat map)</source>
+        <translation>Die Abdeckung der gespeicherten Sätze berechnen (Heatmap)</translation>
+    </message>
+    <message>
+        <source>&amp;Flip Outer Side</source>
+        <translation>Außenseite &amp;wechseln</translation>
+    </message>
+    <message>
+        <source>Inspect the side opposite to the face normals</source>
+        <translation>Die den Flächennormalen abgewandte Seite prüfen</translation>
+    </message>
+    <message>
+        <source>&amp;Travel</source>
+        <translation>&amp;Verfahrweg</translation>
+    </message>
+    <message>
+        <source>&amp;Plan Path</source>
+        <translation>Verfahrweg &amp;planen</translation>
+    </message>
+    <message>
+        <source>Order the saved viewpoints and plan the moves</source>
+        <translation>Die gespeicherten Blickpunkte ordnen und die Verfahrbewegungen planen</translation>
+    </message>
+    <message>
+        <source>Pla&amp;nner</source>
+        <translation>&amp;Wegplaner</translation>
+    </message>
+    <message>
+        <source>P&amp;ost-Processor</source>
+        <translation>P&amp;ostprozessor</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>List every shortcut</source>
+        <translation>Alle Tastenkürzel auflisten</translation>
+    </message>
+    <message>
+        <source>About &amp;Plugins</source>
+        <translation>Über &amp;Plugins</translation>
+    </message>
+    <message>
+        <source>Every plugin found, its state and any error</source>
+        <translation>Alle gefundenen Plugins mit Status und etwaigen Fehlern</translation>
+    </message>
+    <message>
+        <source>&amp;About GeoCover</source>
+        <translation>Ü&amp;ber GeoCover</translation>
+    </message>
+    <message>
+        <source>Version and licence</source>
+        <translation>Version und Lizenz</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+        <source>The Qt version in use</source>
+        <translation>Die verwendete Qt-Version</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Planen</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Move panel</source>
+        <translation>Bauteil verschieben</translation>
+    </message>
+    <message>
+        <source>Flip inspected side</source>
+        <translation>Geprüfte Seite wechseln</translation>
+    </message>
+    <message>
+        <source>Add start session</source>
+        <translation>Startsitzung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove start session</source>
+        <translation>Startsitzung entfernen</translation>
+    </message>
+    <message>
+        <source>Save set &quot;%1&quot;</source>
+        <translation>Satz „%1“ speichern</translation>
+    </message>
+    <message>
+        <source>Delete set &quot;%1&quot;</source>
+        <translation>Satz „%1“ löschen</translation>
+    </message>
+</context>
+<context>
+    <name>Screenshot</name>
+    <message>
+        <source>%1: the work did not finish in time</source>
+        <translation>%1: die Berechnung wurde nicht rechtzeitig fertig</translation>
+    </message>
+    <message>
+        <source>no 3-D view (%1): the screenshot shows the placeholder</source>
+        <translation>keine 3D-Ansicht (%1): der Screenshot zeigt den Platzhalter</translation>
+    </message>
+    <message>
+        <source>%1: nothing to capture</source>
+        <translation>%1: nichts zu erfassen</translation>
+    </message>
+</context>
+<context>
+    <name>TravelRunner</name>
+    <message>
+        <source>unknown %1 &apos;%2&apos; (known: %3)</source>
+        <translation>%1 „%2“ unbekannt (bekannt: %3)</translation>
+    </message>
+    <message>
+        <source>travel: there are no visible saved viewpoints to visit</source>
+        <translation>Verfahrweg: Es gibt keine sichtbaren gespeicherten Blickpunkte, die angefahren werden können</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::document::Document</name>
+    <message>
+        <source>the document was replaced</source>
+        <translation>das Dokument wurde ersetzt</translation>
+    </message>
+    <message>
+        <source>the panel changed</source>
+        <translation>das Bauteil wurde geändert</translation>
+    </message>
+    <message>
+        <source>the panel moved</source>
+        <translation>das Bauteil wurde verschoben</translation>
+    </message>
+    <message>
+        <source>the inspected side changed</source>
+        <translation>die geprüfte Seite wurde gewechselt</translation>
+    </message>
+    <message>
+        <source>the camera changed</source>
+        <translation>die Kamera wurde geändert</translation>
+    </message>
+    <message>
+        <source>the planning settings changed</source>
+        <translation>die Planungseinstellungen wurden geändert</translation>
+    </message>
+    <message>
+        <source>the saved sets changed</source>
+        <translation>die gespeicherten Sätze wurden geändert</translation>
+    </message>
+    <message>
+        <source>Replace panel</source>
+        <translation>Bauteil ersetzen</translation>
+    </message>
+    <message>
+        <source>Import panel</source>
+        <translation>Bauteil importieren</translation>
+    </message>
+    <message>
+        <source>Re-import panel</source>
+        <translation>Bauteil erneut importieren</translation>
+    </message>
+    <message>
+        <source>Change camera</source>
+        <translation>Kamera ändern</translation>
+    </message>
+    <message>
+        <source>Change planning settings</source>
+        <translation>Planungseinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>Move start point</source>
+        <translation>Startpunkt verschieben</translation>
+    </message>
+    <message>
+        <source>Rotate start direction</source>
+        <translation>Startrichtung drehen</translation>
+    </message>
+    <message>
+        <source>Change pf</source>
+        <translation>pf ändern</translation>
+    </message>
+    <message>
+        <source>Change criterion</source>
+        <translation>Kriterium ändern</translation>
+    </message>
+    <message>
+        <source>set %1</source>
+        <translation>Satz %1</translation>
+    </message>
+    <message>
+        <source>Rename set</source>
+        <translation>Satz umbenennen</translation>
+    </message>
+    <message>
+        <source>Recolour set</source>
+        <translation>Satz umfärben</translation>
+    </message>
+    <message>
+        <source>Show set</source>
+        <translation>Satz einblenden</translation>
+    </message>
+    <message>
+        <source>Hide set</source>
+        <translation>Satz ausblenden</translation>
+    </message>
+    <message>
+        <source>Clear sets</source>
+        <translation>Alle Sätze entfernen</translation>
+    </message>
+    <message>
+        <source>Change travel settings</source>
+        <translation>Verfahrwegeinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>Change export settings</source>
+        <translation>Exporteinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>superseded by a new request</source>
+        <translation>durch eine neue Anforderung ersetzt</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>Automatic coverage</source>
+        <translation>Automatische Abdeckung</translation>
+    </message>
+    <message>
+        <source>auto %1</source>
+        <translation>Auto %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::AboutPluginsDialog</name>
+    <message>
+        <source>About Plugins</source>
+        <translation>Über Plugins</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plugin(s) loaded.</source>
+        <translation>
+            <numerusform>%n Plugin geladen.</numerusform>
+            <numerusform>%n Plugins geladen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plugins: %1 loaded, %2 not loaded.</source>
+        <translation>Plugins: %1 geladen, %2 nicht geladen.</translation>
+    </message>
+    <message>
+        <source>Searched: %1</source>
+        <translation>Durchsuchte Ordner: %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::DocumentBinder</name>
+    <message>
+        <source>travel plan</source>
+        <translation>Verfahrweg</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::MainWindow</name>
+    <message>
+        <source>Plugin %1 not loaded: %2</source>
+        <translation>Plugin %1 nicht geladen: %2</translation>
+    </message>
+    <message>
+        <source>No 3-D view: %1</source>
+        <translation>Keine 3D-Ansicht: %1</translation>
+    </message>
+    <message>
+        <source>Project</source>
+        <translation>Projekt</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Viewpoints</source>
+        <translation>Blickpunkte</translation>
+    </message>
+    <message>
+        <source>&lt;empty project&gt;</source>
+        <translation>&lt;leeres Projekt&gt;</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation>Meldungen</translation>
+    </message>
+    <message>
+        <source>Panel point under the cursor</source>
+        <translation>Bauteilpunkt unter dem Mauszeiger</translation>
+    </message>
+    <message>
+        <source>Viewpoints in the preview and in the saved sets</source>
+        <translation>Blickpunkte in der Vorschau und in den gespeicherten Sätzen</translation>
+    </message>
+    <message>
+        <source>Coverage of the saved sets at the last evaluation</source>
+        <translation>Abdeckung der gespeicherten Sätze bei der letzten Auswertung</translation>
+    </message>
+    <message>
+        <source>Unit of all lengths (the panel was converted to it on import)</source>
+        <translation>Längeneinheit (das Bauteil wurde beim Import in diese Einheit umgerechnet)</translation>
+    </message>
+    <message>
+        <source>X %1  Y %2  Z %3 mm</source>
+        <translation>X %1  Y %2  Z %3 mm</translation>
+    </message>
+    <message>
+        <source>Preview: %1</source>
+        <translation>Vorschau: %1</translation>
+    </message>
+    <message>
+        <source>Preview %1 · saved %2 in %3 sets</source>
+        <translation>Vorschau %1 · gespeichert %2 (Sätze: %3)</translation>
+    </message>
+    <message>
+        <source>Coverage %1 %</source>
+        <translation>Abdeckung %1 %</translation>
+    </message>
+    <message>
+        <source>Coverage —</source>
+        <translation>Abdeckung —</translation>
+    </message>
+    <message>
+        <source>Units: mm</source>
+        <translation>Einheit: mm</translation>
+    </message>
+    <message>
+        <source>Units: mm (imported from %1)</source>
+        <translation>Einheit: mm (umgerechnet aus %1)</translation>
+    </message>
+    <message>
+        <source>%1 files (%2)</source>
+        <translation>%1-Dateien (%2)</translation>
+    </message>
+    <message>
+        <source>%1…</source>
+        <translation>%1…</translation>
+    </message>
+    <message>
+        <source>Import a %1 panel</source>
+        <translation>Ein %1-Bauteil importieren</translation>
+    </message>
+    <message>
+        <source>Panels (%1)</source>
+        <translation>Bauteile (%1)</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>%1[*] — GeoCover</source>
+        <translation>%1[*] — GeoCover</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them before closing it?</source>
+        <translation>Das Projekt enthält ungespeicherte Änderungen. Sollen sie vor dem Schließen gespeichert werden?</translation>
+    </message>
+    <message>
+        <source>Open Project or Panel</source>
+        <translation>Projekt oder Bauteil öffnen</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Import Panel</source>
+        <translation>Bauteil importieren</translation>
+    </message>
+    <message>
+        <source>Opening project</source>
+        <translation>Projekt wird geöffnet</translation>
+    </message>
+    <message>
+        <source>Importing panel</source>
+        <translation>Bauteil wird importiert</translation>
+    </message>
+    <message>
+        <source>Building sample panel</source>
+        <translation>Beispielbauteil wird erzeugt</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>Laden abgebrochen</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>Imported %1: %2 triangles</source>
+        <translation>%1 importiert: %2 Dreiecke</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Speichern nicht möglich</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>travel plan</source>
+        <translation>Verfahrweg</translation>
+    </message>
+    <message>
+        <source>Export Program (%1)</source>
+        <translation>Programm exportieren (%1)</translation>
+    </message>
+    <message>
+        <source>%1 programs (*.%2)</source>
+        <translation>%1-Programme (*.%2)</translation>
+    </message>
+    <message>
+        <source>Exported %1 file(s): %2</source>
+        <translation>%1 Datei(en) exportiert: %2</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation>Export nicht möglich</translation>
+    </message>
+    <message>
+        <source>The new language applies when GeoCover is started again</source>
+        <translation>Die neue Sprache wird beim nächsten Start von GeoCover wirksam</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Ungespeicherte Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <source>GeoCover found unsaved work from %1. Recover it?</source>
+        <translation>GeoCover hat ungespeicherte Arbeit vom %1 gefunden. Wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation>Wiederherstellen nicht möglich</translation>
+    </message>
+    <message>
+        <source>Click on the panel to place the start point</source>
+        <translation>Auf das Bauteil klicken, um den Startpunkt zu setzen</translation>
+    </message>
+    <message>
+        <source>New start session: right-click the panel to place it</source>
+        <translation>Neue Startsitzung: Rechtsklick auf das Bauteil setzt ihren Startpunkt</translation>
+    </message>
+    <message>
+        <source>%1 sets, %2 % covered</source>
+        <translation>Sätze: %1, abgedeckt: %2 %</translation>
+    </message>
+    <message>
+        <source>Automatic coverage: %1 sets added, %2 % covered (%3)</source>
+        <translation>Automatische Abdeckung: %2 % abgedeckt, hinzugefügte Sätze: %1 (%3)</translation>
+    </message>
+    <message>
+        <source>Automatic coverage stopped: %1</source>
+        <translation>Automatische Abdeckung abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>About GeoCover</source>
+        <translation>Über GeoCover</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Bauer et al., with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Kamerablickpunkte und Roboterbahnen für die zerstörungsfreie Prüfung gekrümmter Bauteile, nach Bauer et al., mit geradesten Geodäten auf dem Dreiecksnetz.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Place a start point first: right-click on the panel</source>
+        <translation>Zuerst einen Startpunkt setzen: Rechtsklick auf das Bauteil</translation>
+    </message>
+    <message>
+        <source>Automatic coverage</source>
+        <translation>Automatische Abdeckung</translation>
+    </message>
+    <message>
+        <source>No criterion plugin is loaded</source>
+        <translation>Kein Kriterien-Plugin geladen</translation>
+    </message>
+    <message>
+        <source>Coverage: there are no visible saved viewpoints</source>
+        <translation>Abdeckung: Es gibt keine sichtbaren gespeicherten Blickpunkte</translation>
+    </message>
+    <message>
+        <source>Evaluating coverage</source>
+        <translation>Abdeckung wird ausgewertet</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Abdeckung</translation>
+    </message>
+    <message>
+        <source>Coverage evaluation cancelled</source>
+        <translation>Auswertung der Abdeckung abgebrochen</translation>
+    </message>
+    <message>
+        <source>Coverage %1 %, mean overlap %2, %3 uncovered regions</source>
+        <translation>Abdeckung %1 %, mittlere Überlappung %2, nicht abgedeckte Bereiche: %3</translation>
+    </message>
+    <message>
+        <source>Travel path (%1): %2 viewpoints, %3 mm, %4 s</source>
+        <translation>Verfahrweg (%1): %2 Blickpunkte, %3 mm, %4 s</translation>
+    </message>
+    <message>
+        <source>%1 link(s) of the travel path still cross the panel</source>
+        <translation>Verbindungen des Verfahrwegs, die das Bauteil noch durchdringen: %1</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Verfahrweg</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::MessageLog</name>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Meldung</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::PanelLoader</name>
+    <message>
+        <source>Importing %1</source>
+        <translation>%1 wird importiert</translation>
+    </message>
+    <message>
+        <source>Building the %1 panel</source>
+        <translation>Bauteil %1 wird erzeugt</translation>
+    </message>
+    <message>
+        <source>Opening %1</source>
+        <translation>%1 wird geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ParameterForm</name>
+    <message>
+        <source>No parameters.</source>
+        <translation>Keine Parameter.</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ParametersPanel</name>
+    <message>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Image width in pixels</source>
+        <translation>Bildbreite in Pixeln</translation>
+    </message>
+    <message>
+        <source>Image height in pixels</source>
+        <translation>Bildhöhe in Pixeln</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Vertical field of view</source>
+        <translation>Vertikales Sichtfeld</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Stand-off d0: distance from the surface along the normal</source>
+        <translation>Arbeitsabstand d0: Abstand von der Oberfläche entlang der Normalen</translation>
+    </message>
+    <message>
+        <source>A fold sharper than this ends a geodesic (sharp edges bound the grid)</source>
+        <translation>Ein Knick, der schärfer ist als dieser Winkel, beendet eine Geodäte (scharfe Kanten begrenzen das Gitter)</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>Vertical FOV</source>
+        <translation>Vertikales Sichtfeld</translation>
+    </message>
+    <message>
+        <source>Stand-off d0</source>
+        <translation>Arbeitsabstand d0</translation>
+    </message>
+    <message>
+        <source>Search angle</source>
+        <translation>Suchwinkel</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>Startsitzung</translation>
+    </message>
+    <message>
+        <source>Projection factor pf: above 1 leaves gaps between footprints, below 1 overlaps them</source>
+        <translation>Projektionsfaktor pf: über 1 entstehen Lücken zwischen den Aufnahmeflächen, unter 1 überlappen sie sich</translation>
+    </message>
+    <message>
+        <source>Start direction, turned about the normal (right button + wheel)</source>
+        <translation>Startrichtung, um die Normale gedreht (rechte Maustaste + Mausrad)</translation>
+    </message>
+    <message>
+        <source>Stoppage criterion: when node insertion stops growing the grid</source>
+        <translation>Abbruchkriterium: wann die Knoteneinfügung aufhört, das Gitter zu erweitern</translation>
+    </message>
+    <message>
+        <source>Projection factor</source>
+        <translation>Projektionsfaktor</translation>
+    </message>
+    <message>
+        <source>Start angle</source>
+        <translation>Startwinkel</translation>
+    </message>
+    <message>
+        <source>Criterion</source>
+        <translation>Kriterium</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <source>A change of language applies after a restart.</source>
+        <translation>Eine Sprachänderung wird nach einem Neustart wirksam.</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Compute the preview after every change</source>
+        <translation>Vorschau nach jeder Änderung berechnen</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Length of the start direction line drawn on the panel</source>
+        <translation>Länge der auf dem Bauteil gezeichneten Startrichtungslinie</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>Sprache:</translation>
+    </message>
+    <message>
+        <source>Autosave every:</source>
+        <translation>Automatisch speichern alle:</translation>
+    </message>
+    <message>
+        <source>Preview:</source>
+        <translation>Vorschau:</translation>
+    </message>
+    <message>
+        <source>Start line length:</source>
+        <translation>Länge der Startlinie:</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ProjectTree</name>
+    <message>
+        <source>Panel</source>
+        <translation>Bauteil</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Saved sets</source>
+        <translation>Gespeicherte Sätze</translation>
+    </message>
+    <message>
+        <source>Travel plan</source>
+        <translation>Verfahrweg</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Umbenennen…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keines</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Triangles</source>
+        <translation>Dreiecke</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Planner</source>
+        <translation>Planer</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Cycle time</source>
+        <translation>Taktzeit</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>nicht geplant</translation>
+    </message>
+    <message>
+        <source>no criterion</source>
+        <translation>kein Kriterium</translation>
+    </message>
+    <message>
+        <source>Session %1 — pf %2, %3</source>
+        <translation>Sitzung %1 — pf %2; %3</translation>
+    </message>
+    <message>
+        <source>start %1, %2, %3 mm</source>
+        <translation>Start %1; %2; %3 mm</translation>
+    </message>
+    <message>
+        <source>no start point</source>
+        <translation>kein Startpunkt</translation>
+    </message>
+    <message>
+        <source>Start angle %1°</source>
+        <translation>Startwinkel %1°</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n viewpoint(s)</source>
+        <translation>
+            <numerusform>%n Blickpunkt</numerusform>
+            <numerusform>%n Blickpunkte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>pf %1, %2</source>
+        <translation>pf %1; %2</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::RecentFiles</name>
+    <message>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>Liste leeren</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Filtern</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TaskProgress</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop the running task</source>
+        <translation>Die laufende Aufgabe anhalten</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>%1 — cancelling…</source>
+        <translation>%1 — wird abgebrochen…</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ViewpointsModel</name>
+    <message>
+        <source>Set</source>
+        <translation>Satz</translation>
+    </message>
+    <message>
+        <source>i</source>
+        <translation>i</translation>
+    </message>
+    <message>
+        <source>j</source>
+        <translation>j</translation>
+    </message>
+    <message>
+        <source>X (mm)</source>
+        <translation>X (mm)</translation>
+    </message>
+    <message>
+        <source>Y (mm)</source>
+        <translation>Y (mm)</translation>
+    </message>
+    <message>
+        <source>Z (mm)</source>
+        <translation>Z (mm)</translation>
+    </message>
+    <message>
+        <source>Nx</source>
+        <translation>Nx</translation>
+    </message>
+    <message>
+        <source>Ny</source>
+        <translation>Ny</translation>
+    </message>
+    <message>
+        <source>Nz</source>
+        <translation>Nz</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+</context>
 </TS>

@@ -1,4 +1,1234 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
+<context>
+    <name>GuiOptions</name>
+    <message>
+        <source>GeoCover: camera viewpoints and robot paths for NDT inspection.</source>
+        <translation>GeoCover&#xa0;: points de vue de caméra et trajectoires de robot pour le contrôle non destructif (CND).</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>GeoCover projects (*.cppproj)</source>
+        <translation>Projets GeoCover (*.cppproj)</translation>
+    </message>
+</context>
+<context>
+    <name>PanelLoader</name>
+    <message>
+        <source>not enough memory to load this file</source>
+        <translation>mémoire insuffisante pour charger ce fichier</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Nouveau</translation>
+    </message>
+    <message>
+        <source>Start an empty project</source>
+        <translation>Commencer un projet vide</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Ouvrir…</translation>
+    </message>
+    <message>
+        <source>Open a project or a panel file</source>
+        <translation>Ouvrir un projet ou un fichier de panneau</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <source>&amp;Import Panel</source>
+        <translation>&amp;Importer un panneau</translation>
+    </message>
+    <message>
+        <source>All Supported Formats…</source>
+        <translation>Tous les formats pris en charge…</translation>
+    </message>
+    <message>
+        <source>Import a panel mesh or CAD file (STL, OBJ, PLY, STEP…)</source>
+        <translation>Importer un maillage de panneau ou un fichier CAO (STL, OBJ, PLY, STEP…)</translation>
+    </message>
+    <message>
+        <source>Import Sa&amp;mple Panel</source>
+        <translation>Importer un panneau d&apos;e&amp;xemple</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Enregistrer le projet</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Enregistrer &amp;sous…</translation>
+    </message>
+    <message>
+        <source>Save the project under a new name</source>
+        <translation>Enregistrer le projet sous un nouveau nom</translation>
+    </message>
+    <message>
+        <source>&amp;Export Program…</source>
+        <translation>Exporter le &amp;programme…</translation>
+    </message>
+    <message>
+        <source>Write the robot or machine program of the travel path</source>
+        <translation>Écrire le programme robot ou machine de la trajectoire</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <source>Quit GeoCover</source>
+        <translation>Quitter GeoCover</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Préférences…</translation>
+    </message>
+    <message>
+        <source>Language, autosave and preview settings</source>
+        <translation>Paramètres de langue, d&apos;enregistrement automatique et d&apos;aperçu</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <source>&amp;Docks</source>
+        <translation>Fe&amp;nêtres ancrables</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>De &amp;face</translation>
+    </message>
+    <message>
+        <source>Look along +Y</source>
+        <translation>Vue selon +Y</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>De &amp;dessus</translation>
+    </message>
+    <message>
+        <source>Look down −Z</source>
+        <translation>Vue vers le bas selon −Z</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>De cô&amp;té</translation>
+    </message>
+    <message>
+        <source>Look along −X</source>
+        <translation>Vue selon −X</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric</source>
+        <translation>&amp;Isométrique</translation>
+    </message>
+    <message>
+        <source>Look from +X, −Y, +Z</source>
+        <translation>Vue depuis +X, −Y, +Z</translation>
+    </message>
+    <message>
+        <source>Fit to &amp;Panel</source>
+        <translation>Ajuster au &amp;panneau</translation>
+    </message>
+    <message>
+        <source>Frame the whole panel</source>
+        <translation>Cadrer tout le panneau</translation>
+    </message>
+    <message>
+        <source>&amp;Grid</source>
+        <translation>&amp;Grille</translation>
+    </message>
+    <message>
+        <source>Show the floor grid</source>
+        <translation>Afficher la grille du sol</translation>
+    </message>
+    <message>
+        <source>&amp;Axes</source>
+        <translation>A&amp;xes</translation>
+    </message>
+    <message>
+        <source>Show the X/Y/Z axes</source>
+        <translation>Afficher les axes X/Y/Z</translation>
+    </message>
+    <message>
+        <source>F&amp;ootprints</source>
+        <translation>&amp;Empreintes</translation>
+    </message>
+    <message>
+        <source>Show the camera footprints on the panel</source>
+        <translation>Afficher les empreintes de la caméra sur le panneau</translation>
+    </message>
+    <message>
+        <source>&amp;Cameras</source>
+        <translation>&amp;Caméras</translation>
+    </message>
+    <message>
+        <source>Show the camera frusta</source>
+        <translation>Afficher les volumes de vision des caméras</translation>
+    </message>
+    <message>
+        <source>G&amp;eodesics</source>
+        <translation>Gé&amp;odésiques</translation>
+    </message>
+    <message>
+        <source>Show the geodesics that reached the nodes</source>
+        <translation>Afficher les géodésiques ayant atteint les nœuds</translation>
+    </message>
+    <message>
+        <source>Coverage &amp;Heat Map</source>
+        <translation>Carte de c&amp;haleur de la couverture</translation>
+    </message>
+    <message>
+        <source>Colour the panel by how many viewpoints see it</source>
+        <translation>Colorer le panneau selon le nombre de points de vue qui le voient</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planifier</translation>
+    </message>
+    <message>
+        <source>&amp;Pick Start Point</source>
+        <translation>&amp;Placer le point de départ</translation>
+    </message>
+    <message>
+        <source>Click on the panel to place the start point (a right click places it at any time)</source>
+        <translation>Cliquer sur le panneau pour placer le point de départ (un clic droit le place à tout moment)</translation>
+    </message>
+    <message>
+        <source>&amp;New Start Session</source>
+        <translation>&amp;Nouvelle session de départ</translation>
+    </message>
+    <message>
+        <source>Start another set from a new start point</source>
+        <translation>Commencer un autre ensemble depuis un nouveau point de départ</translation>
+    </message>
+    <message>
+        <source>&amp;Generate Preview</source>
+        <translation>&amp;Générer l&apos;aperçu</translation>
+    </message>
+    <message>
+        <source>Run node insertion from the start point</source>
+        <translation>Lancer l&apos;insertion de nœuds depuis le point de départ</translation>
+    </message>
+    <message>
+        <source>&amp;Save Set</source>
+        <translation>&amp;Enregistrer l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Keep the preview as a saved set</source>
+        <translation>Conserver l&apos;aperçu comme ensemble enregistré</translation>
+    </message>
+    <message>
+        <source>pf &amp;+0.05</source>
+        <translation>pf &amp;+0,05</translation>
+    </message>
+    <message>
+        <source>Projection factor up: fewer viewpoints, less overlap</source>
+        <translation>Augmenter le facteur de projection&#xa0;: moins de points de vue, moins de recouvrement</translation>
+    </message>
+    <message>
+        <source>pf &amp;−0.05</source>
+        <translation>pf &amp;−0,05</translation>
+    </message>
+    <message>
+        <source>Projection factor down: more viewpoints, more overlap</source>
+        <translation>Diminuer le facteur de projection&#xa0;: plus de points de vue, plus de recouvrement</translation>
+    </message>
+    <message>
+        <source>Stoppage &amp;Criterion</source>
+        <translation>&amp;Critère d&apos;arrêt</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic Coverage</source>
+        <translation>Couverture &amp;automatique</translation>
+    </message>
+    <message>
+        <source>Add sets until the panel is covered</source>
+        <translation>Ajouter des ensembles jusqu&apos;à ce que le panneau soit couvert</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate Coverage</source>
+        <translation>É&amp;valuer la couverture</translation>
+    </message>
+    <message>
+        <source>Compute the coverage of the saved sets (heat map)</source>
+        <translation>Calculer la couverture des ensembles enregistrés (carte de chaleur)</translation>
+    </message>
+    <message>
+        <source>&amp;Flip Outer Side</source>
+        <translation>&amp;Inverser la face extérieure</translation>
+    </message>
+    <message>
+        <source>Inspect the side opposite to the face normals</source>
+        <translation>Inspecter la face opposée aux normales des facettes</translation>
+    </message>
+    <message>
+        <source>&amp;Travel</source>
+        <translation>&amp;Trajectoire</translation>
+    </message>
+    <message>
+        <source>&amp;Plan Path</source>
+        <translation>&amp;Planifier la trajectoire</translation>
+    </message>
+    <message>
+        <source>Order the saved viewpoints and plan the moves</source>
+        <translation>Ordonner les points de vue enregistrés et planifier les déplacements</translation>
+    </message>
+    <message>
+        <source>Pla&amp;nner</source>
+        <translation>Pla&amp;nificateur</translation>
+    </message>
+    <message>
+        <source>P&amp;ost-Processor</source>
+        <translation>P&amp;ost-processeur</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Aid&amp;e</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>List every shortcut</source>
+        <translation>Lister tous les raccourcis</translation>
+    </message>
+    <message>
+        <source>About &amp;Plugins</source>
+        <translation>À propos des &amp;modules d&apos;extension</translation>
+    </message>
+    <message>
+        <source>Every plugin found, its state and any error</source>
+        <translation>Tous les modules d&apos;extension trouvés, leur état et leurs éventuelles erreurs</translation>
+    </message>
+    <message>
+        <source>&amp;About GeoCover</source>
+        <translation>À &amp;propos de GeoCover</translation>
+    </message>
+    <message>
+        <source>Version and licence</source>
+        <translation>Version et licence</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>À propos de &amp;Qt</translation>
+    </message>
+    <message>
+        <source>The Qt version in use</source>
+        <translation>La version de Qt utilisée</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Planification</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Affichage</translation>
+    </message>
+    <message>
+        <source>Move panel</source>
+        <translation>Déplacer le panneau</translation>
+    </message>
+    <message>
+        <source>Flip inspected side</source>
+        <translation>Inverser la face inspectée</translation>
+    </message>
+    <message>
+        <source>Add start session</source>
+        <translation>Ajouter une session de départ</translation>
+    </message>
+    <message>
+        <source>Remove start session</source>
+        <translation>Supprimer la session de départ</translation>
+    </message>
+    <message>
+        <source>Save set &quot;%1&quot;</source>
+        <translation>Enregistrer l&apos;ensemble «&#xa0;%1&#xa0;»</translation>
+    </message>
+    <message>
+        <source>Delete set &quot;%1&quot;</source>
+        <translation>Supprimer l&apos;ensemble «&#xa0;%1&#xa0;»</translation>
+    </message>
+</context>
+<context>
+    <name>Screenshot</name>
+    <message>
+        <source>%1: the work did not finish in time</source>
+        <translation>%1&#xa0;: le calcul ne s&apos;est pas terminé à temps</translation>
+    </message>
+    <message>
+        <source>no 3-D view (%1): the screenshot shows the placeholder</source>
+        <translation>pas de vue 3D (%1)&#xa0;: la capture d&apos;écran montre l&apos;espace réservé</translation>
+    </message>
+    <message>
+        <source>%1: nothing to capture</source>
+        <translation>%1&#xa0;: rien à capturer</translation>
+    </message>
+</context>
+<context>
+    <name>TravelRunner</name>
+    <message>
+        <source>unknown %1 &apos;%2&apos; (known: %3)</source>
+        <translation>%1 «&#xa0;%2&#xa0;» inconnu (connus&#xa0;: %3)</translation>
+    </message>
+    <message>
+        <source>travel: there are no visible saved viewpoints to visit</source>
+        <translation>trajectoire&#xa0;: aucun point de vue enregistré visible à visiter</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::document::Document</name>
+    <message>
+        <source>the document was replaced</source>
+        <translation>le document a été remplacé</translation>
+    </message>
+    <message>
+        <source>the panel changed</source>
+        <translation>le panneau a été modifié</translation>
+    </message>
+    <message>
+        <source>the panel moved</source>
+        <translation>le panneau a été déplacé</translation>
+    </message>
+    <message>
+        <source>the inspected side changed</source>
+        <translation>la face inspectée a changé</translation>
+    </message>
+    <message>
+        <source>the camera changed</source>
+        <translation>la caméra a été modifiée</translation>
+    </message>
+    <message>
+        <source>the planning settings changed</source>
+        <translation>les paramètres de planification ont été modifiés</translation>
+    </message>
+    <message>
+        <source>the saved sets changed</source>
+        <translation>les ensembles enregistrés ont été modifiés</translation>
+    </message>
+    <message>
+        <source>Replace panel</source>
+        <translation>Remplacer le panneau</translation>
+    </message>
+    <message>
+        <source>Import panel</source>
+        <translation>Importer le panneau</translation>
+    </message>
+    <message>
+        <source>Re-import panel</source>
+        <translation>Réimporter le panneau</translation>
+    </message>
+    <message>
+        <source>Change camera</source>
+        <translation>Modifier la caméra</translation>
+    </message>
+    <message>
+        <source>Change planning settings</source>
+        <translation>Modifier les paramètres de planification</translation>
+    </message>
+    <message>
+        <source>Move start point</source>
+        <translation>Déplacer le point de départ</translation>
+    </message>
+    <message>
+        <source>Rotate start direction</source>
+        <translation>Faire pivoter la direction de départ</translation>
+    </message>
+    <message>
+        <source>Change pf</source>
+        <translation>Modifier pf</translation>
+    </message>
+    <message>
+        <source>Change criterion</source>
+        <translation>Modifier le critère</translation>
+    </message>
+    <message>
+        <source>set %1</source>
+        <translation>ensemble %1</translation>
+    </message>
+    <message>
+        <source>Rename set</source>
+        <translation>Renommer l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Recolour set</source>
+        <translation>Changer la couleur de l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Show set</source>
+        <translation>Afficher l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Hide set</source>
+        <translation>Masquer l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Clear sets</source>
+        <translation>Supprimer tous les ensembles</translation>
+    </message>
+    <message>
+        <source>Change travel settings</source>
+        <translation>Modifier les paramètres de trajectoire</translation>
+    </message>
+    <message>
+        <source>Change export settings</source>
+        <translation>Modifier les paramètres d&apos;export</translation>
+    </message>
+    <message>
+        <source>superseded by a new request</source>
+        <translation>remplacé par une nouvelle demande</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <source>Automatic coverage</source>
+        <translation>Couverture automatique</translation>
+    </message>
+    <message>
+        <source>auto %1</source>
+        <translation>auto %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::AboutPluginsDialog</name>
+    <message>
+        <source>About Plugins</source>
+        <translation>À propos des modules d&apos;extension</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Identifiant</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>Erreur</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plugin(s) loaded.</source>
+        <translation>
+            <numerusform>%n module d&apos;extension chargé.</numerusform>
+            <numerusform>%n modules d&apos;extension chargés.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plugins: %1 loaded, %2 not loaded.</source>
+        <translation>Modules d&apos;extension&#xa0;: %1 chargé(s), %2 non chargé(s).</translation>
+    </message>
+    <message>
+        <source>Searched: %1</source>
+        <translation>Dossiers parcourus&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::DocumentBinder</name>
+    <message>
+        <source>travel plan</source>
+        <translation>plan de trajectoire</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::MainWindow</name>
+    <message>
+        <source>Plugin %1 not loaded: %2</source>
+        <translation>Module d&apos;extension %1 non chargé&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>No 3-D view: %1</source>
+        <translation>Pas de vue 3D&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Project</source>
+        <translation>Projet</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Paramètres</translation>
+    </message>
+    <message>
+        <source>Viewpoints</source>
+        <translation>Points de vue</translation>
+    </message>
+    <message>
+        <source>&lt;empty project&gt;</source>
+        <translation>&lt;projet vide&gt;</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Historique</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation>Messages</translation>
+    </message>
+    <message>
+        <source>Panel point under the cursor</source>
+        <translation>Point du panneau sous le curseur</translation>
+    </message>
+    <message>
+        <source>Viewpoints in the preview and in the saved sets</source>
+        <translation>Points de vue de l&apos;aperçu et des ensembles enregistrés</translation>
+    </message>
+    <message>
+        <source>Coverage of the saved sets at the last evaluation</source>
+        <translation>Couverture des ensembles enregistrés lors de la dernière évaluation</translation>
+    </message>
+    <message>
+        <source>Unit of all lengths (the panel was converted to it on import)</source>
+        <translation>Unité des longueurs (le panneau a été converti dans cette unité à l&apos;importation)</translation>
+    </message>
+    <message>
+        <source>X %1  Y %2  Z %3 mm</source>
+        <translation>X %1  Y %2  Z %3 mm</translation>
+    </message>
+    <message>
+        <source>Preview: %1</source>
+        <translation>Aperçu&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Preview %1 · saved %2 in %3 sets</source>
+        <translation>Aperçu %1 · enregistrés %2 (ensembles&#xa0;: %3)</translation>
+    </message>
+    <message>
+        <source>Coverage %1 %</source>
+        <translation>Couverture %1&#xa0;%</translation>
+    </message>
+    <message>
+        <source>Coverage —</source>
+        <translation>Couverture —</translation>
+    </message>
+    <message>
+        <source>Units: mm</source>
+        <translation>Unité&#xa0;: mm</translation>
+    </message>
+    <message>
+        <source>Units: mm (imported from %1)</source>
+        <translation>Unité&#xa0;: mm (convertie depuis %1)</translation>
+    </message>
+    <message>
+        <source>%1 files (%2)</source>
+        <translation>Fichiers %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1…</source>
+        <translation>%1…</translation>
+    </message>
+    <message>
+        <source>Import a %1 panel</source>
+        <translation>Importer un panneau %1</translation>
+    </message>
+    <message>
+        <source>Panels (%1)</source>
+        <translation>Panneaux (%1)</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>%1[*] — GeoCover</source>
+        <translation>%1[*] — GeoCover</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them before closing it?</source>
+        <translation>Le projet contient des modifications non enregistrées. Les enregistrer avant de le fermer&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Open Project or Panel</source>
+        <translation>Ouvrir un projet ou un panneau</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Import Panel</source>
+        <translation>Importer un panneau</translation>
+    </message>
+    <message>
+        <source>Opening project</source>
+        <translation>Ouverture du projet</translation>
+    </message>
+    <message>
+        <source>Importing panel</source>
+        <translation>Importation du panneau</translation>
+    </message>
+    <message>
+        <source>Building sample panel</source>
+        <translation>Construction du panneau d&apos;exemple</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>Chargement annulé</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Impossible d&apos;ouvrir</translation>
+    </message>
+    <message>
+        <source>Imported %1: %2 triangles</source>
+        <translation>%1 importé&#xa0;: %2 triangles</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 ouvert</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Impossible d&apos;enregistrer</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Enregistrer le projet sous</translation>
+    </message>
+    <message>
+        <source>travel plan</source>
+        <translation>plan de trajectoire</translation>
+    </message>
+    <message>
+        <source>Export Program (%1)</source>
+        <translation>Exporter le programme (%1)</translation>
+    </message>
+    <message>
+        <source>%1 programs (*.%2)</source>
+        <translation>Programmes %1 (*.%2)</translation>
+    </message>
+    <message>
+        <source>Exported %1 file(s): %2</source>
+        <translation>%1 fichier(s) exporté(s)&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation>Impossible d&apos;exporter</translation>
+    </message>
+    <message>
+        <source>The new language applies when GeoCover is started again</source>
+        <translation>La nouvelle langue prendra effet au prochain démarrage de GeoCover</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Récupérer le travail non enregistré</translation>
+    </message>
+    <message>
+        <source>GeoCover found unsaved work from %1. Recover it?</source>
+        <translation>GeoCover a trouvé du travail non enregistré datant du %1. Le récupérer&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Cannot recover</source>
+        <translation>Récupération impossible</translation>
+    </message>
+    <message>
+        <source>Click on the panel to place the start point</source>
+        <translation>Cliquez sur le panneau pour placer le point de départ</translation>
+    </message>
+    <message>
+        <source>New start session: right-click the panel to place it</source>
+        <translation>Nouvelle session de départ&#xa0;: cliquez avec le bouton droit sur le panneau pour placer son point de départ</translation>
+    </message>
+    <message>
+        <source>%1 sets, %2 % covered</source>
+        <translation>Ensembles&#xa0;: %1, couverture&#xa0;: %2&#xa0;%</translation>
+    </message>
+    <message>
+        <source>Automatic coverage: %1 sets added, %2 % covered (%3)</source>
+        <translation>Couverture automatique&#xa0;: %2&#xa0;% couverts, ensembles ajoutés&#xa0;: %1 (%3)</translation>
+    </message>
+    <message>
+        <source>Automatic coverage stopped: %1</source>
+        <translation>Couverture automatique interrompue&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>About GeoCover</source>
+        <translation>À propos de GeoCover</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Bauer et al., with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Points de vue de caméra et trajectoires de robot pour le contrôle non destructif de panneaux courbes, d&apos;après Bauer et al., avec les géodésiques les plus droites sur le maillage triangulaire.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Place a start point first: right-click on the panel</source>
+        <translation>Placez d&apos;abord un point de départ&#xa0;: clic droit sur le panneau</translation>
+    </message>
+    <message>
+        <source>Automatic coverage</source>
+        <translation>Couverture automatique</translation>
+    </message>
+    <message>
+        <source>No criterion plugin is loaded</source>
+        <translation>Aucun module d&apos;extension de critère n&apos;est chargé</translation>
+    </message>
+    <message>
+        <source>Coverage: there are no visible saved viewpoints</source>
+        <translation>Couverture&#xa0;: aucun point de vue enregistré n&apos;est visible</translation>
+    </message>
+    <message>
+        <source>Evaluating coverage</source>
+        <translation>Évaluation de la couverture</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Couverture</translation>
+    </message>
+    <message>
+        <source>Coverage evaluation cancelled</source>
+        <translation>Évaluation de la couverture annulée</translation>
+    </message>
+    <message>
+        <source>Coverage %1 %, mean overlap %2, %3 uncovered regions</source>
+        <translation>Couverture %1&#xa0;%, recouvrement moyen %2, zones non couvertes&#xa0;: %3</translation>
+    </message>
+    <message>
+        <source>Travel path (%1): %2 viewpoints, %3 mm, %4 s</source>
+        <translation>Trajectoire (%1)&#xa0;: %2 points de vue, %3 mm, %4 s</translation>
+    </message>
+    <message>
+        <source>%1 link(s) of the travel path still cross the panel</source>
+        <translation>Liaisons de la trajectoire qui traversent encore le panneau&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajectoire</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::MessageLog</name>
+    <message>
+        <source>Time</source>
+        <translation>Heure</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Message</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Effacer</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::PanelLoader</name>
+    <message>
+        <source>Importing %1</source>
+        <translation>Importation de %1</translation>
+    </message>
+    <message>
+        <source>Building the %1 panel</source>
+        <translation>Construction du panneau %1</translation>
+    </message>
+    <message>
+        <source>Opening %1</source>
+        <translation>Ouverture de %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ParameterForm</name>
+    <message>
+        <source>No parameters.</source>
+        <translation>Aucun paramètre.</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ParametersPanel</name>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Image width in pixels</source>
+        <translation>Largeur de l&apos;image en pixels</translation>
+    </message>
+    <message>
+        <source>Image height in pixels</source>
+        <translation>Hauteur de l&apos;image en pixels</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Vertical field of view</source>
+        <translation>Champ de vision vertical</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Stand-off d0: distance from the surface along the normal</source>
+        <translation>Distance de travail d0&#xa0;: distance à la surface le long de la normale</translation>
+    </message>
+    <message>
+        <source>A fold sharper than this ends a geodesic (sharp edges bound the grid)</source>
+        <translation>Un pli plus marqué que cet angle arrête une géodésique (les arêtes vives bornent la grille)</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Largeur</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Hauteur</translation>
+    </message>
+    <message>
+        <source>Vertical FOV</source>
+        <translation>Champ de vision vertical</translation>
+    </message>
+    <message>
+        <source>Stand-off d0</source>
+        <translation>Distance de travail d0</translation>
+    </message>
+    <message>
+        <source>Search angle</source>
+        <translation>Angle de recherche</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>Session de départ</translation>
+    </message>
+    <message>
+        <source>Projection factor pf: above 1 leaves gaps between footprints, below 1 overlaps them</source>
+        <translation>Facteur de projection pf&#xa0;: au-dessus de 1, les empreintes laissent des vides entre elles&#xa0;; en dessous de 1, elles se recouvrent</translation>
+    </message>
+    <message>
+        <source>Start direction, turned about the normal (right button + wheel)</source>
+        <translation>Direction de départ, tournée autour de la normale (bouton droit + molette)</translation>
+    </message>
+    <message>
+        <source>Stoppage criterion: when node insertion stops growing the grid</source>
+        <translation>Critère d&apos;arrêt&#xa0;: quand l&apos;insertion de nœuds cesse d&apos;étendre la grille</translation>
+    </message>
+    <message>
+        <source>Projection factor</source>
+        <translation>Facteur de projection</translation>
+    </message>
+    <message>
+        <source>Start angle</source>
+        <translation>Angle de départ</translation>
+    </message>
+    <message>
+        <source>Criterion</source>
+        <translation>Critère</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Préférences</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Langue du système</translation>
+    </message>
+    <message>
+        <source>A change of language applies after a restart.</source>
+        <translation>Un changement de langue prend effet après un redémarrage.</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Désactivé</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Compute the preview after every change</source>
+        <translation>Calculer l&apos;aperçu après chaque modification</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Length of the start direction line drawn on the panel</source>
+        <translation>Longueur de la ligne de direction de départ tracée sur le panneau</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>Langue&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Autosave every:</source>
+        <translation>Enregistrement automatique toutes les&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Preview:</source>
+        <translation>Aperçu&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Start line length:</source>
+        <translation>Longueur de la ligne de départ&#xa0;:</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ProjectTree</name>
+    <message>
+        <source>Panel</source>
+        <translation>Panneau</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sessions</translation>
+    </message>
+    <message>
+        <source>Saved sets</source>
+        <translation>Ensembles enregistrés</translation>
+    </message>
+    <message>
+        <source>Travel plan</source>
+        <translation>Plan de trajectoire</translation>
+    </message>
+    <message>
+        <source>Rename…</source>
+        <translation>Renommer…</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>aucun</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <source>Triangles</source>
+        <translation>Triangles</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Unité</translation>
+    </message>
+    <message>
+        <source>Planner</source>
+        <translation>Planificateur</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Points</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Longueur</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Cycle time</source>
+        <translation>Temps de cycle</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>non planifié</translation>
+    </message>
+    <message>
+        <source>no criterion</source>
+        <translation>aucun critère</translation>
+    </message>
+    <message>
+        <source>Session %1 — pf %2, %3</source>
+        <translation>Session %1 — pf %2&#xa0;; %3</translation>
+    </message>
+    <message>
+        <source>start %1, %2, %3 mm</source>
+        <translation>départ %1&#xa0;; %2&#xa0;; %3 mm</translation>
+    </message>
+    <message>
+        <source>no start point</source>
+        <translation>aucun point de départ</translation>
+    </message>
+    <message>
+        <source>Start angle %1°</source>
+        <translation>Angle de départ %1°</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n viewpoint(s)</source>
+        <translation>
+            <numerusform>%n point de vue</numerusform>
+            <numerusform>%n points de vue</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>pf %1, %2</source>
+        <translation>pf %1&#xa0;; %2</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::RecentFiles</name>
+    <message>
+        <source>No recent files</source>
+        <translation>Aucun fichier récent</translation>
+    </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>Effacer la liste</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>Filtrer</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>Raccourci</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Description</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TaskProgress</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Stop the running task</source>
+        <translation>Arrêter la tâche en cours</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>%1 — cancelling…</source>
+        <translation>%1 — annulation…</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ViewpointsModel</name>
+    <message>
+        <source>Set</source>
+        <translation>Ensemble</translation>
+    </message>
+    <message>
+        <source>i</source>
+        <translation>i</translation>
+    </message>
+    <message>
+        <source>j</source>
+        <translation>j</translation>
+    </message>
+    <message>
+        <source>X (mm)</source>
+        <translation>X (mm)</translation>
+    </message>
+    <message>
+        <source>Y (mm)</source>
+        <translation>Y (mm)</translation>
+    </message>
+    <message>
+        <source>Z (mm)</source>
+        <translation>Z (mm)</translation>
+    </message>
+    <message>
+        <source>Nx</source>
+        <translation>Nx</translation>
+    </message>
+    <message>
+        <source>Ny</source>
+        <translation>Ny</translation>
+    </message>
+    <message>
+        <source>Nz</source>
+        <translation>Nz</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Aperçu</translation>
+    </message>
+</context>
 </TS>

@@ -38,11 +38,17 @@ geocover_set_warnings(geocover)
 install(TARGETS geocover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # German and French, compiled into the library's resources (":/i18n/geocover_<lang>.qm") so the
-# program needs no translation folder beside it, installed or not.
+# program needs no translation folder beside it, installed or not. The strings are the window's,
+# its widgets' and the document's (undo command names appear in the Edit menu and History).
+file(GLOB geocover_translated_sources CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h"
+    "${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.h"
+    "${PROJECT_SOURCE_DIR}/core/document/src/*.cpp"
+    "${PROJECT_SOURCE_DIR}/core/document/src/commands/*.cpp")
 qt_add_translations(geocover_gui
     TS_FILES
         "${PROJECT_SOURCE_DIR}/translations/geocover_de.ts"
         "${PROJECT_SOURCE_DIR}/translations/geocover_fr.ts"
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/widgets
+    SOURCES ${geocover_translated_sources}
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none)

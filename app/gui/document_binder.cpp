@@ -168,7 +168,8 @@ void DocumentBinder::updateSet(document::SetId id) {
     const auto& nodes = set->nodes->nodes;
     viewport::SetView view = viewport::makeSetView(
         nodes, footprintsOf(*m_document.panelMesh(), nodes, camera), camera);
-    view.colour = set->colour;
+    // Saved sets are yellow as in paper §2.5 (their own colours mark them in the Project tree
+    // and the Viewpoints table).
     auto [it, added] = m_setViews.try_emplace(id, QUuid::createUuid());
     m_viewport.setSavedSet(it->second, view);
     m_viewport.setSavedSetVisible(it->second, set->visible);

@@ -5,9 +5,11 @@
 #include "gui/main_window.h"
 #include "gui/screenshot.h"
 #include "gui/translations.h"
+#include "widgets/message_log.h"
 #include "widgets/preferences_dialog.h"
 
 #include <QApplication>
+#include <QIcon>
 #include <QSettings>
 #include <QTextStream>
 #include <cstdio>
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("GeoCover"));
     QApplication::setApplicationVersion(QStringLiteral(GEOCOVER_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("io.geocover.GeoCover"));
+    // The icon the package installs in the hicolor theme (none in a build tree: Qt's default).
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.geocover.GeoCover")));
 
     geocover::gui::GuiOptions options;
     try {
@@ -64,6 +68,8 @@ int main(int argc, char** argv) {
     geocover::gui::installTranslations(app, language);
 
     geocover::gui::MainWindow window;
+    // Qt's own warnings (OpenGL, plugins, refused edits) reach the Messages dock too.
+    window.messages().installQtMessageHandler();
     bool failed = false;
     if (!options.screenshot.isEmpty())
         window.setPrompts(headlessPrompts(failed));

@@ -131,7 +131,7 @@ void MainWindow::createStatusBar() {
     m_coverageLabel = new QLabel(this);
     m_coverageLabel->setToolTip(tr("Coverage of the saved sets at the last evaluation"));
     m_unitsLabel = new QLabel(this);
-    m_unitsLabel->setToolTip(tr("Unit of lengths (the panel was imported in this unit)"));
+    m_unitsLabel->setToolTip(tr("Unit of all lengths (the panel was converted to it on import)"));
     m_progress = new TaskProgress(this);
     statusBar()->addWidget(m_cursorLabel, 1);
     statusBar()->addPermanentWidget(m_progress);
@@ -140,10 +140,11 @@ void MainWindow::createStatusBar() {
     statusBar()->addPermanentWidget(m_unitsLabel);
     connect(m_viewport, &viewport::Viewport::cursorOnPanel, this,
             [this](std::optional<geometry::Vec3> p) {
+                const QLocale locale;
                 m_cursorLabel->setText(p ? tr("X %1  Y %2  Z %3 mm")
-                                               .arg(p->x(), 0, 'f', 1)
-                                               .arg(p->y(), 0, 'f', 1)
-                                               .arg(p->z(), 0, 'f', 1)
+                                               .arg(locale.toString(p->x(), 'f', 1),
+                                                    locale.toString(p->y(), 'f', 1),
+                                                    locale.toString(p->z(), 'f', 1))
                                          : QString());
             });
 }
@@ -202,8 +203,6 @@ void MainWindow::connectSelection() {
             });
     connect(m_viewport, &viewport::Viewport::viewpointClicked, this,
             [this](viewport::ViewpointRef ref) { showViewpoint(m_binder->keyFor(ref)); });
-    connect(m_projectTree, &ProjectTree::sessionActivated, this,
-            [this](int id) { m_document->setCurrentSession(id); });
 }
 
 void MainWindow::showViewpoint(const std::optional<ViewpointKey>& key) {
@@ -222,9 +221,9 @@ void MainWindow::updateStatus() {
                               .arg(previewNodes)
                               .arg(saved)
                               .arg(d.sets().size()));
-    m_coverageLabel->setText(m_coverage ? tr("Coverage %1 %").arg(m_coverage->coverage * 100.0,
-                                                                  0, 'f', 1)
-                                        : tr("Coverage —"));
+    m_coverageLabel->setText(
+        m_coverage ? tr("Coverage %1 %").arg(QLocale().toString(m_coverage->coverage * 100.0, 'f', 1))
+                   : tr("Coverage —"));
     m_unitsLabel->setText(tr("Units: mm"));
     if (d.hasPanel() && d.panel().units != QLatin1String("mm"))
         m_unitsLabel->setText(tr("Units: mm (imported from %1)").arg(d.panel().units));

@@ -71,7 +71,7 @@ void createFileMenu(QMainWindow& w, WindowActions& a) {
     a.importAny->setStatusTip(QObject::tr("Import a panel mesh or CAD file (STL, OBJ, PLY, STEP…)"));
     a.importMenu->addAction(a.importAny);
     a.importMenu->addSeparator();
-    a.sampleMenu = m.submenu(QObject::tr("Import &Sample Panel"));
+    a.sampleMenu = m.submenu(QObject::tr("Import Sa&mple Panel"));
     m.separator();
     a.save = m.add(QObject::tr("&Save"), QObject::tr("Save the project"), QKeySequence::Save,
                    "document-save");
@@ -165,7 +165,7 @@ void createTravelAndHelpMenus(QMainWindow& w, WindowActions& a) {
         a.planPath = m.add(QObject::tr("&Plan Path"),
                            QObject::tr("Order the saved viewpoints and plan the moves"),
                            QKeySequence(Qt::CTRL | Qt::Key_T));
-        a.plannerMenu = m.submenu(QObject::tr("&Planner"));
+        a.plannerMenu = m.submenu(QObject::tr("Pla&nner"));
         a.plannerGroup = new QActionGroup(&w);
         a.postMenu = m.submenu(QObject::tr("P&ost-Processor"));
         a.postGroup = new QActionGroup(&w);

@@ -33,3 +33,7 @@ set_tests_properties(test_gui_screenshot PROPERTIES
     LABELS "gui;render"
     SKIP_RETURN_CODE 77
     ENVIRONMENT "${screenshot_env};QT3D_RENDERER=opengl;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
+
+geocover_add_test(test_translations SOURCES test_translations.cpp
+    LIBRARIES geocover::gui LABELS gui)
+target_compile_definitions(test_translations PRIVATE GEOCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 #include "widgets/viewpoints_view.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QMenu>
 #include <QSignalSpy>
 #include <QUndoStack>
@@ -184,6 +185,31 @@ private slots:
         QVERIFY(!again.isModified());
     }
 
+    void recentFilesAndDockLayoutSurviveARestart() {
+        const QString project = m_dir.filePath("recent.cppproj");
+        {
+            auto window = makeWindow();
+            importThroughMenu(*window, test::writeSampleStl(m_dir, "flat-plate"));
+            m_prompts.files.enqueue(project);
+            window->actions().saveAs->trigger();
+            QVERIFY(QFileInfo::exists(project));
+            window->findChild<QDockWidget*>("historyDock")->hide();
+            QVERIFY(window->close());
+        }
+        auto window = makeWindow();
+        QVERIFY(window->findChild<QDockWidget*>("historyDock")->isHidden());
+        QMenu* recent = window->actions().recentMenu;
+        emit recent->aboutToShow();
+        QAction* first = recent->actions().value(0);
+        QVERIFY(first);
+        QVERIFY2(first->text().contains("recent.cppproj"), qPrintable(first->text()));
+        first->trigger(); // File → Open Recent → 1 recent.cppproj
+        QVERIFY(window->waitForIdle());
+        QCOMPARE(window->document().filePath(), QFileInfo(project).absoluteFilePath());
+        QVERIFY(window->document().hasPanel());
+        window->findChild<QDockWidget*>("historyDock")->show();
+    }
+
     void modifiedDocumentPromptsOnClose() {
         auto window = makeWindow();
         importThroughMenu(*window, test::writeSampleStl(m_dir, "flat-plate"));
@@ -222,7 +248,9 @@ private slots:
         auto window = makeWindow();
         m_prompts.files.enqueue(test::writeSampleStl(m_dir, "hemisphere"));
         window->actions().importAny->trigger();
+        // The load runs off the GUI thread: the action returned at once, nothing imported yet.
         QVERIFY(window->taskProgress().isRunning());
+        QVERIFY(!window->document().hasPanel());
         window->taskProgress().cancel();
         QVERIFY(!window->taskProgress().isRunning());
         QVERIFY(window->waitForIdle());

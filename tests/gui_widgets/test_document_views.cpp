@@ -2,16 +2,15 @@
 // geometry test kit, real criterion plugins): rows follow previews, saved sets, undo and redo;
 // world coordinates follow the placement; tree items follow and drive the document.
 
-#include "widgets/project_tree.h"
-#include "widgets/viewpoints_model.h"
-#include "widgets/viewpoints_view.h"
-
 #include "document/document.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
 #include "plugin_criterion_provider.h"
 #include "pluginapi/plugin_manager.h"
 #include "test_meshes.h"
+#include "widgets/project_tree.h"
+#include "widgets/viewpoints_model.h"
+#include "widgets/viewpoints_view.h"
 
 #include <QAction>
 #include <QFileInfo>
@@ -21,7 +20,6 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
-
 #include <cmath>
 #include <numbers>
 
@@ -233,7 +231,7 @@ private slots:
         QCOMPARE(selected.count(), 1);
         QCOMPARE(selected.takeFirst().front().value<std::optional<ViewpointKey>>(),
                  std::optional<ViewpointKey>());
-        QVERIFY(!view.selectedViewpoint()); // not moved to a neighbour
+        QVERIFY(!view.selectedViewpoint());         // not moved to a neighbour
         view.selectViewpoint(ViewpointKey{set, 0}); // gone: clears, silently
         QVERIFY(!view.selectedViewpoint());
         QCOMPARE(selected.count(), 0);

@@ -2,11 +2,10 @@
 // every parameter type: the editors, their ranges and defaults, emission after finished edits
 // only, and rejection (with the parameter named) of input the schema refuses.
 
-#include "widgets/parameter_form.h"
-
 #include "geometry/error.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/plugin_manager.h"
+#include "widgets/parameter_form.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -200,8 +199,10 @@ private slots:
         QTest::keyClick(standOff, Qt::Key_Return);
         QCOMPARE(edited.count(), 0);
         QVERIFY(!form.isValid());
-        QVERIFY2(form.errorText().contains(QLatin1String("'stand_off'")), qPrintable(form.errorText()));
-        QVERIFY2(form.errorText().contains(QLatin1String("not a number")), qPrintable(form.errorText()));
+        QVERIFY2(form.errorText().contains(QLatin1String("'stand_off'")),
+                 qPrintable(form.errorText()));
+        QVERIFY2(form.errorText().contains(QLatin1String("not a number")),
+                 qPrintable(form.errorText()));
         QCOMPARE(editText(standOff), QStringLiteral("abc")); // kept for correction
         QVERIFY(standOff->property("invalid").toBool());
         auto* message = form.findChild<QLabel*>(QStringLiteral("parameterErrors"));
@@ -237,7 +238,8 @@ private slots:
         // validateParameters' own wording.
         QString expected;
         try {
-            pluginapi::validateParameters(everyType(), {{"stand_off", 5000.0}}, QStringLiteral("test"));
+            pluginapi::validateParameters(everyType(), {{"stand_off", 5000.0}},
+                                          QStringLiteral("test"));
         } catch (const InputError& e) {
             expected = QString::fromUtf8(e.what());
         }
@@ -297,16 +299,16 @@ private slots:
         QCOMPARE(form.values().value("passes"), QVariant(4)); // not given: default
         const QVariantMap before = form.values();
 
-        for (const QVariantMap& bad : {QVariantMap{{"stand_off", 5.0}},
-                                       QVariantMap{{"passes", "many"}},
-                                       QVariantMap{{"mode", "slow"}},
-                                       QVariantMap{{"speed", 1.0}}}) {
+        for (const QVariantMap& bad :
+             {QVariantMap{{"stand_off", 5.0}}, QVariantMap{{"passes", "many"}},
+              QVariantMap{{"mode", "slow"}}, QVariantMap{{"speed", 1.0}}}) {
             const QString key = bad.firstKey();
             try {
                 form.setValues(bad);
                 QFAIL("setValues accepted a bad value");
             } catch (const InputError& e) {
-                QVERIFY2(QString::fromUtf8(e.what()).contains(QLatin1Char('\'') + key + QLatin1Char('\'')),
+                QVERIFY2(QString::fromUtf8(e.what()).contains(QLatin1Char('\'') + key +
+                                                              QLatin1Char('\'')),
                          e.what());
             }
             QCOMPARE(form.values(), before);

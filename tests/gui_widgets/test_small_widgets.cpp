@@ -1,13 +1,12 @@
 // The message log (counts, lines, Clear, the Qt message handler from other threads), the
 // preferences (QSettings round trip, bad entries), the shortcuts dialog and the plugins dialog.
 
+#include "pluginapi/plugin_manager.h"
 #include "widgets/about_plugins_dialog.h"
 #include "widgets/message_log.h"
 #include "widgets/preferences.h"
 #include "widgets/preferences_dialog.h"
 #include "widgets/shortcuts_dialog.h"
-
-#include "pluginapi/plugin_manager.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -91,7 +90,9 @@ private slots:
             QTRY_COMPARE(log.lines().size(), 2);
             QCOMPARE(log.count(Level::Warning), 1);
             QCOMPARE(log.count(Level::Error), 1);
-            QVERIFY(log.lines().join(QLatin1Char('\n')).contains(QLatin1String("critical from a worker")));
+            QVERIFY(log.lines()
+                        .join(QLatin1Char('\n'))
+                        .contains(QLatin1String("critical from a worker")));
             QCOMPARE(g_chained, 3); // every message still reaches the previous handler
         }
         // The log is gone: its handler is uninstalled and the previous one is back.

@@ -25,8 +25,8 @@ QTableWidgetItem* cell(const QString& text) {
 }
 
 void addRecord(QTableWidget* table, int row, const pluginapi::PluginRecord& record) {
-    const QString name = record.meta.displayName.isEmpty() ? record.meta.id
-                                                           : record.meta.displayName;
+    const QString name =
+        record.meta.displayName.isEmpty() ? record.meta.id : record.meta.displayName;
     const QString texts[AboutPluginsDialog::ColumnCount] = {
         record.meta.id,
         name,
@@ -54,14 +54,15 @@ void addRecord(QTableWidget* table, int row, const pluginapi::PluginRecord& reco
 } // namespace
 
 AboutPluginsDialog::AboutPluginsDialog(const pluginapi::PluginManager& plugins, QWidget* parent)
-    : QDialog(parent), m_table(new QTableWidget(this)) {
+    : QDialog(parent)
+    , m_table(new QTableWidget(this)) {
     setWindowTitle(tr("About Plugins"));
     const std::vector<pluginapi::PluginRecord>& records = plugins.plugins();
     m_table->setObjectName(QStringLiteral("plugins"));
     m_table->setColumnCount(ColumnCount);
     m_table->setRowCount(static_cast<int>(records.size()));
-    m_table->setHorizontalHeaderLabels({tr("Id"), tr("Name"), tr("Kind"), tr("Version"),
-                                        tr("State"), tr("Error"), tr("File")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("Id"), tr("Name"), tr("Kind"), tr("Version"), tr("State"), tr("Error"), tr("File")});
     m_table->verticalHeader()->setVisible(false);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);

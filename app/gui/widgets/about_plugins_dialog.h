@@ -16,8 +16,16 @@ class AboutPluginsDialog : public QDialog {
     Q_OBJECT
 
 public:
-    enum Column { IdColumn, NameColumn, KindColumn, VersionColumn, StateColumn, ErrorColumn,
-                  FileColumn, ColumnCount };
+    enum Column {
+        IdColumn,
+        NameColumn,
+        KindColumn,
+        VersionColumn,
+        StateColumn,
+        ErrorColumn,
+        FileColumn,
+        ColumnCount
+    };
 
     /// A snapshot of the manager's records now.
     explicit AboutPluginsDialog(const pluginapi::PluginManager& plugins, QWidget* parent = nullptr);

@@ -76,7 +76,9 @@ QIcon levelIcon(const QStyle* style, Level level) {
 } // namespace
 
 MessageLog::MessageLog(QWidget* parent)
-    : QWidget(parent), m_view(new QTreeWidget(this)), m_clear(new QPushButton(this)) {
+    : QWidget(parent)
+    , m_view(new QTreeWidget(this))
+    , m_clear(new QPushButton(this)) {
     m_view->setObjectName(QStringLiteral("messages"));
     m_view->setColumnCount(2);
     m_view->setHeaderLabels({tr("Time"), tr("Message")});
@@ -84,7 +86,10 @@ MessageLog::MessageLog(QWidget* parent)
     m_view->setUniformRowHeights(true);
     m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_view->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    // A fixed time column: ResizeToContents would measure every line on every append.
+    m_view->header()->setSectionResizeMode(0, QHeaderView::Interactive);
+    m_view->header()->resizeSection(
+        0, m_view->fontMetrics().horizontalAdvance(QStringLiteral("88:88:88")) + 24);
     m_view->header()->setStretchLastSection(true);
     m_clear->setObjectName(QStringLiteral("clearLog"));
     m_clear->setText(tr("Clear"));
@@ -126,8 +131,8 @@ void MessageLog::append(Level level, const QString& text) {
     item->setToolTip(1, text);
     item->setIcon(1, levelIcon(style(), level));
     if (level != Level::Info) {
-        const QColor colour = level == Level::Error ? QColor(0xc6, 0x28, 0x28)
-                                                    : QColor(0xb2, 0x6a, 0x00);
+        const QColor colour =
+            level == Level::Error ? QColor(0xc6, 0x28, 0x28) : QColor(0xb2, 0x6a, 0x00);
         item->setForeground(1, colour);
     }
     while (m_view->topLevelItemCount() >= kMaxLines) {
@@ -137,7 +142,17 @@ void MessageLog::append(Level level, const QString& text) {
     }
     m_view->addTopLevelItem(item);
     ++m_counts[static_cast<std::size_t>(level)];
-    m_view->scrollToItem(item);
+    if (!m_scrollPending && m_view->isVisible()) {
+        // Once per burst of lines, after they are in: scrolling lays the view out.
+        m_scrollPending = true;
+        QMetaObject::invokeMethod(
+            this,
+            [this] {
+                m_scrollPending = false;
+                m_view->scrollToBottom();
+            },
+            Qt::QueuedConnection);
+    }
     emit appended(level, text);
 }
 

@@ -50,6 +50,7 @@ private:
     QTreeWidget* m_view;
     QPushButton* m_clear;
     std::array<int, 3> m_counts{};
+    bool m_scrollPending = false;
 };
 
 } // namespace geocover::gui

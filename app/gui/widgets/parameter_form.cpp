@@ -1,8 +1,7 @@
 #include "parameter_form.h"
 
-#include "tolerant_spin_box.h"
-
 #include "geometry/error.h"
+#include "tolerant_spin_box.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -65,7 +64,7 @@ int clampToInt(double value) {
                                        double(std::numeric_limits<int>::max())));
 }
 
-QWidget* makeDoubleEditor(const Spec& spec, double value, QWidget* parent) {
+TolerantDoubleSpinBox* makeDoubleEditor(const Spec& spec, double value, QWidget* parent) {
     auto* box = new TolerantDoubleSpinBox(parent);
     const double step = stepFor(spec);
     // One decimal finer than the step, and enough to show the default and the value exactly.
@@ -73,13 +72,14 @@ QWidget* makeDoubleEditor(const Spec& spec, double value, QWidget* parent) {
         std::min(kMaxDecimals, std::max({decimalsOf(step) + 1, decimalsOf(value),
                                          decimalsOf(spec.defaultValue.toDouble())}));
     box->setDecimals(decimals);
-    box->setRange(spec.minimum.value_or(-kUnboundedDouble), spec.maximum.value_or(kUnboundedDouble));
+    box->setRange(spec.minimum.value_or(-kUnboundedDouble),
+                  spec.maximum.value_or(kUnboundedDouble));
     box->setSingleStep(step);
     box->setSuffix(unitSuffix(spec.unit));
     return box;
 }
 
-QWidget* makeIntEditor(const Spec& spec, QWidget* parent) {
+TolerantIntSpinBox* makeIntEditor(const Spec& spec, QWidget* parent) {
     auto* box = new TolerantIntSpinBox(parent);
     box->setRange(clampToInt(spec.minimum.value_or(std::numeric_limits<int>::min())),
                   clampToInt(spec.maximum.value_or(std::numeric_limits<int>::max())));
@@ -87,7 +87,7 @@ QWidget* makeIntEditor(const Spec& spec, QWidget* parent) {
     return box;
 }
 
-QWidget* makeChoiceEditor(const Spec& spec, QWidget* parent) {
+QComboBox* makeChoiceEditor(const Spec& spec, QWidget* parent) {
     auto* box = new QComboBox(parent);
     for (const QString& choice : spec.choices)
         box->addItem(choice, choice);
@@ -112,11 +112,22 @@ QLineEdit* textField(QWidget* editor) {
     return qobject_cast<QLineEdit*>(editor);
 }
 
+/// Cuts an editor loose from the form: no more signals or rejection calls reach it.
+void detach(QWidget* editor, QObject* form) {
+    editor->disconnect(form);
+    if (auto* box = dynamic_cast<TolerantDoubleSpinBox*>(editor))
+        box->onRejected = nullptr;
+    if (auto* box = dynamic_cast<TolerantIntSpinBox*>(editor))
+        box->onRejected = nullptr;
+}
+
 } // namespace
 
 ParameterForm::ParameterForm(QWidget* parent)
-    : QWidget(parent), m_layout(new QFormLayout), m_empty(new QLabel(this)),
-      m_errorLabel(new QLabel(this)) {
+    : QWidget(parent)
+    , m_layout(new QFormLayout)
+    , m_empty(new QLabel(this))
+    , m_errorLabel(new QLabel(this)) {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
     outer->addLayout(m_layout);
@@ -138,13 +149,8 @@ ParameterForm::ParameterForm(QWidget* parent)
 ParameterForm::~ParameterForm() {
     // Children outlive this class's part of the object: a focus-out sent while QWidget tears
     // them down must not reach commit() or reject() on destroyed rows.
-    for (Row& row : m_rows) {
-        row.editor->disconnect(this);
-        if (auto* box = dynamic_cast<TolerantDoubleSpinBox*>(row.editor))
-            box->onRejected = nullptr;
-        if (auto* box = dynamic_cast<TolerantIntSpinBox*>(row.editor))
-            box->onRejected = nullptr;
-    }
+    for (const Row& row : m_rows)
+        detach(row.editor, this);
 }
 
 void ParameterForm::setSchema(const pluginapi::ParameterSchema& schema, const QVariantMap& values,
@@ -193,6 +199,9 @@ QWidget* ParameterForm::editor(const QString& key) const {
 }
 
 void ParameterForm::clearRows() {
+    for (const Row& row : m_rows)
+        detach(row.editor, this);
+    m_rows.clear();
     // deleteLater: this may run from a slot connected to valuesEdited, i.e. inside a signal
     // or event handler of one of these very editors.
     while (m_layout->rowCount() > 0) {
@@ -201,7 +210,6 @@ void ParameterForm::clearRows() {
             if (!item)
                 continue;
             if (QWidget* widget = item->widget()) {
-                widget->disconnect(this);
                 widget->setObjectName(QString()); // findChild(key) must find the new editor
                 widget->hide();
                 widget->deleteLater();
@@ -209,13 +217,6 @@ void ParameterForm::clearRows() {
             delete item;
         }
     }
-    for (Row& row : m_rows) {
-        if (auto* box = dynamic_cast<TolerantDoubleSpinBox*>(row.editor))
-            box->onRejected = nullptr;
-        if (auto* box = dynamic_cast<TolerantIntSpinBox*>(row.editor))
-            box->onRejected = nullptr;
-    }
-    m_rows.clear();
 }
 
 void ParameterForm::addRow(const Spec& spec, const QVariant& value) {
@@ -236,7 +237,7 @@ QWidget* ParameterForm::makeEditor(std::size_t row, const QVariant& value) {
     const Spec& spec = m_rows[row].spec;
     switch (spec.type) {
     case Type::Double: {
-        auto* box = static_cast<TolerantDoubleSpinBox*>(makeDoubleEditor(spec, value.toDouble(), this));
+        auto* box = makeDoubleEditor(spec, value.toDouble(), this);
         // Not on every keystroke: valueChanged then fires only for committed values (Enter,
         // focus out, arrows, wheel).
         box->setKeyboardTracking(false);
@@ -246,7 +247,7 @@ QWidget* ParameterForm::makeEditor(std::size_t row, const QVariant& value) {
         return box;
     }
     case Type::Int: {
-        auto* box = static_cast<TolerantIntSpinBox*>(makeIntEditor(spec, this));
+        auto* box = makeIntEditor(spec, this);
         box->setKeyboardTracking(false);
         box->onRejected = [this, row] { reject(row); };
         connect(box, &QSpinBox::editingFinished, this, [this, row] { commit(row); });
@@ -264,7 +265,7 @@ QWidget* ParameterForm::makeEditor(std::size_t row, const QVariant& value) {
         return edit;
     }
     case Type::Choice: {
-        auto* box = static_cast<QComboBox*>(makeChoiceEditor(spec, this));
+        auto* box = makeChoiceEditor(spec, this);
         connect(box, &QComboBox::currentIndexChanged, this, [this, row] { commit(row); });
         return box;
     }

@@ -8,9 +8,9 @@ namespace geocover::gui {
 
 /// The user's preferences (Edit › Preferences), kept in QSettings under "preferences/".
 struct Preferences {
-    QString language;             ///< "" = follow the system, "en", "de", "fr"
-    int autosaveMinutes = 5;      ///< 0 = off
-    bool autoPreview = true;      ///< recompute the preview after every change
+    QString language;                 ///< "" = follow the system, "en", "de", "fr"
+    int autosaveMinutes = 5;          ///< 0 = off
+    bool autoPreview = true;          ///< recompute the preview after every change
     double previewLineLengthMm = 200; ///< length of the start direction line in the viewport
 
     static constexpr int kMaxAutosaveMinutes = 120;

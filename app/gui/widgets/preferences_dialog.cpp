@@ -12,8 +12,11 @@
 namespace geocover::gui {
 
 PreferencesDialog::PreferencesDialog(QWidget* parent)
-    : QDialog(parent), m_language(new QComboBox(this)), m_autosave(new QSpinBox(this)),
-      m_autoPreview(new QCheckBox(this)), m_lineLength(new QDoubleSpinBox(this)) {
+    : QDialog(parent)
+    , m_language(new QComboBox(this))
+    , m_autosave(new QSpinBox(this))
+    , m_autoPreview(new QCheckBox(this))
+    , m_lineLength(new QDoubleSpinBox(this)) {
     setWindowTitle(tr("Preferences"));
 
     m_language->setObjectName(QStringLiteral("language"));

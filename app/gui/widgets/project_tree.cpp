@@ -24,7 +24,10 @@ using Kind = ProjectTree::ItemKind;
 /// Counts ProjectTree::m_updating up and down (the tree's own edits raise itemChanged too).
 class UpdateGuard {
 public:
-    explicit UpdateGuard(int& counter) : m_counter(counter) { ++m_counter; }
+    explicit UpdateGuard(int& counter)
+        : m_counter(counter) {
+        ++m_counter;
+    }
     ~UpdateGuard() { --m_counter; }
     UpdateGuard(const UpdateGuard&) = delete;
     UpdateGuard& operator=(const UpdateGuard&) = delete;
@@ -76,11 +79,12 @@ QString number(double value, int decimals) {
 } // namespace
 
 ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
-    : QTreeWidget(parent), m_document(document),
-      m_panel(makeItem(Kind::Group, 0, tr("Panel"))),
-      m_sessions(makeItem(Kind::Group, 0, tr("Sessions"))),
-      m_sets(makeItem(Kind::Group, 0, tr("Saved sets"))),
-      m_travel(makeItem(Kind::Group, 0, tr("Travel plan"))) {
+    : QTreeWidget(parent)
+    , m_document(document)
+    , m_panel(makeItem(Kind::Group, 0, tr("Panel")))
+    , m_sessions(makeItem(Kind::Group, 0, tr("Sessions")))
+    , m_sets(makeItem(Kind::Group, 0, tr("Saved sets")))
+    , m_travel(makeItem(Kind::Group, 0, tr("Travel plan"))) {
     setColumnCount(2);
     setHeaderHidden(true);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
@@ -115,8 +119,7 @@ ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
         connect(document, &Document::currentSessionChanged, this,
                 &ProjectTree::updateCurrentSession);
         connect(document, &Document::setAdded, this, &ProjectTree::insertSet);
-        connect(document, &Document::setRemoved, this,
-                [this](int id) { removeItem(setItem(id)); });
+        connect(document, &Document::setRemoved, this, [this](int id) { removeItem(setItem(id)); });
         connect(document, &Document::setChanged, this, &ProjectTree::updateSet);
         connect(document, &Document::travelSettingsChanged, this, &ProjectTree::updateTravel);
         connect(document, &QObject::destroyed, this, &ProjectTree::rebuild);
@@ -173,9 +176,8 @@ void ProjectTree::selectSet(int setId) {
 
 void ProjectTree::contextMenuEvent(QContextMenuEvent* event) {
     // Mouse events arrive in viewport coordinates; the menu key means the current item.
-    QTreeWidgetItem* item = event->reason() == QContextMenuEvent::Keyboard
-                                ? currentItem()
-                                : itemAt(event->pos());
+    QTreeWidgetItem* item =
+        event->reason() == QContextMenuEvent::Keyboard ? currentItem() : itemAt(event->pos());
     QMenu* menu = contextMenuFor(item, this);
     if (!menu)
         return;
@@ -229,20 +231,20 @@ void ProjectTree::updateTravel() {
     const document::TravelSettings& travel = m_document->travelSettings();
     m_travel->setText(1, travel.plannerId);
     QList<QPair<QString, QString>> rows{{tr("Planner"), travel.plannerId}};
-    if (!travel.result.isEmpty()) {
-        const QJsonObject& result = travel.result;
+    const QJsonObject& result = travel.result;
+    const auto field = [&](const char* key) { return result.value(QLatin1String(key)); };
+    if (result.isEmpty()) {
+        rows.append({tr("Points"), tr("not planned")});
+    } else {
         const int points = result.contains(QLatin1String("order"))
-                               ? static_cast<int>(result.value(QLatin1String("order")).toArray().size())
-                               : result.value(QLatin1String("viewpoints")).toInt();
+                               ? static_cast<int>(field("order").toArray().size())
+                               : field("viewpoints").toInt();
         rows.append({tr("Points"), QLocale().toString(points)});
         if (result.contains(QLatin1String("length_mm")))
-            rows.append({tr("Length"),
-                         tr("%1 mm").arg(number(result.value(QLatin1String("length_mm")).toDouble(), 0))});
+            rows.append({tr("Length"), tr("%1 mm").arg(number(field("length_mm").toDouble(), 0))});
         if (result.contains(QLatin1String("cycle_time_s")))
-            rows.append({tr("Cycle time"),
-                         tr("%1 s").arg(number(result.value(QLatin1String("cycle_time_s")).toDouble(), 1))});
-    } else {
-        rows.append({tr("Points"), tr("not planned")});
+            rows.append(
+                {tr("Cycle time"), tr("%1 s").arg(number(field("cycle_time_s").toDouble(), 1))});
     }
     replaceInfoChildren(m_travel, rows);
 }
@@ -277,8 +279,8 @@ void ProjectTree::updateSession(document::SessionId id) {
         const geometry::Vec3 p = document::placePoint(
             m_document->placement(),
             geometry::surfacePosition(*m_document->panelMesh(), *session->start));
-        item->setText(1, tr("start %1, %2, %3 mm")
-                             .arg(number(p.x(), 1), number(p.y(), 1), number(p.z(), 1)));
+        item->setText(
+            1, tr("start %1, %2, %3 mm").arg(number(p.x(), 1), number(p.y(), 1), number(p.z(), 1)));
     } else {
         item->setText(1, tr("no start point"));
     }
@@ -331,8 +333,8 @@ void ProjectTree::updateSet(document::SetId id) {
     item->setCheckState(0, set->visible ? Qt::Checked : Qt::Unchecked);
     const int count = static_cast<int>(set->nodeCount());
     item->setText(1, tr("%n viewpoint(s)", nullptr, count));
-    const QString criterion = set->origin.criterionId.isEmpty() ? tr("no criterion")
-                                                                : set->origin.criterionId;
+    const QString criterion =
+        set->origin.criterionId.isEmpty() ? tr("no criterion") : set->origin.criterionId;
     item->setToolTip(0, tr("pf %1, %2").arg(number(set->origin.projectionFactor, 2), criterion));
 }
 

@@ -78,7 +78,7 @@ private:
     QTreeWidgetItem* m_sessions;
     QTreeWidgetItem* m_sets;
     QTreeWidgetItem* m_travel;
-    int m_updating = 0;         ///< > 0 while the tree changes items itself
+    int m_updating = 0;             ///< > 0 while the tree changes items itself
     document::SetId m_selected = 0; ///< the set last reported by setSelected
 };
 

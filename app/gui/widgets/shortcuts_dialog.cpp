@@ -41,7 +41,9 @@ QTreeWidgetItem* actionItem(const QAction* action) {
 } // namespace
 
 ShortcutsDialog::ShortcutsDialog(const ActionGroups& groups, QWidget* parent)
-    : QDialog(parent), m_tree(new QTreeWidget(this)), m_filter(new QLineEdit(this)) {
+    : QDialog(parent)
+    , m_tree(new QTreeWidget(this))
+    , m_filter(new QLineEdit(this)) {
     setWindowTitle(tr("Keyboard Shortcuts"));
     m_filter->setObjectName(QStringLiteral("filter"));
     m_filter->setPlaceholderText(tr("Filter"));

@@ -15,8 +15,7 @@ QValidator::State TolerantSpinBox<Base>::validate(QString& text, int& pos) const
     return state == QValidator::Invalid ? QValidator::Intermediate : state;
 }
 
-template <class Base>
-void TolerantSpinBox<Base>::keyPressEvent(QKeyEvent* event) {
+template <class Base> void TolerantSpinBox<Base>::keyPressEvent(QKeyEvent* event) {
     const bool enter = event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter;
     if (enter && !this->hasAcceptableInput()) {
         // The base class would put the previous value back; keep the text for correction.
@@ -28,8 +27,7 @@ void TolerantSpinBox<Base>::keyPressEvent(QKeyEvent* event) {
     Base::keyPressEvent(event);
 }
 
-template <class Base>
-void TolerantSpinBox<Base>::focusOutEvent(QFocusEvent* event) {
+template <class Base> void TolerantSpinBox<Base>::focusOutEvent(QFocusEvent* event) {
     if (this->hasAcceptableInput()) {
         Base::focusOutEvent(event);
         return;
@@ -38,7 +36,10 @@ void TolerantSpinBox<Base>::focusOutEvent(QFocusEvent* event) {
     // line edit know it lost focus, so its cursor stops blinking.
     QCoreApplication::sendEvent(this->lineEdit(), event);
     QWidget::focusOutEvent(event);
-    if (onRejected)
+    // A context menu or another window taking focus is no sign the user is done typing.
+    const bool finished =
+        event->reason() != Qt::PopupFocusReason && event->reason() != Qt::ActiveWindowFocusReason;
+    if (finished && onRejected)
         onRejected();
 }
 

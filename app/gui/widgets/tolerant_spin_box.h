@@ -10,8 +10,7 @@ namespace geocover::gui {
 /// text it cannot take (not a number, out of range, too many decimals), keeps that text and
 /// calls onRejected instead of silently putting the previous value back: the form around it can
 /// then say what is wrong. Stepping (arrows, wheel) and setValue() replace the text as usual.
-template <class Base>
-class TolerantSpinBox : public Base {
+template <class Base> class TolerantSpinBox : public Base {
 public:
     using Base::Base;
 

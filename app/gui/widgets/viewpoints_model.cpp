@@ -17,14 +17,11 @@ std::shared_ptr<const std::vector<planning::Node>> nodesOf(const std::shared_ptr
     return {owner, &owner->nodes};
 }
 
-QString formatted(double value, int decimals) {
-    return QLocale().toString(value, 'f', decimals);
-}
-
 } // namespace
 
 ViewpointsModel::ViewpointsModel(document::Document* document, QObject* parent)
-    : QAbstractTableModel(parent), m_document(document) {
+    : QAbstractTableModel(parent)
+    , m_document(document) {
     using document::Document;
     rebuild();
     if (!document)
@@ -86,7 +83,7 @@ QVariant ViewpointsModel::data(const QModelIndex& index, int role) const {
     const geometry::Vec3 world = position ? document::placePoint(m_placement, node.position)
                                           : document::placeDirection(m_placement, node.normal);
     const double value = world[position ? column - XColumn : column - NxColumn];
-    return text ? QVariant(formatted(value, position ? 1 : 3)) : QVariant(value);
+    return text ? QVariant(QLocale().toString(value, 'f', position ? 1 : 3)) : QVariant(value);
 }
 
 QVariant ViewpointsModel::headerData(int section, Qt::Orientation orientation, int role) const {

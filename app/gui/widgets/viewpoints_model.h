@@ -32,8 +32,18 @@ class ViewpointsModel : public QAbstractTableModel {
     Q_OBJECT
 
 public:
-    enum Column { SetColumn, IColumn, JColumn, XColumn, YColumn, ZColumn, NxColumn, NyColumn,
-                  NzColumn, ColumnCount };
+    enum Column {
+        SetColumn,
+        IColumn,
+        JColumn,
+        XColumn,
+        YColumn,
+        ZColumn,
+        NxColumn,
+        NyColumn,
+        NzColumn,
+        ColumnCount
+    };
 
     /// The document must outlive the model or be destroyed with it.
     explicit ViewpointsModel(document::Document* document, QObject* parent = nullptr);

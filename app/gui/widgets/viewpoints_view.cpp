@@ -6,7 +6,8 @@
 namespace geocover::gui {
 
 ViewpointsView::ViewpointsView(document::Document* document, QWidget* parent)
-    : QTableView(parent), m_model(new ViewpointsModel(document, this)) {
+    : QTableView(parent)
+    , m_model(new ViewpointsModel(document, this)) {
     setModel(m_model);
     setSortingEnabled(false);
     setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -23,8 +24,7 @@ ViewpointsView::ViewpointsView(document::Document* document, QWidget* parent)
     // Removing or resetting rows can drop the selection without selectionChanged (reset).
     connect(m_model, &QAbstractItemModel::rowsRemoved, this,
             &ViewpointsView::selectionMaybeChanged);
-    connect(m_model, &QAbstractItemModel::modelReset, this,
-            &ViewpointsView::selectionMaybeChanged);
+    connect(m_model, &QAbstractItemModel::modelReset, this, &ViewpointsView::selectionMaybeChanged);
 }
 
 std::optional<ViewpointKey> ViewpointsView::selectedViewpoint() const {
