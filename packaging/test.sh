@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds everything (release preset) and runs
-# every test through ctest. Exits non-zero on any failure.
+# The whole test suite: installs what is missing, builds everything (release preset), runs every
+# test through ctest, builds and checks the Debian package, then the sanitizer and fuzzing run.
+# Exits non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -18,3 +19,7 @@ fi
 echo "== running the test suite"
 cd "$GEOCOVER_ROOT"
 ctest --preset release --timeout 600 "$@"
+
+# The Debian package: built, its layout and dependencies checked, the unpacked CLI run.
+echo "== building and checking the Debian package"
+"$GEOCOVER_ROOT/packaging/package.sh" "$GEOCOVER_ROOT/build/release"

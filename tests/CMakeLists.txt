@@ -19,6 +19,34 @@ function(geocover_add_test name)
         LABELS "${T_LABELS}"
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
 endfunction()
+# geocover_add_render_test(<name> SOURCES ... LIBRARIES ... LABELS ...)
+# A Qt Test executable that renders for real: registered as `xvfb-run <exe>` (Mesa llvmpipe,
+# Qt 3D's OpenGL renderer); it exits 77 (skipped) when there is no X server.
+find_program(GEOCOVER_XVFB_RUN xvfb-run)
+function(geocover_add_render_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBRARIES})
+    target_compile_definitions(${name} PRIVATE
+        GEOCOVER_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+        GEOCOVER_RENDER_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    geocover_set_warnings(${name})
+    if(GEOCOVER_XVFB_RUN)
+        add_test(NAME ${name} COMMAND ${GEOCOVER_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                                      $<TARGET_FILE:${name}>)
+        set(render_env "QT_QPA_PLATFORM=xcb")
+    else()
+        add_test(NAME ${name} COMMAND ${name})
+        set(render_env "GEOCOVER_NO_XVFB=1")
+    endif()
+    set_tests_properties(${name} PROPERTIES
+        TIMEOUT 300
+        LABELS "${T_LABELS};render"
+        SKIP_RETURN_CODE 77
+        ENVIRONMENT "${render_env};QT3D_RENDERER=opengl;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
+endfunction()
+
 file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${PROJECT_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
