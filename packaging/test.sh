@@ -23,3 +23,7 @@ ctest --preset release --timeout 600 "$@"
 # The Debian package: built, its layout and dependencies checked, the unpacked CLI run.
 echo "== building and checking the Debian package"
 "$GEOCOVER_ROOT/packaging/package.sh" "$GEOCOVER_ROOT/build/release"
+
+# AddressSanitizer + UBSan over the headless tests, then each libFuzzer target for a bounded time.
+echo "== sanitizers and fuzzing"
+"$GEOCOVER_ROOT/packaging/sanitize.sh"

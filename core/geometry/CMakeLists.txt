@@ -3,6 +3,7 @@
 add_library(geocover_geometry STATIC
     src/mesh.cpp
     src/mesh_cleanup.cpp
+    src/vertex_weld.cpp
     src/mesh_topology.cpp
     src/panel_mesh.cpp
     src/ray_caster.cpp

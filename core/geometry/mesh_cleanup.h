@@ -25,8 +25,13 @@ struct CleanupReport {
     std::size_t removedTriangles() const { return degenerateTriangles + duplicateTriangles; }
 };
 
-/// Throws InputError naming the first vertex with a NaN or infinite coordinate, or an index
-/// out of range; does nothing for a valid mesh.
+/// Largest coordinate magnitude a mesh may have, in millimetres (a million kilometres). Beyond it
+/// nothing is a panel, squared lengths lose meaning, and Embree (single precision, rays limited
+/// to ±1.8e18) aborts the process on the rays such a mesh leads to.
+inline constexpr double kMaxCoordinate = 1e12;
+
+/// Throws InputError naming the first vertex with a NaN or infinite coordinate or one beyond
+/// ±kMaxCoordinate, or an index out of range; does nothing for a valid mesh.
 void validateMesh(const TriangleMesh& mesh);
 
 /// Validates (see validateMesh), welds, removes degenerate and duplicate triangles and

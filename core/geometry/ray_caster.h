@@ -30,6 +30,7 @@ struct ClosestPoint : FacePoint {
 /// so hits are refined in double against the hit triangle before they are returned.
 class RayCaster {
 public:
+    /// Indexes mesh, which is referenced, not copied: it must outlive the caster unchanged.
     explicit RayCaster(const TriangleMesh& mesh);
     ~RayCaster();
     RayCaster(const RayCaster&) = delete;

@@ -1,5 +1,6 @@
 # Google Benchmark suites, one executable per area. Not run by ctest (timings are not tests):
-# build and run them by hand, e.g. `bench_geodesic --benchmark_counters_tabular=true`.
+# build and run them by hand, e.g. `bench_geodesic --benchmark_counters_tabular=true`, or all
+# of them with packaging/bench.sh, which writes docs/performance.md through bench_report.
 find_package(benchmark REQUIRED)
 
 if(TARGET geocover::samples AND TARGET geocover_geometry_testkit)
@@ -17,6 +18,8 @@ if(TARGET geocover::samples AND TARGET geocover_geometry_testkit)
 endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/coverage.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/load.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/travel.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/travel.cmake)
 endif()

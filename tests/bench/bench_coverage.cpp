@@ -114,17 +114,28 @@ void BM_Footprints(benchmark::State& state) {
 
 } // namespace
 
+// Coverage (TBB loops) and Embree's build run on several threads: CPU time is the process's.
 BENCHMARK(BM_Coverage)
     ->Args({1'000'000, 400})
     ->Args({100'000, 400})
     ->Args({1'000'000, 50})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_CoverageNoOcclusion)
     ->Args({1'000'000, 400})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
-BENCHMARK(BM_PanelMeshAndRayIndex)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Footprints)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PanelMeshAndRayIndex)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_Footprints)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -216,7 +216,8 @@ void TestDocumentFile::damagedFiles_data() {
     row("empty file", QByteArray(), "not valid JSON");
     row("truncated", good.left(good.size() / 2), "not valid JSON");
     row("truncated early", good.left(40), "not valid JSON");
-    row("garbage", QByteArray("\x89PNG\r\n\x1a\n\0\0binary", 18), "not valid JSON");
+    static constexpr char kPng[] = "\x89PNG\r\n\x1a\n\0\0binary"; // 16 bytes, zeros inside
+    row("garbage", QByteArray(kPng, sizeof kPng - 1), "not valid JSON");
     row("array at the top", "[1, 2, 3]", "expected a JSON object");
     row("not a project", bytes(setAt(m_json, {"format"}, "geocover-plan")),
         "format: not a GeoCover project");

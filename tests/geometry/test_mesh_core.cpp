@@ -8,9 +8,12 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 using namespace geocover;
 using namespace geocover::geometry;
@@ -185,6 +188,73 @@ private slots:
             cleanupMesh(mesh);
             QCOMPARE(mesh.vertexCount(), std::size_t(8));
         }
+    }
+
+    void weldFindsPairsAcrossCellBorders() {
+        // Pairs 0.9 tolerance apart along 13 directions (axes, face and body diagonals), their
+        // first points swept in steps far finer than the weld's grid cells, so that many pairs
+        // straddle a cell border, an edge or a corner: every one welds. The same pairs 1.1
+        // tolerances apart never do.
+        TriangleMesh mesh;
+        mesh.positions = {{0, 0, 0}, {1000, 0, 0}, {0, 1000, 1000}};
+        mesh.triangles = {{0, 1, 2}};
+        const double tolerance = 1e-7 * boundingBox(mesh).diagonal();
+        std::vector<Vec3> directions;
+        for (int x = -1; x <= 1; ++x)
+            for (int y = -1; y <= 1; ++y)
+                for (int z = 0; z <= 1; ++z)
+                    if (z == 1 || y == 1 || (y == 0 && x == 1))
+                        directions.push_back(Vec3(x, y, z).normalized());
+        QCOMPARE(directions.size(), std::size_t(13));
+        const int pairs = 2000;
+        for (const double factor : {0.9, 1.1}) {
+            const double z = factor < 1.0 ? 100.0 : 600.0;
+            for (int k = 0; k < pairs; ++k) {
+                const Vec3 p(300.0 + 3e-5 * k, 300.0 + 10.0 * tolerance * k, z + 1e-5 * k);
+                mesh.positions.push_back(p);
+                mesh.positions.push_back(p + factor * tolerance * directions[k % 13]);
+            }
+        }
+        const CleanupReport report = cleanupMesh(mesh);
+        QCOMPARE(report.weldedVertices, std::size_t(pairs));
+    }
+
+    void weldMatchesBruteForceOnClusters() {
+        // Clusters of points a fraction to a few tolerances wide, in random order: a vertex is
+        // welded exactly when an earlier kept vertex lies within the tolerance.
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        TriangleMesh mesh;
+        mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 1}};
+        mesh.triangles = {{0, 1, 2}};
+        const double fraction = 1e-3;
+        const double tolerance = fraction * boundingBox(mesh).diagonal();
+        auto inside = [&] { return 0.05 + 0.9 * unit(rng); };
+        for (int c = 0; c < 600; ++c) {
+            const Vec3 centre(inside(), inside(), inside());
+            const double radius = tolerance * (c % 3 == 0 ? 0.4 : c % 3 == 1 ? 0.8 : 2.0);
+            const int count = 1 + c % 5;
+            for (int k = 0; k < count; ++k)
+                mesh.positions.push_back(centre +
+                                         radius * Vec3(unit(rng), unit(rng), unit(rng)));
+        }
+        std::shuffle(mesh.positions.begin() + 3, mesh.positions.end(), rng);
+        std::vector<Vec3> kept;
+        std::size_t welded = 0;
+        for (const Vec3& p : mesh.positions) {
+            const bool near = std::any_of(kept.begin(), kept.end(), [&](const Vec3& q) {
+                return (q - p).squaredNorm() <= tolerance * tolerance;
+            });
+            if (near)
+                ++welded;
+            else
+                kept.push_back(p);
+        }
+        QVERIFY(welded > 800);      // the clusters do merge (969)...
+        QVERIFY(kept.size() > 700); // ...and the wide ones keep several points (834 from 600)
+        CleanupOptions cleanup;
+        cleanup.weldTolerance = fraction;
+        QCOMPARE(cleanupMesh(mesh, cleanup).weldedVertices, welded);
     }
 
     void validateRejectsNonFiniteAndBadIndices() {

@@ -10,6 +10,10 @@ geocover_add_test(test_step_importer SOURCES test_step_importer.cpp occt_fixture
 target_include_directories(test_step_importer SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
 set_target_properties(test_step_importer PROPERTIES AUTOMOC ON)
 add_dependencies(test_step_importer geocover_importer_step)
+# Under ASan: full malloc stacks (OCCT has no frame pointers), so that tests/fuzz/lsan.supp can
+# name the OCCT functions whose leaks it suppresses. Other builds ignore ASAN_OPTIONS.
+set_property(TEST test_step_importer APPEND PROPERTY ENVIRONMENT_MODIFICATION
+             "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 
 geocover_add_test(test_criteria SOURCES test_criteria.cpp
                   LIBRARIES geocover::pluginapi geocover::planning geocover::samples

@@ -1,6 +1,8 @@
 #include "document/mesh_codec.h"
 
 #include "document/json_reader.h"
+#include "geometry/error.h"
+#include "geometry/mesh_cleanup.h"
 
 #include <QByteArray>
 #include <QCryptographicHash>
@@ -119,6 +121,11 @@ geometry::TriangleMesh decodeMesh(const JsonField& field) {
         }
         if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
             field["indices"].fail(QString("triangle %1 repeats a vertex").arg(t));
+    }
+    try {
+        geometry::validateMesh(mesh); // the same limits as every imported mesh (coordinate range)
+    } catch (const InputError& e) {
+        field["positions"].fail(QString::fromStdString(e.what()));
     }
     return mesh;
 }

@@ -1,17 +1,15 @@
 #include "geometry/mesh_cleanup.h"
 
+#include "detail/edge_groups.h"
+#include "detail/vertex_weld.h"
 #include "geometry/error.h"
-#include "geometry/mesh_topology.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <numeric>
+#include <span>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace geocover::geometry {
 namespace {
@@ -19,58 +17,6 @@ namespace {
 std::string formatPoint(const Vec3& p) {
     return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
            std::to_string(p.z()) + ")";
-}
-
-struct CellKey {
-    std::int64_t x, y, z;
-    bool operator==(const CellKey&) const = default;
-};
-
-struct CellKeyHash {
-    std::size_t operator()(const CellKey& k) const {
-        std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
-        h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-        h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-        return static_cast<std::size_t>(h);
-    }
-};
-
-// Maps every vertex to the first earlier vertex within `tolerance`, searching the 27 grid
-// cells around it so that pairs straddling a cell border are found too.
-std::vector<std::int32_t> weldMap(const std::vector<Vec3>& positions, double tolerance) {
-    std::vector<std::int32_t> target(positions.size());
-    const double cell = tolerance > 0.0 ? tolerance : 1.0;
-    auto keyOf = [cell](const Vec3& p, int dx, int dy, int dz) {
-        return CellKey{static_cast<std::int64_t>(std::floor(p.x() / cell)) + dx,
-                       static_cast<std::int64_t>(std::floor(p.y() / cell)) + dy,
-                       static_cast<std::int64_t>(std::floor(p.z() / cell)) + dz};
-    };
-    std::unordered_map<CellKey, std::vector<std::int32_t>, CellKeyHash> grid;
-    grid.reserve(positions.size());
-    const double tol2 = tolerance * tolerance;
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        const Vec3& p = positions[i];
-        std::int32_t found = -1;
-        for (int dx = -1; dx <= 1 && found < 0; ++dx)
-            for (int dy = -1; dy <= 1 && found < 0; ++dy)
-                for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-                    auto it = grid.find(keyOf(p, dx, dy, dz));
-                    if (it == grid.end())
-                        continue;
-                    for (std::int32_t j : it->second)
-                        if ((positions[j] - p).squaredNorm() <= tol2) {
-                            found = j;
-                            break;
-                        }
-                }
-        if (found >= 0) {
-            target[i] = found;
-        } else {
-            target[i] = static_cast<std::int32_t>(i);
-            grid[keyOf(p, 0, 0, 0)].push_back(static_cast<std::int32_t>(i));
-        }
-    }
-    return target;
 }
 
 bool isDegenerate(const TriangleMesh& mesh, const Triangle& t) {
@@ -86,31 +32,59 @@ bool isDegenerate(const TriangleMesh& mesh, const Triangle& t) {
     return (b - a).cross(c - a).norm() <= 1e-12 * longest2;
 }
 
-struct SortedTriangleHash {
-    std::size_t operator()(const Triangle& t) const {
-        return CellKeyHash{}(CellKey{t[0], t[1], t[2]});
-    }
-};
+Triangle sortedCorners(Triangle t) {
+    if (t[0] > t[1])
+        std::swap(t[0], t[1]);
+    if (t[1] > t[2])
+        std::swap(t[1], t[2]);
+    if (t[0] > t[1])
+        std::swap(t[0], t[1]);
+    return t;
+}
 
-void removeBadTriangles(TriangleMesh& mesh, CleanupReport& report) {
-    std::unordered_set<Triangle, SortedTriangleHash> seen;
-    seen.reserve(mesh.triangles.size());
-    std::vector<Triangle> kept;
-    kept.reserve(mesh.triangles.size());
-    for (const Triangle& t : mesh.triangles) {
-        if (isDegenerate(mesh, t)) {
-            ++report.degenerateTriangles;
-            continue;
+// The duplicates among the triangles in `keep` (which already excludes the degenerate ones):
+// all but the first of every set on the same three vertices lose their mark. Triangles are
+// bucketed by their lowest vertex, where duplicates meet; a bucket holds a handful.
+std::size_t dropDuplicates(const std::vector<Triangle>& triangles, std::size_t vertexCount,
+                           std::vector<std::uint8_t>& keep) {
+    const detail::Buckets byLowest(triangles.size(), vertexCount, [&](std::size_t f) {
+        return std::min({triangles[f][0], triangles[f][1], triangles[f][2]});
+    });
+    std::size_t dropped = 0;
+    std::vector<std::pair<Triangle, std::int32_t>> bucket; // (sorted corners, triangle)
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        bucket.clear();
+        for (std::int32_t i = byLowest.start[v]; i < byLowest.start[v + 1]; ++i) {
+            const std::int32_t f = byLowest.order[static_cast<std::size_t>(i)];
+            if (keep[static_cast<std::size_t>(f)])
+                bucket.emplace_back(sortedCorners(triangles[static_cast<std::size_t>(f)]), f);
         }
-        Triangle key = t;
-        std::sort(key.begin(), key.end());
-        if (!seen.insert(key).second) {
-            ++report.duplicateTriangles;
-            continue;
-        }
-        kept.push_back(t);
+        std::sort(bucket.begin(), bucket.end());
+        for (std::size_t i = 1; i < bucket.size(); ++i)
+            if (bucket[i].first == bucket[i - 1].first) {
+                keep[static_cast<std::size_t>(bucket[i].second)] = 0;
+                ++dropped;
+            }
     }
-    mesh.triangles = std::move(kept);
+    return dropped;
+}
+
+// Drops degenerate triangles and keeps the first of every set of triangles on the same three
+// vertices, compacting in place.
+void removeBadTriangles(TriangleMesh& mesh, CleanupReport& report) {
+    std::vector<Triangle>& triangles = mesh.triangles;
+    std::vector<std::uint8_t> keep(triangles.size(), 1);
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+        if (isDegenerate(mesh, triangles[f])) {
+            keep[f] = 0;
+            ++report.degenerateTriangles;
+        }
+    report.duplicateTriangles = dropDuplicates(triangles, mesh.positions.size(), keep);
+    std::size_t kept = 0;
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+        if (keep[f])
+            triangles[kept++] = triangles[f];
+    triangles.resize(kept);
 }
 
 void removeUnreferencedVertices(TriangleMesh& mesh, CleanupReport& report) {
@@ -135,60 +109,76 @@ double signedVolume(const TriangleMesh& mesh, std::int32_t f) {
     return mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]])) / 6.0;
 }
 
-// Breadth-first walk over manifold edges deciding for each face whether it must be flipped to
-// agree with its neighbours; then keeps whichever orientation most of the area already had.
+constexpr std::int32_t kOpenEdge = -1;   // no other face on the edge
+constexpr std::int32_t kSharedEdge = -2; // more than two faces on the edge
+
+// For each half-edge, the half-edge of the one other face on its edge (whichever way the two
+// run), or kOpenEdge / kSharedEdge. MeshTopology calls an edge whose two halves run the same
+// way non-manifold, which is exactly what orientation has to see through.
+std::vector<std::int32_t> edgePartners(const TriangleMesh& mesh) {
+    std::vector<std::int32_t> partner(3 * mesh.triangles.size(), kOpenEdge);
+    detail::forEachEdge(mesh.triangles, mesh.positions.size(),
+                        [&](std::span<const std::int32_t> halves) {
+                            if (halves.size() == 2) {
+                                partner[halves[0]] = halves[1];
+                                partner[halves[1]] = halves[0];
+                            } else if (halves.size() > 2) {
+                                for (const std::int32_t h : halves)
+                                    partner[h] = kSharedEdge;
+                            }
+                        });
+    return partner;
+}
+
+struct ComponentWalk {
+    bool conflict = false; ///< some face would have to be flipped both ways
+    bool closed = true;    ///< no edge with a single face
+};
+
+// Breadth-first from seed across edges with exactly two faces: component receives the faces in
+// visiting order (it doubles as the queue), flip[f] whether f must turn to agree with the seed.
+ComponentWalk walkComponent(const TriangleMesh& mesh, const std::vector<std::int32_t>& partner,
+                            std::int32_t seed, std::vector<std::int8_t>& flip,
+                            std::vector<std::int32_t>& component) {
+    ComponentWalk walk;
+    component.assign(1, seed);
+    flip[seed] = 0;
+    for (std::size_t next = 0; next < component.size(); ++next) {
+        const std::int32_t f = component[next];
+        for (int k = 0; k < 3; ++k) {
+            const std::int32_t p = partner[3 * f + k];
+            if (p == kOpenEdge)
+                walk.closed = false;
+            if (p < 0)
+                continue; // boundary or non-manifold: orientation does not propagate
+            const std::int32_t other = p / 3;
+            // The two halves run the same way when they start at the same vertex.
+            const bool sameDirection = mesh.triangles[other][p % 3] == mesh.triangles[f][k];
+            const auto wanted = static_cast<std::int8_t>(flip[f] ^ (sameDirection ? 1 : 0));
+            if (flip[other] < 0) {
+                flip[other] = wanted;
+                component.push_back(other);
+            } else if (flip[other] != wanted) {
+                walk.conflict = true;
+            }
+        }
+    }
+    return walk;
+}
+
+// Decides for each face whether it must be flipped to agree with its neighbours; then keeps
+// whichever orientation most of the area already had.
 void orientComponents(TriangleMesh& mesh, CleanupReport& report) {
-    const MeshTopology topology(mesh.triangles, mesh.positions.size());
+    const std::vector<std::int32_t> partner = edgePartners(mesh);
     const std::size_t faceCount = mesh.triangles.size();
-    // MeshTopology calls an edge whose two halves run the same way non-manifold, so the
-    // neighbours across an edge are found here from the vertex-face lists instead.
     std::vector<std::int8_t> flip(faceCount, -1);
     std::vector<std::int32_t> component;
     for (std::size_t seed = 0; seed < faceCount; ++seed) {
         if (flip[seed] >= 0)
             continue;
-        component.clear();
-        bool conflict = false;
-        bool closed = true;
-        std::deque<std::int32_t> queue{static_cast<std::int32_t>(seed)};
-        flip[seed] = 0;
-        while (!queue.empty()) {
-            const std::int32_t f = queue.front();
-            queue.pop_front();
-            component.push_back(f);
-            for (int k = 0; k < 3; ++k) {
-                const std::int32_t a = mesh.triangles[f][k];
-                const std::int32_t b = mesh.triangles[f][(k + 1) % 3];
-                int sharing = 0;
-                std::int32_t other = -1;
-                bool sameDirection = false;
-                for (std::int32_t g : topology.vertexFaces(a)) {
-                    if (g == f)
-                        continue;
-                    const Triangle& tg = mesh.triangles[g];
-                    for (int m = 0; m < 3; ++m) {
-                        const std::int32_t c = tg[m], d = tg[(m + 1) % 3];
-                        if ((c == a && d == b) || (c == b && d == a)) {
-                            ++sharing;
-                            other = g;
-                            sameDirection = (c == a);
-                        }
-                    }
-                }
-                if (sharing == 0)
-                    closed = false;
-                if (sharing != 1)
-                    continue; // boundary or non-manifold: orientation does not propagate
-                const std::int8_t wanted = static_cast<std::int8_t>(flip[f] ^ (sameDirection ? 1 : 0));
-                if (flip[other] < 0) {
-                    flip[other] = wanted;
-                    queue.push_back(other);
-                } else if (flip[other] != wanted) {
-                    conflict = true;
-                }
-            }
-        }
-        if (conflict)
+        const ComponentWalk walk =
+            walkComponent(mesh, partner, static_cast<std::int32_t>(seed), flip, component);
+        if (walk.conflict)
             ++report.nonOrientableComponents;
         double flippedArea = 0.0, keptArea = 0.0, volume = 0.0;
         for (std::int32_t f : component) {
@@ -197,7 +187,7 @@ void orientComponents(TriangleMesh& mesh, CleanupReport& report) {
         }
         bool invert = flippedArea > keptArea;
         // A closed shell faces outward: there the exporter's intent is unambiguous.
-        if (closed && !conflict)
+        if (walk.closed && !walk.conflict)
             invert = volume < 0.0;
         for (std::int32_t f : component) {
             if ((flip[f] != 0) != invert) {
@@ -211,10 +201,14 @@ void orientComponents(TriangleMesh& mesh, CleanupReport& report) {
 } // namespace
 
 void validateMesh(const TriangleMesh& mesh) {
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         if (!mesh.positions[i].allFinite())
             throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate " +
                              formatPoint(mesh.positions[i]));
+        if (mesh.positions[i].cwiseAbs().maxCoeff() > kMaxCoordinate)
+            throw InputError("vertex " + std::to_string(i) + " has a coordinate beyond ±1e12 mm " +
+                             formatPoint(mesh.positions[i]));
+    }
     const auto count = static_cast<std::int64_t>(mesh.positions.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
         for (std::int32_t v : mesh.triangles[f])
@@ -229,8 +223,9 @@ CleanupReport cleanupMesh(TriangleMesh& mesh, const CleanupOptions& options) {
     if (mesh.triangles.empty())
         throw InputError("the mesh has no triangles");
     CleanupReport report;
-    const double tolerance = options.weldTolerance * boundingBox(mesh).diagonal();
-    const std::vector<std::int32_t> target = weldMap(mesh.positions, tolerance);
+    const Aabb box = boundingBox(mesh);
+    const double tolerance = options.weldTolerance * box.diagonal();
+    const std::vector<std::int32_t> target = detail::weldMap(mesh.positions, box, tolerance);
     for (std::size_t i = 0; i < target.size(); ++i)
         report.weldedVertices += target[i] != static_cast<std::int32_t>(i) ? 1 : 0;
     for (Triangle& t : mesh.triangles)

@@ -1,16 +1,12 @@
 #include "geometry/mesh_topology.h"
 
+#include "detail/edge_groups.h"
+
 #include <algorithm>
 #include <numeric>
 
 namespace geocover::geometry {
 namespace {
-
-std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
-    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-    return (lo << 32) | hi;
-}
 
 struct UnionFind {
     std::vector<std::int32_t> parent;
@@ -33,49 +29,34 @@ MeshTopology::MeshTopology(const std::vector<Triangle>& triangles, std::size_t v
     auto from = [&](std::int32_t h) { return triangles[h / 3][h % 3]; };
     auto to = [&](std::int32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
 
-    // Sorting half-edges by their undirected edge groups the halves of every edge together
-    // without a hash table: cache-friendly and O(n log n) even for millions of triangles.
-    std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(halfedgeCount);
-    for (std::size_t h = 0; h < halfedgeCount; ++h) {
-        const auto hh = static_cast<std::int32_t>(h);
-        keyed[h] = {edgeKey(from(hh), to(hh)), hh};
-    }
-    std::sort(keyed.begin(), keyed.end());
-
     m_twin.assign(halfedgeCount, kBoundary);
     m_edgeOfHalfedge.assign(halfedgeCount, -1);
     m_boundaryVertex.assign(vertexCount, 0);
     UnionFind components(faceCount);
     std::int32_t edgeIndex = 0;
-    for (std::size_t begin = 0; begin < halfedgeCount;) {
-        std::size_t end = begin + 1;
-        while (end < halfedgeCount && keyed[end].first == keyed[begin].first)
-            ++end;
-        const std::int32_t h0 = keyed[begin].second;
-        const bool pair = end - begin == 2;
-        const std::int32_t h1 = pair ? keyed[begin + 1].second : -1;
-        if (pair && from(h0) == to(h1)) {
-            m_twin[h0] = h1;
-            m_twin[h1] = h0;
-        } else if (end - begin == 1) {
+    detail::forEachEdge(triangles, vertexCount, [&](std::span<const std::int32_t> halves) {
+        const std::int32_t h0 = halves[0];
+        const bool pair = halves.size() == 2;
+        if (pair && from(h0) == to(halves[1])) {
+            m_twin[h0] = halves[1];
+            m_twin[halves[1]] = h0;
+        } else if (halves.size() == 1) {
             ++m_boundaryEdges;
         } else {
             ++m_nonManifoldEdges;
         }
-        for (std::size_t i = begin; i < end; ++i) {
-            const std::int32_t h = keyed[i].second;
+        for (const std::int32_t h : halves) {
             m_edgeOfHalfedge[h] = edgeIndex;
             components.unite(face(h), face(h0));
             if (m_twin[h] < 0) {
-                if (end - begin != 1)
+                if (halves.size() != 1)
                     m_twin[h] = kNonManifold;
                 m_boundaryVertex[from(h)] = 1;
                 m_boundaryVertex[to(h)] = 1;
             }
         }
         ++edgeIndex;
-        begin = end;
-    }
+    });
     m_edgeCount = static_cast<std::size_t>(edgeIndex);
 
     // Vertex -> faces in compressed rows.

@@ -59,6 +59,16 @@ Eigen::Vector2d closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, c
     return {vb / denom, vc / denom};
 }
 
+// Embree asserts, and so aborts the process (Debian builds it with assertions on), on a ray
+// whose origin has a component beyond its FLT_LARGE or whose range is NaN; such a ray cannot be
+// traced in single precision at all, so it hits nothing. Checked in double, before the
+// conversion to float (out of float's range, that conversion is undefined).
+constexpr double kEmbreeLarge = 1.844e18;
+
+bool embreeCanTrace(const Vec3& origin, double tMin, double tMax) {
+    return origin.cwiseAbs().maxCoeff() <= kEmbreeLarge && !std::isnan(tMin) && !std::isnan(tMax);
+}
+
 } // namespace
 
 struct RayCaster::Impl {
@@ -101,19 +111,18 @@ RayCaster::RayCaster(const TriangleMesh& mesh) : m_impl(std::make_unique<Impl>()
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
         mesh.positions.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        mesh.triangles.size()));
-    if (!vertices || !indices) {
+    if (!vertices) {
         rtcReleaseGeometry(geometry);
         throw std::runtime_error("Embree could not allocate the ray index");
     }
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
         for (int k = 0; k < 3; ++k)
             vertices[3 * i + k] = static_cast<float>(mesh.positions[i][k] - m_impl->origin[k]);
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-        for (int k = 0; k < 3; ++k)
-            indices[3 * f + k] = static_cast<unsigned>(mesh.triangles[f][k]);
+    // Embree reads the triangles where they are (non-negative int32 triples are UINT3):
+    // 12 bytes a triangle less than a copy, at the price the mesh already pays, outliving us.
+    static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               mesh.triangles.data(), 0, sizeof(Triangle), mesh.triangles.size());
     rtcCommitGeometry(geometry);
     m_impl->scene = rtcNewScene(device);
     rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
@@ -137,6 +146,8 @@ std::optional<RayHit> RayCaster::intersect(const Vec3& origin, const Vec3& direc
         return std::nullopt;
     const Vec3 dir = direction / len;
     const Vec3 o = origin - m_impl->origin;
+    if (!embreeCanTrace(o, tMin, tMax))
+        return std::nullopt;
     RTCRayHit rh{};
     rh.ray.org_x = static_cast<float>(o.x());
     rh.ray.org_y = static_cast<float>(o.y());
@@ -175,6 +186,8 @@ bool RayCaster::occluded(const Vec3& origin, const Vec3& direction, double tMax,
         return false;
     const Vec3 dir = direction / len;
     const Vec3 o = origin - m_impl->origin;
+    if (!embreeCanTrace(o, tMin, tMax))
+        return false;
     RTCRay ray{};
     ray.org_x = static_cast<float>(o.x());
     ray.org_y = static_cast<float>(o.y());

@@ -1,0 +1,218 @@
+// Loading large binary STL files (target: a 5-million-triangle file loads with bounded memory):
+// reading, clean-up, PanelMesh (connectivity, normals, fold angles) and the Embree ray index, at
+// ~1M and ~5M triangles, one phase at a time and all together.
+//
+//   bench_load --benchmark_counters_tabular=true
+//
+// The files are the `cylinder-cutouts` sample written as binary STL into GEOCOVER_BENCH_DATA_DIR
+// on first use (50 MB and 250 MB), then reused. Times are process CPU time (Embree builds on
+// several threads). BM_Load reports the peak resident memory the load adds, in bytes per
+// triangle: the high-water mark is reset (/proc/self/clear_refs) and freed memory given back
+// (malloc_trim) before each run, so earlier benchmarks and file generation do not count.
+
+#include "geometry/mesh_cleanup.h"
+#include "geometry/panel_mesh.h"
+#include "geometry/ray_caster.h"
+#include "io/mesh_reader.h"
+#include "io/stl_writer.h"
+#include "samples/samples.h"
+
+#include <benchmark/benchmark.h>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <malloc.h>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+using namespace geocover;
+
+namespace {
+
+constexpr double kCylinderNominalTriangles = 10194.0; // the sample at density 1
+
+std::filesystem::path stlFile(std::int64_t triangles) {
+    const std::filesystem::path dir(GEOCOVER_BENCH_DATA_DIR);
+    const std::filesystem::path file =
+        dir / ("cylinder-cutouts-" + std::to_string(triangles) + ".stl");
+    if (!std::filesystem::exists(file)) {
+        std::filesystem::create_directories(dir);
+        const double density = static_cast<double>(triangles) / kCylinderNominalTriangles;
+        io::writeStlBinary(samples::makeSample("cylinder-cutouts", {0.0, density}), file);
+    }
+    return file;
+}
+
+double cpuSeconds() {
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+/// A value in kB from /proc/self/status ("VmRSS:", "VmHWM:"), or -1.
+long statusKb(const std::string& key) {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.starts_with(key))
+            return std::stol(line.substr(key.size()));
+    return -1;
+}
+
+/// Gives freed memory back and starts a new high-water mark; the resident size then, in kB, or
+/// nothing where the kernel cannot reset the mark.
+std::optional<long> startPeakMeasurement() {
+    malloc_trim(0);
+    std::ofstream clear("/proc/self/clear_refs");
+    clear << "5" << std::flush; // 5: reset the peak resident set size (Linux 4.0)
+    const long rss = statusKb("VmRSS:");
+    if (!clear || rss < 0 || statusKb("VmHWM:") > rss + 1024)
+        return std::nullopt;
+    return rss;
+}
+
+// Raw (as read) and cleaned meshes for the one-phase benchmarks, one size at a time.
+struct Stage {
+    std::int64_t triangles = 0;
+    geometry::TriangleMesh raw;
+    geometry::TriangleMesh clean;
+};
+
+std::unique_ptr<Stage>& currentStage() {
+    static std::unique_ptr<Stage> current;
+    return current;
+}
+
+const Stage& stage(std::int64_t triangles) {
+    std::unique_ptr<Stage>& current = currentStage();
+    if (!current || current->triangles != triangles) {
+        current.reset(); // before the next one is read: one at a time
+        current = std::make_unique<Stage>();
+        current->raw = io::readMeshFile(stlFile(triangles)).mesh;
+        current->clean = current->raw;
+        geometry::cleanupMesh(current->clean);
+        current->triangles = triangles;
+    }
+    return *current;
+}
+
+void BM_ReadStl(benchmark::State& state) {
+    const std::filesystem::path file = stlFile(state.range(0));
+    std::size_t triangles = 0;
+    for (auto _ : state) {
+        const io::ReadResult r = io::readMeshFile(file);
+        triangles = r.mesh.triangleCount();
+    }
+    state.counters["triangles"] = static_cast<double>(triangles);
+    state.SetBytesProcessed(state.iterations() *
+                            static_cast<std::int64_t>(std::filesystem::file_size(file)));
+}
+
+void BM_Cleanup(benchmark::State& state) {
+    const Stage& s = stage(state.range(0));
+    geometry::CleanupReport report;
+    for (auto _ : state) {
+        state.PauseTiming();
+        geometry::TriangleMesh mesh = s.raw;
+        state.ResumeTiming();
+        report = geometry::cleanupMesh(mesh);
+    }
+    state.counters["triangles"] = static_cast<double>(s.raw.triangleCount());
+    state.counters["vertices"] = static_cast<double>(s.raw.vertexCount());
+    state.counters["welded"] = static_cast<double>(report.weldedVertices);
+}
+
+void BM_PanelMesh(benchmark::State& state) {
+    const Stage& s = stage(state.range(0));
+    std::unique_ptr<geometry::PanelMesh> panel;
+    for (auto _ : state) {
+        state.PauseTiming(); // freeing the last one and copying the input are not building
+        panel.reset();
+        geometry::TriangleMesh mesh = s.clean;
+        state.ResumeTiming();
+        panel = std::make_unique<geometry::PanelMesh>(std::move(mesh));
+    }
+    state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
+}
+
+void BM_RayIndex(benchmark::State& state) {
+    const Stage& s = stage(state.range(0));
+    for (auto _ : state) {
+        const geometry::RayCaster caster(s.clean);
+        benchmark::DoNotOptimize(&caster);
+    }
+    state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
+}
+
+// What opening a panel costs, as `geocover-cli` and the GUI do it: read, clean up, PanelMesh,
+// ray index. Counters: CPU seconds per phase, and the memory at the peak and once loaded.
+void BM_Load(benchmark::State& state) {
+    const std::filesystem::path file = stlFile(state.range(0));
+    currentStage().reset(); // the one-phase benchmarks' meshes would blur the baseline
+    double phase[4] = {0, 0, 0, 0};
+    double peakKb = 0.0, residentKb = 0.0;
+    std::size_t triangles = 0;
+    std::unique_ptr<geometry::PanelMesh> panel;
+    for (auto _ : state) {
+        state.PauseTiming(); // freeing the last panel is not loading
+        panel.reset();
+        const std::optional<long> base = startPeakMeasurement();
+        state.ResumeTiming();
+        if (!base) {
+            state.SkipWithError("cannot reset the peak resident size (/proc/self/clear_refs)");
+            break;
+        }
+        double t = cpuSeconds();
+        auto lap = [&](int k) {
+            const double now = cpuSeconds();
+            phase[k] += now - t;
+            t = now;
+        };
+        io::ReadResult read = io::readMeshFile(file);
+        lap(0);
+        geometry::cleanupMesh(read.mesh);
+        lap(1);
+        triangles = read.mesh.triangleCount();
+        panel = std::make_unique<geometry::PanelMesh>(std::move(read.mesh));
+        lap(2);
+        benchmark::DoNotOptimize(&panel->rayCaster());
+        lap(3);
+        peakKb = std::max(peakKb, static_cast<double>(statusKb("VmHWM:") - *base));
+        residentKb = static_cast<double>(statusKb("VmRSS:") - *base);
+    }
+    const auto runs =
+        static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+    const char* names[4] = {"read_s", "cleanup_s", "panel_s", "rayindex_s"};
+    for (int k = 0; k < 4; ++k)
+        state.counters[names[k]] = phase[k] / runs;
+    const double n = static_cast<double>(std::max<std::size_t>(triangles, 1));
+    state.counters["triangles"] = static_cast<double>(triangles);
+    state.counters["peak_MB"] = peakKb / 1024.0;
+    state.counters["peak_B_per_tri"] = peakKb * 1024.0 / n;
+    state.counters["resident_B_per_tri"] = residentKb * 1024.0 / n;
+}
+
+// Registered by hand, size by size, so that each size's meshes are made once.
+bool registerAll() {
+    for (const std::int64_t tris : {1'000'000, 5'000'000}) {
+        const std::pair<const char*, void (*)(benchmark::State&)> phases[] = {
+            {"BM_ReadStl", BM_ReadStl},
+            {"BM_Cleanup", BM_Cleanup},
+            {"BM_PanelMesh", BM_PanelMesh},
+            {"BM_RayIndex", BM_RayIndex},
+            {"BM_Load", BM_Load}};
+        for (const auto& [name, function] : phases)
+            benchmark::RegisterBenchmark(name, function)
+                ->Arg(tris)
+                ->ArgName("tris")
+                ->Iterations(tris > 1'000'000 ? 1 : 2)
+                ->MeasureProcessCPUTime()
+                ->Unit(benchmark::kMillisecond);
+    }
+    return true;
+}
+
+[[maybe_unused]] const bool registered = registerAll();
+
+} // namespace
+
+BENCHMARK_MAIN();

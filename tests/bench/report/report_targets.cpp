@@ -1,0 +1,237 @@
+#include "report_targets.h"
+
+#include <QRegularExpression>
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+
+namespace geocover::bench {
+namespace {
+
+const QString kNotRun = QStringLiteral("not run");
+
+QString status(bool met) {
+    return met ? QStringLiteral("met") : QStringLiteral("**missed**");
+}
+
+struct Range {
+    double low = INFINITY;
+    double high = -INFINITY;
+    void add(double v) {
+        low = std::min(low, v);
+        high = std::max(high, v);
+    }
+    bool empty() const { return low > high; }
+};
+
+// ---- one preview (bench_planning) ----
+
+TargetRow previewRow(const BenchResults& r, int density, const QString& size, double targetMs) {
+    TargetRow row;
+    row.what = QStringLiteral("One preview (node insertion), `cylinder-cutouts`, direct, pf 1.1, "
+                              "%1 (`bench_planning`)")
+                   .arg(size);
+    const QString run =
+        r.first("bench_planning", QStringLiteral("^BM_Preview/%1(/|$)").arg(density));
+    const auto ms = r.value("bench_planning", run, "cpu_time");
+    row.target = targetMs > 0 ? QStringLiteral("< %1 ms").arg(targetMs) : QString();
+    if (!ms) {
+        row.measured = kNotRun;
+        return row;
+    }
+    row.measured =
+        QStringLiteral("%1 (%2 nodes, %3 triangles)")
+            .arg(formatMs(*ms), formatCount(r.value("bench_planning", run, "nodes").value_or(NAN)),
+                 formatCount(r.value("bench_planning", run, "triangles").value_or(NAN)));
+    if (targetMs > 0)
+        row.status = status(*ms < targetMs);
+    const QString paper =
+        r.first("bench_planning", QStringLiteral("^BM_PaperPreview/%1(/|$)").arg(density));
+    if (const auto base = r.value("bench_planning", paper, "cpu_time")) {
+        row.baseline = formatMs(*base);
+        row.ratio = formatRatio(*base / *ms);
+    }
+    return row;
+}
+
+// ---- geodesics (bench_geodesic) ----
+
+struct TraceKey {
+    QString panel;
+    QString length;
+    bool operator<(const TraceKey& o) const {
+        return std::tie(panel, length) < std::tie(o.panel, o.length);
+    }
+};
+
+// faces/s of every trace (or baseline) run at one mesh size, by panel and length.
+QMap<TraceKey, double> faceRates(const BenchResults& r, const QString& kind, int triangles) {
+    QMap<TraceKey, double> rates;
+    const QRegularExpression re(
+        QStringLiteral("^%1/([^/]+)/tris:%2/L:(\\d+)").arg(kind).arg(triangles));
+    for (const QString& run : r.find("bench_geodesic", re.pattern())) {
+        const auto match = re.match(run);
+        if (const auto v = r.value("bench_geodesic", run, "faces/s"))
+            rates[{match.captured(1), match.captured(2)}] = *v;
+    }
+    return rates;
+}
+
+TargetRow geodesicRow(const BenchResults& r, int triangles, const QString& size) {
+    TargetRow row;
+    row.what = QStringLiteral("Geodesic tracing, faces crossed per second, %1 (`bench_geodesic`: "
+                              "3 panels, L 100 and 1000 mm)")
+                   .arg(size);
+    const QMap<TraceKey, double> ours = faceRates(r, "trace", triangles);
+    const QMap<TraceKey, double> paper = faceRates(r, "baseline", triangles);
+    Range rate, base, ratio;
+    for (auto it = ours.begin(); it != ours.end(); ++it) {
+        rate.add(it.value());
+        if (paper.contains(it.key())) {
+            base.add(paper[it.key()]);
+            ratio.add(it.value() / paper[it.key()]);
+        }
+    }
+    if (triangles == 10000) {
+        row.target = QStringLiteral("> 1 M/s");
+        if (!rate.empty())
+            row.status = status(rate.low > 1e6);
+    }
+    row.measured = rate.empty() ? kNotRun : formatSpan(formatRate(rate.low), formatRate(rate.high));
+    if (!base.empty()) {
+        row.baseline = formatSpan(formatRate(base.low), formatRate(base.high));
+        row.ratio = formatSpan(formatRatio(ratio.low), formatRatio(ratio.high));
+    }
+    return row;
+}
+
+// The cost of a trace must not depend on the mesh size at equal triangle size.
+TargetRow equalSizeRow(const BenchResults& r) {
+    TargetRow row;
+    row.what = QStringLiteral("Geodesic, 200 mm traces on 10 mm grid cells, growing panel "
+                              "(`bench_geodesic`, flat-grid-10mm-cells)");
+    row.target = QStringLiteral("faces per trace independent of the mesh size");
+    QStringList perTrace, tris, rates;
+    Range faces;
+    for (const QString& run : r.find("bench_geodesic", "^trace/flat-grid-10mm-cells/")) {
+        const double f = r.value("bench_geodesic", run, "faces/trace").value_or(NAN);
+        faces.add(f);
+        perTrace << formatNumber(f);
+        tris << formatNumber(r.value("bench_geodesic", run, "mesh_tris").value_or(NAN), 2);
+        rates << formatRate(r.value("bench_geodesic", run, "faces/s").value_or(NAN));
+    }
+    if (faces.empty()) {
+        row.measured = kNotRun;
+        return row;
+    }
+    row.measured = QStringLiteral("%1 faces a trace at %2 triangles (%3)")
+                       .arg(perTrace.join(" / "), tris.join(" / "), rates.join(" / "));
+    row.status = status(faces.high <= 1.01 * faces.low);
+    return row;
+}
+
+// ---- coverage (bench_coverage) and travel (bench_travel) ----
+
+// targetMs 0: no target.
+TargetRow timedRow(const BenchResults& r, const QString& program, const QString& pattern,
+                   const QString& what, double targetMs) {
+    TargetRow row;
+    row.what = what;
+    if (targetMs > 0)
+        row.target = targetMs >= 1000 ? QStringLiteral("< %1 s").arg(targetMs / 1000)
+                                      : QStringLiteral("< %1 ms").arg(targetMs);
+    const QString run = r.first(program, pattern);
+    const auto cpu = r.value(program, run, "cpu_time");
+    if (!cpu) {
+        row.measured = kNotRun;
+        return row;
+    }
+    row.measured = QStringLiteral("%1 CPU (%2 wall)")
+                       .arg(formatMs(*cpu), formatMs(*r.value(program, run, "real_time")));
+    if (const auto covered = r.value(program, run, "coverage"))
+        row.measured += QStringLiteral(", %1 % covered").arg(formatNumber(100 * *covered));
+    if (targetMs > 0)
+        row.status = status(*cpu < targetMs);
+    return row;
+}
+
+TargetRow gridTourRow(const BenchResults& r) {
+    TargetRow row = timedRow(r, "bench_travel", "^BM_TspGrid(/|$)",
+                             "TSP over a scrambled 40 × 25 grid (`bench_travel`)", 0);
+    const QString run = r.first("bench_travel", "^BM_TspGrid(/|$)");
+    const auto cost = r.value("bench_travel", run, "cost_mm");
+    const auto optimum = r.value("bench_travel", run, "optimum_mm");
+    if (cost && optimum) {
+        row.target = QStringLiteral("the optimal tour");
+        row.measured +=
+            QStringLiteral(", tour %1 × the optimum").arg(formatNumber(*cost / *optimum, 4));
+        row.status = status(*cost <= *optimum * 1.0001);
+    }
+    return row;
+}
+
+// ---- large files (bench_load) ----
+
+std::optional<double> loadValue(const BenchResults& r, int millions, const QString& field) {
+    const QString run =
+        r.first("bench_load", "^BM_Load/tris:" + QString::number(millions * 1000000) + "/");
+    return r.value("bench_load", run, field);
+}
+
+TargetRow loadRow(const BenchResults& r, int millions) {
+    TargetRow row;
+    row.what = QStringLiteral("Opening a %1M-triangle binary STL: read, clean-up, PanelMesh with "
+                              "topology, Embree scene (`bench_load`)")
+                   .arg(millions);
+    const auto cpu = loadValue(r, millions, "cpu_time");
+    const auto peak = loadValue(r, millions, "peak_B_per_tri");
+    if (!cpu || !peak) {
+        row.measured = kNotRun;
+        return row;
+    }
+    auto seconds = [&](const char* field) {
+        return formatNumber(loadValue(r, millions, field).value_or(NAN), 2);
+    };
+    row.measured =
+        QStringLiteral("%1 CPU (read %2, clean-up %3, PanelMesh %4, ray index %5 s); "
+                       "peak %6 MB = **%7 bytes/triangle**, %8 once loaded")
+            .arg(formatMs(*cpu), seconds("read_s"), seconds("cleanup_s"), seconds("panel_s"),
+                 seconds("rayindex_s"),
+                 formatNumber(loadValue(r, millions, "peak_MB").value_or(NAN)), formatNumber(*peak),
+                 formatNumber(loadValue(r, millions, "resident_B_per_tri").value_or(NAN)));
+    row.target = QStringLiteral("bounded memory (bytes per triangle)");
+    const auto small = loadValue(r, 1, "peak_B_per_tri");
+    if (millions > 1 && small) {
+        // Bounded: the peak grows with the triangle count, not faster.
+        row.status =
+            status(*peak <= 1.15 * *small) + QStringLiteral(" (%1 → %2 B/triangle from 1M)")
+                                                 .arg(formatNumber(*small), formatNumber(*peak));
+    }
+    return row;
+}
+
+} // namespace
+
+QList<TargetRow> targetRows(const BenchResults& r) {
+    QList<TargetRow> rows;
+    rows << previewRow(r, 100, "~10k triangles", 5) << previewRow(r, 1000, "~100k triangles", 0)
+         << previewRow(r, 10000, "~1M triangles, after load", 50);
+    rows << geodesicRow(r, 10000, "~10k triangles") << geodesicRow(r, 100000, "~100k triangles")
+         << geodesicRow(r, 1000000, "~1M triangles") << equalSizeRow(r);
+    rows << timedRow(r, "bench_coverage", "^BM_Coverage/1000000/400/",
+                     "Coverage of 400 viewpoints on a 1M-triangle hemisphere, occlusion on "
+                     "(`bench_coverage`)",
+                     1000)
+         << timedRow(r, "bench_coverage", "^BM_PanelMeshAndRayIndex/1000000/",
+                     "Cold start before coverage: PanelMesh and Embree index, 1M triangles "
+                     "(`bench_coverage`)",
+                     0);
+    rows << timedRow(r, "bench_travel", "^BM_TspHemisphere/1000(/|$)",
+                     "TSP over 1,000 viewpoints, hemisphere (`bench_travel`)", 1000)
+         << gridTourRow(r);
+    rows << loadRow(r, 1) << loadRow(r, 5);
+    return rows;
+}
+
+} // namespace geocover::bench
