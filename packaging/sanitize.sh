@@ -33,7 +33,8 @@ TESTS=(
 
 # The same options as the asan test preset (CMakePresets.json); the suppressions file says why
 # each entry is there (only third-party code, never GeoCover's).
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:strict_init_order=1"
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export ASAN_OPTIONS="$ASAN_OPTIONS:check_initialization_order=1:strict_init_order=1"
 export LSAN_OPTIONS="suppressions=$GEOCOVER_ROOT/tests/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export QT_QPA_PLATFORM=offscreen
@@ -64,13 +65,15 @@ if [ "$FUZZ_SECONDS" -gt 0 ]; then
     echo "== $fuzzer: fuzzing for ${FUZZ_SECONDS} s"
     # A copy: libFuzzer adds every new interesting input to the corpus it is given.
     cp -r "$GEOCOVER_ROOT/tests/fuzz/corpus/$fuzzer" "$work/$fuzzer-corpus"
-    mkdir -p "$work/$fuzzer-artifacts"
-    if ! (cd "$work" && "$BUILD_DIR/bin/$fuzzer" -max_total_time="$FUZZ_SECONDS" -timeout=10 \
-          -rss_limit_mb=2048 -print_final_stats=1 \
-          -artifact_prefix="$work/$fuzzer-artifacts/" "$work/$fuzzer-corpus" \
+    mkdir -p "$work/$fuzzer-artifacts" "$work/tmp"
+    args=(-max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+          -artifact_prefix="$work/$fuzzer-artifacts/" "$work/$fuzzer-corpus")
+    # TMPDIR: fuzz_assimp's scratch file stays in the work folder even if the fuzzer dies.
+    if ! (cd "$work" && TMPDIR="$work/tmp" "$BUILD_DIR/bin/$fuzzer" "${args[@]}" \
           >"$work/$fuzzer.log" 2>&1); then
       tail -n 60 "$work/$fuzzer.log"
-      echo "== $fuzzer FAILED; the input is in $work/$fuzzer-artifacts/ (replay: $BUILD_DIR/bin/$fuzzer <file>)"
+      echo "== $fuzzer FAILED; the input is in $work/$fuzzer-artifacts/"
+      echo "   replay it with: $BUILD_DIR/bin/$fuzzer <that file>"
       exit 1
     fi
     grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$work/$fuzzer.log" | tail -n 2 || true
