@@ -28,15 +28,6 @@ std::vector<planning::Footprint> footprintsOf(const geometry::PanelMesh& mesh,
     return footprints;
 }
 
-// The default start direction, as the document's planning uses it: the world X axis seen from
-// the panel frame (none for an unplaced panel: node insertion picks X, or Y along the normal).
-std::optional<geometry::Vec3> startDirection(const Eigen::Matrix4d& placement) {
-    const Eigen::Matrix3d r = placement.topLeftCorner<3, 3>();
-    if (r.isIdentity(0.0))
-        return std::nullopt;
-    return r.transpose() * geometry::Vec3::UnitX();
-}
-
 } // namespace
 
 DocumentBinder::DocumentBinder(Document& document, viewport::Viewport& viewport, QObject* parent)
@@ -133,7 +124,7 @@ void DocumentBinder::updateStartFrame() {
         const planning::Node start = planning::makeStartNode(
             mesh,
             planning::StartSpec{*session->start, session->angleDeg,
-                                startDirection(m_document.placement())},
+                                document::defaultStartDirection(m_document.placement())},
             options);
         geometry::TraceOptions trace;
         trace.searchAngleDeg = options.searchAngleDeg;

@@ -19,14 +19,6 @@ namespace {
 
 const Preview kNoPreview;
 
-// The default start direction is the world X axis (SPEC §3), seen from the panel's frame.
-std::optional<geometry::Vec3> worldXInPanel(const Eigen::Matrix4d& placement) {
-    const Eigen::Matrix3d r = placement.topLeftCorner<3, 3>();
-    if (r.isIdentity(0.0))
-        return std::nullopt; // let node insertion fall back to Y where X is along the normal
-    return r.transpose() * geometry::Vec3::UnitX();
-}
-
 } // namespace
 
 const Preview& Document::preview(SessionId id) const {
@@ -93,7 +85,7 @@ bool Document::requestPreview(SessionId id) {
     job->mesh = m_data.panel.mesh;
     job->start.point = *s->start;
     job->start.angleDeg = s->angleDeg;
-    job->start.direction = worldXInPanel(m_data.placement);
+    job->start.direction = defaultStartDirection(m_data.placement);
     job->options = insertionOptions(sessionCamera(id));
     job->criterion = std::move(criterion);
     job->savedPositions = savedPositions();

@@ -67,4 +67,11 @@ Eigen::Matrix4d restOnFloor(const geometry::Aabb& placedBounds) {
     return m;
 }
 
+std::optional<geometry::Vec3> defaultStartDirection(const Eigen::Matrix4d& placement) {
+    const Eigen::Matrix3d r = placement.topLeftCorner<3, 3>();
+    if (r.isIdentity(0.0))
+        return std::nullopt;
+    return r.transpose() * geometry::Vec3::UnitX();
+}
+
 } // namespace geocover::document
