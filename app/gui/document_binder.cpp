@@ -69,7 +69,7 @@ DocumentBinder::DocumentBinder(Document& document, viewport::Viewport& viewport,
         }
         updateSet(id);
     });
-    connect(&document, &Document::setChanged, this, &DocumentBinder::updateSet);
+    connect(&document, &Document::setChanged, this, &DocumentBinder::setChanged);
     connect(&document, &Document::setRemoved, this, [this](int id) {
         removeSet(id);
         m_savedResult = nullptr; // an undone save shows its preview again
@@ -97,6 +97,7 @@ void DocumentBinder::rebuild() {
     for (const auto& [id, uuid] : m_setViews)
         m_viewport.removeSavedSet(uuid);
     m_setViews.clear();
+    m_drawnNodes.clear();
     updatePanel();
     updateStartFrame();
     updatePreview();
@@ -163,7 +164,17 @@ void DocumentBinder::updateSet(document::SetId id) {
     // and the Viewpoints table).
     auto [it, added] = m_setViews.try_emplace(id, QUuid::createUuid());
     m_viewport.setSavedSet(it->second, view);
+    m_drawnNodes[id] = set->nodes.get();
     m_viewport.setSavedSetVisible(it->second, set->visible);
+}
+
+void DocumentBinder::setChanged(document::SetId id) {
+    const document::SavedSet* set = m_document.set(id);
+    const auto view = m_setViews.find(id);
+    if (set && view != m_setViews.end() && m_drawnNodes[id] == set->nodes.get())
+        m_viewport.setSavedSetVisible(view->second, set->visible); // footprints still hold
+    else
+        updateSet(id);
 }
 
 void DocumentBinder::removeSet(document::SetId id) {
@@ -172,6 +183,7 @@ void DocumentBinder::removeSet(document::SetId id) {
         return;
     m_viewport.removeSavedSet(it->second);
     m_setViews.erase(it);
+    m_drawnNodes.erase(id);
 }
 
 void DocumentBinder::updateTravelPath() {

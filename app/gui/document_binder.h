@@ -53,6 +53,8 @@ private:
     void updateStartFrame();
     void updatePreview();
     void updateSet(document::SetId id);
+    /// A changed set: redrawn only when its nodes changed (not for a rename or visibility).
+    void setChanged(document::SetId id);
     void removeSet(document::SetId id);
     void updateTravelPath();
     bool isCurrent(int sessionId) const;
@@ -60,6 +62,7 @@ private:
     document::Document& m_document;
     viewport::Viewport& m_viewport;
     std::map<document::SetId, QUuid> m_setViews;
+    std::map<document::SetId, const void*> m_drawnNodes; ///< the SetNodes each view was made of
     /// The preview result that was just saved as a set: not drawn again in green on top of its
     /// yellow copy while the preview is recomputed.
     const void* m_savedResult = nullptr;
