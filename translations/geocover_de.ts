@@ -810,8 +810,8 @@
         <translation>Über GeoCover</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Bauer et al., with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Kamerablickpunkte und Roboterbahnen für die zerstörungsfreie Prüfung gekrümmter Bauteile, nach Bauer et al., mit geradesten Geodäten auf dem Dreiecksnetz.&lt;/p&gt;</translation>
+        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Chatterjee and Issac (Applied Sciences, 2024), with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Kamerablickpunkte und Roboterbahnen für die zerstörungsfreie Prüfung gekrümmter Bauteile, nach Chatterjee und Issac (Applied Sciences, 2024), mit geradesten Geodäten auf dem Dreiecksnetz.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Place a start point first: right-click on the panel</source>

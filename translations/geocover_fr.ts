@@ -810,8 +810,8 @@
         <translation>À propos de GeoCover</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Bauer et al., with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Points de vue de caméra et trajectoires de robot pour le contrôle non destructif de panneaux courbes, d&apos;après Bauer et al., avec les géodésiques les plus droites sur le maillage triangulaire.&lt;/p&gt;</translation>
+        <source>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Camera viewpoints and robot paths for the non-destructive inspection of curved panels, after Chatterjee and Issac (Applied Sciences, 2024), with straightest geodesics on the triangle mesh.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;GeoCover %1&lt;/h3&gt;&lt;p&gt;Points de vue de caméra et trajectoires de robot pour le contrôle non destructif de panneaux courbes, d&apos;après Chatterjee et Issac (Applied Sciences, 2024), avec les géodésiques les plus droites sur le maillage triangulaire.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Place a start point first: right-click on the panel</source>

@@ -119,8 +119,9 @@ void MainWindow::connectTravelAndHelpActions() {
         QMessageBox::about(
             this, tr("About GeoCover"),
             tr("<h3>GeoCover %1</h3><p>Camera viewpoints and robot paths for the "
-               "non-destructive inspection of curved panels, after Bauer et al., with "
-               "straightest geodesics on the triangle mesh.</p>")
+               "non-destructive inspection of curved panels, after Chatterjee and Issac "
+               "(Applied Sciences, 2024), with straightest geodesics on the triangle "
+               "mesh.</p>")
                 .arg(QStringLiteral(GEOCOVER_VERSION)));
     });
     connect(a.aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
