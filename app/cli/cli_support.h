@@ -28,6 +28,12 @@ public:
     explicit UsageError(const QString& message) : std::runtime_error(message.toStdString()) {}
 };
 
+/// `COMMAND --help` was asked for and its text printed on stdout: main exits 0.
+class HelpShown : public std::exception {
+public:
+    const char* what() const noexcept override { return "help shown"; }
+};
+
 /// What every command gets: its arguments and the plugins (discovered on first use, so a
 /// command that needs none pays nothing for them).
 class CliContext {
@@ -43,9 +49,20 @@ private:
     std::unique_ptr<pluginapi::PluginManager> m_plugins;
 };
 
-/// Parses the command's arguments (arguments[0] is the command name); throws UsageError.
+/// Parses the command's arguments (arguments[0] is the command name); throws UsageError. Adds
+/// -h/--help to every command: with it, prints helpText() and throws HelpShown.
 void parseOrThrow(QCommandLineParser& parser, const QStringList& arguments,
                   int positionalCount, const QString& usage);
+
+/// `usage` ("plan MESH --start X,Y,Z [...]") with every option of the parser it does not name
+/// appended, so the line can never miss one.
+QString completeUsage(const QCommandLineParser& parser, const QString& usage);
+/// What `COMMAND --help` prints: the complete usage line, then every option with its value,
+/// description and default, all read from the parser itself.
+QString helpText(const QCommandLineParser& parser, const QString& usage);
+/// Prints `text` as the command's help on stdout and throws HelpShown (for commands that
+/// dispatch to sub-commands before any parser exists).
+[[noreturn]] void showHelp(const QString& text);
 
 /// "X,Y,Z" -> vector; throws InputError naming the option.
 geometry::Vec3 parseVec3(const QString& text, const QString& option);

@@ -7,6 +7,8 @@
 namespace geocover::cli {
 
 std::span<const Command> commands() {
+    // The usage lines of `geocover-cli --help`: each names every option its command accepts
+    // (`COMMAND --help` derives its own line from the parser; test_cli checks the two agree).
     static const std::array table{
         Command{"plugins", "plugins", runPluginsCommand},
         Command{"sample", "sample NAME [--thickness MM] [--density F] -o FILE.stl",
@@ -20,30 +22,30 @@ std::span<const Command> commands() {
         Command{"plan",
                 "plan MESH --start X,Y,Z [--dir X,Y,Z | --angle DEG] [--criterion ID] "
                 "[--param KEY=VALUE]... [--pf F] [--d0 MM] [--vfov DEG] [--width PX] "
-                "[--height PX] [--saved PLAN.json]... [--flip-side] [-o PLAN.json]",
+                "[--height PX] [--search-angle DEG] [--flip-side] [--units U] "
+                "[--saved PLAN.json]... [--name NAME] [-o PLAN.json]",
                 runPlanCommand},
         Command{"auto",
                 "auto MESH [--criterion ID] [--param KEY=VALUE]... [--pf F] "
-                "[--target-coverage F] [--max-sets N] [-o PLAN.json]",
+                "[--target-coverage F] [--max-sets N] [-o PLAN.json] [--d0 MM] [--vfov DEG] "
+                "[--width PX] [--height PX] [--search-angle DEG] [--flip-side] [--units U] "
+                "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion]",
                 runAutoCommand},
         Command{"coverage",
                 "coverage MESH PLAN.json [--max-incidence DEG] [--depth-tolerance F] "
-                "[--no-occlusion] [--heatmap FILE.ply]",
+                "[--no-occlusion] [--heatmap FILE.ply] [--units U]",
                 runCoverageCommand},
         Command{"results", "results [-o FILE.md]", runResultsCommand},
         Command{"travel",
                 "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] "
-                "[-o PATH.json]",
+                "[--units U] [-o PATH.json]",
                 runTravelCommand},
         Command{"export",
                 "export PATH.json|PLAN.json --post ID [--param KEY=VALUE]... [--planner ID] "
-                "[--planner-param KEY=VALUE]... [--mesh MESH] -o FILE",
+                "[--planner-param KEY=VALUE]... [--mesh MESH] [--units U] -o FILE",
                 runExportCommand},
         Command{"project",
-                "project new (--panel MESH | --sample NAME) [--units U] [--start X,Y,Z]... "
-                "-o P.cppproj | project info P.cppproj | project run P.cppproj [--auto] "
-                "[-o OUT.cppproj] | project export P.cppproj [--post ID] [--param KEY=VALUE]... "
-                "-o FILE",
+                "project new|info|run|export ... (`geocover-cli project SUBCOMMAND --help`)",
                 runProjectCommand},
         Command{"demo", "demo [--sample NAME]", runDemoCommand},
     };

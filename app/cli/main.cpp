@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
     CliContext context(arguments);
     try {
         return command->run(context);
+    } catch (const HelpShown&) {
+        return kExitOk;
     } catch (const UsageError& error) {
         printMessage(QString::fromStdString(error.what()));
         return kExitUsage;

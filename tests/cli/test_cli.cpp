@@ -8,10 +8,14 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace {
 
@@ -44,6 +48,48 @@ void writeFile(const QString& path, const QByteArray& bytes) {
     f.write(bytes);
 }
 
+// A point read back from the JSON (the test links no GeoCover library).
+struct Point {
+    double x = 0, y = 0, z = 0;
+    double distance(const Point& o) const { return std::hypot(x - o.x, y - o.y, z - o.z); }
+};
+
+QJsonObject readJson(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+Point vec3(const QJsonValue& v) {
+    const QJsonArray a = v.toArray();
+    return {a.at(0).toDouble(), a.at(1).toDouble(), a.at(2).toDouble()};
+}
+
+// The node positions of one set of a plan file.
+std::vector<Point> setPositions(const QJsonObject& plan, qsizetype set) {
+    std::vector<Point> positions;
+    for (const QJsonValue& node :
+         plan.value("sets").toArray().at(set).toObject().value("nodes").toArray())
+        positions.push_back(vec3(node.toObject().value("position")));
+    return positions;
+}
+
+double nearest(const Point& p, const std::vector<Point>& others) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Point& q : others)
+        best = std::min(best, p.distance(q));
+    return best;
+}
+
+// Whether `usage` names the option `-x` / `--name` as a whole word.
+bool mentions(const QString& usage, const QString& dashedName) {
+    return QRegularExpression("(?<![\\w-])" + QRegularExpression::escape(dashedName) +
+                              "(?![\\w-])")
+        .match(usage)
+        .hasMatch();
+}
+
 } // namespace
 
 class TestCli : public QObject {
@@ -64,6 +110,67 @@ private slots:
         QCOMPARE(cli({"info"}).status, 1);                       // missing MESH
         QCOMPARE(cli({"info", "a.stl", "--bogus"}).status, 1);   // unknown option
         QCOMPARE(cli({"sample", "flat-plate"}).status, 1);       // missing -o
+    }
+
+    // Every command the overview lists (so a new one is covered without touching this test)
+    // answers --help with exit 0 and a usage line that names every option of its option list,
+    // the same line the overview shows.
+    void everyCommandHasCompleteHelp() {
+        const Run overview = cli({"--help"});
+        QCOMPARE(overview.status, 0);
+        QMap<QString, QString> overviewUsage;
+        for (const QByteArray& line : overview.out.split('\n')) {
+            const QString text = QString::fromUtf8(line).trimmed();
+            if (text.startsWith(QLatin1String("geocover-cli ")))
+                overviewUsage.insert(text.section(' ', 1, 1), text.section(' ', 1));
+        }
+        for (const char* name : {"plugins", "sample", "info", "trace", "plan", "auto", "coverage",
+                                 "results", "travel", "export", "project", "demo"})
+            QVERIFY2(overviewUsage.contains(name), name);
+        QStringList invocations;
+        for (const QString& name : overviewUsage.keys())
+            if (name == QLatin1String("project"))
+                invocations << "project new" << "project info" << "project run"
+                            << "project export";
+            else
+                invocations << name;
+        for (const QString& invocation : invocations) {
+            const Run r = cli(invocation.split(' ') + QStringList{"--help"});
+            QVERIFY2(r.status == 0, qPrintable(invocation + ": " + r.err));
+            const QStringList lines = QString::fromUtf8(r.out).split('\n');
+            const QString prefix = "usage: geocover-cli " + invocation;
+            QVERIFY2(lines.first().startsWith(prefix), qPrintable(lines.first()));
+            const QString usage = lines.first().mid(prefix.size() - invocation.size());
+            int options = 0;
+            for (const QString& line : lines) {
+                if (!line.startsWith(QLatin1String("  -")))
+                    continue;
+                QStringList names;
+                for (const QString& token : line.split(' ', Qt::SkipEmptyParts)) {
+                    if (!token.startsWith('-'))
+                        break;
+                    names << (token.endsWith(',') ? token.chopped(1) : token);
+                }
+                ++options;
+                if (names.contains(QLatin1String("--help")))
+                    continue;
+                QVERIFY2(std::any_of(names.begin(), names.end(),
+                                     [&](const QString& n) { return mentions(usage, n); }),
+                         qPrintable(invocation + ": the usage line lacks " + names.join(", ") +
+                                    "\n" + usage));
+            }
+            QVERIFY2(options > 0, qPrintable(invocation + ": no option list"));
+            if (overviewUsage.contains(invocation))
+                QCOMPARE(overviewUsage.value(invocation), usage);
+        }
+        // The options the issue found missing, by name, in case both lists lost them.
+        const QString plan = QString::fromUtf8(cli({"plan", "-h"}).out);
+        for (const char* option : {"--flip-side", "--units", "--search-angle", "--name"})
+            QVERIFY2(mentions(plan.section('\n', 0, 0), option), option);
+        const Run project = cli({"project", "--help"});
+        QCOMPARE(project.status, 0);
+        for (const char* sub : {"project new", "project info", "project run", "project export"})
+            QVERIFY2(project.out.contains(sub), sub);
     }
 
     void pluginsListsEveryPluginLoaded() {
@@ -234,12 +341,32 @@ private slots:
     }
 
     void savedPlansAreAvoidedAndCoverageReported() {
-        const QString stl = path("plate.stl");
-        QCOMPARE(cli({"sample", "flat-plate", "-o", stl}).status, 0);
+        // The first set covers a band of the cylinder (normals within 20° of its start's), the
+        // second starts on the other side and would grow over the whole panel.
+        const QString stl = path("cyl-saved.stl");
+        QCOMPARE(cli({"sample", "cylinder-cutouts", "-o", stl}).status, 0);
         const QString first = path("first.json"), second = path("second.json");
-        QCOMPARE(cli({"plan", stl, "--start", "250,300,0", "--pf", "0.9", "-o", first}).status, 0);
-        QCOMPARE(cli({"plan", stl, "--start", "800,300,0", "--pf", "0.9", "--saved", first, "-o",
+        QCOMPARE(cli({"plan", stl, "--start", "-500,0,400", "--pf", "0.9", "--criterion",
+                      "indirect", "--param", "theta_n=20", "-o", first}).status, 0);
+        QCOMPARE(cli({"plan", stl, "--start", "500,0,400", "--pf", "0.9", "--saved", first, "-o",
                       second}).status, 0);
+        // The saved set is kept as it was, and no new node but the start comes within pv of it.
+        const QJsonObject firstPlan = readJson(first), secondPlan = readJson(second);
+        const double pv = secondPlan.value("camera").toObject().value("pv_mm").toDouble();
+        QVERIFY(pv > 50.0);
+        QCOMPARE(secondPlan.value("sets").toArray().size(), 2);
+        const auto saved = setPositions(firstPlan, 0);
+        QCOMPARE(setPositions(secondPlan, 0).size(), saved.size());
+        const auto added = setPositions(secondPlan, 1);
+        QVERIFY(added.size() > 20);
+        for (std::size_t k = 1; k < added.size(); ++k)
+            QVERIFY2(nearest(added[k], saved) >= pv, qPrintable(QString::number(k)));
+        // Without --saved the same start does come that close: the check above can fail.
+        const QString alone = path("alone.json");
+        QCOMPARE(cli({"plan", stl, "--start", "500,0,400", "--pf", "0.9", "-o", alone}).status, 0);
+        const auto unaware = setPositions(readJson(alone), 0);
+        QVERIFY(std::any_of(unaware.begin() + 1, unaware.end(),
+                            [&](const auto& p) { return nearest(p, saved) < pv; }));
         const Run c = cli({"coverage", stl, second, "--heatmap", path("heat.ply")});
         QCOMPARE(c.status, 0);
         const QJsonObject o = c.json().object();
@@ -270,7 +397,38 @@ private slots:
     void demoRuns() {
         const Run r = cli({"demo"});
         QCOMPARE(r.status, 0);
-        QVERIFY(r.json().object().contains("traces"));
+        const QJsonObject o = r.json().object();
+        // The cylinder-cutouts panel (R 1000, two cut-outs), started on its crown.
+        QCOMPARE(o.value("sample").toString(), QStringLiteral("cylinder-cutouts"));
+        QVERIFY(std::abs(o.value("triangles").toDouble() - 10194.0) / 10194.0 < 0.02);
+        QVERIFY(std::abs(o.value("area_mm2").toDouble() / 100.0 - 22529.0) / 22529.0 < 0.02);
+        QCOMPARE(o.value("boundary_loops").toInt(), 3);
+        const Point start = vec3(o.value("start"));
+        QVERIFY(vec3(o.value("start_normal")).distance({0, 0, 1}) < 1e-6);
+        const QJsonArray traces = o.value("traces").toArray();
+        QCOMPARE(traces.size(), 4);
+        int completed = 0;
+        for (const QJsonValue& value : traces) {
+            const QJsonObject t = value.toObject();
+            const double walked = t.value("surface_length_mm").toDouble();
+            QVERIFY(t.value("faces_crossed").toInt() > 0);
+            QVERIFY(vec3(t.value("end")).distance(start) <= 500.0 + 1e-6);
+            if (t.value("status").toString() == QLatin1String("completed")) {
+                ++completed;
+                QVERIFY(std::abs(walked - 500.0) < 1e-6);
+            } else {
+                QCOMPARE(t.value("status").toString(), QStringLiteral("boundary"));
+                QVERIFY(walked < 500.0);
+            }
+            // Across the axis the geodesic is the circle: 500 mm of arc on R 1000.
+            if (std::abs(vec3(t.value("direction")).y) < 1e-12) {
+                const Point end = vec3(t.value("end"));
+                QVERIFY(std::abs(std::abs(end.x) - 1000.0 * std::sin(0.5)) < 1.0);
+                QVERIFY(std::abs(start.z - end.z - 1000.0 * (1.0 - std::cos(0.5))) < 1.0);
+            }
+        }
+        QVERIFY(completed >= 3);
+        QVERIFY(r.err.contains("cylinder-cutouts"));
     }
 
     void initTestCase() { QVERIFY(m_dir.isValid()); }

@@ -44,7 +44,7 @@ int runExportCommand(CliContext& context) {
     parser.addOptions({post, param, planner, plannerParam, mesh, units, output});
     const QString usage =
         QStringLiteral("export PATH.json|PLAN.json --post ID [--param KEY=VALUE]... [--planner ID] "
-                       "[--planner-param KEY=VALUE]... [--mesh MESH] -o FILE");
+                       "[--planner-param KEY=VALUE]... [--mesh MESH] [--units U] -o FILE");
     parseOrThrow(parser, context.arguments(), 2, usage);
     if (!parser.isSet(post) || !parser.isSet(output))
         throw UsageError("export: --post and -o are required\nusage: " + usage);

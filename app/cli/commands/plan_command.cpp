@@ -26,7 +26,8 @@ int runPlanCommand(CliContext& context) {
     const QString usage = QStringLiteral(
         "plan MESH --start X,Y,Z [--dir X,Y,Z | --angle DEG] [--criterion ID] "
         "[--param KEY=VALUE]... [--pf F] [--d0 MM] [--vfov DEG] [--width PX] [--height PX] "
-        "[--saved PLAN.json]... [-o PLAN.json]");
+        "[--search-angle DEG] [--flip-side] [--units U] [--saved PLAN.json]... [--name NAME] "
+        "[-o PLAN.json]");
     parseOrThrow(parser, context.arguments(), 2, usage);
     if (!parser.isSet(start))
         throw UsageError("plan: --start is required\nusage: " + usage);

@@ -22,16 +22,25 @@
 namespace geocover::cli {
 namespace {
 
-const char* const kUsage =
+// One usage line a sub-command; `project --help` and a wrong sub-command show all four.
+const char* const kNewUsage =
     "project new (--panel MESH | --sample NAME) [--units U] [--thickness MM] [--density F] "
     "[--start X,Y,Z]... [--angle DEG] [--criterion ID] [--param KEY=VALUE]... [--pf F] "
     "[--d0 MM] [--vfov DEG] [--width PX] [--height PX] [--search-angle DEG] [--flip-side] "
-    "-o P.cppproj\n"
-    "       project info P.cppproj\n"
-    "       project run P.cppproj [--auto [--criterion ID] [--param KEY=VALUE]... [--pf F] "
-    "[--target-coverage F] [--max-sets N]] [-o OUT.cppproj]\n"
-    "       project export P.cppproj [--post ID] [--param KEY=VALUE]... [--planner ID] "
+    "-o P.cppproj";
+const char* const kInfoUsage = "project info P.cppproj";
+const char* const kRunUsage =
+    "project run P.cppproj [--auto [--criterion ID] [--param KEY=VALUE]... [--pf F] "
+    "[--target-coverage F] [--max-sets N]] [--d0 MM] [--vfov DEG] [--width PX] [--height PX] "
+    "[--search-angle DEG] [--flip-side] [--units U] [-o OUT.cppproj]";
+const char* const kExportUsage =
+    "project export P.cppproj [--post ID] [--param KEY=VALUE]... [--planner ID] "
     "[--planner-param KEY=VALUE]... -o FILE";
+
+QString allUsages() {
+    return QString::fromLatin1(kNewUsage) + "\n       " + kInfoUsage + "\n       " + kRunUsage +
+           "\n       " + kExportUsage;
+}
 
 QString sourceStatusName(document::SourceStatus s) {
     switch (s) {
@@ -150,13 +159,13 @@ int projectNew(CliContext& context, PluginCriterionProvider& criteria) {
     const QCommandLineOption angle("angle", "Start direction of the sessions.", "DEG", "0");
     const QCommandLineOption output(QStringList{"o", "output"}, "Project to write.", "P.cppproj");
     parser.addOptions({panel, sample, thickness, density, start, angle, output});
-    parseOrThrow(parser, context.arguments(), 2, QString::fromLatin1(kUsage));
+    parseOrThrow(parser, context.arguments(), 2, QString::fromLatin1(kNewUsage));
     if (parser.isSet(panel) == parser.isSet(sample))
         throw UsageError("project new: give either --panel or --sample\nusage: " +
-                         QString::fromLatin1(kUsage));
+                         QString::fromLatin1(kNewUsage));
     if (!parser.isSet(output))
         throw UsageError("project new: -o P.cppproj is required\nusage: " +
-                         QString::fromLatin1(kUsage));
+                         QString::fromLatin1(kNewUsage));
 
     document::Document d(&criteria);
     if (parser.isSet(panel)) {
@@ -191,7 +200,7 @@ int projectNew(CliContext& context, PluginCriterionProvider& criteria) {
 
 int projectInfoCommand(CliContext& context, PluginCriterionProvider& criteria) {
     QCommandLineParser parser;
-    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kUsage));
+    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kInfoUsage));
     document::Document d(&criteria);
     d.load(parser.positionalArguments().at(2));
     printJson(projectInfo(d, d.filePath()));
@@ -234,7 +243,7 @@ int projectRun(CliContext& context, PluginCriterionProvider& criteria) {
     const QCommandLineOption output(QStringList{"o", "output"}, "Write here instead.",
                                     "OUT.cppproj");
     parser.addOptions({autoCover, target, maxSets, output});
-    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kUsage));
+    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kRunUsage));
     const QString input = parser.positionalArguments().at(2);
     document::Document d(&criteria);
     d.load(input);
@@ -250,10 +259,15 @@ int projectRun(CliContext& context, PluginCriterionProvider& criteria) {
         d.waitForPreview();
         const document::Preview& preview = d.preview(id);
         if (preview.state == document::PreviewState::Ready) {
-            const document::SetId set = d.savePreview(id);
-            result.insert("set", set);
-            result.insert("nodes", static_cast<qint64>(d.set(set)->nodeCount()));
-            result.insert("elapsed_ms", d.set(set)->stats.elapsedMs);
+            try {
+                const document::SetId set = d.savePreview(id);
+                result.insert("set", set);
+                result.insert("nodes", static_cast<qint64>(d.set(set)->nodeCount()));
+                result.insert("elapsed_ms", d.set(set)->stats.elapsedMs);
+            } catch (const InputError& e) { // e.g. every viewpoint is in a set already
+                result.insert("error", QString::fromStdString(e.what()));
+                printMessage(QString("session %1: %2").arg(id).arg(e.what()));
+            }
         } else {
             result.insert("error", preview.error.isEmpty() ? QStringLiteral("no start point")
                                                            : preview.error);
@@ -297,10 +311,10 @@ int projectExport(CliContext& context, PluginCriterionProvider& criteria) {
                                           "KEY=VALUE");
     const QCommandLineOption output(QStringList{"o", "output"}, "Main program file.", "FILE");
     parser.addOptions({post, param, planner, plannerParam, output});
-    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kUsage));
+    parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kExportUsage));
     if (!parser.isSet(output))
         throw UsageError("project export: -o FILE is required\nusage: " +
-                         QString::fromLatin1(kUsage));
+                         QString::fromLatin1(kExportUsage));
     const QString input = parser.positionalArguments().at(2);
     document::Document d(&criteria);
     d.load(input);
@@ -340,6 +354,9 @@ int projectExport(CliContext& context, PluginCriterionProvider& criteria) {
 int runProjectCommand(CliContext& context) {
     const QStringList& args = context.arguments();
     const QString sub = args.size() > 1 ? args.at(1) : QString();
+    if (sub == QLatin1String("--help") || sub == QLatin1String("-h"))
+        showHelp("usage: geocover-cli " + allUsages() +
+                 "\n`geocover-cli project SUBCOMMAND --help` lists the options of each.\n");
     PluginCriterionProvider criteria(context.plugins());
     if (sub == QLatin1String("new"))
         return projectNew(context, criteria);
@@ -351,7 +368,7 @@ int runProjectCommand(CliContext& context) {
         return projectExport(context, criteria);
     throw UsageError("project: expected new, info, run or export" +
                      (sub.isEmpty() ? QString() : ", not '" + sub + "'") +
-                     "\nusage: " + QString::fromLatin1(kUsage));
+                     "\nusage: " + allUsages());
 }
 
 } // namespace geocover::cli

@@ -94,7 +94,8 @@ int runTravelCommand(CliContext& context) {
                                     "PATH.json");
     parser.addOptions({planner, param, mesh, units, output});
     const QString usage = QStringLiteral(
-        "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] [-o PATH.json]");
+        "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] [--units U] "
+        "[-o PATH.json]");
     parseOrThrow(parser, context.arguments(), 2, usage);
 
     const QString planPath = parser.positionalArguments().at(1);
