@@ -376,8 +376,9 @@ void TestMeshReader::extensionList() {
 
 void TestMeshReader::realMeshesInMetres() {
     const QString real = QStringLiteral(GEOCOVER_SHARED_DATA_DIR "/real/");
-    if (!QFile::exists(real + "straight_wing.stl"))
-        QSKIP("shared real meshes not present");
+    // CI has ../shared beside the clone: missing meshes are a broken checkout, not a skip.
+    QVERIFY2(QFile::exists(real + "straight_wing.stl"),
+             qPrintable("shared real meshes missing: " + real));
     const ReadResult wing = read(real + "straight_wing.stl", LengthUnit::Metre);
     QCOMPARE(wing.format, std::string("stl-binary"));
     QCOMPARE(wing.mesh.triangleCount(), std::size_t{4960});

@@ -382,8 +382,9 @@ void TestStlReader::fileErrors() {
 
 void TestStlReader::realMeshes() {
     const QString real = QStringLiteral(GEOCOVER_SHARED_DATA_DIR "/real/");
-    if (!QFile::exists(real + "straight_wing.stl"))
-        QSKIP("shared real meshes not present");
+    // CI has ../shared beside the clone: missing meshes are a broken checkout, not a skip.
+    QVERIFY2(QFile::exists(real + "straight_wing.stl"),
+             qPrintable("shared real meshes missing: " + real));
     struct Expect {
         const char* file;
         const char* format;

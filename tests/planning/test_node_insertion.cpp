@@ -139,11 +139,11 @@ private slots:
         const Vec3 n0 = r.nodes.front().normal;
         for (const Node& n : r.nodes) {
             const double angle = std::acos(std::clamp(n.normal.dot(n0), -1.0, 1.0)) * 180 / std::numbers::pi;
-            // Continue nodes are inside the cone; leaves are the first step past it.
+            // Continue nodes are inside the cone; leaves are the first step past it. (Every
+            // node is inactive once insertion ends, so the leaf flag is what tells them apart.)
             if (n.index.i != 0 || n.index.j != 0)
                 QVERIFY(angle <= 60.0 + 15.0);
-            if (angle > 60.0)
-                QVERIFY(!n.active);
+            QCOMPARE(n.leaf, angle > 60.0);
         }
         QVERIFY(r.stats.leaves > 0);
     }
