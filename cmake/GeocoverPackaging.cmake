@@ -9,27 +9,30 @@ set(GEOCOVER_RELEASE_DATE "2026-12-14")
 set(GEOCOVER_PACKAGE_MAINTAINER "GeoCover developers" CACHE STRING
     "Maintainer field of the Debian package (\"Name <address>\")")
 
+# The desktop entry, AppStream, MIME type and icons live in resources/ (the programs load the
+# icons from there too); only the man page, which is documentation, is in packaging/deb.
+set(_geocover_resources_dir "${PROJECT_SOURCE_DIR}/resources")
 set(_geocover_deb_dir "${PROJECT_SOURCE_DIR}/packaging/deb")
 set(_geocover_gen_dir "${PROJECT_BINARY_DIR}/packaging")
 
-install(FILES "${_geocover_deb_dir}/${GEOCOVER_APP_ID}.desktop"
+install(FILES "${_geocover_resources_dir}/${GEOCOVER_APP_ID}.desktop"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
 
-configure_file("${_geocover_deb_dir}/${GEOCOVER_APP_ID}.metainfo.xml.in"
+configure_file("${_geocover_resources_dir}/${GEOCOVER_APP_ID}.metainfo.xml.in"
                "${_geocover_gen_dir}/${GEOCOVER_APP_ID}.metainfo.xml" @ONLY)
 install(FILES "${_geocover_gen_dir}/${GEOCOVER_APP_ID}.metainfo.xml"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/metainfo")
 
-install(FILES "${_geocover_deb_dir}/${GEOCOVER_APP_ID}.mime.xml"
+install(FILES "${_geocover_resources_dir}/${GEOCOVER_APP_ID}.mime.xml"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/mime/packages" RENAME "${GEOCOVER_APP_ID}.xml")
 
-# The PNGs are renders of the SVG, committed (packaging/deb/icons/render.sh makes them).
+# The PNGs are renders of the SVG, committed (resources/icons/render.sh makes them).
 foreach(size 16 22 24 32 48 64 128 256)
-    install(FILES "${_geocover_deb_dir}/icons/${GEOCOVER_APP_ID}-${size}.png"
+    install(FILES "${_geocover_resources_dir}/icons/${GEOCOVER_APP_ID}-${size}.png"
             DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps"
             RENAME "${GEOCOVER_APP_ID}.png")
 endforeach()
-install(FILES "${_geocover_deb_dir}/icons/${GEOCOVER_APP_ID}.svg"
+install(FILES "${_geocover_resources_dir}/icons/${GEOCOVER_APP_ID}.svg"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")
 
 # Compressed at configure time by CMake itself (a raw gzip stream), so no gzip program is needed;
