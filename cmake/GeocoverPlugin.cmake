@@ -30,7 +30,8 @@ function(geocover_add_plugin target)
     configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${PLUGIN_ID}.json.in"
                    "${CMAKE_CURRENT_BINARY_DIR}/${PLUGIN_ID}.json" @ONLY)
 
-    # Qt 6.4 drops sources passed to qt_add_plugin itself (BUILD-NOTES): add them afterwards.
+    # Qt 6.4 drops sources passed to qt_add_plugin itself (docs/build-notes.md): add them
+    # afterwards.
     qt_add_plugin(${target} SHARED CLASS_NAME ${PLUGIN_CLASS_NAME})
     target_sources(${target} PRIVATE ${PLUGIN_SOURCES})
     add_dependencies(geocover_plugins ${target})

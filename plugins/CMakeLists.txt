@@ -1,4 +1,4 @@
-# One folder per plugin kind, one folder per plugin (see ARCHITECTURE.md).
+# One folder per plugin kind, one folder per plugin (see docs/plugins.md).
 add_subdirectory(importers)
 add_subdirectory(criteria)
 add_subdirectory(travel)

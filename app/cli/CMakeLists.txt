@@ -5,7 +5,8 @@ target_include_directories(geocover_criterion_provider PUBLIC "${CMAKE_CURRENT_S
 target_link_libraries(geocover_criterion_provider PUBLIC geocover::document geocover::pluginapi)
 geocover_set_warnings(geocover_criterion_provider)
 
-# geocover-cli: the headless command line over the same core as the GUI (SPEC §7).
+# geocover-cli: the headless command line over the same core as the GUI (README, "The command
+# line").
 add_executable(geocover_cli
     main.cpp
     cli_support.cpp

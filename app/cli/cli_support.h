@@ -19,7 +19,7 @@ class PluginManager;
 
 namespace geocover::cli {
 
-/// Exit statuses of geocover-cli (SPEC §7).
+/// Exit statuses of geocover-cli (README, "The command line").
 enum ExitStatus : int { kExitOk = 0, kExitUsage = 1, kExitBadInput = 2 };
 
 /// A wrong command line: printed with a hint to --help, exit status 1.

@@ -1,5 +1,5 @@
-// geocover-cli: the headless front end of GeoCover (SPEC §7). JSON on stdout; messages and
-// progress on stderr; exit 0 on success, 1 for a wrong command line, 2 for bad input.
+// geocover-cli: the headless front end of GeoCover (README, "The command line"). JSON on stdout;
+// messages and progress on stderr; exit 0 on success, 1 for a wrong command line, 2 for bad input.
 
 #include "cli_support.h"
 #include "command_table.h"

@@ -8,7 +8,7 @@
 
 namespace geocover::gui {
 
-/// The command line of `geocover` (SPEC §8):
+/// The command line of `geocover` (README, "The workstation GUI"):
 ///   geocover [PROJECT.cppproj | MESH] [--sample NAME] [--start X,Y,Z] [--angle DEG] [--preview]
 ///            [--screenshot FILE.png]
 struct GuiOptions {

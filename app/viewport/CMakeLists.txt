@@ -1,5 +1,5 @@
 # geocover::viewport — the workstation's Qt 3D view: one view object per drawn entity, CAD
-# navigation, Embree picking and render capture. The only place Qt 3D is used (ARCHITECTURE.md);
+# navigation, Embree picking and render capture. The only place Qt 3D is used (docs/design.md);
 # its public headers carry no Qt 3D types.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets 3DCore 3DRender 3DExtras 3DInput 3DLogic)
 

@@ -12,8 +12,8 @@ namespace geocover::viewport {
 
 class Materials;
 
-/// The travel path (SPEC §4): a polyline through the viewpoints in visiting order, an arrow head
-/// at the middle of every leg, and a ball at the start.
+/// The travel path (docs/algorithms.md): a polyline through the viewpoints in visiting order, an
+/// arrow head at the middle of every leg, and a ball at the start.
 class TravelObject {
 public:
     TravelObject(Qt3DCore::QEntity* parent, const Materials& materials);

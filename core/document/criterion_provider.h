@@ -10,8 +10,8 @@
 namespace geocover::document {
 
 /// Where the document gets its stoppage criteria from. The document sits below the plugin API
-/// (ARCHITECTURE.md: geometry ← planning ← document ← pluginapi), so the programs implement this
-/// over their PluginManager and hand it in; tests may implement it with anything.
+/// (docs/design.md, "Layers": geometry ← planning ← document ← pluginapi), so the programs
+/// implement this over their PluginManager and hand it in; tests may implement it with anything.
 /// ids() and validate() must be safe to call from any thread (a project may be read in the
 /// background with readProjectFile); create() is called on the document's thread.
 class CriterionProvider {

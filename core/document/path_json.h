@@ -11,8 +11,8 @@
 
 namespace geocover::document {
 
-/// A travel plan as `geocover-cli travel` writes it (SPEC §7): the planner that made it and its
-/// values, where the viewpoints came from, and the path.
+/// A travel plan as `geocover-cli travel` writes it (docs/file-formats.md): the planner that made
+/// it and its values, where the viewpoints came from, and the path.
 struct TravelResult {
     QString planner;        ///< plugin id
     QVariantMap parameters; ///< the planner's validated values

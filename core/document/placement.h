@@ -17,8 +17,8 @@ void validatePlacement(const Eigen::Matrix4d& m, const QString& what = QStringLi
 geometry::Vec3 placePoint(const Eigen::Matrix4d& m, const geometry::Vec3& p);
 /// v ↦ R·v (directions and normals; R is a rotation).
 geometry::Vec3 placeDirection(const Eigen::Matrix4d& m, const geometry::Vec3& v);
-/// The default start direction (SPEC §3): the world X axis seen from the panel frame; nullopt
-/// for an unrotated panel, so node insertion falls back to Y where X is along the normal.
+/// The default start direction (docs/design.md): the world X axis seen from the panel frame;
+/// nullopt for an unrotated panel, so node insertion falls back to Y where X is along the normal.
 std::optional<geometry::Vec3> defaultStartDirection(const Eigen::Matrix4d& placement);
 /// The node with its position, frame, viewpoint and geodesic moved into the placed frame.
 planning::Node placeNode(const Eigen::Matrix4d& m, const planning::Node& node);

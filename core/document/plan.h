@@ -22,7 +22,8 @@ struct ViewpointSet {
     planning::InsertionStats stats;
 };
 
-/// A viewpoint plan: the camera and the sets, as `geocover-cli plan` writes it (SPEC §6).
+/// A viewpoint plan: the camera and the sets, as `geocover-cli plan` writes it
+/// (docs/file-formats.md).
 struct Plan {
     QString meshFile;
     planning::CameraModel camera;

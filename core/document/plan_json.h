@@ -7,8 +7,8 @@
 
 namespace geocover::document {
 
-/// The plan as JSON (SPEC §6/§7): camera with ph_mm/pv_mm, sets with their start, criterion and
-/// nodes (i, j, position, normal, tangent, binormal, viewpoint), and totals.
+/// The plan as JSON (docs/file-formats.md): camera with ph_mm/pv_mm, sets with their start,
+/// criterion and nodes (i, j, position, normal, tangent, binormal, viewpoint), and totals.
 QJsonObject planToJson(const Plan& plan);
 
 /// Reads a plan written by planToJson. Throws InputError "<source>: <field>: <reason>" for a

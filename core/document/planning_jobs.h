@@ -25,8 +25,8 @@ struct Preview {
     QString error;                                           ///< for Failed
 };
 
-/// What automatic coverage should do (SPEC §4). The camera, search angle and outer side come
-/// from the document; the sets it finds are added as one undo step.
+/// What automatic coverage should do (docs/algorithms.md). The camera, search angle and outer side
+/// come from the document; the sets it finds are added as one undo step.
 struct AutoCoverageRequest {
     QString criterionId;
     QVariantMap criterionParameters; ///< validated by the document's CriterionProvider

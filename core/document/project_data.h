@@ -45,7 +45,7 @@ struct PanelData {
 
 /// Planning settings that are not part of the camera.
 struct PlanningSettings {
-    double searchAngleDeg = 30.0; ///< a fold above this ends a geodesic (SPEC §2)
+    double searchAngleDeg = 30.0; ///< a fold above this ends a geodesic (docs/algorithms.md)
     bool operator==(const PlanningSettings&) const = default;
 };
 

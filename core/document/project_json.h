@@ -20,9 +20,9 @@ struct ProjectJsonOptions {
     bool embedMesh = true;
 };
 
-/// The project as JSON (SPEC §6): {"format": "geocover-project", "version": {major, minor},
-/// panel, camera, planning, sessions, sets, travel, export}. Deterministic: equal data gives
-/// byte-identical output.
+/// The project as JSON (docs/file-formats.md): {"format": "geocover-project", "version": {major,
+/// minor}, panel, camera, planning, sessions, sets, travel, export}. Deterministic: equal data
+/// gives byte-identical output.
 QJsonObject projectToJson(const ProjectData& data, const ProjectJsonOptions& options = {});
 
 /// Reads projectToJson's output and validates all of it: mesh sizes against counts, index range,

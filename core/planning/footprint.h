@@ -17,8 +17,8 @@ struct FootprintOptions {
     double maxRangeFactor = 3.0; ///< rays longer than factor·d0 count as misses
 };
 
-/// The frustum's intersection with the mesh (SPEC §4), for display: the hits of rays cast from
-/// the camera through the image border. The full field of view counts, independent of pf.
+/// The frustum's intersection with the mesh (docs/algorithms.md), for display: the hits of rays
+/// cast from the camera through the image border. The full field of view counts, independent of pf.
 struct Footprint {
     /// Closed loop (first point not repeated), counter-clockwise in the image (right, up) from
     /// the bottom-left corner: bottom side, right side, top side, left side.

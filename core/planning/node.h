@@ -16,7 +16,7 @@ struct GridIndex {
     bool operator==(const GridIndex&) const = default;
 };
 
-/// What the stoppage criteria decided for a node (SPEC §3).
+/// What the stoppage criteria decided for a node (docs/algorithms.md, "Node insertion").
 enum class Verdict {
     Continue, ///< inserted and expanded further
     Leaf,     ///< inserted as a viewpoint, not expanded

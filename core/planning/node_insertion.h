@@ -55,8 +55,8 @@ struct InsertionResult {
     InsertionStats stats;
 };
 
-/// The start node's frame at a surface point (step 1 of SPEC §3). Throws InputError when the
-/// direction has no tangential component.
+/// The start node's frame at a surface point (step 1 of docs/algorithms.md, "Node insertion").
+/// Throws InputError when the direction has no tangential component.
 Node makeStartNode(const geometry::PanelMesh& mesh, const StartSpec& start,
                    const InsertionOptions& options);
 

@@ -34,8 +34,8 @@ struct Quaternion {
     double z = 0.0;
 };
 
-/// The robot tool frame of a viewpoint (SPEC §3): Z along the optical axis, X = image right (t),
-/// Y = Z × X. Re-orthonormalised, so slightly noisy input still gives a rotation.
+/// The robot tool frame of a viewpoint (docs/design.md): Z along the optical axis, X = image right
+/// (t), Y = Z × X. Re-orthonormalised, so slightly noisy input still gives a rotation.
 Mat3 toolRotation(const ViewpointPose& pose);
 /// The tool frame as a transform: rotation from toolRotation(), origin at the camera.
 RigidTransform toolFrame(const ViewpointPose& pose);

@@ -24,7 +24,7 @@ struct TravelStop {
     ViewpointPose pose;
 };
 
-/// How the path goes from one viewpoint to the next (SPEC §4, issue 7 "safe moves").
+/// How the path goes from one viewpoint to the next (docs/algorithms.md, "Travel planning").
 enum class LinkMode {
     Direct,     ///< straight, always
     SafeHeight, ///< straight inside a set; between sets up to the safe plane, across, down

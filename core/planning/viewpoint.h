@@ -6,8 +6,9 @@ namespace geocover::planning {
 
 using geometry::Vec3;
 
-/// A camera pose: where the camera is and how it is turned (SPEC §3). `axis` is the optical
-/// axis (looking at the node, −n), `right` the image's right (t), `up` the image's up (b).
+/// A camera pose: where the camera is and how it is turned (docs/design.md, "Units and frames").
+/// `axis` is the optical axis (looking at the node, −n), `right` the image's right (t), `up` the
+/// image's up (b).
 struct ViewpointPose {
     Vec3 position = Vec3::Zero();
     Vec3 axis = Vec3(0, 0, -1);

@@ -12,9 +12,9 @@
 
 namespace geocover::pluginapi {
 
-/// A node-propagation stoppage criterion (kind "criterion", SPEC §3): declares its parameters as
-/// data and makes the Qt-free planning::StoppageCriterion that node insertion calls. The host
-/// validates the values against parameters() before create().
+/// A node-propagation stoppage criterion (kind "criterion", docs/plugins.md): declares its
+/// parameters as data and makes the Qt-free planning::StoppageCriterion that node insertion calls.
+/// The host validates the values against parameters() before create().
 class CriterionPlugin {
 public:
     virtual ~CriterionPlugin() = default;

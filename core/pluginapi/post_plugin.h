@@ -30,7 +30,7 @@ struct PostRequest {
     QString fileName;
 };
 
-/// A robot or machine program writer (kind "post", SPEC §4): KUKA KRL, ABB RAPID, G-code...
+/// A robot or machine program writer (kind "post", docs/plugins.md): KUKA KRL, ABB RAPID, G-code...
 /// Declares its parameters as data; the host validates the values against parameters() before
 /// generate(). Writes nothing itself: the host writes the files (atomically), so a failure
 /// never leaves half a program behind.

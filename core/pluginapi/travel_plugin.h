@@ -21,8 +21,8 @@ struct TravelRequest {
     std::function<bool()> cancelled;
 };
 
-/// A travel planner (kind "travel", SPEC §4): orders the viewpoints and builds the moves that
-/// visit them. Declares its parameters as data; the host validates the values against
+/// A travel planner (kind "travel", docs/plugins.md): orders the viewpoints and builds the moves
+/// that visit them. Declares its parameters as data; the host validates the values against
 /// parameters() before plan(). Throws InputError for values it cannot use together.
 class TravelPlugin {
 public:

@@ -1,2 +1,2 @@
-# Importer plugins: one folder each (see ARCHITECTURE.md).
+# Importer plugins: one folder each (see docs/plugins.md).
 add_subdirectory(step)

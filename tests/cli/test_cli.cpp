@@ -1,5 +1,5 @@
-// geocover-cli end to end: JSON keys, exit statuses and one-line messages (SPEC §7), run as a
-// separate process exactly as a user or script would.
+// geocover-cli end to end: JSON keys, exit statuses and one-line messages (README, "The command
+// line"), run as a separate process exactly as a user or script would.
 
 #include <QDir>
 #include <QFile>

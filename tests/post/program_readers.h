@@ -54,7 +54,7 @@ struct Program {
 
 /// Rz(a)·Ry(b)·Rx(c) in degrees, written out.
 Rot zyxRotation(double a, double b, double c);
-/// The SPEC §3 tool frame from a pose's axes: X = right, Z = axis, Y = Z × X.
+/// The tool frame of docs/design.md from a pose's axes: X = right, Z = axis, Y = Z × X.
 Rot expectedToolFrame(const Vec& axis, const Vec& right);
 /// Degrees between two rotations.
 double angleBetween(const Rot& a, const Rot& b);

@@ -1,4 +1,4 @@
-// Robot frames: the tool frame convention of SPEC §3, ZYX Euler angles, scalar-first
+// Robot frames: the tool frame convention of docs/design.md, ZYX Euler angles, scalar-first
 // quaternions and 5-axis rotary kinematics, against values worked out by hand.
 
 #include "geometry/error.h"

@@ -1,5 +1,6 @@
-// `geocover-cli travel` and `export` end to end (SPEC §7): JSON on stdout, files written beside
-// the chosen output, exit status 1 for usage errors and 2 for bad input with one clear line.
+// `geocover-cli travel` and `export` end to end (README, "The command line"): JSON on stdout, files
+// written beside the chosen output, exit status 1 for usage errors and 2 for bad input with one
+// clear line.
 
 #include "document/path_json.h"
 #include "document/plan_json.h"

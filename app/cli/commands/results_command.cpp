@@ -28,7 +28,7 @@ struct PaperFigures {
     const char* direct;
 };
 
-// SPEC §5: the node counts the paper reports at pf 1.1.
+// The node counts the paper reports at pf 1.1.
 constexpr PaperFigures kPaper[] = {
     {"cylinder-cutouts", "172 (2 starts)", "161 (1 start)"},
     {"cylinder-cutouts-concave", "164 (2 starts)", "—"},

@@ -1,6 +1,6 @@
 # The STEP/IGES importer: the only target that links OpenCASCADE. find_package(OpenCASCADE) is
 # called here, not higher up, because its config adds compile definitions to the calling
-# directory (BUILD-NOTES).
+# directory (docs/build-notes.md).
 find_package(OpenCASCADE REQUIRED)
 
 geocover_add_plugin(geocover_importer_step

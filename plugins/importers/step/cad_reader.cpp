@@ -140,7 +140,7 @@ TopoDS_Shape readCadFile(const QString& path, CadFormat format) {
     configureOcctOnce();
     try {
         const std::lock_guard<std::mutex> lock(translationMutex());
-        // Millimetres inside, whatever the file declares (SPEC: units). IGES follows this
+        // Millimetres inside, whatever the file declares (docs/design.md, units). IGES follows this
         // session setting; set on every read because any OCCT user in the process may change it.
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
         if (format == CadFormat::Step) {

@@ -19,8 +19,8 @@ struct XyzAbc {
     planning::RigidTransform transform() const;
 };
 
-/// The settings every post-processor shares (SPEC §4), resolved against the path: a speed,
-/// dwell or clearance left at −1 takes the travel path's.
+/// The settings every post-processor shares (docs/algorithms.md, "Post-processors"), resolved
+/// against the path: a speed, dwell or clearance left at −1 takes the travel path's.
 struct PostSettings {
     XyzAbc workObject;         ///< the panel's frame in the robot base / machine
     XyzAbc tool;               ///< camera TCP in the flange frame
