@@ -5,7 +5,9 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
 geocover_install_packages
-geocover_build release
+# Only what the programs need: the two programs and the plugins they load (test.sh builds the
+# rest — tests, benchmarks — in the same tree).
+geocover_build release geocover geocover-cli geocover_plugins
 
 bin="$GEOCOVER_ROOT/build/release/bin"
 if [ -x "$bin/geocover" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then
