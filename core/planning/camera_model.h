@@ -4,7 +4,22 @@
 
 namespace geocover::planning {
 
-/// The inspection camera (SPEC §1, paper Table 2): a pinhole with a fixed stand-off.
+/// The accepted range of each camera parameter: CameraModel::validate(), the plan and project
+/// readers and the GUI's fields all use these.
+namespace camera_limits {
+inline constexpr int kMinPx = 1;
+inline constexpr int kMaxPx = 100000;
+inline constexpr double kMinVfovDeg = 0.1;
+inline constexpr double kMaxVfovDeg = 170.0;
+inline constexpr double kMinStandoffMm = 1.0;
+inline constexpr double kMaxStandoffMm = 1e5;
+inline constexpr double kMinProjectionFactor = 0.05; ///< pf
+inline constexpr double kMaxProjectionFactor = 10.0;
+/// One pf step of the GUI's + / − and Document::stepProjectionFactor.
+inline constexpr double kProjectionFactorStep = 0.05;
+} // namespace camera_limits
+
+/// The inspection camera (docs/design.md, paper Table 2): a pinhole with a fixed stand-off.
 struct CameraModel {
     int widthPx = 1280;
     int heightPx = 738;

@@ -187,13 +187,19 @@ void Document::setStartAngle(SessionId id, double angleDeg) {
 }
 
 void Document::stepProjectionFactor(SessionId id, int steps) {
-    const double pf = requireSession(id).projectionFactor + 0.05 * steps;
-    setProjectionFactor(id, std::clamp(tidyProjectionFactor(pf), 0.05, 10.0));
+    using namespace planning::camera_limits;
+    const double pf = requireSession(id).projectionFactor + kProjectionFactorStep * steps;
+    setProjectionFactor(id, std::clamp(tidyProjectionFactor(pf), kMinProjectionFactor,
+                                       kMaxProjectionFactor));
 }
 
 void Document::setProjectionFactor(SessionId id, double pf) {
-    if (!(pf >= 0.05 && pf <= 10.0))
-        fail(QString("pf %1 is out of range [0.05, 10]").arg(pf));
+    using namespace planning::camera_limits;
+    if (!(pf >= kMinProjectionFactor && pf <= kMaxProjectionFactor))
+        fail(QString("pf %1 is out of range [%2, %3]")
+                 .arg(pf)
+                 .arg(kMinProjectionFactor)
+                 .arg(kMaxProjectionFactor));
     StartSession s = requireSession(id);
     s.projectionFactor = tidyProjectionFactor(pf);
     pushSessionEdit(s, mergeId(CommandId::ProjectionFactor), tr("Change pf"));

@@ -1,5 +1,6 @@
 #include "node_json.h"
 
+#include "geometry/error.h"
 #include "project_json_parts.h"
 
 namespace geocover::document::detail {
@@ -33,6 +34,22 @@ QJsonObject insertionStatsToJson(const planning::InsertionStats& s) {
                        {"faces_crossed", static_cast<qint64>(s.facesCrossed)},
                        {"capped", s.capped},
                        {"elapsed_ms", s.elapsedMs}};
+}
+
+planning::CameraModel cameraFromJson(const JsonField& f) {
+    using namespace planning::camera_limits;
+    planning::CameraModel c;
+    c.widthPx = f["width_px"].integer(kMinPx, kMaxPx);
+    c.heightPx = f["height_px"].integer(kMinPx, kMaxPx);
+    c.vfovDeg = f["vfov_deg"].number(kMinVfovDeg, kMaxVfovDeg);
+    c.standoffMm = f["d0_mm"].number(kMinStandoffMm, kMaxStandoffMm);
+    c.projectionFactor = f["pf"].number(kMinProjectionFactor, kMaxProjectionFactor);
+    try {
+        c.validate();
+    } catch (const InputError& e) {
+        f.fail(QString::fromStdString(e.what()));
+    }
+    return c;
 }
 
 } // namespace geocover::document::detail

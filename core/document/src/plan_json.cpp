@@ -25,16 +25,6 @@ QJsonObject cameraToJson(const planning::CameraModel& c) {
                        {"footprint_height_mm", c.footprintHeightMm()}};
 }
 
-planning::CameraModel cameraFromJson(const JsonField& f) {
-    planning::CameraModel c;
-    c.widthPx = f["width_px"].integer(1, 100000);
-    c.heightPx = f["height_px"].integer(1, 100000);
-    c.vfovDeg = f["vfov_deg"].number(0.1, 170.0);
-    c.standoffMm = f["d0_mm"].number(1.0, 1e5);
-    c.projectionFactor = f["pf"].number(0.05, 10.0);
-    return c;
-}
-
 planning::Node nodeFromJson(const JsonField& f) {
     planning::Node n;
     n.index = {f["i"].integer(), f["j"].integer()};
@@ -97,7 +87,7 @@ Plan planFromJson(const QJsonObject& json, const QString& source) {
     Plan plan;
     if (auto mesh = root.optional("mesh"))
         plan.meshFile = mesh->string();
-    plan.camera = cameraFromJson(root["camera"]);
+    plan.camera = detail::cameraFromJson(root["camera"]);
     const JsonField sets = root["sets"];
     for (qsizetype s = 0; s < sets.size(); ++s) {
         const JsonField f = sets.at(s);

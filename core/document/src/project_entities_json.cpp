@@ -65,7 +65,8 @@ SetOrigin originFromJson(const JsonField& f) {
     SetOrigin o;
     o.startPosition = f["start_position"].vec3();
     o.startAngleDeg = f["angle_deg"].number(-1e6, 1e6);
-    o.projectionFactor = f["pf"].number(0.05, 10.0);
+    o.projectionFactor = f["pf"].number(planning::camera_limits::kMinProjectionFactor,
+                                       planning::camera_limits::kMaxProjectionFactor);
     o.criterionId = f["criterion"].string();
     o.criterionParameters = f["parameters"].object().toVariantMap();
     return o;
@@ -132,7 +133,8 @@ StartSession sessionFromJson(const JsonField& f, const geometry::PanelMesh* mesh
     if (auto start = f.optional(u"start"_s))
         s.start = startFromJson(*start, mesh);
     s.angleDeg = f["angle_deg"].number(-1e6, 1e6);
-    s.projectionFactor = f["pf"].number(0.05, 10.0);
+    s.projectionFactor = f["pf"].number(planning::camera_limits::kMinProjectionFactor,
+                                       planning::camera_limits::kMaxProjectionFactor);
     const JsonField criterion = f["criterion"];
     s.criterionId = criterion["id"].string();
     if (criteria && !s.criterionId.isEmpty() && !criteria->ids().contains(s.criterionId))

@@ -7,6 +7,7 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "json_extras.h"
+#include "node_json.h"
 #include "project_json_parts.h"
 
 #include <QFile>
@@ -71,17 +72,7 @@ QJsonObject cameraToJson(const planning::CameraModel& c) {
 }
 
 planning::CameraModel cameraFromJson(const JsonField& f, QJsonObject& extras) {
-    planning::CameraModel c;
-    c.widthPx = f["width_px"].integer(1, 100000);
-    c.heightPx = f["height_px"].integer(1, 100000);
-    c.vfovDeg = f["vfov_deg"].number(0.1, 170.0);
-    c.standoffMm = f["d0_mm"].number(1.0, 1e5);
-    c.projectionFactor = f["pf"].number(0.05, 10.0);
-    try {
-        c.validate();
-    } catch (const InputError& e) {
-        f.fail(QString::fromStdString(e.what()));
-    }
+    const planning::CameraModel c = detail::cameraFromJson(f);
     detail::addNestedUnknown(
         extras, u"camera"_s,
         detail::unknownFields(f.object(),

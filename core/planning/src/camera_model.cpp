@@ -36,12 +36,13 @@ double CameraModel::stepHorizontalMm() const { return projectionFactor * footpri
 double CameraModel::stepVerticalMm() const { return projectionFactor * footprintHeightMm(); }
 
 void CameraModel::validate() const {
-    requireRange(widthPx, 1, 100000, "width", "px");
-    requireRange(heightPx, 1, 100000, "height", "px");
-    requireRange(vfovDeg, 0.1, 170.0, "vfov", "deg");
+    using namespace camera_limits;
+    requireRange(widthPx, kMinPx, kMaxPx, "width", "px");
+    requireRange(heightPx, kMinPx, kMaxPx, "height", "px");
+    requireRange(vfovDeg, kMinVfovDeg, kMaxVfovDeg, "vfov", "deg");
     requireRange(hfovDeg(), 0.1, 179.0, "hfov (from vfov and the aspect ratio)", "deg");
-    requireRange(standoffMm, 1.0, 100000.0, "d0", "mm");
-    requireRange(projectionFactor, 0.05, 10.0, "pf", "");
+    requireRange(standoffMm, kMinStandoffMm, kMaxStandoffMm, "d0", "mm");
+    requireRange(projectionFactor, kMinProjectionFactor, kMaxProjectionFactor, "pf", "");
 }
 
 } // namespace geocover::planning

@@ -49,8 +49,11 @@ pluginapi::ParameterSchema DirectCriterionPlugin::parameters() const {
 
 std::unique_ptr<planning::StoppageCriterion>
 DirectCriterionPlugin::create(const pluginapi::ParameterValues& values) const {
-    const double rmin = values.value("rmin", 0.8).toDouble();
-    const double rmax = values.value("rmax", 1.2).toDouble();
+    // The schema is the one source of the defaults; given values override them.
+    pluginapi::ParameterValues all = pluginapi::withDefaults(parameters());
+    all.insert(values);
+    const double rmin = all.value("rmin").toDouble();
+    const double rmax = all.value("rmax").toDouble();
     if (rmin > rmax)
         throw InputError("parameter 'rmin' = " + std::to_string(rmin) +
                          " must not exceed 'rmax' = " + std::to_string(rmax) + " for direct");

@@ -32,7 +32,10 @@ pluginapi::ParameterSchema IndirectCriterionPlugin::parameters() const {
 
 std::unique_ptr<planning::StoppageCriterion>
 IndirectCriterionPlugin::create(const pluginapi::ParameterValues& values) const {
-    return std::make_unique<NormalConeCriterion>(values.value("theta_n", 60.0).toDouble());
+    // The schema is the one source of the default; a given value overrides it.
+    pluginapi::ParameterValues all = pluginapi::withDefaults(parameters());
+    all.insert(values);
+    return std::make_unique<NormalConeCriterion>(all.value("theta_n").toDouble());
 }
 
 } // namespace geocover::plugins

@@ -31,7 +31,8 @@ planning::TravelPath TspPlugin::plan(const pluginapi::TravelRequest& request,
     travel::requireStops(request, id);
     const planning::MoveSettings moves = travel::moveSettings(values, request, id);
     planning::TspOptions options;
-    options.seed = static_cast<std::uint64_t>(values.value(QStringLiteral("seed"), 1).toInt());
+    options.seed = static_cast<std::uint64_t>(
+        values.value(QStringLiteral("seed"), static_cast<int>(options.seed)).toInt());
     options.restarts = values.value(QStringLiteral("restarts"), options.restarts).toInt();
     options.orientationWeightMmPerDeg =
         values.value(QStringLiteral("orientation_weight"), options.orientationWeightMmPerDeg)
