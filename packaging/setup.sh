@@ -16,6 +16,10 @@ GEOCOVER_PACKAGES=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev
   xvfb xauth libgl1-mesa-dri dpkg-dev file desktop-file-utils
+  # The exact set cover and its LP lower bound (CBC, CLP).
+  coinor-libcbc-dev
+  # core/robot: URDF robot models (urdfdom) and the numeric IK / reference FK (orocos KDL).
+  liburdfdom-dev liborocos-kdl-dev
   # sanitize.sh: clang with its sanitizer and libFuzzer runtimes, llvm-symbolizer for the reports.
   clang libclang-rt-14-dev llvm-14
 )

@@ -1,6 +1,9 @@
 # geocover::planning — camera model, nodes, node insertion, footprints, coverage (no Qt).
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
+# CBC/CLP for the exact set cover and its LP lower bound (coinor-libcbc-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET GLOBAL cbc)
 add_library(geocover_planning STATIC
     src/camera_model.cpp
     src/viewpoint.cpp
@@ -9,6 +12,12 @@ add_library(geocover_planning STATIC
     src/auto_coverage.cpp
     src/footprint.cpp
     src/coverage.cpp
+    src/coverage_model.cpp
+    src/inspection_zone.cpp
+    src/gap_filling.cpp
+    src/set_cover.cpp
+    src/set_cover_exact.cpp
+    src/optimised_coverage.cpp
     src/coverage_samples.cpp
     src/coverage_regions.cpp
     src/robot_frames.cpp
@@ -17,6 +26,6 @@ add_library(geocover_planning STATIC
     src/travel_tsp.cpp
 )
 add_library(geocover::planning ALIAS geocover_planning)
-target_link_libraries(geocover_planning PUBLIC geocover::geometry PRIVATE nanoflann::nanoflann TBB::tbb)
+target_link_libraries(geocover_planning PUBLIC geocover::geometry PRIVATE nanoflann::nanoflann TBB::tbb PkgConfig::CBC)
 set_target_properties(geocover_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 geocover_set_warnings(geocover_planning)

@@ -26,8 +26,12 @@ struct CoverageOptions {
     bool checkOcclusion = true;
     /// false: a point is seen only from the side its face normal points to (the inspected side).
     bool bothSides = false;
-    /// Per face, 0 leaves the face out of the evaluated area (it still occludes), e.g. the back
-    /// skin and side walls of a panel exported as a solid; empty: every face counts.
+    /// The inspected side is the one opposite to the face normals (the document's "flip outer
+    /// side"; the same flag node insertion takes).
+    bool flipOuterSide = false;
+    /// The inspection zone: per face, 0 leaves the face out of the evaluated area (it still
+    /// occludes), e.g. the back skin and side walls of a panel exported as a solid; empty: every
+    /// face counts. See inspection_zone.h for the default zone.
     std::vector<std::uint8_t> faceMask;
 };
 
@@ -40,8 +44,12 @@ struct UncoveredRegion {
 };
 
 struct CoverageResult {
-    double areaMm2 = 0.0, coveredAreaMm2 = 0.0;
+    double areaMm2 = 0.0, coveredAreaMm2 = 0.0; ///< area of the zone, and of its covered part
     double coverage = 0.0;    ///< coveredArea / area, 0..1
+    /// The part of the zone some admissible viewpoint can see (the probe set's, plus whatever
+    /// the plan itself sees), and the fraction of it that is covered (coverableCoverage).
+    double coverableAreaMm2 = 0.0;
+    double coverableCoverage = 0.0;
     double meanOverlap = 0.0; ///< area-weighted mean number of viewpoints seeing a covered point
     /// [k] = area seen by exactly k viewpoints, k = 0..min(max views, 15) (at least 0 and 1);
     /// the last bucket holds everything seen at least that often.
@@ -49,9 +57,13 @@ struct CoverageResult {
     std::vector<float> faceCoverage; ///< per face: covered fraction of its area 0..1
     /// Per face: max number of viewpoints seeing any of its sample points (heat map).
     std::vector<std::uint16_t> faceViewCount;
-    /// Connected patches (face adjacency through twins) of faces less than half covered,
-    /// largest first.
+    /// Per face: fraction of its area that no admissible viewpoint can see (0 outside the zone).
+    std::vector<float> faceUncoverable;
+    /// Connected patches (face adjacency through twins) of faces whose coverable area is less
+    /// than half covered, largest first; their area counts the uncovered coverable part only.
     std::vector<UncoveredRegion> uncovered;
+    /// Connected patches of faces that are mostly uncoverable, largest first.
+    std::vector<UncoveredRegion> uncoverable;
     std::size_t viewpoints = 0, samples = 0;
 };
 
@@ -65,8 +77,20 @@ CoverageResult evaluateCoverage(const geometry::PanelMesh& mesh,
                                 const CameraModel& camera, const CoverageOptions& options = {},
                                 const std::function<bool(double progress)>& keepGoing = {});
 
-/// Per-face colours for a heat map: 0 views = dark grey, 1 = green, 2 = yellow, 3+ = orange→red
-/// (red from 8 views up).
+/// What a face shows in the heat map (the legend's entries).
+enum class HeatClass { OutsideZone, Uncoverable, Uncovered, Once, Twice, ThreeOrMore };
+
+/// Colours of the heat map classes: outside the zone neutral grey, uncoverable violet,
+/// uncovered red, seen once light green, twice green, three times and more blue — none of them
+/// the saved sets' yellow or the footprints' cyan, and uncovered never looks like shading.
+std::array<std::uint8_t, 3> heatmapColour(HeatClass heatClass);
+/// The class of a view count inside the zone (0 = uncovered).
+HeatClass heatClassOf(std::uint16_t viewCount);
+/// The colour of a view count inside the zone.
 std::array<std::uint8_t, 3> heatmapColour(std::uint16_t viewCount);
+/// Per face, the class the heat map shows: outside the zone, mostly uncoverable, or by the most
+/// views any of its samples gets.
+std::vector<HeatClass> heatClasses(const CoverageResult& result,
+                                   const std::vector<std::uint8_t>& faceMask);
 
 } // namespace geocover::planning

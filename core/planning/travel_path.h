@@ -104,6 +104,10 @@ bool waypointKindFromName(const std::string& name, WaypointKind& kind);
 const char* linkModeName(LinkMode mode);
 bool linkModeFromName(const std::string& name, LinkMode& mode);
 
+/// The stops in their order without repeats: a stop at the pose of an earlier one (samePose)
+/// is left out, so no planner visits one pose twice.
+std::vector<TravelStop> withoutRepeatedPoses(const std::vector<TravelStop>& stops);
+
 // --- planners ---------------------------------------------------------------------------------
 
 /// Paper §6 for one set: columns from the right-most i leftwards, the first run up (j rising),
@@ -117,7 +121,7 @@ struct BoustrophedonOptions {
     double clearanceMm = 50.0; ///< links are measured between transit points
 };
 
-/// Every set by boustrophedonSet(), sets linked end to start.
+/// Every set by boustrophedonSet(), sets linked end to start; repeated poses visited once.
 std::vector<TravelStop> boustrophedonOrder(const std::vector<TravelStop>& stops,
                                            const BoustrophedonOptions& options);
 
@@ -137,7 +141,7 @@ double tspOrderCost(const std::vector<TravelStop>& order, const TspOptions& opti
 
 /// An open path over all stops: nearest neighbour from `restarts` starts (the first stop, then
 /// seeded random ones), each improved by 2-opt and Or-opt (segments of 1–3) on candidate lists
-/// until neither improves; deterministic for a seed. `cancelled`, polled between rounds,
+/// until neither improves; deterministic for a seed; repeated poses visited once. `cancelled`, polled between rounds,
 /// throws Cancelled.
 std::vector<TravelStop> tspOrder(const std::vector<TravelStop>& stops, const TspOptions& options,
                                  const std::function<bool()>& cancelled = {});

@@ -20,4 +20,12 @@ struct ViewpointPose {
 /// stand-off distance: position p + d0·n, axis −n, right t, up b.
 ViewpointPose viewpointAt(const Vec3& p, const Vec3& n, const Vec3& t, const Vec3& b, double d0);
 
+/// Below this distance (mm), two poses looking the same way are one pose.
+inline constexpr double kSamePoseToleranceMm = 0.01;
+
+/// True when the camera would stand in the same place looking the same way (within
+/// `toleranceMm` and 0.1°): visiting both is visiting one pose twice.
+bool samePose(const ViewpointPose& a, const ViewpointPose& b,
+              double toleranceMm = kSamePoseToleranceMm);
+
 } // namespace geocover::planning

@@ -378,16 +378,38 @@ private slots:
     }
 
     void heatmapColours() {
-        const auto grey = heatmapColour(0), green = heatmapColour(1), yellow = heatmapColour(2);
-        QVERIFY(grey[0] == grey[1] && grey[1] == grey[2] && grey[0] < 100);
-        QVERIFY(green[1] > green[0] + 80 && green[1] > green[2] + 80);
-        QVERIFY(yellow[0] > 200 && yellow[1] > 200 && yellow[2] < 80);
-        const auto orange = heatmapColour(3), red = heatmapColour(8);
-        QVERIFY(orange[0] > 200 && orange[1] > 100 && orange[1] < 180);
-        QVERIFY(red[0] > 180 && red[1] < 40 && red[2] < 40);
-        QCOMPARE(heatmapColour(500), red);
-        for (std::uint16_t k = 3; k < 8; ++k)
-            QVERIFY(heatmapColour(k + 1)[1] < heatmapColour(k)[1]); // towards red
+        // Every legend class has its own colour; none is the saved sets' yellow (235, 215, 40)
+        // or the footprints' cyan, and uncovered is a saturated red, not a shade of grey.
+        const HeatClass all[] = {HeatClass::OutsideZone, HeatClass::Uncoverable,
+                                 HeatClass::Uncovered,   HeatClass::Once,
+                                 HeatClass::Twice,       HeatClass::ThreeOrMore};
+        for (const HeatClass a : all) {
+            const auto c = heatmapColour(a);
+            QVERIFY(!(c[0] > 200 && c[1] > 180 && c[2] < 100)); // not yellow
+            QVERIFY(!(c[0] < 100 && c[1] > 180 && c[2] > 180)); // not cyan
+            for (const HeatClass b : all)
+                if (a != b)
+                    QVERIFY(heatmapColour(a) != heatmapColour(b));
+        }
+        const auto red = heatmapColour(HeatClass::Uncovered);
+        QVERIFY(red[0] > 200 && red[1] < 60 && red[2] < 60);
+        QCOMPARE(heatmapColour(std::uint16_t(0)), red);
+        QCOMPARE(heatmapColour(std::uint16_t(1)), heatmapColour(HeatClass::Once));
+        QCOMPARE(heatmapColour(std::uint16_t(2)), heatmapColour(HeatClass::Twice));
+        QCOMPARE(heatmapColour(std::uint16_t(500)), heatmapColour(HeatClass::ThreeOrMore));
+        const auto outside = heatmapColour(HeatClass::OutsideZone);
+        QVERIFY(outside[0] == outside[1] && outside[1] == outside[2]);
+    }
+
+    void heatClassesFollowZoneAndCoverability() {
+        CoverageResult r;
+        r.faceViewCount = {0, 0, 1, 2, 5, 3};
+        r.faceUncoverable = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+        const std::vector<HeatClass> c = heatClasses(r, {1, 1, 1, 1, 1, 0});
+        const std::vector<HeatClass> expected = {HeatClass::Uncovered, HeatClass::Uncoverable,
+                                                 HeatClass::Once,      HeatClass::Twice,
+                                                 HeatClass::ThreeOrMore, HeatClass::OutsideZone};
+        QVERIFY(c == expected);
     }
 };
 

@@ -8,9 +8,9 @@
 namespace geocover::planning::detail {
 namespace {
 
-// Below half covered a face belongs to a patch: footprint borders cut faces, and a face that is
-// mostly seen should not bridge two patches.
-constexpr float kUncoveredBelow = 0.5f;
+// More than half missing, a face belongs to a patch: footprint borders cut faces, and a face that
+// is mostly seen should not bridge two patches.
+constexpr float kMissingAbove = 0.5f;
 
 Vec3 faceCentroid(const geometry::PanelMesh& mesh, std::int32_t f) {
     const auto& t = mesh.triangle(f);
@@ -72,12 +72,12 @@ struct PatchSums {
 } // namespace
 
 std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mesh,
-                                                  const std::vector<float>& faceCoverage,
+                                                  const std::vector<float>& faceMissing,
                                                   const std::vector<std::uint8_t>& faceMask) {
     const std::size_t n = mesh.faceCount();
     std::vector<std::uint8_t> open(n, 0);
     for (std::size_t f = 0; f < n; ++f)
-        open[f] = (faceMask.empty() || faceMask[f]) && faceCoverage[f] < kUncoveredBelow;
+        open[f] = (faceMask.empty() || faceMask[f]) && faceMissing[f] > kMissingAbove;
     std::vector<std::int32_t> label;
     const std::int32_t patches = labelPatches(mesh, open, label);
 
@@ -89,7 +89,7 @@ std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mes
             continue;
         const auto face = static_cast<std::int32_t>(f);
         PatchSums& p = sums[label[f]];
-        const double a = mesh.faceArea(face) * (1.0 - static_cast<double>(faceCoverage[f]));
+        const double a = mesh.faceArea(face) * static_cast<double>(faceMissing[f]);
         const Vec3 c = faceCentroid(mesh, face);
         p.area += a;
         p.weighted += a * c;

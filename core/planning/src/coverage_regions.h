@@ -9,10 +9,11 @@
 
 namespace geocover::planning::detail {
 
-/// Faces covered less than half (and not masked out) joined across interior edges (twins),
-/// largest uncovered area first (ties: lower seed face first).
+/// Faces more than half missing (and not masked out) joined across interior edges (twins),
+/// largest missing area first (ties: lower seed face first). faceMissing[f] is the fraction of
+/// face f's area that belongs to the regions (uncovered, or uncoverable).
 std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mesh,
-                                                  const std::vector<float>& faceCoverage,
+                                                  const std::vector<float>& faceMissing,
                                                   const std::vector<std::uint8_t>& faceMask);
 
 } // namespace geocover::planning::detail

@@ -136,8 +136,9 @@ std::vector<TravelStop> boustrophedonSet(std::vector<TravelStop> stops) {
     return stops;
 }
 
-std::vector<TravelStop> boustrophedonOrder(const std::vector<TravelStop>& stops,
+std::vector<TravelStop> boustrophedonOrder(const std::vector<TravelStop>& allStops,
                                            const BoustrophedonOptions& options) {
+    const std::vector<TravelStop> stops = withoutRepeatedPoses(allStops);
     std::vector<int> setIds;
     std::vector<std::vector<TravelStop>> groups;
     for (const TravelStop& s : stops) {

@@ -4,6 +4,9 @@
 #include "planning/robot_frames.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
 #include <cmath>
 #include <limits>
 
@@ -71,6 +74,36 @@ struct LinkBuilder {
 };
 
 } // namespace
+
+std::vector<TravelStop> withoutRepeatedPoses(const std::vector<TravelStop>& stops) {
+    // Cells as large as the tolerance: a repeat lies in the same or a neighbouring cell.
+    const double cell = kSamePoseToleranceMm;
+    const auto key = [cell](const Vec3& p, int dx, int dy, int dz) {
+        return std::array<std::int64_t, 3>{std::int64_t(std::floor(p.x() / cell)) + dx,
+                                           std::int64_t(std::floor(p.y() / cell)) + dy,
+                                           std::int64_t(std::floor(p.z() / cell)) + dz};
+    };
+    std::map<std::array<std::int64_t, 3>, std::vector<std::size_t>> grid;
+    std::vector<TravelStop> kept;
+    kept.reserve(stops.size());
+    for (const TravelStop& stop : stops) {
+        bool repeat = false;
+        for (int dx = -1; dx <= 1 && !repeat; ++dx)
+            for (int dy = -1; dy <= 1 && !repeat; ++dy)
+                for (int dz = -1; dz <= 1 && !repeat; ++dz) {
+                    const auto it = grid.find(key(stop.pose.position, dx, dy, dz));
+                    if (it == grid.end())
+                        continue;
+                    for (std::size_t k : it->second)
+                        repeat = repeat || samePose(kept[k].pose, stop.pose);
+                }
+        if (repeat)
+            continue;
+        grid[key(stop.pose.position, 0, 0, 0)].push_back(kept.size());
+        kept.push_back(stop);
+    }
+    return kept;
+}
 
 SegmentCheck panelSegmentCheck(const geometry::RayCaster& caster) {
     return [&caster](const Vec3& from, const Vec3& to) {

@@ -310,8 +310,9 @@ double tspOrderCost(const std::vector<TravelStop>& order, const TspOptions& opti
     return sum;
 }
 
-std::vector<TravelStop> tspOrder(const std::vector<TravelStop>& stops, const TspOptions& options,
-                                 const std::function<bool()>& cancelled) {
+std::vector<TravelStop> tspOrder(const std::vector<TravelStop>& allStops,
+                                 const TspOptions& options, const std::function<bool()>& cancelled) {
+    const std::vector<TravelStop> stops = withoutRepeatedPoses(allStops);
     if (stops.size() < 3)
         return stops;
     const Problem pr = makeProblem(stops, options);

@@ -1,0 +1,77 @@
+#pragma once
+
+#include "planning/coverage.h"
+#include "planning/node.h"
+#include "planning/node_insertion.h"
+#include "planning/stoppage_criterion.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace geocover::planning {
+
+class CoverageModel;
+
+struct OptimiseOptions {
+    /// Node insertion settings for the candidate grids (camera, search angle, outer side); the
+    /// grids are grown at each of `gridPfs` instead of the camera's pf.
+    InsertionOptions insertion;
+    double targetCoverage = 0.995; ///< of the coverable zone
+    std::vector<double> gridPfs = {0.8, 0.9, 1.0};
+    std::vector<double> gridAnglesDeg = {0.0, 45.0, 90.0, 135.0};
+    std::size_t gridStarts = 3; ///< start points spread over the zone
+    /// Normal viewpoints over the zone, this fraction of the footprint's narrow side apart,
+    /// each at these rolls from the projected global X axis.
+    double normalSpacingFraction = 0.35;
+    std::vector<double> normalRollsDeg = {0.0, 90.0};
+    bool exact = true;              ///< run CBC on the candidates after the heuristics
+    double exactTimeLimitS = 10.0;
+    double boundTimeLimitS = 20.0;  ///< the LP relaxation (lower bound)
+    /// The exact solver runs only on problems up to this size (candidates, sample groups);
+    /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
+    std::size_t maxExactCandidates = 3000;
+    std::size_t maxExactElements = 2500;
+    /// The LP bound is solved on at most this many rows: beyond it samples are grouped in
+    /// spatial cells (relaxByGroups), which keeps the bound valid but makes it weaker.
+    std::size_t maxBoundElements = 2500;
+};
+
+/// One set of the optimised plan: the chosen nodes of one candidate grid (keeping its i, j, so
+/// the boustrophedon order still applies) or the chosen single viewpoints (i in a
+/// nearest-neighbour order, j = 0).
+struct OptimisedSet {
+    std::string name;
+    double startAngleDeg = 0.0;
+    std::vector<Node> nodes;
+};
+
+struct OptimiseResult {
+    std::vector<OptimisedSet> sets;
+    CoverageResult coverage;        ///< of the existing and the chosen viewpoints together
+    std::size_t candidates = 0;
+    std::size_t elements = 0;       ///< sample groups after merging identical ones
+    std::size_t viewpoints = 0;     ///< chosen (existing ones not counted)
+    std::size_t greedyViewpoints = 0; ///< lazy greedy before pruning and local search
+    /// The LP relaxation: no plan from these candidates needs fewer viewpoints (−1: not solved).
+    double lowerBound = -1.0;
+    std::size_t boundElements = 0;  ///< rows of the LP the bound came from
+    bool optimal = false;           ///< CBC proved the choice optimal for these candidates
+    std::string stopReason;
+    double elapsedMs = 0.0;
+    /// Where the time went: candidates and their visible samples, greedy + pruning + local
+    /// search, the exact solver, the LP bound.
+    double candidatesMs = 0.0, heuristicsMs = 0.0, exactMs = 0.0, boundMs = 0.0;
+};
+
+/// The optimising coverage planner (paper §7's "alternative method using optimization"):
+/// candidates from geodesic grids at several starts, angles and pf plus normal viewpoints over
+/// the zone; weighted partial set cover on the model's coverable samples by lazy greedy,
+/// redundancy removal and 2-for-1 local search, then CBC within a time limit; the LP
+/// relaxation as a lower bound. `existing` viewpoints are kept and what they see counts.
+/// progress(stage 0..1) returns false to cancel (throws Cancelled).
+OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriterion& criterion,
+                                const std::vector<Node>& existing, const OptimiseOptions& options,
+                                const std::function<bool(double)>& progress = {});
+
+} // namespace geocover::planning

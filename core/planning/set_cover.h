@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace geocover::planning {
+
+/// Weighted partial set cover: choose the fewest candidate sets whose union weighs at least
+/// `target` (elements are area samples or groups of them; weights are areas).
+struct SetCoverProblem {
+    std::vector<double> weight;                     ///< per element, ≥ 0
+    std::vector<std::vector<std::uint32_t>> sets;   ///< per candidate: its elements, ascending
+    double target = 0.0;                            ///< weight the chosen sets must cover
+};
+
+struct SetCoverSolution {
+    std::vector<std::uint32_t> chosen; ///< candidate indices (greedy: in the order picked)
+    double coveredWeight = 0.0;
+    bool reachedTarget = false;
+    /// Exact solver only: proven optimal (false when the time limit stopped it first).
+    bool optimal = false;
+};
+
+/// Lazy greedy (Minoux): repeatedly takes the candidate adding the most uncovered weight, with
+/// stale gains re-evaluated only when they reach the top of the queue. Elements whose
+/// `covered` entry is set (when given) count as covered from the start and add nothing.
+/// Stops at the target or when no candidate adds weight. Deterministic (ties: lower index).
+SetCoverSolution lazyGreedyCover(const SetCoverProblem& problem,
+                                 const std::vector<std::uint8_t>* covered = nullptr);
+
+/// Drops chosen candidates that the target does not need: repeatedly removes the one whose
+/// unique contribution is smallest while the rest still reach the target.
+SetCoverSolution pruneCover(const SetCoverProblem& problem, SetCoverSolution solution);
+
+/// One pass of 2-for-1 local search: replaces two chosen candidates by one unchosen candidate
+/// where the target still holds. Returns the improved solution (or the same).
+SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution solution,
+                             std::size_t maxTries = 20000);
+
+/// Elements with the same candidate list merged into one (weights added): the same optimum with
+/// far fewer rows for the exact solver and the LP.
+SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem);
+
+/// A relaxation for bounds: elements grouped (groupOf[e], 0..groups-1), a group counted as
+/// covered by every set that covers any of its elements, with its members' total weight. Any
+/// choice reaching the target in the problem reaches it here too, so the relaxation's optimum
+/// (and its LP) is a valid lower bound for the problem, on far fewer rows.
+SetCoverProblem relaxByGroups(const SetCoverProblem& problem,
+                              const std::vector<std::uint32_t>& groupOf, std::uint32_t groups);
+
+/// The LP relaxation's optimum: no choice from these candidates reaches the target with fewer
+/// sets (rounded up). Solved with CLP; negative when the solver failed.
+double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS = 30.0);
+
+/// The exact optimum by branch and cut (CBC) within the time limit, started from `incumbent`.
+/// Not optimal within the limit: the best solution found (never worse than the incumbent).
+SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSolution& incumbent,
+                            double timeLimitS = 10.0);
+
+/// Weight of the union of the chosen sets (elements in `covered` counted once as well).
+double coveredWeight(const SetCoverProblem& problem, const std::vector<std::uint32_t>& chosen);
+
+} // namespace geocover::planning

@@ -1,0 +1,400 @@
+#include "planning/coverage_model.h"
+
+#include "camera_frame.h"
+#include "coverage_regions.h"
+#include "coverage_samples.h"
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "geometry/ray_caster.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <string>
+
+namespace geocover::planning {
+namespace detail {
+
+struct Frustum {
+    ViewpointPose pose;
+    double tanH = 0.0, tanV = 0.0, zMin = 0.0, zMax = 0.0;
+};
+
+// A probe direction as weights of (n, u, v), u and v spanning the tangent plane.
+struct ProbeDirection {
+    double n = 1.0, u = 0.0, v = 0.0;
+};
+
+// The probe set: the normal, then 15°, 30° and 45° tilts in eight azimuths (docs/design.md).
+std::array<ProbeDirection, 25> makeProbes() {
+    std::array<ProbeDirection, 25> probes{};
+    std::size_t k = 1;
+    for (const double tiltDeg : {15.0, 30.0, 45.0})
+        for (int a = 0; a < 8; ++a) {
+            const double tilt = tiltDeg * std::numbers::pi / 180.0;
+            const double azimuth = a * std::numbers::pi / 4.0;
+            probes[k++] = {std::cos(tilt), std::sin(tilt) * std::cos(azimuth),
+                           std::sin(tilt) * std::sin(azimuth)};
+        }
+    return probes;
+}
+
+const std::array<ProbeDirection, 25> kProbes = makeProbes();
+
+enum ProbeState : std::uint8_t { kUnknown = 0, kCoverable = 1, kUncoverable = 2 };
+
+struct CoverageModelData {
+    const geometry::PanelMesh* mesh = nullptr;
+    CameraModel camera;
+    CoverageOptions options;
+    CoverageSamples samples;
+    FieldOfView fov;
+    double cosMax = 0.5;
+    double side = 1.0; ///< −1 when the inspected side is opposite to the face normals
+    const geometry::RayCaster* rays = nullptr; ///< null: no occlusion tests
+    double offsetMm = 0.0; ///< occlusion rays start this far from the surface
+    double zoneArea = 0.0;
+    mutable std::vector<std::uint8_t> probe; ///< ProbeState per sample, settled lazily
+
+    Vec3 normal(std::uint32_t i) const { return side * mesh->faceNormal(samples.face[i]); }
+    double weight(std::uint32_t i) const {
+        const std::int32_t f = samples.face[i];
+        return mesh->faceArea(f) / samples.sampleCount(f);
+    }
+    bool free(const Vec3& point, const Vec3& toCamera) const {
+        if (!rays)
+            return true;
+        return !rays->occluded(point, toCamera, 1.0, offsetMm / toCamera.norm());
+    }
+    Frustum frustum(const ViewpointPose& pose) const {
+        return {orthonormalFrame(pose, "coverage viewpoint"), fov.tanH, fov.tanV,
+                camera.standoffMm * (1.0 - options.depthTolerance),
+                camera.standoffMm * (1.0 + options.depthTolerance)};
+    }
+};
+
+} // namespace detail
+
+namespace {
+
+using detail::CoverageModelData;
+using detail::Frustum;
+
+// Above this many candidates one viewpoint's occlusion rays are themselves shared out.
+constexpr std::size_t kParallelRays = 8192;
+// The histogram's last bucket collects this many views and more.
+constexpr std::size_t kMaxOverlapBucket = 15;
+
+void requireRange(double value, double lo, double hi, bool openLo, const char* name) {
+    const bool ok = std::isfinite(value) && (openLo ? value > lo : value >= lo) && value <= hi;
+    if (!ok)
+        throw InputError(std::string("coverage option '") + name + "' = " + std::to_string(value) +
+                         " must be in " + (openLo ? "(" : "[") + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]");
+}
+
+void validate(const CoverageOptions& o) {
+    requireRange(o.maxIncidenceDeg, 0.0, 90.0, true, "maxIncidenceDeg");
+    requireRange(o.depthTolerance, 0.0, 0.99, false, "depthTolerance");
+    requireRange(o.sampleSpacingMm, 0.0, 1e9, false, "sampleSpacingMm");
+}
+
+// The box around the part of the frustum inside the depth band.
+void frustumBox(const Frustum& f, Vec3& lo, Vec3& hi) {
+    lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (const double z : {f.zMin, f.zMax})
+        for (const double sx : {-1.0, 1.0})
+            for (const double sy : {-1.0, 1.0}) {
+                const Vec3 p = f.pose.position + z * (f.pose.axis + sx * f.tanH * f.pose.right +
+                                                      sy * f.tanV * f.pose.up);
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+}
+
+// Samples inside the frustum and the depth band, at an acceptable incidence, in index order.
+void gatherCandidates(const CoverageModelData& d, const Frustum& f,
+                      const std::vector<std::uint8_t>* only, std::vector<std::uint32_t>& out) {
+    Vec3 lo, hi;
+    frustumBox(f, lo, hi);
+    const ViewpointPose& p = f.pose;
+    const detail::CoverageSamples& s = d.samples;
+    detail::forEachRunInBox(s, lo, hi, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t i = begin; i < end; ++i) {
+            if (only && !(*only)[i])
+                continue;
+            const Vec3 v = s.point[i] - p.position;
+            const double z = v.dot(p.axis);
+            if (z < f.zMin || z > f.zMax || !(z > 0.0))
+                continue;
+            if (std::abs(v.dot(p.right)) > z * f.tanH || std::abs(v.dot(p.up)) > z * f.tanV)
+                continue;
+            // cos(incidence) · distance, with the direction to the camera being −v.
+            double facing = -d.normal(i).dot(v);
+            if (d.options.bothSides)
+                facing = std::abs(facing);
+            if (!(facing > 0.0) || facing < d.cosMax * v.norm())
+                continue;
+            out.push_back(i);
+        }
+    });
+}
+
+void countUnoccluded(const CoverageModelData& d, const Frustum& f, const std::uint32_t* entries,
+                     std::size_t count, std::vector<std::uint32_t>& views) {
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t i = entries[k];
+        if (d.free(d.samples.point[i], f.pose.position - d.samples.point[i]))
+            std::atomic_ref<std::uint32_t>(views[i]).fetch_add(1, std::memory_order_relaxed);
+    }
+}
+
+void countViewpoint(const CoverageModelData& d, const Frustum& f,
+                    std::vector<std::uint32_t>& views) {
+    std::vector<std::uint32_t> candidates;
+    gatherCandidates(d, f, nullptr, candidates);
+    if (candidates.size() <= kParallelRays) {
+        countUnoccluded(d, f, candidates.data(), candidates.size(), views);
+        return;
+    }
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, candidates.size(), 2048), [&](const auto& r) {
+            countUnoccluded(d, f, candidates.data() + r.begin(), r.size(), views);
+        });
+}
+
+// A tangent basis (u, v) of n, fixed by n alone so the probe set is deterministic.
+void tangentBasis(const Vec3& n, Vec3& u, Vec3& v) {
+    const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    u = (helper - helper.dot(n) * n).normalized();
+    v = n.cross(u);
+}
+
+// The first probe direction at point p with normal n whose ray to the camera is free, or −1.
+int firstFreeProbe(const CoverageModelData& d, const Vec3& p, const Vec3& n) {
+    Vec3 u, v;
+    tangentBasis(n, u, v);
+    for (std::size_t k = 0; k < detail::kProbes.size(); ++k) {
+        const detail::ProbeDirection& pr = detail::kProbes[k];
+        const Vec3 dir = pr.n * n + pr.u * u + pr.v * v;
+        if (d.free(p, d.camera.standoffMm * dir))
+            return static_cast<int>(k);
+    }
+    return -1;
+}
+
+int firstFreeProbe(const CoverageModelData& d, std::uint32_t i) {
+    return firstFreeProbe(d, d.samples.point[i], d.normal(i));
+}
+
+Vec3 probeDirection(const Vec3& n, int k) {
+    Vec3 u, v;
+    tangentBasis(n, u, v);
+    const detail::ProbeDirection& pr = detail::kProbes[static_cast<std::size_t>(k)];
+    return pr.n * n + pr.u * u + pr.v * v;
+}
+
+std::uint8_t settleProbe(const CoverageModelData& d, std::uint32_t i) {
+    std::atomic_ref<std::uint8_t> state(d.probe[i]);
+    std::uint8_t s = state.load(std::memory_order_relaxed);
+    if (s == detail::kUnknown) {
+        s = firstFreeProbe(d, i) >= 0 ? detail::kCoverable : detail::kUncoverable;
+        state.store(s, std::memory_order_relaxed);
+    }
+    return s;
+}
+
+} // namespace
+
+ViewpointPose aimedPose(const Vec3& p, const Vec3& dir, double distance, const Vec3& right) {
+    ViewpointPose pose;
+    pose.axis = -dir.normalized();
+    pose.position = p - distance * pose.axis;
+    Vec3 r = right - right.dot(pose.axis) * pose.axis;
+    if (!(r.norm() > 1e-9)) {
+        Vec3 u, v;
+        tangentBasis(pose.axis, u, v);
+        r = u;
+    }
+    pose.right = r.normalized();
+    pose.up = pose.right.cross(pose.axis);
+    return pose;
+}
+
+CoverageModel::CoverageModel(const geometry::PanelMesh& mesh, const CameraModel& camera,
+                             const CoverageOptions& options,
+                             const std::function<bool(double)>& keepGoing)
+    : m_data(std::make_unique<detail::CoverageModelData>()) {
+    validate(options);
+    camera.validate();
+    CoverageModelData& d = *m_data;
+    d.mesh = &mesh;
+    d.camera = camera;
+    d.options = options;
+    d.fov = detail::fieldOfView(camera);
+    d.cosMax = std::cos(options.maxIncidenceDeg * std::numbers::pi / 180.0);
+    d.side = options.flipOuterSide ? -1.0 : 1.0;
+    if (keepGoing && !keepGoing(0.0))
+        throw Cancelled();
+    const double spacing =
+        options.sampleSpacingMm > 0.0
+            ? options.sampleSpacingMm
+            : std::min(camera.footprintWidthMm(), camera.footprintHeightMm()) / 8.0;
+    // Cells about half the narrow side of the far footprint: a frustum box spans a few cells.
+    const double cell = camera.standoffMm * (1.0 + options.depthTolerance) *
+                        std::min(d.fov.tanH, d.fov.tanV);
+    d.samples = detail::buildCoverageSamples(mesh, spacing, cell, options.faceMask);
+    // Built here, not lazily inside a task: a task waiting on another's one-time build can be
+    // handed that very build's work by the scheduler and deadlock.
+    if (options.checkOcclusion && d.samples.size() > 0)
+        d.rays = &mesh.rayCaster();
+    // Past Embree's single-precision rounding (~1e-7 of the scene) even at grazing rays.
+    d.offsetMm = 1e-5 * std::max(mesh.bounds().diagonal(), 1e-3);
+    d.probe.assign(d.samples.size(), detail::kUnknown);
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+        if (d.samples.sampleCount(static_cast<std::int32_t>(f)) > 0)
+            d.zoneArea += mesh.faceArea(static_cast<std::int32_t>(f));
+}
+
+CoverageModel::~CoverageModel() = default;
+
+const geometry::PanelMesh& CoverageModel::mesh() const { return *m_data->mesh; }
+const CameraModel& CoverageModel::camera() const { return m_data->camera; }
+const CoverageOptions& CoverageModel::options() const { return m_data->options; }
+std::size_t CoverageModel::sampleCount() const { return m_data->samples.size(); }
+const Vec3& CoverageModel::samplePoint(std::uint32_t i) const { return m_data->samples.point[i]; }
+std::int32_t CoverageModel::sampleFace(std::uint32_t i) const { return m_data->samples.face[i]; }
+Vec3 CoverageModel::sampleNormal(std::uint32_t i) const { return m_data->normal(i); }
+double CoverageModel::sampleWeight(std::uint32_t i) const { return m_data->weight(i); }
+double CoverageModel::zoneAreaMm2() const { return m_data->zoneArea; }
+
+void CoverageModel::visibleSamples(const ViewpointPose& pose, std::vector<std::uint32_t>& out,
+                                   const std::vector<std::uint8_t>* only) const {
+    const CoverageModelData& d = *m_data;
+    const Frustum f = d.frustum(pose);
+    std::vector<std::uint32_t> candidates;
+    gatherCandidates(d, f, only, candidates);
+    out.clear();
+    for (const std::uint32_t i : candidates)
+        if (d.free(d.samples.point[i], f.pose.position - d.samples.point[i]))
+            out.push_back(i);
+}
+
+std::vector<std::uint32_t> CoverageModel::viewCounts(
+    const std::vector<ViewpointPose>& poses, const std::function<bool(double)>& keepGoing) const {
+    const CoverageModelData& d = *m_data;
+    std::vector<Frustum> frusta;
+    frusta.reserve(poses.size());
+    for (std::size_t v = 0; v < poses.size(); ++v) {
+        Frustum f = d.frustum(ViewpointPose{}); // shape only; the pose is checked below
+        f.pose = detail::orthonormalFrame(poses[v], "coverage viewpoint " + std::to_string(v));
+        frusta.push_back(f);
+    }
+    std::vector<std::uint32_t> views(d.samples.size(), 0);
+    const std::size_t n = frusta.size();
+    const std::size_t batch =
+        keepGoing ? std::max<std::size_t>(8, n / 50) : std::max<std::size_t>(n, 1);
+    for (std::size_t begin = 0; begin < n; begin += batch) {
+        if (keepGoing && !keepGoing(static_cast<double>(begin) / static_cast<double>(n)))
+            throw Cancelled();
+        const std::size_t end = std::min(n, begin + batch);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1), [&](const auto& r) {
+            for (std::size_t v = r.begin(); v != r.end(); ++v)
+                countViewpoint(d, frusta[v], views);
+        });
+    }
+    return views;
+}
+
+bool CoverageModel::probeCoverable(std::uint32_t i) const {
+    return settleProbe(*m_data, i) == detail::kCoverable;
+}
+
+std::optional<ViewpointPose> CoverageModel::probePose(std::uint32_t i, const Vec3& right) const {
+    return poseAt(m_data->samples.point[i], m_data->normal(i), right);
+}
+
+std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
+                                                   const Vec3& right) const {
+    const CoverageModelData& d = *m_data;
+    const int k = firstFreeProbe(d, p, n);
+    if (k < 0)
+        return std::nullopt;
+    return aimedPose(p, probeDirection(n, k), d.camera.standoffMm, right);
+}
+
+void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) const {
+    const CoverageModelData& d = *m_data;
+    const auto n = static_cast<std::uint32_t>(d.samples.size());
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& r) {
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i)
+            if (views[i] == 0)
+                settleProbe(d, i);
+    });
+}
+
+CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views) const {
+    const CoverageModelData& d = *m_data;
+    if (views.size() != d.samples.size())
+        throw InputError("coverage: " + std::to_string(views.size()) + " view counts for " +
+                         std::to_string(d.samples.size()) + " samples");
+    classifyUncovered(views);
+    const geometry::PanelMesh& mesh = *d.mesh;
+    const std::size_t faces = mesh.faceCount();
+    std::vector<std::uint32_t> seen(faces, 0), most(faces, 0), hidden(faces, 0);
+    std::vector<double> histogram(kMaxOverlapBucket + 1, 0.0);
+    double overlapArea = 0.0;
+    for (std::uint32_t i = 0; i < d.samples.size(); ++i) {
+        const std::int32_t f = d.samples.face[i];
+        const std::uint32_t v = views[i];
+        const double weight = d.weight(i);
+        seen[f] += v > 0;
+        hidden[f] += v == 0 && d.probe[i] == detail::kUncoverable;
+        most[f] = std::max(most[f], v);
+        histogram[std::min<std::size_t>(v, kMaxOverlapBucket)] += weight;
+        overlapArea += weight * v;
+    }
+    CoverageResult r;
+    r.samples = d.samples.size();
+    r.faceCoverage.assign(faces, 0.0f);
+    r.faceUncoverable.assign(faces, 0.0f);
+    r.faceViewCount.assign(faces, 0);
+    std::vector<float> missing(faces, 0.0f);
+    std::uint32_t maxViews = 0;
+    double uncoverableArea = 0.0;
+    for (std::size_t f = 0; f < faces; ++f) {
+        const auto face = static_cast<std::int32_t>(f);
+        const std::uint32_t n = d.samples.sampleCount(face);
+        if (n == 0)
+            continue;
+        const double area = mesh.faceArea(face);
+        r.areaMm2 += area;
+        r.coveredAreaMm2 += area * seen[f] / n;
+        uncoverableArea += area * hidden[f] / n;
+        r.faceCoverage[f] = static_cast<float>(static_cast<double>(seen[f]) / n);
+        r.faceUncoverable[f] = static_cast<float>(static_cast<double>(hidden[f]) / n);
+        missing[f] = static_cast<float>(static_cast<double>(n - seen[f] - hidden[f]) / n);
+        r.faceViewCount[f] = static_cast<std::uint16_t>(std::min<std::uint32_t>(most[f], 65535));
+        maxViews = std::max(maxViews, most[f]);
+    }
+    r.coverage = r.areaMm2 > 0.0 ? r.coveredAreaMm2 / r.areaMm2 : 0.0;
+    r.coverableAreaMm2 = std::max(0.0, r.areaMm2 - uncoverableArea);
+    r.coverableCoverage = r.coverableAreaMm2 > 0.0
+                              ? std::min(1.0, r.coveredAreaMm2 / r.coverableAreaMm2)
+                              : (r.areaMm2 > 0.0 ? 0.0 : 1.0);
+    r.meanOverlap = r.coveredAreaMm2 > 0.0 ? overlapArea / r.coveredAreaMm2 : 0.0;
+    // The buckets above the most views seen are empty.
+    histogram.resize(std::clamp<std::size_t>(maxViews, 1, kMaxOverlapBucket) + 1);
+    r.overlapHistogramMm2 = std::move(histogram);
+    r.uncovered = detail::findUncoveredRegions(mesh, missing, d.options.faceMask);
+    r.uncoverable = detail::findUncoveredRegions(mesh, r.faceUncoverable, d.options.faceMask);
+    return r;
+}
+
+} // namespace geocover::planning

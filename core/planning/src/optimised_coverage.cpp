@@ -1,0 +1,355 @@
+#include "planning/optimised_coverage.h"
+
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "planning/coverage_model.h"
+#include "planning/gap_filling.h"
+#include "planning/saved_node_index.h"
+#include "planning/set_cover.h"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <sstream>
+
+namespace geocover::planning {
+namespace {
+
+struct Candidate {
+    ViewpointPose pose;
+    int grid = -1;                ///< index into the grids, −1 for a single viewpoint
+    Node node;                    ///< the viewpoint's node (grid node or single)
+};
+
+struct GridSource {
+    double pf = 1.0, angleDeg = 0.0;
+    int start = 0;
+};
+
+void checkProgress(const std::function<bool(double)>& progress, double stage) {
+    if (progress && !progress(stage))
+        throw Cancelled();
+}
+
+// Zone samples spread over the zone by farthest-point sampling, from the one nearest the
+// area centroid.
+std::vector<std::uint32_t> spreadStarts(const CoverageModel& model, std::size_t count,
+                                        const std::vector<std::uint8_t>& usable) {
+    Vec3 centroid = Vec3::Zero();
+    double total = 0.0;
+    for (std::uint32_t i = 0; i < model.sampleCount(); ++i)
+        if (usable[i]) {
+            centroid += model.sampleWeight(i) * model.samplePoint(i);
+            total += model.sampleWeight(i);
+        }
+    std::vector<std::uint32_t> starts;
+    if (!(total > 0.0) || count == 0)
+        return starts;
+    centroid /= total;
+    std::vector<double> dist(model.sampleCount(), std::numeric_limits<double>::infinity());
+    Vec3 from = centroid;
+    for (std::size_t k = 0; k < count; ++k) {
+        std::uint32_t best = 0;
+        double bestD = -1.0;
+        for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
+            if (!usable[i])
+                continue;
+            const double d = (model.samplePoint(i) - from).squaredNorm();
+            if (k == 0) {
+                if (bestD < 0.0 || d < bestD) { // nearest the centroid
+                    bestD = d;
+                    best = i;
+                }
+                continue;
+            }
+            dist[i] = std::min(dist[i], d);
+            if (dist[i] > bestD) {
+                bestD = dist[i];
+                best = i;
+            }
+        }
+        if (k == 0)
+            for (std::uint32_t i = 0; i < model.sampleCount(); ++i)
+                dist[i] = (model.samplePoint(i) - model.samplePoint(best)).squaredNorm();
+        starts.push_back(best);
+        from = model.samplePoint(best);
+    }
+    return starts;
+}
+
+void addGridCandidates(const CoverageModel& model, const StoppageCriterion& criterion,
+                       const std::vector<Node>& existing, const OptimiseOptions& options,
+                       const std::vector<std::uint8_t>& usable, std::vector<GridSource>& grids,
+                       std::vector<Candidate>& out) {
+    const std::vector<std::uint32_t> starts = spreadStarts(model, options.gridStarts, usable);
+    std::vector<Vec3> saved;
+    for (const Node& n : existing)
+        saved.push_back(n.position);
+    const SavedNodeIndex savedIndex(saved);
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+        const Node at = viewpointNode(model.mesh(), model.sampleFace(starts[s]),
+                                      model.samplePoint(starts[s]),
+                                      aimedPose(model.samplePoint(starts[s]),
+                                                model.sampleNormal(starts[s]), 1.0, Vec3::UnitX()));
+        for (const double pf : options.gridPfs)
+            for (const double angle : options.gridAnglesDeg) {
+                InsertionOptions insertion = options.insertion;
+                insertion.camera.projectionFactor = pf;
+                insertion.recordGeodesics = false;
+                StartSpec start;
+                start.point = at.surfacePoint;
+                start.angleDeg = angle;
+                InsertionResult grid;
+                try {
+                    grid = insertNodes(model.mesh(), start, criterion, savedIndex, insertion);
+                } catch (const InputError&) {
+                    continue; // e.g. the direction is along the normal there
+                }
+                const int g = static_cast<int>(grids.size());
+                grids.push_back({pf, angle, static_cast<int>(s)});
+                for (Node& n : grid.nodes) {
+                    n.active = false;
+                    out.push_back({n.viewpoint, g, std::move(n)});
+                }
+            }
+    }
+}
+
+// Singles looking along the normal (or the first free probe) at the given samples.
+void addSingles(const CoverageModel& model, const std::vector<std::uint32_t>& at,
+                const std::vector<double>& rollsDeg, std::vector<Candidate>& out) {
+    std::vector<std::vector<Candidate>> per(at.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, at.size(), 16), [&](const auto& r) {
+        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            const std::uint32_t i = at[k];
+            const auto pose = model.probePose(i, Vec3::UnitX());
+            if (!pose)
+                continue;
+            for (const double roll : rollsDeg) {
+                ViewpointPose p = *pose;
+                const Eigen::AngleAxisd turn(roll * std::numbers::pi / 180.0, p.axis);
+                p.right = turn * p.right;
+                p.up = turn * p.up;
+                per[k].push_back(
+                    {p, -1, viewpointNode(model.mesh(), model.sampleFace(i), model.samplePoint(i), p)});
+            }
+        }
+    });
+    for (auto& c : per)
+        out.insert(out.end(), c.begin(), c.end());
+}
+
+// The samples flagged in `mask`, thinned to one per cell of the given size.
+std::vector<std::uint32_t> thinned(const CoverageModel& model,
+                                   const std::vector<std::uint8_t>& mask, double spacing) {
+    std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> cells;
+    for (std::uint32_t i = 0; i < mask.size(); ++i) {
+        if (!mask[i])
+            continue;
+        const Vec3& p = model.samplePoint(i);
+        cells.emplace(std::make_tuple(static_cast<std::int64_t>(std::floor(p.x() / spacing)),
+                                      static_cast<std::int64_t>(std::floor(p.y() / spacing)),
+                                      static_cast<std::int64_t>(std::floor(p.z() / spacing))),
+                      i);
+    }
+    std::vector<std::uint32_t> out;
+    for (const auto& [key, i] : cells)
+        out.push_back(i);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+void computeSets(const CoverageModel& model, const std::vector<Candidate>& candidates,
+                 std::size_t from, const std::vector<std::uint8_t>& need,
+                 std::vector<std::vector<std::uint32_t>>& sets) {
+    sets.resize(candidates.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(from, candidates.size(), 4),
+                      [&](const auto& r) {
+                          for (std::size_t c = r.begin(); c != r.end(); ++c)
+                              model.visibleSamples(candidates[c].pose, sets[c], &need);
+                      });
+}
+
+// The problem relaxed by spatial cells of samples, the cells grown until at most `most` groups
+// hold weight (see relaxByGroups: the bound stays valid).
+SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProblem& problem,
+                                std::size_t most) {
+    double cell = std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
+    while (true) {
+        std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
+        std::vector<std::uint32_t> groupOf(problem.weight.size(), 0);
+        for (std::uint32_t i = 0; i < problem.weight.size(); ++i) {
+            if (!(problem.weight[i] > 0.0))
+                continue;
+            const Vec3& p = model.samplePoint(i);
+            const auto key = std::make_tuple(static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                                             static_cast<std::int64_t>(std::floor(p.y() / cell)),
+                                             static_cast<std::int64_t>(std::floor(p.z() / cell)));
+            groupOf[i] =
+                ids.emplace(key, static_cast<std::uint32_t>(ids.size() + 1)).first->second;
+        }
+        if (ids.size() <= most) {
+            // Group 0 holds the weightless samples.
+            return mergeIdenticalElements(
+                relaxByGroups(problem, groupOf, static_cast<std::uint32_t>(ids.size() + 1)));
+        }
+        cell *= 1.25;
+    }
+}
+
+std::string gridName(const GridSource& g) {
+    std::ostringstream s;
+    s << "optimised grid (start " << g.start + 1 << ", pf " << g.pf << ", " << g.angleDeg << "°)";
+    return s.str();
+}
+
+std::vector<OptimisedSet> groupIntoSets(const std::vector<Candidate>& candidates,
+                                        const std::vector<GridSource>& grids,
+                                        const std::vector<std::uint32_t>& chosen,
+                                        const std::vector<Node>& existing) {
+    std::map<int, OptimisedSet> byGrid;
+    std::vector<const Candidate*> singles;
+    for (const std::uint32_t c : chosen) {
+        const Candidate& cand = candidates[c];
+        if (cand.grid < 0) {
+            singles.push_back(&cand);
+            continue;
+        }
+        OptimisedSet& set = byGrid[cand.grid];
+        set.name = gridName(grids[static_cast<std::size_t>(cand.grid)]);
+        set.startAngleDeg = grids[static_cast<std::size_t>(cand.grid)].angleDeg;
+        set.nodes.push_back(cand.node);
+    }
+    std::vector<OptimisedSet> sets;
+    for (auto& [g, set] : byGrid)
+        sets.push_back(std::move(set));
+    if (!singles.empty()) {
+        std::vector<Vec3> points;
+        for (const Candidate* c : singles)
+            points.push_back(c->node.position);
+        const Vec3* from = existing.empty() ? nullptr : &existing.back().position;
+        OptimisedSet set;
+        set.name = "optimised singles";
+        int i = 0;
+        for (const std::size_t k : nearestNeighbourOrder(points, from)) {
+            Node n = singles[k]->node;
+            n.index = {i++, 0};
+            set.nodes.push_back(std::move(n));
+        }
+        sets.push_back(std::move(set));
+    }
+    return sets;
+}
+
+} // namespace
+
+OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriterion& criterion,
+                                const std::vector<Node>& existing, const OptimiseOptions& options,
+                                const std::function<bool(double)>& progress) {
+    const auto began = std::chrono::steady_clock::now();
+    if (!(options.targetCoverage > 0.0 && options.targetCoverage <= 1.0))
+        throw InputError("optimiser: the target coverage must lie in (0, 1]");
+    checkProgress(progress, 0.0);
+    std::vector<ViewpointPose> fixed;
+    for (const Node& n : existing)
+        fixed.push_back(n.viewpoint);
+    const std::vector<std::uint32_t> views = model.viewCounts(fixed);
+    const CoverageResult before = model.summarize(views);
+    std::vector<std::uint8_t> need(model.sampleCount(), 0), usable(model.sampleCount(), 0);
+    for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
+        usable[i] = views[i] > 0 || model.probeCoverable(i);
+        need[i] = views[i] == 0 && usable[i];
+    }
+
+    // Candidates: grids, then singles over the zone.
+    std::vector<Candidate> candidates;
+    std::vector<GridSource> grids;
+    addGridCandidates(model, criterion, existing, options, usable, grids, candidates);
+    checkProgress(progress, 0.2);
+    const double narrow =
+        std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm());
+    addSingles(model, thinned(model, need, options.normalSpacingFraction * narrow),
+               options.normalRollsDeg, candidates);
+    std::vector<std::vector<std::uint32_t>> sets;
+    computeSets(model, candidates, 0, need, sets);
+    checkProgress(progress, 0.4);
+    // Needed samples no candidate sees get a probe candidate of their own (pockets, slivers).
+    for (int pass = 0; pass < 3; ++pass) {
+        std::vector<std::uint8_t> unseen = need;
+        for (const auto& s : sets)
+            for (const std::uint32_t i : s)
+                unseen[i] = 0;
+        const std::vector<std::uint32_t> seeds = thinned(model, unseen, 0.1 * narrow / (pass + 1));
+        if (seeds.empty())
+            break;
+        const std::size_t from = candidates.size();
+        addSingles(model, seeds, {0.0}, candidates);
+        computeSets(model, candidates, from, need, sets);
+    }
+    checkProgress(progress, 0.5);
+
+    SetCoverProblem problem;
+    problem.weight.assign(model.sampleCount(), 0.0);
+    double needed = 0.0;
+    for (std::uint32_t i = 0; i < need.size(); ++i)
+        if (need[i]) {
+            problem.weight[i] = model.sampleWeight(i);
+            needed += problem.weight[i];
+        }
+    problem.sets = std::move(sets);
+    problem.target = std::clamp(
+        options.targetCoverage * before.coverableAreaMm2 - before.coveredAreaMm2, 0.0, needed);
+    const SetCoverProblem merged = mergeIdenticalElements(problem);
+
+    OptimiseResult result;
+    auto lap = std::chrono::steady_clock::now();
+    const auto sinceLap = [&lap] {
+        const auto now = std::chrono::steady_clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - lap).count();
+        lap = now;
+        return ms;
+    };
+    result.candidatesMs =
+        std::chrono::duration<double, std::milli>(lap - began).count();
+    result.candidates = candidates.size();
+    result.elements = merged.weight.size();
+    SetCoverSolution solution = lazyGreedyCover(merged);
+    result.greedyViewpoints = solution.chosen.size();
+    solution = swapImprove(merged, pruneCover(merged, solution));
+    result.heuristicsMs = sinceLap();
+    checkProgress(progress, 0.7);
+    if (options.exact && candidates.size() <= options.maxExactCandidates &&
+        merged.weight.size() <= options.maxExactElements && !merged.sets.empty())
+        solution = exactCover(merged, solution, options.exactTimeLimitS);
+    result.exactMs = sinceLap();
+    checkProgress(progress, 0.85);
+    const SetCoverProblem bounded = merged.weight.size() <= options.maxBoundElements
+                                        ? merged
+                                        : groupedForBound(model, problem, options.maxBoundElements);
+    result.boundElements = bounded.weight.size();
+    result.lowerBound = setCoverLowerBound(bounded, options.boundTimeLimitS);
+    result.boundMs = sinceLap();
+    result.optimal = solution.optimal;
+    result.stopReason = solution.reachedTarget
+                            ? "target coverage reached"
+                            : "the candidates cannot reach the target: every coverable point "
+                              "they see is covered";
+    result.sets = groupIntoSets(candidates, grids, solution.chosen, existing);
+    result.viewpoints = solution.chosen.size();
+    for (const std::uint32_t c : solution.chosen)
+        fixed.push_back(candidates[c].pose);
+    result.coverage = model.summarize(model.viewCounts(fixed));
+    result.coverage.viewpoints = fixed.size();
+    result.elapsedMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    checkProgress(progress, 1.0);
+    return result;
+}
+
+} // namespace geocover::planning

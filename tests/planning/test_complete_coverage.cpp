@@ -1,0 +1,367 @@
+// Complete coverage against known answers: the inspection zone, the coverable area, the
+// inspected side, gap filling, the set-cover solvers and their lower bound, and the optimiser.
+
+#include "geometry/error.h"
+#include "geometry/mesh_cleanup.h"
+#include "geometry/panel_mesh.h"
+#include "planning/coverage.h"
+#include "planning/coverage_model.h"
+#include "planning/gap_filling.h"
+#include "planning/inspection_zone.h"
+#include "planning/node_insertion.h"
+#include "planning/optimised_coverage.h"
+#include "planning/set_cover.h"
+#include "samples/samples.h"
+
+#include "test_meshes.h"
+
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+
+using namespace geocover;
+using namespace geocover::planning;
+using geometry::TriangleMesh;
+
+namespace {
+
+std::unique_ptr<geometry::PanelMesh> panel(TriangleMesh mesh) {
+    geometry::cleanupMesh(mesh);
+    return std::make_unique<geometry::PanelMesh>(std::move(mesh));
+}
+
+Node nodeLookingDown(double x, double y, double d0) {
+    Node n;
+    n.position = {x, y, 0};
+    n.viewpoint = viewpointAt(n.position, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, d0);
+    return n;
+}
+
+// An exact pf-1 tiling of a plate by nx × ny footprints (mesh edges on the footprint borders).
+struct Tiling {
+    CameraModel camera;
+    double w = 0, h = 0;
+    std::unique_ptr<geometry::PanelMesh> mesh;
+    std::vector<Node> nodes;
+};
+
+Tiling tiling(int nx, int ny) {
+    Tiling t;
+    t.camera.projectionFactor = 1.0;
+    t.w = t.camera.footprintWidthMm();
+    t.h = t.camera.footprintHeightMm();
+    t.mesh = panel(testing::plate(0, nx * t.w, 0, ny * t.h, 8 * nx, 6 * ny));
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+            t.nodes.push_back(nodeLookingDown((i + 0.5) * t.w, (j + 0.5) * t.h, t.camera.standoffMm));
+    return t;
+}
+
+std::vector<ViewpointPose> posesOf(const std::vector<Node>& nodes) {
+    std::vector<ViewpointPose> poses;
+    for (const Node& n : nodes)
+        poses.push_back(n.viewpoint);
+    return poses;
+}
+
+// The fewest sets reaching the target, by trying every subset.
+std::size_t bruteForce(const SetCoverProblem& p) {
+    std::size_t best = p.sets.size() + 1;
+    for (std::uint32_t mask = 0; mask < (1u << p.sets.size()); ++mask) {
+        std::vector<std::uint32_t> chosen;
+        for (std::uint32_t s = 0; s < p.sets.size(); ++s)
+            if (mask & (1u << s))
+                chosen.push_back(s);
+        if (chosen.size() < best && coveredWeight(p, chosen) >= p.target * (1 - 1e-12))
+            best = chosen.size();
+    }
+    return best;
+}
+
+SetCoverProblem randomProblem(std::mt19937& rng, int sets, int elements, double share) {
+    SetCoverProblem p;
+    std::uniform_real_distribution<double> w(0.5, 2.0), u(0.0, 1.0);
+    for (int e = 0; e < elements; ++e)
+        p.weight.push_back(w(rng));
+    p.sets.resize(static_cast<std::size_t>(sets));
+    for (int s = 0; s < sets; ++s)
+        for (int e = 0; e < elements; ++e)
+            if (u(rng) < 0.3)
+                p.sets[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(e));
+    // Every element in at least one set, so the full target is reachable.
+    for (int e = 0; e < elements; ++e)
+        p.sets[static_cast<std::size_t>(e % sets)].push_back(static_cast<std::uint32_t>(e));
+    for (auto& s : p.sets) {
+        std::sort(s.begin(), s.end());
+        s.erase(std::unique(s.begin(), s.end()), s.end());
+    }
+    double total = 0;
+    for (double x : p.weight)
+        total += x;
+    p.target = share * total;
+    return p;
+}
+
+class StartAt : public StoppageCriterion {
+public:
+    Verdict evaluate(const Node&, const CriterionContext&) const override { return Verdict::Continue; }
+};
+
+} // namespace
+
+class TestCompleteCoverage : public QObject {
+    Q_OBJECT
+private slots:
+    void holeInPlanGetsExactlyOneViewpoint() {
+        Tiling t = tiling(4, 3);
+        std::vector<Node> plan = t.nodes;
+        plan.erase(plan.begin() + 5); // the footprint at (1, 1)
+        const CoverageModel model(*t.mesh, t.camera);
+        const CoverageResult before = model.summarize(model.viewCounts(posesOf(plan)));
+        QVERIFY(std::abs(before.coverage - 11.0 / 12.0) < 1e-9);
+        QCOMPARE(before.uncovered.size(), std::size_t(1));
+        GapFillOptions options;
+        options.targetCoverage = 1.0;
+        const GapFillResult fill = fillGaps(model, plan, options);
+        QCOMPARE(fill.nodes.size(), std::size_t(1));
+        QVERIFY(std::abs(fill.coverage.coverage - 1.0) < 1e-9);
+        QVERIFY((fill.nodes[0].position - Vec3(1.5 * t.w, 1.5 * t.h, 0)).norm() < 1e-6);
+        // Aligned with the grid around it: image right along X (or against it).
+        QVERIFY(std::abs(std::abs(fill.nodes[0].viewpoint.right.x()) - 1.0) < 1e-9);
+        QCOMPARE(fill.stopReason, std::string("target coverage reached"));
+    }
+
+    void completePlanNeedsNoFilling() {
+        Tiling t = tiling(3, 2);
+        const CoverageModel model(*t.mesh, t.camera);
+        const GapFillResult fill = fillGaps(model, t.nodes);
+        QVERIFY(fill.nodes.empty());
+        QVERIFY(std::abs(fill.coverage.coverableCoverage - 1.0) < 1e-9);
+    }
+
+    void gapFillingReachesTargetFromNothing() {
+        Tiling t = tiling(4, 3);
+        const CoverageModel model(*t.mesh, t.camera);
+        const GapFillResult fill = fillGaps(model, {});
+        QVERIFY(fill.coverage.coverableCoverage >= 0.995);
+        // A fresh evaluation of the added viewpoints agrees with what the filler reported.
+        const CoverageResult check = evaluateCoverage(*t.mesh, posesOf(fill.nodes), t.camera);
+        QVERIFY(std::abs(check.coverage - fill.coverage.coverage) < 1e-12);
+        QVERIFY(fill.nodes.size() >= 12);
+        for (std::size_t k = 0; k < fill.nodes.size(); ++k)
+            QCOMPARE(fill.nodes[k].index.i, static_cast<int>(k));
+    }
+
+    void zoneHalvesTheArea() {
+        Tiling t = tiling(4, 2);
+        FaceMask half(t.mesh->faceCount(), 0);
+        for (std::size_t f = 0; f < half.size(); ++f) {
+            const auto& tri = t.mesh->triangle(static_cast<std::int32_t>(f));
+            const double cx = (t.mesh->position(tri[0]).x() + t.mesh->position(tri[1]).x() +
+                               t.mesh->position(tri[2]).x()) / 3;
+            half[f] = cx < 2 * t.w;
+        }
+        CoverageOptions options;
+        options.faceMask = half;
+        const CoverageResult whole = evaluateCoverage(*t.mesh, {}, t.camera);
+        const CoverageResult halved = evaluateCoverage(*t.mesh, {}, t.camera, options);
+        QVERIFY(std::abs(halved.areaMm2 - whole.areaMm2 / 2) < 1e-6 * whole.areaMm2);
+        QVERIFY(std::abs(zoneArea(*t.mesh, half) - whole.areaMm2 / 2) < 1e-6 * whole.areaMm2);
+        // The left half's four viewpoints cover the whole zone.
+        std::vector<Node> left;
+        for (const Node& n : t.nodes)
+            if (n.position.x() < 2 * t.w)
+                left.push_back(n);
+        const CoverageResult seen = evaluateCoverage(*t.mesh, posesOf(left), t.camera, options);
+        QVERIFY(std::abs(seen.coverage - 1.0) < 1e-9);
+    }
+
+    void occludedPocketIsUncoverable() {
+        // A plate 10 mm under a larger roof: no probe direction (≤ 45° tilt) gets out.
+        CameraModel camera;
+        TriangleMesh mesh = testing::plate(0, 200, 0, 200, 10, 10, 0.0);
+        const TriangleMesh roof = testing::plate(-100, 300, -100, 300, 10, 10, 10.0);
+        const auto offset = static_cast<std::int32_t>(mesh.positions.size());
+        mesh.positions.insert(mesh.positions.end(), roof.positions.begin(), roof.positions.end());
+        for (auto tri : roof.triangles) {
+            for (auto& v : tri)
+                v += offset;
+            mesh.triangles.push_back(tri);
+        }
+        const auto pm = panel(std::move(mesh));
+        const CoverageModel model(*pm, camera);
+        const CoverageResult r = model.summarize(model.viewCounts({}));
+        QVERIFY(std::abs(r.areaMm2 - (200.0 * 200 + 400.0 * 400)) < 1e-6);
+        QVERIFY(std::abs(r.coverableAreaMm2 - 400.0 * 400) < 1e-6);
+        QCOMPARE(r.uncoverable.size(), std::size_t(1));
+        QVERIFY(std::abs(r.uncoverable[0].areaMm2 - 200.0 * 200) < 1e-6);
+        QVERIFY((r.uncoverable[0].centroid - Vec3(100, 100, 0)).norm() < 1e-6);
+        // The uncovered list names only what can be seen: the roof.
+        double uncovered = 0;
+        for (const auto& region : r.uncovered)
+            uncovered += region.areaMm2;
+        QVERIFY(std::abs(uncovered - 400.0 * 400) < 1e-6);
+        // Gap filling covers the roof and reports the pocket as out of reach.
+        const GapFillResult fill = fillGaps(model, {});
+        QVERIFY(fill.coverage.coverableCoverage >= 0.995);
+        QVERIFY(fill.coverage.coverage < 0.85);
+    }
+
+    void flippedSideCoversTheSame() {
+        // The same sheet planned from its other side: the same coverage, in the CLI's terms
+        // (plan with flipOuterSide, then coverage with flipOuterSide).
+        const auto mesh = panel(testing::plate(0, 600, 0, 400, 30, 20));
+        StartAt criterion;
+        InsertionOptions insertion;
+        insertion.camera.projectionFactor = 0.9;
+        StartSpec start;
+        start.point = geometry::locateOnSurface(*mesh, Vec3(300, 200, 0));
+        const InsertionResult up = insertNodes(*mesh, start, criterion, {}, insertion);
+        insertion.flipOuterSide = true;
+        const InsertionResult down = insertNodes(*mesh, start, criterion, {}, insertion);
+        QCOMPARE(down.nodes.size(), up.nodes.size());
+        QVERIFY(down.nodes[0].viewpoint.position.z() < 0);
+        CoverageOptions flipped;
+        flipped.flipOuterSide = true;
+        const CoverageResult a = evaluateCoverage(*mesh, posesOf(up.nodes), insertion.camera);
+        const CoverageResult b =
+            evaluateCoverage(*mesh, posesOf(down.nodes), insertion.camera, flipped);
+        QVERIFY(a.coverage > 0.9);
+        QVERIFY(std::abs(a.coverage - b.coverage) < 1e-9);
+        // Without the flag the flipped plan sees nothing: the bug this guards against.
+        QCOMPARE(evaluateCoverage(*mesh, posesOf(down.nodes), insertion.camera).coverage, 0.0);
+    }
+
+    void thinSolidZoneIsTheOuterSkin() {
+        samples::SampleOptions sheetOptions;
+        const auto sheet = panel(samples::makeSample("cylinder-cutouts", sheetOptions));
+        samples::SampleOptions solidOptions;
+        solidOptions.thickness = 5.0;
+        const auto solid = panel(samples::makeSample("cylinder-cutouts", solidOptions));
+        const FaceMask outer = defaultInspectionZone(*solid);
+        QVERIFY(std::abs(zoneArea(*solid, outer) - sheet->area()) < 1e-3 * sheet->area());
+        ZoneOptions flip;
+        flip.flipOuterSide = true;
+        const FaceMask inner = defaultInspectionZone(*solid, flip);
+        // The inner skin of a convex panel is a little smaller (radius R − t).
+        const double innerArea = zoneArea(*solid, inner);
+        QVERIFY(innerArea < sheet->area() && innerArea > 0.98 * sheet->area());
+        for (std::size_t f = 0; f < outer.size(); ++f)
+            QVERIFY(!(outer[f] && inner[f]));
+        // An open sheet: every face.
+        const FaceMask all = defaultInspectionZone(*sheet);
+        QCOMPARE(static_cast<std::size_t>(std::count(all.begin(), all.end(), 1)), sheet->faceCount());
+    }
+
+    void zoneEditsAndRanges() {
+        samples::SampleOptions solidOptions;
+        solidOptions.thickness = 5.0;
+        const auto solid = panel(samples::makeSample("flat-plate", solidOptions));
+        FaceMask zone = defaultInspectionZone(*solid);
+        const double top = zoneArea(*solid, zone);
+        QVERIFY(std::abs(top - 1000.0 * 600) < 1e-6 * top);
+        // Deselect the top patch: empty; select it again: back.
+        std::int32_t topFace = -1;
+        for (std::size_t f = 0; f < zone.size() && topFace < 0; ++f)
+            if (zone[f])
+                topFace = static_cast<std::int32_t>(f);
+        setPatch(*solid, zone, topFace, false);
+        QCOMPARE(zoneArea(*solid, zone), 0.0);
+        setPatch(*solid, zone, topFace, true);
+        QVERIFY(std::abs(zoneArea(*solid, zone) - top) < 1e-9 * top);
+        // Round trip through the file form.
+        QCOMPARE(zoneFromRanges(zoneRanges(zone), zone.size()), zone);
+        QVERIFY_THROWS_EXCEPTION(geocover::InputError, zoneFromRanges({{5, 3}}, zone.size()));
+        QVERIFY_THROWS_EXCEPTION(geocover::InputError, zoneFromRanges({{0, 1 << 30}}, zone.size()));
+    }
+
+    void coverageConvergesWithSampleDensity() {
+        samples::SampleOptions o;
+        const auto mesh = panel(samples::makeSample("octant", o));
+        CameraModel camera;
+        StartAt criterion;
+        InsertionOptions insertion;
+        insertion.camera = camera;
+        StartSpec start;
+        start.point = geometry::locateOnSurface(*mesh, Vec3(400, 400, 800));
+        const InsertionResult grid = insertNodes(*mesh, start, criterion, {}, insertion);
+        CoverageOptions coarse;
+        coarse.sampleSpacingMm = std::min(camera.footprintWidthMm(), camera.footprintHeightMm()) / 8;
+        CoverageOptions fine = coarse;
+        fine.sampleSpacingMm /= std::sqrt(2.0); // twice the samples
+        const double a = evaluateCoverage(*mesh, posesOf(grid.nodes), camera, coarse).coverage;
+        const double b = evaluateCoverage(*mesh, posesOf(grid.nodes), camera, fine).coverage;
+        QVERIFY(a > 0.3 && a < 1.0);
+        QVERIFY2(std::abs(a - b) < 0.001, qPrintable(QString("%1 vs %2").arg(a).arg(b)));
+    }
+
+    void exactEqualsBruteForceAndBoundsHold() {
+        std::mt19937 rng(7);
+        for (int trial = 0; trial < 40; ++trial) {
+            const SetCoverProblem p = randomProblem(rng, 9, 14, trial % 2 ? 1.0 : 0.8);
+            const std::size_t optimum = bruteForce(p);
+            const SetCoverSolution greedy = lazyGreedyCover(p);
+            QVERIFY(greedy.reachedTarget);
+            QVERIFY(greedy.chosen.size() >= optimum);
+            const SetCoverSolution pruned = swapImprove(p, pruneCover(p, greedy));
+            QVERIFY(pruned.reachedTarget);
+            QVERIFY(pruned.chosen.size() <= greedy.chosen.size());
+            const SetCoverSolution exact = exactCover(p, pruned, 30.0);
+            QVERIFY(exact.optimal);
+            QCOMPARE(exact.chosen.size(), optimum);
+            const double bound = setCoverLowerBound(p);
+            QVERIFY(bound > 0);
+            QVERIFY(bound <= static_cast<double>(optimum) + 1e-6);
+            // Merging identical elements changes neither the optimum nor the bound.
+            const SetCoverProblem merged = mergeIdenticalElements(p);
+            QVERIFY(merged.weight.size() <= p.weight.size());
+            QCOMPARE(bruteForce(merged), optimum);
+            QVERIFY(std::abs(setCoverLowerBound(merged) - bound) < 1e-6);
+        }
+    }
+
+    void greedyIsExactOnDisjointSets() {
+        SetCoverProblem p;
+        p.weight = {1, 1, 1, 1, 1, 1};
+        p.sets = {{0, 1}, {2, 3}, {4, 5}, {0}, {3}};
+        p.target = 6;
+        const SetCoverSolution greedy = lazyGreedyCover(p);
+        QCOMPARE(greedy.chosen.size(), std::size_t(3));
+        QCOMPARE(exactCover(p, greedy).chosen.size(), std::size_t(3));
+        QCOMPARE(bruteForce(p), std::size_t(3));
+        QVERIFY(std::abs(setCoverLowerBound(p) - 3.0) < 1e-6);
+        // Unreachable: said, not pretended.
+        p.target = 7;
+        QVERIFY(!lazyGreedyCover(p).reachedTarget);
+    }
+
+    void optimiserReachesTargetAboveItsBound() {
+        Tiling t = tiling(4, 3);
+        const CoverageModel model(*t.mesh, t.camera);
+        StartAt criterion;
+        OptimiseOptions options;
+        options.insertion.camera = t.camera;
+        options.exactTimeLimitS = 5;
+        const OptimiseResult r = optimiseCoverage(model, criterion, {}, options);
+        qInfo("optimiser: %zu viewpoints (greedy %zu), bound %.2f, %zu candidates, %zu elements, "
+              "optimal %d, %.0f ms (candidates %.0f, heuristics %.0f, exact %.0f, bound %.0f)",
+              r.viewpoints, r.greedyViewpoints, r.lowerBound, r.candidates, r.elements,
+              int(r.optimal), r.elapsedMs, r.candidatesMs, r.heuristicsMs, r.exactMs, r.boundMs);
+        QVERIFY(r.coverage.coverableCoverage >= 0.995);
+        QVERIFY(r.lowerBound > 0);
+        QVERIFY(static_cast<double>(r.viewpoints) >= std::ceil(r.lowerBound - 1e-6));
+        // The ideal is 12 footprints (the plate's own tiling); the candidates' grids are not
+        // aligned with it, so the bound is above 12 and the plan within twice the ideal.
+        QVERIFY(r.lowerBound > 11.0);
+        QVERIFY(r.viewpoints <= 24);
+        std::size_t nodes = 0;
+        for (const auto& set : r.sets)
+            nodes += set.nodes.size();
+        QCOMPARE(nodes, r.viewpoints);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestCompleteCoverage)
+#include "test_complete_coverage.moc"
