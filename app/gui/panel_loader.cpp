@@ -6,6 +6,7 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "io/units.h"
+#include "planning/cancel.h"
 #include "pluginapi/panel_import.h"
 #include "samples/samples.h"
 
@@ -47,10 +48,30 @@ PanelLoader::~PanelLoader() {
 
 void PanelLoader::loadMesh(const QString& path, const QString& units) {
     const pluginapi::PluginManager& plugins = m_plugins;
-    emit stageChanged(tr("Importing %1").arg(QFileInfo(path).fileName()));
-    start([&plugins, path, units](const std::atomic_bool& cancelled) {
+    const QString fileName = QFileInfo(path).fileName();
+    emit stageChanged(tr("Importing %1").arg(fileName));
+    start([this, &plugins, path, units, fileName](const std::atomic_bool& cancelled) {
         pluginapi::PanelImportOptions options;
         options.units = io::parseLengthUnit(units.toStdString());
+        // Polled by the importer (OpenCASCADE's mesher from its own threads): Cancel now stops
+        // a STEP import within its current step instead of letting it run to the end.
+        options.monitor.cancelled = [&cancelled] { return cancelled.load(); };
+        options.monitor.progress = [this, &cancelled, fileName,
+                                    percent = std::make_shared<int>(-1)](double fraction) {
+            const int now = static_cast<int>(100.0 * fraction);
+            if (now == *percent)
+                return;
+            *percent = now;
+            const std::atomic_bool* load = &cancelled;
+            // To the GUI thread; a load cancelled or replaced meanwhile shows nothing more.
+            QMetaObject::invokeMethod(
+                this,
+                [this, load, text = tr("Importing %1: %2 %").arg(fileName).arg(now)] {
+                    if (m_running && m_cancelled.get() == load && !*m_cancelled)
+                        emit stageChanged(text);
+                },
+                Qt::QueuedConnection);
+        };
         pluginapi::PanelImportResult imported = pluginapi::importPanel(path, plugins, options);
         if (cancelled)
             return outcomeOf(LoadOutcome::Kind::Cancelled, path);
@@ -108,6 +129,8 @@ void PanelLoader::start(std::function<LoadOutcome(const std::atomic_bool&)> work
     m_watcher->setFuture(QtConcurrent::run(&m_pool, [work = std::move(work), flag]() -> LoadOutcome {
         try {
             return work(*flag);
+        } catch (const planning::Cancelled&) {
+            return outcomeOf(LoadOutcome::Kind::Cancelled, {});
         } catch (const InputError& e) {
             return outcomeOf(LoadOutcome::Kind::Failed, {}, QString::fromStdString(e.what()));
         } catch (const std::bad_alloc&) {

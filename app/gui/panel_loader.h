@@ -36,9 +36,10 @@ struct LoadOutcome {
 
 /// Loads panels and projects off the GUI thread (file reading, STEP tessellation, clean-up,
 /// topology and the Embree scene), so the window stays responsive on a 5-million-triangle
-/// file. One load at a time; a new one cancels the old. Cancel cannot interrupt a reader that is
-/// mid-file (OpenCASCADE, assimp), so a cancelled load finishes in the background and its result
-/// is dropped; the GUI is free at once.
+/// file. One load at a time; a new one cancels the old. Cancel frees the GUI at once; the load
+/// itself stops at the importer's next check (the STEP/IGES importer polls it while it reads and
+/// meshes, reporting its progress in stageChanged) or, for readers that cannot be interrupted
+/// (assimp), finishes in the background and its result is dropped.
 class PanelLoader : public QObject {
     Q_OBJECT
 public:

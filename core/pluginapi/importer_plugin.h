@@ -6,9 +6,12 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <functional>
 
 /// The interface id of ImporterPlugin; bump the suffix on any incompatible change.
 #define GEOCOVER_IMPORTER_IID "org.geocover.Importer/1"
+/// The interface id of MonitoredImporter, the optional progress-and-Cancel companion.
+#define GEOCOVER_MONITORED_IMPORTER_IID "org.geocover.MonitoredImporter/1"
 
 namespace geocover::pluginapi {
 
@@ -31,6 +34,44 @@ public:
                                               const ParameterValues& values) const = 0;
 };
 
+/// Progress and Cancel for one import; either may be empty. An importer may call both from its
+/// worker threads: `cancelled` even from several at once, `progress` never concurrently.
+struct ImportMonitor {
+    /// Polled during long work; once it returns true the import throws planning::Cancelled.
+    std::function<bool()> cancelled;
+    /// The fraction done, from 0 to 1, never decreasing.
+    std::function<void(double fraction)> progress;
+
+    bool isCancelled() const { return cancelled && cancelled(); }
+    void report(double fraction) const {
+        if (progress)
+            progress(fraction);
+    }
+};
+
+/// Optional second interface of an importer plugin (listed beside ImporterPlugin in its
+/// Q_INTERFACES): the same import, reporting progress and stopping on Cancel. A separate
+/// interface rather than a new virtual in ImporterPlugin, so importers built against
+/// org.geocover.Importer/1 keep loading and working unchanged.
+class MonitoredImporter {
+public:
+    virtual ~MonitoredImporter();
+
+    /// ImporterPlugin::importFile with progress and Cancel: throws planning::Cancelled soon
+    /// after `monitor.cancelled` returns true, InputError as importFile does.
+    virtual geometry::TriangleMesh importMonitored(const QString& path,
+                                                   const ParameterValues& values,
+                                                   const ImportMonitor& monitor) const = 0;
+};
+
+/// Imports through `importer`, whose plugin root object is `plugin`: with progress and Cancel
+/// when the plugin implements MonitoredImporter, otherwise with importFile(), Cancel checked
+/// before and after it and progress 0 then 1. Throws planning::Cancelled or InputError.
+geometry::TriangleMesh importWithMonitor(const QObject* plugin, const ImporterPlugin& importer,
+                                         const QString& path, const ParameterValues& values,
+                                         const ImportMonitor& monitor);
+
 } // namespace geocover::pluginapi
 
 Q_DECLARE_INTERFACE(geocover::pluginapi::ImporterPlugin, GEOCOVER_IMPORTER_IID)
+Q_DECLARE_INTERFACE(geocover::pluginapi::MonitoredImporter, GEOCOVER_MONITORED_IMPORTER_IID)

@@ -3,6 +3,7 @@
 #include "geometry/mesh.h"
 #include "geometry/mesh_cleanup.h"
 #include "io/units.h"
+#include "pluginapi/importer_plugin.h"
 #include "pluginapi/parameter_schema.h"
 
 #include <QString>
@@ -19,6 +20,9 @@ struct PanelImportOptions {
     /// For the importer plugin that reads the file, checked against its schema.
     ParameterValues importerParameters;
     geometry::CleanupOptions cleanup;
+    /// Progress (the whole import, reading to clean-up) and Cancel; importer plugins that
+    /// implement MonitoredImporter report and stop while they read, others only between steps.
+    ImportMonitor monitor;
 };
 
 struct PanelImportResult {
@@ -31,7 +35,8 @@ struct PanelImportResult {
 
 /// Imports any panel file, the one entry point of the CLI and the GUI: extensions claimed by a
 /// loaded importer plugin go to it, all others to the built-in mesh reader; then the mesh is
-/// validated and cleaned. Throws InputError "<file>: reason".
+/// validated and cleaned. Throws InputError "<file>: reason", or planning::Cancelled when
+/// options.monitor asked to stop.
 PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
                               const PanelImportOptions& options = {});
 

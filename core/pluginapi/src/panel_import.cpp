@@ -2,6 +2,7 @@
 
 #include "geometry/error.h"
 #include "io/mesh_reader.h"
+#include "planning/cancel.h"
 #include "pluginapi/plugin_manager.h"
 
 #include <QFile>
@@ -11,6 +12,14 @@
 namespace geocover::pluginapi {
 
 namespace {
+
+// Share of the progress bar the reading takes; validation and clean-up take the rest.
+constexpr double kReadShare = 0.95;
+
+void throwIfCancelled(const ImportMonitor& monitor) {
+    if (monitor.isCancelled())
+        throw planning::Cancelled();
+}
 
 // Formats that only a plugin reads: without it the built-in reader would call them unknown,
 // which sends the user looking in the wrong place.
@@ -25,7 +34,11 @@ void importWithPlugin(PanelImportResult& result, const QString& path, const Plug
                       const ImporterPlugin& importer, const PanelImportOptions& options) {
     const ParameterValues values =
         validateParameters(importer.parameters(), options.importerParameters, record.meta.id);
-    result.mesh = importer.importFile(path, values);
+    ImportMonitor scaled;
+    scaled.cancelled = options.monitor.cancelled;
+    if (options.monitor.progress)
+        scaled.progress = [&options](double f) { options.monitor.report(kReadShare * f); };
+    result.mesh = importWithMonitor(record.instance, importer, path, values, scaled);
     result.format = importer.formatName();
     result.unitsFromFile = true;
 }
@@ -53,6 +66,8 @@ void importBuiltIn(PanelImportResult& result, const QString& path,
 PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
                               const PanelImportOptions& options) {
     PanelImportResult result;
+    throwIfCancelled(options.monitor);
+    options.monitor.report(0.0);
     const QString extension = QFileInfo(path).suffix().toLower();
     const ImporterPlugin* chosen = nullptr;
     const PluginRecord* chosenRecord = nullptr;
@@ -77,7 +92,9 @@ PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
                              .toStdString());
     } else {
         importBuiltIn(result, path, options);
+        options.monitor.report(kReadShare);
     }
+    throwIfCancelled(options.monitor);
     try {
         geometry::validateMesh(result.mesh);
         result.cleanup = geometry::cleanupMesh(result.mesh, options.cleanup);
@@ -87,6 +104,8 @@ PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
         const std::string message = e.what();
         throw InputError(message.starts_with(prefix) ? message : prefix + message);
     }
+    throwIfCancelled(options.monitor);
+    options.monitor.report(1.0);
     return result;
 }
 
