@@ -1,6 +1,7 @@
 #include "occt_fixtures.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepGProp.hxx>
 #include <BRepGProp_Face.hxx>
 #include <BRepTools.hxx>
@@ -20,6 +21,8 @@
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TColgp_Array2OfPnt.hxx>
+#include <cmath>
+#include <functional>
 #include <gp_Ax3.hxx>
 #include <numbers>
 
@@ -58,6 +61,59 @@ TopoDS_Face saddleBSpline() {
     }
     const Handle(Geom_BSplineSurface) surface = GeomAPI_PointsToBSplineSurface(grid).Surface();
     return BRepBuilderAPI_MakeFace(surface, Precision::Confusion()).Face();
+}
+
+namespace {
+
+// The skin's section at chord parameter s in [0, 1] (0: the leading-edge end, 1: the trailing
+// end), then placed at span y: thickness taper, sweep, dihedral and washout twist.
+gp_Pnt wingPoint(double x, double z, double y) {
+    const double eta = y / 3000.0;
+    const double deg = std::numbers::pi / 180.0;
+    z *= 1.0 - 0.3 * eta;                          // thinner outboard
+    z -= (x - 1000.0) * std::tan(2.0 * deg * eta); // 2° washout at the tip
+    return gp_Pnt(x + y * std::tan(8.0 * deg), y, z + y * std::tan(4.0 * deg));
+}
+
+// Sampled as densely as a CAD export's fitted skin surfaces come (many knot spans, which is what
+// makes BRepMesh slow): the file ends up at some 160 KB, like the CATIA skin of issue 13.
+TopoDS_Face skinFace(int chordPoints,
+                     const std::function<void(double, double&, double&)>& section) {
+    constexpr int kSpanPoints = 26;
+    TColgp_Array2OfPnt grid(1, chordPoints, 1, kSpanPoints);
+    for (int i = 1; i <= chordPoints; ++i) {
+        double x = 0, z = 0;
+        section(double(i - 1) / (chordPoints - 1), x, z);
+        for (int j = 1; j <= kSpanPoints; ++j)
+            grid.SetValue(i, j, wingPoint(x, z, 3000.0 * (j - 1) / (kSpanPoints - 1)));
+    }
+    // Interpolated, not approximated: a pole and a knot span for every sample, as exporters
+    // write fitted skins (an approximation would find the few poles this smooth shape needs).
+    GeomAPI_PointsToBSplineSurface fit;
+    fit.Interpolate(grid);
+    return BRepBuilderAPI_MakeFace(fit.Surface(), Precision::Confusion()).Face();
+}
+
+} // namespace
+
+TopoDS_Shape wingSkin() {
+    // Leading edge: an ellipse arc (semi-axes 600 chordwise, 180 up) from 20° below the nose
+    // (radius of curvature 54 mm there) to its top, where the main face continues with the
+    // same tangent and falls 120 mm to the rear spar.
+    const TopoDS_Face nose = skinFace(25, [](double s, double& x, double& z) {
+        const double phi = (-20.0 + 110.0 * s) * std::numbers::pi / 180.0;
+        x = 600.0 * (1.0 - std::cos(phi));
+        z = 180.0 * std::sin(phi);
+    });
+    const TopoDS_Face main = skinFace(35, [](double s, double& x, double& z) {
+        x = 600.0 + 1900.0 * s;
+        z = 180.0 - 120.0 * s * s;
+    });
+    BRepBuilderAPI_Sewing sewing(0.01);
+    sewing.Add(nose);
+    sewing.Add(main);
+    sewing.Perform();
+    return sewing.SewedShape();
 }
 
 double cadArea(const TopoDS_Shape& shape) {

@@ -13,6 +13,12 @@ namespace fixtures {
 TopoDS_Face sphericalPatch(double radius);
 /// Face on a B-spline through a 21x21 grid of z = (x² − y²) / 400 over [−100, 100]².
 TopoDS_Face saddleBSpline();
+/// A cambered wing skin of two B-spline faces sewn along their common spanwise edge, as a CAD
+/// system exports a skin: a leading-edge face wrapping round the nose (radius of curvature down
+/// to 54 mm) and the main face behind it, about 2.5 m chordwise by 3 m spanwise, with taper,
+/// sweep, dihedral and twist; interpolated B-splines, some 160 KB of STEP. A shell with one
+/// shared edge.
+TopoDS_Shape wingSkin();
 /// Area of the shape's faces from the CAD geometry (BRepGProp::SurfaceProperties).
 double cadArea(const TopoDS_Shape& shape);
 /// The shape's normal at the middle of the face's parameter range, oriented as the face is.

@@ -1,9 +1,11 @@
 // The STEP/IGES importer plugin, loaded through the real PluginManager from the build tree's
 // plugin directory, on CAD files this test writes with OpenCASCADE: areas against BRepGProp,
-// units, orientation, closed solids, bad files, and importPanel's dispatch.
+// units, orientation, closed solids, bad files, importPanel's dispatch, the area budget on
+// curved B-spline faces (a two-face wing skin), progress and Cancel.
 #include "geometry/error.h"
 #include "geometry/mesh.h"
 #include "occt_fixtures.h"
+#include "planning/cancel.h"
 #include "pluginapi/importer_plugin.h"
 #include "pluginapi/panel_import.h"
 #include "pluginapi/plugin_manager.h"
@@ -15,12 +17,16 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <gp_Pnt.hxx>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <thread>
 
@@ -35,6 +41,8 @@ namespace {
 const QString kPluginDir =
     QDir::cleanPath(QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins"));
 constexpr double kRadius = 100.0;
+// The import's area budget (the plugin's default area_tolerance, 0.05 %).
+constexpr double kAreaBudget = 5e-4;
 
 QString errorOf(const std::function<void()>& f) {
     try {
@@ -80,6 +88,41 @@ Vec3 centroid(const TriangleMesh& mesh, std::size_t f) {
     return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
 }
 
+// Every fraction a monitored import reports, and a Cancel that trips at a given fraction.
+struct MonitorLog {
+    std::mutex mutex;
+    std::vector<double> fractions;
+    double cancelAt = 2.0; ///< never, by default
+    std::atomic_bool cancelled = false;
+    std::atomic_int polls = 0;
+
+    pluginapi::ImportMonitor monitor() {
+        pluginapi::ImportMonitor m;
+        m.cancelled = [this] {
+            ++polls;
+            return cancelled.load();
+        };
+        m.progress = [this](double f) {
+            const std::lock_guard<std::mutex> lock(mutex);
+            fractions.push_back(f);
+            if (f >= cancelAt)
+                cancelled = true;
+        };
+        return m;
+    }
+    bool monotonic() const {
+        return std::is_sorted(fractions.begin(), fractions.end()) &&
+               (fractions.empty() || (fractions.front() >= 0.0 && fractions.back() <= 1.0));
+    }
+};
+
+int faceCount(const TopoDS_Shape& shape) {
+    int n = 0;
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next())
+        ++n;
+    return n;
+}
+
 } // namespace
 
 class TestStepImporter : public QObject {
@@ -90,6 +133,18 @@ class TestStepImporter : public QObject {
     QTemporaryDir m_dir;
 
     QString path(const QString& name) const { return m_dir.filePath(name); }
+
+    const pluginapi::MonitoredImporter* monitored() const {
+        return qobject_cast<pluginapi::MonitoredImporter*>(m_plugins->find(u"step")->instance);
+    }
+
+    // The wing skin, written once and shared by the tests that need a file that takes a while.
+    QString wingFile() {
+        const QString file = path(QStringLiteral("wing-skin.step"));
+        if (!QFile::exists(file) && !fixtures::writeStep(fixtures::wingSkin(), file))
+            return {};
+        return file;
+    }
 
     TriangleMesh import(const QString& file, const ParameterValues& values = {}) const {
         return m_importer->importFile(
@@ -116,11 +171,16 @@ private slots:
                               QStringLiteral("igs")}));
         QCOMPARE(m_importer->formatName(), QStringLiteral("STEP/IGES"));
         const ParameterValues defaults = pluginapi::withDefaults(m_importer->parameters());
-        QCOMPARE(defaults.keys(), (QStringList{QStringLiteral("angular_deflection"),
-                                               QStringLiteral("linear_deflection"),
-                                               QStringLiteral("relative_deflection")}));
+        QCOMPARE(defaults.keys(),
+                 (QStringList{QStringLiteral("angular_deflection"),
+                              QStringLiteral("area_tolerance"), QStringLiteral("linear_deflection"),
+                              QStringLiteral("relative_deflection")}));
         QCOMPARE(m_importer->parameters()[0].unit, QStringLiteral("mm"));
         QCOMPARE(m_importer->parameters()[2].unit, QStringLiteral("deg"));
+        QCOMPARE(m_importer->parameters()[3].unit, QStringLiteral("%"));
+        QCOMPARE(defaults.value(QStringLiteral("area_tolerance")).toDouble(), 100 * kAreaBudget);
+        // Progress and Cancel come through the optional second interface.
+        QVERIFY(monitored());
     }
 
     void sphericalPatchArea_data() {
@@ -293,9 +353,11 @@ private slots:
         const QString file = path(QStringLiteral("deflection.step"));
         QVERIFY(fixtures::writeStep(face, file));
         const TriangleMesh fine = import(file);
+        // The area check off: it would refine the coarse mesh back towards the fine one.
         const ParameterValues coarseValues{{QStringLiteral("linear_deflection"), 2.0},
                                            {QStringLiteral("relative_deflection"), 0.0},
-                                           {QStringLiteral("angular_deflection"), 60.0}};
+                                           {QStringLiteral("angular_deflection"), 60.0},
+                                           {QStringLiteral("area_tolerance"), 0.0}};
         const TriangleMesh coarse = import(file, coarseValues);
         QVERIFY2(
             coarse.triangleCount() * 4 < fine.triangleCount(),
@@ -424,7 +486,129 @@ private slots:
         options.importerParameters = {{QStringLiteral("foo"), 1}};
         QCOMPARE(errorOf([&] { pluginapi::importPanel(file, *m_plugins, options); }),
                  QStringLiteral("unknown parameter 'foo' for step (known: linear_deflection, "
-                                "relative_deflection, angular_deflection)"));
+                                "relative_deflection, angular_deflection, area_tolerance)"));
+    }
+
+    void curvedBSplineAreaWithinBudget_data() {
+        QTest::addColumn<int>("fixture");
+        QTest::newRow("wing skin, 2 faces, 2.5 x 3 m") << 0;
+        QTest::newRow("saddle, 200 x 200 mm") << 1;
+    }
+
+    void curvedBSplineAreaWithinBudget() {
+        QFETCH(int, fixture);
+        const TopoDS_Shape shape =
+            fixture == 0 ? fixtures::wingSkin() : TopoDS_Shape(fixtures::saddleBSpline());
+        const double cad = fixtures::cadArea(shape);
+        if (fixture == 0) {
+            QCOMPARE(faceCount(shape), 2);
+            // 2.5 m of curved chord by 3 m of span: a little more than the flat 7.4 m².
+            QVERIFY2(cad > 7.4e6 && cad < 8.4e6, qPrintable(QString::number(cad)));
+        }
+        const QString file = fixture == 0 ? wingFile() : path(QStringLiteral("saddle-area.step"));
+        QVERIFY(fixture == 0 || fixtures::writeStep(shape, file));
+        const pluginapi::PanelImportResult result = pluginapi::importPanel(file, *m_plugins);
+        const double error = relativeError(geometry::totalArea(result.mesh), cad);
+        qInfo("%zu triangles, area %.1f mm² vs CAD %.1f mm²: %.4f %%", result.mesh.triangleCount(),
+              geometry::totalArea(result.mesh), cad, 100 * error);
+        QVERIFY2(error < kAreaBudget, qPrintable(QString::number(100 * error) + " %"));
+        // The two faces come out as one sheet: sewn in the CAD, welded through the topology.
+        QCOMPARE(result.cleanup.weldedVertices, std::size_t(0));
+        if (fixture == 0) {
+            const geometry::Aabb box = geometry::boundingBox(result.mesh);
+            QVERIFY(box.max.y() - box.min.y() > 2999.0);
+            QVERIFY(box.max.x() - box.min.x() > 2800.0); // 2.46 m of chord, swept 8°
+            // Not wasted on detail the camera cannot use (a 165 x 95 mm footprint at pf 1):
+            // on average a triangle of the wing is well above 10 x 10 mm.
+            QVERIFY2(cad / double(result.mesh.triangleCount()) > 100.0,
+                     qPrintable(QString::number(result.mesh.triangleCount())));
+        }
+    }
+
+    void areaCheckRefinesACoarseRequest() {
+        // 60° and 50 mm let BRepMesh span the leading edge with a few chords: far over budget,
+        // so the check refines until it holds; without it the coarse mesh stays.
+        const QString file = wingFile();
+        QVERIFY(!file.isEmpty());
+        const double cad = fixtures::cadArea(fixtures::wingSkin());
+        ParameterValues coarse{{QStringLiteral("linear_deflection"), 50.0},
+                               {QStringLiteral("relative_deflection"), 0.0},
+                               {QStringLiteral("angular_deflection"), 60.0},
+                               {QStringLiteral("area_tolerance"), 0.0}};
+        const double unchecked = relativeError(geometry::totalArea(import(file, coarse)), cad);
+        QVERIFY2(unchecked > kAreaBudget, qPrintable(QString::number(unchecked)));
+        coarse[QStringLiteral("area_tolerance")] = 100 * kAreaBudget;
+        const double checked = relativeError(geometry::totalArea(import(file, coarse)), cad);
+        QVERIFY2(checked < kAreaBudget, qPrintable(QString::number(checked)));
+    }
+
+    void progressIsMonotonic() {
+        const QString file = wingFile();
+        QVERIFY(!file.isEmpty());
+        MonitorLog log;
+        const TriangleMesh mesh = monitored()->importMonitored(
+            file, pluginapi::withDefaults(m_importer->parameters()), log.monitor());
+        QVERIFY(!mesh.empty());
+        QVERIFY(log.monotonic());
+        // Reported along the way (transfer, meshing, welding), not just at the end.
+        QVERIFY2(log.fractions.size() >= 5, qPrintable(QString::number(log.fractions.size())));
+        QCOMPARE(log.fractions.back(), 1.0);
+        QVERIFY(log.polls > 0); // OCCT asked whether to stop
+
+        // The whole of importPanel, reading to clean-up, on the same scale.
+        MonitorLog panelLog;
+        pluginapi::PanelImportOptions options;
+        options.monitor = panelLog.monitor();
+        QCOMPARE(pluginapi::importPanel(file, *m_plugins, options).mesh.triangleCount(),
+                 mesh.triangleCount());
+        QVERIFY(panelLog.monotonic());
+        QCOMPARE(panelLog.fractions.front(), 0.0);
+        QCOMPARE(panelLog.fractions.back(), 1.0);
+        QVERIFY(panelLog.fractions.size() >= 5);
+    }
+
+    void cancelStopsTheImport_data() {
+        QTest::addColumn<double>("cancelAt");
+        QTest::newRow("before it starts") << -1.0;
+        QTest::newRow("after the transfer, while meshing") << 0.1;
+        QTest::newRow("half way") << 0.5;
+    }
+
+    void cancelStopsTheImport() {
+        QFETCH(double, cancelAt);
+        const QString file = wingFile();
+        QVERIFY(!file.isEmpty());
+        MonitorLog log;
+        log.cancelAt = cancelAt;
+        log.cancelled = cancelAt < 0;
+        bool stopped = false;
+        try {
+            monitored()->importMonitored(file, pluginapi::withDefaults(m_importer->parameters()),
+                                         log.monitor());
+        } catch (const planning::Cancelled&) {
+            stopped = true;
+        }
+        QVERIFY(stopped);
+        QVERIFY(log.monotonic());
+        // It stopped where it was asked to: the end (1.0) was never reached.
+        QVERIFY(log.fractions.empty() || log.fractions.back() < 1.0);
+        if (cancelAt < 0)
+            QVERIFY(log.fractions.empty());
+
+        // The same through importPanel, as the GUI's loader calls it.
+        MonitorLog panelLog;
+        panelLog.cancelAt = cancelAt < 0 ? -1.0 : cancelAt;
+        panelLog.cancelled = cancelAt < 0;
+        pluginapi::PanelImportOptions options;
+        options.monitor = panelLog.monitor();
+        bool panelStopped = false;
+        try {
+            pluginapi::importPanel(file, *m_plugins, options);
+        } catch (const planning::Cancelled&) {
+            panelStopped = true;
+        }
+        QVERIFY(panelStopped);
+        QVERIFY(panelLog.fractions.empty() || panelLog.fractions.back() < 1.0);
     }
 
     void importPanelSendsMeshesToCoreIo() {

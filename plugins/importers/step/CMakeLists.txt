@@ -10,6 +10,8 @@ geocover_add_plugin(geocover_importer_step
     SOURCES
         cad_reader.cpp
         cad_reader.h
+        occt_progress.cpp
+        occt_progress.h
         shape_tessellator.cpp
         shape_tessellator.h
         step_plugin.cpp

@@ -1,6 +1,7 @@
 #include "cad_reader.h"
 
 #include "geometry/error.h"
+#include "planning/cancel.h"
 
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Controller.hxx>
@@ -9,6 +10,7 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <Message_ProgressRange.hxx>
 #include <QFile>
 #include <QFileInfo>
 #include <STEPControl_Controller.hxx>
@@ -100,8 +102,13 @@ void readInto(XSControl_Reader& reader, const QString& path, const char* formatN
         fail(path, readStatusReason(status, formatName));
 }
 
-TopoDS_Shape transferAll(XSControl_Reader& reader, const QString& path, const char* formatName) {
-    if (reader.TransferRoots() == 0 || reader.NbShapes() == 0)
+TopoDS_Shape transferAll(XSControl_Reader& reader, const QString& path, const char* formatName,
+                         const Message_ProgressRange& range) {
+    const int transferred = reader.TransferRoots(range);
+    // A transfer broken off by Cancel returns what it has: not the file's fault.
+    if (range.UserBreak())
+        throw planning::Cancelled();
+    if (transferred == 0 || reader.NbShapes() == 0)
         fail(path,
              QStringLiteral("no geometry found in the %1 file").arg(QLatin1String(formatName)));
     TopoDS_Shape shape = reader.OneShape();
@@ -134,7 +141,8 @@ QString filePrefix(const QString& path) {
     return path + QStringLiteral(": ");
 }
 
-TopoDS_Shape readCadFile(const QString& path, CadFormat format) {
+TopoDS_Shape readCadFile(const QString& path, CadFormat format,
+                         const Message_ProgressRange& range) {
     checkFile(path);
     const std::streamoff skip = format == CadFormat::Step ? checkStepHeader(path) : 0;
     configureOcctOnce();
@@ -149,11 +157,11 @@ TopoDS_Shape readCadFile(const QString& path, CadFormat format) {
             // STEP follows the reader's own target unit (mm per unit), which needs the model
             // that ReadFile creates: calling it earlier crashes.
             reader.SetSystemLengthUnit(1.0);
-            return transferAll(reader, path, "STEP");
+            return transferAll(reader, path, "STEP", range);
         }
         IGESControl_Reader reader;
         readInto(reader, path, "IGES");
-        return transferAll(reader, path, "IGES");
+        return transferAll(reader, path, "IGES", range);
     } catch (const Standard_Failure& failure) {
         fail(path, occtFailureText(failure));
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Message_ProgressRange.hxx>
 #include <QString>
 #include <QStringView>
 #include <TopoDS_Shape.hxx>
@@ -18,7 +19,10 @@ std::optional<CadFormat> cadFormatForExtension(QStringView extension);
 /// Reads the file and transfers all its roots into one shape, in millimetres whatever unit the
 /// file declares. Throws InputError "<file>: reason" for a missing, empty or unreadable file, a
 /// file OpenCASCADE cannot parse, or one that holds no geometry. Safe to call from any thread.
-TopoDS_Shape readCadFile(const QString& path, CadFormat format);
+/// `range` follows the transfer (parsing reports nothing in OCCT 7.6); throws
+/// planning::Cancelled when its indicator asked to stop during the transfer.
+TopoDS_Shape readCadFile(const QString& path, CadFormat format,
+                         const Message_ProgressRange& range = Message_ProgressRange());
 
 /// "OpenCASCADE: <message>" on one line, for InputError messages.
 QString occtFailureText(const Standard_Failure& failure);

@@ -1,9 +1,16 @@
 #include "shape_tessellator.h"
 
+#include "planning/cancel.h"
+
 #include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <Message_ProgressScope.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
 #include <TopAbs_Orientation.hxx>
@@ -15,9 +22,11 @@
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Vertex.hxx>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <gp_Trsf.hxx>
+#include <gp_Vec.hxx>
 #include <utility>
 #include <vector>
 
@@ -179,20 +188,119 @@ double shapeDiagonal(const TopoDS_Shape& shape) {
     return std::sqrt(box.SquareExtent());
 }
 
-TessellationResult tessellateShape(const TopoDS_Shape& shape, const TessellationOptions& options) {
-    // Sequential: the document may already mesh in a background thread, and a parallel
-    // BRepMesh would fight the GUI for the cores; the output is the same either way.
-    BRepMesh_IncrementalMesh mesher(shape, options.linearDeflection, Standard_False,
-                                    options.angularDeflection, Standard_False);
+namespace {
+
+// Area of the face's triangulation (its placement is rigid: the area needs no transform).
+double triangulationArea(const TopoDS_Face& face) {
+    TopLoc_Location location;
+    const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+    if (triangulation.IsNull())
+        return 0.0;
+    double area = 0.0;
+    for (int t = 1; t <= triangulation->NbTriangles(); ++t) {
+        int a = 0, b = 0, c = 0;
+        triangulation->Triangle(t).Get(a, b, c);
+        const gp_Vec ab(triangulation->Node(a), triangulation->Node(b));
+        const gp_Vec ac(triangulation->Node(a), triangulation->Node(c));
+        area += 0.5 * ab.Crossed(ac).Magnitude();
+    }
+    return area;
+}
+
+struct FaceAreas {
+    std::vector<TopoDS_Face> faces;
+    std::vector<double> exact; ///< BRepGProp, computed once: the surfaces do not change
+};
+
+FaceAreas exactFaceAreas(const TopoDS_Shape& shape) {
+    FaceAreas areas;
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next()) {
+        const TopoDS_Face& face = TopoDS::Face(it.Current());
+        GProp_GProps props;
+        BRepGProp::SurfaceProperties(face, props);
+        areas.faces.push_back(face);
+        areas.exact.push_back(props.Mass());
+    }
+    return areas;
+}
+
+// Summed per face, so a face meshed too coarsely cannot hide behind another's rounding. An
+// inscribed triangle is never larger than the surface piece above it, so the deficit is what
+// a chord costs and only shrinks as the mesh is refined.
+double areaError(const FaceAreas& areas, TessellationResult& result) {
+    double exact = 0.0, mesh = 0.0, error = 0.0;
+    for (std::size_t f = 0; f < areas.faces.size(); ++f) {
+        const double meshed = triangulationArea(areas.faces[f]);
+        if (meshed <= 0.0)
+            continue; // unmeshed: counted in facesNotMeshed, not an area error
+        exact += areas.exact[f];
+        mesh += meshed;
+        error += std::abs(meshed - areas.exact[f]);
+    }
+    result.exactArea = exact;
+    result.meshArea = mesh;
+    return exact > 0.0 ? error / exact : 0.0;
+}
+
+IMeshTools_Parameters meshParameters(const TessellationOptions& options, int pass) {
+    IMeshTools_Parameters parameters;
+    // A chord's area deficit grows with the linear deflection and with the square of the
+    // angle it spans: a quarter of the one and half the other cut it about fourfold.
+    parameters.Deflection = options.linearDeflection / std::pow(4.0, pass);
+    parameters.Angle = options.angularDeflection / std::pow(2.0, pass);
+    parameters.InParallel = options.parallel;
+    return parameters;
+}
+
+int countFaces(const TopoDS_Shape& shape) {
+    int count = 0;
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next())
+        ++count;
+    return count;
+}
+
+// An OCCT algorithm broken off by the indicator returns a partial result: do not use it.
+void throwIfBroken(const Message_ProgressScope& scope) {
+    if (scope.UserBreak())
+        throw planning::Cancelled();
+}
+
+} // namespace
+
+TessellationResult tessellateShape(const TopoDS_Shape& shape, const TessellationOptions& options,
+                                   const Message_ProgressRange& range) {
+    // Meshing takes nearly all the time, the weld little. The first pass is usually the only
+    // one; the refinement passes share what it leaves.
+    Message_ProgressScope scope(range, "Tessellation", 100);
     TessellationResult result;
+    const bool checkArea = options.areaTolerance > 0.0;
+    const FaceAreas areas = checkArea ? exactFaceAreas(shape) : FaceAreas{};
+    const int refinements = checkArea ? std::max(0, options.maxRefinements) : 0;
+    Message_ProgressScope meshing(scope.Next(90), "Meshing", 100);
+    for (int pass = 0; pass <= refinements; ++pass) {
+        if (pass > 0) {
+            // From scratch: BRepMesh keeps a triangulation it deems fine enough.
+            BRepTools::Clean(shape);
+            result.refinements = pass;
+        }
+        const double share = refinements == 0 ? 100.0 : pass == 0 ? 80.0 : 20.0 / refinements;
+        BRepMesh_IncrementalMesh mesher(shape, meshParameters(options, pass), meshing.Next(share));
+        throwIfBroken(scope);
+        if (!checkArea || areaError(areas, result) <= options.areaTolerance)
+            break;
+    }
+    meshing.Close();
     // Matching nodes of one edge seen from two faces: they are the same edge samples, so any
     // distance beyond rounding means the lists do not correspond.
     TopologyWelder welder(result.mesh, 1e-6 * std::max(1.0, shapeDiagonal(shape)));
-    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More(); it.Next()) {
+    Message_ProgressScope welding(scope.Next(10), "Welding", std::max(1, countFaces(shape)));
+    for (TopExp_Explorer it(shape, TopAbs_FACE); it.More() && welding.More(); it.Next()) {
         ++result.faces;
         if (!welder.appendFace(TopoDS::Face(it.Current())))
             ++result.facesNotMeshed;
+        welding.Next();
     }
+    throwIfBroken(scope);
     return result;
 }
 

@@ -211,6 +211,36 @@ TargetRow loadRow(const BenchResults& r, int millions) {
     return row;
 }
 
+// ---- STEP import (bench_step) ----
+
+TargetRow stepRow(const BenchResults& r) {
+    TargetRow row;
+    row.what = QStringLiteral("Opening a STEP wing skin, 2 B-spline faces, 2.5 × 3 m: read, "
+                              "parallel mesh, area check, weld, clean-up (`bench_step`)");
+    row.target = QStringLiteral("≤ 1 s wall, area within 0.05 % of the B-rep");
+    const QString run = r.first("bench_step", "^BM_StepOpen/");
+    const auto cpu = r.value("bench_step", run, "cpu_time");
+    const auto wall = r.value("bench_step", run, "real_time");
+    const auto error = r.value("bench_step", run, "area_err_pct");
+    if (!cpu || !wall || !error) {
+        row.measured = kNotRun;
+        return row;
+    }
+    row.measured = QStringLiteral("%1 CPU (%2 wall), %3 triangles, area %4 % off")
+                       .arg(formatMs(*cpu), formatMs(*wall),
+                            formatCount(r.value("bench_step", run, "triangles").value_or(NAN)),
+                            formatNumber(*error, 2));
+    const QString before = r.first("bench_step", "^BM_StepMeshBefore/");
+    if (const auto old = r.value("bench_step", before, "cpu_time"))
+        row.measured +=
+            QStringLiteral("; before (sequential, 0.1 mm): %1 CPU (%2 wall), %3 triangles")
+                .arg(formatMs(*old),
+                     formatMs(r.value("bench_step", before, "real_time").value_or(NAN)),
+                     formatCount(r.value("bench_step", before, "triangles").value_or(NAN)));
+    row.status = status(*wall <= 1000.0 && *error < 0.05);
+    return row;
+}
+
 } // namespace
 
 QList<TargetRow> targetRows(const BenchResults& r) {
@@ -231,6 +261,7 @@ QList<TargetRow> targetRows(const BenchResults& r) {
                      "TSP over 1,000 viewpoints, hemisphere (`bench_travel`)", 1000)
          << gridTourRow(r);
     rows << loadRow(r, 1) << loadRow(r, 5);
+    rows << stepRow(r);
     return rows;
 }
 

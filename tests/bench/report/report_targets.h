@@ -20,7 +20,8 @@ struct TargetRow {
     QString ratio;    ///< paper's approach ÷ GeoCover
 };
 
-/// The rows, in the order of the issues: preview, geodesics, coverage, travel, large files.
+/// The rows, in the order of the issues: preview, geodesics, coverage, travel, large files,
+/// STEP import.
 QList<TargetRow> targetRows(const BenchResults& results);
 
 } // namespace geocover::bench
