@@ -23,6 +23,8 @@ add_executable(geocover_cli
     commands/export_command.cpp
     commands/results_command.cpp
     commands/project_command.cpp
+    commands/robots_command.cpp
+    commands/reach_command.cpp
     coverage_output.cpp
     planning_options.cpp
 )
@@ -31,6 +33,6 @@ target_include_directories(geocover_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(geocover_cli PRIVATE GEOCOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(geocover_cli PRIVATE
     geocover::geometry geocover::io geocover::samples geocover::planning geocover::document
-    geocover::pluginapi geocover::criterionprovider Qt6::Core)
+    geocover::pluginapi geocover::criterionprovider geocover::robot Qt6::Core)
 geocover_set_warnings(geocover_cli)
 install(TARGETS geocover_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 #include "command_table.h"
 
 #include "commands/commands.h"
+#include "commands/robot_commands.h"
 
 #include <array>
 
@@ -47,6 +48,12 @@ std::span<const Command> commands() {
         Command{"project",
                 "project new|info|run|export ... (`geocover-cli project SUBCOMMAND --help`)",
                 runProjectCommand},
+        Command{"robots", "robots [--robot-file URDF]", runRobotsCommand},
+        Command{"reach",
+                "reach PLAN.json|P.cppproj (--robot ID | --robot-file URDF) [--solver ID] "
+                "[--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--place] "
+                "[-o REACH.json]",
+                runReachCommand},
         Command{"demo", "demo [--sample NAME]", runDemoCommand},
     };
     return table;

@@ -8,11 +8,12 @@
 namespace geocover::pluginapi {
 
 /// What a plugin does; each kind has exactly one interface, named by a versioned IID.
-enum class PluginKind { Importer, Criterion, Travel, Post };
+enum class PluginKind { Importer, Criterion, Travel, Post, Kinematics };
 
 /// Every kind, in a stable order (for listings and error messages).
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Importer, PluginKind::Criterion,
-                                                 PluginKind::Travel, PluginKind::Post};
+                                                 PluginKind::Travel, PluginKind::Post,
+                                                 PluginKind::Kinematics};
 
 /// The name used in plugin metadata and on the command line: "importer", "criterion", ...
 QString pluginKindName(PluginKind kind);

@@ -92,6 +92,9 @@ private slots:
                  QStringLiteral("org.geocover.StoppageCriterion/1"));
         QCOMPARE(pluginKindIid(PluginKind::Travel), QStringLiteral("org.geocover.TravelPlanner/1"));
         QCOMPARE(pluginKindIid(PluginKind::Post), QStringLiteral("org.geocover.PostProcessor/1"));
+        QCOMPARE(pluginKindName(PluginKind::Kinematics), QStringLiteral("kinematics"));
+        QCOMPARE(pluginKindIid(PluginKind::Kinematics),
+                 QStringLiteral("org.geocover.KinematicsSolver/1"));
         for (PluginKind kind : kAllPluginKinds) {
             QCOMPARE(pluginKindFromName(pluginKindName(kind)), std::optional<PluginKind>(kind));
             QCOMPARE(pluginKindFromIid(pluginKindIid(kind)), std::optional<PluginKind>(kind));
@@ -99,7 +102,7 @@ private slots:
         QVERIFY(!pluginKindFromName(u"Importer"));
         QVERIFY(!pluginKindFromName(u""));
         QVERIFY(!pluginKindFromIid(u"org.geocover.Importer/2"));
-        QCOMPARE(knownPluginIids().size(), 4);
+        QCOMPARE(knownPluginIids().size(), 5);
     }
 
     void brokenMetadataIsRefused_data() {
@@ -117,7 +120,7 @@ private slots:
             << bytes(loaderObject(validMeta(), QStringLiteral("org.example.Brush/1")))
             << "unknown interface 'org.example.Brush/1' (known: org.geocover.Importer/1, "
                "org.geocover.StoppageCriterion/1, org.geocover.TravelPlanner/1, "
-               "org.geocover.PostProcessor/1)";
+               "org.geocover.PostProcessor/1, org.geocover.KinematicsSolver/1)";
         QTest::newRow("other interface version")
             << bytes(loaderObject(validMeta(), QStringLiteral("org.geocover.Importer/2")))
             << "interface org.geocover.Importer/2 is not supported, this GeoCover speaks "
@@ -168,7 +171,7 @@ private slots:
             << "metadata has no Kind";
         QTest::newRow("unknown Kind")
             << bytes(withField(QStringLiteral("Kind"), QStringLiteral("exporter")))
-            << "Kind 'exporter' is not one of importer, criterion, travel, post";
+            << "Kind 'exporter' is not one of importer, criterion, travel, post, kinematics";
         QTest::newRow("Kind not matching IID")
             << bytes(withField(QStringLiteral("Kind"), QStringLiteral("criterion")))
             << "Kind 'criterion' does not match interface org.geocover.Importer/1 (kind importer)";

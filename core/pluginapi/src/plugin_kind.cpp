@@ -19,6 +19,7 @@ constexpr KindInfo kKinds[] = {
     {PluginKind::Criterion, "criterion", "org.geocover.StoppageCriterion/1"},
     {PluginKind::Travel, "travel", "org.geocover.TravelPlanner/1"},
     {PluginKind::Post, "post", "org.geocover.PostProcessor/1"},
+    {PluginKind::Kinematics, "kinematics", "org.geocover.KinematicsSolver/1"},
 };
 
 const KindInfo& info(PluginKind kind) {

@@ -1,0 +1,86 @@
+#pragma once
+
+#include "planning/viewpoint.h"
+#include "robot/kinematics_solver.h"
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace geocover::robot {
+
+/// Why a viewpoint is or is not reachable, from best to worst: a viewpoint is Singular when some
+/// solution is within the limits but none away from singularities, JointLimits when solutions
+/// exist but none within the limits, OutOfReach when there is no solution at all.
+enum class ReachStatus { Reachable, Singular, JointLimits, OutOfReach };
+
+/// "reachable", "singular", "joint_limits", "out_of_reach".
+std::string_view reachStatusName(ReachStatus status);
+
+/// The robot cell and the thresholds of SPEC §10. Frames in mm; angles in degrees.
+struct ReachOptions {
+    RigidTransform base;      ///< base_link in the world
+    RigidTransform mount;     ///< the camera frame in tool0 (identity: the camera frame is tool0)
+    bool allowRoll180 = true; ///< the camera may also be turned 180° about its optical axis
+    double limitMarginDeg = 1.0;     ///< every joint stays this far inside its limits
+    double wristSingularDeg = 5.0;   ///< joints 4 and 6 closer to parallel than this: singular
+    double minManipulability = 0.02; ///< normalised manipulability below this: singular
+};
+
+/// How good one joint solution is. score = (min(1, limitMarginDeg/45°) + min(1, wristDeg/45°)
+/// + manipulability) / 3, in [0, 1]; the best solution of a viewpoint has the highest score.
+struct SolutionQuality {
+    double limitMarginDeg = 0.0; ///< smallest distance of a joint to its nearer limit
+    double wristDeg = 0.0;       ///< angle between the axes of joints 4 and 6, folded to 0..90°
+    /// |det J| with the linear rows divided by the reach radius, over the largest such value on
+    /// 512 sample poses, clamped to 1: near 0 at shoulder, elbow and wrist singularities.
+    double manipulability = 0.0;
+    double score = 0.0;
+};
+
+/// The answer for one viewpoint.
+struct ViewpointReach {
+    ReachStatus status = ReachStatus::OutOfReach;
+    JointVector joints{}; ///< the best solution (when reachable), robot's own convention, rad
+    double rollDeg = 0.0; ///< 0 or 180: the roll about the optical axis the solution uses
+    SolutionQuality quality;
+    RigidTransform tool;    ///< the camera frame reached (forward kinematics), world
+    int validSolutions = 0; ///< solutions within the limits and away from singularities
+
+    bool reachable() const { return status == ReachStatus::Reachable; }
+};
+
+/// Evaluates viewpoints against one robot, solver and cell. Immutable: safe to share between
+/// threads (given a thread-safe solver, as all KinematicsSolvers are).
+class ReachEvaluator {
+public:
+    ReachEvaluator(const RobotModel& model, const KinematicsSolver& solver,
+                   ReachOptions options = {});
+
+    /// The viewpoint's tool frame (SPEC §3: Z = optical axis, X = image right), turned by 0° or
+    /// 180° about Z, carried to tool0 through the mount and solved; the best solution kept.
+    ViewpointReach evaluate(const planning::ViewpointPose& viewpoint,
+                            const JointVector* seed = nullptr) const;
+    /// The same with base_link at `base` instead of options().base (for base placement).
+    ViewpointReach evaluate(const planning::ViewpointPose& viewpoint, const RigidTransform& base,
+                            const JointVector* seed) const;
+    /// Every viewpoint in order, each seeded with the previous reachable solution.
+    std::vector<ViewpointReach>
+    evaluateAll(std::span<const planning::ViewpointPose> viewpoints) const;
+
+    /// Quality of one joint vector (no limit or singularity check).
+    SolutionQuality quality(const JointVector& q) const;
+
+    const ReachOptions& options() const { return m_options; }
+    const RobotModel& model() const { return m_model; }
+
+private:
+    const RobotModel& m_model;
+    const KinematicsSolver& m_solver;
+    ReachOptions m_options;
+    ReachSphere m_sphere;
+    RigidTransform m_mountInverse;
+    double m_manipulabilityScale = 1.0;
+};
+
+} // namespace geocover::robot

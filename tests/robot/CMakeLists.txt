@@ -1,0 +1,13 @@
+# robot tests: models, kinematics against KDL and the published reference poses, reachability.
+foreach(name test_robot_kinematics test_reachability)
+    geocover_add_test(${name} SOURCES ${name}.cpp robot_test_support.h
+                      LIBRARIES geocover::robot geocover::planning)
+    target_compile_definitions(${name} PRIVATE
+        GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+endforeach()
+
+geocover_add_test(test_kinematics_plugins SOURCES test_kinematics_plugins.cpp robot_test_support.h
+                  LIBRARIES geocover::pluginapi geocover::robot LABELS plugins)
+target_compile_definitions(test_kinematics_plugins PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+add_dependencies(test_kinematics_plugins geocover_kinematics_opw geocover_kinematics_kdl)

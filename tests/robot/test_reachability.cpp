@@ -1,0 +1,203 @@
+// Reachability of viewpoints and base placement on constructed cases with known answers.
+
+#include "planning/robot_frames.h"
+#include "robot/base_placement.h"
+#include "robot/opw_solver.h"
+#include "robot/reachability.h"
+#include "robot_test_support.h"
+
+#include <Eigen/Geometry>
+#include <QTest>
+
+using namespace geocover;
+using namespace geocover::robot;
+using namespace geocover::robot::testing;
+
+namespace {
+
+planning::ViewpointPose viewpointFromFrame(const RigidTransform& camera) {
+    planning::ViewpointPose v;
+    v.position = camera.translation;
+    v.axis = camera.rotation.col(2);
+    v.right = camera.rotation.col(0);
+    v.up = -camera.rotation.col(1);
+    return v;
+}
+
+/// Cameras on a sphere looking at its centre, the directions d (from the camera to the centre)
+/// on a Fibonacci lattice, kept where d·keep ≥ minDot.
+std::vector<planning::ViewpointPose> sphereViewpoints(const Vec3& centre, double radius, int n,
+                                                      const Vec3& keep, double minDot) {
+    std::vector<planning::ViewpointPose> out;
+    const double golden = M_PI * (3.0 - std::sqrt(5.0));
+    for (int k = 0; k < n; ++k) {
+        const double z = 1.0 - 2.0 * (k + 0.5) / n;
+        const double r = std::sqrt(1.0 - z * z);
+        const Vec3 d(r * std::cos(golden * k), r * std::sin(golden * k), z);
+        if (d.dot(keep) < minDot)
+            continue;
+        planning::ViewpointPose v;
+        v.position = centre - radius * d;
+        v.axis = d;
+        const Vec3 helper = std::abs(d.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+        v.right = helper.cross(d).normalized();
+        v.up = d.cross(v.right);
+        out.push_back(v);
+    }
+    return out;
+}
+
+RigidTransform frame(double x, double y, double z, double a, double b, double c) {
+    return planning::frameFromXyzAbc(Vec3(x, y, z), {a, b, c});
+}
+
+} // namespace
+
+class TestReachability : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sphereOutsideTheReach() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const ReachEvaluator eval(model, solver);
+        // The reach sphere of the KR 16-2 is 1769 mm around A2's height on A1.
+        for (const double radius : {2000.0, 2600.0}) {
+            const auto vps = sphereViewpoints(Vec3(0, 0, 675), radius, 200, Vec3::UnitX(), -2.0);
+            for (const ViewpointReach& r : eval.evaluateAll(vps))
+                QCOMPARE(r.status, ReachStatus::OutOfReach);
+        }
+    }
+
+    void sphereInsideTheReachWithAMountedCamera() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        ReachOptions options;
+        options.base = frame(200, -100, 300, 15, 0, 0);
+        options.mount = frame(0, 40, 180, 0, 10, 0); // the camera 180 mm out, tilted 10°
+        const ReachEvaluator eval(model, solver, options);
+        // A 250 mm sphere in front of the robot, seen from the robot's side and above, within
+        // 40° of looking forward and 30° down.
+        const Vec3 centre = options.base.apply(Vec3(1150, 0, 500));
+        const Vec3 forward = options.base.rotation * Vec3(0.866, 0, -0.5);
+        const auto vps = sphereViewpoints(centre, 250, 600, forward, std::cos(40 * M_PI / 180));
+        QVERIFY(vps.size() > 50);
+        const auto results = eval.evaluateAll(vps);
+        for (std::size_t k = 0; k < vps.size(); ++k) {
+            const ViewpointReach& r = results[k];
+            QVERIFY2(r.reachable(), qPrintable(QString("%1 looking along (%2, %3, %4)")
+                                                   .arg(reachStatusName(r.status).data())
+                                                   .arg(vps[k].axis.x())
+                                                   .arg(vps[k].axis.y())
+                                                   .arg(vps[k].axis.z())));
+            QVERIFY(r.rollDeg == 0.0 || r.rollDeg == 180.0);
+            // The camera frame reached is the viewpoint's, turned by the roll chosen.
+            RigidTransform wanted = planning::toolFrame(vps[k]);
+            if (r.rollDeg == 180.0)
+                wanted.rotation = wanted.rotation * Eigen::Vector3d(-1, -1, 1).asDiagonal();
+            QVERIFY(positionError(r.tool, wanted) < 1e-6);
+            QVERIFY(rotationError(r.tool, wanted) < 1e-9);
+            QVERIFY(withinLimits(model, r.joints, options.limitMarginDeg * M_PI / 180.0 - 1e-12));
+            QVERIFY(r.quality.score > 0 && r.quality.score <= 1);
+            QVERIFY(r.quality.wristDeg >= options.wristSingularDeg);
+        }
+    }
+
+    void wristSingularPoseIsSingular() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const ReachEvaluator eval(model, solver);
+        // A5 = 0 and the elbow-down solutions beyond the A2/A3 limits: only singular ones remain.
+        const RigidTransform tool0 = forwardKinematics(model, degrees(0, -120, -95, 0, 0, 0));
+        QCOMPARE(eval.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::Singular);
+        // The same arm with A5 at 30°: reachable.
+        const RigidTransform ok = forwardKinematics(model, degrees(0, -120, -95, 0, 30, 0));
+        QCOMPARE(eval.evaluate(viewpointFromFrame(ok)).status, ReachStatus::Reachable);
+    }
+
+    void shoulderSingularPoseIsSingular() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const ReachEvaluator eval(model, solver);
+        // The wrist centre on A1's axis (tool0 pointing up, 158 mm above the wrist centre).
+        RigidTransform tool0;
+        tool0.translation = Vec3(0, 0, 1500 + 158);
+        const ViewpointReach r = eval.evaluate(viewpointFromFrame(tool0));
+        QCOMPARE(r.status, ReachStatus::Singular);
+    }
+
+    void outOfLimitPoseIsJointLimits() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const ReachEvaluator eval(model, solver);
+        // A2 = 50° is beyond its +35° limit and every other solution is too.
+        const RigidTransform tool0 = forwardKinematics(model, degrees(0, 50, 0, 0, 60, 0));
+        QCOMPARE(eval.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::JointLimits);
+    }
+
+    void rollChoiceMatters() {
+        // With A4 and A6 held to ±10° (and A2, A3 near the pose, which rules out the other arm
+        // configurations), a pose needing A6 = 175° is reachable only turned by 180°.
+        RobotModel model = loadShipped("kuka-kr16-2");
+        const double d = M_PI / 180;
+        const double limits[6][2] = {{-185, 185}, {-90, -70},  {90, 110},
+                                     {-10, 10},   {-130, 130}, {-10, 10}};
+        for (std::size_t i = 0; i < 6; ++i) {
+            model.joints[i].limits.lower = limits[i][0] * d;
+            model.joints[i].limits.upper = limits[i][1] * d;
+        }
+        const OpwSolver solver(model);
+        const RigidTransform tool0 = forwardKinematics(model, degrees(10, -80, 100, 0, 40, 175));
+        ReachOptions options;
+        const ReachEvaluator withRoll(model, solver, options);
+        const ViewpointReach r = withRoll.evaluate(viewpointFromFrame(tool0));
+        QCOMPARE(r.status, ReachStatus::Reachable);
+        QCOMPARE(r.rollDeg, 180.0);
+        options.allowRoll180 = false;
+        const ReachEvaluator withoutRoll(model, solver, options);
+        QCOMPARE(withoutRoll.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::JointLimits);
+    }
+
+    // Viewpoints made reachable from a known base: the search finds a base reaching them.
+    void basePlacementFindsAKnownGoodBase() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const RigidTransform known = frame(1600, -700, 0, 40, 0, 0);
+        ReachOptions atKnown;
+        atKnown.base = known;
+        const ReachEvaluator knownEval(model, solver, atKnown);
+        std::mt19937_64 rng(5);
+        std::vector<planning::ViewpointPose> vps;
+        const JointVector nominal = degrees(20, -60, 80, 0, 50, 0);
+        while (vps.size() < 80) {
+            JointVector q = nominal;
+            for (double& v : q)
+                v += std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
+            const auto v = viewpointFromFrame(known * forwardKinematics(model, q));
+            if (knownEval.evaluate(v).reachable())
+                vps.push_back(v);
+        }
+        const ReachEvaluator eval(model, solver); // its base is ignored by the search
+        QCOMPARE(evaluatePlacement(eval, vps, 1600, -700, 40, 0).reachable, 80);
+        PlacementOptions options;
+        options.xMin = 0;
+        options.xMax = 3000;
+        options.yMin = -2000;
+        options.yMax = 500;
+        options.step = 250;
+        options.yawStepDeg = 30;
+        const PlacementResult result = placeBase(eval, vps, options);
+        QVERIFY2(result.best.reachable >= 76, qPrintable(QString("%1 of 80 at (%2, %3, %4°)")
+                                                             .arg(result.best.reachable)
+                                                             .arg(result.best.x)
+                                                             .arg(result.best.y)
+                                                             .arg(result.best.yawDeg)));
+        QVERIFY(result.evaluated > static_cast<int>(result.map.size()));
+        QCOMPARE(evaluatePlacement(eval, vps, result.best.x, result.best.y, result.best.yawDeg, 0)
+                     .reachable,
+                 result.best.reachable);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestReachability)
+#include "test_reachability.moc"
