@@ -1,5 +1,5 @@
-# geocover — the workstation GUI (SPEC §8): the main window, its docks and actions over one
-# Document, the Qt 3D viewport bound to the document's signals, and the screenshot mode.
+# geocover — the workstation GUI (README, docs/design.md): the main window, its docks and actions
+# over one Document, the Qt 3D viewport bound to the document's signals, and the screenshot mode.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent LinguistTools)
 
 add_subdirectory(widgets)
@@ -31,7 +31,9 @@ target_link_libraries(geocover_gui PUBLIC
     Qt6::Widgets Qt6::Concurrent)
 geocover_set_warnings(geocover_gui)
 
-add_executable(geocover main.cpp)
+# resources/geocover.qrc: the window icon where the installed hicolor theme is not there.
+add_executable(geocover main.cpp "${PROJECT_SOURCE_DIR}/resources/geocover.qrc")
+set_target_properties(geocover PROPERTIES AUTORCC ON)
 target_link_libraries(geocover PRIVATE geocover::gui)
 add_dependencies(geocover geocover_plugins) # it is nothing without them
 geocover_set_warnings(geocover)

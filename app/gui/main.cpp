@@ -1,4 +1,4 @@
-// geocover: the workstation (SPEC §8).
+// geocover: the workstation (README, "The workstation GUI"; docs/design.md).
 #include "document/document.h"
 #include "geometry/error.h"
 #include "gui/gui_options.h"
@@ -40,7 +40,8 @@ geocover::gui::UserPrompts headlessPrompts(bool& failed) {
 } // namespace
 
 int main(int argc, char** argv) {
-    // Qt 3D's OpenGL renderer: the RHI default does not draw in every X server (BUILD-NOTES).
+    // Qt 3D's OpenGL renderer: the RHI default does not draw in every X server
+    // (docs/build-notes.md).
     if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
         qputenv("QT3D_RENDERER", "opengl");
     QApplication app(argc, argv);
@@ -48,8 +49,13 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("GeoCover"));
     QApplication::setApplicationVersion(QStringLiteral(GEOCOVER_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("io.geocover.GeoCover"));
-    // The icon the package installs in the hicolor theme (none in a build tree: Qt's default).
-    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.geocover.GeoCover")));
+    // The icon the package installs in the hicolor theme, else the same PNGs compiled in from
+    // resources/geocover.qrc (a build tree).
+    QIcon builtIn;
+    for (const int size : {16, 22, 24, 32, 48, 64, 128, 256})
+        builtIn.addFile(QStringLiteral(":/icons/io.geocover.GeoCover-%1.png").arg(size),
+                        QSize(size, size));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.geocover.GeoCover"), builtIn));
 
     geocover::gui::GuiOptions options;
     try {

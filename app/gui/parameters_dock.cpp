@@ -101,7 +101,9 @@ QGroupBox* ParametersPanel::makeCameraGroup() {
 QGroupBox* ParametersPanel::makeSessionGroup() {
     m_sessionGroup = new QGroupBox(tr("Start session"), this);
     auto* form = new QFormLayout(m_sessionGroup);
-    m_pf = doubleBox(m_sessionGroup, "projectionFactor", 0.05, 10.0, 0.05, 2, {},
+    using namespace planning::camera_limits;
+    m_pf = doubleBox(m_sessionGroup, "projectionFactor", kMinProjectionFactor,
+                     kMaxProjectionFactor, kProjectionFactorStep, 2, {},
                      tr("Projection factor pf: above 1 leaves gaps between footprints, below 1 "
                         "overlaps them"));
     m_angle = doubleBox(m_sessionGroup, "startAngle", -360.0, 360.0, 5.0, 1, tr(" °"),
