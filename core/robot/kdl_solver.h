@@ -8,8 +8,8 @@ namespace geocover::robot {
 
 struct KdlOptions {
     /// Starts tried after the caller's seed: deterministic, spread over the joint ranges.
-    int restarts = 8;
-    int maxIterations = 300;
+    int restarts = 6;
+    int maxIterations = 100;
     /// A result is a solution only if its forward kinematics (GeoCover's, not KDL's) lies this
     /// close to the pose.
     double positionToleranceMm = 1e-6;

@@ -45,7 +45,6 @@ struct ViewpointReach {
     double rollDeg = 0.0; ///< 0 or 180: the roll about the optical axis the solution uses
     SolutionQuality quality;
     RigidTransform tool;    ///< the camera frame reached (forward kinematics), world
-    int validSolutions = 0; ///< solutions within the limits and away from singularities
 
     bool reachable() const { return status == ReachStatus::Reachable; }
 };

@@ -141,7 +141,7 @@ void KdlSolver::solve(const RigidTransform& tool0InBase, const JointVector* seed
     // The LMA solver keeps scratch state: one per call keeps solve() const and thread-safe.
     Eigen::Matrix<double, 6, 1> weights;
     weights << 1, 1, 1, 0.5, 0.5, 0.5;
-    KDL::ChainIkSolverPos_LMA lma(d.chain, weights, 1e-14, d.options.maxIterations, 1e-15);
+    KDL::ChainIkSolverPos_LMA lma(d.chain, weights, 1e-10, d.options.maxIterations, 1e-15);
     const KDL::Frame goal = toKdl(tool0InBase);
     const std::size_t first = solutions.size();
     KDL::JntArray init(kJointCount), out(kJointCount);

@@ -103,6 +103,7 @@ ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint
     const double margin = m_options.limitMarginDeg * kDeg;
     bool anySolution = false;
     bool anyInLimits = false;
+    bool found = false;
     ViewpointReach best;
     thread_local std::vector<JointVector> solutions;
     const int rolls = m_options.allowRoll180 ? 2 : 1;
@@ -118,19 +119,25 @@ ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint
             if (!fitToLimits(m_model, q, margin))
                 continue;
             anyInLimits = true;
+            // Each factor is at most 1: skip the forward kinematics and the determinant of a
+            // solution that cannot beat the best one found.
+            const double limit = limitMargin(m_model, q) / kDeg;
+            if (found && (factor(limit) + 2.0) / 3.0 <= best.quality.score)
+                continue;
             const auto frames = jointFrames(m_model, q);
             const double wrist = wristAngleDeg(m_model, frames);
             if (wrist < m_options.wristSingularDeg)
                 continue;
-            const double limit = limitMargin(m_model, q) / kDeg;
             const double partial = factor(limit) + factor(wrist);
+            if (found && (partial + 1.0) / 3.0 <= best.quality.score)
+                continue;
             const double manip = std::min(1.0, scaledDeterminant(m_model, frames, m_sphere.radius) /
                                                    m_manipulabilityScale);
             if (manip < m_options.minManipulability)
                 continue;
             const double score = (partial + manip) / 3.0;
-            ++best.validSolutions;
-            if (best.validSolutions == 1 || score > best.quality.score) {
+            if (!found || score > best.quality.score) {
+                found = true;
                 best.joints = q;
                 best.rollDeg = roll == 0 ? 0.0 : 180.0;
                 best.quality = {limit, wrist, manip, score};
@@ -138,10 +145,10 @@ ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint
             }
         }
     }
-    best.status = best.validSolutions > 0 ? ReachStatus::Reachable
-                  : anyInLimits           ? ReachStatus::Singular
-                  : anySolution           ? ReachStatus::JointLimits
-                                          : ReachStatus::OutOfReach;
+    best.status = found         ? ReachStatus::Reachable
+                  : anyInLimits ? ReachStatus::Singular
+                  : anySolution ? ReachStatus::JointLimits
+                                : ReachStatus::OutOfReach;
     return best;
 }
 

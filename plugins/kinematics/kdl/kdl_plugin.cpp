@@ -6,10 +6,10 @@ namespace geocover::plugins {
 
 pluginapi::ParameterSchema KdlKinematicsPlugin::parameters() const {
     using pluginapi::param::whole;
-    return {whole("restarts", 8, 0, 64,
+    return {whole("restarts", 6, 0, 64,
                   tr("Starts tried after the seed, spread over the joint "
                      "ranges: more find more solutions, slower")),
-            whole("iterations", 300, 10, 5000, tr("Iterations per start"))};
+            whole("iterations", 100, 10, 5000, tr("Iterations per start"))};
 }
 
 QString KdlKinematicsPlugin::unsupportedReason(const robot::RobotModel&) const {
