@@ -18,6 +18,7 @@ add_executable(geocover_cli
     commands/plan_command.cpp
     commands/auto_command.cpp
     commands/coverage_command.cpp
+    commands/fill_command.cpp
     commands/demo_command.cpp
     commands/travel_command.cpp
     commands/export_command.cpp

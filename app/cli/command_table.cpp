@@ -27,15 +27,28 @@ std::span<const Command> commands() {
                 "[--saved PLAN.json]... [--name NAME] [-o PLAN.json]",
                 runPlanCommand},
         Command{"auto",
-                "auto MESH [--criterion ID] [--param KEY=VALUE]... [--pf F] "
-                "[--target-coverage F] [--max-sets N] [-o PLAN.json] [--d0 MM] [--vfov DEG] "
-                "[--width PX] [--height PX] [--search-angle DEG] [--flip-side] [--units U] "
+                "auto MESH [--planner geodesic|optimise] [--criterion ID] [--param KEY=VALUE]... "
+                "[--pf F] [--grid-pf F] [--target-coverage F] [--max-sets N] [--no-fill] "
+                "[--zone outer|all|FILE] [-o PLAN.json] [--d0 MM] [--vfov DEG] [--width PX] "
+                "[--height PX] [--search-angle DEG] [--flip-side] [--units U] "
                 "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion]",
                 runAutoCommand},
         Command{"coverage",
                 "coverage MESH PLAN.json [--max-incidence DEG] [--depth-tolerance F] "
-                "[--no-occlusion] [--heatmap FILE.ply] [--units U]",
+                "[--no-occlusion] [--zone outer|all|FILE] [--flip-side] [--sharp-angle DEG] "
+                "[--heatmap FILE.ply] [--units U]",
                 runCoverageCommand},
+        Command{"fill",
+                "fill MESH PLAN.json [--target-coverage F] [--max-viewpoints N] [--name NAME] "
+                "[--zone outer|all|FILE] [--flip-side] [--sharp-angle DEG] "
+                "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion] [--units U] "
+                "[-o PLAN.json]",
+                runFillCommand},
+        Command{"prune",
+                "prune MESH PLAN.json [--target-coverage F] [--zone outer|all|FILE] "
+                "[--flip-side] [--sharp-angle DEG] [--max-incidence DEG] [--depth-tolerance F] "
+                "[--no-occlusion] [--units U] [-o PLAN.json]",
+                runPruneCommand},
         Command{"results", "results [-o FILE.md]", runResultsCommand},
         Command{"travel",
                 "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] "

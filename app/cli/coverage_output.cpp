@@ -3,7 +3,11 @@
 #include "cli_support.h"
 #include "geometry/error.h"
 
+#include "geometry/panel_mesh.h"
+
+#include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 
 namespace geocover::cli {
 
@@ -12,10 +16,55 @@ CoverageCliOptions::CoverageCliOptions()
                      "60")
     , m_depthTolerance("depth-tolerance", "Accepted depth band, as a fraction of d0.", "F",
                        "0.25")
-    , m_noOcclusion("no-occlusion", "Do not test whether the panel hides itself.") {}
+    , m_noOcclusion("no-occlusion", "Do not test whether the panel hides itself.")
+    , m_zone("zone", "Inspection zone: outer (default), all, or a zone file (JSON).",
+             "outer|all|FILE", "outer") {}
 
 void CoverageCliOptions::addTo(QCommandLineParser& parser) const {
-    parser.addOptions({m_maxIncidence, m_depthTolerance, m_noOcclusion});
+    parser.addOptions({m_maxIncidence, m_depthTolerance, m_noOcclusion, m_zone});
+}
+
+planning::FaceMask CoverageCliOptions::zone(const QCommandLineParser& parser,
+                                            const geometry::PanelMesh& mesh, bool flipped,
+                                            double sharpAngleDeg) const {
+    const QString value = parser.value(m_zone);
+    if (value == QLatin1String("all"))
+        return planning::FaceMask(mesh.faceCount(), 1);
+    if (value == QLatin1String("outer")) {
+        planning::ZoneOptions options;
+        options.flipOuterSide = flipped;
+        options.sharpAngleDeg = sharpAngleDeg;
+        return planning::defaultInspectionZone(mesh, options);
+    }
+    QFile file(value);
+    if (!file.open(QIODevice::ReadOnly))
+        throw InputError(("--zone: " + value + ": cannot open (" + file.errorString() +
+                          "); expected outer, all or a zone file").toStdString());
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject() ||
+        !doc.object().value("zone").isArray())
+        throw InputError(("--zone: " + value +
+                          ": not a zone file (a JSON object with a \"zone\" array of "
+                          "[begin, end) face ranges)").toStdString());
+    std::vector<std::pair<std::int32_t, std::int32_t>> ranges;
+    for (const QJsonValue& r : doc.object().value("zone").toArray()) {
+        const QJsonArray pair = r.toArray();
+        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
+            throw InputError(("--zone: " + value + ": each range must be [begin, end]")
+                                 .toStdString());
+        ranges.emplace_back(pair[0].toInt(-1), pair[1].toInt(-1));
+    }
+    try {
+        return planning::zoneFromRanges(ranges, mesh.faceCount());
+    } catch (const InputError& e) {
+        throw InputError(("--zone: " + value + ": ").toStdString() + e.what());
+    }
+}
+
+double idealViewpoints(const planning::CoverageResult& result,
+                       const planning::CameraModel& camera) {
+    return result.areaMm2 / (camera.footprintWidthMm() * camera.footprintHeightMm());
 }
 
 planning::CoverageOptions CoverageCliOptions::options(const QCommandLineParser& parser) const {
@@ -34,19 +83,27 @@ QJsonObject coverageToJson(const planning::CoverageResult& result) {
     QJsonArray histogram;
     for (double area : result.overlapHistogramMm2)
         histogram.append(area);
-    QJsonArray regions;
-    for (const planning::UncoveredRegion& region : result.uncovered)
-        regions.append(QJsonObject{{"area_mm2", region.areaMm2},
-                                   {"centroid", toJson(region.centroid)},
-                                   {"faces", static_cast<qint64>(region.faceCount)}});
+    const auto regionsToJson = [](const std::vector<planning::UncoveredRegion>& list) {
+        QJsonArray regions;
+        for (const planning::UncoveredRegion& region : list)
+            regions.append(QJsonObject{{"area_mm2", region.areaMm2},
+                                       {"centroid", toJson(region.centroid)},
+                                       {"faces", static_cast<qint64>(region.faceCount)}});
+        return regions;
+    };
     return QJsonObject{
         {"coverage", result.coverage},
         {"covered_area_mm2", result.coveredAreaMm2},
         {"area_mm2", result.areaMm2},
+        {"zone_area_mm2", result.areaMm2},
+        {"coverable_area_mm2", result.coverableAreaMm2},
+        {"coverable_coverage", result.coverableCoverage},
+        {"uncoverable_area_mm2", result.areaMm2 - result.coverableAreaMm2},
+        {"uncoverable_regions", regionsToJson(result.uncoverable)},
         {"viewpoints", static_cast<qint64>(result.viewpoints)},
         {"mean_overlap", result.meanOverlap},
         {"overlap_histogram_mm2", histogram},
-        {"uncovered_regions", regions},
+        {"uncovered_regions", regionsToJson(result.uncovered)},
         {"samples", static_cast<qint64>(result.samples)},
     };
 }

@@ -27,6 +27,9 @@ struct ViewpointSet {
 struct Plan {
     QString meshFile;
     planning::CameraModel camera;
+    /// The side the viewpoints look at: opposite to the face normals (`--flip-side`). Coverage
+    /// of the plan evaluates that side.
+    bool outerSideFlipped = false;
     std::vector<ViewpointSet> sets;
 
     std::size_t nodeCount() const;

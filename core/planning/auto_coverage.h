@@ -9,10 +9,12 @@
 
 namespace geocover::planning {
 
+class CoverageModel;
+
 struct AutoCoverageOptions {
     InsertionOptions insertion;
     CoverageOptions coverage;
-    double targetCoverage = 0.95;  ///< stop once this fraction of the area is seen
+    double targetCoverage = 0.95;  ///< stop once this fraction of the coverable zone is seen
     std::size_t maxSets = 40;
     /// Start directions tried at each new start (degrees about the normal, from the projected
     /// global X axis); the one giving the most nodes wins.
@@ -43,5 +45,33 @@ struct AutoCoverageResult {
 AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCriterion& criterion,
                              const std::vector<Node>& existing, const AutoCoverageOptions& options,
                              const std::function<bool(std::size_t, double)>& progress = {});
+/// The same on a coverage model built once (its options replace options.coverage); the target
+/// is a fraction of the zone's coverable part.
+AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion& criterion,
+                             const std::vector<Node>& existing, const AutoCoverageOptions& options,
+                             const std::function<bool(std::size_t, double)>& progress = {});
+
+/// The geodesic coverage planner's complete plan: grids by autoCover, then gap filling.
+struct CompleteCoverageResult {
+    AutoCoverageResult grids;     ///< the grid sets (their stop reason)
+    std::vector<Node> gapFill;    ///< the gap-filling viewpoints (one set)
+    double gridPf = 1.0;          ///< the grid spacing that gave the fewest viewpoints
+    CoverageResult coverage;      ///< of everything together
+    std::string stopReason;       ///< why the last stage stopped
+    double elapsedMs = 0.0;
+    std::size_t viewpoints() const;
+};
+
+/// Automatic coverage to the target (a fraction of the coverable zone): for each grid pf in
+/// `gridPfs` (the camera's pf when empty) grows grids (autoCover) and closes what they leave by
+/// gap filling; keeps the plan with the fewest viewpoints (ties: the earlier pf). The grid
+/// spacing is the mode's own choice: a pf above 1 leaves gaps by design and would hand most of
+/// the work to gap filling. progress(stage, coverage) returns false to cancel.
+CompleteCoverageResult completeCoverage(const CoverageModel& model,
+                                        const StoppageCriterion& criterion,
+                                        const std::vector<Node>& existing,
+                                        const AutoCoverageOptions& options,
+                                        const std::vector<double>& gridPfs = {1.0, 0.95, 0.9},
+                                        const std::function<bool(std::size_t, double)>& progress = {});
 
 } // namespace geocover::planning

@@ -44,6 +44,13 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
                        const GapFillOptions& options = {},
                        const std::function<bool(std::size_t, double)>& progress = {});
 
+/// Pruning: which of the poses the target needs (1 = keep). Repeatedly drops the pose whose
+/// own contribution (area no other kept pose sees) is smallest while the rest still see the
+/// target fraction of the coverable zone — or all that the full plan sees, when less.
+std::vector<std::uint8_t> prunePoses(const CoverageModel& model,
+                                     const std::vector<ViewpointPose>& poses,
+                                     double targetCoverage);
+
 /// The node a viewpoint looking at surface sample point `p` of face `face` stands for.
 Node viewpointNode(const geometry::PanelMesh& mesh, std::int32_t face, const Vec3& p,
                    const ViewpointPose& pose);

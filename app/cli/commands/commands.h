@@ -11,6 +11,8 @@ int runTraceCommand(CliContext& context);
 int runPlanCommand(CliContext& context);
 int runAutoCommand(CliContext& context);
 int runCoverageCommand(CliContext& context);
+int runFillCommand(CliContext& context);
+int runPruneCommand(CliContext& context);
 int runResultsCommand(CliContext& context);
 int runTravelCommand(CliContext& context);
 int runExportCommand(CliContext& context);

@@ -36,6 +36,7 @@ int runPlanCommand(CliContext& context) {
     document::Plan plan;
     plan.meshFile = QFileInfo(meshPath).fileName();
     plan.camera = planning.camera(parser);
+    plan.outerSideFlipped = planning.flipSide(parser);
     planning::StartSpec spec;
     spec.angleDeg = parseNumber(parser.value(angle), "angle");
     if (parser.isSet(dir))

@@ -44,6 +44,7 @@ struct AutoCoverageJob {
     std::atomic<bool> done{false};
 
     planning::AutoCoverageResult result;
+    double gridPf = 1.0; ///< the grid spacing automatic coverage chose
     QString error;
     bool cancelled = false;
 };

@@ -69,6 +69,7 @@ QJsonObject planToJson(const Plan& plan) {
         {"version", kPlanFormatVersion},
         {"mesh", plan.meshFile},
         {"camera", cameraToJson(plan.camera)},
+        {"outer_side", plan.outerSideFlipped ? "opposite" : "normals"},
         {"sets", sets},
         {"stats", QJsonObject{{"sets", static_cast<qint64>(plan.sets.size())},
                               {"nodes", static_cast<qint64>(plan.nodeCount())},
@@ -88,6 +89,12 @@ Plan planFromJson(const QJsonObject& json, const QString& source) {
     if (auto mesh = root.optional("mesh"))
         plan.meshFile = mesh->string();
     plan.camera = detail::cameraFromJson(root["camera"]);
+    if (auto side = root.optional("outer_side")) {
+        const QString value = side->string();
+        if (value != QLatin1String("normals") && value != QLatin1String("opposite"))
+            side->fail(QStringLiteral("expected \"normals\" or \"opposite\""));
+        plan.outerSideFlipped = value == QLatin1String("opposite");
+    }
     const JsonField sets = root["sets"];
     for (qsizetype s = 0; s < sets.size(); ++s) {
         const JsonField f = sets.at(s);

@@ -1,6 +1,8 @@
 #include "planning/auto_coverage.h"
 
 #include "geometry/panel_mesh.h"
+#include "planning/coverage_model.h"
+#include "planning/gap_filling.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
 
@@ -108,17 +110,30 @@ std::optional<AutoSet> bestSetAt(const geometry::PanelMesh& mesh, const geometry
 AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCriterion& criterion,
                              const std::vector<Node>& existing, const AutoCoverageOptions& options,
                              const std::function<bool(std::size_t, double)>& progress) {
+    const CoverageModel model(mesh, options.insertion.camera, options.coverage);
+    return autoCover(model, criterion, existing, options, progress);
+}
+
+AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion& criterion,
+                             const std::vector<Node>& existing, const AutoCoverageOptions& options,
+                             const std::function<bool(std::size_t, double)>& progress) {
     const auto began = std::chrono::steady_clock::now();
+    const geometry::PanelMesh& mesh = model.mesh();
+    const auto evaluate = [&model](const std::vector<ViewpointPose>& poses) {
+        CoverageResult r = model.summarize(model.viewCounts(poses));
+        r.viewpoints = poses.size();
+        return r;
+    };
     const CameraModel& camera = options.insertion.camera;
     const double footprintArea = camera.footprintWidthMm() * camera.footprintHeightMm();
     const double pv = camera.stepVerticalMm();
     AutoCoverageResult result;
     std::unordered_set<std::int32_t> triedSeeds;
-    result.coverage = evaluateCoverage(mesh, posesOf(existing, result.sets), camera, options.coverage);
+    result.coverage = evaluate(posesOf(existing, result.sets));
     while (true) {
-        if (progress && !progress(result.sets.size(), result.coverage.coverage))
+        if (progress && !progress(result.sets.size(), result.coverage.coverableCoverage))
             throw Cancelled();
-        if (result.coverage.coverage >= options.targetCoverage) {
+        if (result.coverage.coverableCoverage >= options.targetCoverage) {
             result.stopReason = "target coverage reached";
             break;
         }
@@ -131,7 +146,7 @@ AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCrit
         for (const UncoveredRegion& region : result.coverage.uncovered) {
             if (region.areaMm2 < options.minRegionFootprints * footprintArea)
                 break; // sorted largest first: the rest are smaller still
-            const std::int32_t face = deepestFace(mesh, result.coverage, options.coverage,
+            const std::int32_t face = deepestFace(mesh, result.coverage, model.options(),
                                                   region.seedFace);
             if (!triedSeeds.insert(face).second)
                 continue;
@@ -147,20 +162,66 @@ AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCrit
             break;
         }
         result.sets.push_back(std::move(*chosen));
-        CoverageResult after = evaluateCoverage(mesh, posesOf(existing, result.sets), camera,
-                                                options.coverage);
+        CoverageResult after = evaluate(posesOf(existing, result.sets));
         if (after.coverage <= result.coverage.coverage + 1e-6) {
             // A start that adds nothing: drop it; its seed is marked tried, so the next region
             // gets its turn.
             result.sets.pop_back();
             continue;
         }
-        result.sets.back().coverageAfter = after.coverage;
+        result.sets.back().coverageAfter = after.coverableCoverage;
         result.coverage = std::move(after);
     }
     result.elapsedMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     return result;
+}
+
+std::size_t CompleteCoverageResult::viewpoints() const {
+    std::size_t n = gapFill.size();
+    for (const AutoSet& s : grids.sets)
+        n += s.insertion.nodes.size();
+    return n;
+}
+
+CompleteCoverageResult completeCoverage(const CoverageModel& model,
+                                        const StoppageCriterion& criterion,
+                                        const std::vector<Node>& existing,
+                                        const AutoCoverageOptions& options,
+                                        const std::vector<double>& gridPfs,
+                                        const std::function<bool(std::size_t, double)>& progress) {
+    const auto began = std::chrono::steady_clock::now();
+    const std::vector<double> pfs =
+        gridPfs.empty() ? std::vector<double>{options.insertion.camera.projectionFactor} : gridPfs;
+    std::optional<CompleteCoverageResult> best;
+    for (const double pf : pfs) {
+        AutoCoverageOptions o = options;
+        o.insertion.camera.projectionFactor = pf;
+        o.insertion.camera.validate();
+        CompleteCoverageResult r;
+        r.gridPf = pf;
+        r.grids = autoCover(model, criterion, existing, o, progress);
+        std::vector<Node> all = existing;
+        for (const AutoSet& s : r.grids.sets)
+            all.insert(all.end(), s.insertion.nodes.begin(), s.insertion.nodes.end());
+        GapFillOptions fill;
+        fill.targetCoverage = options.targetCoverage;
+        const std::size_t sets = r.grids.sets.size();
+        GapFillResult filled = fillGaps(model, all, fill, [&](std::size_t, double covered) {
+            return !progress || progress(sets, covered);
+        });
+        r.gapFill = std::move(filled.nodes);
+        r.coverage = std::move(filled.coverage);
+        r.stopReason = filled.stopReason;
+        const bool reached = r.coverage.coverableCoverage >= options.targetCoverage;
+        const bool bestReached = best && best->coverage.coverableCoverage >= options.targetCoverage;
+        if (!best || (reached && !bestReached) ||
+            (reached == bestReached && r.viewpoints() < best->viewpoints()))
+            best = std::move(r);
+    }
+    best->elapsedMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    return std::move(*best);
 }
 
 } // namespace geocover::planning

@@ -167,6 +167,31 @@ Node viewpointNode(const geometry::PanelMesh& mesh, std::int32_t face, const Vec
     return node;
 }
 
+std::vector<std::uint8_t> prunePoses(const CoverageModel& model,
+                                     const std::vector<ViewpointPose>& poses,
+                                     double targetCoverage) {
+    const std::vector<std::uint32_t> views = model.viewCounts(poses);
+    const CoverageResult coverage = model.summarize(views);
+    SetCoverProblem problem;
+    problem.weight.resize(model.sampleCount(), 0.0);
+    for (std::uint32_t i = 0; i < views.size(); ++i)
+        if (views[i] > 0)
+            problem.weight[i] = model.sampleWeight(i);
+    problem.sets.resize(poses.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 4), [&](const auto& r) {
+        for (std::size_t p = r.begin(); p != r.end(); ++p)
+            model.visibleSamples(poses[p], problem.sets[p]);
+    });
+    problem.target = std::min(targetCoverage * coverage.coverableAreaMm2, coverage.coveredAreaMm2);
+    SetCoverSolution all;
+    for (std::uint32_t p = 0; p < poses.size(); ++p)
+        all.chosen.push_back(p);
+    std::vector<std::uint8_t> keep(poses.size(), 0);
+    for (const std::uint32_t p : pruneCover(problem, all).chosen)
+        keep[p] = 1;
+    return keep;
+}
+
 std::vector<std::size_t> nearestNeighbourOrder(const std::vector<Vec3>& points, const Vec3* from) {
     std::vector<std::size_t> order;
     std::vector<std::uint8_t> used(points.size(), 0);

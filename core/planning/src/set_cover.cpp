@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <functional>
 #include <queue>
 #include <utility>
 
@@ -95,37 +96,52 @@ SetCoverSolution lazyGreedyCover(const SetCoverProblem& problem,
 }
 
 SetCoverSolution pruneCover(const SetCoverProblem& problem, SetCoverSolution solution) {
+    const std::size_t k = solution.chosen.size();
     std::vector<std::uint32_t> m = multiplicity(problem, solution.chosen);
+    // The chosen sets containing each element, by position in `chosen`.
+    std::vector<std::vector<std::uint32_t>> containing(problem.weight.size());
+    for (std::uint32_t c = 0; c < k; ++c)
+        for (const std::uint32_t e : problem.sets[solution.chosen[c]])
+            containing[e].push_back(c);
+    std::vector<double> unique(k, 0.0);
+    for (std::uint32_t c = 0; c < k; ++c)
+        unique[c] = uniqueWeight(problem, solution.chosen[c], m);
     double covered = coveredWeight(problem, solution.chosen);
-    std::vector<std::uint8_t> keep(solution.chosen.size(), 1);
-    while (true) {
-        std::size_t best = solution.chosen.size();
-        double bestUnique = 0.0;
-        for (std::size_t k = 0; k < solution.chosen.size(); ++k) {
-            if (!keep[k])
-                continue;
-            const double u = uniqueWeight(problem, solution.chosen[k], m);
-            if (!reaches(covered - u, problem.target))
-                continue;
-            if (best == solution.chosen.size() || u < bestUnique) {
-                best = k;
-                bestUnique = u;
-            }
-        }
-        if (best == solution.chosen.size())
+    std::vector<std::uint8_t> alive(k, 1);
+    // Min-heap of (unique weight, position); entries go stale as unique weights grow. Unique
+    // weights only grow and the slack only shrinks, so once the smallest is too large to drop
+    // nothing can be dropped any more.
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+    for (std::uint32_t c = 0; c < k; ++c)
+        heap.emplace(unique[c], c);
+    while (!heap.empty()) {
+        const auto [u, c] = heap.top();
+        heap.pop();
+        if (!alive[c] || u != unique[c])
+            continue;
+        if (!reaches(covered - u, problem.target))
             break;
-        keep[best] = 0;
-        covered -= bestUnique;
-        for (const std::uint32_t e : problem.sets[solution.chosen[best]])
-            --m[e];
+        alive[c] = 0;
+        covered -= u;
+        for (const std::uint32_t e : problem.sets[solution.chosen[c]]) {
+            if (--m[e] != 1)
+                continue;
+            for (const std::uint32_t t : containing[e])
+                if (alive[t]) {
+                    unique[t] += problem.weight[e];
+                    heap.emplace(unique[t], t);
+                    break;
+                }
+        }
     }
     std::vector<std::uint32_t> kept;
-    for (std::size_t k = 0; k < solution.chosen.size(); ++k)
-        if (keep[k])
-            kept.push_back(solution.chosen[k]);
+    for (std::uint32_t c = 0; c < k; ++c)
+        if (alive[c])
+            kept.push_back(solution.chosen[c]);
     solution.chosen = std::move(kept);
-    solution.coveredWeight = covered;
-    solution.reachedTarget = reaches(covered, problem.target);
+    solution.coveredWeight = coveredWeight(problem, solution.chosen);
+    solution.reachedTarget = reaches(solution.coveredWeight, problem.target);
     return solution;
 }
 
