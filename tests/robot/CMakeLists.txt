@@ -11,3 +11,7 @@ geocover_add_test(test_kinematics_plugins SOURCES test_kinematics_plugins.cpp ro
 target_compile_definitions(test_kinematics_plugins PRIVATE
     GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 add_dependencies(test_kinematics_plugins geocover_kinematics_opw geocover_kinematics_kdl)
+
+geocover_add_test(test_reach_cli SOURCES test_reach_cli.cpp
+                  LIBRARIES geocover::document geocover::planning LABELS cli)
+add_dependencies(test_reach_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl)

@@ -1,0 +1,156 @@
+// `geocover-cli robots` and `geocover-cli reach` end to end: a plan with viewpoints inside and
+// outside a KR 16-2's reach, the JSON the issue names, and the error paths.
+
+#include "document/plan_json.h"
+#include "planning/robot_frames.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+using namespace geocover;
+
+namespace {
+
+struct Run {
+    int status = -1;
+    QByteArray out, err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.setProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"));
+    p.setArguments(args);
+    p.start();
+    Run r;
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+/// One node looking down at (x, y, z) from 300 mm above: camera at z + 300, axis −Z.
+planning::Node nodeAt(double x, double y, double z, int i) {
+    planning::Node n;
+    n.index = {i, 0};
+    n.position = geometry::Vec3(x, y, z);
+    n.viewpoint = planning::viewpointAt(n.position, geometry::Vec3::UnitZ(),
+                                        geometry::Vec3::UnitX(), geometry::Vec3::UnitY(), 300.0);
+    return n;
+}
+
+} // namespace
+
+class TestReachCli : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+private slots:
+    void robotsListsModelsAndSolvers() {
+        const Run r = cli({"robots"});
+        QCOMPARE(r.status, 0);
+        const QJsonArray robots = r.json().value("robots").toArray();
+        QCOMPARE(robots.size(), 4);
+        for (const auto& v : robots) {
+            const QJsonObject robot = v.toObject();
+            QCOMPARE(robot.value("joints").toArray().size(), 6);
+            QCOMPARE(robot.value("solvers").toObject().value("kdl").toString(), QString("ok"));
+            const bool ur = robot.value("id").toString() == QLatin1String("ur10");
+            QCOMPARE(robot.value("solvers").toObject().value("opw").toString() == "ok", !ur);
+        }
+        QCOMPARE(r.json().value("solvers").toArray().size(), 2);
+    }
+
+    // Set 0: three points 1 m in front of the robot (reachable); set 1: one 5 m away (not).
+    void reachWritesTheIssuesJson() {
+        document::Plan plan;
+        document::ViewpointSet near, far;
+        near.name = "near";
+        for (int k = 0; k < 3; ++k)
+            near.nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
+        far.name = "far";
+        far.nodes.push_back(nodeAt(5000, 0, 0, 7));
+        plan.sets = {near, far};
+        const QString planFile = m_dir.filePath("plan.json");
+        document::writePlanFile(plan, planFile);
+        const QString out = m_dir.filePath("reach.json");
+        const Run r = cli(
+            {"reach", planFile, "--robot", "kuka-kr16-2", "--tool", "0,0,100,0,0,0", "-o", out});
+        QVERIFY2(r.status == 0, r.err.constData());
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(json.value("solver").toString(), QString("opw"));
+        const QJsonArray vps = json.value("viewpoints").toArray();
+        QCOMPARE(vps.size(), 4);
+        for (int k = 0; k < 3; ++k) {
+            const QJsonObject v = vps[k].toObject();
+            QCOMPARE(v.value("set").toInt(), 0);
+            QCOMPARE(v.value("i").toInt(), k);
+            QCOMPARE(v.value("reachable").toBool(), true);
+            QCOMPARE(v.value("reason").toString(), QString("reachable"));
+            QCOMPARE(v.value("joints_deg").toArray().size(), 6);
+            QVERIFY(v.value("config").toObject().contains("kuka"));
+            // The camera reached is where the plan put it, looking down.
+            const QJsonObject pose = v.value("tool_pose").toObject();
+            const QJsonArray p = pose.value("position_mm").toArray();
+            QVERIFY(std::abs(p[0].toDouble() - (1000 + 100 * k)) < 1e-6);
+            QVERIFY(std::abs(p[2].toDouble() - 300) < 1e-6);
+            QVERIFY(std::abs(pose.value("rotation").toArray()[2].toArray()[2].toDouble() + 1) <
+                    1e-9);
+        }
+        const QJsonObject farResult = vps[3].toObject();
+        QCOMPARE(farResult.value("set").toInt(), 1);
+        QCOMPARE(farResult.value("i").toInt(), 7);
+        QCOMPARE(farResult.value("reachable").toBool(), false);
+        QCOMPARE(farResult.value("reason").toString(), QString("out_of_reach"));
+        QVERIFY(farResult.value("joints_deg").isNull());
+        const QJsonObject summary = json.value("summary").toObject();
+        QCOMPARE(summary.value("reachable").toInt(), 3);
+        QCOMPARE(summary.value("total").toInt(), 4);
+        QCOMPARE(summary.value("out_of_reach").toInt(), 1);
+
+        // The UR10 goes to KDL by itself; --place finds a base that reaches at least the three
+        // near points (no base reaches all four: they span 4 m, the arm 1.77 m).
+        const Run ur = cli({"reach", planFile, "--robot", "ur10"});
+        QVERIFY2(ur.status == 0, ur.err.constData());
+        QCOMPARE(ur.json().value("solver").toString(), QString("kdl"));
+        const Run placed = cli({"reach", planFile, "--robot", "kuka-kr16-2", "--place"});
+        QVERIFY2(placed.status == 0, placed.err.constData());
+        QVERIFY(placed.json().value("placement").toObject().value("reachable").toInt() >= 3);
+    }
+
+    void badInputIsOneLineAndStatus2() {
+        const QString planFile = m_dir.filePath("plan.json");
+        const QString broken = m_dir.filePath("broken.urdf");
+        QFile f(broken);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<robot name='x'><link name='base_link'/>");
+        f.close();
+        for (const QStringList& args :
+             {QStringList{"reach", planFile, "--robot-file", broken},
+              QStringList{"reach", planFile, "--robot", "no-such-robot"},
+              QStringList{"reach", planFile, "--robot", "ur10", "--solver", "opw"},
+              QStringList{"reach", planFile, "--robot", "ur10", "--base", "1,2,3"}}) {
+            const Run r = cli(args);
+            QCOMPARE(r.status, 2);
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+        }
+        QCOMPARE(cli({"reach", planFile}).status, 1); // neither --robot nor --robot-file
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReachCli)
+#include "test_reach_cli.moc"
