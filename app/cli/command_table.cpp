@@ -49,7 +49,8 @@ std::span<const Command> commands() {
                 "[--flip-side] [--sharp-angle DEG] [--max-incidence DEG] [--depth-tolerance F] "
                 "[--no-occlusion] [--units U] [-o PLAN.json]",
                 runPruneCommand},
-        Command{"results", "results [-o FILE.md]", runResultsCommand},
+        Command{"results", "results [--real MESH]... [--paper-only] [-o FILE.md]",
+                runResultsCommand},
         Command{"travel",
                 "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] "
                 "[--units U] [-o PATH.json]",

@@ -394,6 +394,82 @@ private slots:
         QVERIFY(!o.value("sets").toArray().isEmpty());
     }
 
+    void autoIsCompleteFromTheDefaultPf() {
+        // From pf 1.1 (the GUI's default, which leaves gaps by design) the automatic mode still
+        // reaches 99.5 % of the coverable zone: it chooses its own grid spacing and fills gaps.
+        const QString stl = path("cyl-auto.stl");
+        QCOMPARE(cli({"sample", "cylinder-cutouts", "-o", stl}).status, 0);
+        const QString planFile = path("cyl-auto.json");
+        const Run r = cli({"auto", stl, "--pf", "1.1", "-o", planFile});
+        QCOMPARE(r.status, 0);
+        const QJsonObject o = r.json().object();
+        const QJsonObject c = o.value("coverage").toObject();
+        for (const char* key : {"zone_area_mm2", "coverable_area_mm2", "coverable_coverage",
+                                "uncoverable_regions", "uncovered_regions"})
+            QVERIFY2(c.contains(key), key);
+        QVERIFY(c.value("coverable_coverage").toDouble() >= 0.995);
+        const double ideal = o.value("ideal").toDouble();
+        QVERIFY(ideal > 130 && ideal < 160); // 22,495 cm² over 156.6 cm²
+        QVERIFY(o.value("viewpoints").toInt() <= 1.3 * ideal);
+        QCOMPARE(o.value("stop_reason").toString(), QStringLiteral("target coverage reached"));
+        // An independent evaluation of the written plan agrees.
+        const Run check = cli({"coverage", stl, planFile});
+        QCOMPARE(check.status, 0);
+        QVERIFY(check.json().object().value("coverable_coverage").toDouble() >= 0.995);
+        // Pruning keeps the target and never adds.
+        const Run pruned = cli({"prune", stl, planFile, "-o", path("cyl-pruned.json")});
+        QCOMPARE(pruned.status, 0);
+        const QJsonObject p = pruned.json().object();
+        QVERIFY(p.value("viewpoints").toInt() <= o.value("viewpoints").toInt());
+        QVERIFY(p.value("coverage").toObject().value("coverable_coverage").toDouble() >= 0.995);
+        QVERIFY(cli({"auto", stl, "--planner", "nonsense"}).err.contains("geodesic, optimise"));
+    }
+
+    void fillClosesAHoleAndFlippedPlansCount() {
+        const QString stl = path("plate-fill.stl");
+        QCOMPARE(cli({"sample", "flat-plate", "-o", stl}).status, 0);
+        // One grid, from below (the flipped side): coverage counts the flipped side.
+        const QString grid = path("flipped.json");
+        // pf 1.2 leaves gaps between the footprints, for gap filling to close.
+        QCOMPARE(cli({"plan", stl, "--start", "0,0,0", "--pf", "1.2", "--flip-side", "-o", grid})
+                     .status, 0);
+        const Run flipped = cli({"coverage", stl, grid});
+        QCOMPARE(flipped.status, 0);
+        const double seen = flipped.json().object().value("coverage").toDouble();
+        QVERIFY2(seen > 0.5 && seen < 0.99, qPrintable(QString::number(seen)));
+        const QString up = path("up.json");
+        QCOMPARE(cli({"plan", stl, "--start", "0,0,0", "--pf", "1.2", "-o", up}).status, 0);
+        QVERIFY(std::abs(cli({"coverage", stl, up}).json().object().value("coverage").toDouble() -
+                         seen) < 1e-9);
+        // Gap filling brings the plan to the target.
+        const QString filled = path("filled.json");
+        const Run f = cli({"fill", stl, grid, "--target-coverage", "1", "-o", filled});
+        QCOMPARE(f.status, 0);
+        QVERIFY(f.json().object().value("added").toInt() > 0);
+        const QJsonObject after = cli({"coverage", stl, filled}).json().object();
+        QVERIFY(after.value("coverable_coverage").toDouble() >= 0.999);
+        QCOMPARE(readJson(filled).value("outer_side").toString(), QStringLiteral("opposite"));
+        // Zones: all faces is the whole plate; a broken zone file is one clear message.
+        const Run all = cli({"coverage", stl, up, "--zone", "all"});
+        QVERIFY(std::abs(all.json().object().value("zone_area_mm2").toDouble() - 600000) < 1);
+        writeFile(path("zone.json"), "{\"zone\": [[5, 2]]}");
+        const Run badZone = cli({"coverage", stl, up, "--zone", path("zone.json")});
+        QCOMPARE(badZone.status, 2);
+        QVERIFY(badZone.err.contains("--zone"));
+    }
+
+    void optimiserReportsItsLowerBound() {
+        const QString stl = path("plate-opt.stl");
+        QCOMPARE(cli({"sample", "flat-plate", "-o", stl}).status, 0);
+        const Run r = cli({"auto", stl, "--planner", "optimise"}, 300000);
+        QCOMPARE(r.status, 0);
+        const QJsonObject o = r.json().object();
+        QVERIFY(o.value("coverage").toObject().value("coverable_coverage").toDouble() >= 0.995);
+        const double bound = o.value("lower_bound").toDouble();
+        QVERIFY(bound > 0);
+        QVERIFY(o.value("viewpoints").toInt() >= std::ceil(bound - 1e-6));
+    }
+
     void demoRuns() {
         const Run r = cli({"demo"});
         QCOMPARE(r.status, 0);

@@ -8,13 +8,19 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
+#include "io/mesh_reader.h"
 #include "planning/auto_coverage.h"
+#include "planning/coverage_model.h"
+#include "planning/inspection_zone.h"
+#include "planning/optimised_coverage.h"
+#include "planning/travel_path.h"
 #include "planning_options.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/parameter_schema.h"
 #include "samples/samples.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
 #include <QTextStream>
 
@@ -137,13 +143,129 @@ QString markdown(const std::vector<Row>& rows) {
     return out;
 }
 
+// --- Complete coverage, side by side -----------------------------------------------------------
+
+struct CompleteRow {
+    QString panel, method;
+    std::size_t viewpoints = 0;
+    double coverage = 0, coverable = 0, ideal = 0, bound = -1, overlap = 0, lengthM = 0,
+           cycleS = 0, planningS = 0;
+};
+
+// Travel over the plan's sets by the boustrophedon order (the grid's (i, j); a gap-fill or
+// singles set is one row in its nearest-neighbour order), default moves.
+void measureTravel(const std::vector<std::vector<planning::Node>>& sets, CompleteRow& row) {
+    std::vector<planning::TravelStop> stops;
+    for (std::size_t s = 0; s < sets.size(); ++s)
+        for (const planning::Node& n : sets[s])
+            stops.push_back({static_cast<int>(s), n.index, n.viewpoint});
+    const planning::TravelPath path = planning::buildTravelPath(
+        planning::boustrophedonOrder(stops, {}), planning::MoveSettings{});
+    row.lengthM = path.lengthMm / 1000.0;
+    row.cycleS = path.cycleTimeS;
+}
+
+CompleteRow completeRow(const QString& panel, const QString& method,
+                        const planning::CoverageModel& model,
+                        const std::vector<std::vector<planning::Node>>& sets,
+                        const planning::CoverageResult& coverage, double seconds) {
+    CompleteRow row;
+    row.panel = panel;
+    row.method = method;
+    for (const auto& s : sets)
+        row.viewpoints += s.size();
+    row.coverage = coverage.coverage;
+    row.coverable = coverage.coverableCoverage;
+    const planning::CameraModel& c = model.camera();
+    row.ideal = coverage.areaMm2 / (c.footprintWidthMm() * c.footprintHeightMm());
+    row.overlap = coverage.meanOverlap;
+    row.planningS = seconds;
+    measureTravel(sets, row);
+    return row;
+}
+
+// The three methods on one panel: the paper's geodesic grids (automatic starts, pf 0.9, no
+// gap filling), the grids completed by gap filling, and the optimiser.
+void compareMethods(const QString& panel, const geometry::PanelMesh& mesh,
+                    const planning::StoppageCriterion& criterion, std::vector<CompleteRow>& rows) {
+    planning::CoverageOptions coverageOptions;
+    coverageOptions.faceMask = planning::defaultInspectionZone(mesh);
+    planning::AutoCoverageOptions options;
+    options.insertion.camera.projectionFactor = 0.9;
+    options.targetCoverage = 0.995;
+    const planning::CoverageModel model(mesh, options.insertion.camera, coverageOptions);
+    const auto nodesOf = [](const std::vector<planning::AutoSet>& sets) {
+        std::vector<std::vector<planning::Node>> out;
+        for (const planning::AutoSet& s : sets)
+            out.push_back(s.insertion.nodes);
+        return out;
+    };
+    const planning::AutoCoverageResult grids = planning::autoCover(model, criterion, {}, options);
+    rows.push_back(completeRow(panel, "geodesic grids (pf 0.9)", model, nodesOf(grids.sets),
+                               grids.coverage, grids.elapsedMs / 1000.0));
+    const planning::CompleteCoverageResult complete =
+        planning::completeCoverage(model, criterion, {}, options);
+    auto completeSets = nodesOf(complete.grids.sets);
+    completeSets.push_back(complete.gapFill);
+    rows.push_back(completeRow(panel,
+                               QString("geodesic + gap filling (grid pf %1)").arg(complete.gridPf),
+                               model, completeSets, complete.coverage,
+                               complete.elapsedMs / 1000.0));
+    planning::OptimiseOptions optimise;
+    optimise.insertion = options.insertion;
+    optimise.targetCoverage = options.targetCoverage;
+    const planning::OptimiseResult opt =
+        planning::optimiseCoverage(model, criterion, {}, optimise);
+    std::vector<std::vector<planning::Node>> optSets;
+    for (const planning::OptimisedSet& s : opt.sets)
+        optSets.push_back(s.nodes);
+    rows.push_back(completeRow(panel, "optimiser", model, optSets, opt.coverage,
+                               opt.elapsedMs / 1000.0));
+    for (std::size_t k = rows.size() - 3; k < rows.size(); ++k)
+        rows[k].bound = opt.lowerBound;
+}
+
+QString completeMarkdown(const std::vector<CompleteRow>& rows) {
+    QString out;
+    QTextStream s(&out);
+    s << "| panel | method | viewpoints | zone coverage | coverable coverage | × ideal | "
+         "× lower bound | mean overlap | path m | cycle s | planning s |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const CompleteRow& r : rows)
+        s << "| " << r.panel << " | " << r.method << " | " << r.viewpoints << " | "
+          << QString::number(100.0 * r.coverage, 'f', 2) << "% | "
+          << QString::number(100.0 * r.coverable, 'f', 2) << "% | "
+          << QString::number(r.viewpoints / r.ideal, 'f', 2) << " | "
+          << (r.bound > 0 ? QString::number(r.viewpoints / r.bound, 'f', 2) : QString("—"))
+          << " | " << QString::number(r.overlap, 'f', 2) << " | "
+          << QString::number(r.lengthM, 'f', 1) << " | " << QString::number(r.cycleS, 'f', 0)
+          << " | " << QString::number(r.planningS, 'f', 2) << " |\n";
+    return out;
+}
+
+// Replaces the text between `<!-- NAME:begin -->` and `<!-- NAME:end -->` (appending the
+// markers when missing), keeping the prose around them.
+QString replaceBetween(QString document, const QString& name, const QString& table) {
+    const QString begin = "<!-- " + name + ":begin -->\n";
+    const QString end = "<!-- " + name + ":end -->";
+    if (!document.contains(begin) || !document.contains(end))
+        document += "\n" + begin + end + "\n";
+    const qsizetype from = document.indexOf(begin) + begin.size();
+    document.replace(from, document.indexOf(end) - from, table);
+    return document;
+}
+
 } // namespace
 
 int runResultsCommand(CliContext& context) {
     QCommandLineParser parser;
     const QCommandLineOption output(QStringList{"o", "output"}, "Markdown table to write.", "FILE");
-    parser.addOption(output);
-    parseOrThrow(parser, context.arguments(), 1, QStringLiteral("results [-o FILE.md]"));
+    const QCommandLineOption real("real", "Also compare on this mesh, in metres (repeatable).",
+                                  "MESH");
+    const QCommandLineOption paperOnly("paper-only", "Only the paper's experiments.");
+    parser.addOptions({output, real, paperOnly});
+    parseOrThrow(parser, context.arguments(), 1,
+                 QStringLiteral("results [--real MESH]... [--paper-only] [-o FILE.md]"));
     std::vector<Row> rows;
     for (const samples::SampleInfo& info : samples::sampleCatalog()) {
         printMessage("results: " + QString::fromStdString(info.name));
@@ -159,19 +281,33 @@ int runResultsCommand(CliContext& context) {
         }
     }
     const QString table = markdown(rows);
-    if (parser.isSet(output)) {
-        // Only the generated table between the markers is replaced: the prose around it, which
-        // explains the figures, is kept.
-        const QString begin = QStringLiteral("<!-- results:begin -->\n");
-        const QString end = QStringLiteral("<!-- results:end -->");
-        QString document = begin + end + "\n";
-        if (QFile old(parser.value(output)); old.open(QIODevice::ReadOnly)) {
-            const QString text = QString::fromUtf8(old.readAll());
-            if (text.contains(begin) && text.contains(end))
-                document = text;
+    std::vector<CompleteRow> complete;
+    if (!parser.isSet(paperOnly)) {
+        const pluginapi::CriterionPlugin& plugin = findCriterion(context, "direct");
+        const auto criterion = plugin.create(pluginapi::withDefaults(plugin.parameters()));
+        for (const samples::SampleInfo& info : samples::sampleCatalog()) {
+            printMessage("results: complete coverage on " + QString::fromStdString(info.name));
+            geometry::TriangleMesh raw = samples::makeSample(info.name);
+            geometry::cleanupMesh(raw);
+            const geometry::PanelMesh mesh(std::move(raw));
+            compareMethods(QString::fromStdString(info.name), mesh, *criterion, complete);
         }
-        const qsizetype from = document.indexOf(begin) + begin.size();
-        document.replace(from, document.indexOf(end) - from, table);
+        for (const QString& file : parser.values(real)) {
+            printMessage("results: complete coverage on " + file);
+            const LoadedPanel panel = loadPanel(context, file, QStringLiteral("m"));
+            compareMethods(QFileInfo(file).fileName(), *panel.mesh, *criterion, complete);
+        }
+    }
+    const QString completeTable = completeMarkdown(complete);
+    if (parser.isSet(output)) {
+        // Only the generated tables between the markers are replaced: the prose around them,
+        // which explains the figures, is kept.
+        QString document;
+        if (QFile old(parser.value(output)); old.open(QIODevice::ReadOnly))
+            document = QString::fromUtf8(old.readAll());
+        document = replaceBetween(document, "results", table);
+        if (!complete.empty())
+            document = replaceBetween(document, "complete", completeTable);
         QSaveFile file(parser.value(output));
         if (!file.open(QIODevice::WriteOnly))
             throw InputError((parser.value(output) + ": cannot write").toStdString());
@@ -180,6 +316,7 @@ int runResultsCommand(CliContext& context) {
             throw InputError((parser.value(output) + ": cannot write").toStdString());
     }
     std::fputs(table.toUtf8().constData(), stdout);
+    std::fputs(completeTable.toUtf8().constData(), stdout);
     return kExitOk;
 }
 
