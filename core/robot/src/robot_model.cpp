@@ -20,10 +20,36 @@ Mat3 axisRotation(const Vec3& axis, double angle) {
     return r;
 }
 
-/// frame · origin · Rot(axis, q), without building the intermediate transforms.
+bool isIdentity(const Mat3& m) {
+    return m(0, 0) == 1 && m(1, 1) == 1 && m(2, 2) == 1 && m(0, 1) == 0 && m(0, 2) == 0 &&
+           m(1, 0) == 0 && m(1, 2) == 0 && m(2, 0) == 0 && m(2, 1) == 0;
+}
+
+/// frame · origin · Rot(axis, q), without building the intermediate transforms. Joints about a
+/// frame axis (every shipped robot's) turn two columns; others go through Rodrigues.
 void advance(RigidTransform& frame, const RobotJoint& joint, double q) {
     frame.translation += frame.rotation * joint.origin.translation;
-    frame.rotation = frame.rotation * joint.origin.rotation * axisRotation(joint.axis, q);
+    const Mat3 m = isIdentity(joint.origin.rotation) ? frame.rotation
+                                                     : Mat3(frame.rotation * joint.origin.rotation);
+    const Vec3& a = joint.axis;
+    int along = -1;
+    if (a.y() == 0 && a.z() == 0)
+        along = 0;
+    else if (a.x() == 0 && a.z() == 0)
+        along = 1;
+    else if (a.x() == 0 && a.y() == 0)
+        along = 2;
+    if (along < 0) {
+        frame.rotation = m * axisRotation(a, q);
+        return;
+    }
+    // Rot(±e_k, q): columns i, j (the other two, cyclic) turn by ±q in their plane.
+    const double s = (a(along) > 0 ? 1.0 : -1.0) * std::sin(q);
+    const double c = std::cos(q);
+    const int i = (along + 1) % 3, j = (along + 2) % 3;
+    frame.rotation.col(along) = m.col(along);
+    frame.rotation.col(i) = c * m.col(i) + s * m.col(j);
+    frame.rotation.col(j) = c * m.col(j) - s * m.col(i);
 }
 
 } // namespace
@@ -81,6 +107,8 @@ double limitMargin(const RobotModel& model, const JointVector& q) {
 }
 
 double wrapAngle(double a) {
+    if (a > -M_PI && a <= M_PI) // the common case, and exact
+        return a;
     a = std::remainder(a, 2.0 * M_PI); // [−π, π]
     return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
