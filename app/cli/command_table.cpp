@@ -65,8 +65,10 @@ std::span<const Command> commands() {
         Command{"robots", "robots [--robot-file URDF]", runRobotsCommand},
         Command{"reach",
                 "reach PLAN.json|P.cppproj (--robot ID | --robot-file URDF) [--solver ID] "
-                "[--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--place] "
-                "[-o REACH.json]",
+                "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
+                "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] "
+                "[--place [--place-step MM] [--place-yaw-step DEG] "
+                "[--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
                 runReachCommand},
         Command{"demo", "demo [--sample NAME]", runDemoCommand},
     };
