@@ -37,6 +37,22 @@ struct RecoveryFile {
 /// Which frame Document::plan() reports in.
 enum class PlanFrame { Panel, World };
 
+/// What importing a panel does to the saved sets.
+enum class SetsOnImport {
+    Reproject, ///< keep them, each node moved onto the new panel; nodes farther away are dropped
+    Discard,   ///< start over: delete every saved set with the import (one undo step)
+};
+
+/// How far a saved node may lie from a new panel and still be moved onto it (mm).
+inline constexpr double kReprojectToleranceMm = 2.0;
+
+/// What an import did to the saved sets.
+struct ImportReport {
+    std::size_t keptNodes = 0;
+    std::size_t droppedNodes = 0; ///< farther than the tolerance from the new panel, or discarded
+    std::size_t droppedSets = 0;  ///< sets left without a node (deleted)
+};
+
 /// The GeoCover document (FreeCAD's App side: it knows nothing of drawing). It owns the project
 /// data, one QUndoStack, the derived previews and the background work that makes them.
 ///
@@ -129,12 +145,24 @@ public:
     // --- User actions (undoable) -----------------------------------------------------------
     /// Imports a panel (already imported and cleaned by the caller, in mm) with its source
     /// file's path, unit and SHA-256 (sha256OfFile). Resets placement and outer side; sessions
-    /// keep their start points, moved to the closest point of the new panel; sets are kept.
-    void importPanel(std::shared_ptr<const geometry::PanelMesh> mesh, const QString& sourcePath,
-                     const QString& units, const QString& sourceSha256);
+    /// keep their start points, moved to the closest point of the new panel. Saved sets are
+    /// re-projected (nodes farther than `toleranceMm` from the new panel dropped) or discarded;
+    /// a travel plan of changed sets is dropped with them. One undo step.
+    ImportReport importPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
+                             const QString& sourcePath, const QString& units,
+                             const QString& sourceSha256,
+                             SetsOnImport sets = SetsOnImport::Reproject,
+                             double toleranceMm = kReprojectToleranceMm);
     /// Like importPanel, but keeps placement and outer side (re-import of a changed source).
-    void reimportPanel(std::shared_ptr<const geometry::PanelMesh> mesh, const QString& sourcePath,
-                       const QString& units, const QString& sourceSha256);
+    ImportReport reimportPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
+                               const QString& sourcePath, const QString& units,
+                               const QString& sourceSha256,
+                               SetsOnImport sets = SetsOnImport::Reproject,
+                               double toleranceMm = kReprojectToleranceMm);
+    /// Saved nodes (visible sets only when asked) farther than `toleranceMm` from the panel:
+    /// viewpoints that must not go into a program. All of them without a panel.
+    std::size_t nodesOffPanel(double toleranceMm = kReprojectToleranceMm,
+                              bool visibleOnly = false) const;
     /// Panel → world rigid transform; throws InputError for anything else or without a panel.
     void setPlacement(const Eigen::Matrix4d& placement);
     /// Inspect the side opposite to the face normals (or not).
@@ -158,9 +186,13 @@ public:
     /// Validates the parameters through the CriterionProvider (throws InputError).
     void setCriterion(SessionId id, const QString& criterionId, const QVariantMap& parameters);
 
-    /// Saves the session's ready preview as a new set; returns its id. Throws InputError when
-    /// there is no ready preview.
+    /// Saves the session's ready preview as a new set; returns its id. Viewpoints that are in a
+    /// saved set already (same pose) are left out. The preview is then empty until the session
+    /// or what it is planned on changes (isPreviewSaved). Throws InputError when there is no
+    /// ready preview or every viewpoint of it is saved already.
     SetId savePreview(SessionId id, const QString& name = {});
+    /// True after the session's preview was saved and before anything changed it.
+    bool isPreviewSaved(SessionId id) const { return m_spentPreviews.count(id) > 0; }
     /// Adds a set as given (id and colour assigned when 0 / invalid). Returns its id.
     SetId addSet(SavedSet set);
     void renameSet(SetId id, const QString& name);
@@ -169,7 +201,8 @@ public:
     void deleteSet(SetId id);
     /// Deletes every saved set (one undo step).
     void clearSets();
-    void setTravelSettings(const TravelSettings& settings);
+    /// `text` names the undo step (default "Change travel settings").
+    void setTravelSettings(const TravelSettings& settings, const QString& text = {});
     void setExportSettings(const ExportSettings& settings);
 
     // --- Previews (background) --------------------------------------------------------------
@@ -210,6 +243,10 @@ public:
     void applyRemoveSession(SessionId id);
     void applySession(const StartSession& session); ///< replaces the session with its id
     void applyInsertSet(std::size_t index, const SavedSet& set);
+    /// Makes the saved sets exactly `sets` (removing, inserting and replacing by id).
+    void applySets(const std::vector<SavedSet>& sets);
+    /// Marks the session's preview as saved (empty, not recomputed) or not.
+    void applyPreviewSaved(SessionId id, bool saved);
     void applyRemoveSet(SetId id);
     void applySet(const SavedSet& set); ///< replaces the set with its id
     void applyTravelSettings(const TravelSettings& settings);
@@ -255,6 +292,10 @@ private:
     void replaceAll(ProjectData data, const QString& filePath);
     void setFilePath(const QString& path);
     void touched();
+    ProjectData withCurrentSession() const; ///< what save and autosave write
+    void markSavedPreviews();               ///< after a load: sessions whose set is saved
+    ImportReport pushImport(PanelData panel, const Eigen::Matrix4d& placement, bool flipped,
+                            SetsOnImport sets, double toleranceMm, const QString& text);
     // previews
     void invalidatePreview(SessionId id);
     void invalidateAllPreviews();
@@ -281,6 +322,7 @@ private:
     std::map<SessionId, quint64> m_previewGeneration;
     std::map<SessionId, std::shared_ptr<detail::PreviewJob>> m_previewJobs;
     std::set<SessionId> m_previewRequests; // auto preview, coalesced
+    std::set<SessionId> m_spentPreviews;   // saved as a set: empty until the session changes
     quint64 m_generationCounter = 0;
     bool m_autoPreview = false;
     QTimer* m_previewTimer;

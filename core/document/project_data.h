@@ -122,6 +122,9 @@ struct ProjectData {
     std::vector<SavedSet> sets;
     TravelSettings travel;
     ExportSettings exportSettings;
+    /// The session the user was working on when the file was saved (view state, not undone:
+    /// Document::save writes it, loading makes it current again); 0: none or not recorded.
+    SessionId currentSession = 0;
     /// Unknown fields of a newer file outside sessions and sets, by object (written back).
     QJsonObject extras;
 };

@@ -84,7 +84,15 @@ const std::vector<Action>& actions() {
          [](Document& d) {
              d.setCriterion(firstSession(d), "direct", {{"rmin", 0.7}, {"rmax", 1.4}});
          }},
-        {"save preview as set", [](Document& d) { d.savePreview(firstSession(d), "saved"); }},
+        {"save preview as set", [](Document& d) { d.savePreview(firstSession(d), "saved"); },
+         [](Document& d) {
+             // The rich document's preview repeats its saved start node, which is refused
+             // (issue 14): a start on an empty corner of the plate makes a new one.
+             d.setStartPoint(firstSession(d),
+                             geometry::locateOnSurface(*d.panelMesh(), {450.0, -250.0, 0.0}));
+             d.requestPreview(firstSession(d));
+             d.waitForPreview();
+         }},
         {"add set", [](Document& d) { d.addSet(test::syntheticSet(5, -3000.0, "added")); }},
         {"rename set", [](Document& d) { d.renameSet(firstSet(d), "renamed"); }},
         {"recolour set", [](Document& d) { d.recolourSet(firstSet(d), QColor(10, 20, 30)); }},

@@ -154,6 +154,30 @@ private slots:
         QVERIFY(setLinkLength(boustrophedonOrder(stops, options), 50.0) > best + 100.0);
     }
 
+    void repeatedPosesAreVisitedOnce() {
+        // Issue 14: a second save of the same preview put every pose into the plan twice; the
+        // planners must visit each pose once, whichever set it came from.
+        std::vector<TravelStop> stops = flatGrid(0, 0, 4, 0, 3, 100.0);
+        std::vector<TravelStop> again = flatGrid(1, 0, 4, 0, 3, 100.0);
+        again[5].pose.position.x() += 0.004; // within the tolerance: the same pose
+        stops.insert(stops.end(), again.begin(), again.end());
+        stops.push_back(flatStop(2, 9, 9, Vec3(1000.0, 1000.0, 0.0))); // a new one
+        const std::vector<TravelStop> unique = planning::withoutRepeatedPoses(stops);
+        QCOMPARE(unique.size(), std::size_t(13));
+        QCOMPARE(unique.front().set, 0);  // the first of each pose is kept
+        QCOMPARE(unique.back().set, 2);
+        TravelStop turned = stops.front(); // same place, looking elsewhere: another pose
+        turned.pose.axis = Vec3(0, 1, -1).normalized();
+        QCOMPARE(planning::withoutRepeatedPoses({stops.front(), turned}).size(), std::size_t(2));
+        for (const auto& order : {tspOrder(stops, TspOptions{}),
+                                  boustrophedonOrder(stops, BoustrophedonOptions{})}) {
+            QCOMPARE(order.size(), std::size_t(13));
+            for (std::size_t a = 0; a < order.size(); ++a)
+                for (std::size_t b = a + 1; b < order.size(); ++b)
+                    QVERIFY(!planning::samePose(order[a].pose, order[b].pose));
+        }
+    }
+
     void tspFindsTheLineOrder() {
         // Collinear stops in scrambled order: the only optimal open path runs end to end.
         std::vector<TravelStop> stops;

@@ -8,13 +8,14 @@ namespace geocover::document {
 
 class Document;
 
-/// Imports or replaces the panel: the panel, its placement and outer side, and the sessions'
-/// start points moved onto the new mesh.
+/// Imports or replaces the panel: the panel, its placement and outer side, the sessions'
+/// start points moved onto the new mesh, the saved sets as they are on it (re-projected or
+/// gone) and the travel settings (a plan of changed sets dropped).
 class ImportPanelCommand : public QUndoCommand {
 public:
     ImportPanelCommand(Document& document, PanelData panel, const Eigen::Matrix4d& placement,
                        bool outerSideFlipped, std::vector<StartSession> relocatedSessions,
-                       const QString& text);
+                       std::vector<SavedSet> sets, TravelSettings travel, const QString& text);
     void redo() override;
     void undo() override;
 
@@ -24,6 +25,8 @@ private:
         Eigen::Matrix4d placement;
         bool outerSideFlipped;
         std::vector<StartSession> sessions;
+        std::vector<SavedSet> sets;
+        TravelSettings travel;
     };
     void apply(const State& state);
 

@@ -8,16 +8,20 @@ namespace geocover::document {
 
 class Document;
 
-/// Adds a saved set at the end (a saved preview, or one set of automatic coverage).
+/// Adds a saved set at the end (a saved preview, or one set of automatic coverage). With
+/// `savedPreviewOf`, the set is that session's preview: the preview is marked saved (empty)
+/// while the set exists, and shown again when the save is undone.
 class AddSetCommand : public QUndoCommand {
 public:
-    AddSetCommand(Document& document, SavedSet set, QUndoCommand* parent = nullptr);
+    AddSetCommand(Document& document, SavedSet set, QUndoCommand* parent = nullptr,
+                  SessionId savedPreviewOf = 0);
     void redo() override;
     void undo() override;
 
 private:
     Document& m_document;
     SavedSet m_set;
+    SessionId m_savedPreviewOf;
 };
 
 /// Deletes a saved set; as a child of a parent command it is one of several (clear).

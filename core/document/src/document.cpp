@@ -8,6 +8,7 @@
 #include "document/placement.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
+#include "geometry/surface_point.h"
 
 #include <QFileInfo>
 #include <QThread>
@@ -147,7 +148,7 @@ void Document::save(const QString& path) {
     const QString target = path.isEmpty() ? m_filePath : QFileInfo(path).absoluteFilePath();
     if (target.isEmpty())
         throw InputError("save: no file name given for an untitled project");
-    writeProjectFile(m_data, target);
+    writeProjectFile(withCurrentSession(), target);
     const QString oldRecovery = recoveryFilePath();
     setFilePath(target);
     m_undo->setClean();
@@ -155,6 +156,12 @@ void Document::save(const QString& path) {
     m_savePool->waitForDone(); // an autosave in flight must not recreate the file afterwards
     QFile::remove(oldRecovery);
     QFile::remove(recoveryFilePath());
+}
+
+ProjectData Document::withCurrentSession() const {
+    ProjectData data = m_data; // cheap: the mesh and the saved nodes are shared
+    data.currentSession = m_currentSession;
+    return data;
 }
 
 void Document::replaceAll(ProjectData data, const QString& filePath) {
@@ -178,12 +185,36 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     setFilePath(filePath);
     touched();
     m_autosavedRevision = m_revision;
+    m_spentPreviews.clear();
+    markSavedPreviews();
     m_currentSession = m_data.sessions.empty() ? 0 : m_data.sessions.front().id;
+    if (session(m_data.currentSession))
+        m_currentSession = m_data.currentSession; // reopened where it was saved
+    m_data.currentSession = 0; // view state lives in m_currentSession, not in the project data
     emit documentReset();
     emit currentSessionChanged(m_currentSession);
     if (m_autoPreview)
         for (const StartSession& s : m_data.sessions)
             invalidatePreview(s.id);
+}
+
+void Document::markSavedPreviews() {
+    // A reopened project shows no leftover preview either: a session unchanged since its set
+    // was saved from it has its preview saved.
+    if (!hasPanel())
+        return;
+    for (const StartSession& s : m_data.sessions) {
+        if (!s.start)
+            continue;
+        const geometry::Vec3 start = geometry::surfacePosition(*m_data.panel.mesh, *s.start);
+        for (const SavedSet& set : m_data.sets)
+            if (set.session == s.id && (set.origin.startPosition - start).norm() < 1e-6 &&
+                set.origin.startAngleDeg == s.angleDeg &&
+                set.origin.projectionFactor == s.projectionFactor &&
+                set.origin.criterionId == s.criterionId &&
+                set.origin.criterionParameters == s.criterionParameters)
+                m_spentPreviews.insert(s.id);
+    }
 }
 
 void Document::setFilePath(const QString& path) {
@@ -201,6 +232,7 @@ void Document::touched() {
 
 void Document::applyPanel(const PanelData& panel, const std::vector<StartSession>& sessions) {
     m_data.panel = panel;
+    m_spentPreviews.clear();
     for (const StartSession& s : sessions)
         if (const std::ptrdiff_t k = sessionIndex(s.id); k >= 0)
             m_data.sessions[static_cast<std::size_t>(k)] = s;
@@ -216,6 +248,7 @@ void Document::applyPlacement(const Eigen::Matrix4d& placement) {
     if (placement == m_data.placement)
         return;
     m_data.placement = placement;
+    m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the panel moved"));
     emit placementChanged();
@@ -226,6 +259,7 @@ void Document::applyOuterSide(bool flipped) {
     if (flipped == m_data.outerSideFlipped)
         return;
     m_data.outerSideFlipped = flipped;
+    m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the inspected side changed"));
     emit outerSideChanged();
@@ -234,6 +268,7 @@ void Document::applyOuterSide(bool flipped) {
 
 void Document::applyCamera(const planning::CameraModel& camera) {
     m_data.camera = camera;
+    m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the camera changed"));
     emit cameraChanged();
@@ -242,6 +277,7 @@ void Document::applyCamera(const planning::CameraModel& camera) {
 
 void Document::applyPlanningSettings(const PlanningSettings& settings) {
     m_data.planning = settings;
+    m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the planning settings changed"));
     emit planningSettingsChanged();
@@ -267,6 +303,7 @@ void Document::applyRemoveSession(SessionId id) {
     m_previews.erase(id);
     m_previewGeneration.erase(id);
     m_previewRequests.erase(id);
+    m_spentPreviews.erase(id);
     m_data.sessions.erase(m_data.sessions.begin() + k);
     touched();
     if (m_currentSession == id) {
@@ -283,6 +320,7 @@ void Document::applySession(const StartSession& session) {
     if (k < 0)
         return;
     m_data.sessions[static_cast<std::size_t>(k)] = session;
+    m_spentPreviews.erase(session.id); // a changed session makes a new preview
     touched();
     emit sessionChanged(session.id);
     invalidatePreview(session.id);
@@ -298,10 +336,44 @@ void Document::applyInsertSet(std::size_t index, const SavedSet& set) {
     invalidateAllPreviews(); // the near-saved rule sees the new nodes
 }
 
+void Document::applySets(const std::vector<SavedSet>& sets) {
+    std::vector<SetId> gone;
+    for (const SavedSet& s : m_data.sets)
+        if (std::none_of(sets.begin(), sets.end(), [&s](const SavedSet& t) { return t.id == s.id; }))
+            gone.push_back(s.id);
+    for (SetId id : gone)
+        applyRemoveSet(id);
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        const SavedSet* current = set(sets[k].id);
+        if (!current)
+            applyInsertSet(k, sets[k]);
+        else if (!(*current == sets[k]))
+            applySet(sets[k]);
+    }
+}
+
+void Document::applyPreviewSaved(SessionId id, bool saved) {
+    if (!session(id))
+        return;
+    if (saved) {
+        if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
+            it->second->cancel = true;
+            m_previewJobs.erase(it);
+        }
+        m_previewRequests.erase(id);
+        m_previewGeneration[id] = ++m_generationCounter;
+        m_spentPreviews.insert(id);
+        setPreviewState(id, PreviewState::None); // drops the result: nothing left to save
+    } else if (m_spentPreviews.erase(id) > 0) {
+        invalidatePreview(id);
+    }
+}
+
 void Document::applyRemoveSet(SetId id) {
     const std::ptrdiff_t k = setIndex(id);
     if (k < 0)
         return;
+    m_spentPreviews.erase(m_data.sets[static_cast<std::size_t>(k)].session); // may plan again
     m_data.sets.erase(m_data.sets.begin() + k);
     touched();
     abandonAutoCoverage(tr("the saved sets changed"));

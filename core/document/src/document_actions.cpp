@@ -45,6 +45,61 @@ PanelData makePanel(std::shared_ptr<const geometry::PanelMesh> mesh, const QStri
     return panel;
 }
 
+/// The node moved onto `mesh` (closest point, the frame turned to the new tessellation normal,
+/// the viewpoint at the same stand-off), or nothing when it lies farther than `toleranceMm`.
+std::optional<planning::Node> reprojectNode(const geometry::PanelMesh& mesh,
+                                            const planning::Node& node, double toleranceMm) {
+    const geometry::SurfacePoint at = geometry::locateOnSurface(mesh, node.position);
+    const geometry::Vec3 p = geometry::surfacePosition(mesh, at);
+    if (!((p - node.position).norm() <= toleranceMm))
+        return std::nullopt;
+    geometry::Vec3 n = geometry::tessellationNormal(mesh, at);
+    if (n.dot(node.normal) < 0.0)
+        n = -n; // the inspected side stays the one the node was planned for
+    geometry::Vec3 t = node.tangent - node.tangent.dot(n) * n;
+    if (t.norm() < 1e-9)
+        t = node.binormal.cross(n);
+    t.normalize();
+    planning::Node moved = node;
+    const double standoff = (node.viewpoint.position - node.position).norm();
+    moved.position = p;
+    moved.normal = n;
+    moved.tangent = t;
+    moved.binormal = n.cross(t);
+    moved.viewpoint = planning::viewpointAt(p, n, t, moved.binormal, standoff);
+    return moved;
+}
+
+/// The saved sets as they are on a new panel: re-projected node by node, sets left empty gone.
+std::vector<SavedSet> reprojectSets(const std::vector<SavedSet>& sets,
+                                    const geometry::PanelMesh& mesh, double toleranceMm,
+                                    ImportReport& report) {
+    std::vector<SavedSet> result;
+    for (const SavedSet& set : sets) {
+        auto nodes = std::make_shared<SetNodes>();
+        const bool withExtras = set.nodes->extras.size() == set.nodes->nodes.size();
+        for (std::size_t k = 0; k < set.nodes->nodes.size(); ++k) {
+            if (auto moved = reprojectNode(mesh, set.nodes->nodes[k], toleranceMm)) {
+                nodes->nodes.push_back(std::move(*moved));
+                if (withExtras)
+                    nodes->extras.push_back(set.nodes->extras[k]);
+            } else {
+                ++report.droppedNodes;
+            }
+        }
+        report.keptNodes += nodes->nodes.size();
+        if (nodes->nodes.empty()) {
+            ++report.droppedSets;
+            continue;
+        }
+        SavedSet kept = set;
+        kept.nodes = std::move(nodes);
+        kept.stats.nodes = kept.nodeCount();
+        result.push_back(std::move(kept));
+    }
+    return result;
+}
+
 } // namespace
 
 const StartSession& Document::requireSession(SessionId id) const {
@@ -61,34 +116,73 @@ const SavedSet& Document::requireSet(SetId id) const {
     return *s;
 }
 
-void Document::importPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
-                           const QString& sourcePath, const QString& units,
-                           const QString& sourceSha256) {
+ImportReport Document::importPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
+                                   const QString& sourcePath, const QString& units,
+                                   const QString& sourceSha256, SetsOnImport sets,
+                                   double toleranceMm) {
     PanelData panel = makePanel(std::move(mesh), sourcePath, units, sourceSha256);
+    const QString text = hasPanel() ? tr("Replace panel") : tr("Import panel");
+    return pushImport(std::move(panel), Eigen::Matrix4d::Identity(), false, sets, toleranceMm,
+                      text);
+}
+
+ImportReport Document::reimportPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
+                                     const QString& sourcePath, const QString& units,
+                                     const QString& sourceSha256, SetsOnImport sets,
+                                     double toleranceMm) {
+    PanelData panel = makePanel(std::move(mesh), sourcePath, units, sourceSha256);
+    return pushImport(std::move(panel), m_data.placement, m_data.outerSideFlipped, sets,
+                      toleranceMm, tr("Re-import panel"));
+}
+
+ImportReport Document::pushImport(PanelData panel, const Eigen::Matrix4d& placement,
+                                  bool flipped, SetsOnImport sets, double toleranceMm,
+                                  const QString& text) {
+    if (!(toleranceMm >= 0.0))
+        fail(QStringLiteral("import: the re-projection tolerance must not be negative"));
     // Start points are kept where they were in space, on the closest point of the new mesh.
     std::vector<StartSession> sessions = m_data.sessions;
     for (StartSession& s : sessions)
         if (s.start && m_data.panel.mesh)
             s.start = geometry::locateOnSurface(
                 *panel.mesh, geometry::surfacePosition(*m_data.panel.mesh, *s.start));
-    const bool replacing = hasPanel();
-    m_undo->push(new ImportPanelCommand(*this, std::move(panel), Eigen::Matrix4d::Identity(), false,
-                                        std::move(sessions),
-                                        replacing ? tr("Replace panel") : tr("Import panel")));
+    ImportReport report;
+    std::vector<SavedSet> newSets;
+    if (sets == SetsOnImport::Reproject) {
+        newSets = reprojectSets(m_data.sets, *panel.mesh, toleranceMm, report);
+    } else {
+        for (const SavedSet& s : m_data.sets)
+            report.droppedNodes += s.nodeCount();
+        report.droppedSets = m_data.sets.size();
+    }
+    // The travel plan visits the old poses: it goes with them (planned again on export).
+    TravelSettings travel = m_data.travel;
+    if (!m_data.sets.empty())
+        travel.result = {};
+    m_undo->push(new ImportPanelCommand(*this, std::move(panel), placement, flipped,
+                                        std::move(sessions), std::move(newSets), std::move(travel),
+                                        text));
+    return report;
 }
 
-void Document::reimportPanel(std::shared_ptr<const geometry::PanelMesh> mesh,
-                             const QString& sourcePath, const QString& units,
-                             const QString& sourceSha256) {
-    PanelData panel = makePanel(std::move(mesh), sourcePath, units, sourceSha256);
-    std::vector<StartSession> sessions = m_data.sessions;
-    for (StartSession& s : sessions)
-        if (s.start && m_data.panel.mesh)
-            s.start = geometry::locateOnSurface(
-                *panel.mesh, geometry::surfacePosition(*m_data.panel.mesh, *s.start));
-    m_undo->push(new ImportPanelCommand(*this, std::move(panel), m_data.placement,
-                                        m_data.outerSideFlipped, std::move(sessions),
-                                        tr("Re-import panel")));
+std::size_t Document::nodesOffPanel(double toleranceMm, bool visibleOnly) const {
+    std::size_t off = 0;
+    for (const SavedSet& s : m_data.sets) {
+        if (visibleOnly && !s.visible)
+            continue;
+        for (const planning::Node& n : s.nodes->nodes) {
+            if (!hasPanel()) {
+                ++off;
+                continue;
+            }
+            const geometry::PanelMesh& mesh = *m_data.panel.mesh;
+            const geometry::Vec3 p =
+                geometry::surfacePosition(mesh, geometry::locateOnSurface(mesh, n.position));
+            if (!((p - n.position).norm() <= toleranceMm))
+                ++off;
+        }
+    }
+    return off;
 }
 
 void Document::setPlacement(const Eigen::Matrix4d& placement) {
@@ -219,6 +313,10 @@ void Document::setCriterion(SessionId id, const QString& criterionId,
 SetId Document::savePreview(SessionId id, const QString& name) {
     const StartSession& s = requireSession(id);
     const Preview& p = preview(id);
+    if (isPreviewSaved(id))
+        fail(tr("session %1: this preview is saved already; move or turn the start, or change "
+                "pf, for a new one")
+                 .arg(id));
     if (p.state != PreviewState::Ready || !p.result || p.result->nodes.empty())
         fail(QString("session %1: no up-to-date preview to save").arg(id));
     SavedSet set;
@@ -226,13 +324,30 @@ SetId Document::savePreview(SessionId id, const QString& name) {
     set.session = id;
     set.origin = {p.result->nodes.front().position, s.angleDeg, s.projectionFactor, s.criterionId,
                   s.criterionParameters};
+    // A pose already in a saved set is not saved twice (it would be visited twice).
+    std::vector<planning::ViewpointPose> saved;
+    for (const SavedSet& other : m_data.sets)
+        for (const planning::Node& n : other.nodes->nodes)
+            saved.push_back(n.viewpoint);
     auto nodes = std::make_shared<SetNodes>();
     nodes->nodes.reserve(p.result->nodes.size());
-    for (const planning::Node& n : p.result->nodes)
-        nodes->nodes.push_back(detail::savedNode(n));
+    for (const planning::Node& n : p.result->nodes) {
+        const auto same = [&n](const planning::ViewpointPose& v) {
+            return planning::samePose(v, n.viewpoint);
+        };
+        if (std::none_of(saved.begin(), saved.end(), same))
+            nodes->nodes.push_back(detail::savedNode(n));
+    }
+    if (nodes->nodes.empty())
+        fail(tr("session %1: every viewpoint of the preview is in a saved set already").arg(id));
     set.nodes = std::move(nodes);
     set.stats = p.result->stats;
-    return addSet(std::move(set));
+    set.stats.nodes = set.nodeCount();
+    set.id = allocateSetId();
+    set.colour = defaultSetColour(set.id);
+    const SetId newId = set.id;
+    m_undo->push(new AddSetCommand(*this, std::move(set), nullptr, id));
+    return newId;
 }
 
 SetId Document::addSet(SavedSet set) {
@@ -291,11 +406,11 @@ void Document::clearSets() {
     m_undo->push(clear);
 }
 
-void Document::setTravelSettings(const TravelSettings& settings) {
+void Document::setTravelSettings(const TravelSettings& settings, const QString& text) {
     if (!(settings == m_data.travel))
-        m_undo->push(new SetTravelSettingsCommand(*this, &Document::applyTravelSettings,
-                                                  m_data.travel, settings,
-                                                  tr("Change travel settings")));
+        m_undo->push(new SetTravelSettingsCommand(
+            *this, &Document::applyTravelSettings, m_data.travel, settings,
+            text.isEmpty() ? tr("Change travel settings") : text));
 }
 
 void Document::setExportSettings(const ExportSettings& settings) {

@@ -54,7 +54,7 @@ QString Document::recoveryFilePath() const {
 
 void Document::autosaveNow() {
     m_savePool->waitForDone();
-    writeAutosave(m_data, recoveryFilePath(), m_filePath);
+    writeAutosave(withCurrentSession(), recoveryFilePath(), m_filePath);
     m_autosavedRevision = m_revision;
     emit autosaved(recoveryFilePath());
 }
@@ -64,7 +64,7 @@ void Document::autosaveTick() {
         return;
     // The snapshot shares the mesh and the set nodes (immutable); the copy is cheap and the
     // writing happens off this thread.
-    const ProjectData snapshot = m_data;
+    const ProjectData snapshot = withCurrentSession();
     const QString path = recoveryFilePath();
     const QString project = m_filePath;
     const quint64 revision = m_revision;

@@ -10,6 +10,8 @@
 #include "geometry/panel_mesh.h"
 
 #include <QDeadlineTimer>
+
+#include <algorithm>
 #include <QThreadPool>
 #include <QTimer>
 #include <QUndoStack>
@@ -58,6 +60,7 @@ bool Document::requestPreview(SessionId id) {
     if (!s)
         return false;
     m_previewRequests.erase(id);
+    m_spentPreviews.erase(id); // asked for explicitly: computed again even after a save
     if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
         it->second->cancel = true; // superseded
         m_previewJobs.erase(it);
@@ -186,7 +189,9 @@ void Document::invalidatePreview(SessionId id) {
     }
     m_previewGeneration[id] = ++m_generationCounter;
     const Preview& p = preview(id);
-    if (m_autoPreview) {
+    if (m_spentPreviews.count(id) > 0) {
+        setPreviewState(id, PreviewState::None); // saved: empty until the session changes
+    } else if (m_autoPreview) {
         m_previewRequests.insert(id);
         m_previewTimer->start();
         setPreviewState(id, PreviewState::Pending);
@@ -222,6 +227,7 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
     checked.criterionParameters =
         m_criteria->validate(request.criterionId, request.criterionParameters);
     planning::CameraModel camera = m_data.camera;
+    // The mode chooses its own grid spacing (completeCoverage): pf > 1 leaves gaps by design.
     camera.projectionFactor = request.projectionFactor;
     camera.validate();
     auto job = std::make_shared<detail::AutoCoverageJob>();
@@ -269,9 +275,12 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
                 continue;
             SavedSet set;
             set.id = allocateSetId();
-            set.name = tr("auto %1").arg(++n);
+            if (r.planner == CoveragePlanner::Optimise)
+                set.name = tr("optimised %1").arg(++n);
+            else
+                set.name = a.start.point.valid() ? tr("auto %1").arg(++n) : tr("gap fill");
             set.colour = defaultSetColour(set.id);
-            set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, r.projectionFactor,
+            set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, job->gridPf,
                           r.criterionId, r.criterionParameters};
             auto nodes = std::make_shared<SetNodes>();
             for (const planning::Node& node : a.insertion.nodes)
@@ -283,7 +292,8 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
         m_undo->endMacro();
     }
     m_autoOutcome = {true, QString::fromStdString(job->result.stopReason),
-                     static_cast<int>(job->result.sets.size()), job->result.coverage};
+                     static_cast<int>(job->result.sets.size()), job->result.coverage,
+                     job->lowerBound};
     emit autoCoverageFinished(true, m_autoOutcome.message);
 }
 

@@ -200,6 +200,8 @@ QJsonObject projectToJson(const ProjectData& d, const ProjectJsonOptions& option
         {"export", QJsonObject{{"post", d.exportSettings.postId},
                                {"parameters", d.exportSettings.parameters}}},
     };
+    if (d.currentSession != 0)
+        json.insert(u"current_session"_s, d.currentSession);
     detail::mergeUnknown(json, d.extras);
     return json;
 }
@@ -218,13 +220,22 @@ ProjectData projectFromJson(const QJsonObject& json, const QString& source,
         return detail::sessionFromJson(f, mesh, criteria);
     });
     d.sets = readEntities<SavedSet>(root["sets"], detail::setFromJson);
+    // Optional (files written before it was recorded lack it); an unknown id falls back to the
+    // first session rather than failing the file over view state.
+    if (auto current = root.optional(u"current_session"_s)) {
+        const int id = current->integer(0);
+        for (const StartSession& s : d.sessions)
+            if (s.id == id)
+                d.currentSession = id;
+    }
     if (autosaveOf)
         autosaveOf->clear();
     if (auto autosave = root.optional(u"autosave"_s); autosave && autosaveOf)
         *autosaveOf = (*autosave)["project"].string();
     const QJsonObject rootExtras = detail::unknownFields(
-        json, {"format"_L1, "version"_L1, "panel"_L1, "camera"_L1, "planning"_L1, "sessions"_L1,
-               "sets"_L1, "travel"_L1, "export"_L1, "autosave"_L1});
+        json, {"format"_L1, "version"_L1, "panel"_L1, "camera"_L1, "planning"_L1,
+               "sessions"_L1, "sets"_L1, "travel"_L1, "export"_L1, "autosave"_L1,
+               "current_session"_L1});
     detail::mergeUnknown(d.extras, rootExtras);
     return d;
 }

@@ -7,17 +7,23 @@ namespace geocover::document {
 ImportPanelCommand::ImportPanelCommand(Document& document, PanelData panel,
                                        const Eigen::Matrix4d& placement, bool outerSideFlipped,
                                        std::vector<StartSession> relocatedSessions,
+                                       std::vector<SavedSet> sets, TravelSettings travel,
                                        const QString& text)
     : QUndoCommand(text)
     , m_document(document)
-    , m_before{document.panel(), document.placement(), document.outerSideFlipped(),
-               document.sessions()}
-    , m_after{std::move(panel), placement, outerSideFlipped, std::move(relocatedSessions)} {}
+    , m_before{document.panel(),    document.placement(), document.outerSideFlipped(),
+               document.sessions(), document.sets(),      document.travelSettings()}
+    , m_after{std::move(panel),        placement,       outerSideFlipped,
+              std::move(relocatedSessions), std::move(sets), std::move(travel)} {}
 
 void ImportPanelCommand::apply(const State& state) {
     m_document.applyPlacement(state.placement);
     m_document.applyOuterSide(state.outerSideFlipped);
+    // The sets before the panel: the panel change then redraws every set once, on the new mesh.
+    m_document.applySets(state.sets);
     m_document.applyPanel(state.panel, state.sessions);
+    if (!(state.travel == m_document.travelSettings()))
+        m_document.applyTravelSettings(state.travel);
 }
 
 void ImportPanelCommand::redo() {

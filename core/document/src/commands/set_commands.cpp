@@ -4,16 +4,22 @@
 
 namespace geocover::document {
 
-AddSetCommand::AddSetCommand(Document& document, SavedSet set, QUndoCommand* parent)
+AddSetCommand::AddSetCommand(Document& document, SavedSet set, QUndoCommand* parent,
+                             SessionId savedPreviewOf)
     : QUndoCommand(QObject::tr("Save set \"%1\"").arg(set.name), parent)
     , m_document(document)
-    , m_set(std::move(set)) {}
+    , m_set(std::move(set))
+    , m_savedPreviewOf(savedPreviewOf) {}
 
 void AddSetCommand::redo() {
     m_document.applyInsertSet(m_document.sets().size(), m_set);
+    if (m_savedPreviewOf != 0)
+        m_document.applyPreviewSaved(m_savedPreviewOf, true);
 }
 void AddSetCommand::undo() {
     m_document.applyRemoveSet(m_set.id);
+    if (m_savedPreviewOf != 0)
+        m_document.applyPreviewSaved(m_savedPreviewOf, false);
 }
 
 RemoveSetCommand::RemoveSetCommand(Document& document, SetId id, QUndoCommand* parent)
