@@ -25,16 +25,19 @@ struct OptimiseOptions {
     /// each at these rolls from the projected global X axis.
     double normalSpacingFraction = 0.35;
     std::vector<double> normalRollsDeg = {0.0, 90.0};
+    /// Seed with the geodesic planner's plan (completeCoverage): its viewpoints join the
+    /// candidates and it is the incumbent, so the optimiser never does worse than it.
+    bool seedWithGeodesic = true;
     bool exact = true;              ///< run CBC on the candidates after the heuristics
     double exactTimeLimitS = 10.0;
-    double boundTimeLimitS = 20.0;  ///< the LP relaxation (lower bound)
+    double boundTimeLimitS = 10.0;  ///< the LP relaxation (lower bound), CPU seconds
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
     /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
     std::size_t maxExactCandidates = 3000;
     std::size_t maxExactElements = 2500;
     /// The LP bound is solved on at most this many rows: beyond it samples are grouped in
     /// spatial cells (relaxByGroups), which keeps the bound valid but makes it weaker.
-    std::size_t maxBoundElements = 2500;
+    std::size_t maxBoundElements = 1500;
 };
 
 /// One set of the optimised plan: the chosen nodes of one candidate grid (keeping its i, j, so
@@ -53,6 +56,7 @@ struct OptimiseResult {
     std::size_t elements = 0;       ///< sample groups after merging identical ones
     std::size_t viewpoints = 0;     ///< chosen (existing ones not counted)
     std::size_t greedyViewpoints = 0; ///< lazy greedy before pruning and local search
+    std::size_t seedViewpoints = 0;   ///< the geodesic plan it started from (0: not seeded)
     /// The LP relaxation: no plan from these candidates needs fewer viewpoints (−1: not solved).
     double lowerBound = -1.0;
     std::size_t boundElements = 0;  ///< rows of the LP the bound came from

@@ -4,6 +4,7 @@
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "planning/auto_coverage.h"
 #include "planning/coverage.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
@@ -356,6 +357,13 @@ private slots:
         // aligned with it, so the bound is above 12 and the plan within twice the ideal.
         QVERIFY(r.lowerBound > 11.0);
         QVERIFY(r.viewpoints <= 24);
+        // Seeded with the geodesic planner's plan, the optimiser never needs more than it.
+        AutoCoverageOptions geodesic;
+        geodesic.insertion = options.insertion;
+        geodesic.targetCoverage = options.targetCoverage;
+        const CompleteCoverageResult seed = completeCoverage(model, criterion, {}, geodesic);
+        QVERIFY(r.viewpoints <= seed.viewpoints());
+        QCOMPARE(r.seedViewpoints, seed.viewpoints());
         std::size_t nodes = 0;
         for (const auto& set : r.sets)
             nodes += set.nodes.size();

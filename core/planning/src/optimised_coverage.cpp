@@ -2,6 +2,7 @@
 
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
+#include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
 #include "planning/saved_node_index.h"
@@ -205,7 +206,11 @@ SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProble
 
 std::string gridName(const GridSource& g) {
     std::ostringstream s;
-    s << "optimised grid (start " << g.start + 1 << ", pf " << g.pf << ", " << g.angleDeg << "°)";
+    if (g.start < 0)
+        s << "optimised geodesic grid (pf " << g.pf << ", " << g.angleDeg << "°)";
+    else
+        s << "optimised grid (start " << g.start + 1 << ", pf " << g.pf << ", " << g.angleDeg
+          << "°)";
     return s.str();
 }
 
@@ -267,9 +272,30 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         need[i] = views[i] == 0 && usable[i];
     }
 
-    // Candidates: grids, then singles over the zone.
+    // Candidates: the geodesic planner's plan (the incumbent), grids, then singles over the zone.
     std::vector<Candidate> candidates;
     std::vector<GridSource> grids;
+    std::vector<std::uint32_t> seedPlan;
+    if (options.seedWithGeodesic) {
+        AutoCoverageOptions geodesic;
+        geodesic.insertion = options.insertion;
+        geodesic.targetCoverage = options.targetCoverage;
+        const CompleteCoverageResult seed = completeCoverage(model, criterion, existing, geodesic);
+        for (const AutoSet& set : seed.grids.sets) {
+            const int g = static_cast<int>(grids.size());
+            grids.push_back({seed.gridPf, set.start.angleDeg, -1});
+            for (Node n : set.insertion.nodes) {
+                seedPlan.push_back(static_cast<std::uint32_t>(candidates.size()));
+                n.active = false;
+                n.geodesic.clear();
+                candidates.push_back({n.viewpoint, g, std::move(n)});
+            }
+        }
+        for (const Node& n : seed.gapFill) {
+            seedPlan.push_back(static_cast<std::uint32_t>(candidates.size()));
+            candidates.push_back({n.viewpoint, -1, n});
+        }
+    }
     addGridCandidates(model, criterion, existing, options, usable, grids, candidates);
     checkProgress(progress, 0.2);
     const double narrow =
@@ -322,6 +348,16 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     SetCoverSolution solution = lazyGreedyCover(merged);
     result.greedyViewpoints = solution.chosen.size();
     solution = swapImprove(merged, pruneCover(merged, solution));
+    if (!seedPlan.empty()) {
+        SetCoverSolution seeded;
+        seeded.chosen = seedPlan;
+        seeded.coveredWeight = coveredWeight(merged, seeded.chosen);
+        seeded = swapImprove(merged, pruneCover(merged, seeded));
+        result.seedViewpoints = seedPlan.size();
+        if (seeded.reachedTarget &&
+            (!solution.reachedTarget || seeded.chosen.size() <= solution.chosen.size()))
+            solution = std::move(seeded);
+    }
     result.heuristicsMs = sinceLap();
     checkProgress(progress, 0.7);
     if (options.exact && candidates.size() <= options.maxExactCandidates &&
