@@ -384,6 +384,18 @@
         <source>Delete set &quot;%1&quot;</source>
         <translation>Satz „%1“ löschen</translation>
     </message>
+    <message>
+        <source>&amp;X-ray Cameras</source>
+        <translation>Kameras im &amp;Röntgenblick</translation>
+    </message>
+    <message>
+        <source>Show the cameras through the panel, also those under it</source>
+        <translation>Die Kameras durch das Bauteil hindurch zeigen, auch die darunter</translation>
+    </message>
+    <message>
+        <source>%1 — the key works in the 3-D view</source>
+        <translation>%1 — die Taste wirkt in der 3D-Ansicht</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -409,6 +421,17 @@
     <message>
         <source>travel: there are no visible saved viewpoints to visit</source>
         <translation>Verfahrweg: Es gibt keine sichtbaren gespeicherten Blickpunkte, die angefahren werden können</translation>
+    </message>
+    <message numerus="yes">
+        <source>export: %n viewpoint(s) no longer lie on the panel (farther than %1 mm from it): delete those sets or plan them again</source>
+        <translation>
+            <numerusform>Export: %n Blickpunkt liegt nicht mehr auf dem Bauteil (weiter als %1 mm entfernt): Löschen Sie diese Sätze oder planen Sie sie neu</numerusform>
+            <numerusform>Export: %n Blickpunkte liegen nicht mehr auf dem Bauteil (weiter als %1 mm entfernt): Löschen Sie diese Sätze oder planen Sie sie neu</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
+        <translation>Export: Der Verfahrweg besucht nicht die gespeicherten Blickpunkte, wie sie jetzt sind: Planen Sie ihn neu (Verfahrweg → Weg planen)</translation>
     </message>
 </context>
 <context>
@@ -524,6 +547,14 @@
     <message>
         <source>auto %1</source>
         <translation>Auto %1</translation>
+    </message>
+    <message>
+        <source>session %1: this preview is saved already; move or turn the start, or change pf, for a new one</source>
+        <translation>Sitzung %1: Diese Vorschau ist bereits gespeichert; verschieben oder drehen Sie den Start oder ändern Sie pf für eine neue</translation>
+    </message>
+    <message>
+        <source>session %1: every viewpoint of the preview is in a saved set already</source>
+        <translation>Sitzung %1: Jeder Blickpunkt der Vorschau ist bereits in einem gespeicherten Satz</translation>
     </message>
 </context>
 <context>
@@ -857,6 +888,128 @@
         <source>Travel</source>
         <translation>Verfahrweg</translation>
     </message>
+    <message>
+        <source>%1 works in the 3-D view: click the view first</source>
+        <translation>%1 wirkt in der 3D-Ansicht: Klicken Sie zuerst in die Ansicht</translation>
+    </message>
+    <message>
+        <source>Other Formats</source>
+        <translation>Weitere Formate</translation>
+    </message>
+    <message numerus="yes">
+        <source>The project has %n saved set(s) with %1 viewpoints on the current panel.
+
+Keep them: each viewpoint is moved onto the new panel; those farther than %2 mm from it are dropped.
+Start over: the saved sets are deleted.
+
+Either can be undone.</source>
+        <translation>
+            <numerusform>Das Projekt hat %n gespeicherten Satz mit %1 Blickpunkten auf dem aktuellen Bauteil.
+
+Behalten: Jeder Blickpunkt wird auf das neue Bauteil verschoben; die weiter als %2 mm davon entfernten werden verworfen.
+Neu beginnen: Die gespeicherten Sätze werden gelöscht.
+
+Beides lässt sich rückgängig machen.</numerusform>
+            <numerusform>Das Projekt hat %n gespeicherte Sätze mit %1 Blickpunkten auf dem aktuellen Bauteil.
+
+Behalten: Jeder Blickpunkt wird auf das neue Bauteil verschoben; die weiter als %2 mm davon entfernten werden verworfen.
+Neu beginnen: Die gespeicherten Sätze werden gelöscht.
+
+Beides lässt sich rückgängig machen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Keep Sets</source>
+        <translation>Sätze behalten</translation>
+    </message>
+    <message>
+        <source>Start Over</source>
+        <translation>Neu beginnen</translation>
+    </message>
+    <message>
+        <source>Import cancelled: the panel was not replaced</source>
+        <translation>Import abgebrochen: Das Bauteil wurde nicht ersetzt</translation>
+    </message>
+    <message>
+        <source>Saved sets moved onto the new panel: %1 viewpoints kept, %2 dropped (farther than %3 mm), %4 set(s) left empty and deleted</source>
+        <translation>Gespeicherte Sätze auf das neue Bauteil verschoben: %1 Blickpunkte behalten, %2 verworfen (weiter als %3 mm), %4 Satz/Sätze leer geblieben und gelöscht</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Umkreisen</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Ziehen mit der linken Taste</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>Verschieben</translation>
+    </message>
+    <message>
+        <source>Middle drag, or Shift + left drag</source>
+        <translation>Ziehen mit der mittleren Taste oder Umschalt + linke Taste</translation>
+    </message>
+    <message>
+        <source>Zoom at the cursor</source>
+        <translation>Zoomen am Mauszeiger</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Mausrad</translation>
+    </message>
+    <message>
+        <source>Place the start point</source>
+        <translation>Startpunkt setzen</translation>
+    </message>
+    <message>
+        <source>Right click on the panel</source>
+        <translation>Rechtsklick auf das Bauteil</translation>
+    </message>
+    <message>
+        <source>Turn the start direction 5°</source>
+        <translation>Startrichtung um 5° drehen</translation>
+    </message>
+    <message>
+        <source>Wheel with the right button held</source>
+        <translation>Mausrad bei gedrückter rechter Taste</translation>
+    </message>
+    <message>
+        <source>Select a camera (and its row)</source>
+        <translation>Eine Kamera (und ihre Zeile) auswählen</translation>
+    </message>
+    <message>
+        <source>Left click on it</source>
+        <translation>Linksklick darauf</translation>
+    </message>
+    <message>
+        <source>Single-key shortcuts (P, G, H, F, 0–3, +, −)</source>
+        <translation>Einzeltasten-Kürzel (P, G, H, F, 0–3, +, −)</translation>
+    </message>
+    <message>
+        <source>Work while the 3-D view has the focus: click it first</source>
+        <translation>Wirken, solange die 3D-Ansicht den Fokus hat: zuerst hineinklicken</translation>
+    </message>
+    <message>
+        <source>Mouse in the 3-D view</source>
+        <translation>Maus in der 3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>to </source>
+        <translation>bis </translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage adds sets until this much of the panel is covered</source>
+        <translation>Die automatische Abdeckung fügt Sätze hinzu, bis so viel des Bauteils abgedeckt ist</translation>
+    </message>
+    <message>
+        <source>Plan path</source>
+        <translation>Weg planen</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1032,6 +1185,18 @@
         <source>Start line length:</source>
         <translation>Länge der Startlinie:</translation>
     </message>
+    <message>
+        <source>Draw every saved set in the paper&apos;s yellow</source>
+        <translation>Jeden gespeicherten Satz im Gelb des Artikels zeichnen</translation>
+    </message>
+    <message>
+        <source>Off: each saved set in its own colour, as in the Project tree</source>
+        <translation>Aus: jeder gespeicherte Satz in seiner eigenen Farbe, wie im Projektbaum</translation>
+    </message>
+    <message>
+        <source>Saved sets:</source>
+        <translation>Gespeicherte Sätze:</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::ProjectTree</name>
@@ -1134,6 +1299,14 @@
         <source>pf %1, %2</source>
         <translation>pf %1; %2</translation>
     </message>
+    <message>
+        <source>Set Colour</source>
+        <translation>Farbe des Satzes</translation>
+    </message>
+    <message>
+        <source>Colour…</source>
+        <translation>Farbe…</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::RecentFiles</name>
@@ -1229,6 +1402,46 @@
     <message>
         <source>Preview</source>
         <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>The point on the panel the camera looks at (world frame, mm)</source>
+        <translation>Der Punkt auf dem Bauteil, auf den die Kamera blickt (Weltkoordinaten, mm)</translation>
+    </message>
+    <message>
+        <source>Where the camera stands: the point plus the stand-off along the normal (world frame, mm) — what the robot program moves to</source>
+        <translation>Wo die Kamera steht: der Punkt plus der Arbeitsabstand entlang der Normalen (Weltkoordinaten, mm) — was das Roboterprogramm anfährt</translation>
+    </message>
+    <message>
+        <source>The panel&apos;s outward normal at the point (world frame)</source>
+        <translation>Die äußere Normale des Bauteils im Punkt (Weltkoordinaten)</translation>
+    </message>
+    <message>
+        <source>Grid position from the set&apos;s start node (0, 0)</source>
+        <translation>Gitterposition ab dem Startknoten (0, 0) des Satzes</translation>
+    </message>
+    <message>
+        <source>Point X (mm)</source>
+        <translation>Punkt X (mm)</translation>
+    </message>
+    <message>
+        <source>Point Y (mm)</source>
+        <translation>Punkt Y (mm)</translation>
+    </message>
+    <message>
+        <source>Point Z (mm)</source>
+        <translation>Punkt Z (mm)</translation>
+    </message>
+    <message>
+        <source>Camera X (mm)</source>
+        <translation>Kamera X (mm)</translation>
+    </message>
+    <message>
+        <source>Camera Y (mm)</source>
+        <translation>Kamera Y (mm)</translation>
+    </message>
+    <message>
+        <source>Camera Z (mm)</source>
+        <translation>Kamera Z (mm)</translation>
     </message>
 </context>
 </TS>

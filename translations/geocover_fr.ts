@@ -384,6 +384,18 @@
         <source>Delete set &quot;%1&quot;</source>
         <translation>Supprimer l&apos;ensemble «&#xa0;%1&#xa0;»</translation>
     </message>
+    <message>
+        <source>&amp;X-ray Cameras</source>
+        <translation>Caméras en t&amp;ransparence</translation>
+    </message>
+    <message>
+        <source>Show the cameras through the panel, also those under it</source>
+        <translation>Afficher les caméras à travers le panneau, même celles en dessous</translation>
+    </message>
+    <message>
+        <source>%1 — the key works in the 3-D view</source>
+        <translation>%1 — la touche agit dans la vue 3D</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -409,6 +421,17 @@
     <message>
         <source>travel: there are no visible saved viewpoints to visit</source>
         <translation>trajectoire&#xa0;: aucun point de vue enregistré visible à visiter</translation>
+    </message>
+    <message numerus="yes">
+        <source>export: %n viewpoint(s) no longer lie on the panel (farther than %1 mm from it): delete those sets or plan them again</source>
+        <translation>
+            <numerusform>export : %n point de vue n&apos;est plus sur le panneau (à plus de %1 mm) : supprimez ces ensembles ou planifiez-les à nouveau</numerusform>
+            <numerusform>export : %n points de vue ne sont plus sur le panneau (à plus de %1 mm) : supprimez ces ensembles ou planifiez-les à nouveau</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
+        <translation>export : le trajet ne visite pas les points de vue enregistrés tels qu&apos;ils sont : planifiez-le à nouveau (Trajet → Planifier le trajet)</translation>
     </message>
 </context>
 <context>
@@ -524,6 +547,14 @@
     <message>
         <source>auto %1</source>
         <translation>auto %1</translation>
+    </message>
+    <message>
+        <source>session %1: this preview is saved already; move or turn the start, or change pf, for a new one</source>
+        <translation>session %1 : cet aperçu est déjà enregistré ; déplacez ou tournez le départ, ou changez pf, pour en obtenir un nouveau</translation>
+    </message>
+    <message>
+        <source>session %1: every viewpoint of the preview is in a saved set already</source>
+        <translation>session %1 : chaque point de vue de l&apos;aperçu est déjà dans un ensemble enregistré</translation>
     </message>
 </context>
 <context>
@@ -857,6 +888,128 @@
         <source>Travel</source>
         <translation>Trajectoire</translation>
     </message>
+    <message>
+        <source>%1 works in the 3-D view: click the view first</source>
+        <translation>%1 agit dans la vue 3D : cliquez d&apos;abord dans la vue</translation>
+    </message>
+    <message>
+        <source>Other Formats</source>
+        <translation>Autres formats</translation>
+    </message>
+    <message numerus="yes">
+        <source>The project has %n saved set(s) with %1 viewpoints on the current panel.
+
+Keep them: each viewpoint is moved onto the new panel; those farther than %2 mm from it are dropped.
+Start over: the saved sets are deleted.
+
+Either can be undone.</source>
+        <translation>
+            <numerusform>Le projet a %n ensemble enregistré avec %1 points de vue sur le panneau actuel.
+
+Les conserver : chaque point de vue est déplacé sur le nouveau panneau ; ceux à plus de %2 mm de celui-ci sont abandonnés.
+Recommencer : les ensembles enregistrés sont supprimés.
+
+Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
+            <numerusform>Le projet a %n ensembles enregistrés avec %1 points de vue sur le panneau actuel.
+
+Les conserver : chaque point de vue est déplacé sur le nouveau panneau ; ceux à plus de %2 mm de celui-ci sont abandonnés.
+Recommencer : les ensembles enregistrés sont supprimés.
+
+Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Keep Sets</source>
+        <translation>Conserver les ensembles</translation>
+    </message>
+    <message>
+        <source>Start Over</source>
+        <translation>Recommencer</translation>
+    </message>
+    <message>
+        <source>Import cancelled: the panel was not replaced</source>
+        <translation>Importation annulée : le panneau n&apos;a pas été remplacé</translation>
+    </message>
+    <message>
+        <source>Saved sets moved onto the new panel: %1 viewpoints kept, %2 dropped (farther than %3 mm), %4 set(s) left empty and deleted</source>
+        <translation>Ensembles enregistrés déplacés sur le nouveau panneau : %1 points de vue conservés, %2 abandonnés (à plus de %3 mm), %4 ensemble(s) vide(s) supprimé(s)</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbiter</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Glisser avec le bouton gauche</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>Déplacer</translation>
+    </message>
+    <message>
+        <source>Middle drag, or Shift + left drag</source>
+        <translation>Glisser avec le bouton du milieu, ou Maj + bouton gauche</translation>
+    </message>
+    <message>
+        <source>Zoom at the cursor</source>
+        <translation>Zoomer au curseur</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Molette</translation>
+    </message>
+    <message>
+        <source>Place the start point</source>
+        <translation>Placer le point de départ</translation>
+    </message>
+    <message>
+        <source>Right click on the panel</source>
+        <translation>Clic droit sur le panneau</translation>
+    </message>
+    <message>
+        <source>Turn the start direction 5°</source>
+        <translation>Tourner la direction de départ de 5°</translation>
+    </message>
+    <message>
+        <source>Wheel with the right button held</source>
+        <translation>Molette en maintenant le bouton droit</translation>
+    </message>
+    <message>
+        <source>Select a camera (and its row)</source>
+        <translation>Sélectionner une caméra (et sa ligne)</translation>
+    </message>
+    <message>
+        <source>Left click on it</source>
+        <translation>Clic gauche dessus</translation>
+    </message>
+    <message>
+        <source>Single-key shortcuts (P, G, H, F, 0–3, +, −)</source>
+        <translation>Raccourcis d&apos;une touche (P, G, H, F, 0–3, +, −)</translation>
+    </message>
+    <message>
+        <source>Work while the 3-D view has the focus: click it first</source>
+        <translation>Agissent quand la vue 3D a le focus : cliquez d&apos;abord dedans</translation>
+    </message>
+    <message>
+        <source>Mouse in the 3-D view</source>
+        <translation>Souris dans la vue 3D</translation>
+    </message>
+    <message>
+        <source>to </source>
+        <translation>jusqu&apos;à </translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage adds sets until this much of the panel is covered</source>
+        <translation>La couverture automatique ajoute des ensembles jusqu&apos;à ce que cette part du panneau soit couverte</translation>
+    </message>
+    <message>
+        <source>Plan path</source>
+        <translation>Planifier le trajet</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1032,6 +1185,18 @@
         <source>Start line length:</source>
         <translation>Longueur de la ligne de départ&#xa0;:</translation>
     </message>
+    <message>
+        <source>Draw every saved set in the paper&apos;s yellow</source>
+        <translation>Dessiner chaque ensemble enregistré dans le jaune de l&apos;article</translation>
+    </message>
+    <message>
+        <source>Off: each saved set in its own colour, as in the Project tree</source>
+        <translation>Désactivé : chaque ensemble enregistré dans sa propre couleur, comme dans l&apos;arbre du projet</translation>
+    </message>
+    <message>
+        <source>Saved sets:</source>
+        <translation>Ensembles enregistrés :</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::ProjectTree</name>
@@ -1134,6 +1299,14 @@
         <source>pf %1, %2</source>
         <translation>pf %1&#xa0;; %2</translation>
     </message>
+    <message>
+        <source>Set Colour</source>
+        <translation>Couleur de l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Colour…</source>
+        <translation>Couleur…</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::RecentFiles</name>
@@ -1229,6 +1402,46 @@
     <message>
         <source>Preview</source>
         <translation>Aperçu</translation>
+    </message>
+    <message>
+        <source>The point on the panel the camera looks at (world frame, mm)</source>
+        <translation>Le point du panneau que la caméra regarde (repère monde, mm)</translation>
+    </message>
+    <message>
+        <source>Where the camera stands: the point plus the stand-off along the normal (world frame, mm) — what the robot program moves to</source>
+        <translation>Où se trouve la caméra : le point plus la distance de travail le long de la normale (repère monde, mm) — ce que le programme robot atteint</translation>
+    </message>
+    <message>
+        <source>The panel&apos;s outward normal at the point (world frame)</source>
+        <translation>La normale extérieure du panneau au point (repère monde)</translation>
+    </message>
+    <message>
+        <source>Grid position from the set&apos;s start node (0, 0)</source>
+        <translation>Position dans la grille depuis le nœud de départ (0, 0) de l&apos;ensemble</translation>
+    </message>
+    <message>
+        <source>Point X (mm)</source>
+        <translation>Point X (mm)</translation>
+    </message>
+    <message>
+        <source>Point Y (mm)</source>
+        <translation>Point Y (mm)</translation>
+    </message>
+    <message>
+        <source>Point Z (mm)</source>
+        <translation>Point Z (mm)</translation>
+    </message>
+    <message>
+        <source>Camera X (mm)</source>
+        <translation>Caméra X (mm)</translation>
+    </message>
+    <message>
+        <source>Camera Y (mm)</source>
+        <translation>Caméra Y (mm)</translation>
+    </message>
+    <message>
+        <source>Camera Z (mm)</source>
+        <translation>Caméra Z (mm)</translation>
     </message>
 </context>
 </TS>

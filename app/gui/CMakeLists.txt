@@ -19,6 +19,7 @@ add_library(geocover_gui STATIC
     translations.cpp
     travel_runner.cpp
     user_prompts.cpp
+    viewport_shortcuts.cpp
     window_actions.cpp
 )
 add_library(geocover::gui ALIAS geocover_gui)

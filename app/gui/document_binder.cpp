@@ -89,6 +89,21 @@ void DocumentBinder::setPreviewLineLength(double mm) {
     updateStartFrame();
 }
 
+void DocumentBinder::setPaperYellowSets(bool on) {
+    if (on == m_paperYellow)
+        return;
+    m_paperYellow = on;
+    for (const auto& [id, uuid] : m_setViews)
+        if (const document::SavedSet* set = m_document.set(id))
+            m_viewport.setSavedSetColour(uuid, drawnColour(*set));
+}
+
+std::optional<QColor> DocumentBinder::drawnColour(const document::SavedSet& set) const {
+    if (m_paperYellow)
+        return std::nullopt;
+    return set.colour;
+}
+
 bool DocumentBinder::isCurrent(int sessionId) const {
     return sessionId == m_document.currentSession();
 }
@@ -98,6 +113,7 @@ void DocumentBinder::rebuild() {
         m_viewport.removeSavedSet(uuid);
     m_setViews.clear();
     m_drawnNodes.clear();
+    m_drawnColours.clear();
     updatePanel();
     updateStartFrame();
     updatePreview();
@@ -160,21 +176,29 @@ void DocumentBinder::updateSet(document::SetId id) {
     const auto& nodes = set->nodes->nodes;
     viewport::SetView view = viewport::makeSetView(
         nodes, footprintsOf(*m_document.panelMesh(), nodes, camera), camera);
-    // Saved sets are yellow as in paper §2.5 (their own colours mark them in the Project tree
-    // and the Viewpoints table).
+    // Each set in its own colour, the one the Project tree and the Viewpoints table show; or
+    // all in the paper's yellow (§2.5) when the user prefers it.
+    view.colour = drawnColour(*set);
     auto [it, added] = m_setViews.try_emplace(id, QUuid::createUuid());
     m_viewport.setSavedSet(it->second, view);
     m_drawnNodes[id] = set->nodes.get();
+    m_drawnColours[id] = set->colour;
     m_viewport.setSavedSetVisible(it->second, set->visible);
 }
 
 void DocumentBinder::setChanged(document::SetId id) {
     const document::SavedSet* set = m_document.set(id);
     const auto view = m_setViews.find(id);
-    if (set && view != m_setViews.end() && m_drawnNodes[id] == set->nodes.get())
-        m_viewport.setSavedSetVisible(view->second, set->visible); // footprints still hold
-    else
+    if (!set || view == m_setViews.end() || m_drawnNodes[id] != set->nodes.get()) {
         updateSet(id);
+        return;
+    }
+    // A rename, recolour or visibility toggle: the footprints still hold.
+    if (m_drawnColours[id] != set->colour) {
+        m_viewport.setSavedSetColour(view->second, drawnColour(*set));
+        m_drawnColours[id] = set->colour;
+    }
+    m_viewport.setSavedSetVisible(view->second, set->visible);
 }
 
 void DocumentBinder::removeSet(document::SetId id) {
@@ -184,6 +208,7 @@ void DocumentBinder::removeSet(document::SetId id) {
     m_viewport.removeSavedSet(it->second);
     m_setViews.erase(it);
     m_drawnNodes.erase(id);
+    m_drawnColours.erase(id);
 }
 
 void DocumentBinder::updateTravelPath() {
@@ -213,8 +238,9 @@ void DocumentBinder::showCoverage(const planning::CoverageResult* coverage) {
     }
     std::vector<std::array<std::uint8_t, 3>> colours;
     colours.reserve(coverage->faceViewCount.size());
-    for (std::uint16_t views : coverage->faceViewCount)
-        colours.push_back(planning::heatmapColour(views));
+    // By class (docs/algorithms.md): outside the zone, uncoverable, uncovered, seen 1, 2, 3+.
+    for (const planning::HeatClass c : planning::heatClasses(*coverage))
+        colours.push_back(planning::heatmapColour(c));
     m_viewport.setFaceColours(colours);
 }
 

@@ -38,6 +38,11 @@ public:
     void setPreviewLineLength(double mm);
     double previewLineLength() const { return m_lineLengthMm; }
 
+    /// true: every saved set in the paper's yellow (§2.5); false (default): each in its own
+    /// colour, as the Project tree and the Viewpoints table show it.
+    void setPaperYellowSets(bool on);
+    bool paperYellowSets() const { return m_paperYellow; }
+
     /// Shows a coverage evaluation as the heat map (one colour per face); nullptr clears it.
     void showCoverage(const planning::CoverageResult* coverage);
 
@@ -58,15 +63,18 @@ private:
     void removeSet(document::SetId id);
     void updateTravelPath();
     bool isCurrent(int sessionId) const;
+    std::optional<QColor> drawnColour(const document::SavedSet& set) const;
 
     document::Document& m_document;
     viewport::Viewport& m_viewport;
     std::map<document::SetId, QUuid> m_setViews;
     std::map<document::SetId, const void*> m_drawnNodes; ///< the SetNodes each view was made of
+    std::map<document::SetId, QColor> m_drawnColours;     ///< the colour each view was drawn in
     /// The preview result that was just saved as a set: not drawn again in green on top of its
     /// yellow copy while the preview is recomputed.
     const void* m_savedResult = nullptr;
     double m_lineLengthMm = 200.0;
+    bool m_paperYellow = false;
 };
 
 } // namespace geocover::gui

@@ -7,6 +7,7 @@
 #include "gui/parameters_dock.h"
 #include "gui/recent_files.h"
 #include "gui/task_progress.h"
+#include "gui/viewport_shortcuts.h"
 #include "plugin_criterion_provider.h"
 #include "pluginapi/plugin_manager.h"
 #include "viewport/viewport.h"
@@ -163,7 +164,15 @@ void MainWindow::connectViewActions() {
     connect(a.showCameras, &QAction::toggled, v, &viewport::Viewport::setCamerasVisible);
     connect(a.showGeodesics, &QAction::toggled, v, &viewport::Viewport::setGeodesicsVisible);
     connect(a.showHeatMap, &QAction::toggled, v, &viewport::Viewport::setHeatMapVisible);
+    connect(a.xrayCameras, &QAction::toggled, v, &viewport::Viewport::setXray);
     v->setGeodesicsVisible(a.showGeodesics->isChecked());
+    auto* guard = new ViewportShortcuts(*v, a.viewportKeys, this);
+    connect(guard, &ViewportShortcuts::refused, this, [this](QAction* action) {
+        statusBar()->showMessage(
+            tr("%1 works in the 3-D view: click the view first")
+                .arg(action->shortcut().toString(QKeySequence::NativeText)),
+            5000);
+    });
 }
 
 void MainWindow::connectDocument() {

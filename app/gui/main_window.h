@@ -15,6 +15,7 @@
 #include <optional>
 
 class QDockWidget;
+class QDoubleSpinBox;
 class QLabel;
 class QUndoView;
 
@@ -112,6 +113,8 @@ private:
     bool maybeKeepChanges(); ///< the modified-document prompt; false: the user cancelled
     void startLoad(const std::function<void()>& begin, const QString& title);
     void loadFinished(const LoadOutcome& outcome);
+    /// Imports a loaded panel, asking first what becomes of saved sets; false: cancelled.
+    bool importLoadedPanel(const LoadOutcome& outcome);
     void updateTitle();
     void exportProgramDialog();
     void showPreferences();
@@ -124,6 +127,7 @@ private:
     void stepPf(int steps);
     void chooseCriterion(const QString& id);
     void startAutoCoverage();
+    void addTargetCoverageBox();
     void startCoverageEvaluation();
     void coverageFinished();
     void planPath();
@@ -155,6 +159,7 @@ private:
     QLabel* m_nodesLabel = nullptr;
     QLabel* m_coverageLabel = nullptr;
     QLabel* m_unitsLabel = nullptr;
+    QDoubleSpinBox* m_targetCoverage = nullptr; ///< Plan toolbar, beside Automatic Coverage
     std::optional<planning::CoverageResult> m_coverage;
     /// A background coverage evaluation: its result, or why there is none.
     struct CoverageRun {

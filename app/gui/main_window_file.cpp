@@ -19,6 +19,7 @@
 #include "widgets/preferences_dialog.h"
 
 #include <QActionGroup>
+#include <algorithm>
 #include <QApplication>
 #include <QFileInfo>
 #include <QMenu>
@@ -37,22 +38,73 @@ QString patterns(const QStringList& extensions) {
     return list.join(' ');
 }
 
+struct ImportFormat {
+    QString name;
+    QStringList extensions;
+};
+
+/// Where a format goes in File → Import Panel: the formats panels come in (STL, STEP/IGES,
+/// OBJ, PLY, 3MF, glTF) in this order, -1 for the rest ("Other Formats", by name).
+int importRank(const ImportFormat& format) {
+    static const QList<QStringList> kFirst{{"stl"},        {"step", "stp", "iges", "igs"},
+                                           {"obj"},        {"ply"},
+                                           {"3mf"},        {"gltf", "glb"}};
+    for (qsizetype k = 0; k < kFirst.size(); ++k)
+        for (const QString& e : format.extensions)
+            if (kFirst[k].contains(e.toLower()))
+                return static_cast<int>(k);
+    return -1;
+}
+
+/// The built-in formats, one entry each, glTF's two extensions in one entry; then the
+/// importer plugins'.
+std::vector<ImportFormat> importFormats(const pluginapi::PluginManager& plugins) {
+    std::vector<ImportFormat> formats;
+    QStringList gltf;
+    for (const std::string& e : io::readableExtensions()) {
+        const QString ext = QString::fromStdString(e);
+        if (ext == QLatin1String("gltf") || ext == QLatin1String("glb"))
+            gltf << ext;
+        else
+            formats.push_back({ext.toUpper(), {ext}});
+    }
+    if (!gltf.isEmpty())
+        formats.push_back({QStringLiteral("glTF"), gltf});
+    for (const auto& [record, importer] : plugins.instancesOf<pluginapi::ImporterPlugin>())
+        formats.push_back({importer->formatName(), importer->fileExtensions()});
+    return formats;
+}
+
 } // namespace
 
 void MainWindow::fillPluginMenus() {
-    // Import: every built-in mesh format, then each importer plugin's formats.
+    // Import: the engineer's formats first, in a fixed order; every other one under "Other
+    // Formats" (assimp reads some seventy).
+    std::vector<ImportFormat> formats = importFormats(*m_plugins);
+    std::stable_sort(formats.begin(), formats.end(),
+                     [](const ImportFormat& a, const ImportFormat& b) {
+                         const int ra = importRank(a), rb = importRank(b);
+                         if ((ra < 0) != (rb < 0))
+                             return rb < 0;
+                         return ra >= 0 ? ra < rb : a.name.localeAwareCompare(b.name) < 0;
+                     });
+    QMenu* others = nullptr;
     QStringList all;
-    const auto addImport = [this, &all](const QString& format, const QStringList& extensions) {
-        const QString filter = tr("%1 files (%2)").arg(format, patterns(extensions));
-        QAction* action = m_actions.importMenu->addAction(tr("%1…").arg(format));
-        action->setStatusTip(tr("Import a %1 panel").arg(format));
+    for (const ImportFormat& format : formats) {
+        QMenu* menu = m_actions.importMenu;
+        if (importRank(format) < 0) {
+            if (!others)
+                others = m_actions.importMenu->addMenu(tr("Other Formats"));
+            menu = others;
+        }
+        const QString filter = tr("%1 files (%2)").arg(format.name, patterns(format.extensions));
+        QAction* action = menu->addAction(tr("%1…").arg(format.name));
+        action->setStatusTip(tr("Import a %1 panel").arg(format.name));
         connect(action, &QAction::triggered, this, [this, filter] { importDialog(filter); });
-        all << extensions;
-    };
-    for (const std::string& e : io::readableExtensions())
-        addImport(QString::fromStdString(e).toUpper(), {QString::fromStdString(e)});
-    for (const auto& [record, importer] : m_plugins->instancesOf<pluginapi::ImporterPlugin>())
-        addImport(importer->formatName(), importer->fileExtensions());
+        all << format.extensions;
+    }
+    if (others)
+        others->setObjectName(QStringLiteral("otherImportFormats"));
     const QString anyFilter = tr("Panels (%1)").arg(patterns(all));
     connect(m_actions.importAny, &QAction::triggered, this,
             [this, anyFilter] { importDialog(anyFilter); });
@@ -170,7 +222,10 @@ void MainWindow::loadFinished(const LoadOutcome& outcome) {
         fail(tr("Cannot open"), outcome.error);
         return;
     case LoadOutcome::Kind::Panel:
-        m_document->importPanel(outcome.mesh, outcome.path, outcome.units, outcome.sha256);
+        if (!importLoadedPanel(outcome)) {
+            m_pendingStart.reset();
+            return;
+        }
         for (const QString& w : outcome.warnings)
             m_messages->append(MessageLog::Level::Warning, w);
         m_messages->append(MessageLog::Level::Info,
@@ -189,6 +244,47 @@ void MainWindow::loadFinished(const LoadOutcome& outcome) {
         m_pendingStart.reset();
         applyStartOptions(options);
     }
+}
+
+bool MainWindow::importLoadedPanel(const LoadOutcome& outcome) {
+    document::SetsOnImport policy = document::SetsOnImport::Reproject;
+    std::size_t nodes = 0;
+    for (const document::SavedSet& set : m_document->sets())
+        nodes += set.nodeCount();
+    if (nodes > 0) {
+        const QLocale locale;
+        const int choice =
+            m_prompts.choose
+                ? m_prompts.choose(
+                      this, tr("Import Panel"),
+                      tr("The project has %n saved set(s) with %1 viewpoints on the current "
+                         "panel.\n\nKeep them: each viewpoint is moved onto the new panel; "
+                         "those farther than %2 mm from it are dropped.\nStart over: the "
+                         "saved sets are deleted.\n\nEither can be undone.",
+                         nullptr, static_cast<int>(m_document->sets().size()))
+                          .arg(locale.toString(qulonglong(nodes)))
+                          .arg(locale.toString(document::kReprojectToleranceMm)),
+                      {tr("Keep Sets"), tr("Start Over")})
+                : -1;
+        if (choice < 0) {
+            statusBar()->showMessage(tr("Import cancelled: the panel was not replaced"), 5000);
+            return false;
+        }
+        if (choice == 1)
+            policy = document::SetsOnImport::Discard;
+    }
+    const document::ImportReport report =
+        m_document->importPanel(outcome.mesh, outcome.path, outcome.units, outcome.sha256, policy);
+    if (nodes > 0 && policy == document::SetsOnImport::Reproject)
+        m_messages->append(report.droppedNodes > 0 ? MessageLog::Level::Warning
+                                                   : MessageLog::Level::Info,
+                           tr("Saved sets moved onto the new panel: %1 viewpoints kept, %2 "
+                              "dropped (farther than %3 mm), %4 set(s) left empty and deleted")
+                               .arg(report.keptNodes)
+                               .arg(report.droppedNodes)
+                               .arg(QLocale().toString(document::kReprojectToleranceMm))
+                               .arg(report.droppedSets));
+    return true;
 }
 
 bool MainWindow::save() {
@@ -228,12 +324,21 @@ bool MainWindow::saveAs() {
 
 void MainWindow::exportProgramDialog() {
     try {
-        if (m_document->travelSettings().result.isEmpty())
-            planPath(); // plan with the chosen planner first
-        if (m_document->travelSettings().result.isEmpty())
-            return;     // planning failed and was reported
-        const document::TravelResult travel = document::travelFromJson(
-            m_document->travelSettings().result, tr("travel plan"));
+        const auto stored = [this] {
+            return document::travelFromJson(m_document->travelSettings().result,
+                                            tr("travel plan"));
+        };
+        // No path yet, or one of other viewpoints than the saved ones: plan it first.
+        const auto current = [&] {
+            return !m_document->travelSettings().result.isEmpty() &&
+                   travelMatchesPlan(*m_document, stored());
+        };
+        if (!current()) {
+            planPath();
+            if (!current())
+                return; // planning failed and was reported
+        }
+        const document::TravelResult travel = stored();
         const QString postId = m_document->exportSettings().postId;
         const QString suffix = programSuffix(*m_plugins, postId);
         const QString path = m_prompts.chooseFile(
@@ -269,6 +374,7 @@ void MainWindow::applyPreferences() {
     m_document->setAutosaveInterval(p.autosaveMinutes * 60 * 1000);
     m_document->setAutoPreview(p.autoPreview);
     m_binder->setPreviewLineLength(p.previewLineLengthMm);
+    m_binder->setPaperYellowSets(p.paperYellowSets);
 }
 
 void MainWindow::offerRecovery() {

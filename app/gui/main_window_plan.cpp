@@ -20,10 +20,32 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QMessageBox>
+#include <QDoubleSpinBox>
 #include <QStatusBar>
+#include <QToolBar>
+#include <algorithm>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace geocover::gui {
+namespace {
+
+/// The viewport's mouse gestures (Viewport's navigation and picking), for Help → Keyboard
+/// Shortcuts: {what it does, how}.
+QList<QPair<QString, QString>> mouseControls() {
+    return {
+        {MainWindow::tr("Orbit"), MainWindow::tr("Left drag")},
+        {MainWindow::tr("Pan"), MainWindow::tr("Middle drag, or Shift + left drag")},
+        {MainWindow::tr("Zoom at the cursor"), MainWindow::tr("Wheel")},
+        {MainWindow::tr("Place the start point"), MainWindow::tr("Right click on the panel")},
+        {MainWindow::tr("Turn the start direction 5°"),
+         MainWindow::tr("Wheel with the right button held")},
+        {MainWindow::tr("Select a camera (and its row)"), MainWindow::tr("Left click on it")},
+        {MainWindow::tr("Single-key shortcuts (P, G, H, F, 0–3, +, −)"),
+         MainWindow::tr("Work while the 3-D view has the focus: click it first")},
+    };
+}
+
+} // namespace
 
 void MainWindow::connectPlanActions() {
     const WindowActions& a = m_actions;
@@ -55,6 +77,7 @@ void MainWindow::connectPlanActions() {
     connect(a.criterionGroup, &QActionGroup::triggered, this,
             [this](QAction* action) { chooseCriterion(action->data().toString()); });
     connect(a.autoCoverage, &QAction::triggered, this, &MainWindow::startAutoCoverage);
+    addTargetCoverageBox();
     connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
     connect(a.flipOuterSide, &QAction::triggered, this, [this](bool flipped) {
         if (m_document->hasPanel())
@@ -109,6 +132,7 @@ void MainWindow::connectTravelAndHelpActions() {
     });
     connect(a.shortcuts, &QAction::triggered, this, [this] {
         ShortcutsDialog dialog(m_actions.byMenu, this);
+        dialog.addControls(tr("Mouse in the 3-D view"), mouseControls());
         dialog.exec();
     });
     connect(a.aboutPlugins, &QAction::triggered, this, [this] {
@@ -181,6 +205,29 @@ void MainWindow::chooseCriterion(const QString& id) {
         report(QString::fromStdString(e.what()));
         syncPlanMenus();
     }
+}
+
+void MainWindow::addTargetCoverageBox() {
+    // The target was a hidden setting: it stands beside the Automatic Coverage button now.
+    auto* toolBar = findChild<QToolBar*>(QStringLiteral("planToolBar"));
+    if (!toolBar)
+        return;
+    m_targetCoverage = new QDoubleSpinBox(toolBar);
+    m_targetCoverage->setObjectName(QStringLiteral("targetCoverage"));
+    m_targetCoverage->setRange(10.0, 100.0);
+    m_targetCoverage->setDecimals(0);
+    m_targetCoverage->setSingleStep(1.0);
+    m_targetCoverage->setPrefix(tr("to "));
+    m_targetCoverage->setSuffix(tr(" %"));
+    m_targetCoverage->setToolTip(tr("Automatic Coverage adds sets until this much of the panel "
+                                    "is covered"));
+    m_targetCoverage->setValue(
+        100.0 * std::clamp(m_settings.value("preferences/targetCoverage", 0.95).toDouble(), 0.1,
+                           1.0));
+    connect(m_targetCoverage, &QDoubleSpinBox::valueChanged, this, [this](double percent) {
+        m_settings.setValue("preferences/targetCoverage", percent / 100.0);
+    });
+    toolBar->addWidget(m_targetCoverage);
 }
 
 void MainWindow::startAutoCoverage() {
@@ -270,7 +317,7 @@ void MainWindow::planPath() {
         document::TravelSettings settings = m_document->travelSettings();
         settings.parameters = QJsonObject::fromVariantMap(travel.parameters);
         settings.result = document::travelToJson(travel);
-        m_document->setTravelSettings(settings);
+        m_document->setTravelSettings(settings, tr("Plan path"));
         m_messages->append(MessageLog::Level::Info,
                            tr("Travel path (%1): %2 viewpoints, %3 mm, %4 s")
                                .arg(travel.planner)

@@ -8,6 +8,7 @@
 #include "pluginapi/post_plugin.h"
 #include "pluginapi/program_files.h"
 #include "pluginapi/travel_plugin.h"
+#include "planning/travel_path.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -88,9 +89,45 @@ document::TravelResult planDocumentTravel(const document::Document& document,
     return result;
 }
 
+bool travelMatchesPlan(const document::Document& document, const document::TravelResult& travel) {
+    std::vector<planning::TravelStop> stops;
+    for (const planning::ViewpointPose& pose :
+         document.plan(document::PlanFrame::World, true).viewpoints())
+        stops.push_back({0, {}, pose});
+    stops = planning::withoutRepeatedPoses(stops);
+    if (stops.empty() || stops.size() != travel.path.order.size())
+        return false;
+    std::vector<bool> visited(stops.size(), false);
+    for (const planning::TravelStop& stop : travel.path.order) {
+        std::size_t k = 0;
+        while (k < stops.size() && (visited[k] || !planning::samePose(stops[k].pose, stop.pose)))
+            ++k;
+        if (k == stops.size())
+            return false;
+        visited[k] = true;
+    }
+    return true;
+}
+
 QStringList exportProgram(const document::Document& document,
                           const pluginapi::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile) {
+    const int off =
+        static_cast<int>(document.nodesOffPanel(document::kReprojectToleranceMm, true));
+    if (off > 0) {
+        const QString message = QCoreApplication::translate(
+            "TravelRunner",
+            "export: %n viewpoint(s) no longer lie on the panel (farther than %1 mm from it): "
+            "delete those sets or plan them again",
+            nullptr, off);
+        throw InputError(message.arg(document::kReprojectToleranceMm).toStdString());
+    }
+    if (!travelMatchesPlan(document, travel))
+        throw InputError(QCoreApplication::translate(
+                             "TravelRunner", "export: the travel path does not visit the saved "
+                                             "viewpoints as they are now: plan it again "
+                                             "(Travel → Plan Path)")
+                             .toStdString());
     const document::ExportSettings& settings = document.exportSettings();
     const auto& post =
         pluginById<pluginapi::PostPlugin>(plugins, settings.postId, "post-processor");

@@ -29,8 +29,14 @@ std::vector<PluginChoice> postProcessors(const pluginapi::PluginManager& plugins
 document::TravelResult planDocumentTravel(const document::Document& document,
                                           const pluginapi::PluginManager& plugins);
 
+/// True when `travel` visits exactly the document's visible saved viewpoints as they are now
+/// (each once): false after sets changed, the panel was replaced or the path is missing.
+bool travelMatchesPlan(const document::Document& document, const document::TravelResult& travel);
+
 /// Writes the program of `travel` with the document's post-processor and its stored values to
 /// `mainFile` and its sub-programs beside it (all or nothing). Returns the paths written.
+/// Refuses (InputError) a path that does not match the saved viewpoints (travelMatchesPlan)
+/// and viewpoints that no longer lie on the panel: nothing is written then.
 QStringList exportProgram(const document::Document& document,
                           const pluginapi::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile);

@@ -1,6 +1,7 @@
 #include "gui/user_prompts.h"
 
 #include <QFileDialog>
+#include <QPushButton>
 
 namespace geocover::gui {
 
@@ -25,6 +26,17 @@ UserPrompts UserPrompts::dialogs() {
     };
     prompts.showError = [](QWidget* parent, const QString& title, const QString& text) {
         QMessageBox::warning(parent, title, text);
+    };
+    prompts.choose = [](QWidget* parent, const QString& title, const QString& text,
+                        const QStringList& choices) {
+        QMessageBox box(QMessageBox::Question, title, text, QMessageBox::Cancel, parent);
+        QList<QAbstractButton*> buttons;
+        for (const QString& choice : choices)
+            buttons << box.addButton(choice, QMessageBox::AcceptRole);
+        if (!buttons.isEmpty())
+            box.setDefaultButton(qobject_cast<QPushButton*>(buttons.front()));
+        box.exec();
+        return static_cast<int>(buttons.indexOf(box.clickedButton()));
     };
     return prompts;
 }

@@ -2,6 +2,7 @@
 
 #include <QMessageBox>
 #include <QString>
+#include <QStringList>
 #include <functional>
 
 class QWidget;
@@ -28,6 +29,11 @@ struct UserPrompts {
         ask;
     /// Shows an error the user must acknowledge.
     std::function<void(QWidget* parent, const QString& title, const QString& text)> showError;
+    /// Offers `choices` (button labels, the first the default) and Cancel; returns the index
+    /// chosen, or -1 for Cancel. Unset: every question is cancelled.
+    std::function<int(QWidget* parent, const QString& title, const QString& text,
+                      const QStringList& choices)>
+        choose;
 
     /// The standard dialogs.
     static UserPrompts dialogs();

@@ -92,7 +92,11 @@ void createEditMenu(QMainWindow& w, WindowActions& a, QUndoStack& undo) {
     a.undo->setShortcut(QKeySequence::Undo);
     a.undo->setIcon(QIcon::fromTheme("edit-undo"));
     a.redo = m.add(undo.createRedoAction(&w, QObject::tr("&Redo")));
-    a.redo->setShortcut(QKeySequence::Redo);
+    // Ctrl+Y as well as the platform's Redo (Ctrl+Shift+Z here): both are what people type.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys.append(QKeySequence(Qt::CTRL | Qt::Key_Y));
+    a.redo->setShortcuts(redoKeys);
     a.redo->setIcon(QIcon::fromTheme("edit-redo"));
     m.separator();
     a.preferences = m.add(QObject::tr("&Preferences…"),
@@ -117,6 +121,10 @@ void createViewMenu(QMainWindow& w, WindowActions& a) {
     a.showFootprints = m.toggle(QObject::tr("F&ootprints"),
                                 QObject::tr("Show the camera footprints on the panel"));
     a.showCameras = m.toggle(QObject::tr("&Cameras"), QObject::tr("Show the camera frusta"));
+    a.xrayCameras = m.toggle(QObject::tr("&X-ray Cameras"),
+                             QObject::tr("Show the cameras through the panel, also those under "
+                                         "it"),
+                             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X), false);
     a.showGeodesics = m.toggle(QObject::tr("G&eodesics"),
                                QObject::tr("Show the geodesics that reached the nodes"), {},
                                false);
@@ -212,6 +220,12 @@ WindowActions createWindowActions(QMainWindow& window, QUndoStack& undoStack) {
     createPlanMenu(window, actions);
     createTravelAndHelpMenus(window, actions);
     createToolBars(window, actions);
+    const WindowActions& a = actions;
+    actions.viewportKeys = {a.viewFront, a.viewTop,  a.viewSide, a.viewIso, a.fitToPanel,
+                            a.showGrid,  a.showHeatMap, a.pickStart, a.pfUp, a.pfDown};
+    for (QAction* action : actions.viewportKeys)
+        action->setToolTip(QObject::tr("%1 — the key works in the 3-D view")
+                               .arg(action->toolTip()));
     return actions;
 }
 

@@ -42,6 +42,7 @@ struct WindowActions {
     QAction* showAxes = nullptr;
     QAction* showFootprints = nullptr;
     QAction* showCameras = nullptr;
+    QAction* xrayCameras = nullptr; ///< cameras drawn through the panel
     QAction* showGeodesics = nullptr;
     QAction* showHeatMap = nullptr;
     // Plan
@@ -67,6 +68,11 @@ struct WindowActions {
     QAction* aboutPlugins = nullptr;
     QAction* about = nullptr;
     QAction* aboutQt = nullptr;
+
+    /// The actions with a single-key shortcut (P, G, H, F, 0–3, +, −): the keys work only
+    /// while the 3-D view has the focus (ViewportShortcuts), so a key typed elsewhere by
+    /// mistake changes nothing unseen.
+    QList<QAction*> viewportKeys;
 
     /// Every action with a shortcut or in a menu, grouped by menu title (Help → Keyboard
     /// shortcuts lists them).

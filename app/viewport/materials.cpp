@@ -222,6 +222,9 @@ Materials::Materials(Qt3DCore::QNode* owner) {
     m_surfaceCulled = makeEffect(owner, kSurfaceVertex, nullptr, kSurfaceFragment,
                                  {cull, depthTest(Qt3DRender::QDepthTest::Less)}, kSurfacePass);
     m_lines = makeEffect(owner, kLineVertex, kLineGeometry, kLineFragment, {}, kLinePass);
+    // Cameras behind or under the panel (a grid wrapped round a leading edge) shown through it.
+    m_linesXray = makeEffect(owner, kLineVertex, kLineGeometry, kLineFragment,
+                             {depthTest(Qt3DRender::QDepthTest::Always)}, kLinePass);
     m_background = makeEffect(
         owner, kBackgroundVertex, nullptr, kFlatFragment,
         {depthTest(Qt3DRender::QDepthTest::Always), new Qt3DRender::QNoDepthMask}, nullptr);
@@ -241,6 +244,10 @@ Qt3DRender::QMaterial* Materials::lines(float widthPx, float depthOffset) const 
     material->addParameter(new Qt3DRender::QParameter("lineWidth", widthPx));
     material->addParameter(new Qt3DRender::QParameter("depthOffset", depthOffset));
     return material;
+}
+
+void Materials::setXray(Qt3DRender::QMaterial* lines, bool on) const {
+    lines->setEffect(on ? m_linesXray : m_lines);
 }
 
 Qt3DRender::QMaterial* Materials::background() const {

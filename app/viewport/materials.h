@@ -43,11 +43,14 @@ public:
     /// widthPx: on-screen width; depthOffset: fraction of the eye distance lines are pulled in.
     Qt3DRender::QMaterial* lines(float widthPx, float depthOffset = 5e-4f) const;
     Qt3DRender::QMaterial* background() const;
+    /// X-ray: a lines material drawn over everything (no depth test) or normally again.
+    void setXray(Qt3DRender::QMaterial* lines, bool on) const;
 
 private:
     Qt3DRender::QEffect* m_surface = nullptr;
     Qt3DRender::QEffect* m_surfaceCulled = nullptr;
     Qt3DRender::QEffect* m_lines = nullptr;
+    Qt3DRender::QEffect* m_linesXray = nullptr;
     Qt3DRender::QEffect* m_background = nullptr;
 };
 

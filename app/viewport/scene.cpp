@@ -104,6 +104,16 @@ void Scene::setSavedSet(const QUuid& id, const SetView& view) {
     refreshHighlight();
 }
 
+void Scene::setSavedSetColour(const QUuid& id, const std::optional<QColor>& colour) {
+    const auto it = m_saved.find(id);
+    if (it == m_saved.end())
+        return;
+    SetView view = it->second->data(); // the footprints as they are: only the style changes
+    view.colour = colour;
+    it->second->setData(std::move(view), savedStyle(colour));
+    refreshHighlight();
+}
+
 void Scene::removeSavedSet(const QUuid& id) {
     m_saved.erase(id);
     refreshHighlight();
@@ -158,6 +168,7 @@ void Scene::setToggles(const SceneToggles& toggles) {
 
 void Scene::applyToggles(SetObject& set) const {
     set.setPartsVisible(m_toggles.cameras, m_toggles.footprints, m_toggles.geodesics);
+    set.setXray(m_toggles.xray);
 }
 
 geometry::Aabb Scene::overlayBounds() const {
@@ -184,6 +195,14 @@ geometry::Aabb Scene::fitBounds() const {
     geometry::Aabb box;
     if (m_panel->mesh()) {
         addBox(box, m_panel->mesh()->bounds());
+        // The cameras and the path too: a grid wrapped round a leading edge stands well outside
+        // the panel's box, and a fit that cuts cameras off hides what will be exported.
+        if (m_preview)
+            addBox(box, m_preview->bounds());
+        for (const auto& [id, set] : m_saved)
+            if (set->isVisible())
+                addBox(box, set->bounds());
+        addBox(box, m_travel->bounds());
         return box;
     }
     box = overlayBounds();

@@ -40,6 +40,7 @@ struct SceneToggles {
     bool cameras = true;
     bool geodesics = false;
     bool heatMap = true;
+    bool xray = false; ///< camera glyphs drawn through the panel
 };
 
 /// Owns the Qt 3D scene graph and one view object per drawn entity. It exists with or without
@@ -65,6 +66,8 @@ public:
     void setSavedSet(const QUuid& id, const SetView& view);
     void removeSavedSet(const QUuid& id);
     void setSavedSetVisible(const QUuid& id, bool visible);
+    /// Redraws a saved set in another colour (nullopt: the paper's yellow), footprints kept.
+    void setSavedSetColour(const QUuid& id, const std::optional<QColor>& colour);
     void setTravelPath(std::vector<Vec3> points);
     void setHighlight(std::optional<ViewpointRef> ref);
     const std::optional<ViewpointRef>& highlight() const { return m_highlight; }
@@ -77,7 +80,8 @@ public:
 
     /// Everything drawn (clipping planes).
     geometry::Aabb bounds() const;
-    /// What "fit" frames: the panel, or else everything but the floor.
+    /// What "fit" frames: the panel with the preview, the visible saved sets and the travel
+    /// path; without a panel everything but the floor.
     geometry::Aabb fitBounds() const;
 
     /// The camera glyph under a widget position (within radiusPx), over all visible sets.

@@ -27,7 +27,9 @@ double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 SetObject::SetObject(Qt3DCore::QEntity* parent, const Materials& materials)
-    : m_cameras(parent, BatchEntity::Kind::Lines, materials.lines(1.6f, 2e-4f))
+    : m_materials(materials)
+    , m_cameraMaterial(materials.lines(1.6f, 2e-4f))
+    , m_cameras(parent, BatchEntity::Kind::Lines, m_cameraMaterial)
     , m_footprints(parent, BatchEntity::Kind::Lines, materials.lines(2.2f, 6e-4f))
     , m_geodesics(parent, BatchEntity::Kind::Lines, materials.lines(1.5f, 5e-4f)) {
     updateVisibility();
@@ -62,6 +64,13 @@ void SetObject::setPartsVisible(bool cameras, bool footprints, bool geodesics) {
     m_footprintsShown = footprints;
     m_geodesicsShown = geodesics;
     updateVisibility();
+}
+
+void SetObject::setXray(bool on) {
+    if (on == m_xray)
+        return;
+    m_xray = on;
+    m_materials.setXray(m_cameraMaterial, on);
 }
 
 void SetObject::updateVisibility() {

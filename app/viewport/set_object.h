@@ -9,6 +9,9 @@
 namespace Qt3DCore {
 class QEntity;
 }
+namespace Qt3DRender {
+class QMaterial;
+}
 
 namespace geocover::viewport {
 
@@ -48,6 +51,9 @@ public:
     bool isVisible() const { return m_visible; }
     /// The global view toggles.
     void setPartsVisible(bool cameras, bool footprints, bool geodesics);
+    /// X-ray: the camera glyphs drawn through the panel (View → X-ray Cameras).
+    void setXray(bool on);
+    bool isXray() const { return m_xray; }
 
     geometry::Aabb bounds() const { return m_bounds; }
     /// The glyph closest to `pixel` within `radiusPx` (on screen, from the glyph's apex to its
@@ -69,6 +75,9 @@ private:
     bool m_camerasShown = true;
     bool m_footprintsShown = true;
     bool m_geodesicsShown = false;
+    bool m_xray = false;
+    const Materials& m_materials;
+    Qt3DRender::QMaterial* m_cameraMaterial; ///< owned by m_cameras' entity
     BatchEntity m_cameras;
     BatchEntity m_footprints;
     BatchEntity m_geodesics;

@@ -8,6 +8,7 @@
 #include "viewport/scene.h"
 #include "viewport/view_camera.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -74,6 +75,8 @@ Viewport::Viewport(QWidget* parent)
     qRegisterMetaType<ViewpointRef>();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    // A click in the view gives it the keyboard: its single-key shortcuts work only then.
+    setFocusPolicy(Qt::StrongFocus);
     setupRendering();
     connectInput();
     d->scene.setToggles(d->scene.toggles());
@@ -117,6 +120,7 @@ void Viewport::setupRendering() {
 void Viewport::connectInput() {
     InputHandler* in = &d->input;
     connect(in, &InputHandler::dragStarted, this, [this](QPointF at, bool panning) {
+        takeFocus();
         d->panDepth = 0.0;
         d->fitted = false;
         if (!panning)
@@ -143,12 +147,14 @@ void Viewport::connectInput() {
         syncCamera();
     });
     connect(in, &InputHandler::rightClicked, this, [this](QPoint at) {
+        takeFocus();
         if (const auto hit = pickPanel(at))
             emit startPointPicked(*hit);
     });
     connect(in, &InputHandler::rotateRequested, this,
             [this](int notches) { emit startDirectionRotated(notches * kRotationStepDeg); });
     connect(in, &InputHandler::leftClicked, this, [this](QPoint at) {
+        takeFocus();
         if (const auto ref = pickViewpoint(at))
             emit viewpointClicked(*ref);
         else if (const auto hit = pickPanel(at))
@@ -162,11 +168,24 @@ void Viewport::connectInput() {
     connect(in, &InputHandler::hoverLeft, this, [this] { emitCursor(std::nullopt); });
 }
 
+void Viewport::takeFocus() {
+    // The 3-D window takes the keyboard itself when clicked; the placeholder needs the widget.
+    if (!hasViewFocus())
+        setFocus(Qt::MouseFocusReason);
+}
+
 void Viewport::emitCursor(std::optional<geometry::Vec3> position) {
     if (!position && !d->lastCursor)
         return;
     d->lastCursor = position;
     emit cursorOnPanel(position);
+}
+
+bool Viewport::hasViewFocus() const {
+    if (d->window && QGuiApplication::focusWindow() == d->window)
+        return true;
+    const QWidget* focus = QApplication::focusWidget();
+    return focus && (focus == this || isAncestorOf(focus));
 }
 
 bool Viewport::hasRendering() const {
@@ -235,6 +254,10 @@ void Viewport::setSavedSetVisible(QUuid id, bool visible) {
     d->scene.setSavedSetVisible(id, visible);
 }
 
+void Viewport::setSavedSetColour(QUuid id, const std::optional<QColor>& colour) {
+    d->scene.setSavedSetColour(id, colour);
+}
+
 void Viewport::setTravelPath(std::vector<geometry::Vec3> points) {
     d->scene.setTravelPath(std::move(points));
     syncCamera();
@@ -270,6 +293,9 @@ void Viewport::setFootprintsVisible(bool visible) {
 }
 void Viewport::setCamerasVisible(bool visible) {
     setToggle(d->scene, &SceneToggles::cameras, visible);
+}
+void Viewport::setXray(bool on) {
+    setToggle(d->scene, &SceneToggles::xray, on);
 }
 void Viewport::setGeodesicsVisible(bool visible) {
     setToggle(d->scene, &SceneToggles::geodesics, visible);

@@ -34,6 +34,9 @@ public:
     explicit Viewport(QWidget* parent = nullptr);
     ~Viewport() override;
 
+    /// True when keyboard input goes to the view (its 3-D window or the widget itself).
+    bool hasViewFocus() const;
+
     /// False when no OpenGL context could be made (the placeholder is shown).
     bool hasRendering() const;
     /// Why there is no rendering (empty when there is).
@@ -55,6 +58,8 @@ public:
     void setSavedSet(QUuid id, const SetView& set);
     void removeSavedSet(QUuid id);
     void setSavedSetVisible(QUuid id, bool visible);
+    /// Redraws a saved set in `colour` (nullopt: the paper's yellow) without new footprints.
+    void setSavedSetColour(QUuid id, const std::optional<QColor>& colour);
     /// The travel path through the viewpoints in visiting order; empty hides it.
     void setTravelPath(std::vector<geometry::Vec3> points);
     /// The viewpoint drawn highlighted (selection sync with the Viewpoints table).
@@ -67,13 +72,15 @@ public:
     void setCamerasVisible(bool visible);
     void setGeodesicsVisible(bool visible);
     void setHeatMapVisible(bool visible);
+    /// X-ray: every camera glyph drawn through the panel, so cameras under it are seen.
+    void setXray(bool on);
 
     /// Standard views (Z up), each fitted to the panel afterwards.
     void viewFront(); ///< looking along +Y
     void viewTop();   ///< looking down −Z, +Y up on screen
     void viewSide();  ///< looking along −X (from the right)
     void viewIso();   ///< from (+X, −Y, +Z)
-    void fitToPanel();
+    void fitToPanel(); ///< frames the panel, the cameras and the travel path
     /// Puts the camera at `eye` looking at `target` (scripts, saved views).
     void lookAt(const geometry::Vec3& eye, const geometry::Vec3& target, const geometry::Vec3& up);
 
@@ -119,6 +126,7 @@ private:
     void syncCamera();
     void setStandardView(const geometry::Vec3& direction, const geometry::Vec3& up);
     void emitCursor(std::optional<geometry::Vec3> position);
+    void takeFocus();
     QImage captureFrame(qint64 timeoutMs);
 
     std::unique_ptr<Private> d;

@@ -10,9 +10,9 @@ add_dependencies(test_gui_panels geocover_plugins)
 
 # geocover --screenshot under xvfb-run: the PNG's pixels show the panel, the grid and the preview.
 geocover_add_render_test(test_gui_screenshot SOURCES test_gui_screenshot.cpp
-    LIBRARIES Qt6::Gui LABELS gui)
+    LIBRARIES Qt6::Gui geocover::samples LABELS gui)
 target_include_directories(test_gui_screenshot PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
-add_dependencies(test_gui_screenshot geocover geocover_plugins)
+add_dependencies(test_gui_screenshot geocover geocover_cli geocover_plugins)
 
 geocover_add_test(test_translations SOURCES test_translations.cpp
     LIBRARIES geocover::gui LABELS gui)

@@ -22,6 +22,7 @@ struct ScriptedPrompts {
     QQueue<QMessageBox::StandardButton> answers;
     QStringList errors;
     QStringList questions;
+    QQueue<int> choices; ///< answers to choose(): an index, or -1 for Cancel
 
     UserPrompts prompts() {
         UserPrompts p;
@@ -34,6 +35,10 @@ struct ScriptedPrompts {
             return answers.isEmpty() ? QMessageBox::Cancel : answers.dequeue();
         };
         p.showError = [this](QWidget*, const QString&, const QString& text) { errors << text; };
+        p.choose = [this](QWidget*, const QString&, const QString& text, const QStringList&) {
+            questions << text;
+            return choices.isEmpty() ? -1 : choices.dequeue();
+        };
         return p;
     }
 };

@@ -12,13 +12,16 @@
 #include "viewport/start_frame_object.h"
 #include "viewport/viewport.h"
 #include "widgets/message_log.h"
+#include "widgets/project_tree.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QMenu>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QUndoStack>
 #include <QWheelEvent>
 
@@ -183,6 +186,296 @@ private slots:
             QVERIFY((positions[k] - saved[k]).norm() < 1e-9);
         QCOMPARE(reopened->viewport().scene().savedSetCount(), std::size_t(2));
         QVERIFY(!again.isModified());
+        // Where it was left: the second session is current again, not the first.
+        QCOMPARE(again.currentSession(), second);
+        QVERIFY(reopened->projectTree().sessionItem(second)->font(0).bold());
+    }
+
+    void saveSetTwiceSavesOnce() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        document::Document& d = w.document();
+        importThroughMenu(w, test::writeSampleStl(m_dir, "flat-plate"));
+        w.actions().viewTop->trigger();
+        QTest::mouseClick(&w.viewport(), Qt::RightButton, {}, centreOf(w.viewport()));
+        QVERIFY(w.waitForIdle());
+        const int session = d.currentSession();
+        QCOMPARE(d.preview(session).state, document::PreviewState::Ready);
+        w.actions().saveSet->trigger();
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        const std::size_t saved = d.sets().front().nodeCount();
+
+        // Issue 14: the leftover preview is gone (nothing green, no preview rows), and a second
+        // Ctrl+Return saves nothing — it says why instead.
+        QVERIFY(w.waitForIdle());
+        QVERIFY(!w.viewport().scene().previewObject());
+        QCOMPARE(w.viewpointsView().model()->rowCount(), int(saved));
+        QVERIFY(w.statusSummary().contains("Preview 0"));
+        w.actions().saveSet->trigger();
+        QVERIFY(w.waitForIdle());
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        QVERIFY2(w.messages().lines().join('\n').contains("saved already"),
+                 qPrintable(w.messages().lines().join('\n')));
+        QVERIFY(w.actions().undo->text().contains("Save")); // still the one save
+
+        // A change brings a preview back; its poses are never the saved ones.
+        w.actions().pfDown->trigger();
+        QVERIFY(w.waitForIdle());
+        QVERIFY(!d.isPreviewSaved(session));
+        if (d.preview(session).state == document::PreviewState::Ready &&
+            !d.preview(session).result->nodes.empty()) {
+            w.actions().saveSet->trigger();
+            const auto poses = d.plan(document::PlanFrame::Panel).viewpoints();
+            for (std::size_t a = 0; a < poses.size(); ++a)
+                for (std::size_t b = a + 1; b < poses.size(); ++b)
+                    QVERIFY(!planning::samePose(poses[a], poses[b]));
+        }
+        d.undoStack()->setClean();
+    }
+
+    void importOverSavedSetsAsks() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        document::Document& d = w.document();
+        const QString plate = test::writeSampleStl(m_dir, "flat-plate");
+        importThroughMenu(w, plate);
+        w.actions().viewTop->trigger();
+        QTest::mouseClick(&w.viewport(), Qt::RightButton, {}, centreOf(w.viewport()));
+        QVERIFY(w.waitForIdle());
+        w.actions().saveSet->trigger();
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        const std::size_t n = d.sets().front().nodeCount();
+        const auto mesh = d.panelMesh();
+
+        // Cancel: nothing changes, nothing is undoable.
+        m_prompts.questions.clear();
+        m_prompts.choices.enqueue(-1);
+        m_prompts.files.enqueue(test::writeSampleStl(m_dir, "hemisphere"));
+        w.actions().importAny->trigger();
+        QVERIFY(w.waitForIdle());
+        QCOMPARE(m_prompts.questions.size(), 1);
+        QVERIFY2(m_prompts.questions.front().contains("saved set"),
+                 qPrintable(m_prompts.questions.front()));
+        QCOMPARE(d.panelMesh().get(), mesh.get());
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        QVERIFY(w.actions().undo->text().contains("Save"));
+
+        // Start over: the sets go with the old panel, in one undo step with the import.
+        m_prompts.choices.enqueue(1);
+        m_prompts.files.enqueue(test::writeSampleStl(m_dir, "hemisphere"));
+        w.actions().importAny->trigger();
+        QVERIFY(w.waitForIdle());
+        QVERIFY(d.panelMesh().get() != mesh.get());
+        QVERIFY(d.sets().empty());
+        QCOMPARE(w.viewport().scene().savedSetCount(), std::size_t(0));
+        w.actions().undo->trigger();
+        QCOMPARE(d.panelMesh().get(), mesh.get());
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        QCOMPARE(w.viewport().scene().savedSetCount(), std::size_t(1));
+
+        // Keep: the same plate again keeps every viewpoint on it; a panel elsewhere none.
+        m_prompts.choices.enqueue(0);
+        m_prompts.files.enqueue(plate);
+        w.actions().importAny->trigger();
+        QVERIFY(w.waitForIdle());
+        QCOMPARE(d.sets().size(), std::size_t(1));
+        QCOMPARE(d.sets().front().nodeCount(), n);
+        QCOMPARE(d.nodesOffPanel(), std::size_t(0));
+        QVERIFY(w.messages().lines().join('\n').contains(QString("%1 viewpoints kept").arg(n)));
+        m_prompts.choices.enqueue(0);
+        m_prompts.files.enqueue(test::writeSampleStl(m_dir, "hemisphere"));
+        w.actions().importAny->trigger();
+        QVERIFY(w.waitForIdle());
+        QCOMPARE(d.nodesOffPanel(), std::size_t(0)); // kept ones lie on it, the rest dropped
+        QVERIFY(m_prompts.errors.isEmpty());
+        d.undoStack()->setClean();
+    }
+
+    void exportRefusesViewpointsOffThePanel() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        document::Document& d = w.document();
+        importThroughMenu(w, test::writeSampleStl(m_dir, "flat-plate"));
+        // A set floating 400 mm above the plate (as an old project could hold one).
+        document::SavedSet floating;
+        floating.name = "floating";
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k) {
+            planning::Node node;
+            node.index = {k, 0};
+            node.position = geometry::Vec3(100.0 * k, 0.0, 400.0);
+            node.viewpoint = planning::viewpointAt(node.position, node.normal, node.tangent,
+                                                   node.binormal, 300.0);
+            nodes->nodes.push_back(node);
+        }
+        floating.nodes = nodes;
+        d.addSet(floating);
+        QCOMPARE(d.nodesOffPanel(), std::size_t(3));
+        const QString program = m_dir.filePath("floating.src");
+        m_prompts.errors.clear();
+        m_prompts.files.enqueue(program);
+        w.actions().exportProgram->trigger();
+        QCOMPARE(m_prompts.errors.size(), 1);
+        QVERIFY2(m_prompts.errors.front().contains("no longer lie on the panel"),
+                 qPrintable(m_prompts.errors.front()));
+        QVERIFY(!QFileInfo::exists(program));
+        m_prompts.errors.clear();
+        m_prompts.files.clear();
+        d.undoStack()->setClean();
+    }
+
+    void redoKeysAndViewportKeys() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        document::Document& d = w.document();
+        QApplication::setActiveWindow(&w);
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        importThroughMenu(w, test::writeSampleStl(m_dir, "flat-plate"));
+        w.actions().viewTop->trigger();
+        QTest::mouseClick(&w.viewport(), Qt::RightButton, {}, centreOf(w.viewport()));
+        QVERIFY(w.waitForIdle());
+        QVERIFY(d.sessions().front().start.has_value());
+
+        // Ctrl+Z undoes the start point, Ctrl+Y redoes it (as Ctrl+Shift+Z does).
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(!d.sessions().front().start.has_value());
+        QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
+        QVERIFY(d.sessions().front().start.has_value());
+        QVERIFY(w.actions().redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+
+        // G toggles the grid only while the 3-D view has the focus.
+        const bool grid = w.actions().showGrid->isChecked();
+        w.viewpointsView().setFocus();
+        QTest::keyClick(&w.viewpointsView(), Qt::Key_G);
+        QCOMPARE(w.actions().showGrid->isChecked(), grid);
+        QVERIFY2(w.statusBar()->currentMessage().contains("3-D view"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        const double pf = d.sessions().front().projectionFactor;
+        QTest::keyClick(&w.viewpointsView(), Qt::Key_Minus);
+        QCOMPARE(d.sessions().front().projectionFactor, pf);
+        QTest::mouseClick(&w.viewport(), Qt::LeftButton, {}, QPoint(5, 5)); // click the view
+        QVERIFY(w.viewport().hasViewFocus());
+        QTest::keyClick(&w.viewport(), Qt::Key_G);
+        QCOMPARE(w.actions().showGrid->isChecked(), !grid);
+        // The menus still work wherever the focus is.
+        w.viewpointsView().setFocus();
+        w.actions().showGrid->trigger();
+        QCOMPARE(w.actions().showGrid->isChecked(), grid);
+        d.undoStack()->setClean();
+    }
+
+    void setsAreDrawnInTheirOwnColours() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        document::Document& d = w.document();
+        viewport::Viewport& view = w.viewport();
+        importThroughMenu(w, test::writeSampleStl(m_dir, "flat-plate"));
+        w.actions().viewTop->trigger();
+        QTest::mouseClick(&view, Qt::RightButton, {}, centreOf(view) - QPoint(view.width() / 4, 0));
+        QVERIFY(w.waitForIdle());
+        w.actions().saveSet->trigger();
+        w.actions().newSession->trigger();
+        QTest::mouseClick(&view, Qt::RightButton, {}, centreOf(view) + QPoint(view.width() / 3, 0));
+        QVERIFY(w.waitForIdle());
+        w.actions().saveSet->trigger();
+        QCOMPARE(d.sets().size(), std::size_t(2));
+        const auto frustumOf = [&](document::SetId id) {
+            const auto ref = w.binder().refFor({id, 0});
+            const viewport::SetObject* object = ref ? view.scene().set(*ref) : nullptr;
+            return object ? object->style().frustum : viewport::Rgb{-1, -1, -1};
+        };
+        const auto same = [](const viewport::Rgb& a, const QColor& c) {
+            const viewport::Rgb b = viewport::Rgb::fromQColor(c);
+            return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 1e-4;
+        };
+        const document::SetId first = d.sets()[0].id, second = d.sets()[1].id;
+        const QColor firstColour = d.sets()[0].colour, secondColour = d.sets()[1].colour;
+        QVERIFY(firstColour != secondColour);
+        QVERIFY(same(frustumOf(first), firstColour));
+        QVERIFY(same(frustumOf(second), secondColour));
+
+        // Undo and redo the second save: both keep their colours.
+        w.actions().undo->trigger();
+        w.actions().redo->trigger();
+        QCOMPARE(d.set(second)->colour, secondColour);
+        QVERIFY(same(frustumOf(second), secondColour));
+        QVERIFY(same(frustumOf(first), firstColour));
+
+        // Project tree → Colour…: undoable, drawn at once, footprints kept.
+        ProjectTree& tree = w.projectTree();
+        tree.setColourChooser([](QWidget*, const QColor&) { return QColor("#ff00ff"); });
+        std::unique_ptr<QMenu> menu(tree.contextMenuFor(tree.setItem(first), &w));
+        QAction* recolour = menu->findChild<QAction*>("recolourSet");
+        QVERIFY(recolour);
+        const std::size_t footprintVertices =
+            view.scene().set(*w.binder().refFor({first, 0}))->footprintVertexCount();
+        recolour->trigger();
+        QCOMPARE(d.set(first)->colour, QColor("#ff00ff"));
+        QVERIFY(same(frustumOf(first), QColor("#ff00ff")));
+        QCOMPARE(view.scene().set(*w.binder().refFor({first, 0}))->footprintVertexCount(),
+                 footprintVertices);
+        QVERIFY(w.actions().undo->text().contains("Recolour"));
+        w.actions().undo->trigger();
+        QVERIFY(same(frustumOf(first), firstColour));
+        w.actions().redo->trigger();
+        QVERIFY(same(frustumOf(first), QColor("#ff00ff")));
+
+        // The paper's yellow as a preference: every set yellow, its own colour kept in the data.
+        w.binder().setPaperYellowSets(true);
+        const viewport::Rgb yellow = viewport::savedStyle(std::nullopt).frustum;
+        for (document::SetId id : {first, second}) {
+            const viewport::Rgb f = frustumOf(id);
+            QVERIFY(std::abs(f.r - yellow.r) + std::abs(f.g - yellow.g) + std::abs(f.b - yellow.b) <
+                    1e-4);
+        }
+        QCOMPARE(d.set(first)->colour, QColor("#ff00ff"));
+        w.binder().setPaperYellowSets(false);
+        QVERIFY(same(frustumOf(second), secondColour));
+        d.undoStack()->setClean();
+    }
+
+    void planPathIsNamedInTheHistory() {
+        auto window = makeWindow();
+        MainWindow& w = *window;
+        importThroughMenu(w, test::writeSampleStl(m_dir, "flat-plate"));
+        w.actions().viewTop->trigger();
+        QTest::mouseClick(&w.viewport(), Qt::RightButton, {}, centreOf(w.viewport()));
+        QVERIFY(w.waitForIdle());
+        w.actions().saveSet->trigger();
+        w.actions().planPath->trigger();
+        QVERIFY2(m_prompts.errors.isEmpty(), qPrintable(m_prompts.errors.join('\n')));
+        QVERIFY2(w.actions().undo->text().contains("Plan path"),
+                 qPrintable(w.actions().undo->text()));
+        w.document().undoStack()->setClean();
+    }
+
+    void targetCoverageStandsBesideTheAction() {
+        auto window = makeWindow();
+        auto* box = window->findChild<QDoubleSpinBox*>("targetCoverage");
+        QVERIFY(box);
+        QVERIFY(box->isVisible());
+        QCOMPARE(box->parentWidget()->objectName(), QString("planToolBar"));
+        box->setValue(80.0);
+        QCOMPARE(QSettings().value("preferences/targetCoverage").toDouble(), 0.8);
+        box->setValue(95.0);
+    }
+
+    void importMenuListsTheUsualFormatsFirst() {
+        auto window = makeWindow();
+        QStringList top;
+        QMenu* others = nullptr;
+        for (QAction* action : window->actions().importMenu->actions()) {
+            if (action->menu())
+                others = action->menu();
+            else if (!action->isSeparator() && action != window->actions().importAny)
+                top << action->text().remove(QChar(0x2026));
+        }
+        QCOMPARE(top, QStringList({"STL", "STEP/IGES", "OBJ", "PLY", "3MF", "glTF"}));
+        QVERIFY(others);
+        QCOMPARE(others->title(), QString("Other Formats"));
+        QVERIFY(others->actions().size() > 10);
+        for (QAction* action : others->actions())
+            QVERIFY2(!top.contains(action->text().remove(QChar(0x2026))), qPrintable(action->text()));
     }
 
     void recentFilesAndDockLayoutSurviveARestart() {

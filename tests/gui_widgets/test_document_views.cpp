@@ -133,10 +133,16 @@ private slots:
         QCOMPARE(model.rowOf({other + 100, 0}), -1);
         QCOMPARE(model.rowOf({first, int(doc->set(first)->nodeCount())}), -1);
 
-        // Back to the first session: its (now stale) preview is shown again.
+        // Back to the first session: its preview was saved, so it shows none (issue 14: no
+        // leftover preview to save twice) until the session changes.
         doc->setCurrentSession(session);
-        QCOMPARE(model.rowCount(), previewSize(*doc) + setRows(*doc));
+        QCOMPARE(previewSize(*doc), 0);
+        QCOMPARE(model.rowCount(), setRows(*doc));
+        doc->stepProjectionFactor(session, -1);
+        doc->requestPreview(session);
+        doc->waitForPreview();
         QVERIFY(previewSize(*doc) > 0);
+        QCOMPARE(model.rowCount(), previewSize(*doc) + setRows(*doc));
     }
 
     void undoAndRedoMoveRows() {
@@ -182,6 +188,18 @@ private slots:
         QCOMPARE(cell(model, row, ViewpointsModel::XColumn), node.position.x());
         QVERIFY(std::abs(cell(model, row, ViewpointsModel::ZColumn)) < 1e-9); // on the plate
         QVERIFY(std::abs(cell(model, row, ViewpointsModel::NzColumn) - 1.0) < 1e-12);
+        // Issue 14: the point and where the camera stands, each named in its header.
+        for (int axis = 0; axis < 3; ++axis)
+            QVERIFY(std::abs(cell(model, row, ViewpointsModel::CameraXColumn + axis) -
+                             node.viewpoint.position[axis]) < 1e-9);
+        QVERIFY(cell(model, row, ViewpointsModel::CameraZColumn) > 100.0); // stand-off above
+        QCOMPARE(model.headerData(ViewpointsModel::XColumn, Qt::Horizontal).toString(),
+                 QStringLiteral("Point X (mm)"));
+        QCOMPARE(model.headerData(ViewpointsModel::CameraZColumn, Qt::Horizontal).toString(),
+                 QStringLiteral("Camera Z (mm)"));
+        QVERIFY(model.headerData(ViewpointsModel::CameraXColumn, Qt::Horizontal, Qt::ToolTipRole)
+                    .toString()
+                    .contains("robot"));
 
         QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
         doc->setPlacement(turnedAndMoved());
@@ -223,8 +241,9 @@ private slots:
         const QModelIndex first = view.model()->index(0, ViewpointsModel::XColumn);
         QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, view.visualRect(first).center());
         QCOMPARE(selected.count(), 1);
+        // The saved preview is empty: the first row is the set's first viewpoint.
         QCOMPARE(selected.takeFirst().front().value<std::optional<ViewpointKey>>(),
-                 std::optional<ViewpointKey>(ViewpointKey{0, 0}));
+                 std::optional<ViewpointKey>(ViewpointKey{set, 0}));
 
         view.selectViewpoint(key);
         doc->deleteSet(set); // the selected row goes away

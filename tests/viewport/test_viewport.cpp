@@ -403,6 +403,41 @@ private slots:
         QCOMPARE(cursor.count(), 2); // still off the panel: not repeated
     }
 
+    void fitFramesCamerasAndPathToo() {
+        // Issue 14: Fit to Panel cut off cameras standing outside the panel's box.
+        Viewport view;
+        prepare(view, m_plate);
+        SetView set = test::gridSet(*m_plate, m_camera, 0, 0, 3, 3);
+        for (ViewpointView& vp : set.viewpoints)
+            vp.pose.position.x() += 900.0; // cameras far beside the plate
+        const QUuid id = QUuid::createUuid();
+        view.setSavedSet(id, set);
+        view.setTravelPath({Vec3(-1200, 0, 400), Vec3(0, 0, 400)});
+        view.fitToPanel();
+        std::vector<Vec3> points{Vec3(-1200, 0, 400)};
+        for (const ViewpointView& vp : set.viewpoints)
+            points.push_back(vp.pose.position);
+        for (const Vec3& p : points) {
+            const auto at = view.projectToWidget(p);
+            QVERIFY(at.has_value());
+            QVERIFY2(at->x() >= 0 && at->x() <= kWidth && at->y() >= 0 && at->y() <= kHeight,
+                     qPrintable(QString("%1, %2").arg(at->x()).arg(at->y())));
+        }
+        const geometry::Aabb fit = view.scene().fitBounds();
+        QVERIFY(fit.max.x() >= 900.0 && fit.min.x() <= -1200.0);
+        view.setSavedSetVisible(id, false); // hidden sets are not framed
+        QVERIFY(view.scene().fitBounds().max.x() < fit.max.x());
+
+        // X-ray is a view toggle that reaches every set, also one added later.
+        view.setXray(true);
+        QVERIFY(view.scene().set({id, 0})->isXray());
+        const QUuid later = QUuid::createUuid();
+        view.setSavedSet(later, set);
+        QVERIFY(view.scene().set({later, 0})->isXray());
+        view.setXray(false);
+        QVERIFY(!view.scene().set({later, 0})->isXray());
+    }
+
     void standardViewsKeepThePanelInView() {
         Viewport view;
         prepare(view, m_cylinder);

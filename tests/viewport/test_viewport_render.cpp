@@ -236,6 +236,32 @@ private slots:
         QVERIFY(count(image, isYellow) < 50);
     }
 
+    void xrayShowsCamerasUnderThePanel() {
+        // Issue 14: cameras on the far side of a panel are hidden by it; X-ray draws them
+        // through. Seen from below, the saved set's cameras stand behind the plate.
+        Viewport view;
+        view.resize(kWidth, kHeight);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const auto plate = test::makePanel("flat-plate");
+        view.setPanel(plate);
+        view.setSavedSet(QUuid::createUuid(), test::gridSet(*plate, m_camera, 0, 0, 3, 3));
+        view.setFootprintsVisible(false);
+        view.lookAt(Vec3(0, -200, -2500), Vec3(0, 0, 0), Vec3(0, 1, 0));
+        const QImage hidden = render(view, QStringLiteral("viewport-render-xray-off.png"));
+        QVERIFY(!hidden.isNull());
+        QVERIFY2(count(hidden, isNeutralGrey) > 20000, "the plate is not in view");
+        const std::size_t before = count(hidden, isYellow);
+        view.setXray(true);
+        QVERIFY(view.scene().savedSetCount() == 1);
+        const QImage xray = render(view, QStringLiteral("viewport-render-xray-on.png"));
+        QVERIFY(!xray.isNull());
+        const std::size_t after = count(xray, isYellow);
+        std::fprintf(stderr, "yellow pixels: %zu hidden, %zu with X-ray\n", before, after);
+        QVERIFY2(before < 50, "cameras behind the plate are drawn without X-ray");
+        QVERIFY2(after > 300, "X-ray does not show the cameras behind the plate");
+    }
+
     void hiddenViewportHasNoFrame() {
         // Built and destroyed without ever being shown: no frame, no crash.
         Viewport view;

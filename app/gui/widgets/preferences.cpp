@@ -11,6 +11,15 @@ const QString kLanguageKey = QStringLiteral("preferences/language");
 const QString kAutosaveKey = QStringLiteral("preferences/autosaveMinutes");
 const QString kAutoPreviewKey = QStringLiteral("preferences/autoPreview");
 const QString kLineLengthKey = QStringLiteral("preferences/previewLineLengthMm");
+const QString kPaperYellowKey = QStringLiteral("preferences/paperYellowSets");
+
+/// "true" or "false" as written by QSettings; anything else keeps `fallback`.
+bool flag(QSettings& settings, const QString& key, bool fallback) {
+    const QString text = settings.value(key, fallback).toString().trimmed().toLower();
+    if (text == QLatin1String("true") || text == QLatin1String("false"))
+        return text == QLatin1String("true");
+    return fallback;
+}
 
 bool knownLanguage(const QString& language) {
     if (language.isEmpty())
@@ -42,6 +51,7 @@ Preferences Preferences::load(QSettings& settings) {
     if (ok && std::isfinite(length) && length >= kMinPreviewLineLengthMm &&
         length <= kMaxPreviewLineLengthMm)
         p.previewLineLengthMm = length;
+    p.paperYellowSets = flag(settings, kPaperYellowKey, p.paperYellowSets);
     return p;
 }
 
@@ -50,6 +60,7 @@ void Preferences::save(QSettings& settings) const {
     settings.setValue(kAutosaveKey, autosaveMinutes);
     settings.setValue(kAutoPreviewKey, autoPreview);
     settings.setValue(kLineLengthKey, previewLineLengthMm);
+    settings.setValue(kPaperYellowKey, paperYellowSets);
 }
 
 } // namespace geocover::gui

@@ -12,6 +12,7 @@ struct Preferences {
     int autosaveMinutes = 5;          ///< 0 = off
     bool autoPreview = true;          ///< recompute the preview after every change
     double previewLineLengthMm = 200; ///< length of the start direction line in the viewport
+    bool paperYellowSets = false;     ///< every saved set in the paper's yellow, not its colour
 
     static constexpr int kMaxAutosaveMinutes = 120;
     static constexpr double kMinPreviewLineLengthMm = 1.0;

@@ -16,7 +16,8 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
     , m_language(new QComboBox(this))
     , m_autosave(new QSpinBox(this))
     , m_autoPreview(new QCheckBox(this))
-    , m_lineLength(new QDoubleSpinBox(this)) {
+    , m_lineLength(new QDoubleSpinBox(this))
+    , m_paperYellow(new QCheckBox(this)) {
     setWindowTitle(tr("Preferences"));
 
     m_language->setObjectName(QStringLiteral("language"));
@@ -46,12 +47,17 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
     m_lineLength->setSuffix(tr(" mm"));
     m_lineLength->setToolTip(tr("Length of the start direction line drawn on the panel"));
 
+    m_paperYellow->setObjectName(QStringLiteral("paperYellowSets"));
+    m_paperYellow->setText(tr("Draw every saved set in the paper's yellow"));
+    m_paperYellow->setToolTip(tr("Off: each saved set in its own colour, as in the Project tree"));
+
     auto* form = new QFormLayout;
     form->addRow(tr("Language:"), m_language);
     form->addRow(QString(), restartNote);
     form->addRow(tr("Autosave every:"), m_autosave);
     form->addRow(tr("Preview:"), m_autoPreview);
     form->addRow(tr("Start line length:"), m_lineLength);
+    form->addRow(tr("Saved sets:"), m_paperYellow);
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -70,6 +76,7 @@ Preferences PreferencesDialog::preferences() const {
     p.autosaveMinutes = m_autosave->value();
     p.autoPreview = m_autoPreview->isChecked();
     p.previewLineLengthMm = m_lineLength->value();
+    p.paperYellowSets = m_paperYellow->isChecked();
     return p;
 }
 
@@ -79,6 +86,7 @@ void PreferencesDialog::setPreferences(const Preferences& preferences) {
     m_autosave->setValue(preferences.autosaveMinutes);
     m_autoPreview->setChecked(preferences.autoPreview);
     m_lineLength->setValue(preferences.previewLineLengthMm);
+    m_paperYellow->setChecked(preferences.paperYellowSets);
 }
 
 } // namespace geocover::gui

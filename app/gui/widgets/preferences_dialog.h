@@ -28,6 +28,7 @@ private:
     QSpinBox* m_autosave;
     QCheckBox* m_autoPreview;
     QDoubleSpinBox* m_lineLength;
+    QCheckBox* m_paperYellow;
 };
 
 } // namespace geocover::gui

@@ -6,6 +6,7 @@
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
 
+#include <QColorDialog>
 #include <QContextMenuEvent>
 #include <QFileInfo>
 #include <QHeaderView>
@@ -84,11 +85,21 @@ ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
     , m_panel(makeItem(Kind::Group, 0, tr("Panel")))
     , m_sessions(makeItem(Kind::Group, 0, tr("Sessions")))
     , m_sets(makeItem(Kind::Group, 0, tr("Saved sets")))
-    , m_travel(makeItem(Kind::Group, 0, tr("Travel plan"))) {
+    , m_travel(makeItem(Kind::Group, 0, tr("Travel plan")))
+    , m_chooseColour([](QWidget* parent, const QColor& current) {
+        return QColorDialog::getColor(current, parent, ProjectTree::tr("Set Colour"));
+    }) {
     setColumnCount(2);
     setHeaderHidden(true);
+    // Both columns as wide as their text: a narrow dock scrolls sideways instead of cutting a
+    // value ("11,818 mm" must never show as "11,8…" and read as metres); every value also has
+    // its full text as a tooltip.
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-    header()->setStretchLastSection(true);
+    header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    header()->setStretchLastSection(false);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    setTextElideMode(Qt::ElideNone);
+    setMinimumWidth(220);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setEditTriggers(QAbstractItemView::EditKeyPressed); // F2; a click must not start a rename
     addTopLevelItems({m_panel, m_sessions, m_sets, m_travel});
@@ -156,6 +167,16 @@ QMenu* ProjectTree::contextMenuFor(QTreeWidgetItem* item, QWidget* parent) {
             setCurrentItem(target);
             editItem(target, 0);
         }
+    });
+    QAction* colour = menu->addAction(tr("Colour…"));
+    colour->setObjectName(QStringLiteral("recolourSet"));
+    connect(colour, &QAction::triggered, this, [this, id] {
+        const document::SavedSet* set = m_document ? m_document->set(id) : nullptr;
+        if (!set)
+            return;
+        const QColor chosen = m_chooseColour(this, set->colour);
+        if (chosen.isValid() && m_document && m_document->set(id))
+            m_document->recolourSet(id, chosen); // undoable: "Recolour set"
     });
     QAction* remove = menu->addAction(tr("Delete"));
     remove->setObjectName(QStringLiteral("deleteSet"));
@@ -284,6 +305,7 @@ void ProjectTree::updateSession(document::SessionId id) {
     } else {
         item->setText(1, tr("no start point"));
     }
+    item->setToolTip(1, item->text(1));
     item->setToolTip(0, tr("Start angle %1°").arg(number(session->angleDeg, 1)));
 }
 

@@ -3,6 +3,7 @@
 #include "document/project_data.h"
 
 #include <QPointer>
+#include <functional>
 #include <QTreeWidget>
 
 class QMenu;
@@ -40,9 +41,14 @@ public:
     static document::SetId setOf(const QTreeWidgetItem* item);
     static document::SessionId sessionOf(const QTreeWidgetItem* item);
 
-    /// The context menu of an item (Rename…, Delete for a set; null for others), parented to
-    /// `parent`. contextMenuEvent shows it; tests trigger its actions.
+    /// The context menu of an item (Rename…, Colour…, Delete for a set; null for others),
+    /// parented to `parent`. contextMenuEvent shows it; tests trigger its actions.
     QMenu* contextMenuFor(QTreeWidgetItem* item, QWidget* parent);
+
+    /// Asks for a set's new colour (given the current one); an invalid colour: cancelled.
+    /// The default is QColorDialog; tests replace it.
+    using ColourChooser = std::function<QColor(QWidget* parent, const QColor& current)>;
+    void setColourChooser(ColourChooser chooser) { m_chooseColour = std::move(chooser); }
 
 public slots:
     /// Makes the set's item current (null id: none) without emitting setSelected.
@@ -80,6 +86,7 @@ private:
     QTreeWidgetItem* m_travel;
     int m_updating = 0;             ///< > 0 while the tree changes items itself
     document::SetId m_selected = 0; ///< the set last reported by setSelected
+    ColourChooser m_chooseColour;
 };
 
 } // namespace geocover::gui

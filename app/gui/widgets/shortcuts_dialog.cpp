@@ -81,6 +81,21 @@ ShortcutsDialog::ShortcutsDialog(const ActionGroups& groups, QWidget* parent)
     resize(640, 520);
 }
 
+void ShortcutsDialog::addControls(const QString& title,
+                                  const QList<QPair<QString, QString>>& controls) {
+    auto* group = new QTreeWidgetItem(m_tree, {title});
+    group->setFlags(Qt::ItemIsEnabled);
+    QFont bold = group->font(0);
+    bold.setBold(true);
+    group->setFont(0, bold);
+    for (const auto& [what, how] : controls) {
+        auto* item = new QTreeWidgetItem(group, {what, how});
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    }
+    group->setExpanded(true);
+    m_tree->setRootIsDecorated(true);
+}
+
 ShortcutsDialog::ShortcutsDialog(const QList<QAction*>& actions, QWidget* parent)
     : ShortcutsDialog(ActionGroups{{QString(), actions}}, parent) {}
 

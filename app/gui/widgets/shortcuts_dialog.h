@@ -25,6 +25,9 @@ public:
     /// One group without a title.
     explicit ShortcutsDialog(const QList<QAction*>& actions, QWidget* parent = nullptr);
 
+    /// A group of controls that are no actions (mouse gestures): {what it does, how}.
+    void addControls(const QString& title, const QList<QPair<QString, QString>>& controls);
+
     QTreeWidget* tree() const { return m_tree; }
     /// Shows only actions whose text, shortcut or tooltip contains `text` (any case).
     void setFilter(const QString& text);

@@ -79,16 +79,33 @@ QVariant ViewpointsModel::data(const QModelIndex& index, int role) const {
         const int grid = column == IColumn ? node.index.i : node.index.j;
         return text ? QVariant(QLocale().toString(grid)) : QVariant(grid);
     }
-    const bool position = column <= ZColumn;
-    const geometry::Vec3 world = position ? document::placePoint(m_placement, node.position)
-                                          : document::placeDirection(m_placement, node.normal);
-    const double value = world[position ? column - XColumn : column - NxColumn];
+    const bool point = column <= ZColumn;
+    const bool camera = column >= CameraXColumn && column <= CameraZColumn;
+    const geometry::Vec3 world =
+        point    ? document::placePoint(m_placement, node.position)
+        : camera ? document::placePoint(m_placement, node.viewpoint.position)
+                 : document::placeDirection(m_placement, node.normal);
+    const int axis = point ? column - XColumn : camera ? column - CameraXColumn : column - NxColumn;
+    const bool position = point || camera;
+    const double value = world[axis];
     return text ? QVariant(QLocale().toString(value, 'f', position ? 1 : 3)) : QVariant(value);
 }
 
 QVariant ViewpointsModel::headerData(int section, Qt::Orientation orientation, int role) const {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal || (role != Qt::DisplayRole && role != Qt::ToolTipRole))
         return QAbstractTableModel::headerData(section, orientation, role);
+    if (role == Qt::ToolTipRole) {
+        if (section >= XColumn && section <= ZColumn)
+            return tr("The point on the panel the camera looks at (world frame, mm)");
+        if (section >= CameraXColumn && section <= CameraZColumn)
+            return tr("Where the camera stands: the point plus the stand-off along the normal "
+                      "(world frame, mm) — what the robot program moves to");
+        if (section >= NxColumn && section <= NzColumn)
+            return tr("The panel's outward normal at the point (world frame)");
+        if (section == IColumn || section == JColumn)
+            return tr("Grid position from the set's start node (0, 0)");
+        return {};
+    }
     switch (section) {
     case SetColumn:
         return tr("Set");
@@ -97,11 +114,17 @@ QVariant ViewpointsModel::headerData(int section, Qt::Orientation orientation, i
     case JColumn:
         return tr("j");
     case XColumn:
-        return tr("X (mm)");
+        return tr("Point X (mm)");
     case YColumn:
-        return tr("Y (mm)");
+        return tr("Point Y (mm)");
     case ZColumn:
-        return tr("Z (mm)");
+        return tr("Point Z (mm)");
+    case CameraXColumn:
+        return tr("Camera X (mm)");
+    case CameraYColumn:
+        return tr("Camera Y (mm)");
+    case CameraZColumn:
+        return tr("Camera Z (mm)");
     case NxColumn:
         return tr("Nx");
     case NyColumn:

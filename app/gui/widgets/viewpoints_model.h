@@ -25,8 +25,9 @@ struct ViewpointKey {
 
 /// Every viewpoint of a Document as a table: first the current session's preview (while it has
 /// a result, also a stale one), then each saved set's nodes in the document's order. Columns:
-/// set name, grid i and j, position X Y Z and normal Nx Ny Nz in world coordinates (the
-/// document's placement applied). Kept up to date from the document's signals with row
+/// set name, grid i and j, the surface point X Y Z the camera looks at, the camera position
+/// X Y Z and the surface normal Nx Ny Nz, in world coordinates (the document's placement
+/// applied); the headers say which is which, their tooltips say more. Kept up to date from the document's signals with row
 /// insertions and removals, so selections in views survive unrelated changes.
 class ViewpointsModel : public QAbstractTableModel {
     Q_OBJECT
@@ -39,6 +40,9 @@ public:
         XColumn,
         YColumn,
         ZColumn,
+        CameraXColumn,
+        CameraYColumn,
+        CameraZColumn,
         NxColumn,
         NyColumn,
         NzColumn,

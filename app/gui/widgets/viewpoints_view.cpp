@@ -17,8 +17,16 @@ ViewpointsView::ViewpointsView(document::Document* document, QWidget* parent)
     setWordWrap(false);
     verticalHeader()->setVisible(false);
     verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    // Columns as wide as their content (headers included), not Nz stretched over half the
+    // dock; the user can still drag them. Sized again when rows come or go.
     horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
-    horizontalHeader()->setStretchLastSection(true);
+    horizontalHeader()->setStretchLastSection(false);
+    horizontalHeader()->setResizeContentsPrecision(200); // the first rows are representative
+    const auto fit = [this] { resizeColumnsToContents(); };
+    connect(m_model, &QAbstractItemModel::rowsInserted, this, fit);
+    connect(m_model, &QAbstractItemModel::modelReset, this, fit);
+    connect(m_model, &QAbstractItemModel::dataChanged, this, fit);
+    fit();
     connect(selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &ViewpointsView::selectionMaybeChanged);
     // Removing or resetting rows can drop the selection without selectionChanged (reset).
