@@ -116,6 +116,31 @@ private slots:
         }
     }
 
+    void krlHeaderKeepsTheCycleUnit() {
+        // Issue 14: a long summary was cut at the comment width ("cycle 563.3" without "s").
+        planning::TravelPath path = m_large;
+        path.lengthMm = 1234567.8;
+        path.cycleTimeS = 56321.3;
+        path.moves = 123456;
+        const auto files = run("kuka-krl", path, kWobj + kTool, "inspect.src");
+        QStringList header; // the summary's comment lines, up to the first statement
+        bool inHeader = false;
+        for (QString line : QString::fromUtf8(files[0].content).split('\n')) {
+            line = line.trimmed(); // CR LF
+            QVERIFY2(line.size() <= 74, qPrintable(line));
+            inHeader = line.startsWith("; GeoCover inspection") ||
+                       (inHeader && line.startsWith("; "));
+            if (inHeader)
+                header << line.mid(2);
+        }
+        QVERIFY(header.size() >= 2); // it did not fit on one line
+        QVERIFY2(header.join(' ').contains("cycle 56321.3 s"), qPrintable(header.join('|')));
+        for (const QString& line : header) // broken between fields, never inside one
+            QVERIFY2(line.endsWith(',') || line.endsWith(" s") || line.endsWith(" mm") ||
+                         line.endsWith("moves") || line.endsWith("viewpoints"),
+                     qPrintable(line));
+    }
+
     void krlPosesMatchThePath() {
         const auto files = run("kuka-krl", m_large, kWobj + kTool, "inspect.src");
         QCOMPARE(files.size(), std::size_t{2});

@@ -45,6 +45,25 @@ QString comment(const QString& text) {
     return QStringLiteral("; ") + post::asciiOnly(text).left(kCommentWidth);
 }
 
+/// A long comment over as many lines as it needs, broken after a comma (a number keeps its
+/// unit: a summary cut at the width read "cycle 563.3" without " s"); a part longer than the
+/// width alone is still cut.
+QStringList commentLines(const QString& text) {
+    QStringList lines;
+    QString line;
+    const QStringList parts = post::asciiOnly(text).split(QStringLiteral(", "));
+    for (qsizetype k = 0; k < parts.size(); ++k) {
+        const QString part = parts[k] + (k + 1 < parts.size() ? QStringLiteral(",") : QString());
+        if (!line.isEmpty() && line.size() + 1 + part.size() > kCommentWidth) {
+            lines << comment(line);
+            line.clear();
+        }
+        line += (line.isEmpty() ? QString() : QStringLiteral(" ")) + part;
+    }
+    lines << comment(line);
+    return lines;
+}
+
 QString frameText(const planning::Vec3& p, const planning::EulerZyx& e) {
     return QStringLiteral("X %1,Y %2,Z %3,A %4,B %5,C %6")
         .arg(post::fixed(p.x(), 3), post::fixed(p.y(), 3), post::fixed(p.z(), 3),
@@ -122,7 +141,7 @@ private:
     }
 
     void setup(QStringList& src) const {
-        src << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path))
+        src << commentLines(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path))
             << QStringLiteral("$BASE=WOBJ") << QStringLiteral("$TOOL=TCP")
             << QStringLiteral("BAS (#VEL_PTP,%1 )").arg(m_o.ptpVelocityPercent)
             << velocity(m_s.travelSpeedMmS);
