@@ -27,11 +27,19 @@ struct Preview {
 
 /// What automatic coverage should do (docs/algorithms.md). The camera, search angle and outer side
 /// come from the document; the sets it finds are added as one undo step.
+/// Which coverage planner automatic coverage runs (docs/algorithms.md, "Complete coverage").
+enum class CoveragePlanner {
+    Geodesic, ///< grids from automatic starts, their spacing chosen, then gap filling
+    GapFill,  ///< only gap filling: single viewpoints into what the saved sets leave
+    Optimise, ///< set cover over grid and normal candidates (with a lower bound)
+};
+
 struct AutoCoverageRequest {
+    CoveragePlanner planner = CoveragePlanner::Geodesic;
     QString criterionId;
     QVariantMap criterionParameters; ///< validated by the document's CriterionProvider
     double projectionFactor = 1.1;
-    double targetCoverage = 0.95;
+    double targetCoverage = 0.995; ///< of the zone's coverable part
     std::size_t maxSets = 40;
     planning::CoverageOptions coverage;
 };
@@ -42,6 +50,7 @@ struct AutoCoverageOutcome {
     QString message;       ///< stop reason, or why it did not finish
     int setsAdded = 0;
     planning::CoverageResult coverage; ///< of all saved sets afterwards (when finished)
+    double lowerBound = -1.0;          ///< the optimiser's (−1: not computed)
 };
 
 } // namespace geocover::document

@@ -59,6 +59,8 @@ struct CoverageResult {
     std::vector<std::uint16_t> faceViewCount;
     /// Per face: fraction of its area that no admissible viewpoint can see (0 outside the zone).
     std::vector<float> faceUncoverable;
+    /// Per face: 1 when the face is in the zone (was evaluated).
+    std::vector<std::uint8_t> faceInZone;
     /// Connected patches (face adjacency through twins) of faces whose coverable area is less
     /// than half covered, largest first; their area counts the uncovered coverable part only.
     std::vector<UncoveredRegion> uncovered;
@@ -89,8 +91,9 @@ HeatClass heatClassOf(std::uint16_t viewCount);
 /// The colour of a view count inside the zone.
 std::array<std::uint8_t, 3> heatmapColour(std::uint16_t viewCount);
 /// Per face, the class the heat map shows: outside the zone, mostly uncoverable, or by the most
-/// views any of its samples gets.
+/// views any of its samples gets. The zone is the result's own (faceInZone) unless a mask is
+/// given.
 std::vector<HeatClass> heatClasses(const CoverageResult& result,
-                                   const std::vector<std::uint8_t>& faceMask);
+                                   const std::vector<std::uint8_t>& faceMask = {});
 
 } // namespace geocover::planning

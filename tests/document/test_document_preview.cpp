@@ -61,6 +61,7 @@ private slots:
     void nearSavedRuleSeesSavedSets();
     void placementTurnsDefaultDirection();
     void autoCoverageIsOneUndoStep();
+    void gapFillAndOptimiserAsDocumentJobs();
     void autoCoverageWaitsWithoutEventLoop();
     void autoCoverageCancelledByChange();
     void destroyWhileRunning();
@@ -254,7 +255,9 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
     QVERIFY(outcome.setsAdded > 0);
     QCOMPARE(int(d.sets().size()), outcome.setsAdded);
     QCOMPARE(d.undoStack()->count(), 1);
-    QCOMPARE(d.sets().front().origin.projectionFactor, 0.9);
+    // The mode chose its own grid spacing (the best of 1.0, 0.95 and 0.9), not the request's.
+    const double gridPf = d.sets().front().origin.projectionFactor;
+    QVERIFY(gridPf == 1.0 || gridPf == 0.95 || gridPf == 0.9);
     QCOMPARE(d.sets().front().session, 0);
     const QByteArray after = test::canonical(d);
     d.undoStack()->undo();
@@ -266,6 +269,39 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
         bad.targetCoverage = 1.5;
         d.requestAutoCoverage(bad);
     }());
+}
+
+void TestDocumentPreview::gapFillAndOptimiserAsDocumentJobs() {
+    Document d(&m_criteria);
+    const SessionId s = plateSession(d);
+    d.setProjectionFactor(s, 1.2); // gaps between the footprints
+    d.requestPreview(s);
+    QVERIFY(d.waitForPreview());
+    d.savePreview(s);
+    d.undoStack()->clear();
+    AutoCoverageRequest request;
+    request.planner = CoveragePlanner::GapFill;
+    request.criterionId = "direct";
+    request.targetCoverage = 0.999;
+    d.requestAutoCoverage(request);
+    QVERIFY(d.waitForAutoCoverage());
+    const AutoCoverageOutcome& filled = d.lastAutoCoverage();
+    QVERIFY(filled.finished);
+    QCOMPARE(filled.setsAdded, 1);
+    QCOMPARE(d.sets().back().name, QString("gap fill"));
+    QVERIFY(filled.coverage.coverableCoverage >= 0.999);
+    QCOMPARE(d.undoStack()->count(), 1);
+    d.undoStack()->undo();
+    QCOMPARE(int(d.sets().size()), 1);
+    request.planner = CoveragePlanner::Optimise;
+    request.targetCoverage = 0.995;
+    d.requestAutoCoverage(request);
+    QVERIFY(d.waitForAutoCoverage());
+    const AutoCoverageOutcome& optimised = d.lastAutoCoverage();
+    QVERIFY(optimised.finished);
+    QVERIFY(optimised.lowerBound > 0);
+    QVERIFY(optimised.coverage.coverableCoverage >= 0.995);
+    QVERIFY(d.sets().back().name.startsWith("optimised"));
 }
 
 void TestDocumentPreview::autoCoverageWaitsWithoutEventLoop() {

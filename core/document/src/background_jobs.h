@@ -44,7 +44,8 @@ struct AutoCoverageJob {
     std::atomic<bool> done{false};
 
     planning::AutoCoverageResult result;
-    double gridPf = 1.0; ///< the grid spacing automatic coverage chose
+    double gridPf = 1.0;      ///< the grid spacing automatic coverage chose
+    double lowerBound = -1.0; ///< the optimiser's
     QString error;
     bool cancelled = false;
 };

@@ -55,8 +55,9 @@ std::array<std::uint8_t, 3> heatmapColour(std::uint16_t viewCount) {
 std::vector<HeatClass> heatClasses(const CoverageResult& result,
                                    const std::vector<std::uint8_t>& faceMask) {
     std::vector<HeatClass> classes(result.faceViewCount.size(), HeatClass::OutsideZone);
+    const std::vector<std::uint8_t>& zone = faceMask.empty() ? result.faceInZone : faceMask;
     for (std::size_t f = 0; f < classes.size(); ++f) {
-        if (!faceMask.empty() && (f >= faceMask.size() || !faceMask[f]))
+        if (!zone.empty() && (f >= zone.size() || !zone[f]))
             continue;
         if (result.faceViewCount[f] == 0 && f < result.faceUncoverable.size() &&
             result.faceUncoverable[f] > 0.5f)

@@ -365,6 +365,7 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     r.faceCoverage.assign(faces, 0.0f);
     r.faceUncoverable.assign(faces, 0.0f);
     r.faceViewCount.assign(faces, 0);
+    r.faceInZone.assign(faces, 0);
     std::vector<float> missing(faces, 0.0f);
     std::uint32_t maxViews = 0;
     double uncoverableArea = 0.0;
@@ -374,6 +375,7 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
         if (n == 0)
             continue;
         const double area = mesh.faceArea(face);
+        r.faceInZone[f] = 1;
         r.areaMm2 += area;
         r.coveredAreaMm2 += area * seen[f] / n;
         uncoverableArea += area * hidden[f] / n;
