@@ -28,7 +28,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kThickness = 5.0;
 
-// SPEC §5, restated here so the tests do not borrow the generator's constants.
+// docs/design.md, "Reference panels", restated here so the tests do not borrow the generator's
+// constants.
 constexpr double kR = 1000.0;
 constexpr double kArc = 100.0 * kPi / 180.0;
 constexpr double kLength = 1360.0;
