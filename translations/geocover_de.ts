@@ -273,10 +273,6 @@
         <translation>&amp;Automatische Abdeckung</translation>
     </message>
     <message>
-        <source>Add sets until the panel is covered</source>
-        <translation>Sätze hinzufügen, bis das Bauteil abgedeckt ist</translation>
-    </message>
-    <message>
         <source>&amp;Evaluate Coverage</source>
         <translation>Abdeckung a&amp;uswerten</translation>
     </message>
@@ -395,6 +391,26 @@
     <message>
         <source>%1 — the key works in the 3-D view</source>
         <translation>%1 — die Taste wirkt in der 3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>Add grids and gap-filling viewpoints until the target share of the coverable zone is seen</source>
+        <translation>Raster und Lückenfüller-Ansichtspunkte hinzufügen, bis der Zielanteil der erfassbaren Zone gesehen wird</translation>
+    </message>
+    <message>
+        <source>F&amp;ill Gaps</source>
+        <translation>&amp;Lücken füllen</translation>
+    </message>
+    <message>
+        <source>Add single viewpoints where the saved sets leave the coverable zone unseen, up to the target</source>
+        <translation>Einzelne Ansichtspunkte dort hinzufügen, wo die gespeicherten Sätze die erfassbare Zone ungesehen lassen, bis zum Ziel</translation>
+    </message>
+    <message>
+        <source>&amp;Optimise Coverage</source>
+        <translation>Abdeckung &amp;optimieren</translation>
+    </message>
+    <message>
+        <source>Choose the fewest viewpoints from grid and normal candidates (set cover), with a lower bound</source>
+        <translation>Die wenigsten Ansichtspunkte aus Raster- und Normalenkandidaten wählen (Mengenüberdeckung), mit unterer Schranke</translation>
     </message>
 </context>
 <context>
@@ -556,6 +572,14 @@
         <source>session %1: every viewpoint of the preview is in a saved set already</source>
         <translation>Sitzung %1: Jeder Blickpunkt der Vorschau ist bereits in einem gespeicherten Satz</translation>
     </message>
+    <message>
+        <source>optimised %1</source>
+        <translation>optimiert %1</translation>
+    </message>
+    <message>
+        <source>gap fill</source>
+        <translation>Lückenfüllung</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -612,6 +636,37 @@
     <message>
         <source>travel plan</source>
         <translation>Verfahrweg</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::HeatmapLegend</name>
+    <message>
+        <source>covered ×1</source>
+        <translation>erfasst ×1</translation>
+    </message>
+    <message>
+        <source>×2</source>
+        <translation>×2</translation>
+    </message>
+    <message>
+        <source>×3+</source>
+        <translation>×3+</translation>
+    </message>
+    <message>
+        <source>uncovered</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>uncoverable</source>
+        <translation>nicht erfassbar</translation>
+    </message>
+    <message>
+        <source>outside the zone</source>
+        <translation>außerhalb der Zone</translation>
+    </message>
+    <message>
+        <source>zone %1 % covered · coverable part %2 % · uncoverable %3 cm²</source>
+        <translation>Zone %1 % erfasst · erfassbarer Teil %2 % · nicht erfassbar %3 cm²</translation>
     </message>
 </context>
 <context>
@@ -825,18 +880,6 @@
         <translation>Neue Startsitzung: Rechtsklick auf das Bauteil setzt ihren Startpunkt</translation>
     </message>
     <message>
-        <source>%1 sets, %2 % covered</source>
-        <translation>Sätze: %1, abgedeckt: %2 %</translation>
-    </message>
-    <message>
-        <source>Automatic coverage: %1 sets added, %2 % covered (%3)</source>
-        <translation>Automatische Abdeckung: %2 % abgedeckt, hinzugefügte Sätze: %1 (%3)</translation>
-    </message>
-    <message>
-        <source>Automatic coverage stopped: %1</source>
-        <translation>Automatische Abdeckung abgebrochen: %1</translation>
-    </message>
-    <message>
         <source>About GeoCover</source>
         <translation>Über GeoCover</translation>
     </message>
@@ -1003,12 +1046,40 @@ Beides lässt sich rückgängig machen.</numerusform>
         <translation> %</translation>
     </message>
     <message>
-        <source>Automatic Coverage adds sets until this much of the panel is covered</source>
-        <translation>Die automatische Abdeckung fügt Sätze hinzu, bis so viel des Bauteils abgedeckt ist</translation>
-    </message>
-    <message>
         <source>Plan path</source>
         <translation>Weg planen</translation>
+    </message>
+    <message>
+        <source>%1 sets, %2 % of the coverable zone</source>
+        <translation>%1 Sätze, %2 % der erfassbaren Zone</translation>
+    </message>
+    <message>
+        <source>Coverage planning: %1 sets added, %2 % of the coverable zone seen, %3 % of the zone (%4)</source>
+        <translation>Abdeckungsplanung: %1 Sätze hinzugefügt, %2 % der erfassbaren Zone gesehen, %3 % der Zone (%4)</translation>
+    </message>
+    <message>
+        <source>Coverage planning stopped: %1</source>
+        <translation>Abdeckungsplanung abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>Optimiser: no plan from its candidates needs fewer than %1 viewpoints (LP lower bound)</source>
+        <translation>Optimierer: kein Plan aus seinen Kandidaten kommt mit weniger als %1 Ansichtspunkten aus (untere LP-Schranke)</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage, Fill Gaps and Optimise Coverage plan until this much of the coverable zone is seen</source>
+        <translation>Automatische Abdeckung, Lücken füllen und Abdeckung optimieren planen, bis so viel der erfassbaren Zone gesehen wird</translation>
+    </message>
+    <message>
+        <source>Filling gaps</source>
+        <translation>Lücken werden gefüllt</translation>
+    </message>
+    <message>
+        <source>Optimising coverage</source>
+        <translation>Abdeckung wird optimiert</translation>
+    </message>
+    <message>
+        <source>out of memory while evaluating coverage</source>
+        <translation>Speicher erschöpft bei der Abdeckungsbewertung</translation>
     </message>
 </context>
 <context>
@@ -1039,6 +1110,10 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Opening %1</source>
         <translation>%1 wird geöffnet</translation>
+    </message>
+    <message>
+        <source>Importing %1: %2 %</source>
+        <translation>Importiere %1: %2 %</translation>
     </message>
 </context>
 <context>
@@ -1374,18 +1449,6 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>j</source>
         <translation>j</translation>
-    </message>
-    <message>
-        <source>X (mm)</source>
-        <translation>X (mm)</translation>
-    </message>
-    <message>
-        <source>Y (mm)</source>
-        <translation>Y (mm)</translation>
-    </message>
-    <message>
-        <source>Z (mm)</source>
-        <translation>Z (mm)</translation>
     </message>
     <message>
         <source>Nx</source>

@@ -273,10 +273,6 @@
         <translation>Couverture &amp;automatique</translation>
     </message>
     <message>
-        <source>Add sets until the panel is covered</source>
-        <translation>Ajouter des ensembles jusqu&apos;à ce que le panneau soit couvert</translation>
-    </message>
-    <message>
         <source>&amp;Evaluate Coverage</source>
         <translation>É&amp;valuer la couverture</translation>
     </message>
@@ -395,6 +391,26 @@
     <message>
         <source>%1 — the key works in the 3-D view</source>
         <translation>%1 — la touche agit dans la vue 3D</translation>
+    </message>
+    <message>
+        <source>Add grids and gap-filling viewpoints until the target share of the coverable zone is seen</source>
+        <translation>Ajouter des grilles et des points de vue de comblement jusqu’à voir la part visée de la zone couvrable</translation>
+    </message>
+    <message>
+        <source>F&amp;ill Gaps</source>
+        <translation>Co&amp;mbler les lacunes</translation>
+    </message>
+    <message>
+        <source>Add single viewpoints where the saved sets leave the coverable zone unseen, up to the target</source>
+        <translation>Ajouter des points de vue isolés là où les ensembles enregistrés laissent la zone couvrable non vue, jusqu’à l’objectif</translation>
+    </message>
+    <message>
+        <source>&amp;Optimise Coverage</source>
+        <translation>&amp;Optimiser la couverture</translation>
+    </message>
+    <message>
+        <source>Choose the fewest viewpoints from grid and normal candidates (set cover), with a lower bound</source>
+        <translation>Choisir le moins de points de vue parmi les candidats de grille et normaux (couverture d’ensemble), avec une borne inférieure</translation>
     </message>
 </context>
 <context>
@@ -556,6 +572,14 @@
         <source>session %1: every viewpoint of the preview is in a saved set already</source>
         <translation>session %1 : chaque point de vue de l&apos;aperçu est déjà dans un ensemble enregistré</translation>
     </message>
+    <message>
+        <source>optimised %1</source>
+        <translation>optimisé %1</translation>
+    </message>
+    <message>
+        <source>gap fill</source>
+        <translation>comblement</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -612,6 +636,37 @@
     <message>
         <source>travel plan</source>
         <translation>plan de trajectoire</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::HeatmapLegend</name>
+    <message>
+        <source>covered ×1</source>
+        <translation>couvert ×1</translation>
+    </message>
+    <message>
+        <source>×2</source>
+        <translation>×2</translation>
+    </message>
+    <message>
+        <source>×3+</source>
+        <translation>×3+</translation>
+    </message>
+    <message>
+        <source>uncovered</source>
+        <translation>non couvert</translation>
+    </message>
+    <message>
+        <source>uncoverable</source>
+        <translation>non couvrable</translation>
+    </message>
+    <message>
+        <source>outside the zone</source>
+        <translation>hors zone</translation>
+    </message>
+    <message>
+        <source>zone %1 % covered · coverable part %2 % · uncoverable %3 cm²</source>
+        <translation>zone couverte à %1 % · partie couvrable %2 % · non couvrable %3 cm²</translation>
     </message>
 </context>
 <context>
@@ -825,18 +880,6 @@
         <translation>Nouvelle session de départ&#xa0;: cliquez avec le bouton droit sur le panneau pour placer son point de départ</translation>
     </message>
     <message>
-        <source>%1 sets, %2 % covered</source>
-        <translation>Ensembles&#xa0;: %1, couverture&#xa0;: %2&#xa0;%</translation>
-    </message>
-    <message>
-        <source>Automatic coverage: %1 sets added, %2 % covered (%3)</source>
-        <translation>Couverture automatique&#xa0;: %2&#xa0;% couverts, ensembles ajoutés&#xa0;: %1 (%3)</translation>
-    </message>
-    <message>
-        <source>Automatic coverage stopped: %1</source>
-        <translation>Couverture automatique interrompue&#xa0;: %1</translation>
-    </message>
-    <message>
         <source>About GeoCover</source>
         <translation>À propos de GeoCover</translation>
     </message>
@@ -1003,12 +1046,40 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <translation> %</translation>
     </message>
     <message>
-        <source>Automatic Coverage adds sets until this much of the panel is covered</source>
-        <translation>La couverture automatique ajoute des ensembles jusqu&apos;à ce que cette part du panneau soit couverte</translation>
-    </message>
-    <message>
         <source>Plan path</source>
         <translation>Planifier le trajet</translation>
+    </message>
+    <message>
+        <source>%1 sets, %2 % of the coverable zone</source>
+        <translation>%1 ensembles, %2 % de la zone couvrable</translation>
+    </message>
+    <message>
+        <source>Coverage planning: %1 sets added, %2 % of the coverable zone seen, %3 % of the zone (%4)</source>
+        <translation>Planification de couverture : %1 ensembles ajoutés, %2 % de la zone couvrable vue, %3 % de la zone (%4)</translation>
+    </message>
+    <message>
+        <source>Coverage planning stopped: %1</source>
+        <translation>Planification de couverture arrêtée : %1</translation>
+    </message>
+    <message>
+        <source>Optimiser: no plan from its candidates needs fewer than %1 viewpoints (LP lower bound)</source>
+        <translation>Optimiseur : aucun plan issu de ses candidats ne demande moins de %1 points de vue (borne inférieure PL)</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage, Fill Gaps and Optimise Coverage plan until this much of the coverable zone is seen</source>
+        <translation>Couverture automatique, Combler les lacunes et Optimiser la couverture planifient jusqu’à voir cette part de la zone couvrable</translation>
+    </message>
+    <message>
+        <source>Filling gaps</source>
+        <translation>Comblement des lacunes</translation>
+    </message>
+    <message>
+        <source>Optimising coverage</source>
+        <translation>Optimisation de la couverture</translation>
+    </message>
+    <message>
+        <source>out of memory while evaluating coverage</source>
+        <translation>mémoire épuisée pendant l’évaluation de la couverture</translation>
     </message>
 </context>
 <context>
@@ -1039,6 +1110,10 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
+    </message>
+    <message>
+        <source>Importing %1: %2 %</source>
+        <translation>Import de %1 : %2 %</translation>
     </message>
 </context>
 <context>
@@ -1374,18 +1449,6 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>j</source>
         <translation>j</translation>
-    </message>
-    <message>
-        <source>X (mm)</source>
-        <translation>X (mm)</translation>
-    </message>
-    <message>
-        <source>Y (mm)</source>
-        <translation>Y (mm)</translation>
-    </message>
-    <message>
-        <source>Z (mm)</source>
-        <translation>Z (mm)</translation>
     </message>
     <message>
         <source>Nx</source>

@@ -11,6 +11,7 @@
 #include "plugin_criterion_provider.h"
 #include "pluginapi/plugin_manager.h"
 #include "viewport/viewport.h"
+#include "widgets/heatmap_legend.h"
 #include "widgets/message_log.h"
 #include "widgets/project_tree.h"
 #include "widgets/viewpoints_model.h"
@@ -24,10 +25,16 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QVBoxLayout>
 #include <QUndoStack>
 #include <QUndoView>
 
 namespace geocover::gui {
+
+void MainWindow::showHeatmap(const planning::CoverageResult* coverage) {
+    m_binder->showCoverage(coverage);
+    m_legend->showCoverage(coverage);
+}
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_plugins(std::make_unique<pluginapi::PluginManager>()) {
@@ -37,9 +44,18 @@ MainWindow::MainWindow(QWidget* parent)
     m_document = std::make_unique<document::Document>(m_criteria.get());
     m_document->setAutoPreview(true);
 
-    m_viewport = new viewport::Viewport(this);
+    // The viewport with the heat map's legend under it (a widget beside, not over, the Qt 3D
+    // window: a native window would cover an overlay).
+    auto* centre = new QWidget(this);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    m_viewport = new viewport::Viewport(centre);
     m_viewport->setObjectName("viewport");
-    setCentralWidget(m_viewport);
+    m_legend = new HeatmapLegend(centre);
+    centreLayout->addWidget(m_viewport, 1);
+    centreLayout->addWidget(m_legend);
+    setCentralWidget(centre);
     m_binder = new DocumentBinder(*m_document, *m_viewport, this);
     m_loader = new PanelLoader(*m_plugins, m_criteria.get(), this);
 
@@ -194,7 +210,7 @@ void MainWindow::connectDocument() {
             if (!m_coverage || m_document->isAutoCoverageRunning())
                 return;
             m_coverage.reset();
-            m_binder->showCoverage(nullptr);
+            showHeatmap(nullptr);
             updateStatus();
         },
         &Document::documentReset, &Document::panelChanged, &Document::setAdded,

@@ -4,6 +4,7 @@
 #include "gui/user_prompts.h"
 #include "gui/window_actions.h"
 #include "geometry/surface_point.h"
+#include "document/planning_jobs.h"
 #include "planning/coverage.h"
 
 #include <QFutureWatcher>
@@ -35,6 +36,7 @@ class Viewport;
 namespace geocover::gui {
 
 class DocumentBinder;
+class HeatmapLegend;
 class MessageLog;
 class PanelLoader;
 class ParametersPanel;
@@ -126,9 +128,11 @@ private:
     void saveSet();
     void stepPf(int steps);
     void chooseCriterion(const QString& id);
-    void startAutoCoverage();
+    void startAutoCoverage(document::CoveragePlanner planner = document::CoveragePlanner::Geodesic);
     void addTargetCoverageBox();
     void startCoverageEvaluation();
+    /// The heat map in the viewport and its legend (nullptr hides both).
+    void showHeatmap(const planning::CoverageResult* coverage);
     void coverageFinished();
     void planPath();
     void syncPlanMenus();
@@ -146,6 +150,7 @@ private:
     std::unique_ptr<document::Document> m_document;
     viewport::Viewport* m_viewport = nullptr;
     DocumentBinder* m_binder = nullptr;
+    HeatmapLegend* m_legend = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

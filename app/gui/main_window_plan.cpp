@@ -10,6 +10,7 @@
 #include "gui/task_progress.h"
 #include "gui/travel_runner.h"
 #include "planning/cancel.h"
+#include "planning/inspection_zone.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/plugin_manager.h"
 #include "viewport/viewport.h"
@@ -24,6 +25,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
+#include <cmath>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace geocover::gui {
@@ -76,7 +78,12 @@ void MainWindow::connectPlanActions() {
     connect(a.pfDown, &QAction::triggered, this, [this] { stepPf(-1); });
     connect(a.criterionGroup, &QActionGroup::triggered, this,
             [this](QAction* action) { chooseCriterion(action->data().toString()); });
-    connect(a.autoCoverage, &QAction::triggered, this, &MainWindow::startAutoCoverage);
+    connect(a.autoCoverage, &QAction::triggered, this,
+            [this] { startAutoCoverage(document::CoveragePlanner::Geodesic); });
+    connect(a.fillGaps, &QAction::triggered, this,
+            [this] { startAutoCoverage(document::CoveragePlanner::GapFill); });
+    connect(a.optimiseCoverage, &QAction::triggered, this,
+            [this] { startAutoCoverage(document::CoveragePlanner::Optimise); });
     addTargetCoverageBox();
     connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
     connect(a.flipOuterSide, &QAction::triggered, this, [this](bool flipped) {
@@ -87,7 +94,7 @@ void MainWindow::connectPlanActions() {
     });
     connect(m_document.get(), &document::Document::autoCoverageProgress, this,
             [this](int sets, double coverage) {
-                m_progress->setProgress(coverage, tr("%1 sets, %2 % covered")
+                m_progress->setProgress(coverage, tr("%1 sets, %2 % of the coverable zone")
                                                       .arg(sets)
                                                       .arg(coverage * 100.0, 0, 'f', 1));
             });
@@ -97,14 +104,21 @@ void MainWindow::connectPlanActions() {
                 const auto& outcome = m_document->lastAutoCoverage();
                 m_messages->append(
                     finished ? MessageLog::Level::Info : MessageLog::Level::Warning,
-                    finished ? tr("Automatic coverage: %1 sets added, %2 % covered (%3)")
+                    finished ? tr("Coverage planning: %1 sets added, %2 % of the coverable zone "
+                                  "seen, %3 % of the zone (%4)")
                                    .arg(outcome.setsAdded)
-                                   .arg(outcome.coverage.coverage * 100.0, 0, 'f', 1)
+                                   .arg(outcome.coverage.coverableCoverage * 100.0, 0, 'f', 2)
+                                   .arg(outcome.coverage.coverage * 100.0, 0, 'f', 2)
                                    .arg(message)
-                             : tr("Automatic coverage stopped: %1").arg(message));
+                             : tr("Coverage planning stopped: %1").arg(message));
+                if (finished && outcome.lowerBound > 0)
+                    m_messages->append(MessageLog::Level::Info,
+                                       tr("Optimiser: no plan from its candidates needs fewer "
+                                          "than %1 viewpoints (LP lower bound)")
+                                           .arg(std::ceil(outcome.lowerBound - 1e-6), 0, 'f', 0));
                 if (finished) {
                     m_coverage = outcome.coverage;
-                    m_binder->showCoverage(&*m_coverage);
+                    showHeatmap(&*m_coverage);
                     updateStatus();
                 }
             });
@@ -215,14 +229,14 @@ void MainWindow::addTargetCoverageBox() {
     m_targetCoverage = new QDoubleSpinBox(toolBar);
     m_targetCoverage->setObjectName(QStringLiteral("targetCoverage"));
     m_targetCoverage->setRange(10.0, 100.0);
-    m_targetCoverage->setDecimals(0);
-    m_targetCoverage->setSingleStep(1.0);
+    m_targetCoverage->setDecimals(1);
+    m_targetCoverage->setSingleStep(0.5);
     m_targetCoverage->setPrefix(tr("to "));
     m_targetCoverage->setSuffix(tr(" %"));
-    m_targetCoverage->setToolTip(tr("Automatic Coverage adds sets until this much of the panel "
-                                    "is covered"));
+    m_targetCoverage->setToolTip(tr("Automatic Coverage, Fill Gaps and Optimise Coverage plan "
+                                    "until this much of the coverable zone is seen"));
     m_targetCoverage->setValue(
-        100.0 * std::clamp(m_settings.value("preferences/targetCoverage", 0.95).toDouble(), 0.1,
+        100.0 * std::clamp(m_settings.value("preferences/targetCoverage", 0.995).toDouble(), 0.1,
                            1.0));
     connect(m_targetCoverage, &QDoubleSpinBox::valueChanged, this, [this](double percent) {
         m_settings.setValue("preferences/targetCoverage", percent / 100.0);
@@ -230,10 +244,11 @@ void MainWindow::addTargetCoverageBox() {
     toolBar->addWidget(m_targetCoverage);
 }
 
-void MainWindow::startAutoCoverage() {
+void MainWindow::startAutoCoverage(document::CoveragePlanner planner) {
     if (!m_document->hasPanel() || m_progress->isRunning())
         return;
     document::AutoCoverageRequest request;
+    request.planner = planner;
     if (const auto* s = m_document->session(m_document->currentSession())) {
         request.criterionId = s->criterionId;
         request.criterionParameters = s->criterionParameters;
@@ -245,10 +260,14 @@ void MainWindow::startAutoCoverage() {
         request.criterionId = criteria.front().first->meta.id;
         request.projectionFactor = m_document->camera().projectionFactor;
     }
-    request.targetCoverage = m_settings.value("preferences/targetCoverage", 0.95).toDouble();
+    request.targetCoverage = m_settings.value("preferences/targetCoverage", 0.995).toDouble();
     try {
         m_document->requestAutoCoverage(request);
-        m_progress->begin(tr("Automatic coverage"), [this] { m_document->cancelAutoCoverage(); });
+        const QString title = planner == document::CoveragePlanner::GapFill ? tr("Filling gaps")
+                              : planner == document::CoveragePlanner::Optimise
+                                  ? tr("Optimising coverage")
+                                  : tr("Automatic coverage");
+        m_progress->begin(title, [this] { m_document->cancelAutoCoverage(); });
     } catch (const InputError& e) {
         fail(tr("Automatic coverage"), QString::fromStdString(e.what()));
     }
@@ -265,6 +284,8 @@ void MainWindow::startCoverageEvaluation() {
     const planning::CameraModel camera = m_document->camera();
     planning::CoverageOptions options;
     options.bothSides = false;
+    options.flipOuterSide = m_document->outerSideFlipped();
+    const double sharpAngle = m_document->planningSettings().searchAngleDeg;
     auto cancel = std::make_shared<std::atomic_bool>(false);
     m_coverageCancel = cancel;
     m_coverageWatcher = new QFutureWatcher<CoverageRun>(this);
@@ -278,12 +299,20 @@ void MainWindow::startCoverageEvaluation() {
         return !*cancel;
     };
     m_coverageWatcher->setFuture(QtConcurrent::run(
-        [mesh, poses, camera, options, keepGoing]() -> CoverageRun {
+        [mesh, poses, camera, options, keepGoing, sharpAngle]() mutable -> CoverageRun {
             try {
+                // The zone as planning counts it: the outer skin of a thin solid, on the
+                // inspected side (docs/algorithms.md, "Inspection zone").
+                planning::ZoneOptions zone;
+                zone.flipOuterSide = options.flipOuterSide;
+                zone.sharpAngleDeg = sharpAngle;
+                options.faceMask = planning::defaultInspectionZone(*mesh, zone);
                 return {planning::evaluateCoverage(*mesh, poses, camera, options, keepGoing), {}};
             } catch (const planning::Cancelled&) {
                 return {};
-            } catch (const InputError& e) {
+            } catch (const std::bad_alloc&) {
+                return {std::nullopt, tr("out of memory while evaluating coverage")};
+            } catch (const std::exception& e) {
                 return {std::nullopt, QString::fromStdString(e.what())};
             }
         }));
@@ -302,7 +331,7 @@ void MainWindow::coverageFinished() {
         return;
     }
     m_coverage = std::move(run.result);
-    m_binder->showCoverage(&*m_coverage);
+    showHeatmap(&*m_coverage);
     m_messages->append(MessageLog::Level::Info,
                        tr("Coverage %1 %, mean overlap %2, %3 uncovered regions")
                            .arg(m_coverage->coverage * 100.0, 0, 'f', 1)

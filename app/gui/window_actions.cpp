@@ -157,8 +157,17 @@ void createPlanMenu(QMainWindow& w, WindowActions& a) {
     a.criterionGroup = new QActionGroup(&w);
     m.separator();
     a.autoCoverage = m.add(QObject::tr("&Automatic Coverage"),
-                           QObject::tr("Add sets until the panel is covered"),
+                           QObject::tr("Add grids and gap-filling viewpoints until the target "
+                                       "share of the coverable zone is seen"),
                            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    a.fillGaps = m.add(QObject::tr("F&ill Gaps"),
+                       QObject::tr("Add single viewpoints where the saved sets leave the "
+                                   "coverable zone unseen, up to the target"),
+                       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G));
+    a.optimiseCoverage = m.add(QObject::tr("&Optimise Coverage"),
+                               QObject::tr("Choose the fewest viewpoints from grid and normal "
+                                           "candidates (set cover), with a lower bound"),
+                               QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     a.evaluateCoverage = m.add(QObject::tr("&Evaluate Coverage"),
                                QObject::tr("Compute the coverage of the saved sets (heat map)"),
                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
@@ -196,7 +205,7 @@ void createToolBars(QMainWindow& w, const WindowActions& a) {
     QToolBar* plan = w.addToolBar(QObject::tr("Plan"));
     plan->setObjectName("planToolBar");
     plan->addActions({a.pickStart, a.generatePreview, a.pfDown, a.pfUp, a.saveSet,
-                      a.autoCoverage});
+                      a.autoCoverage, a.fillGaps});
     QToolBar* view = w.addToolBar(QObject::tr("View"));
     view->setObjectName("viewToolBar");
     view->addActions({a.viewFront, a.viewTop, a.viewSide, a.viewIso, a.fitToPanel});

@@ -55,6 +55,8 @@ struct WindowActions {
     QMenu* criterionMenu = nullptr;
     QActionGroup* criterionGroup = nullptr; ///< one checkable action per criterion, data = id
     QAction* autoCoverage = nullptr;
+    QAction* fillGaps = nullptr;
+    QAction* optimiseCoverage = nullptr;
     QAction* evaluateCoverage = nullptr;
     QAction* flipOuterSide = nullptr;
     // Travel

@@ -13,6 +13,7 @@
 #include "viewport/set_object.h"
 #include "viewport/travel_object.h"
 #include "viewport/viewport.h"
+#include "widgets/heatmap_legend.h"
 #include "widgets/parameter_form.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
@@ -20,6 +21,7 @@
 #include <QAbstractSpinBox>
 #include <QActionGroup>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QUndoStack>
 
@@ -195,6 +197,22 @@ private slots:
         QVERIFY(doc().sets().size() > 1);
         QVERIFY(m_window->coverage().has_value());
         QVERIFY(m_window->coverage()->coverage > oneSet);
+        // Complete whatever the session's pf: the target is of the coverable zone.
+        const double target = m_window->findChild<QDoubleSpinBox*>("targetCoverage")->value();
+        QVERIFY(m_window->coverage()->coverableCoverage >= target / 100.0 - 1e-9);
+        // The legend names the figures of the heat map it explains.
+        auto* legend = m_window->findChild<gui::HeatmapLegend*>("heatmapLegend");
+        QVERIFY(legend && legend->isVisibleTo(m_window.get()));
+        QVERIFY(legend->summary().contains("coverable"));
+
+        // Fill Gaps after deleting a set leaves a hole: one undo step adds a "gap fill" set.
+        const std::size_t before = doc().sets().size();
+        doc().deleteSet(doc().sets().front().id);
+        m_window->actions().fillGaps->trigger();
+        QVERIFY(m_window->waitForIdle(300000));
+        QCOMPARE(doc().sets().size(), before);
+        QCOMPARE(doc().sets().back().name, QString("gap fill"));
+        QVERIFY(m_window->coverage()->coverableCoverage >= target / 100.0 - 1e-9);
     }
 };
 
