@@ -22,7 +22,7 @@ TESTS=(
   test_mesh_core test_ray_caster test_surface_point test_geodesic_trace test_geodesic_curved
   test_geodesic_fuzz
   test_io_stl_reader test_io_mesh_reader test_io_stl_writer
-  test_samples test_footprint test_coverage test_node_insertion
+  test_samples test_footprint test_coverage test_complete_coverage test_node_insertion
   test_document_commands test_document_property test_document_file test_document_preview
   test_document_autosave test_document_kill test_project_cli
   test_plugin_metadata test_parameter_schema test_plugin_manager
