@@ -394,7 +394,7 @@
     </message>
     <message>
         <source>Add grids and gap-filling viewpoints until the target share of the coverable zone is seen</source>
-        <translation>Raster und Lückenfüller-Ansichtspunkte hinzufügen, bis der Zielanteil der erfassbaren Zone gesehen wird</translation>
+        <translation>Raster und Lückenfüller-Blickpunkte hinzufügen, bis der Zielanteil der erfassbaren Zone gesehen wird</translation>
     </message>
     <message>
         <source>F&amp;ill Gaps</source>
@@ -402,7 +402,7 @@
     </message>
     <message>
         <source>Add single viewpoints where the saved sets leave the coverable zone unseen, up to the target</source>
-        <translation>Einzelne Ansichtspunkte dort hinzufügen, wo die gespeicherten Sätze die erfassbare Zone ungesehen lassen, bis zum Ziel</translation>
+        <translation>Einzelne Blickpunkte dort hinzufügen, wo die gespeicherten Sätze die erfassbare Zone ungesehen lassen, bis zum Ziel</translation>
     </message>
     <message>
         <source>&amp;Optimise Coverage</source>
@@ -410,7 +410,7 @@
     </message>
     <message>
         <source>Choose the fewest viewpoints from grid and normal candidates (set cover), with a lower bound</source>
-        <translation>Die wenigsten Ansichtspunkte aus Raster- und Normalenkandidaten wählen (Mengenüberdeckung), mit unterer Schranke</translation>
+        <translation>Die wenigsten Blickpunkte aus Raster- und Normalenkandidaten wählen (Mengenüberdeckung), mit unterer Schranke</translation>
     </message>
 </context>
 <context>
@@ -629,6 +629,39 @@
     <message>
         <source>Searched: %1</source>
         <translation>Durchsuchte Ordner: %1</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::CoverageRegionsView</name>
+    <message>
+        <source>Region</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <source>Area (cm²)</source>
+        <translation>Fläche (cm²)</translation>
+    </message>
+    <message>
+        <source>Centroid X, Y, Z (mm)</source>
+        <translation>Schwerpunkt X, Y, Z (mm)</translation>
+    </message>
+    <message>
+        <source>Click a region to fly the view there</source>
+        <translation>Einen Bereich anklicken, um die Ansicht dorthin zu bewegen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Uncovered (%n)</source>
+        <translation>
+            <numerusform>Nicht erfasst (%n)</numerusform>
+            <numerusform>Nicht erfasst (%n)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Uncoverable (%n)</source>
+        <translation>
+            <numerusform>Nicht erfassbar (%n)</numerusform>
+            <numerusform>Nicht erfassbar (%n)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1063,7 +1096,7 @@ Beides lässt sich rückgängig machen.</numerusform>
     </message>
     <message>
         <source>Optimiser: no plan from its candidates needs fewer than %1 viewpoints (LP lower bound)</source>
-        <translation>Optimierer: kein Plan aus seinen Kandidaten kommt mit weniger als %1 Ansichtspunkten aus (untere LP-Schranke)</translation>
+        <translation>Optimierer: kein Plan aus seinen Kandidaten kommt mit weniger als %1 Blickpunkten aus (untere LP-Schranke)</translation>
     </message>
     <message>
         <source>Automatic Coverage, Fill Gaps and Optimise Coverage plan until this much of the coverable zone is seen</source>
@@ -1080,6 +1113,10 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>out of memory while evaluating coverage</source>
         <translation>Speicher erschöpft bei der Abdeckungsbewertung</translation>
+    </message>
+    <message>
+        <source>Coverage Regions</source>
+        <translation>Abdeckungsbereiche</translation>
     </message>
 </context>
 <context>

@@ -632,6 +632,39 @@
     </message>
 </context>
 <context>
+    <name>geocover::gui::CoverageRegionsView</name>
+    <message>
+        <source>Region</source>
+        <translation>Région</translation>
+    </message>
+    <message>
+        <source>Area (cm²)</source>
+        <translation>Aire (cm²)</translation>
+    </message>
+    <message>
+        <source>Centroid X, Y, Z (mm)</source>
+        <translation>Centroïde X, Y, Z (mm)</translation>
+    </message>
+    <message>
+        <source>Click a region to fly the view there</source>
+        <translation>Cliquer sur une région pour y amener la vue</translation>
+    </message>
+    <message numerus="yes">
+        <source>Uncovered (%n)</source>
+        <translation>
+            <numerusform>Non couverte (%n)</numerusform>
+            <numerusform>Non couvertes (%n)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Uncoverable (%n)</source>
+        <translation>
+            <numerusform>Non couvrable (%n)</numerusform>
+            <numerusform>Non couvrables (%n)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>geocover::gui::DocumentBinder</name>
     <message>
         <source>travel plan</source>
@@ -1080,6 +1113,10 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>out of memory while evaluating coverage</source>
         <translation>mémoire épuisée pendant l’évaluation de la couverture</translation>
+    </message>
+    <message>
+        <source>Coverage Regions</source>
+        <translation>Régions de couverture</translation>
     </message>
 </context>
 <context>

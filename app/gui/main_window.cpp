@@ -1,6 +1,7 @@
 #include "gui/main_window.h"
 
 #include "document/document.h"
+#include "geometry/panel_mesh.h"
 #include "gui/connect_all.h"
 #include "gui/document_binder.h"
 #include "gui/panel_loader.h"
@@ -11,6 +12,7 @@
 #include "plugin_criterion_provider.h"
 #include "pluginapi/plugin_manager.h"
 #include "viewport/viewport.h"
+#include "widgets/coverage_regions_view.h"
 #include "widgets/heatmap_legend.h"
 #include "widgets/message_log.h"
 #include "widgets/project_tree.h"
@@ -34,6 +36,19 @@ namespace geocover::gui {
 void MainWindow::showHeatmap(const planning::CoverageResult* coverage) {
     m_binder->showCoverage(coverage);
     m_legend->showCoverage(coverage);
+    m_regions->setCoverage(coverage);
+}
+
+void MainWindow::flyToRegion(const geometry::Vec3& centroid, int seedFace) {
+    const auto mesh = m_document->panelMesh();
+    if (!mesh || seedFace < 0 || static_cast<std::size_t>(seedFace) >= mesh->faceCount())
+        return;
+    // From the inspected side, along the region's normal, far enough to see it whole.
+    const double side = m_document->outerSideFlipped() ? -1.0 : 1.0;
+    const geometry::Vec3 n = side * mesh->faceNormal(seedFace);
+    const geometry::Vec3 up =
+        std::abs(n.z()) > 0.9 ? geometry::Vec3::UnitY() : geometry::Vec3::UnitZ();
+    m_viewport->lookAt(centroid + 4.0 * m_document->camera().standoffMm * n, centroid, up);
 }
 
 MainWindow::MainWindow(QWidget* parent)
@@ -123,14 +138,19 @@ void MainWindow::createDocks() {
     tabifyDockWidget(project, parameters);
     project->raise();
     m_viewpoints = new ViewpointsView(m_document.get(), this);
-    addDock(m_viewpoints, tr("Viewpoints"), "viewpointsDock", Qt::BottomDockWidgetArea);
+    QDockWidget* viewpoints =
+        addDock(m_viewpoints, tr("Viewpoints"), "viewpointsDock", Qt::BottomDockWidgetArea);
+    m_regions = new CoverageRegionsView(this);
+    QDockWidget* regions =
+        addDock(m_regions, tr("Coverage Regions"), "regionsDock", Qt::BottomDockWidgetArea);
+    tabifyDockWidget(viewpoints, regions);
+    connect(m_regions, &CoverageRegionsView::regionChosen, this, &MainWindow::flyToRegion);
     m_history = new QUndoView(m_document->undoStack(), this);
     m_history->setEmptyLabel(tr("<empty project>"));
     addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
-    QDockWidget* viewpoints = findChild<QDockWidget*>("viewpointsDock");
     tabifyDockWidget(viewpoints, messages);
     viewpoints->raise();
     // The viewport is the work area: side and bottom docks start narrow (restoreState may

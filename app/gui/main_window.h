@@ -36,6 +36,7 @@ class Viewport;
 namespace geocover::gui {
 
 class DocumentBinder;
+class CoverageRegionsView;
 class HeatmapLegend;
 class MessageLog;
 class PanelLoader;
@@ -133,6 +134,8 @@ private:
     void startCoverageEvaluation();
     /// The heat map in the viewport and its legend (nullptr hides both).
     void showHeatmap(const planning::CoverageResult* coverage);
+    /// Points the view at a coverage region (from the Coverage Regions dock).
+    void flyToRegion(const geometry::Vec3& centroid, int seedFace);
     void coverageFinished();
     void planPath();
     void syncPlanMenus();
@@ -151,6 +154,7 @@ private:
     viewport::Viewport* m_viewport = nullptr;
     DocumentBinder* m_binder = nullptr;
     HeatmapLegend* m_legend = nullptr;
+    CoverageRegionsView* m_regions = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

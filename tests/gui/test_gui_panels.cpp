@@ -13,6 +13,7 @@
 #include "viewport/set_object.h"
 #include "viewport/travel_object.h"
 #include "viewport/viewport.h"
+#include "widgets/coverage_regions_view.h"
 #include "widgets/heatmap_legend.h"
 #include "widgets/parameter_form.h"
 #include "widgets/viewpoints_model.h"
@@ -188,6 +189,25 @@ private slots:
         QVERIFY(m_window->coverage().has_value());
         const double oneSet = m_window->coverage()->coverage;
         QVERIFY(oneSet > 0.2 && oneSet <= 1.0);
+        // The Coverage Regions dock lists every uncovered and uncoverable region; a click on
+        // one flies the view there.
+        auto* regions = m_window->findChild<gui::CoverageRegionsView*>("coverageRegions");
+        QVERIFY(regions);
+        const auto& found = *m_window->coverage();
+        QVERIFY(!found.uncovered.empty());
+        QCOMPARE(regions->regionCount(),
+                 static_cast<int>(found.uncovered.size() + found.uncoverable.size()));
+        int chosen = 0;
+        geometry::Vec3 centroid = geometry::Vec3::Zero();
+        connect(regions, &gui::CoverageRegionsView::regionChosen, this,
+                [&](const geometry::Vec3& c, int) {
+                    centroid = c;
+                    ++chosen;
+                });
+        QTreeWidgetItem* first = regions->topLevelItem(0)->child(0);
+        emit regions->itemClicked(first, 0);
+        QCOMPARE(chosen, 1);
+        QVERIFY((centroid - found.uncovered.front().centroid).norm() < 1e-6);
         QVERIFY(m_window->statusSummary().contains("Coverage"));
 
         m_window->actions().autoCoverage->trigger();

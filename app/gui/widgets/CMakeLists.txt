@@ -5,6 +5,7 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 
 add_library(geocover_gui_widgets STATIC
     about_plugins_dialog.cpp
+    coverage_regions_view.cpp
     heatmap_legend.cpp
     message_log.cpp
     parameter_form.cpp
