@@ -66,8 +66,8 @@ struct Panel {
     std::vector<Node> grids;
 };
 
-// The hemisphere (6.3 m²) with the grids automatic coverage grows at pf 1, coverage sampled
-// at about 1M points.
+// The hemisphere (6.3 m²) with the grids automatic coverage grows at pf 1 up to 95 %, coverage
+// sampled at about 1M points.
 const Panel& hemisphere() {
     static const Panel panel = [] {
         Panel p;
@@ -77,12 +77,12 @@ const Panel& hemisphere() {
         CameraModel camera;
         camera.projectionFactor = 1.0;
         CoverageOptions options;
-        options.sampleSpacingMm = 3.5;
+        options.sampleSpacingMm = 5.0;
         p.model = std::make_unique<CoverageModel>(*p.mesh, camera, options);
         AutoCoverageOptions grids;
         grids.insertion.camera = camera;
-        grids.targetCoverage = 0.995;
-        // No gap filling here: the benchmark times it.
+        // Grids stopped early (95 %), so that gap filling has real work; the benchmark times it.
+        grids.targetCoverage = 0.95;
         struct Any : StoppageCriterion {
             Verdict evaluate(const Node&, const CriterionContext&) const override {
                 return Verdict::Continue;
