@@ -66,8 +66,8 @@ struct Panel {
     std::vector<Node> grids;
 };
 
-// The hemisphere (6.3 m²) with the grids automatic coverage grows at pf 1 up to 95 %, coverage
-// sampled at about 1M points.
+// The hemisphere (6.3 m²) with the grids automatic coverage grows at pf 1.1, coverage sampled
+// at about 1M points.
 const Panel& hemisphere() {
     static const Panel panel = [] {
         Panel p;
@@ -81,7 +81,9 @@ const Panel& hemisphere() {
         p.model = std::make_unique<CoverageModel>(*p.mesh, camera, options);
         AutoCoverageOptions grids;
         grids.insertion.camera = camera;
-        // Grids stopped early (95 %), so that gap filling has real work; the benchmark times it.
+        // Grids at pf 1.1, which leave gaps between footprints by design, so that gap filling
+        // has real work; the benchmark times it.
+        grids.insertion.camera.projectionFactor = 1.1;
         grids.targetCoverage = 0.95;
         struct Any : StoppageCriterion {
             Verdict evaluate(const Node&, const CriterionContext&) const override {
