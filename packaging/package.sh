@@ -20,6 +20,7 @@ for tool in cpack dpkg-deb dpkg-shlibdeps file apt-get; do
 done
 
 app_id=io.geocover.GeoCover
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 out="$build/package"
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -69,9 +70,13 @@ for size in 16 22 24 32 48 64 128 256; do
   has "usr/share/icons/hicolor/${size}x$size/apps/$app_id.png"
 done
 has "usr/share/icons/hicolor/scalable/apps/$app_id.svg"
+# GeoCover's robot models (resources/robots), every one of them.
+for urdf in "$here/../resources/robots/"*.urdf; do
+  has "usr/share/geocover/robots/$(basename "$urdf")"
+done
 # Nothing else: no test programs, headers or static libraries.
 unexpected=$(grep -v '/$' "$scratch/contents" |
-  grep -Ev '^usr/(bin/geocover(-cli)?|lib/geocover/plugins/[^/]+\.so|share/(applications|metainfo|mime/packages|man/man1|icons/hicolor/[^/]+/apps)/[^/]+)$' |
+  grep -Ev '^usr/(bin/geocover(-cli)?|lib/geocover/plugins/[^/]+\.so|share/(applications|metainfo|mime/packages|man/man1|icons/hicolor/[^/]+/apps)/[^/]+|share/geocover/robots/[^/]+\.urdf)$' |
   head -1 || true)
 [ -z "$unexpected" ] || fail "$deb holds an unexpected file: $unexpected"
 
