@@ -50,6 +50,11 @@ public:
     double sampleWeight(std::uint32_t i) const;
     /// Total area of the zone (the sampled faces).
     double zoneAreaMm2() const;
+    /// Per sample its weight where `mask` is set, 0 elsewhere; `total` gets their sum.
+    std::vector<double> maskedWeights(const std::vector<std::uint8_t>& mask, double& total) const;
+    /// The samples set in `mask` thinned to about one per cube of the given size, ascending.
+    std::vector<std::uint32_t> thinnedSamples(const std::vector<std::uint8_t>& mask,
+                                              double spacing) const;
 
     /// The samples `pose` sees admissibly (frustum, depth band, incidence, occlusion), ascending.
     /// With `only`, samples whose entry is 0 are skipped before the (costly) occlusion test.

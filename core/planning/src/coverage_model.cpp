@@ -13,6 +13,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <set>
+#include <tuple>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <string>
@@ -273,6 +275,35 @@ std::int32_t CoverageModel::sampleFace(std::uint32_t i) const { return m_data->s
 Vec3 CoverageModel::sampleNormal(std::uint32_t i) const { return m_data->normal(i); }
 double CoverageModel::sampleWeight(std::uint32_t i) const { return m_data->weight(i); }
 double CoverageModel::zoneAreaMm2() const { return m_data->zoneArea; }
+
+std::vector<double> CoverageModel::maskedWeights(const std::vector<std::uint8_t>& mask,
+                                                double& total) const {
+    std::vector<double> weight(m_data->samples.size(), 0.0);
+    total = 0.0;
+    for (std::uint32_t i = 0; i < mask.size() && i < weight.size(); ++i)
+        if (mask[i]) {
+            weight[i] = m_data->weight(i);
+            total += weight[i];
+        }
+    return weight;
+}
+
+std::vector<std::uint32_t> CoverageModel::thinnedSamples(const std::vector<std::uint8_t>& mask,
+                                                         double spacing) const {
+    std::set<std::tuple<std::int64_t, std::int64_t, std::int64_t>> taken;
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t i = 0; i < mask.size(); ++i) {
+        if (!mask[i])
+            continue;
+        const Vec3& p = m_data->samples.point[i];
+        if (taken.emplace(static_cast<std::int64_t>(std::floor(p.x() / spacing)),
+                          static_cast<std::int64_t>(std::floor(p.y() / spacing)),
+                          static_cast<std::int64_t>(std::floor(p.z() / spacing)))
+                .second)
+            out.push_back(i);
+    }
+    return out;
+}
 
 void CoverageModel::visibleSamples(const ViewpointPose& pose, std::vector<std::uint32_t>& out,
                                    const std::vector<std::uint8_t>* only) const {

@@ -14,7 +14,6 @@
 #include <numbers>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <unordered_set>
 
 namespace geocover::planning {
 namespace {
@@ -30,34 +29,6 @@ std::vector<std::uint8_t> neededSamples(const CoverageModel& model,
                               need[i] = views[i] == 0 && model.probeCoverable(i);
                       });
     return need;
-}
-
-struct CellKey {
-    std::int64_t x, y, z;
-    bool operator==(const CellKey&) const = default;
-};
-struct CellHash {
-    std::size_t operator()(const CellKey& k) const {
-        return static_cast<std::size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
-    }
-};
-
-// The needed samples thinned to about one per cell of the given size, in sample order.
-std::vector<std::uint32_t> thinnedSeeds(const CoverageModel& model,
-                                        const std::vector<std::uint8_t>& need, double spacing) {
-    std::unordered_set<CellKey, CellHash> taken;
-    std::vector<std::uint32_t> seeds;
-    for (std::uint32_t i = 0; i < need.size(); ++i) {
-        if (!need[i])
-            continue;
-        const Vec3& p = model.samplePoint(i);
-        const CellKey key{static_cast<std::int64_t>(std::floor(p.x() / spacing)),
-                          static_cast<std::int64_t>(std::floor(p.y() / spacing)),
-                          static_cast<std::int64_t>(std::floor(p.z() / spacing))};
-        if (taken.insert(key).second)
-            seeds.push_back(i);
-    }
-    return seeds;
 }
 
 // The image right of the nearest existing node (the grid's orientation), or global X.
@@ -247,16 +218,11 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
         std::vector<Candidate> candidates =
             regionCandidates(model, coverage, orientation, options);
         const std::vector<Candidate> seeded =
-            makeCandidates(model, thinnedSeeds(model, need, roundSpacing), orientation, options);
+            makeCandidates(model, model.thinnedSamples(need, roundSpacing), orientation, options);
         candidates.insert(candidates.end(), seeded.begin(), seeded.end());
         SetCoverProblem problem;
-        problem.weight.resize(model.sampleCount(), 0.0);
         double needed = 0.0;
-        for (std::uint32_t i = 0; i < need.size(); ++i)
-            if (need[i]) {
-                problem.weight[i] = model.sampleWeight(i);
-                needed += problem.weight[i];
-            }
+        problem.weight = model.maskedWeights(need, needed);
         problem.sets.resize(candidates.size());
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 4),
                           [&](const auto& r) {

@@ -146,26 +146,6 @@ void addSingles(const CoverageModel& model, const std::vector<std::uint32_t>& at
         out.insert(out.end(), c.begin(), c.end());
 }
 
-// The samples flagged in `mask`, thinned to one per cell of the given size.
-std::vector<std::uint32_t> thinned(const CoverageModel& model,
-                                   const std::vector<std::uint8_t>& mask, double spacing) {
-    std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> cells;
-    for (std::uint32_t i = 0; i < mask.size(); ++i) {
-        if (!mask[i])
-            continue;
-        const Vec3& p = model.samplePoint(i);
-        cells.emplace(std::make_tuple(static_cast<std::int64_t>(std::floor(p.x() / spacing)),
-                                      static_cast<std::int64_t>(std::floor(p.y() / spacing)),
-                                      static_cast<std::int64_t>(std::floor(p.z() / spacing))),
-                      i);
-    }
-    std::vector<std::uint32_t> out;
-    for (const auto& [key, i] : cells)
-        out.push_back(i);
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 void computeSets(const CoverageModel& model, const std::vector<Candidate>& candidates,
                  std::size_t from, const std::vector<std::uint8_t>& need,
                  std::vector<std::vector<std::uint32_t>>& sets) {
@@ -300,7 +280,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     checkProgress(progress, 0.2);
     const double narrow =
         std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm());
-    addSingles(model, thinned(model, need, options.normalSpacingFraction * narrow),
+    addSingles(model, model.thinnedSamples(need, options.normalSpacingFraction * narrow),
                options.normalRollsDeg, candidates);
     std::vector<std::vector<std::uint32_t>> sets;
     computeSets(model, candidates, 0, need, sets);
@@ -311,7 +291,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         for (const auto& s : sets)
             for (const std::uint32_t i : s)
                 unseen[i] = 0;
-        const std::vector<std::uint32_t> seeds = thinned(model, unseen, 0.1 * narrow / (pass + 1));
+        const std::vector<std::uint32_t> seeds = model.thinnedSamples(unseen, 0.1 * narrow / (pass + 1));
         if (seeds.empty())
             break;
         const std::size_t from = candidates.size();
@@ -321,13 +301,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     checkProgress(progress, 0.5);
 
     SetCoverProblem problem;
-    problem.weight.assign(model.sampleCount(), 0.0);
     double needed = 0.0;
-    for (std::uint32_t i = 0; i < need.size(); ++i)
-        if (need[i]) {
-            problem.weight[i] = model.sampleWeight(i);
-            needed += problem.weight[i];
-        }
+    problem.weight = model.maskedWeights(need, needed);
     problem.sets = std::move(sets);
     problem.target = std::clamp(
         options.targetCoverage * before.coverableAreaMm2 - before.coveredAreaMm2, 0.0, needed);
