@@ -62,6 +62,18 @@ planning::FaceMask CoverageCliOptions::zone(const QCommandLineParser& parser,
     }
 }
 
+document::ViewpointSet planSet(const QString& name, std::vector<planning::Node> nodes,
+                               double angleDeg, const QString& criterion) {
+    document::ViewpointSet set;
+    set.name = name;
+    set.startPosition = nodes.front().position;
+    set.startAngleDeg = angleDeg;
+    set.criterionId = criterion;
+    set.stats.nodes = nodes.size();
+    set.nodes = std::move(nodes);
+    return set;
+}
+
 double idealViewpoints(const planning::CoverageResult& result,
                        const planning::CameraModel& camera) {
     return result.areaMm2 / (camera.footprintWidthMm() * camera.footprintHeightMm());

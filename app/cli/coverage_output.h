@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/plan.h"
 #include "planning/coverage.h"
 #include "planning/inspection_zone.h"
 
@@ -28,6 +29,11 @@ private:
 /// coverage, covered_area_mm2, area_mm2 (= zone_area_mm2), coverable_area_mm2,
 /// coverable_coverage, viewpoints, mean_overlap, histogram, uncovered and uncoverable regions.
 QJsonObject coverageToJson(const planning::CoverageResult& result);
+
+/// A plan set of planned nodes (automatic coverage, gap filling): name, start at the first
+/// node, start angle, the criterion (or "gap-fill") and the node count.
+document::ViewpointSet planSet(const QString& name, std::vector<planning::Node> nodes,
+                               double angleDeg, const QString& criterion);
 
 /// The ideal viewpoint count of a zone: its area over one footprint at pf 1 (the paper's).
 double idealViewpoints(const planning::CoverageResult& result, const planning::CameraModel& camera);

@@ -62,6 +62,9 @@ struct CompleteCoverageResult {
     std::size_t viewpoints() const;
 };
 
+/// The grid spacings the geodesic coverage planner tries (see completeCoverage).
+inline const std::vector<double> kCompleteCoverageGridPfs = {1.0, 0.95, 0.9};
+
 /// Automatic coverage to the target (a fraction of the coverable zone): for each grid pf in
 /// `gridPfs` (the camera's pf when empty) grows grids (autoCover) and closes what they leave by
 /// gap filling; keeps the plan with the fewest viewpoints (ties: the earlier pf). The grid
@@ -71,7 +74,7 @@ CompleteCoverageResult completeCoverage(const CoverageModel& model,
                                         const StoppageCriterion& criterion,
                                         const std::vector<Node>& existing,
                                         const AutoCoverageOptions& options,
-                                        const std::vector<double>& gridPfs = {1.0, 0.95, 0.9},
+                                        const std::vector<double>& gridPfs = kCompleteCoverageGridPfs,
                                         const std::function<bool(std::size_t, double)>& progress = {});
 
 } // namespace geocover::planning

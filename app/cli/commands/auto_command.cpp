@@ -15,21 +15,6 @@
 #include <cmath>
 
 namespace geocover::cli {
-namespace {
-
-document::ViewpointSet makeSet(const QString& name, std::vector<planning::Node> nodes,
-                               double angleDeg, const QString& criterion) {
-    document::ViewpointSet set;
-    set.name = name;
-    set.startPosition = nodes.front().position;
-    set.startAngleDeg = angleDeg;
-    set.criterionId = criterion;
-    set.stats.nodes = nodes.size();
-    set.nodes = std::move(nodes);
-    return set;
-}
-
-} // namespace
 
 int runAutoCommand(CliContext& context) {
     QCommandLineParser parser;
@@ -73,7 +58,7 @@ int runAutoCommand(CliContext& context) {
         throw InputError("--max-sets: a whole number from 1 to 10000 expected");
     options.maxSets = static_cast<std::size_t>(sets);
     const planning::CameraModel grids = options.insertion.camera;
-    std::vector<double> gridPfs = {1.0, 0.95, 0.9};
+    std::vector<double> gridPfs = planning::kCompleteCoverageGridPfs;
     if (parser.isSet(gridPf)) {
         planning::CameraModel check = grids;
         check.projectionFactor = parseNumber(parser.value(gridPf), "grid-pf");
@@ -110,7 +95,7 @@ int runAutoCommand(CliContext& context) {
             });
         std::size_t gridNodes = 0;
         for (const planning::AutoSet& s : r.grids.sets) {
-            plan.sets.push_back(makeSet(QString("auto %1").arg(plan.sets.size() + 1),
+            plan.sets.push_back(planSet(QString("auto %1").arg(plan.sets.size() + 1),
                                         s.insertion.nodes, s.start.angleDeg, criterionId));
             plan.sets.back().criterionParameters = planning.criterionParameters(context, parser);
             plan.sets.back().stats = s.insertion.stats;
@@ -120,7 +105,7 @@ int runAutoCommand(CliContext& context) {
         if (parser.isSet(noFill))
             gaps.clear();
         if (!gaps.empty())
-            plan.sets.push_back(makeSet("gap fill", gaps, 0.0, "gap-fill"));
+            plan.sets.push_back(planSet("gap fill", gaps, 0.0, "gap-fill"));
         stopReason = parser.isSet(noFill) ? r.grids.stopReason : r.stopReason;
         elapsed = r.elapsedMs;
         final = parser.isSet(noFill) ? r.grids.coverage : r.coverage;
@@ -134,7 +119,7 @@ int runAutoCommand(CliContext& context) {
         optimise.targetCoverage = options.targetCoverage;
         const planning::OptimiseResult r = planning::optimiseCoverage(model, *criterion, {}, optimise);
         for (const planning::OptimisedSet& s : r.sets)
-            plan.sets.push_back(makeSet(QString::fromStdString(s.name), s.nodes, s.startAngleDeg,
+            plan.sets.push_back(planSet(QString::fromStdString(s.name), s.nodes, s.startAngleDeg,
                                         criterionId));
         stopReason = r.stopReason;
         elapsed = r.elapsedMs;

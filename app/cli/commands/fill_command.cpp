@@ -92,12 +92,8 @@ int runFillCommand(CliContext& context) {
                                         common.options(parser, plan, *panel.mesh));
     const planning::GapFillResult result = planning::fillGaps(model, allNodes(plan), fill);
     if (!result.nodes.empty()) {
-        document::ViewpointSet set;
-        set.name = parser.value(name);
-        set.startPosition = result.nodes.front().position;
-        set.criterionId = QStringLiteral("gap-fill");
-        set.nodes = result.nodes;
-        set.stats.nodes = result.nodes.size();
+        document::ViewpointSet set =
+            planSet(parser.value(name), result.nodes, 0.0, QStringLiteral("gap-fill"));
         set.stats.leaves = result.nodes.size();
         set.stats.elapsedMs = result.elapsedMs;
         plan.sets.push_back(std::move(set));

@@ -48,7 +48,8 @@ planning::AutoSet singlesSet(std::vector<planning::Node> nodes, double coverageA
 void runCompleteCoverage(AutoCoverageJob& job, const planning::CoverageModel& model,
                          const Progress& progress) {
     planning::CompleteCoverageResult complete = planning::completeCoverage(
-        model, *job.criterion, job.existing, job.options, {1.0, 0.95, 0.9}, progress);
+        model, *job.criterion, job.existing, job.options, planning::kCompleteCoverageGridPfs,
+        progress);
     job.result = std::move(complete.grids);
     // The grids leave slivers between them and along rims: single viewpoints close them.
     if (!complete.gapFill.empty())
