@@ -26,6 +26,7 @@ target_sources(geocover_document PRIVATE
     src/background_jobs.cpp
     src/document.cpp
     src/document_actions.cpp
+    src/document_zone.cpp
     src/document_background.cpp
     src/document_autosave.cpp
     src/commands/panel_commands.cpp

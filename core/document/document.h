@@ -86,6 +86,11 @@ public:
     const Eigen::Matrix4d& placement() const { return m_data.placement; }
     bool outerSideFlipped() const { return m_data.outerSideFlipped; }
     const planning::CameraModel& camera() const { return m_data.camera; }
+    /// The inspection zone (docs/design.md, "Inspection zone"), one flag a panel face: the
+    /// engineer's when hasCustomZone(), else the default of the panel and the inspected side.
+    /// Coverage, automatic coverage and their figures count it only. Empty without a panel.
+    const planning::FaceMask& inspectionZone() const;
+    bool hasCustomZone() const { return m_data.panel.zone != nullptr; }
     const PlanningSettings& planningSettings() const { return m_data.planning; }
     const std::vector<StartSession>& sessions() const { return m_data.sessions; }
     const StartSession* session(SessionId id) const;
@@ -170,6 +175,13 @@ public:
     /// Width, height, vfov, d0 and the default pf for new sessions; validated.
     void setCamera(const planning::CameraModel& camera);
     void setPlanningSettings(const PlanningSettings& settings);
+    /// Makes `zone` (one flag a panel face) the inspection zone, one undo step named `text`
+    /// (default "Edit inspection zone"); nothing when it is the zone already. A zone equal to
+    /// the default is stored as the default (it then follows the inspected side). Throws
+    /// InputError without a panel, for a wrong size or for an empty zone.
+    void setInspectionZone(planning::FaceMask zone, const QString& text = {});
+    /// Back to the default zone (one undo step; nothing when it is the default already).
+    void resetInspectionZone();
 
     /// A new session (copying angle, pf and criterion of the current one, or the defaults) and
     /// makes it current. Returns its id.
@@ -239,6 +251,8 @@ public:
     void applyOuterSide(bool flipped);
     void applyCamera(const planning::CameraModel& camera);
     void applyPlanningSettings(const PlanningSettings& settings);
+    /// null: the default zone.
+    void applyZone(const std::shared_ptr<const planning::FaceMask>& zone);
     void applyInsertSession(std::size_t index, const StartSession& session);
     void applyRemoveSession(SessionId id);
     void applySession(const StartSession& session); ///< replaces the session with its id
@@ -263,6 +277,9 @@ signals:
     void outerSideChanged();
     void cameraChanged();
     void planningSettingsChanged();
+    /// inspectionZone() may have changed: the zone was edited, or the panel, inspected side or
+    /// sharp angle it is derived from changed.
+    void zoneChanged();
     void sessionAdded(int sessionId);
     void sessionRemoved(int sessionId);
     void sessionChanged(int sessionId);
@@ -312,6 +329,7 @@ private:
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;
+    mutable std::shared_ptr<const planning::FaceMask> m_defaultZone; // derived; null: not yet
     QUndoStack* m_undo;
     QString m_filePath;
     SessionId m_currentSession = 0;

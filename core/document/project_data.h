@@ -3,6 +3,7 @@
 #include "geometry/mesh.h"
 #include "geometry/surface_point.h"
 #include "planning/camera_model.h"
+#include "planning/inspection_zone.h"
 #include "planning/node.h"
 #include "planning/node_insertion.h"
 
@@ -39,6 +40,10 @@ struct PanelData {
     QString sourcePath;                   ///< the file it was imported from (may since have moved)
     QString sourceSha256;                 ///< lowercase hex SHA-256 of that file; empty if unknown
     QString units = QStringLiteral("mm"); ///< unit the source's numbers were read in
+    /// The inspection zone the engineer chose, one flag a face of `mesh`; null: the default zone
+    /// (planning::defaultInspectionZone for the inspected side). Part of the panel, so a new
+    /// panel starts from its default zone and undoing the import brings the old zone back.
+    std::shared_ptr<const planning::FaceMask> zone;
 
     bool empty() const { return !mesh; }
 };

@@ -3,7 +3,7 @@
 # the real plugins, loaded by a PluginManager from the build tree.
 add_library(document_test_support STATIC document_test_support.cpp)
 target_link_libraries(document_test_support PUBLIC
-    geocover::document geocover::pluginapi geocover::samples Qt6::Core)
+    geocover::document geocover::host geocover::samples Qt6::Core)
 target_compile_definitions(document_test_support PRIVATE
     GEOCOVER_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
 geocover_set_warnings(document_test_support)
@@ -15,7 +15,7 @@ foreach(plugin geocover_criterion_direct geocover_criterion_indirect)
     endif()
 endforeach()
 
-foreach(name commands property file preview autosave integrity)
+foreach(name commands property file preview autosave integrity zone)
     geocover_add_test(test_document_${name} SOURCES test_document_${name}.cpp
                       LIBRARIES document_test_support LABELS document TIMEOUT 120)
     if(document_test_plugins)

@@ -172,6 +172,7 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     m_previews.clear();
     m_previewGeneration.clear();
     m_data = std::move(data);
+    m_defaultZone.reset();
     m_nextSessionId = 1;
     for (const StartSession& s : m_data.sessions)
         m_nextSessionId = std::max(m_nextSessionId, s.id + 1);
@@ -232,6 +233,7 @@ void Document::touched() {
 
 void Document::applyPanel(const PanelData& panel, const std::vector<StartSession>& sessions) {
     m_data.panel = panel;
+    m_defaultZone.reset();
     m_spentPreviews.clear();
     for (const StartSession& s : sessions)
         if (const std::ptrdiff_t k = sessionIndex(s.id); k >= 0)
@@ -239,6 +241,7 @@ void Document::applyPanel(const PanelData& panel, const std::vector<StartSession
     touched();
     abandonAutoCoverage(tr("the panel changed"));
     emit panelChanged();
+    emit zoneChanged();
     for (const StartSession& s : sessions)
         emit sessionChanged(s.id);
     invalidateAllPreviews();
@@ -259,10 +262,12 @@ void Document::applyOuterSide(bool flipped) {
     if (flipped == m_data.outerSideFlipped)
         return;
     m_data.outerSideFlipped = flipped;
+    m_defaultZone.reset();
     m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the inspected side changed"));
     emit outerSideChanged();
+    emit zoneChanged();
     invalidateAllPreviews();
 }
 
@@ -276,11 +281,16 @@ void Document::applyCamera(const planning::CameraModel& camera) {
 }
 
 void Document::applyPlanningSettings(const PlanningSettings& settings) {
+    const bool sharpAngleChanged = settings.searchAngleDeg != m_data.planning.searchAngleDeg;
     m_data.planning = settings;
+    if (sharpAngleChanged)
+        m_defaultZone.reset();
     m_spentPreviews.clear();
     touched();
     abandonAutoCoverage(tr("the planning settings changed"));
     emit planningSettingsChanged();
+    if (sharpAngleChanged)
+        emit zoneChanged();
     invalidateAllPreviews();
 }
 

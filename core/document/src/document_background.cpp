@@ -237,6 +237,9 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
         job->existing.insert(job->existing.end(), s.nodes->nodes.begin(), s.nodes->nodes.end());
     job->options.insertion = insertionOptions(camera);
     job->options.coverage = request.coverage;
+    // The document's zone unless the request brings its own.
+    if (job->options.coverage.faceMask.empty())
+        job->options.coverage.faceMask = inspectionZone();
     job->options.targetCoverage = request.targetCoverage;
     job->options.maxSets = request.maxSets;
     job->request = checked;

@@ -80,6 +80,32 @@ planning::CameraModel cameraFromJson(const JsonField& f, QJsonObject& extras) {
     return c;
 }
 
+// Since format 1.1: the engineer's inspection zone as [begin, end) face ranges (absent: the
+// default zone), compact for the usual few large patches.
+QJsonArray zoneToJson(const planning::FaceMask& zone) {
+    QJsonArray ranges;
+    for (const auto& [begin, end] : planning::zoneRanges(zone))
+        ranges.append(QJsonArray{begin, end});
+    return ranges;
+}
+
+std::shared_ptr<const planning::FaceMask> zoneFromJson(const JsonField& f, std::size_t faces) {
+    std::vector<std::pair<std::int32_t, std::int32_t>> ranges;
+    for (qsizetype k = 0; k < f.size(); ++k) {
+        const JsonField range = f.at(k);
+        if (range.size() != 2)
+            range.fail(u"expected [begin, end), a face range"_s);
+        ranges.emplace_back(range.at(0).integer(0), range.at(1).integer(0));
+    }
+    if (ranges.empty())
+        f.fail(u"the zone holds no face"_s);
+    try {
+        return std::make_shared<planning::FaceMask>(planning::zoneFromRanges(ranges, faces));
+    } catch (const InputError& e) {
+        f.fail(QString::fromStdString(e.what()));
+    }
+}
+
 QJsonValue panelToJson(const ProjectData& d, const ProjectJsonOptions& options) {
     if (d.panel.empty())
         return QJsonValue::Null;
@@ -89,12 +115,15 @@ QJsonValue panelToJson(const ProjectData& d, const ProjectJsonOptions& options) 
                           : QJsonObject{{"vertices", static_cast<qint64>(mesh.positions.size())},
                                         {"triangles", static_cast<qint64>(mesh.triangles.size())},
                                         {"sha256", meshDigest(mesh)}};
-    return QJsonObject{
+    QJsonObject json{
         {"source", QJsonObject{{"path", d.panel.sourcePath}, {"sha256", d.panel.sourceSha256}}},
         {"units", d.panel.units},
         {"placement", matrixToJson(d.placement)},
         {"outer_side", d.outerSideFlipped ? u"opposite"_s : u"normals"_s},
         {"mesh", meshJson}};
+    if (d.panel.zone)
+        json.insert(u"zone"_s, zoneToJson(*d.panel.zone));
+    return json;
 }
 
 void panelFromJson(const JsonField& f, ProjectData& d) {
@@ -114,9 +143,12 @@ void panelFromJson(const JsonField& f, ProjectData& d) {
         f["outer_side"].fail(u"expected \"normals\" or \"opposite\""_s);
     d.outerSideFlipped = side == u"opposite"_s;
     d.panel.mesh = std::make_shared<const geometry::PanelMesh>(decodeMesh(f["mesh"]));
+    if (auto zone = f.optional(u"zone"_s))
+        d.panel.zone = zoneFromJson(*zone, d.panel.mesh->faceCount());
 
     QJsonObject extras = detail::unknownFields(
-        f.object(), {"source"_L1, "units"_L1, "placement"_L1, "outer_side"_L1, "mesh"_L1});
+        f.object(),
+        {"source"_L1, "units"_L1, "placement"_L1, "outer_side"_L1, "mesh"_L1, "zone"_L1});
     detail::addNestedUnknown(extras, u"source"_s,
                              detail::unknownFields(source.object(), {"path"_L1, "sha256"_L1}));
     detail::addNestedUnknown(d.extras, u"panel"_s, extras);
