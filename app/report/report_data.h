@@ -1,0 +1,90 @@
+#pragma once
+
+#include "document/path_json.h"
+#include "document/plan.h"
+#include "document/project_data.h"
+#include "planning/coverage.h"
+
+#include <QImage>
+#include <QString>
+#include <functional>
+#include <optional>
+#include <vector>
+
+/// The inspection plan report (README, "The inspection plan report"): what a project's plan
+/// achieves, gathered once into plain data that the PDF and the HTML writers both lay out.
+namespace geocover::document {
+class Document;
+}
+
+namespace geocover::report {
+
+/// A snapshot of a project, taken on the document's thread so the report can be built on a
+/// worker thread (the Document itself is not thread-safe).
+struct ReportSource {
+    document::ProjectData data;
+    QString projectPath;      ///< empty for an untitled project
+    document::Plan panelPlan; ///< saved sets in panel coordinates (coverage)
+    document::Plan worldPlan; ///< the same in world coordinates (the viewpoint table)
+    planning::FaceMask zone;  ///< the document's inspection zone
+    bool customZone = false;  ///< the engineer edited the zone (else the default)
+};
+
+/// The snapshot of a document (call on the document's thread).
+ReportSource snapshotOf(const document::Document& document);
+
+/// A loaded plugin as the report lists it.
+struct PluginEntry {
+    QString id, kind, version, state;
+};
+
+/// An exported program file, listed with its SHA-256 (the project does not record exports).
+struct ProgramFile {
+    QString path, sha256;
+};
+
+/// What the caller knows that the project does not.
+struct ReportContext {
+    QString programVersion;
+    /// The only line that differs between two reports of the same project: date and host.
+    QString generated;
+    std::vector<PluginEntry> plugins;
+    std::vector<ProgramFile> programs;
+};
+
+/// Area-weighted distribution in equal bins [lo + k·step, lo + (k+1)·step).
+struct Distribution {
+    double lo = 0.0, step = 1.0;
+    std::vector<double> areaMm2;
+    double total() const;
+};
+
+/// One picture of the panel with its caption.
+struct ReportImage {
+    QString name; ///< resource name, unique in the report
+    QString caption;
+    QImage image;
+};
+
+struct ReportData {
+    ReportSource source;
+    ReportContext context;
+    planning::CoverageResult coverage;
+    std::size_t zoneFaces = 0;
+    double idealViewpoints = 0.0; ///< zone area over one footprint at pf 1 (the paper's)
+    Distribution incidenceDeg, standoffMm;
+    std::optional<document::TravelResult> travel; ///< the project's last travel plan
+    std::vector<ReportImage> views;
+    std::vector<ReportImage> plots;
+};
+
+/// Called with 0..1 between stages; returning false cancels (buildReport throws Cancelled).
+using ReportProgress = std::function<bool(double)>;
+
+/// Evaluates the coverage of the saved sets over the project's inspection zone on its inspected
+/// side (as Evaluate Coverage does), the viewing distributions, and renders the panel views and
+/// plots. Throws InputError without a panel or without saved viewpoints.
+ReportData buildReport(ReportSource source, ReportContext context,
+                       const ReportProgress& progress = {});
+
+} // namespace geocover::report
