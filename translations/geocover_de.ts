@@ -412,6 +412,14 @@
         <source>Choose the fewest viewpoints from grid and normal candidates (set cover), with a lower bound</source>
         <translation>Die wenigsten Blickpunkte aus Raster- und Normalenkandidaten wählen (Mengenüberdeckung), mit unterer Schranke</translation>
     </message>
+    <message>
+        <source>Edit Inspection &amp;Zone</source>
+        <translation>Prüf&amp;zone bearbeiten</translation>
+    </message>
+    <message>
+        <source>Choose the faces that must be seen: patches, brush, box (the Inspection Zone dock)</source>
+        <translation>Die Flächen wählen, die gesehen werden müssen: Flächenstücke, Pinsel, Rechteck (Andockfenster Prüfzone)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -430,10 +438,6 @@
 </context>
 <context>
     <name>TravelRunner</name>
-    <message>
-        <source>unknown %1 &apos;%2&apos; (known: %3)</source>
-        <translation>%1 „%2“ unbekannt (bekannt: %3)</translation>
-    </message>
     <message>
         <source>travel: there are no visible saved viewpoints to visit</source>
         <translation>Verfahrweg: Es gibt keine sichtbaren gespeicherten Blickpunkte, die angefahren werden können</translation>
@@ -579,6 +583,18 @@
     <message>
         <source>gap fill</source>
         <translation>Lückenfüllung</translation>
+    </message>
+    <message>
+        <source>Edit inspection zone</source>
+        <translation>Prüfzone bearbeiten</translation>
+    </message>
+    <message>
+        <source>Reset inspection zone</source>
+        <translation>Prüfzone zurücksetzen</translation>
+    </message>
+    <message>
+        <source>the inspection zone changed</source>
+        <translation>die Prüfzone hat sich geändert</translation>
     </message>
 </context>
 <context>
@@ -1118,6 +1134,14 @@ Beides lässt sich rückgängig machen.</numerusform>
         <source>Coverage Regions</source>
         <translation>Abdeckungsbereiche</translation>
     </message>
+    <message>
+        <source>Inspection Zone</source>
+        <translation>Prüfzone</translation>
+    </message>
+    <message>
+        <source>Inspection zone: %1</source>
+        <translation>Prüfzone: %1</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1542,6 +1566,104 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Camera Z (mm)</source>
         <translation>Kamera Z (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ZoneEditor</name>
+    <message>
+        <source>Zone: whole panel</source>
+        <translation>Zone: ganzes Bauteil</translation>
+    </message>
+    <message>
+        <source>Invert inspection zone</source>
+        <translation>Prüfzone umkehren</translation>
+    </message>
+    <message>
+        <source>Remove box from zone</source>
+        <translation>Rechteck aus der Zone entfernen</translation>
+    </message>
+    <message>
+        <source>Add box to zone</source>
+        <translation>Rechteck zur Zone hinzufügen</translation>
+    </message>
+    <message>
+        <source>Erase from zone</source>
+        <translation>Aus der Zone radieren</translation>
+    </message>
+    <message>
+        <source>Paint zone</source>
+        <translation>Zone malen</translation>
+    </message>
+    <message>
+        <source>Remove patch from zone</source>
+        <translation>Flächenstück aus der Zone entfernen</translation>
+    </message>
+    <message>
+        <source>Add patch to zone</source>
+        <translation>Flächenstück zur Zone hinzufügen</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ZoneTools</name>
+    <message>
+        <source>Left button on the panel adds to the zone; hold Ctrl to remove. Alt + drag orbits, the middle button pans.</source>
+        <translation>Die linke Maustaste auf dem Bauteil fügt zur Zone hinzu, mit gedrückter Strg-Taste wird entfernt. Alt + Ziehen dreht die Ansicht, die mittlere Maustaste verschiebt sie.</translation>
+    </message>
+    <message>
+        <source>&amp;Patch</source>
+        <translation>&amp;Flächenstück</translation>
+    </message>
+    <message>
+        <source>&amp;Brush</source>
+        <translation>&amp;Pinsel</translation>
+    </message>
+    <message>
+        <source>Bo&amp;x</source>
+        <translation>Re&amp;chteck</translation>
+    </message>
+    <message>
+        <source>Click a patch bounded by sharp edges (or drag across several)</source>
+        <translation>Ein von scharfen Kanten begrenztes Flächenstück anklicken (oder über mehrere ziehen)</translation>
+    </message>
+    <message>
+        <source>Paint on the surface within the brush radius</source>
+        <translation>Auf der Oberfläche innerhalb des Pinselradius malen</translation>
+    </message>
+    <message>
+        <source>Drag a box: the faces seen inside it</source>
+        <translation>Ein Rechteck aufziehen: die darin sichtbaren Flächen</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Brush &amp;radius:</source>
+        <translation>Pinsel&amp;radius:</translation>
+    </message>
+    <message>
+        <source>&amp;Whole Panel</source>
+        <translation>&amp;Ganzes Bauteil</translation>
+    </message>
+    <message>
+        <source>&amp;Default</source>
+        <translation>&amp;Standard</translation>
+    </message>
+    <message>
+        <source>The default zone: the outer skin on the inspected side</source>
+        <translation>Die Standardzone: die Außenhaut auf der geprüften Seite</translation>
+    </message>
+    <message>
+        <source>&amp;Invert</source>
+        <translation>&amp;Umkehren</translation>
+    </message>
+    <message>
+        <source>Zone (edited): %1 m² of %2 m² (%3 %)</source>
+        <translation>Zone (bearbeitet): %1 m² von %2 m² (%3 %)</translation>
+    </message>
+    <message>
+        <source>Zone (default): %1 m² of %2 m² (%3 %)</source>
+        <translation>Zone (Standard): %1 m² von %2 m² (%3 %)</translation>
     </message>
 </context>
 </TS>

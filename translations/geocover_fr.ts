@@ -412,6 +412,14 @@
         <source>Choose the fewest viewpoints from grid and normal candidates (set cover), with a lower bound</source>
         <translation>Choisir le moins de points de vue parmi les candidats de grille et normaux (couverture d’ensemble), avec une borne inférieure</translation>
     </message>
+    <message>
+        <source>Edit Inspection &amp;Zone</source>
+        <translation>Modifier la &amp;zone d&apos;inspection</translation>
+    </message>
+    <message>
+        <source>Choose the faces that must be seen: patches, brush, box (the Inspection Zone dock)</source>
+        <translation>Choisir les faces qui doivent être vues : carreaux, pinceau, rectangle (fenêtre Zone d&apos;inspection)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -430,10 +438,6 @@
 </context>
 <context>
     <name>TravelRunner</name>
-    <message>
-        <source>unknown %1 &apos;%2&apos; (known: %3)</source>
-        <translation>%1 «&#xa0;%2&#xa0;» inconnu (connus&#xa0;: %3)</translation>
-    </message>
     <message>
         <source>travel: there are no visible saved viewpoints to visit</source>
         <translation>trajectoire&#xa0;: aucun point de vue enregistré visible à visiter</translation>
@@ -579,6 +583,18 @@
     <message>
         <source>gap fill</source>
         <translation>comblement</translation>
+    </message>
+    <message>
+        <source>Edit inspection zone</source>
+        <translation>Modifier la zone d&apos;inspection</translation>
+    </message>
+    <message>
+        <source>Reset inspection zone</source>
+        <translation>Réinitialiser la zone d&apos;inspection</translation>
+    </message>
+    <message>
+        <source>the inspection zone changed</source>
+        <translation>la zone d&apos;inspection a changé</translation>
     </message>
 </context>
 <context>
@@ -1118,6 +1134,14 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <source>Coverage Regions</source>
         <translation>Régions de couverture</translation>
     </message>
+    <message>
+        <source>Inspection Zone</source>
+        <translation>Zone d&apos;inspection</translation>
+    </message>
+    <message>
+        <source>Inspection zone: %1</source>
+        <translation>Zone d&apos;inspection : %1</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1542,6 +1566,104 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Camera Z (mm)</source>
         <translation>Caméra Z (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ZoneEditor</name>
+    <message>
+        <source>Zone: whole panel</source>
+        <translation>Zone : panneau entier</translation>
+    </message>
+    <message>
+        <source>Invert inspection zone</source>
+        <translation>Inverser la zone d&apos;inspection</translation>
+    </message>
+    <message>
+        <source>Remove box from zone</source>
+        <translation>Retirer le rectangle de la zone</translation>
+    </message>
+    <message>
+        <source>Add box to zone</source>
+        <translation>Ajouter le rectangle à la zone</translation>
+    </message>
+    <message>
+        <source>Erase from zone</source>
+        <translation>Effacer de la zone</translation>
+    </message>
+    <message>
+        <source>Paint zone</source>
+        <translation>Peindre la zone</translation>
+    </message>
+    <message>
+        <source>Remove patch from zone</source>
+        <translation>Retirer le carreau de la zone</translation>
+    </message>
+    <message>
+        <source>Add patch to zone</source>
+        <translation>Ajouter le carreau à la zone</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ZoneTools</name>
+    <message>
+        <source>Left button on the panel adds to the zone; hold Ctrl to remove. Alt + drag orbits, the middle button pans.</source>
+        <translation>Le bouton gauche sur le panneau ajoute à la zone ; maintenir Ctrl pour retirer. Alt + glisser fait tourner la vue, le bouton du milieu la déplace.</translation>
+    </message>
+    <message>
+        <source>&amp;Patch</source>
+        <translation>&amp;Carreau</translation>
+    </message>
+    <message>
+        <source>&amp;Brush</source>
+        <translation>&amp;Pinceau</translation>
+    </message>
+    <message>
+        <source>Bo&amp;x</source>
+        <translation>&amp;Rectangle</translation>
+    </message>
+    <message>
+        <source>Click a patch bounded by sharp edges (or drag across several)</source>
+        <translation>Cliquer un carreau bordé d’arêtes vives (ou glisser sur plusieurs)</translation>
+    </message>
+    <message>
+        <source>Paint on the surface within the brush radius</source>
+        <translation>Peindre sur la surface dans le rayon du pinceau</translation>
+    </message>
+    <message>
+        <source>Drag a box: the faces seen inside it</source>
+        <translation>Tracer un rectangle : les faces visibles à l’intérieur</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Brush &amp;radius:</source>
+        <translation>Ra&amp;yon du pinceau :</translation>
+    </message>
+    <message>
+        <source>&amp;Whole Panel</source>
+        <translation>Panneau &amp;entier</translation>
+    </message>
+    <message>
+        <source>&amp;Default</source>
+        <translation>Par &amp;défaut</translation>
+    </message>
+    <message>
+        <source>The default zone: the outer skin on the inspected side</source>
+        <translation>La zone par défaut : la peau extérieure du côté inspecté</translation>
+    </message>
+    <message>
+        <source>&amp;Invert</source>
+        <translation>&amp;Inverser</translation>
+    </message>
+    <message>
+        <source>Zone (edited): %1 m² of %2 m² (%3 %)</source>
+        <translation>Zone (modifiée) : %1 m² sur %2 m² (%3 %)</translation>
+    </message>
+    <message>
+        <source>Zone (default): %1 m² of %2 m² (%3 %)</source>
+        <translation>Zone (par défaut) : %1 m² sur %2 m² (%3 %)</translation>
     </message>
 </context>
 </TS>

@@ -17,12 +17,43 @@ CoverageCliOptions::CoverageCliOptions()
     , m_depthTolerance("depth-tolerance", "Accepted depth band, as a fraction of d0.", "F",
                        "0.25")
     , m_noOcclusion("no-occlusion", "Do not test whether the panel hides itself.")
-    , m_zone("zone", "Inspection zone: outer (default), all, or a zone file (JSON).",
+    , m_zone("zone",
+             "Inspection zone: outer (default), all, a zone file (JSON) or a project (its "
+             "panel's zone).",
              "outer|all|FILE", "outer") {}
 
 void CoverageCliOptions::addTo(QCommandLineParser& parser) const {
     parser.addOptions({m_maxIncidence, m_depthTolerance, m_noOcclusion, m_zone});
 }
+
+namespace {
+
+planning::FaceMask outerZone(const geometry::PanelMesh& mesh, bool flipped, double sharpAngleDeg) {
+    planning::ZoneOptions options;
+    options.flipOuterSide = flipped;
+    options.sharpAngleDeg = sharpAngleDeg;
+    return planning::defaultInspectionZone(mesh, options);
+}
+
+/// `json`: [[begin, end), ...] face ranges of the panel; `file` names the file in messages.
+planning::FaceMask zoneFromRangesJson(const QJsonValue& json, const geometry::PanelMesh& mesh,
+                                      const QString& file) {
+    std::vector<std::pair<std::int32_t, std::int32_t>> ranges;
+    for (const QJsonValue& r : json.toArray()) {
+        const QJsonArray pair = r.toArray();
+        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
+            throw InputError(("--zone: " + file + ": each range must be [begin, end]")
+                                 .toStdString());
+        ranges.emplace_back(pair[0].toInt(-1), pair[1].toInt(-1));
+    }
+    try {
+        return planning::zoneFromRanges(ranges, mesh.faceCount());
+    } catch (const InputError& e) {
+        throw InputError(("--zone: " + file + ": ").toStdString() + e.what());
+    }
+}
+
+} // namespace
 
 planning::FaceMask CoverageCliOptions::zone(const QCommandLineParser& parser,
                                             const geometry::PanelMesh& mesh, bool flipped,
@@ -30,36 +61,27 @@ planning::FaceMask CoverageCliOptions::zone(const QCommandLineParser& parser,
     const QString value = parser.value(m_zone);
     if (value == QLatin1String("all"))
         return planning::FaceMask(mesh.faceCount(), 1);
-    if (value == QLatin1String("outer")) {
-        planning::ZoneOptions options;
-        options.flipOuterSide = flipped;
-        options.sharpAngleDeg = sharpAngleDeg;
-        return planning::defaultInspectionZone(mesh, options);
-    }
+    if (value == QLatin1String("outer"))
+        return outerZone(mesh, flipped, sharpAngleDeg);
     QFile file(value);
     if (!file.open(QIODevice::ReadOnly))
         throw InputError(("--zone: " + value + ": cannot open (" + file.errorString() +
-                          "); expected outer, all or a zone file").toStdString());
+                          "); expected outer, all, a zone file or a project").toStdString());
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
+    const QJsonObject root = doc.object();
+    // A project gives its panel's zone (as edited in the workstation), or the default one.
+    if (root.value("format") == QLatin1String("geocover-project")) {
+        const QJsonValue zone = root.value("panel").toObject().value("zone");
+        return zone.isArray() ? zoneFromRangesJson(zone, mesh, value)
+                              : outerZone(mesh, flipped, sharpAngleDeg);
+    }
     if (error.error != QJsonParseError::NoError || !doc.isObject() ||
-        !doc.object().value("zone").isArray())
+        !root.value("zone").isArray())
         throw InputError(("--zone: " + value +
                           ": not a zone file (a JSON object with a \"zone\" array of "
-                          "[begin, end) face ranges)").toStdString());
-    std::vector<std::pair<std::int32_t, std::int32_t>> ranges;
-    for (const QJsonValue& r : doc.object().value("zone").toArray()) {
-        const QJsonArray pair = r.toArray();
-        if (pair.size() != 2 || !pair[0].isDouble() || !pair[1].isDouble())
-            throw InputError(("--zone: " + value + ": each range must be [begin, end]")
-                                 .toStdString());
-        ranges.emplace_back(pair[0].toInt(-1), pair[1].toInt(-1));
-    }
-    try {
-        return planning::zoneFromRanges(ranges, mesh.faceCount());
-    } catch (const InputError& e) {
-        throw InputError(("--zone: " + value + ": ").toStdString() + e.what());
-    }
+                          "[begin, end) face ranges) nor a project").toStdString());
+    return zoneFromRangesJson(root.value("zone"), mesh, value);
 }
 
 document::ViewpointSet planSet(const QString& name, std::vector<planning::Node> nodes,

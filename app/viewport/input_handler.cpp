@@ -57,8 +57,14 @@ void InputHandler::press(const QMouseEvent& event) {
         m_rotateAccumulator = 0;
         return;
     }
-    if (m_dragButton != Qt::NoButton)
+    if (m_dragButton != Qt::NoButton || m_stroking)
         return;
+    if (m_strokeMode && event.button() == Qt::LeftButton &&
+        !(event.modifiers() & (Qt::AltModifier | Qt::ShiftModifier))) {
+        m_stroking = true;
+        emit strokeStarted(pos.toPoint(), event.modifiers());
+        return;
+    }
     if (event.button() == Qt::LeftButton || event.button() == Qt::MiddleButton) {
         m_dragButton = event.button();
         m_panning = event.button() == Qt::MiddleButton || (event.modifiers() & Qt::ShiftModifier);
@@ -71,6 +77,8 @@ void InputHandler::move(const QMouseEvent& event) {
     const QPointF pos = event.position();
     if (m_rightDown && beyondThreshold(pos, m_rightPressPos))
         m_rightMoved = true;
+    if (m_stroking)
+        emit strokeMoved(pos.toPoint());
     if (m_dragButton != Qt::NoButton) {
         if (!m_dragging && beyondThreshold(pos, m_pressPos)) {
             m_dragging = true;
@@ -94,6 +102,11 @@ void InputHandler::release(const QMouseEvent& event) {
         m_rightDown = false;
         if (click)
             emit rightClicked(pos);
+        return;
+    }
+    if (m_stroking && event.button() == Qt::LeftButton) {
+        m_stroking = false;
+        emit strokeFinished(pos);
         return;
     }
     if (event.button() != m_dragButton)

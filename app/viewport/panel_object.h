@@ -35,6 +35,8 @@ public:
     bool setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours);
     void setHeatMapVisible(bool visible);
     bool heatMapShown() const;
+    /// The per-face colours given (empty: none).
+    const std::vector<std::array<std::uint8_t, 3>>& faceColours() const { return m_faceColours; }
 
     std::size_t surfaceVertexCount() const { return m_surface.vertexCount(); }
     std::size_t featureLineVertexCount() const { return m_features.vertexCount(); }

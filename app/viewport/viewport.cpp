@@ -166,6 +166,12 @@ void Viewport::connectInput() {
                        : std::nullopt);
     });
     connect(in, &InputHandler::hoverLeft, this, [this] { emitCursor(std::nullopt); });
+    connect(in, &InputHandler::strokeStarted, this, [this](QPoint at, Qt::KeyboardModifiers m) {
+        takeFocus();
+        emit strokeStarted(at, m);
+    });
+    connect(in, &InputHandler::strokeMoved, this, &Viewport::strokeMoved);
+    connect(in, &InputHandler::strokeFinished, this, &Viewport::strokeFinished);
 }
 
 void Viewport::takeFocus() {
@@ -348,6 +354,42 @@ std::optional<geometry::SurfacePoint> Viewport::pickPanel(QPoint widgetPos) cons
     if (!hit)
         return std::nullopt;
     return geometry::classifySurfacePoint(*mesh, hit->face, hit->u, hit->v);
+}
+
+std::vector<std::int32_t> Viewport::visibleFacesIn(const QRect& widgetRect) const {
+    std::vector<std::int32_t> faces;
+    const auto& panel = d->scene.panel();
+    if (!panel || widgetRect.isEmpty())
+        return faces;
+    d->camera.setViewportSize(width(), height());
+    const geometry::TriangleMesh& mesh = panel->mesh();
+    const Vec3 eye = d->camera.eye();
+    const QRectF rect(widgetRect);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const auto& t = mesh.triangles[f];
+        const Vec3 centroid =
+            (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+        const auto p = d->camera.project(centroid);
+        if (!p || !rect.contains(QPointF(p->x(), p->y())))
+            continue;
+        // Seen when the first hit on the way from the eye is this face, or no nearer than the
+        // centroid (a neighbour sharing the centroid's pixel, within rounding).
+        const Vec3 toCentroid = centroid - eye;
+        const double distance = toCentroid.norm();
+        const auto hit = panel->rayCaster().intersect(eye, toCentroid / distance);
+        if (hit && (hit->face == static_cast<std::int32_t>(f) ||
+                    hit->distance >= distance * (1.0 - 1e-4)))
+            faces.push_back(static_cast<std::int32_t>(f));
+    }
+    return faces;
+}
+
+void Viewport::setStrokeMode(bool on) {
+    d->input.setStrokeMode(on);
+}
+
+bool Viewport::strokeMode() const {
+    return d->input.strokeMode();
 }
 
 std::optional<ViewpointRef> Viewport::pickViewpoint(QPoint widgetPos) const {

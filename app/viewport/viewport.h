@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QPoint>
+#include <QRect>
 #include <QUuid>
 #include <QWidget>
 #include <array>
@@ -88,6 +89,13 @@ public:
     std::optional<geometry::SurfacePoint> pickPanel(QPoint widgetPos) const;
     /// The camera glyph at a widget pixel (within a few pixels), over all visible sets.
     std::optional<ViewpointRef> pickViewpoint(QPoint widgetPos) const;
+    /// The panel faces whose centroid lies inside a widget rectangle and is not hidden by the
+    /// panel itself (a box selection of what the user sees), ascending.
+    std::vector<std::int32_t> visibleFacesIn(const QRect& widgetRect) const;
+    /// Stroke mode for a surface tool (the zone editor): the left button draws strokes
+    /// (strokeStarted/Moved/Finished) instead of orbiting and selecting; Alt + left drag orbits.
+    void setStrokeMode(bool on);
+    bool strokeMode() const;
     /// The widget position of a 3-D point; nullopt behind the eye.
     std::optional<QPointF> projectToWidget(const geometry::Vec3& point) const;
 
@@ -115,6 +123,10 @@ signals:
     void viewpointClicked(geocover::viewport::ViewpointRef ref);
     /// Left click on the panel where no camera glyph is (the main window's pick mode).
     void panelClicked(geocover::geometry::SurfacePoint point);
+    /// Stroke mode: the left button went down (with these modifiers), moved, came up.
+    void strokeStarted(QPoint at, Qt::KeyboardModifiers modifiers);
+    void strokeMoved(QPoint at);
+    void strokeFinished(QPoint at);
 
 protected:
     void resizeEvent(QResizeEvent* event) override;

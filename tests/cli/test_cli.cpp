@@ -456,6 +456,23 @@ private slots:
         const Run badZone = cli({"coverage", stl, up, "--zone", path("zone.json")});
         QCOMPARE(badZone.status, 2);
         QVERIFY(badZone.err.contains("--zone"));
+        // A project gives its panel's zone: the default while unedited, then the edited one.
+        const QString project = path("zone.cppproj");
+        QCOMPARE(cli({"project", "new", "--panel", stl, "-o", project}).status, 0);
+        const Run unedited = cli({"coverage", stl, up, "--zone", project});
+        QCOMPARE(unedited.status, 0);
+        QVERIFY(std::abs(unedited.json().object().value("zone_area_mm2").toDouble() - 600000) < 1);
+        QJsonObject json = readJson(project);
+        QJsonObject panel = json.value("panel").toObject();
+        const int faces = panel.value("mesh").toObject().value("triangles").toInt();
+        QVERIFY(faces > 2);
+        panel.insert("zone", QJsonArray{QJsonArray{0, faces / 2}});
+        json.insert("panel", panel);
+        writeFile(project, QJsonDocument(json).toJson());
+        const Run edited = cli({"coverage", stl, up, "--zone", project});
+        QCOMPARE(edited.status, 0);
+        const double area = edited.json().object().value("zone_area_mm2").toDouble();
+        QVERIFY2(area > 0.45 * 600000 && area < 0.55 * 600000, qPrintable(QString::number(area)));
     }
 
     void optimiserReportsItsLowerBound() {

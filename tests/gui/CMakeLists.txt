@@ -7,6 +7,10 @@ geocover_add_test(test_gui_panels SOURCES test_gui_panels.cpp
     LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
 add_dependencies(test_gui_workflow geocover_plugins)
 add_dependencies(test_gui_panels geocover_plugins)
+# Plan → Edit Inspection Zone with the mouse: box, patch, brush, undo, coverage of the zone.
+geocover_add_test(test_gui_zone SOURCES test_gui_zone.cpp
+    LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+add_dependencies(test_gui_zone geocover_plugins)
 
 # geocover --screenshot under xvfb-run: the PNG's pixels show the panel, the grid and the preview.
 geocover_add_render_test(test_gui_screenshot SOURCES test_gui_screenshot.cpp
