@@ -21,6 +21,11 @@ struct AutoCoverageOptions {
     std::vector<double> candidateAnglesDeg = {0.0, 45.0, 90.0, 135.0};
     /// Regions smaller than this fraction of one footprint are not worth a new start.
     double minRegionFootprints = 0.15;
+    /// A grid with fewer nodes than this is dropped (its seed counts as tried): hemmed in by
+    /// saved viewpoints, e.g. in the strips a pf-1.1 plan leaves, a start grows only a few
+    /// nodes, which single viewpoints place better. completeCoverage raises it (gap filling
+    /// follows there); 1 keeps every grid.
+    std::size_t minGridNodes = 1;
 };
 
 /// One set chosen by the automatic mode.
@@ -59,17 +64,27 @@ struct CompleteCoverageResult {
     CoverageResult coverage;      ///< of everything together
     std::string stopReason;       ///< why the last stage stopped
     double elapsedMs = 0.0;
+    /// Viewpoints (grid nodes and gap fill) that pruning dropped at the end.
+    std::size_t pruned = 0;
     std::size_t viewpoints() const;
 };
+
+/// The smallest grid completeCoverage keeps (AutoCoverageOptions::minGridNodes), and the
+/// smallest region, in footprints, it starts one in.
+inline constexpr std::size_t kCompleteCoverageMinGridNodes = 8;
+inline constexpr double kCompleteCoverageMinRegionFootprints = 1.0;
 
 /// The grid spacings the geodesic coverage planner tries (see completeCoverage).
 inline const std::vector<double> kCompleteCoverageGridPfs = {1.0, 0.95, 0.9};
 
 /// Automatic coverage to the target (a fraction of the coverable zone): for each grid pf in
-/// `gridPfs` (the camera's pf when empty) grows grids (autoCover) and closes what they leave by
-/// gap filling; keeps the plan with the fewest viewpoints (ties: the earlier pf). The grid
-/// spacing is the mode's own choice: a pf above 1 leaves gaps by design and would hand most of
-/// the work to gap filling. progress(stage, coverage) returns false to cancel.
+/// `gridPfs` (the camera's pf when empty) grows grids (autoCover, grids under
+/// kCompleteCoverageMinGridNodes nodes and regions under one footprint left to gap filling),
+/// closes what they leave by gap filling and prunes what the target does not need (the
+/// `existing` viewpoints always stay); keeps the plan with the fewest viewpoints (ties: the
+/// earlier pf). The grid spacing is the mode's own choice: a pf above 1 leaves gaps by design
+/// and would hand most of the work to gap filling. progress(stage, coverage) returns false to
+/// cancel.
 CompleteCoverageResult completeCoverage(const CoverageModel& model,
                                         const StoppageCriterion& criterion,
                                         const std::vector<Node>& existing,

@@ -30,13 +30,14 @@ struct OptimiseOptions {
     bool seedWithGeodesic = true;
     bool exact = true;              ///< run CBC on the candidates after the heuristics
     double exactTimeLimitS = 10.0;
-    double boundTimeLimitS = 10.0;  ///< the LP relaxation (lower bound), CPU seconds
+    double boundTimeLimitS = 10.0;  ///< each lower bound (Lagrangian wall, LP CPU seconds)
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
     /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
     std::size_t maxExactCandidates = 3000;
     std::size_t maxExactElements = 2500;
-    /// The LP bound is solved on at most this many rows: beyond it samples are grouped in
-    /// spatial cells (relaxByGroups), which keeps the bound valid but makes it weaker.
+    /// CLP solves the LP bound on at most this many merged rows; beyond it the Lagrangian
+    /// bound on every row stands (samples grouped in spatial cells, relaxByGroups, only when
+    /// that fails).
     std::size_t maxBoundElements = 1500;
 };
 
@@ -57,9 +58,13 @@ struct OptimiseResult {
     std::size_t viewpoints = 0;     ///< chosen (existing ones not counted)
     std::size_t greedyViewpoints = 0; ///< lazy greedy before pruning and local search
     std::size_t seedViewpoints = 0;   ///< the geodesic plan it started from (0: not seeded)
-    /// The LP relaxation: no plan from these candidates needs fewer viewpoints (−1: not solved).
+    /// A certified lower bound (the partial-cover LP or its Lagrangian dual): no plan from these
+    /// candidates needs fewer viewpoints (−1: not solved).
     double lowerBound = -1.0;
     std::size_t boundElements = 0;  ///< rows of the LP the bound came from
+    /// How the bound was computed: "LP" (CLP on every merged row), "Lagrangian" (the dual of
+    /// that LP by subgradient steps, on every merged row), "grouped LP" (relaxByGroups).
+    std::string boundMethod;
     bool optimal = false;           ///< CBC proved the choice optimal for these candidates
     std::string stopReason;
     double elapsedMs = 0.0;

@@ -40,6 +40,10 @@ SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution so
 /// Elements with the same candidate list merged into one (weights added): the same optimum with
 /// far fewer rows for the exact solver and the LP.
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem);
+/// The same, with the merged element each element went to in `atomOf` (UINT32_MAX: dropped, as
+/// no set contains it or it weighs nothing).
+SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem,
+                                       std::vector<std::uint32_t>* atomOf);
 
 /// A relaxation for bounds: elements grouped (groupOf[e], 0..groups-1), a group counted as
 /// covered by every set that covers any of its elements, with its members' total weight. Any
@@ -51,6 +55,19 @@ SetCoverProblem relaxByGroups(const SetCoverProblem& problem,
 /// The LP relaxation's optimum: no choice from these candidates reaches the target with fewer
 /// sets (rounded up). Solved with CLP; negative when the solver failed.
 double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS = 30.0);
+
+/// A certified lower bound on the fewest sets reaching the target, by Lagrangian relaxation of
+/// the partial-cover LP (min Σx_s s.t. y_e ≤ Σ_{s∋e} x_s, Σ w_e·y_e ≥ target, 0 ≤ x, y ≤ 1) over
+/// every element, with subgradient steps (set_cover.cpp proves that every dual value is a valid
+/// bound; the best one is returned). `upperBound` (a known solution's size, or 0) steers the
+/// steps. Stops after `maxIterations` or `timeLimitS` wall seconds; never above the LP optimum.
+/// Negative when the target cannot be reached by all the sets together.
+double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound = 0.0,
+                            double timeLimitS = 10.0, int maxIterations = 1000);
+/// The same from the multipliers in `multipliers` (one per element, when it has that size),
+/// which gets the best multipliers found (a warm start for a finer problem).
+double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
+                            int maxIterations, std::vector<double>* multipliers);
 
 /// The exact optimum by branch and cut (CBC) within the time limit, started from `incumbent`.
 /// Not optimal within the limit: the best solution found (never worse than the incumbent).

@@ -323,6 +323,59 @@ private slots:
         }
     }
 
+    void lagrangianBoundNeverExceedsTheOptimum() {
+        // Tiny instances: the bound against brute force and against the LP it relaxes (CLP);
+        // full and partial targets, skewed weights (the knapsack side matters for partial).
+        std::mt19937 rng(11);
+        double worstGap = 0;
+        for (int trial = 0; trial < 120; ++trial) {
+            const double share = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.9 : 0.6);
+            SetCoverProblem p = randomProblem(rng, 4 + trial % 7, 6 + trial % 11, share);
+            if (trial % 4 == 3) // a few heavy elements
+                for (std::size_t e = 0; e < p.weight.size(); e += 3)
+                    p.weight[e] *= 10;
+            double total = 0;
+            for (const double w : p.weight)
+                total += w;
+            p.target = share * total;
+            const std::size_t optimum = bruteForce(p);
+            const double lp = setCoverLowerBound(p);
+            // With and without the optimum as the step's aim.
+            for (const double upper : {0.0, static_cast<double>(optimum)}) {
+                const double bound = lagrangianLowerBound(p, upper);
+                QVERIFY2(bound <= static_cast<double>(optimum) + 1e-9,
+                         qPrintable(QString("trial %1: %2 > %3").arg(trial).arg(bound).arg(
+                             optimum)));
+                QVERIFY2(bound <= lp + 1e-6 * lp, // CLP solves to its tolerances
+                         qPrintable(QString("trial %1: %2 > LP %3").arg(trial).arg(bound).arg(lp)));
+                QVERIFY2(bound > 0, qPrintable(QString("trial %1: %2").arg(trial).arg(bound)));
+                worstGap = std::max(worstGap, (lp - bound) / lp);
+            }
+        }
+        qInfo("Lagrangian within %.1f %% of the LP on every tiny instance", 100 * worstGap);
+        QVERIFY(worstGap < 0.1);
+        // Larger instances against CBC's proven optimum.
+        for (int trial = 0; trial < 10; ++trial) {
+            const SetCoverProblem p = randomProblem(rng, 30, 60, trial % 2 ? 0.95 : 1.0);
+            const SetCoverSolution exact =
+                exactCover(p, swapImprove(p, pruneCover(p, lazyGreedyCover(p))), 30.0);
+            QVERIFY(exact.optimal);
+            const double bound = lagrangianLowerBound(p, 0.0);
+            QVERIFY(bound <= static_cast<double>(exact.chosen.size()) + 1e-9);
+            QVERIFY(bound <= setCoverLowerBound(p) * (1 + 1e-6));
+        }
+        // Unreachable target: said. No target: 0.
+        SetCoverProblem p;
+        p.weight = {1, 1, 1};
+        p.sets = {{0}, {1}};
+        p.target = 2.5;
+        QVERIFY(lagrangianLowerBound(p) < 0);
+        p.target = 2.0;
+        QVERIFY(std::abs(lagrangianLowerBound(p) - 2.0) < 1e-6);
+        p.target = 0;
+        QCOMPARE(lagrangianLowerBound(p), 0.0);
+    }
+
     void greedyIsExactOnDisjointSets() {
         SetCoverProblem p;
         p.weight = {1, 1, 1, 1, 1, 1};
@@ -336,6 +389,50 @@ private slots:
         // Unreachable: said, not pretended.
         p.target = 7;
         QVERIFY(!lazyGreedyCover(p).reachedTarget);
+    }
+
+    void completeCoverageAfterAGappyPlanIsMinimal() {
+        // A pf-1.1 grid leaves strips between its footprints by design. The automatic mode from
+        // it grows no tiny grids in the strips (they are left to gap filling) and ends pruned:
+        // dropping any viewpoint it added loses the target; the existing plan stays whole.
+        const auto mesh = panel(testing::plate(0, 1000, 0, 600, 50, 30));
+        StartAt criterion;
+        InsertionOptions insertion;
+        insertion.camera.projectionFactor = 1.1;
+        StartSpec start;
+        start.point = geometry::locateOnSurface(*mesh, Vec3(500, 300, 0));
+        const std::vector<Node> first = insertNodes(*mesh, start, criterion, {}, insertion).nodes;
+        const CoverageModel model(*mesh, insertion.camera);
+        AutoCoverageOptions options;
+        options.insertion = insertion;
+        options.targetCoverage = 0.995;
+        const CompleteCoverageResult r = completeCoverage(model, criterion, first, options);
+        QVERIFY(r.coverage.coverableCoverage >= 0.995);
+        QVERIFY(r.viewpoints() > 0);
+        for (const AutoSet& set : r.grids.sets)
+            QVERIFY(set.insertion.nodes.size() >= kCompleteCoverageMinGridNodes);
+        std::vector<ViewpointPose> all = posesOf(first), added;
+        for (const AutoSet& set : r.grids.sets)
+            for (const Node& n : set.insertion.nodes) {
+                added.push_back(n.viewpoint);
+                // Re-linked to a kept node of its own set.
+                QVERIFY(n.parent < static_cast<std::int32_t>(set.insertion.nodes.size()));
+            }
+        for (const Node& n : r.gapFill)
+            added.push_back(n.viewpoint);
+        all.insert(all.end(), added.begin(), added.end());
+        QCOMPARE(r.coverage.viewpoints, all.size());
+        const CoverageResult check = model.summarize(model.viewCounts(all));
+        QVERIFY(std::abs(check.coverableCoverage - r.coverage.coverableCoverage) < 1e-12);
+        for (std::size_t k = first.size(); k < all.size(); ++k) {
+            std::vector<ViewpointPose> without = all;
+            without.erase(without.begin() + static_cast<long>(k));
+            QVERIFY2(model.summarize(model.viewCounts(without)).coverableCoverage < 0.995,
+                     qPrintable(QString("viewpoint %1 of %2 is not needed").arg(k).arg(
+                         all.size())));
+        }
+        for (std::size_t k = 0; k < r.gapFill.size(); ++k)
+            QCOMPARE(r.gapFill[k].index.i, static_cast<int>(k));
     }
 
     void optimiserReachesTargetAboveItsBound() {

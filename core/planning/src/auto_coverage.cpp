@@ -3,11 +3,15 @@
 #include "geometry/panel_mesh.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
+#include "planning/set_cover.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
 #include <optional>
 #include <unordered_map>
 #include <unordered_set>
@@ -154,6 +158,8 @@ AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion
             if (saved.anyWithin(geometry::surfacePosition(mesh, point), pv))
                 continue;
             chosen = bestSetAt(mesh, point, criterion, saved, options);
+            if (chosen && chosen->insertion.nodes.size() < options.minGridNodes)
+                chosen.reset(); // too small a grid: the region is left to gap filling
             if (chosen)
                 break;
         }
@@ -177,6 +183,104 @@ AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion
     return result;
 }
 
+namespace {
+
+// Pruning of what completeCoverage added (grids and gap fill; `existing` stays): drops the
+// viewpoints the target does not need, smallest own contribution first (pruneCover), and
+// re-links each kept grid node to its nearest kept ancestor. Returns how many were dropped.
+std::size_t pruneAdded(const CoverageModel& model, const std::vector<Node>& existing,
+                       double targetCoverage, CompleteCoverageResult& r) {
+    std::vector<ViewpointPose> fixed;
+    for (const Node& n : existing)
+        fixed.push_back(n.viewpoint);
+    std::vector<const Node*> added;
+    for (const AutoSet& s : r.grids.sets)
+        for (const Node& n : s.insertion.nodes)
+            added.push_back(&n);
+    for (const Node& n : r.gapFill)
+        added.push_back(&n);
+    if (added.empty())
+        return 0;
+    const std::vector<std::uint32_t> before = model.viewCounts(fixed);
+    // What the existing viewpoints see counts from the start; the rest must come from `added`.
+    std::vector<std::uint8_t> open(before.size(), 0);
+    for (std::size_t i = 0; i < before.size(); ++i)
+        open[i] = before[i] == 0;
+    SetCoverProblem problem;
+    double openWeight = 0.0;
+    problem.weight = model.maskedWeights(open, openWeight);
+    problem.sets.resize(added.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, added.size(), 4), [&](const auto& rg) {
+        for (std::size_t k = rg.begin(); k != rg.end(); ++k)
+            model.visibleSamples(added[k]->viewpoint, problem.sets[k], &open);
+    });
+    // As prunePoses: the target of the coverable zone, or all the full plan sees when less.
+    const CoverageResult& full = r.coverage;
+    const CoverageResult fixedCoverage = model.summarize(before);
+    problem.target = std::max(0.0, std::min(targetCoverage * full.coverableAreaMm2,
+                                            full.coveredAreaMm2) -
+                                       fixedCoverage.coveredAreaMm2);
+    SetCoverSolution all;
+    for (std::uint32_t k = 0; k < added.size(); ++k)
+        all.chosen.push_back(k);
+    all.coveredWeight = coveredWeight(problem, all.chosen);
+    std::vector<std::uint8_t> keep(added.size(), 0);
+    for (const std::uint32_t k : pruneCover(problem, all).chosen)
+        keep[k] = 1;
+    std::size_t dropped = 0, k = 0;
+    for (AutoSet& s : r.grids.sets) {
+        std::vector<Node>& nodes = s.insertion.nodes;
+        std::vector<std::int32_t> newIndex(nodes.size(), -1);
+        std::vector<Node> kept;
+        for (std::size_t n = 0; n < nodes.size(); ++n, ++k)
+            if (keep[k]) {
+                newIndex[n] = static_cast<std::int32_t>(kept.size());
+                kept.push_back(nodes[n]);
+            }
+        for (Node& n : kept) {
+            std::int32_t p = n.parent;
+            while (p >= 0 && newIndex[static_cast<std::size_t>(p)] < 0)
+                p = nodes[static_cast<std::size_t>(p)].parent;
+            if (p != n.parent)
+                n.geodesic.clear(); // the path drawn from the parent no longer applies
+            n.parent = p >= 0 ? newIndex[static_cast<std::size_t>(p)] : -1;
+        }
+        dropped += nodes.size() - kept.size();
+        nodes = std::move(kept);
+        s.insertion.stats.nodes = nodes.size();
+    }
+    std::erase_if(r.grids.sets, [](const AutoSet& s) { return s.insertion.nodes.empty(); });
+    std::vector<Node> fill;
+    for (Node& n : r.gapFill)
+        if (keep[k++])
+            fill.push_back(std::move(n));
+    dropped += r.gapFill.size() - fill.size();
+    for (std::size_t i = 0; i < fill.size(); ++i)
+        fill[i].index = {static_cast<int>(i), 0};
+    r.gapFill = std::move(fill);
+    if (dropped > 0) {
+        for (const AutoSet& s : r.grids.sets)
+            for (const Node& n : s.insertion.nodes)
+                fixed.push_back(n.viewpoint);
+        for (const Node& n : r.gapFill)
+            fixed.push_back(n.viewpoint);
+        r.coverage = model.summarize(model.viewCounts(fixed));
+        r.coverage.viewpoints = fixed.size();
+        // The grids' own figures without what pruning dropped (their sets changed).
+        std::vector<ViewpointPose> grids;
+        for (const Node& n : existing)
+            grids.push_back(n.viewpoint);
+        for (const AutoSet& s : r.grids.sets)
+            for (const Node& n : s.insertion.nodes)
+                grids.push_back(n.viewpoint);
+        r.grids.coverage = model.summarize(model.viewCounts(grids));
+        r.grids.coverage.viewpoints = grids.size();
+    }
+    return dropped;
+}
+
+} // namespace
+
 std::size_t CompleteCoverageResult::viewpoints() const {
     std::size_t n = gapFill.size();
     for (const AutoSet& s : grids.sets)
@@ -196,6 +300,9 @@ CompleteCoverageResult completeCoverage(const CoverageModel& model,
     std::optional<CompleteCoverageResult> best;
     for (const double pf : pfs) {
         AutoCoverageOptions o = options;
+        o.minGridNodes = std::max(o.minGridNodes, kCompleteCoverageMinGridNodes);
+        o.minRegionFootprints =
+            std::max(o.minRegionFootprints, kCompleteCoverageMinRegionFootprints);
         o.insertion.camera.projectionFactor = pf;
         o.insertion.camera.validate();
         CompleteCoverageResult r;
@@ -213,6 +320,7 @@ CompleteCoverageResult completeCoverage(const CoverageModel& model,
         r.gapFill = std::move(filled.nodes);
         r.coverage = std::move(filled.coverage);
         r.stopReason = filled.stopReason;
+        r.pruned = pruneAdded(model, existing, options.targetCoverage, r);
         const bool reached = r.coverage.coverableCoverage >= options.targetCoverage;
         const bool bestReached = best && best->coverage.coverableCoverage >= options.targetCoverage;
         if (!best || (reached && !bestReached) ||

@@ -157,14 +157,17 @@ void computeSets(const CoverageModel& model, const std::vector<Candidate>& candi
                       });
 }
 
-// The problem relaxed by spatial cells of samples, the cells grown until at most `most` groups
-// hold weight (see relaxByGroups: the bound stays valid).
-SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProblem& problem,
-                                std::size_t most) {
+// Above this many merged rows the Lagrangian bound starts from a grouped problem's multipliers.
+constexpr std::size_t kWarmLagrangianRows = 200000;
+
+// Spatial cells of the weighted samples (group 0: the weightless ones), grown until at most
+// `most` hold weight; returns the number of groups.
+std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& problem,
+                       std::size_t most, std::vector<std::uint32_t>& groupOf) {
     double cell = std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
     while (true) {
         std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
-        std::vector<std::uint32_t> groupOf(problem.weight.size(), 0);
+        groupOf.assign(problem.weight.size(), 0);
         for (std::uint32_t i = 0; i < problem.weight.size(); ++i) {
             if (!(problem.weight[i] > 0.0))
                 continue;
@@ -175,13 +178,18 @@ SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProble
             groupOf[i] =
                 ids.emplace(key, static_cast<std::uint32_t>(ids.size() + 1)).first->second;
         }
-        if (ids.size() <= most) {
-            // Group 0 holds the weightless samples.
-            return mergeIdenticalElements(
-                relaxByGroups(problem, groupOf, static_cast<std::uint32_t>(ids.size() + 1)));
-        }
+        if (ids.size() <= most)
+            return static_cast<std::uint32_t>(ids.size() + 1);
         cell *= 1.25;
     }
+}
+
+// The problem relaxed by spatial cells of samples (see relaxByGroups: the bound stays valid).
+SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProblem& problem,
+                                std::size_t most) {
+    std::vector<std::uint32_t> groupOf;
+    const std::uint32_t groups = cellsFor(model, problem, most, groupOf);
+    return mergeIdenticalElements(relaxByGroups(problem, groupOf, groups));
 }
 
 std::string gridName(const GridSource& g) {
@@ -306,7 +314,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     problem.sets = std::move(sets);
     problem.target = std::clamp(
         options.targetCoverage * before.coverableAreaMm2 - before.coveredAreaMm2, 0.0, needed);
-    const SetCoverProblem merged = mergeIdenticalElements(problem);
+    std::vector<std::uint32_t> atomOf;
+    const SetCoverProblem merged = mergeIdenticalElements(problem, &atomOf);
 
     OptimiseResult result;
     auto lap = std::chrono::steady_clock::now();
@@ -340,11 +349,51 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         solution = exactCover(merged, solution, options.exactTimeLimitS);
     result.exactMs = sinceLap();
     checkProgress(progress, 0.85);
-    const SetCoverProblem bounded = merged.weight.size() <= options.maxBoundElements
-                                        ? merged
-                                        : groupedForBound(model, problem, options.maxBoundElements);
-    result.boundElements = bounded.weight.size();
-    result.lowerBound = setCoverLowerBound(bounded, options.boundTimeLimitS);
+    // The bound on every (merged) row: the LP itself where CLP handles it, else the Lagrangian
+    // dual of the same LP (set_cover.cpp: every dual value is a valid bound, ≤ the LP). Both
+    // are valid, so the larger stands. The grouped LP (relaxByGroups) is the fallback only when
+    // the Lagrangian cannot run.
+    result.boundElements = merged.weight.size();
+    const double upper = solution.reachedTarget ? static_cast<double>(solution.chosen.size()) : 0.0;
+    double bound = -1.0;
+    if (merged.weight.size() > kWarmLagrangianRows) {
+        // Too many rows for enough subgradient steps in the time: first on samples grouped in
+        // cells (a relaxation, so its bound is valid too), then its multipliers spread over the
+        // cells' atoms by weight (λ_atom = Σ_{e∈atom} λ_cell(e)·w_e / W_cell(e), which makes
+        // L_full ≥ L_grouped: every reduced cost grows or stays, the knapsack sees the same
+        // ratios merged) as the start on every row.
+        std::vector<std::uint32_t> cellOf;
+        const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
+        const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
+        std::vector<double> cellLambda;
+        bound = lagrangianLowerBound(grouped, upper, 0.5 * options.boundTimeLimitS, 1000,
+                                     &cellLambda);
+        std::vector<double> lambda(merged.weight.size(), 0.0);
+        if (cellLambda.size() == grouped.weight.size())
+            for (std::size_t e = 0; e < atomOf.size(); ++e)
+                if (atomOf[e] != std::numeric_limits<std::uint32_t>::max() &&
+                    grouped.weight[cellOf[e]] > 0.0)
+                    lambda[atomOf[e]] +=
+                        cellLambda[cellOf[e]] * problem.weight[e] / grouped.weight[cellOf[e]];
+        bound = std::max(bound, lagrangianLowerBound(merged, upper, 0.5 * options.boundTimeLimitS,
+                                                     1000, &lambda));
+    } else {
+        bound = lagrangianLowerBound(merged, upper, options.boundTimeLimitS);
+    }
+    result.boundMethod = "Lagrangian";
+    if (merged.weight.size() <= options.maxBoundElements) {
+        const double lp = setCoverLowerBound(merged, options.boundTimeLimitS);
+        if (lp >= bound) {
+            bound = lp;
+            result.boundMethod = "LP";
+        }
+    } else if (bound < 0.0) {
+        const SetCoverProblem grouped = groupedForBound(model, problem, options.maxBoundElements);
+        result.boundElements = grouped.weight.size();
+        bound = setCoverLowerBound(grouped, options.boundTimeLimitS);
+        result.boundMethod = "grouped LP";
+    }
+    result.lowerBound = bound;
     result.boundMs = sinceLap();
     result.optimal = solution.optimal;
     result.stopReason = solution.reachedTarget

@@ -1,10 +1,16 @@
 #include "planning/set_cover.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
-#include <functional>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
 #include <queue>
+#include <unordered_map>
 #include <utility>
 
 namespace geocover::planning {
@@ -163,8 +169,11 @@ SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution so
         improved = false;
         std::vector<std::uint32_t> m = multiplicity(problem, solution.chosen);
         const double covered = coveredWeight(problem, solution.chosen);
-        for (std::size_t a = 0; a < solution.chosen.size() && !improved; ++a)
-            for (std::size_t b = a + 1; b < solution.chosen.size() && !improved; ++b) {
+        // Past maxTries no candidate is tried any more, so no pair can improve: stop there
+        // (the same result as running the loops out, without computing every pair's loss).
+        for (std::size_t a = 0; a < solution.chosen.size() && !improved && tries <= maxTries; ++a)
+            for (std::size_t b = a + 1;
+                 b < solution.chosen.size() && !improved && tries <= maxTries; ++b) {
                 const std::uint32_t sa = solution.chosen[a], sb = solution.chosen[b];
                 // Elements only the pair covers: what removing both would lose.
                 const auto inSet = [&](std::uint32_t set, std::uint32_t e) {
@@ -231,27 +240,219 @@ SetCoverProblem relaxByGroups(const SetCoverProblem& problem,
 }
 
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem) {
-    std::vector<std::vector<std::uint32_t>> containing(problem.weight.size());
-    for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
-        for (const std::uint32_t e : problem.sets[s])
-            containing[e].push_back(s);
+    return mergeIdenticalElements(problem, nullptr);
+}
+
+SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem,
+                                       std::vector<std::uint32_t>* atomOf) {
+    const std::size_t n = problem.weight.size();
+    // The candidates containing each element, in compressed rows (ascending: sets in order).
+    std::vector<std::uint64_t> offset(n + 1, 0);
+    for (const auto& set : problem.sets)
+        for (const std::uint32_t e : set)
+            ++offset[e + 1];
+    for (std::size_t e = 0; e < n; ++e)
+        offset[e + 1] += offset[e];
+    std::vector<std::uint32_t> containing(offset[n]);
+    {
+        std::vector<std::uint64_t> at(offset.begin(), offset.end() - 1);
+        for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
+            for (const std::uint32_t e : problem.sets[s])
+                containing[at[e]++] = s;
+    }
+    const auto listOf = [&](std::size_t e) {
+        return std::pair(containing.begin() + static_cast<std::ptrdiff_t>(offset[e]),
+                         containing.begin() + static_cast<std::ptrdiff_t>(offset[e + 1]));
+    };
+    const auto hashOf = [&](std::size_t e) {
+        std::uint64_t h = 0x9E3779B97F4A7C15ull ^ (offset[e + 1] - offset[e]);
+        for (auto [it, last] = listOf(e); it != last; ++it) {
+            h ^= *it + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+            h *= 0xBF58476D1CE4E5B9ull;
+        }
+        return h;
+    };
+    std::vector<std::uint64_t> hash(n, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+        for (std::size_t e = r.begin(); e != r.end(); ++e)
+            hash[e] = hashOf(e);
+    });
     SetCoverProblem merged;
     merged.target = problem.target;
     merged.sets.resize(problem.sets.size());
-    std::map<std::vector<std::uint32_t>, std::uint32_t> atomOf;
-    for (std::uint32_t e = 0; e < problem.weight.size(); ++e) {
-        if (containing[e].empty() || !(problem.weight[e] > 0.0))
+    if (atomOf)
+        atomOf->assign(n, std::numeric_limits<std::uint32_t>::max());
+    // Atoms numbered by their first element, as the lists were met in element order.
+    std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>> byHash;
+    std::vector<std::uint32_t> firstOf; // per atom: its first element
+    for (std::uint32_t e = 0; e < n; ++e) {
+        if (offset[e + 1] == offset[e] || !(problem.weight[e] > 0.0))
             continue; // no candidate sees it: it can never count towards the target
-        const auto [it, fresh] =
-            atomOf.emplace(containing[e], static_cast<std::uint32_t>(merged.weight.size()));
-        if (fresh) {
-            merged.weight.push_back(0.0);
-            for (const std::uint32_t s : containing[e])
-                merged.sets[s].push_back(it->second);
+        auto& bucket = byHash[hash[e]];
+        std::uint32_t atom = std::numeric_limits<std::uint32_t>::max();
+        const auto [b, l] = listOf(e);
+        for (const auto& [a, first] : bucket) {
+            const auto [fb, fl] = listOf(first);
+            if (std::equal(b, l, fb, fl)) {
+                atom = a;
+                break;
+            }
         }
-        merged.weight[it->second] += problem.weight[e];
+        if (atom == std::numeric_limits<std::uint32_t>::max()) {
+            atom = static_cast<std::uint32_t>(merged.weight.size());
+            bucket.emplace_back(atom, e);
+            firstOf.push_back(e);
+            merged.weight.push_back(0.0);
+            for (auto it = b; it != l; ++it)
+                merged.sets[*it].push_back(atom);
+        }
+        merged.weight[atom] += problem.weight[e];
+        if (atomOf)
+            (*atomOf)[e] = atom;
     }
     return merged;
+}
+
+// The Lagrangian bound. Write the partial-cover LP as
+//
+//     LP = min Σ_s x_s  s.t.  y_e − Σ_{s∋e} x_s ≤ 0 (every e),  Σ_e w_e·y_e ≥ T,  0 ≤ x, y ≤ 1.
+//
+// For multipliers λ ≥ 0 on the coupling rows let
+//
+//     L(λ) = min { Σ_s x_s + Σ_e λ_e·(y_e − Σ_{s∋e} x_s) : 0 ≤ x, y ≤ 1, Σ_e w_e·y_e ≥ T }.
+//
+// Validity: any plan reaching the target gives an (x, y) (x_s = chosen, y_e = covered) that lies
+// in the set minimised over and makes every bracket ≤ 0, so L(λ) ≤ Σ_s x_s = the plan's size;
+// with OPT the fewest sets of any such plan, L(λ) ≤ LP ≤ OPT for every λ ≥ 0 (weak duality). The
+// minimum separates: Σ_s min(0, 1 − Σ_{e∈s} λ_e) (each x_s alone at 0 or 1) plus the fractional
+// knapsack min { Σ λ_e·y_e : 0 ≤ y ≤ 1, Σ w_e·y_e ≥ T }, solved exactly by taking the elements
+// in ascending λ_e / w_e until their weight reaches T (the last one in part). Both terms are
+// computed exactly for the λ at hand, so whatever the subgradient steps do, the best value seen
+// is a certified bound; only its tightness depends on them. The value returned is shaded by a
+// relative 1e-9 for the rounding of those sums.
+double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
+                            int maxIterations) {
+    return lagrangianLowerBound(problem, upperBound, timeLimitS, maxIterations, nullptr);
+}
+
+double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
+                            int maxIterations, std::vector<double>* multipliers) {
+    const auto began = std::chrono::steady_clock::now();
+    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    if (!(problem.target > 0.0))
+        return 0.0;
+    double total = 0.0;
+    for (const double w : problem.weight)
+        total += std::max(0.0, w);
+    // Elements in no set cannot count (y_e ≤ Σ x = 0): what the sets can reach at most.
+    std::vector<std::uint8_t> inSome(n, 0);
+    for (const auto& set : problem.sets)
+        for (const std::uint32_t e : set)
+            inSome[e] = 1;
+    double reachable = 0.0;
+    for (std::size_t e = 0; e < n; ++e)
+        if (inSome[e])
+            reachable += std::max(0.0, problem.weight[e]);
+    if (!reaches(reachable, problem.target))
+        return -1.0;
+    // Weights in units of the target (T = 1), elements with weight only.
+    const double scale = 1.0 / problem.target;
+    std::vector<double> w(n, 0.0);
+    std::vector<std::uint32_t> weighted;
+    for (std::size_t e = 0; e < n; ++e)
+        if (problem.weight[e] > 0.0) {
+            w[e] = problem.weight[e] * scale;
+            weighted.push_back(static_cast<std::uint32_t>(e));
+        }
+    // Start at λ_e = w_e / (heaviest set): no set has a negative reduced cost, and L is the
+    // area bound T / (heaviest set's weight).
+    double heaviest = 0.0;
+    for (const auto& set : problem.sets) {
+        double sw = 0.0;
+        for (const std::uint32_t e : set)
+            sw += w[e];
+        heaviest = std::max(heaviest, sw);
+    }
+    std::vector<double> lambda(n, 0.0);
+    if (multipliers && multipliers->size() == n)
+        for (std::size_t e = 0; e < n; ++e)
+            lambda[e] = std::max(0.0, (*multipliers)[e]);
+    else
+        for (std::size_t e = 0; e < n; ++e)
+            lambda[e] = w[e] / heaviest;
+    std::vector<double> bestLambda;
+    std::vector<double> reduced(m, 0.0), g(n, 0.0), y(n, 0.0);
+    std::vector<std::uint32_t> order = weighted;
+    double best = -std::numeric_limits<double>::infinity();
+    // Warm multipliers are near the optimum already: smaller steps.
+    double mu = multipliers && multipliers->size() == n ? 0.1 : 2.0;
+    int sinceBest = 0;
+    for (int it = 0; it < maxIterations; ++it) {
+        // Reduced costs, one set per task (deterministic: no shared sums).
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+            for (std::size_t s = r.begin(); s != r.end(); ++s) {
+                double sum = 0.0;
+                for (const std::uint32_t e : problem.sets[s])
+                    sum += lambda[e];
+                reduced[s] = 1.0 - sum;
+            }
+        });
+        double value = 0.0;
+        std::fill(g.begin(), g.end(), 0.0);
+        for (std::size_t s = 0; s < m; ++s)
+            if (reduced[s] < 0.0) {
+                value += reduced[s];
+                for (const std::uint32_t e : problem.sets[s])
+                    g[e] -= 1.0;
+            }
+        // The knapsack: cheapest λ per weight first.
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+            const double ra = lambda[a] / w[a], rb = lambda[b] / w[b];
+            return ra < rb || (ra == rb && a < b);
+        });
+        std::fill(y.begin(), y.end(), 0.0);
+        double filled = 0.0;
+        for (const std::uint32_t e : order) {
+            if (filled >= 1.0)
+                break;
+            const double take = std::min(1.0, (1.0 - filled) / w[e]);
+            y[e] = take;
+            filled += take * w[e];
+            value += take * lambda[e];
+        }
+        if (it == 0 || value > best + 1e-12 * std::max(1.0, std::abs(best))) {
+            best = value;
+            sinceBest = 0;
+            if (multipliers)
+                bestLambda = lambda;
+        } else if (++sinceBest >= 20) {
+            mu /= 2.0;
+            sinceBest = 0;
+        }
+        // The known plan's size is as high as any bound can go.
+        if (upperBound > 0.0 && best >= upperBound - 1e-9)
+            break;
+        double norm = 0.0;
+        for (std::size_t e = 0; e < n; ++e) {
+            g[e] += y[e];
+            // λ_e at 0 with a negative subgradient stays at 0: no direction there.
+            if (lambda[e] <= 0.0 && g[e] < 0.0)
+                g[e] = 0.0;
+            norm += g[e] * g[e];
+        }
+        if (!(norm > 1e-18) || mu < 1e-4)
+            break; // a zero subgradient: λ is optimal, L(λ) = LP
+        const double aim = upperBound > best ? upperBound : 1.05 * best + 1e-3;
+        const double step = mu * (aim - value) / norm;
+        for (std::size_t e = 0; e < n; ++e)
+            lambda[e] = std::max(0.0, lambda[e] + step * g[e]);
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() >
+            timeLimitS)
+            break;
+    }
+    if (multipliers)
+        *multipliers = std::move(bestLambda);
+    return best - 1e-9 * std::max(1.0, std::abs(best));
 }
 
 } // namespace geocover::planning
