@@ -6,13 +6,16 @@
 #include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
+#include "planning/optimised_coverage.h"
 #include "planning/set_cover.h"
+#include "planning/stoppage_criterion.h"
 #include "samples/samples.h"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
 #include <memory>
 #include <random>
+#include <string>
 
 using namespace geocover;
 using namespace geocover::planning;
@@ -117,6 +120,113 @@ void BM_GapFillAndPrune6m2(benchmark::State& state) {
     state.counters["kept"] = static_cast<double>(kept);
 }
 BENCHMARK(BM_GapFillAndPrune6m2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The direct criterion's rule (plugins/criteria/direct, its defaults): a node whose distance
+// to a grid neighbour leaves [0.8, 1.2] steps is a leaf. `geocover-cli results` plans with it.
+class NeighbourSpacing final : public StoppageCriterion {
+public:
+    Verdict evaluate(const Node& candidate, const CriterionContext& context) const override {
+        const double ph = context.camera().stepHorizontalMm();
+        const double pv = context.camera().stepVerticalMm();
+        const GridIndex g = candidate.index;
+        const struct {
+            GridIndex at;
+            double step;
+        } neighbours[4] = {
+            {{g.i + 1, g.j}, ph}, {{g.i - 1, g.j}, ph}, {{g.i, g.j + 1}, pv}, {{g.i, g.j - 1}, pv}};
+        for (const auto& n : neighbours)
+            if (const Node* other = context.nodeAt(n.at)) {
+                const double d = (other->position - candidate.position).norm();
+                if (d < 0.8 * n.step || d > 1.2 * n.step)
+                    return Verdict::Leaf;
+            }
+        return Verdict::Continue;
+    }
+};
+
+// Reference panel number state.range(0) of the catalogue, named in the benchmark's label.
+std::unique_ptr<geometry::PanelMesh> referencePanel(benchmark::State& state) {
+    const std::string name = samples::sampleCatalog()[static_cast<std::size_t>(state.range(0))].name;
+    state.SetLabel(name);
+    geometry::TriangleMesh m = samples::makeSample(name);
+    geometry::cleanupMesh(m);
+    return std::make_unique<geometry::PanelMesh>(std::move(m));
+}
+
+// `plan` on that panel as `geocover-cli results` runs it (direct criterion, pf 0.9 for the
+// insertion settings, target 99.5 % of the coverable zone, default sampling), timed; `ideal`
+// gets the ideal count (zone area / one pf-1 footprint).
+template <class Options, class Plan>
+auto planReference(benchmark::State& state, double& ideal, const Plan& plan) {
+    Options options;
+    options.insertion.camera.projectionFactor = 0.9;
+    options.targetCoverage = 0.995;
+    const auto mesh = referencePanel(state);
+    const CoverageModel model(*mesh, options.insertion.camera);
+    const NeighbourSpacing criterion;
+    decltype(plan(model, criterion, options)) r;
+    for (auto _ : state)
+        r = plan(model, criterion, options);
+    const CameraModel& c = options.insertion.camera;
+    ideal = r.coverage.areaMm2 / (c.footprintWidthMm() * c.footprintHeightMm());
+    return r;
+}
+
+// The geodesic coverage planner (completeCoverage: grids, gap filling, pruning) on each
+// reference panel. Counters: viewpoints, their ratio to the ideal count (zone
+// area / one pf-1 footprint), what pruning dropped and the grid pf chosen.
+void BM_CompleteCoverageReference(benchmark::State& state) {
+    double ideal = 0;
+    const CompleteCoverageResult r = planReference<AutoCoverageOptions>(
+        state, ideal, [](const CoverageModel& model, const StoppageCriterion& criterion,
+                         const AutoCoverageOptions& options) {
+            return completeCoverage(model, criterion, {}, options);
+        });
+    std::size_t smallest = 0;
+    for (const AutoSet& s : r.grids.sets)
+        smallest = smallest == 0 ? s.insertion.nodes.size()
+                                 : std::min(smallest, s.insertion.nodes.size());
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints());
+    state.counters["x_ideal"] = static_cast<double>(r.viewpoints()) / ideal;
+    state.counters["coverable"] = r.coverage.coverableCoverage;
+    state.counters["grids"] = static_cast<double>(r.grids.sets.size());
+    state.counters["smallest_grid"] = static_cast<double>(smallest);
+    state.counters["gap_fill"] = static_cast<double>(r.gapFill.size());
+    state.counters["pruned"] = static_cast<double>(r.pruned);
+    state.counters["grid_pf"] = r.gridPf;
+}
+BENCHMARK(BM_CompleteCoverageReference)
+    ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// The optimiser on each reference panel, with its certified
+// lower bound and where the time goes (candidates = seed plan, grids, singles and their
+// visible samples; heuristics; exact = CBC; bound = Lagrangian / LP).
+void BM_OptimiserReference(benchmark::State& state) {
+    double ideal = 0;
+    const OptimiseResult r = planReference<OptimiseOptions>(
+        state, ideal, [](const CoverageModel& model, const StoppageCriterion& criterion,
+                         const OptimiseOptions& options) {
+            return optimiseCoverage(model, criterion, {}, options);
+        });
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
+    state.counters["x_ideal"] = static_cast<double>(r.viewpoints) / ideal;
+    state.counters["bound"] = r.lowerBound;
+    state.counters["x_bound"] = static_cast<double>(r.viewpoints) / r.lowerBound;
+    state.counters["rows"] = static_cast<double>(r.boundElements);
+    state.counters["candidates"] = static_cast<double>(r.candidates);
+    state.counters["cand_s"] = r.candidatesMs / 1000;
+    state.counters["heur_s"] = r.heuristicsMs / 1000;
+    state.counters["exact_s"] = r.exactMs / 1000;
+    state.counters["bound_s"] = r.boundMs / 1000;
+}
+BENCHMARK(BM_OptimiserReference)
+    ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 } // namespace
 
