@@ -44,3 +44,4 @@ if(GEOCOVER_BUILD_TESTS)
 endif()
 
 include(GeocoverPackaging)
+geocover_check_plugin_links()

@@ -35,6 +35,7 @@ function(geocover_add_plugin target)
     qt_add_plugin(${target} SHARED CLASS_NAME ${PLUGIN_CLASS_NAME})
     target_sources(${target} PRIVATE ${PLUGIN_SOURCES})
     add_dependencies(geocover_plugins ${target})
+    set_property(GLOBAL APPEND PROPERTY GEOCOVER_PLUGIN_TARGETS ${target})
     # qt_add_plugin does not turn moc on, and without moc there is no Q_PLUGIN_METADATA section:
     # QPluginLoader would refuse the module ("metadata not found"). moc finds <id>.json through
     # the include path and AUTOMOC rebuilds when it changes.
@@ -50,4 +51,68 @@ function(geocover_add_plugin target)
         PREFIX "lib")
     geocover_set_warnings(${target})
     install(TARGETS ${target} LIBRARY DESTINATION "${GEOCOVER_PLUGIN_INSTALL_DIR}")
+endfunction()
+
+# _geocover_link_closure(<target> <out-var>): every target <target> links, directly or through
+# other targets (LINK_LIBRARIES, then INTERFACE_LINK_LIBRARIES of each dependency), by real name.
+function(_geocover_link_closure target out)
+    set(seen)
+    set(queue ${target})
+    set(first TRUE)
+    while(queue)
+        list(POP_FRONT queue current)
+        if(first)
+            get_target_property(links ${current} LINK_LIBRARIES)
+            set(first FALSE)
+        else()
+            get_target_property(links ${current} INTERFACE_LINK_LIBRARIES)
+        endif()
+        if(NOT links)
+            continue()
+        endif()
+        foreach(item IN LISTS links)
+            # Static libraries' private dependencies arrive as $<LINK_ONLY:x>.
+            string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+            if(NOT TARGET "${item}")
+                continue()
+            endif()
+            get_target_property(aliased "${item}" ALIASED_TARGET)
+            if(aliased)
+                set(item "${aliased}")
+            endif()
+            if(NOT item IN_LIST seen)
+                list(APPEND seen "${item}")
+                list(APPEND queue "${item}")
+            endif()
+        endforeach()
+    endwhile()
+    set(${out} "${seen}" PARENT_SCOPE)
+endfunction()
+
+# geocover_check_plugin_links(): fails the configure step when a plugin links the host or the
+# application (plugins link pluginapi and the core parts they use, docs/plugins.md), or when
+# pluginapi itself grows a link to the host, the document or a core library. Called once every
+# target exists (the top-level CMakeLists.txt, at the end).
+function(geocover_check_plugin_links)
+    set(forbidden geocover_host geocover_cli geocover_gui geocover_gui_widgets geocover_viewport
+                  geocover)
+    get_property(plugins GLOBAL PROPERTY GEOCOVER_PLUGIN_TARGETS)
+    foreach(plugin IN LISTS plugins)
+        _geocover_link_closure(${plugin} closure)
+        foreach(bad IN LISTS forbidden)
+            if(bad IN_LIST closure)
+                message(FATAL_ERROR "plugin ${plugin} links ${bad}: plugins link "
+                                    "geocover::pluginapi and core libraries only, never the host "
+                                    "or the application")
+            endif()
+        endforeach()
+    endforeach()
+    _geocover_link_closure(geocover_pluginapi closure)
+    foreach(bad geocover_host geocover_document geocover_io geocover_planning geocover_geometry
+                geocover_robot)
+        if(bad IN_LIST closure)
+            message(FATAL_ERROR "geocover_pluginapi links ${bad}: it holds the interfaces only "
+                                "(core/pluginapi/CMakeLists.txt says why)")
+        endif()
+    endforeach()
 endfunction()

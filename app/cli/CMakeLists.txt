@@ -1,10 +1,3 @@
-# The document's criteria over the plugin manager, shared by the CLI and the GUI.
-add_library(geocover_criterion_provider STATIC plugin_criterion_provider.cpp)
-add_library(geocover::criterionprovider ALIAS geocover_criterion_provider)
-target_include_directories(geocover_criterion_provider PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(geocover_criterion_provider PUBLIC geocover::document geocover::pluginapi)
-geocover_set_warnings(geocover_criterion_provider)
-
 # geocover-cli: the headless command line over the same core as the GUI (README, "The command
 # line").
 add_executable(geocover_cli
@@ -34,6 +27,6 @@ target_include_directories(geocover_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(geocover_cli PRIVATE GEOCOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(geocover_cli PRIVATE
     geocover::geometry geocover::io geocover::samples geocover::planning geocover::document
-    geocover::pluginapi geocover::criterionprovider geocover::robot Qt6::Core)
+    geocover::pluginapi geocover::host geocover::robot Qt6::Core)
 geocover_set_warnings(geocover_cli)
 install(TARGETS geocover_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

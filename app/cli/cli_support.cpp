@@ -1,9 +1,9 @@
 #include "cli_support.h"
 
 #include "geometry/error.h"
+#include "host/panel_import.h"
+#include "host/plugin_manager.h"
 #include "io/units.h"
-#include "pluginapi/panel_import.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <QJsonDocument>
 #include <QRegularExpression>
@@ -18,9 +18,9 @@ namespace geocover::cli {
 CliContext::CliContext(QStringList arguments) : m_arguments(std::move(arguments)) {}
 CliContext::~CliContext() = default;
 
-const pluginapi::PluginManager& CliContext::plugins() {
+const host::PluginManager& CliContext::plugins() {
     if (!m_plugins) {
-        m_plugins = std::make_unique<pluginapi::PluginManager>();
+        m_plugins = std::make_unique<host::PluginManager>();
         m_plugins->discover();
     }
     return *m_plugins;
@@ -194,9 +194,9 @@ void printMessage(const QString& message) {
 }
 
 LoadedPanel loadPanel(CliContext& context, const QString& path, const QString& units) {
-    pluginapi::PanelImportOptions options;
+    host::PanelImportOptions options;
     options.units = io::parseLengthUnit(units.toStdString());
-    pluginapi::PanelImportResult imported = pluginapi::importPanel(path, context.plugins(), options);
+    host::PanelImportResult imported = host::importPanel(path, context.plugins(), options);
     LoadedPanel panel;
     panel.cleanup = imported.cleanup;
     panel.format = imported.format;

@@ -13,7 +13,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 class PluginManager;
 }
 
@@ -42,11 +42,11 @@ public:
     ~CliContext();
 
     const QStringList& arguments() const { return m_arguments; }
-    const pluginapi::PluginManager& plugins();
+    const host::PluginManager& plugins();
 
 private:
     QStringList m_arguments;
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginManager> m_plugins;
 };
 
 /// Parses the command's arguments (arguments[0] is the command name); throws UsageError. Adds

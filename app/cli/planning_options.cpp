@@ -2,28 +2,13 @@
 
 #include "cli_support.h"
 #include "geometry/error.h"
+#include "host/plugin_lookup.h"
 #include "pluginapi/criterion_plugin.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace geocover::cli {
-
-const pluginapi::CriterionPlugin& findCriterion(CliContext& context, const QString& id) {
-    QStringList available;
-    for (const auto& [record, plugin] : context.plugins().instancesOf<pluginapi::CriterionPlugin>()) {
-        if (record->meta.id == id)
-            return *plugin;
-        available << record->meta.id;
-    }
-    available.sort();
-    throw InputError(("--criterion: unknown criterion '" + id + "' (available: " +
-                      (available.isEmpty() ? QStringLiteral("none — no criterion plugin loaded; "
-                                                            "see `geocover-cli plugins`")
-                                           : available.join(", ")) +
-                      ")").toStdString());
-}
 
 PlanningOptions::PlanningOptions()
     : m_criterion("criterion", "Stoppage criterion plugin (direct, indirect).", "ID", "direct")
@@ -65,13 +50,13 @@ QString PlanningOptions::criterionId(const QCommandLineParser& parser) const {
 pluginapi::ParameterValues PlanningOptions::criterionParameters(
     CliContext& context, const QCommandLineParser& parser) const {
     const QString id = criterionId(parser);
-    return pluginapi::parseParameterAssignments(findCriterion(context, id).parameters(),
-                                                parser.values(m_param), id);
+    const auto& plugin = host::pluginById<pluginapi::CriterionPlugin>(context.plugins(), id);
+    return pluginapi::parseParameterAssignments(plugin.parameters(), parser.values(m_param), id);
 }
 
 std::unique_ptr<planning::StoppageCriterion> PlanningOptions::criterion(
     CliContext& context, const QCommandLineParser& parser) const {
-    return findCriterion(context, criterionId(parser))
+    return host::pluginById<pluginapi::CriterionPlugin>(context.plugins(), criterionId(parser))
         .create(criterionParameters(context, parser));
 }
 

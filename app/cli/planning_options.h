@@ -1,8 +1,8 @@
 #pragma once
 
-#include "pluginapi/parameter_schema.h"
 #include "planning/camera_model.h"
 #include "planning/stoppage_criterion.h"
+#include "pluginapi/parameter_schema.h"
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
@@ -16,9 +16,6 @@ class CriterionPlugin;
 namespace geocover::cli {
 
 class CliContext;
-
-/// The loaded criterion plugin with this id; throws InputError listing the available ones.
-const pluginapi::CriterionPlugin& findCriterion(CliContext& context, const QString& id);
 
 /// The camera and criterion options shared by `plan` and `auto`.
 class PlanningOptions {

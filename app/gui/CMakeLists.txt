@@ -28,7 +28,7 @@ target_include_directories(geocover_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_compile_definitions(geocover_gui PUBLIC GEOCOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(geocover_gui PUBLIC
     geocover::guiwidgets geocover::viewport geocover::document geocover::pluginapi
-    geocover::criterionprovider geocover::samples geocover::io
+    geocover::host geocover::samples geocover::io
     Qt6::Widgets Qt6::Concurrent)
 geocover_set_warnings(geocover_gui)
 

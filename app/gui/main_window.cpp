@@ -9,8 +9,8 @@
 #include "gui/recent_files.h"
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
-#include "plugin_criterion_provider.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_criterion_provider.h"
+#include "host/plugin_manager.h"
 #include "viewport/viewport.h"
 #include "widgets/coverage_regions_view.h"
 #include "widgets/heatmap_legend.h"
@@ -52,10 +52,10 @@ void MainWindow::flyToRegion(const geometry::Vec3& centroid, int seedFace) {
 }
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_plugins(std::make_unique<pluginapi::PluginManager>()) {
+    : QMainWindow(parent), m_plugins(std::make_unique<host::PluginManager>()) {
     setObjectName("mainWindow");
     m_plugins->discover();
-    m_criteria = std::make_unique<cli::PluginCriterionProvider>(*m_plugins);
+    m_criteria = std::make_unique<host::PluginCriterionProvider>(*m_plugins);
     m_document = std::make_unique<document::Document>(m_criteria.get());
     m_document->setAutoPreview(true);
 
@@ -92,8 +92,8 @@ MainWindow::MainWindow(QWidget* parent)
     updateTitle();
     updateStatus();
     syncPlanMenus();
-    for (const pluginapi::PluginRecord& record : m_plugins->plugins())
-        if (record.state != pluginapi::PluginRecord::State::Loaded)
+    for (const host::PluginRecord& record : m_plugins->plugins())
+        if (record.state != host::PluginRecord::State::Loaded)
             m_messages->append(MessageLog::Level::Warning,
                                tr("Plugin %1 not loaded: %2").arg(record.file, record.error));
     if (!m_viewport->hasRendering())

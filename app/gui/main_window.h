@@ -20,13 +20,11 @@ class QDoubleSpinBox;
 class QLabel;
 class QUndoView;
 
-namespace geocover::cli {
-class PluginCriterionProvider;
-}
 namespace geocover::document {
 class Document;
 }
-namespace geocover::pluginapi {
+namespace geocover::host {
+class PluginCriterionProvider;
 class PluginManager;
 }
 namespace geocover::viewport {
@@ -63,7 +61,7 @@ public:
     document::Document& document() const { return *m_document; }
     viewport::Viewport& viewport() const { return *m_viewport; }
     const WindowActions& actions() const { return m_actions; }
-    const pluginapi::PluginManager& plugins() const { return *m_plugins; }
+    const host::PluginManager& plugins() const { return *m_plugins; }
     DocumentBinder& binder() const { return *m_binder; }
     ParametersPanel& parametersPanel() const { return *m_parameters; }
     ViewpointsView& viewpointsView() const { return *m_viewpoints; }
@@ -148,8 +146,8 @@ private:
 
     QSettings m_settings;
     UserPrompts m_prompts = UserPrompts::dialogs();
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
-    std::unique_ptr<cli::PluginCriterionProvider> m_criteria;
+    std::unique_ptr<host::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginCriterionProvider> m_criteria;
     std::unique_ptr<document::Document> m_document;
     viewport::Viewport* m_viewport = nullptr;
     DocumentBinder* m_binder = nullptr;

@@ -9,10 +9,10 @@
 #include "gui/recent_files.h"
 #include "gui/task_progress.h"
 #include "gui/travel_runner.h"
+#include "host/plugin_manager.h"
 #include "io/mesh_reader.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/importer_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "samples/samples.h"
 #include "viewport/viewport.h"
 #include "widgets/message_log.h"
@@ -58,7 +58,7 @@ int importRank(const ImportFormat& format) {
 
 /// The built-in formats, one entry each, glTF's two extensions in one entry; then the
 /// importer plugins'.
-std::vector<ImportFormat> importFormats(const pluginapi::PluginManager& plugins) {
+std::vector<ImportFormat> importFormats(const host::PluginManager& plugins) {
     std::vector<ImportFormat> formats;
     QStringList gltf;
     for (const std::string& e : io::readableExtensions()) {

@@ -5,9 +5,9 @@
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "host/panel_import.h"
 #include "io/units.h"
 #include "planning/cancel.h"
-#include "pluginapi/panel_import.h"
 #include "samples/samples.h"
 
 #include <QCoreApplication>
@@ -36,7 +36,7 @@ LoadOutcome outcomeOf(LoadOutcome::Kind kind, const QString& path, const QString
 
 } // namespace
 
-PanelLoader::PanelLoader(const pluginapi::PluginManager& plugins,
+PanelLoader::PanelLoader(const host::PluginManager& plugins,
                          const document::CriterionProvider* criteria, QObject* parent)
     : QObject(parent), m_plugins(plugins), m_criteria(criteria) {}
 
@@ -47,11 +47,11 @@ PanelLoader::~PanelLoader() {
 }
 
 void PanelLoader::loadMesh(const QString& path, const QString& units) {
-    const pluginapi::PluginManager& plugins = m_plugins;
+    const host::PluginManager& plugins = m_plugins;
     const QString fileName = QFileInfo(path).fileName();
     emit stageChanged(tr("Importing %1").arg(fileName));
     start([this, &plugins, path, units, fileName](const std::atomic_bool& cancelled) {
-        pluginapi::PanelImportOptions options;
+        host::PanelImportOptions options;
         options.units = io::parseLengthUnit(units.toStdString());
         // Polled by the importer (OpenCASCADE's mesher from its own threads): Cancel now stops
         // a STEP import within its current step instead of letting it run to the end.
@@ -72,7 +72,7 @@ void PanelLoader::loadMesh(const QString& path, const QString& units) {
                 },
                 Qt::QueuedConnection);
         };
-        pluginapi::PanelImportResult imported = pluginapi::importPanel(path, plugins, options);
+        host::PanelImportResult imported = host::importPanel(path, plugins, options);
         if (cancelled)
             return outcomeOf(LoadOutcome::Kind::Cancelled, path);
         LoadOutcome outcome;

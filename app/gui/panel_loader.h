@@ -14,7 +14,7 @@
 namespace geocover::document {
 class CriterionProvider;
 }
-namespace geocover::pluginapi {
+namespace geocover::host {
 class PluginManager;
 }
 
@@ -43,7 +43,7 @@ struct LoadOutcome {
 class PanelLoader : public QObject {
     Q_OBJECT
 public:
-    PanelLoader(const pluginapi::PluginManager& plugins,
+    PanelLoader(const host::PluginManager& plugins,
                 const document::CriterionProvider* criteria, QObject* parent = nullptr);
     ~PanelLoader() override;
 
@@ -66,7 +66,7 @@ private:
     void start(std::function<LoadOutcome(const std::atomic_bool& cancelled)> work);
     void deliver(QFutureWatcher<LoadOutcome>* watcher);
 
-    const pluginapi::PluginManager& m_plugins;
+    const host::PluginManager& m_plugins;
     const document::CriterionProvider* m_criteria;
     QFutureWatcher<LoadOutcome>* m_watcher = nullptr;
     std::shared_ptr<std::atomic_bool> m_cancelled;

@@ -2,8 +2,8 @@
 
 #include "document/document.h"
 #include "geometry/error.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/criterion_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "widgets/parameter_form.h"
 
 #include <QComboBox>
@@ -44,7 +44,7 @@ QSpinBox* intBox(QWidget* parent, const char* name, int lo, int hi, const QStrin
 } // namespace
 
 ParametersPanel::ParametersPanel(document::Document& document,
-                                 const pluginapi::PluginManager& plugins, QWidget* parent)
+                                 const host::PluginManager& plugins, QWidget* parent)
     : QWidget(parent), m_document(document), m_plugins(plugins) {
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(makeCameraGroup());

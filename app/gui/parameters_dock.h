@@ -13,7 +13,7 @@ class QSpinBox;
 namespace geocover::document {
 class Document;
 }
-namespace geocover::pluginapi {
+namespace geocover::host {
 class PluginManager;
 }
 
@@ -28,7 +28,7 @@ class ParameterForm;
 class ParametersPanel : public QWidget {
     Q_OBJECT
 public:
-    ParametersPanel(document::Document& document, const pluginapi::PluginManager& plugins,
+    ParametersPanel(document::Document& document, const host::PluginManager& plugins,
                     QWidget* parent = nullptr);
 
     /// The criterion plugin's schema (empty for an unknown id).
@@ -51,7 +51,7 @@ private:
     void attempt(const std::function<void()>& edit);
 
     document::Document& m_document;
-    const pluginapi::PluginManager& m_plugins;
+    const host::PluginManager& m_plugins;
     QSpinBox* m_width = nullptr;
     QSpinBox* m_height = nullptr;
     QDoubleSpinBox* m_vfov = nullptr;

@@ -4,11 +4,11 @@
 #include "document/placement.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
-#include "pluginapi/plugin_manager.h"
-#include "pluginapi/post_plugin.h"
-#include "pluginapi/program_files.h"
-#include "pluginapi/travel_plugin.h"
+#include "host/plugin_lookup.h"
+#include "host/program_files.h"
 #include "planning/travel_path.h"
+#include "pluginapi/post_plugin.h"
+#include "pluginapi/travel_plugin.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -18,26 +18,11 @@ namespace geocover::gui {
 namespace {
 
 template <class Interface>
-std::vector<PluginChoice> choices(const pluginapi::PluginManager& plugins) {
+std::vector<PluginChoice> choices(const host::PluginManager& plugins) {
     std::vector<PluginChoice> result;
     for (const auto& [record, plugin] : plugins.instancesOf<Interface>())
         result.push_back({record->meta.id, record->meta.displayName});
     return result;
-}
-
-template <class Interface>
-Interface& pluginById(const pluginapi::PluginManager& plugins, const QString& id,
-                      const char* what) {
-    QStringList known;
-    for (const auto& [record, plugin] : plugins.instancesOf<Interface>()) {
-        if (record->meta.id == id)
-            return *plugin;
-        known << record->meta.id;
-    }
-    throw InputError(QCoreApplication::translate("TravelRunner", "unknown %1 '%2' (known: %3)")
-                         .arg(QString::fromLatin1(what), id,
-                              known.isEmpty() ? QStringLiteral("none") : known.join(", "))
-                         .toStdString());
 }
 
 /// The panel in the world frame, for the link check (the document's own when unplaced).
@@ -52,16 +37,16 @@ std::shared_ptr<const geometry::PanelMesh> placedPanel(const document::Document&
 
 } // namespace
 
-std::vector<PluginChoice> travelPlanners(const pluginapi::PluginManager& plugins) {
+std::vector<PluginChoice> travelPlanners(const host::PluginManager& plugins) {
     return choices<pluginapi::TravelPlugin>(plugins);
 }
 
-std::vector<PluginChoice> postProcessors(const pluginapi::PluginManager& plugins) {
+std::vector<PluginChoice> postProcessors(const host::PluginManager& plugins) {
     return choices<pluginapi::PostPlugin>(plugins);
 }
 
 document::TravelResult planDocumentTravel(const document::Document& document,
-                                          const pluginapi::PluginManager& plugins) {
+                                          const host::PluginManager& plugins) {
     const document::Plan plan = document.plan(document::PlanFrame::World, true);
     if (plan.nodeCount() == 0)
         throw InputError(QCoreApplication::translate(
@@ -69,7 +54,7 @@ document::TravelResult planDocumentTravel(const document::Document& document,
                              .toStdString());
     const document::TravelSettings& settings = document.travelSettings();
     const auto& planner =
-        pluginById<pluginapi::TravelPlugin>(plugins, settings.plannerId, "travel planner");
+        host::pluginById<pluginapi::TravelPlugin>(plugins, settings.plannerId);
     const pluginapi::ParameterValues values = pluginapi::validateParameters(
         planner.parameters(), settings.parameters.toVariantMap(), settings.plannerId);
 
@@ -110,7 +95,7 @@ bool travelMatchesPlan(const document::Document& document, const document::Trave
 }
 
 QStringList exportProgram(const document::Document& document,
-                          const pluginapi::PluginManager& plugins,
+                          const host::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile) {
     const int off =
         static_cast<int>(document.nodesOffPanel(document::kReprojectToleranceMm, true));
@@ -130,17 +115,17 @@ QStringList exportProgram(const document::Document& document,
                              .toStdString());
     const document::ExportSettings& settings = document.exportSettings();
     const auto& post =
-        pluginById<pluginapi::PostPlugin>(plugins, settings.postId, "post-processor");
+        host::pluginById<pluginapi::PostPlugin>(plugins, settings.postId);
     const pluginapi::ParameterValues values = pluginapi::validateParameters(
         post.parameters(), settings.parameters.toVariantMap(), settings.postId);
     const QFileInfo target(mainFile);
     const std::vector<pluginapi::PostFile> files =
         post.generate(pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()},
                       values);
-    return pluginapi::writeProgramFiles(files, target.absoluteDir());
+    return host::writeProgramFiles(files, target.absoluteDir());
 }
 
-QString programSuffix(const pluginapi::PluginManager& plugins, const QString& postId) {
+QString programSuffix(const host::PluginManager& plugins, const QString& postId) {
     for (const auto& [record, plugin] : plugins.instancesOf<pluginapi::PostPlugin>())
         if (record->meta.id == postId)
             return plugin->fileSuffix();

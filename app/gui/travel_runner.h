@@ -9,7 +9,7 @@
 namespace geocover::document {
 class Document;
 }
-namespace geocover::pluginapi {
+namespace geocover::host {
 class PluginManager;
 }
 
@@ -20,14 +20,14 @@ struct PluginChoice {
     QString id;
     QString name;
 };
-std::vector<PluginChoice> travelPlanners(const pluginapi::PluginManager& plugins);
-std::vector<PluginChoice> postProcessors(const pluginapi::PluginManager& plugins);
+std::vector<PluginChoice> travelPlanners(const host::PluginManager& plugins);
+std::vector<PluginChoice> postProcessors(const host::PluginManager& plugins);
 
 /// Plans the path through every saved viewpoint (world frame) with the document's planner and
 /// its stored values; with link=checked the links are checked against the placed panel.
 /// Throws InputError naming the planner or parameter at fault, or when there is nothing to plan.
 document::TravelResult planDocumentTravel(const document::Document& document,
-                                          const pluginapi::PluginManager& plugins);
+                                          const host::PluginManager& plugins);
 
 /// True when `travel` visits exactly the document's visible saved viewpoints as they are now
 /// (each once): false after sets changed, the panel was replaced or the path is missing.
@@ -38,10 +38,10 @@ bool travelMatchesPlan(const document::Document& document, const document::Trave
 /// Refuses (InputError) a path that does not match the saved viewpoints (travelMatchesPlan)
 /// and viewpoints that no longer lie on the panel: nothing is written then.
 QStringList exportProgram(const document::Document& document,
-                          const pluginapi::PluginManager& plugins,
+                          const host::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile);
 
 /// The main file's extension of a post-processor ("src", "mod", "nc"); empty if unknown.
-QString programSuffix(const pluginapi::PluginManager& plugins, const QString& postId);
+QString programSuffix(const host::PluginManager& plugins, const QString& postId);
 
 } // namespace geocover::gui

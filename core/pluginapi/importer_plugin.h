@@ -64,13 +64,6 @@ public:
                                                    const ImportMonitor& monitor) const = 0;
 };
 
-/// Imports through `importer`, whose plugin root object is `plugin`: with progress and Cancel
-/// when the plugin implements MonitoredImporter, otherwise with importFile(), Cancel checked
-/// before and after it and progress 0 then 1. Throws planning::Cancelled or InputError.
-geometry::TriangleMesh importWithMonitor(const QObject* plugin, const ImporterPlugin& importer,
-                                         const QString& path, const ParameterValues& values,
-                                         const ImportMonitor& monitor);
-
 } // namespace geocover::pluginapi
 
 Q_DECLARE_INTERFACE(geocover::pluginapi::ImporterPlugin, GEOCOVER_IMPORTER_IID)

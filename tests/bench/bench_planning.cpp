@@ -8,10 +8,10 @@
 #include "geometry/panel_mesh.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
+#include "host/plugin_manager.h"
 #include "paper_baseline.h"
 #include "planning/node_insertion.h"
 #include "pluginapi/criterion_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "samples/samples.h"
 
 #include <QCoreApplication>
@@ -45,7 +45,7 @@ Panel& panel(double density) {
 }
 
 const planning::StoppageCriterion& directCriterion() {
-    static pluginapi::PluginManager manager(
+    static host::PluginManager manager(
         QStringList{QStringLiteral(GEOCOVER_PLUGIN_DIR)});
     static std::unique_ptr<planning::StoppageCriterion> criterion = [] {
         manager.discover();

@@ -2,7 +2,7 @@
 
 #include "document/criterion_provider.h"
 #include "document/document.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_manager.h"
 
 #include <QByteArray>
 #include <QString>
@@ -45,7 +45,7 @@ public:
 
 private:
     const pluginapi::CriterionPlugin& plugin(const QString& id) const;
-    pluginapi::PluginManager m_plugins;
+    host::PluginManager m_plugins;
 };
 
 /// A cleaned sample panel, shared (built once per name and density).

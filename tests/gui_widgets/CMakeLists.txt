@@ -11,7 +11,7 @@ geocover_add_test(test_widgets_parameter_form SOURCES test_parameter_form.cpp
 # The document views run real previews: the criteria come from the plugins through the same
 # provider the programs use, the panel from the geometry test kit.
 geocover_add_test(test_widgets_document_views SOURCES test_document_views.cpp
-                  LIBRARIES geocover::guiwidgets geocover::criterionprovider
+                  LIBRARIES geocover::guiwidgets geocover::host
                             geocover_geometry_testkit Qt6::Widgets
                   LABELS gui widgets TIMEOUT 120)
 geocover_add_test(test_widgets_small SOURCES test_small_widgets.cpp

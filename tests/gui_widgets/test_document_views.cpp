@@ -5,8 +5,8 @@
 #include "document/document.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
-#include "plugin_criterion_provider.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_criterion_provider.h"
+#include "host/plugin_manager.h"
 #include "test_meshes.h"
 #include "widgets/project_tree.h"
 #include "widgets/viewpoints_model.h"
@@ -47,8 +47,8 @@ double cell(const ViewpointsModel& model, int row, int column) {
 class TestDocumentViews : public QObject {
     Q_OBJECT
 
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
-    std::unique_ptr<cli::PluginCriterionProvider> m_criteria;
+    std::unique_ptr<host::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginCriterionProvider> m_criteria;
     std::shared_ptr<const geometry::PanelMesh> m_plate;
 
     /// A document with the plate, one session at the plate's centre and its ready preview.
@@ -75,10 +75,10 @@ class TestDocumentViews : public QObject {
 
 private slots:
     void initTestCase() {
-        m_plugins = std::make_unique<pluginapi::PluginManager>(
+        m_plugins = std::make_unique<host::PluginManager>(
             QStringList{QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins")});
         m_plugins->discover();
-        m_criteria = std::make_unique<cli::PluginCriterionProvider>(*m_plugins);
+        m_criteria = std::make_unique<host::PluginCriterionProvider>(*m_plugins);
         QVERIFY(m_criteria->ids().contains(QStringLiteral("direct")));
         m_plate = testing::makePanel(testing::plate(-500.0, 500.0, -300.0, 300.0, 20, 12));
     }

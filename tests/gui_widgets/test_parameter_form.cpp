@@ -3,8 +3,8 @@
 // only, and rejection (with the parameter named) of input the schema refuses.
 
 #include "geometry/error.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/criterion_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "widgets/parameter_form.h"
 
 #include <QApplication>
@@ -60,11 +60,11 @@ QString editText(QWidget* editor) {
 class TestParameterForm : public QObject {
     Q_OBJECT
 
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginManager> m_plugins;
 
 private slots:
     void initTestCase() {
-        m_plugins = std::make_unique<pluginapi::PluginManager>(
+        m_plugins = std::make_unique<host::PluginManager>(
             QStringList{QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins")});
         m_plugins->discover();
     }
@@ -102,7 +102,7 @@ private slots:
             ++checked;
         }
         QCOMPARE(checked, 2); // indirect and direct
-        const pluginapi::PluginRecord* indirect = m_plugins->find(u"indirect");
+        const host::PluginRecord* indirect = m_plugins->find(u"indirect");
         QVERIFY(indirect && indirect->instance);
         ParameterForm form;
         form.setSchema(qobject_cast<pluginapi::CriterionPlugin*>(indirect->instance)->parameters(),

@@ -1,7 +1,7 @@
 // The message log (counts, lines, Clear, the Qt message handler from other threads), the
 // preferences (QSettings round trip, bad entries), the shortcuts dialog and the plugins dialog.
 
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_manager.h"
 #include "widgets/about_plugins_dialog.h"
 #include "widgets/message_log.h"
 #include "widgets/preferences.h"
@@ -200,7 +200,7 @@ private slots:
         QVERIFY(junk.open(QIODevice::WriteOnly));
         junk.write("not a shared library");
         junk.close();
-        pluginapi::PluginManager plugins(
+        host::PluginManager plugins(
             {QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins"), dir.path()});
         plugins.discover();
         const auto& records = plugins.plugins();
@@ -212,17 +212,17 @@ private slots:
         bool sawLoaded = false;
         bool sawJunk = false;
         for (int row = 0; row < table->rowCount(); ++row) {
-            const pluginapi::PluginRecord& record = records[std::size_t(row)];
+            const host::PluginRecord& record = records[std::size_t(row)];
             using C = gui::AboutPluginsDialog;
             QCOMPARE(table->item(row, C::IdColumn)->text(), record.meta.id);
             QCOMPARE(table->item(row, C::StateColumn)->text(),
-                     pluginapi::pluginStateName(record.state));
+                     host::pluginStateName(record.state));
             QCOMPARE(table->item(row, C::ErrorColumn)->text(), record.error);
             QCOMPARE(QDir::fromNativeSeparators(table->item(row, C::FileColumn)->text()),
                      record.file);
             const bool marked = !table->item(row, C::StateColumn)->icon().isNull();
-            QCOMPARE(marked, record.state != pluginapi::PluginRecord::State::Loaded);
-            if (record.state == pluginapi::PluginRecord::State::Loaded) {
+            QCOMPARE(marked, record.state != host::PluginRecord::State::Loaded);
+            if (record.state == host::PluginRecord::State::Loaded) {
                 sawLoaded = true;
                 QVERIFY(!table->item(row, C::KindColumn)->text().isEmpty());
                 QVERIFY(!table->item(row, C::VersionColumn)->text().isEmpty());

@@ -4,7 +4,7 @@
 find_package(OpenCASCADE REQUIRED)
 
 geocover_add_test(test_step_importer SOURCES test_step_importer.cpp occt_fixtures.cpp
-                  LIBRARIES geocover::pluginapi TKSTEP TKIGES TKXSBase TKPrim TKGeomAlgo
+                  LIBRARIES geocover::host TKSTEP TKIGES TKXSBase TKPrim TKGeomAlgo
                             TKTopAlgo TKBRep TKG3d TKG2d TKGeomBase TKMath TKernel
                   LABELS plugins)
 target_include_directories(test_step_importer SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
@@ -16,6 +16,6 @@ set_property(TEST test_step_importer APPEND PROPERTY ENVIRONMENT_MODIFICATION
              "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 
 geocover_add_test(test_criteria SOURCES test_criteria.cpp
-                  LIBRARIES geocover::pluginapi geocover::planning geocover::samples
+                  LIBRARIES geocover::host geocover::planning geocover::samples
                   LABELS plugins)
 add_dependencies(test_criteria geocover_criterion_indirect geocover_criterion_direct)

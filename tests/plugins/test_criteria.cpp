@@ -7,9 +7,9 @@
 #include "geometry/panel_mesh.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
+#include "host/plugin_manager.h"
 #include "planning/node_insertion.h"
 #include "pluginapi/criterion_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "samples/samples.h"
 
 #include <QTest>
@@ -21,7 +21,7 @@ using namespace geocover;
 
 class TestCriteria : public QObject {
     Q_OBJECT
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginManager> m_plugins;
     std::unique_ptr<geometry::PanelMesh> m_hemisphere;
 
     const pluginapi::CriterionPlugin* criterion(const char* id) const {
@@ -44,7 +44,7 @@ class TestCriteria : public QObject {
 
 private slots:
     void initTestCase() {
-        m_plugins = std::make_unique<pluginapi::PluginManager>(
+        m_plugins = std::make_unique<host::PluginManager>(
             QStringList{QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins")});
         m_plugins->discover();
         QVERIFY(criterion("indirect"));

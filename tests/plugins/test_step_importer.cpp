@@ -4,11 +4,11 @@
 // curved B-spline faces (a two-face wing skin), progress and Cancel.
 #include "geometry/error.h"
 #include "geometry/mesh.h"
+#include "host/panel_import.h"
+#include "host/plugin_manager.h"
 #include "occt_fixtures.h"
 #include "planning/cancel.h"
 #include "pluginapi/importer_plugin.h"
-#include "pluginapi/panel_import.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -128,7 +128,7 @@ int faceCount(const TopoDS_Shape& shape) {
 class TestStepImporter : public QObject {
     Q_OBJECT
 
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginManager> m_plugins;
     ImporterPlugin* m_importer = nullptr;
     QTemporaryDir m_dir;
 
@@ -154,11 +154,11 @@ class TestStepImporter : public QObject {
 private slots:
     void initTestCase() {
         QVERIFY(m_dir.isValid());
-        m_plugins = std::make_unique<pluginapi::PluginManager>(QStringList{kPluginDir});
+        m_plugins = std::make_unique<host::PluginManager>(QStringList{kPluginDir});
         m_plugins->discover();
-        const pluginapi::PluginRecord* record = m_plugins->find(u"step");
+        const host::PluginRecord* record = m_plugins->find(u"step");
         QVERIFY2(record, qPrintable(kPluginDir));
-        QVERIFY2(record->state == pluginapi::PluginRecord::State::Loaded,
+        QVERIFY2(record->state == host::PluginRecord::State::Loaded,
                  qPrintable(record->error));
         QCOMPARE(record->meta.kind, QStringLiteral("importer"));
         m_importer = m_plugins->importerForExtension(u"step");
@@ -332,7 +332,7 @@ private slots:
         const QString file = path(QStringLiteral("solid-%1.step").arg(solid));
         QVERIFY(fixtures::writeStep(shape, file));
 
-        pluginapi::PanelImportResult result = pluginapi::importPanel(file, *m_plugins);
+        host::PanelImportResult result = host::importPanel(file, *m_plugins);
         QVERIFY(isClosedAndOriented(result.mesh));
         QCOMPARE(result.cleanup.flippedTriangles, std::size_t(0)); // the plugin got it right
         QVERIFY2(relativeError(signedVolume(result.mesh), volume) < tolerance,
@@ -471,12 +471,12 @@ private slots:
         const TopoDS_Face face = fixtures::sphericalPatch(kRadius);
         const QString file = path(QStringLiteral("panel.STEP"));
         QVERIFY(fixtures::writeStep(face, file));
-        pluginapi::PanelImportOptions options;
+        host::PanelImportOptions options;
         options.units = io::LengthUnit::Metre; // ignored: STEP carries its unit
         options.importerParameters = {
             {QStringLiteral("linear_deflection"), QStringLiteral("0.05")}};
-        const pluginapi::PanelImportResult result =
-            pluginapi::importPanel(file, *m_plugins, options);
+        const host::PanelImportResult result =
+            host::importPanel(file, *m_plugins, options);
         QCOMPARE(result.format, QStringLiteral("STEP/IGES"));
         QVERIFY(result.unitsFromFile);
         QVERIFY(result.warnings.isEmpty());
@@ -484,7 +484,7 @@ private slots:
         QVERIFY(std::abs(result.mesh.positions[0].norm() - kRadius) < 1e-3);
 
         options.importerParameters = {{QStringLiteral("foo"), 1}};
-        QCOMPARE(errorOf([&] { pluginapi::importPanel(file, *m_plugins, options); }),
+        QCOMPARE(errorOf([&] { host::importPanel(file, *m_plugins, options); }),
                  QStringLiteral("unknown parameter 'foo' for step (known: linear_deflection, "
                                 "relative_deflection, angular_deflection, area_tolerance)"));
     }
@@ -507,7 +507,7 @@ private slots:
         }
         const QString file = fixture == 0 ? wingFile() : path(QStringLiteral("saddle-area.step"));
         QVERIFY(fixture == 0 || fixtures::writeStep(shape, file));
-        const pluginapi::PanelImportResult result = pluginapi::importPanel(file, *m_plugins);
+        const host::PanelImportResult result = host::importPanel(file, *m_plugins);
         const double error = relativeError(geometry::totalArea(result.mesh), cad);
         qInfo("%zu triangles, area %.1f mm² vs CAD %.1f mm²: %.4f %%", result.mesh.triangleCount(),
               geometry::totalArea(result.mesh), cad, 100 * error);
@@ -557,9 +557,9 @@ private slots:
 
         // The whole of importPanel, reading to clean-up, on the same scale.
         MonitorLog panelLog;
-        pluginapi::PanelImportOptions options;
+        host::PanelImportOptions options;
         options.monitor = panelLog.monitor();
-        QCOMPARE(pluginapi::importPanel(file, *m_plugins, options).mesh.triangleCount(),
+        QCOMPARE(host::importPanel(file, *m_plugins, options).mesh.triangleCount(),
                  mesh.triangleCount());
         QVERIFY(panelLog.monotonic());
         QCOMPARE(panelLog.fractions.front(), 0.0);
@@ -599,11 +599,11 @@ private slots:
         MonitorLog panelLog;
         panelLog.cancelAt = cancelAt < 0 ? -1.0 : cancelAt;
         panelLog.cancelled = cancelAt < 0;
-        pluginapi::PanelImportOptions options;
+        host::PanelImportOptions options;
         options.monitor = panelLog.monitor();
         bool panelStopped = false;
         try {
-            pluginapi::importPanel(file, *m_plugins, options);
+            host::importPanel(file, *m_plugins, options);
         } catch (const planning::Cancelled&) {
             panelStopped = true;
         }
@@ -623,10 +623,10 @@ private slots:
                                 "facet normal 0 0 0\nouter loop\nvertex 0.1 0 0\nvertex 0 0.1 0\n"
                                 "vertex 0 0 0.1\nendloop\nendfacet\n"
                                 "endsolid tetra\n"));
-        pluginapi::PanelImportOptions options;
+        host::PanelImportOptions options;
         options.units = io::LengthUnit::Metre;
-        const pluginapi::PanelImportResult result =
-            pluginapi::importPanel(file, *m_plugins, options);
+        const host::PanelImportResult result =
+            host::importPanel(file, *m_plugins, options);
         QVERIFY(result.format.startsWith(QLatin1String("stl")));
         QVERIFY(!result.unitsFromFile);
         QCOMPARE(result.mesh.triangleCount(), std::size_t(4));
@@ -636,8 +636,8 @@ private slots:
         QVERIFY(geometry::boundingBox(result.mesh).max.isApprox(Vec3(100, 100, 100)));
 
         options.importerParameters = {{QStringLiteral("linear_deflection"), 1.0}};
-        const pluginapi::PanelImportResult warned =
-            pluginapi::importPanel(file, *m_plugins, options);
+        const host::PanelImportResult warned =
+            host::importPanel(file, *m_plugins, options);
         QCOMPARE(warned.warnings.size(), 1);
         QVERIFY(warned.warnings[0].contains(QLatin1String("linear_deflection")));
     }
@@ -645,9 +645,9 @@ private slots:
     void importPanelWithoutThePlugin() {
         const QString file = path(QStringLiteral("no-plugin.step"));
         QVERIFY(fixtures::writeStep(fixtures::sphericalPatch(kRadius), file));
-        pluginapi::PluginManager empty({path(QStringLiteral("no-plugins-here"))});
+        host::PluginManager empty({path(QStringLiteral("no-plugins-here"))});
         empty.discover();
-        QCOMPARE(errorOf([&] { pluginapi::importPanel(file, empty); }),
+        QCOMPARE(errorOf([&] { host::importPanel(file, empty); }),
                  file + QStringLiteral(": reading .step files needs the 'step' importer plugin, "
                                        "but it was not found"));
     }

@@ -9,7 +9,7 @@ set(GEOCOVER_POST_OUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/out")
 geocover_add_test(test_post_processors
     SOURCES test_post_processors.cpp post_test_support.h program_readers.h
             krl_reader.cpp rapid_reader.cpp gcode_reader.cpp
-    LIBRARIES geocover::planning geocover::pluginapi
+    LIBRARIES geocover::planning geocover::host
     LABELS post)
 target_include_directories(test_post_processors PRIVATE "${PROJECT_SOURCE_DIR}/tests/travel")
 target_compile_definitions(test_post_processors PRIVATE

@@ -3,8 +3,8 @@
 // What the post-processor tests share: the plugins loaded from the build tree, the paths they
 // are fed, and the checks of a program read back against the path it was made from.
 
+#include "host/plugin_manager.h"
 #include "planning/travel_path.h"
-#include "pluginapi/plugin_manager.h"
 #include "pluginapi/post_plugin.h"
 #include "program_readers.h"
 #include "travel_fixtures.h"
@@ -61,14 +61,14 @@ inline planning::TravelPath conePath() {
     return planning::buildTravelPath(order, moves);
 }
 
-inline pluginapi::PostPlugin* postPlugin(const pluginapi::PluginManager& plugins, const char* id) {
+inline pluginapi::PostPlugin* postPlugin(const host::PluginManager& plugins, const char* id) {
     for (const auto& [record, plugin] : plugins.instancesOf<pluginapi::PostPlugin>())
         if (record->meta.id == QLatin1String(id))
             return plugin;
     return nullptr;
 }
 
-inline std::vector<pluginapi::PostFile> generate(const pluginapi::PluginManager& plugins,
+inline std::vector<pluginapi::PostFile> generate(const host::PluginManager& plugins,
                                                  const char* id, const planning::TravelPath& path,
                                                  const QStringList& params, const QString& file,
                                                  const QStringList& setNames = {}) {

@@ -91,7 +91,7 @@ Machine machineFor(const QString& layout, double pivot) {
 class TestPostProcessors : public QObject {
     Q_OBJECT
 
-    pluginapi::PluginManager m_plugins{QStringList{kPluginDir}};
+    host::PluginManager m_plugins{QStringList{kPluginDir}};
     const planning::TravelPath m_large = largePath();
     const QStringList m_sets{"upper skin", "flange (rear)"};
 

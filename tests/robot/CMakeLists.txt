@@ -7,7 +7,7 @@ foreach(name test_robot_kinematics test_reachability test_arm_configuration)
 endforeach()
 
 geocover_add_test(test_kinematics_plugins SOURCES test_kinematics_plugins.cpp robot_test_support.h
-                  LIBRARIES geocover::pluginapi geocover::robot LABELS plugins)
+                  LIBRARIES geocover::host geocover::robot LABELS plugins)
 target_compile_definitions(test_kinematics_plugins PRIVATE
     GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 add_dependencies(test_kinematics_plugins geocover_kinematics_opw geocover_kinematics_kdl)

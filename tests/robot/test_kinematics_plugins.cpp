@@ -2,8 +2,8 @@
 // the offset-wrist UR10 with a reason, and both solve a KR 16-2 pose to the same configuration.
 
 #include "geometry/error.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/kinematics_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "robot_test_support.h"
 
 #include <QTest>
@@ -22,11 +22,11 @@ class TestKinematicsPlugins : public QObject {
         return nullptr;
     }
 
-    std::unique_ptr<pluginapi::PluginManager> m_plugins;
+    std::unique_ptr<host::PluginManager> m_plugins;
 
 private slots:
     void initTestCase() {
-        m_plugins = std::make_unique<pluginapi::PluginManager>(
+        m_plugins = std::make_unique<host::PluginManager>(
             QStringList{QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins")});
         m_plugins->discover();
         QVERIFY(solver("opw"));

@@ -12,7 +12,7 @@ geocover_add_test(test_travel_frames
 if(TARGET geocover_travel_boustrophedon AND TARGET geocover_travel_tsp AND TARGET geocover::document)
     geocover_add_test(test_travel_plugins
         SOURCES test_travel_plugins.cpp travel_fixtures.h
-        LIBRARIES geocover::document geocover::pluginapi geocover::planning
+        LIBRARIES geocover::document geocover::host geocover::planning
         LABELS travel)
     # The test loads the plugins from the build tree's plugin folder: build them first.
     add_dependencies(test_travel_plugins geocover_travel_boustrophedon geocover_travel_tsp)

@@ -4,7 +4,7 @@
 #include "document/path_json.h"
 #include "geometry/error.h"
 #include "geometry/ray_caster.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/travel_plugin.h"
 #include "travel_fixtures.h"
 
@@ -47,7 +47,7 @@ QJsonObject mutate(QJsonObject json, const QString& key, const QJsonValue& value
 class TestTravelPlugins : public QObject {
     Q_OBJECT
 
-    pluginapi::PluginManager m_plugins{QStringList{kPluginDir}};
+    host::PluginManager m_plugins{QStringList{kPluginDir}};
 
     pluginapi::TravelPlugin* planner(const char* id) {
         for (const auto& [record, plugin] : m_plugins.instancesOf<pluginapi::TravelPlugin>())
@@ -71,7 +71,7 @@ private slots:
         QVERIFY2(planner("boustrophedon"), "boustrophedon plugin not loaded");
         QVERIFY2(planner("tsp"), "tsp plugin not loaded");
         for (const char* id : {"boustrophedon", "tsp"}) {
-            const pluginapi::PluginRecord* r = m_plugins.find(QString::fromLatin1(id));
+            const host::PluginRecord* r = m_plugins.find(QString::fromLatin1(id));
             QVERIFY(r);
             QCOMPARE(r->meta.kind, QStringLiteral("travel"));
             QCOMPARE(r->meta.iid, QStringLiteral(GEOCOVER_TRAVEL_IID));

@@ -3,29 +3,14 @@
 #include "commands/travel_command.h"
 #include "document/plan_json.h"
 #include "geometry/error.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_lookup.h"
+#include "host/program_files.h"
 #include "pluginapi/post_plugin.h"
-#include "pluginapi/program_files.h"
 
 #include <QDir>
 #include <QFileInfo>
 
 namespace geocover::cli {
-namespace {
-
-pluginapi::PostPlugin* findPost(CliContext& context, const QString& id) {
-    QStringList known;
-    for (const auto& [record, plugin] : context.plugins().instancesOf<pluginapi::PostPlugin>()) {
-        if (record->meta.id == id)
-            return plugin;
-        known << record->meta.id;
-    }
-    throw InputError(("unknown post-processor '" + id + "' (known: " +
-                      (known.isEmpty() ? QStringLiteral("none loaded") : known.join(", ")) + ")")
-                         .toStdString());
-}
-
-} // namespace
 
 int runExportCommand(CliContext& context) {
     QCommandLineParser parser;
@@ -62,13 +47,14 @@ int runExportCommand(CliContext& context) {
     }
 
     const QString id = parser.value(post);
-    pluginapi::PostPlugin* plugin = findPost(context, id);
+    pluginapi::PostPlugin* plugin =
+        &host::pluginById<pluginapi::PostPlugin>(context.plugins(), id);
     const pluginapi::ParameterValues values =
         pluginapi::parseParameterAssignments(plugin->parameters(), parser.values(param), id);
     const QFileInfo target(parser.value(output));
     const std::vector<pluginapi::PostFile> files = plugin->generate(
         pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()}, values);
-    const QStringList written = pluginapi::writeProgramFiles(files, target.absoluteDir());
+    const QStringList written = host::writeProgramFiles(files, target.absoluteDir());
 
     printJson(QJsonObject{{"post", id},
                           {"planner", travel.planner},

@@ -1,8 +1,8 @@
 #include "cli_support.h"
 #include "commands/commands.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/importer_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "pluginapi/post_plugin.h"
 #include "pluginapi/travel_plugin.h"
 
@@ -30,7 +30,7 @@ int runPluginsCommand(CliContext& context) {
     QCommandLineParser parser;
     parseOrThrow(parser, context.arguments(), 1, QStringLiteral("plugins"));
     QJsonArray list;
-    for (const pluginapi::PluginRecord& record : context.plugins().plugins()) {
+    for (const host::PluginRecord& record : context.plugins().plugins()) {
         QJsonObject entry{
             {"id", record.meta.id},
             {"kind", record.meta.kind},
@@ -40,7 +40,7 @@ int runPluginsCommand(CliContext& context) {
             {"display_name", record.meta.displayName},
             {"description", record.meta.description},
             {"file", record.file},
-            {"state", pluginapi::pluginStateName(record.state)},
+            {"state", host::pluginStateName(record.state)},
             {"error", record.error},
         };
         if (const auto schema = schemaOf(record.instance))

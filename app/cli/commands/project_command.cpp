@@ -9,9 +9,9 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
+#include "host/plugin_criterion_provider.h"
 #include "io/stl_writer.h"
 #include "planning_options.h"
-#include "plugin_criterion_provider.h"
 #include "samples/samples.h"
 
 #include <QFileInfo>
@@ -146,7 +146,7 @@ std::shared_ptr<const geometry::PanelMesh> samplePanel(const QString& name, doub
     return std::make_shared<const geometry::PanelMesh>(std::move(mesh));
 }
 
-int projectNew(CliContext& context, PluginCriterionProvider& criteria) {
+int projectNew(CliContext& context, host::PluginCriterionProvider& criteria) {
     QCommandLineParser parser;
     PlanningOptions planning;
     planning.addTo(parser);
@@ -198,7 +198,7 @@ int projectNew(CliContext& context, PluginCriterionProvider& criteria) {
     return kExitOk;
 }
 
-int projectInfoCommand(CliContext& context, PluginCriterionProvider& criteria) {
+int projectInfoCommand(CliContext& context, host::PluginCriterionProvider& criteria) {
     QCommandLineParser parser;
     parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kInfoUsage));
     document::Document d(&criteria);
@@ -232,7 +232,7 @@ QJsonObject runAuto(CliContext& context, document::Document& d, const QCommandLi
                        {"stop_reason", outcome.message}};
 }
 
-int projectRun(CliContext& context, PluginCriterionProvider& criteria) {
+int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     QCommandLineParser parser;
     PlanningOptions planning;
     planning.addTo(parser);
@@ -302,7 +302,7 @@ QStringList assignments(const QJsonObject& saved, const QStringList& given) {
 
 // Export goes through `export` itself: the saved sets as a plan (world frame) and the placed
 // panel as STL in a temporary folder, the project's planner and post-processor by default.
-int projectExport(CliContext& context, PluginCriterionProvider& criteria) {
+int projectExport(CliContext& context, host::PluginCriterionProvider& criteria) {
     QCommandLineParser parser;
     const QCommandLineOption post("post", "Post-processor (default: the project's).", "ID");
     const QCommandLineOption param("param", "Post-processor parameter (repeatable).", "KEY=VALUE");
@@ -357,7 +357,7 @@ int runProjectCommand(CliContext& context) {
     if (sub == QLatin1String("--help") || sub == QLatin1String("-h"))
         showHelp("usage: geocover-cli " + allUsages() +
                  "\n`geocover-cli project SUBCOMMAND --help` lists the options of each.\n");
-    PluginCriterionProvider criteria(context.plugins());
+    host::PluginCriterionProvider criteria(context.plugins());
     if (sub == QLatin1String("new"))
         return projectNew(context, criteria);
     if (sub == QLatin1String("info"))

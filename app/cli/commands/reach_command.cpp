@@ -5,7 +5,7 @@
 #include "document/document.h"
 #include "document/plan_json.h"
 #include "geometry/error.h"
-#include "plugin_criterion_provider.h"
+#include "host/plugin_criterion_provider.h"
 #include "robot/arm_configuration.h"
 #include "robot/base_placement.h"
 #include "robot/reachability.h"
@@ -60,7 +60,7 @@ QJsonObject frameJson(const planning::RigidTransform& t) {
 /// The plan's sets in the world frame: a plan file as it is, a project's saved sets placed.
 document::Plan readViewpoints(CliContext& context, const QString& path) {
     if (QFileInfo(path).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
-        PluginCriterionProvider criteria(context.plugins());
+        host::PluginCriterionProvider criteria(context.plugins());
         document::Document d(&criteria);
         d.load(path);
         return d.plan(document::PlanFrame::World);

@@ -8,6 +8,7 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/ray_caster.h"
 #include "geometry/surface_point.h"
+#include "host/plugin_lookup.h"
 #include "io/mesh_reader.h"
 #include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
@@ -273,7 +274,8 @@ int runResultsCommand(CliContext& context) {
         geometry::cleanupMesh(raw);
         const geometry::PanelMesh mesh(std::move(raw));
         for (const QString& id : {QStringLiteral("indirect"), QStringLiteral("direct")}) {
-            const pluginapi::CriterionPlugin& plugin = findCriterion(context, id);
+            const auto& plugin =
+                host::pluginById<pluginapi::CriterionPlugin>(context.plugins(), id);
             const auto criterion = plugin.create(pluginapi::withDefaults(plugin.parameters()));
             for (double pf : {1.1, 0.9})
                 rows.push_back(runMethod(info.name, mesh, *criterion, id, pf, false));
@@ -283,7 +285,8 @@ int runResultsCommand(CliContext& context) {
     const QString table = markdown(rows);
     std::vector<CompleteRow> complete;
     if (!parser.isSet(paperOnly)) {
-        const pluginapi::CriterionPlugin& plugin = findCriterion(context, "direct");
+        const auto& plugin =
+            host::pluginById<pluginapi::CriterionPlugin>(context.plugins(), u"direct");
         const auto criterion = plugin.create(pluginapi::withDefaults(plugin.parameters()));
         for (const samples::SampleInfo& info : samples::sampleCatalog()) {
             printMessage("results: complete coverage on " + QString::fromStdString(info.name));

@@ -3,8 +3,8 @@
 #include "cli_support.h"
 #include "commands/robot_commands.h"
 #include "geometry/error.h"
+#include "host/plugin_lookup.h"
 #include "pluginapi/kinematics_plugin.h"
-#include "pluginapi/plugin_manager.h"
 #include "robot/kinematics_solver.h"
 #include "robot/robot_library.h"
 
@@ -51,29 +51,18 @@ std::unique_ptr<robot::KinematicsSolver> makeSolver(CliContext& context,
                                                     const robot::RobotModel& model,
                                                     const QString& id, const QStringList& params,
                                                     QString* chosenId) {
-    const auto plugins = context.plugins().instancesOf<pluginapi::KinematicsPlugin>();
-    auto find = [&](const QString& want) -> pluginapi::KinematicsPlugin* {
-        for (const auto& [record, plugin] : plugins)
-            if (record->meta.id == want)
-                return plugin;
-        return nullptr;
-    };
+    const QStringList known = host::pluginIds<pluginapi::KinematicsPlugin>(context.plugins());
     QString chosen = id;
     if (chosen.isEmpty()) {
-        pluginapi::KinematicsPlugin* opw = find(QStringLiteral("opw"));
-        chosen = opw && opw->unsupportedReason(model).isEmpty() ? QStringLiteral("opw")
-                                                                : QStringLiteral("kdl");
+        const bool opwFits =
+            known.contains(QStringLiteral("opw")) &&
+            host::pluginById<pluginapi::KinematicsPlugin>(context.plugins(), u"opw")
+                .unsupportedReason(model)
+                .isEmpty();
+        chosen = opwFits ? QStringLiteral("opw") : QStringLiteral("kdl");
     }
-    pluginapi::KinematicsPlugin* plugin = find(chosen);
-    if (!plugin) {
-        QStringList known;
-        for (const auto& [record, p] : plugins)
-            known << record->meta.id;
-        throw InputError(("unknown kinematics solver '" + chosen + "' (known: " +
-                          (known.isEmpty() ? QStringLiteral("none loaded") : known.join(", ")) +
-                          ")")
-                             .toStdString());
-    }
+    pluginapi::KinematicsPlugin* plugin =
+        &host::pluginById<pluginapi::KinematicsPlugin>(context.plugins(), chosen);
     const QString reason = plugin->unsupportedReason(model);
     if (!reason.isEmpty())
         throw InputError(reason.toStdString());
@@ -106,13 +95,13 @@ int runRobotsCommand(CliContext& context) {
         robots.append(item);
     }
     QJsonArray solvers;
-    for (const pluginapi::PluginRecord& record : context.plugins().plugins()) {
+    for (const host::PluginRecord& record : context.plugins().plugins()) {
         if (record.meta.kind != QLatin1String("kinematics"))
             continue;
         QJsonObject s{{"id", record.meta.id},
                       {"display_name", record.meta.displayName},
                       {"description", record.meta.description},
-                      {"state", pluginapi::pluginStateName(record.state)},
+                      {"state", host::pluginStateName(record.state)},
                       {"error", record.error}};
         if (auto* p = qobject_cast<pluginapi::KinematicsPlugin*>(record.instance))
             s.insert("parameters", pluginapi::schemaToJson(p->parameters()));

@@ -5,7 +5,7 @@
 #include "document/plan_json.h"
 #include "geometry/error.h"
 #include "geometry/ray_caster.h"
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_lookup.h"
 #include "pluginapi/travel_plugin.h"
 
 #include <QDir>
@@ -13,18 +13,6 @@
 
 namespace geocover::cli {
 namespace {
-
-pluginapi::TravelPlugin* findPlanner(CliContext& context, const QString& id) {
-    QStringList known;
-    for (const auto& [record, plugin] : context.plugins().instancesOf<pluginapi::TravelPlugin>()) {
-        if (record->meta.id == id)
-            return plugin;
-        known << record->meta.id;
-    }
-    throw InputError(("unknown travel planner '" + id + "' (known: " +
-                      (known.isEmpty() ? QStringLiteral("none loaded") : known.join(", ")) + ")")
-                         .toStdString());
-}
 
 /// The panel to check links against: --mesh, else the plan's mesh beside the plan file.
 QString panelFile(const document::Plan& plan, const QString& planPath, const QString& meshPath) {
@@ -58,7 +46,8 @@ document::TravelResult planTravel(CliContext& context, const document::Plan& pla
                                   const QString& planPath, const QString& plannerId,
                                   const QStringList& parameters, const QString& meshPath,
                                   const QString& units) {
-    pluginapi::TravelPlugin* planner = findPlanner(context, plannerId);
+    pluginapi::TravelPlugin* planner =
+        &host::pluginById<pluginapi::TravelPlugin>(context.plugins(), plannerId);
     const pluginapi::ParameterValues values =
         pluginapi::parseParameterAssignments(planner->parameters(), parameters, plannerId);
     pluginapi::TravelRequest request;

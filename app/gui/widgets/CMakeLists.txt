@@ -22,7 +22,7 @@ set_target_properties(geocover_gui_widgets PROPERTIES AUTOMOC ON)
 # Headers are included as "widgets/parameter_form.h".
 target_include_directories(geocover_gui_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(geocover_gui_widgets
-    PUBLIC geocover::document geocover::pluginapi Qt6::Widgets)
+    PUBLIC geocover::document geocover::host Qt6::Widgets)
 # Every user-visible string goes through tr(): no implicit QString from a C string.
 target_compile_definitions(geocover_gui_widgets PRIVATE QT_NO_CAST_FROM_ASCII)
 geocover_set_warnings(geocover_gui_widgets)

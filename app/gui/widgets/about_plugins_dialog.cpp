@@ -1,6 +1,6 @@
 #include "about_plugins_dialog.h"
 
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_manager.h"
 
 #include <QApplication>
 #include <QDialogButtonBox>
@@ -15,7 +15,7 @@ namespace geocover::gui {
 
 namespace {
 
-using State = pluginapi::PluginRecord::State;
+using State = host::PluginRecord::State;
 
 QTableWidgetItem* cell(const QString& text) {
     auto* item = new QTableWidgetItem(text);
@@ -24,7 +24,7 @@ QTableWidgetItem* cell(const QString& text) {
     return item;
 }
 
-void addRecord(QTableWidget* table, int row, const pluginapi::PluginRecord& record) {
+void addRecord(QTableWidget* table, int row, const host::PluginRecord& record) {
     const QString name =
         record.meta.displayName.isEmpty() ? record.meta.id : record.meta.displayName;
     const QString texts[AboutPluginsDialog::ColumnCount] = {
@@ -32,7 +32,7 @@ void addRecord(QTableWidget* table, int row, const pluginapi::PluginRecord& reco
         name,
         record.meta.kind,
         record.meta.version,
-        pluginapi::pluginStateName(record.state),
+        host::pluginStateName(record.state),
         record.error,
         QDir::toNativeSeparators(record.file)};
     for (int column = 0; column < AboutPluginsDialog::ColumnCount; ++column)
@@ -53,11 +53,11 @@ void addRecord(QTableWidget* table, int row, const pluginapi::PluginRecord& reco
 
 } // namespace
 
-AboutPluginsDialog::AboutPluginsDialog(const pluginapi::PluginManager& plugins, QWidget* parent)
+AboutPluginsDialog::AboutPluginsDialog(const host::PluginManager& plugins, QWidget* parent)
     : QDialog(parent)
     , m_table(new QTableWidget(this)) {
     setWindowTitle(tr("About Plugins"));
-    const std::vector<pluginapi::PluginRecord>& records = plugins.plugins();
+    const std::vector<host::PluginRecord>& records = plugins.plugins();
     m_table->setObjectName(QStringLiteral("plugins"));
     m_table->setColumnCount(ColumnCount);
     m_table->setRowCount(static_cast<int>(records.size()));

@@ -4,7 +4,7 @@
 
 class QTableWidget;
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 class PluginManager;
 }
 
@@ -28,7 +28,7 @@ public:
     };
 
     /// A snapshot of the manager's records now.
-    explicit AboutPluginsDialog(const pluginapi::PluginManager& plugins, QWidget* parent = nullptr);
+    explicit AboutPluginsDialog(const host::PluginManager& plugins, QWidget* parent = nullptr);
 
     QTableWidget* table() const { return m_table; }
 

@@ -5,7 +5,7 @@
 find_package(OpenCASCADE REQUIRED)
 find_package(benchmark REQUIRED)
 add_executable(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/plugins/occt_fixtures.cpp)
-target_link_libraries(bench_step PRIVATE geocover::pluginapi benchmark::benchmark Qt6::Core
+target_link_libraries(bench_step PRIVATE geocover::host benchmark::benchmark Qt6::Core
                       TKSTEP TKIGES TKXSBase TKMesh TKGeomAlgo TKTopAlgo TKBRep TKG3d TKG2d
                       TKGeomBase TKMath TKernel)
 target_include_directories(bench_step PRIVATE "${PROJECT_SOURCE_DIR}/tests/plugins")

@@ -11,9 +11,9 @@
 //   bench_step --benchmark_counters_tabular=true
 
 #include "geometry/mesh.h"
+#include "host/panel_import.h"
+#include "host/plugin_manager.h"
 #include "occt_fixtures.h"
-#include "pluginapi/panel_import.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
@@ -55,9 +55,9 @@ const Input& input() {
     return *in;
 }
 
-const pluginapi::PluginManager& plugins() {
-    static const std::unique_ptr<pluginapi::PluginManager> manager = [] {
-        auto m = std::make_unique<pluginapi::PluginManager>(
+const host::PluginManager& plugins() {
+    static const std::unique_ptr<host::PluginManager> manager = [] {
+        auto m = std::make_unique<host::PluginManager>(
             QStringList{QStringLiteral(GEOCOVER_PLUGIN_DIR)});
         m->discover();
         return m;
@@ -76,11 +76,11 @@ void openThroughPlugin(benchmark::State& state, const pluginapi::ParameterValues
         state.SkipWithError("could not write the wing skin STEP file");
         return;
     }
-    pluginapi::PanelImportOptions options;
+    host::PanelImportOptions options;
     options.importerParameters = values;
     geometry::TriangleMesh mesh;
     for (auto _ : state) {
-        mesh = pluginapi::importPanel(input().file, plugins(), options).mesh;
+        mesh = host::importPanel(input().file, plugins(), options).mesh;
         benchmark::DoNotOptimize(mesh.triangles.data());
     }
     setCounters(state, mesh.triangleCount(), geometry::totalArea(mesh));

@@ -1,13 +1,13 @@
-#include "pluginapi/program_files.h"
+#include "host/program_files.h"
 
 #include "geometry/error.h"
 
 #include <QSaveFile>
 #include <memory>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 
-QStringList writeProgramFiles(const std::vector<PostFile>& files, const QDir& dir) {
+QStringList writeProgramFiles(const std::vector<pluginapi::PostFile>& files, const QDir& dir) {
     std::vector<std::unique_ptr<QSaveFile>> pending;
     QStringList written;
     const auto fail = [](const QSaveFile& file) {
@@ -15,7 +15,7 @@ QStringList writeProgramFiles(const std::vector<PostFile>& files, const QDir& di
             (file.fileName() + QStringLiteral(": cannot write (") + file.errorString() + QLatin1Char(')'))
                 .toStdString());
     };
-    for (const PostFile& f : files) {
+    for (const pluginapi::PostFile& f : files) {
         auto file = std::make_unique<QSaveFile>(dir.filePath(f.name));
         if (!file->open(QIODevice::WriteOnly) || file->write(f.content) != f.content.size())
             fail(*file);
@@ -28,4 +28,4 @@ QStringList writeProgramFiles(const std::vector<PostFile>& files, const QDir& di
     return written;
 }
 
-} // namespace geocover::pluginapi
+} // namespace geocover::host

@@ -1,4 +1,4 @@
-#include "pluginapi/plugin_metadata.h"
+#include "host/metadata_check.h"
 
 #include "geometry/error.h"
 
@@ -8,7 +8,10 @@
 #include <QRegularExpression>
 #include <cmath>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
+
+using pluginapi::PluginKind;
+using pluginapi::PluginMetadata;
 
 namespace {
 
@@ -33,17 +36,17 @@ QString checkIid(const QJsonObject& loaderMetaData) {
     if (!value.isString() || value.toString().isEmpty())
         fail(QStringLiteral("no IID: not a GeoCover plugin"));
     const QString iid = value.toString();
-    if (pluginKindFromIid(iid))
+    if (pluginapi::pluginKindFromIid(iid))
         return iid;
     // Same interface, other version: say so, it is the likeliest mistake.
     const QString base = iid.section(QLatin1Char('/'), 0, 0);
-    for (const QString& known : knownPluginIids()) {
+    for (const QString& known : pluginapi::knownPluginIids()) {
         if (known.section(QLatin1Char('/'), 0, 0) == base)
             fail(QStringLiteral("interface %1 is not supported, this GeoCover speaks %2")
                      .arg(iid, known));
     }
     fail(QStringLiteral("unknown interface '%1' (known: %2)")
-             .arg(iid, knownPluginIids().join(QLatin1String(", "))));
+             .arg(iid, pluginapi::knownPluginIids().join(QLatin1String(", "))));
 }
 
 QString checkId(const QJsonObject& meta) {
@@ -62,27 +65,27 @@ int checkApiVersion(const QJsonObject& meta) {
     if (!value.isDouble() || number != std::floor(number) || number < 0 || number > 1e6)
         fail(QStringLiteral("metadata ApiVersion must be a whole number"));
     const int api = static_cast<int>(number);
-    if (api != kPluginApiVersion)
+    if (api != pluginapi::kPluginApiVersion)
         fail(QStringLiteral("built for plugin API %1, this GeoCover speaks %2")
                  .arg(api)
-                 .arg(kPluginApiVersion));
+                 .arg(pluginapi::kPluginApiVersion));
     return api;
 }
 
 QString checkKind(const QJsonObject& meta, const QString& iid) {
     const QString kind = requireString(meta, "Kind");
-    const std::optional<PluginKind> parsed = pluginKindFromName(kind);
+    const std::optional<PluginKind> parsed = pluginapi::pluginKindFromName(kind);
     if (!parsed) {
         QStringList names;
-        for (PluginKind k : kAllPluginKinds)
-            names << pluginKindName(k);
+        for (PluginKind k : pluginapi::kAllPluginKinds)
+            names << pluginapi::pluginKindName(k);
         fail(QStringLiteral("Kind '%1' is not one of %2")
                  .arg(kind, names.join(QLatin1String(", "))));
     }
-    const PluginKind promised = *pluginKindFromIid(iid);
+    const PluginKind promised = *pluginapi::pluginKindFromIid(iid);
     if (*parsed != promised)
         fail(QStringLiteral("Kind '%1' does not match interface %2 (kind %3)")
-                 .arg(kind, iid, pluginKindName(promised)));
+                 .arg(kind, iid, pluginapi::pluginKindName(promised)));
     return kind;
 }
 
@@ -159,4 +162,4 @@ PluginMetadata readPluginMetadataUnchecked(const QJsonObject& loaderMetaData) {
     return m;
 }
 
-} // namespace geocover::pluginapi
+} // namespace geocover::host

@@ -4,16 +4,17 @@
 
 namespace geocover::pluginapi {
 class CriterionPlugin;
-class PluginManager;
 } // namespace geocover::pluginapi
 
-namespace geocover::cli {
+namespace geocover::host {
+
+class PluginManager;
 
 /// The document's criteria from the loaded criterion plugins (the document may not link the
-/// plugin API). The GUI uses it too. The PluginManager must outlive it.
+/// plugin API), for the CLI and the GUI alike. The PluginManager must outlive it.
 class PluginCriterionProvider final : public document::CriterionProvider {
 public:
-    explicit PluginCriterionProvider(const pluginapi::PluginManager& plugins);
+    explicit PluginCriterionProvider(const PluginManager& plugins);
 
     QStringList ids() const override;
     QVariantMap validate(const QString& id, const QVariantMap& values) const override;
@@ -21,10 +22,10 @@ public:
                                                         const QVariantMap& values) const override;
 
 private:
-    /// Throws InputError listing the available ids.
+    /// Throws InputError listing the known ids (host::findPlugin).
     const pluginapi::CriterionPlugin& plugin(const QString& id) const;
 
-    const pluginapi::PluginManager& m_plugins;
+    const PluginManager& m_plugins;
 };
 
-} // namespace geocover::cli
+} // namespace geocover::host

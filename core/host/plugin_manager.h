@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 
 /// One plugin file found by discover(), accepted or not.
 struct PluginRecord {
@@ -21,7 +21,7 @@ struct PluginRecord {
         Duplicate ///< valid, but another file already provides this id (first one wins)
     };
 
-    PluginMetadata meta; ///< validated when Loaded or Duplicate; as found otherwise
+    pluginapi::PluginMetadata meta; ///< validated when Loaded or Duplicate; as found otherwise
     QString file;        ///< absolute path of the library
     State state = State::Invalid;
     QString error;               ///< why it is not Loaded; empty when Loaded
@@ -65,7 +65,7 @@ public:
     }
 
     /// The first loaded importer claiming this extension (any case, with or without the dot).
-    ImporterPlugin* importerForExtension(QStringView extension) const;
+    pluginapi::ImporterPlugin* importerForExtension(QStringView extension) const;
     /// The record with this id: the loaded one if there is one, else the first found.
     const PluginRecord* find(QStringView id) const;
 
@@ -77,4 +77,4 @@ private:
     std::vector<PluginRecord> m_plugins;
 };
 
-} // namespace geocover::pluginapi
+} // namespace geocover::host

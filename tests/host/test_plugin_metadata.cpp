@@ -1,8 +1,8 @@
 // Plugin metadata checks: every way a plugin's JSON can be wrong yields a readable reason, and
 // the checks run on raw bytes too (what a fuzzer feeds).
 #include "geometry/error.h"
+#include "host/metadata_check.h"
 #include "pluginapi/importer_plugin.h"
-#include "pluginapi/plugin_metadata.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,6 +10,7 @@
 #include <QTest>
 
 using namespace geocover;
+using namespace geocover::host;
 using namespace geocover::pluginapi;
 
 namespace {

@@ -9,7 +9,7 @@
 #include <QString>
 #include <QStringList>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 
 class PluginManager;
 
@@ -18,11 +18,11 @@ struct PanelImportOptions {
     /// bring their own and ignore this.
     io::LengthUnit units = io::LengthUnit::Millimetre;
     /// For the importer plugin that reads the file, checked against its schema.
-    ParameterValues importerParameters;
+    pluginapi::ParameterValues importerParameters;
     geometry::CleanupOptions cleanup;
     /// Progress (the whole import, reading to clean-up) and Cancel; importer plugins that
     /// implement MonitoredImporter report and stop while they read, others only between steps.
-    ImportMonitor monitor;
+    pluginapi::ImportMonitor monitor;
 };
 
 struct PanelImportResult {
@@ -40,4 +40,13 @@ struct PanelImportResult {
 PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
                               const PanelImportOptions& options = {});
 
-} // namespace geocover::pluginapi
+/// Imports through `importer`, whose plugin root object is `plugin`: with progress and Cancel
+/// when the plugin implements MonitoredImporter, otherwise with importFile(), Cancel checked
+/// before and after it and progress 0 then 1. Throws planning::Cancelled or InputError.
+geometry::TriangleMesh importWithMonitor(const QObject* plugin,
+                                         const pluginapi::ImporterPlugin& importer,
+                                         const QString& path,
+                                         const pluginapi::ParameterValues& values,
+                                         const pluginapi::ImportMonitor& monitor);
+
+} // namespace geocover::host

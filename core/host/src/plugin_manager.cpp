@@ -1,6 +1,7 @@
-#include "pluginapi/plugin_manager.h"
+#include "host/plugin_manager.h"
 
 #include "geometry/error.h"
+#include "host/metadata_check.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -10,7 +11,7 @@
 #include <QPluginLoader>
 #include <QSet>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
 
 namespace {
 
@@ -178,10 +179,10 @@ void PluginManager::load(PluginRecord& record) const {
     record.instance = object;
 }
 
-ImporterPlugin* PluginManager::importerForExtension(QStringView extension) const {
+pluginapi::ImporterPlugin* PluginManager::importerForExtension(QStringView extension) const {
     if (extension.startsWith(QLatin1Char('.')))
         extension = extension.mid(1);
-    for (const auto& [record, importer] : instancesOf<ImporterPlugin>()) {
+    for (const auto& [record, importer] : instancesOf<pluginapi::ImporterPlugin>()) {
         for (const QString& claimed : importer->fileExtensions())
             if (claimed.compare(extension, Qt::CaseInsensitive) == 0)
                 return importer;
@@ -202,4 +203,4 @@ const PluginRecord* PluginManager::find(QStringView id) const {
     return first;
 }
 
-} // namespace geocover::pluginapi
+} // namespace geocover::host

@@ -1,8 +1,8 @@
 // PluginManager on a directory of good, broken and bogus plugin files: the good ones load, every
 // other file is refused with its reason, and nothing takes the test process down.
 #include "geometry/error.h"
+#include "host/plugin_manager.h"
 #include "pluginapi/importer_plugin.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -12,6 +12,7 @@
 #include <QTest>
 
 using namespace geocover;
+using namespace geocover::host;
 using namespace geocover::pluginapi;
 using State = PluginRecord::State;
 

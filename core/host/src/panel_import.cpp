@@ -1,15 +1,19 @@
-#include "pluginapi/panel_import.h"
+#include "host/panel_import.h"
 
 #include "geometry/error.h"
+#include "host/plugin_manager.h"
 #include "io/mesh_reader.h"
 #include "planning/cancel.h"
-#include "pluginapi/plugin_manager.h"
 
 #include <QFile>
 #include <QFileInfo>
 #include <filesystem>
 
-namespace geocover::pluginapi {
+namespace geocover::host {
+
+using pluginapi::ImporterPlugin;
+using pluginapi::ImportMonitor;
+using pluginapi::ParameterValues;
 
 namespace {
 
@@ -32,8 +36,8 @@ QString pluginOnlyFormat(const QString& extension) {
 
 void importWithPlugin(PanelImportResult& result, const QString& path, const PluginRecord& record,
                       const ImporterPlugin& importer, const PanelImportOptions& options) {
-    const ParameterValues values =
-        validateParameters(importer.parameters(), options.importerParameters, record.meta.id);
+    const ParameterValues values = pluginapi::validateParameters(
+        importer.parameters(), options.importerParameters, record.meta.id);
     ImportMonitor scaled;
     scaled.cancelled = options.monitor.cancelled;
     if (options.monitor.progress)
@@ -62,6 +66,22 @@ void importBuiltIn(PanelImportResult& result, const QString& path,
 }
 
 } // namespace
+
+geometry::TriangleMesh importWithMonitor(const QObject* plugin, const ImporterPlugin& importer,
+                                         const QString& path, const ParameterValues& values,
+                                         const ImportMonitor& monitor) {
+    // By IID, as PluginManager checks interfaces: typeinfo is not shared across plugin modules.
+    if (const auto* monitored = qobject_cast<const pluginapi::MonitoredImporter*>(plugin))
+        return monitored->importMonitored(path, values, monitor);
+    if (monitor.isCancelled())
+        throw planning::Cancelled();
+    monitor.report(0.0);
+    geometry::TriangleMesh mesh = importer.importFile(path, values);
+    if (monitor.isCancelled())
+        throw planning::Cancelled();
+    monitor.report(1.0);
+    return mesh;
+}
 
 PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
                               const PanelImportOptions& options) {
@@ -109,4 +129,4 @@ PanelImportResult importPanel(const QString& path, const PluginManager& plugins,
     return result;
 }
 
-} // namespace geocover::pluginapi
+} // namespace geocover::host
