@@ -70,6 +70,8 @@ std::span<const Command> commands() {
                 "[--place [--place-step MM] [--place-yaw-step DEG] "
                 "[--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
                 runReachCommand},
+        Command{"report", "report P.cppproj -o FILE [--html] [--program FILE]...",
+                runReportCommand},
         Command{"demo", "demo [--sample NAME]", runDemoCommand},
     };
     return table;

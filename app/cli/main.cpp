@@ -6,8 +6,11 @@
 #include "geometry/error.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
 #include <new>
 
 namespace {
@@ -27,10 +30,21 @@ const Command* findCommand(const QString& name) {
     return nullptr;
 }
 
+// The report lays out text and draws pictures, which needs fonts and so a QGuiApplication; it
+// never needs a display, so it runs on the offscreen platform unless another one is asked for.
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "report") == 0) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        return std::make_unique<QGuiApplication>(argc, argv);
+    }
+    return std::make_unique<QCoreApplication>(argc, argv);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    const std::unique_ptr<QCoreApplication> app = makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("geocover-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(GEOCOVER_VERSION));
     QStringList arguments = QCoreApplication::arguments();

@@ -18,5 +18,6 @@ int runTravelCommand(CliContext& context);
 int runExportCommand(CliContext& context);
 int runProjectCommand(CliContext& context);
 int runDemoCommand(CliContext& context);
+int runReportCommand(CliContext& context);
 
 } // namespace geocover::cli

@@ -1,0 +1,58 @@
+// `geocover-cli report P.cppproj -o report.pdf`: the inspection plan report (app/report).
+#include "cli_support.h"
+#include "commands/commands.h"
+#include "document/document.h"
+#include "document/file_hash.h"
+#include "host/plugin_manager.h"
+#include "report/plugin_entries.h"
+#include "report/report_writer.h"
+
+#include <QDateTime>
+#include <QFileInfo>
+#include <QSysInfo>
+
+namespace geocover::cli {
+
+int runReportCommand(CliContext& context) {
+    QCommandLineParser parser;
+    const QCommandLineOption output(QStringList{"o", "output"}, "Report to write.", "FILE");
+    const QCommandLineOption html("html", "Write stand-alone XHTML instead of PDF.");
+    const QCommandLineOption program("program",
+                                     "An exported program file to list with its SHA-256 "
+                                     "(repeatable).",
+                                     "FILE");
+    parser.addOptions({output, html, program});
+    const QString usage = QStringLiteral("report P.cppproj -o FILE [--html] [--program FILE]...");
+    parseOrThrow(parser, context.arguments(), 2, usage);
+    if (!parser.isSet(output))
+        throw UsageError("report: -o FILE is required\nusage: " + usage);
+
+    document::Document project;
+    project.load(parser.positionalArguments().at(1));
+    report::ReportContext about;
+    about.programVersion = QStringLiteral(GEOCOVER_VERSION);
+    about.generated = "Generated " + QDateTime::currentDateTimeUtc().toString(Qt::ISODate) +
+                      " on " + QSysInfo::machineHostName() + ".";
+    about.plugins = report::pluginEntries(context.plugins().plugins());
+    for (const QString& file : parser.values(program))
+        about.programs.push_back({QFileInfo(file).fileName(), document::sha256OfFile(file)});
+
+    const report::ReportData data = report::buildReport(report::snapshotOf(project), about);
+    const QString path = parser.value(output);
+    if (parser.isSet(html))
+        report::writeReportHtml(data, path);
+    else
+        report::writeReportPdf(data, path);
+    printJson(QJsonObject{
+        {"report", path},
+        {"format", parser.isSet(html) ? "html" : "pdf"},
+        {"coverage", data.coverage.coverage},
+        {"coverable_coverage", data.coverage.coverableCoverage},
+        {"viewpoints", static_cast<qint64>(data.coverage.viewpoints)},
+        {"uncovered_regions", static_cast<qint64>(data.coverage.uncovered.size())},
+        {"uncoverable_regions", static_cast<qint64>(data.coverage.uncoverable.size())},
+    });
+    return kExitOk;
+}
+
+} // namespace geocover::cli

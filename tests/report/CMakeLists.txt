@@ -1,0 +1,10 @@
+# The report read back with poppler-utils (pdftotext, pdftoppm), as a user would check it.
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+find_program(GEOCOVER_PDFTOTEXT pdftotext REQUIRED)
+find_program(GEOCOVER_PDFTOPPM pdftoppm REQUIRED)
+geocover_add_test(test_report SOURCES test_report.cpp
+                  LIBRARIES geocover::document geocover::planning Qt6::Gui TIMEOUT 600)
+target_compile_definitions(test_report PRIVATE
+    GEOCOVER_PDFTOTEXT="${GEOCOVER_PDFTOTEXT}" GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
+add_dependencies(test_report geocover_cli geocover_criterion_indirect)
+
