@@ -12,7 +12,8 @@ add_library(geocover_report STATIC
     report_writer.cpp
 )
 add_library(geocover::report ALIAS geocover_report)
-target_include_directories(geocover_report PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# Included as "report/...", as the core libraries are.
+target_include_directories(geocover_report PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(geocover_report PUBLIC geocover::document geocover::planning
                       geocover::geometry Qt6::Gui)
 geocover_set_warnings(geocover_report)

@@ -1,4 +1,4 @@
-#include "panel_render.h"
+#include "report/panel_render.h"
 
 #include "geometry/panel_mesh.h"
 
@@ -13,7 +13,9 @@ namespace {
 
 using planning::HeatClass;
 
-bool outlined(HeatClass c) { return c == HeatClass::Uncovered || c == HeatClass::Uncoverable; }
+bool outlined(HeatClass c) {
+    return c == HeatClass::Uncovered || c == HeatClass::Uncoverable;
+}
 
 QColor heatColour(HeatClass c) {
     const auto rgb = planning::heatmapColour(c);
@@ -68,7 +70,8 @@ void drawOutline(QPainter& painter, const geometry::PanelMesh& mesh,
     for (int k = 0; k < 3; ++k) {
         const std::int32_t twin = mesh.topology().twin(3 * f + k);
         const std::int32_t other = twin < 0 ? -1 : geometry::MeshTopology::face(twin);
-        if (other >= 0 && heat[static_cast<std::size_t>(other)] == heat[static_cast<std::size_t>(f)])
+        if (other >= 0 &&
+            heat[static_cast<std::size_t>(other)] == heat[static_cast<std::size_t>(f)])
             continue;
         painter.drawLine(project(mesh.position(t[static_cast<std::size_t>(k)])),
                          project(mesh.position(t[static_cast<std::size_t>((k + 1) % 3)])));
@@ -111,8 +114,8 @@ QImage renderPanel(const geometry::PanelMesh& mesh, const std::vector<HeatClass>
     std::vector<double> depth(mesh.faceCount());
     for (std::int32_t f : order) {
         const geometry::Triangle& t = mesh.triangle(f);
-        depth[static_cast<std::size_t>(f)] = project.depth(
-            (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0);
+        depth[static_cast<std::size_t>(f)] =
+            project.depth((mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0);
     }
     // Farthest first; ties by face index so the picture is the same on every run.
     std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {

@@ -1,11 +1,11 @@
-#include "report_data.h"
+#include "report/report_data.h"
 
 #include "document/document.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
-#include "panel_render.h"
-#include "report_plots.h"
-#include "viewing_statistics.h"
+#include "report/panel_render.h"
+#include "report/report_plots.h"
+#include "report/viewing_statistics.h"
 
 #include <cmath>
 #include <numbers>
@@ -103,10 +103,11 @@ ReportSource snapshotOf(const document::Document& document) {
             document.hasCustomZone()};
 }
 
-double Distribution::total() const { return std::accumulate(areaMm2.begin(), areaMm2.end(), 0.0); }
+double Distribution::total() const {
+    return std::accumulate(areaMm2.begin(), areaMm2.end(), 0.0);
+}
 
-ReportData buildReport(ReportSource source, ReportContext context,
-                       const ReportProgress& progress) {
+ReportData buildReport(ReportSource source, ReportContext context, const ReportProgress& progress) {
     if (!source.data.panel.mesh)
         throw InputError("report: the project has no panel");
     const std::vector<planning::ViewpointPose> poses = source.panelPlan.viewpoints();
@@ -118,12 +119,12 @@ ReportData buildReport(ReportSource source, ReportContext context,
     step(progress, 0.0);
 
     ReportData r;
-    r.coverage = planning::evaluateCoverage(mesh, poses, camera, options, [&](double p) {
-        return !progress || progress(0.7 * p);
-    });
+    r.coverage = planning::evaluateCoverage(
+        mesh, poses, camera, options, [&](double p) { return !progress || progress(0.7 * p); });
     r.zoneFaces = static_cast<std::size_t>(
         std::count(options.faceMask.begin(), options.faceMask.end(), std::uint8_t{1}));
-    r.idealViewpoints = r.coverage.areaMm2 / (camera.footprintWidthMm() * camera.footprintHeightMm());
+    r.idealViewpoints =
+        r.coverage.areaMm2 / (camera.footprintWidthMm() * camera.footprintHeightMm());
     const ViewingStatistics viewing = viewingStatistics(mesh, r.coverage, poses, camera, options);
     r.incidenceDeg = viewing.incidenceDeg;
     r.standoffMm = viewing.standoffMm;
@@ -142,8 +143,8 @@ ReportData buildReport(ReportSource source, ReportContext context,
     const std::vector<RegionMark> marks = regionMarks(r.coverage);
     int n = 0;
     for (const auto& [caption, view] : panelViews(meanZoneNormal(mesh, heat, side))) {
-        r.views.push_back({QString("view%1").arg(++n), caption,
-                           renderPanel(mesh, heat, marks, view, side)});
+        r.views.push_back(
+            {QString("view%1").arg(++n), caption, renderPanel(mesh, heat, marks, view, side)});
         step(progress, 0.75 + 0.05 * n);
     }
     r.source = std::move(source);

@@ -1,18 +1,19 @@
-#include "report_html.h"
+#include "report/report_html.h"
 
 #include "geometry/panel_mesh.h"
-#include "report_sections.h"
+#include "report/report_sections.h"
 
 namespace geocover::report {
 
-QString percent(double fraction) { return QString::number(100.0 * fraction, 'f', 2) + " %"; }
+QString percent(double fraction) {
+    return QString::number(100.0 * fraction, 'f', 2) + " %";
+}
 QString millimetres(double value) {
     const QString text = QString::number(value, 'f', 1);
     return text == QLatin1String("-0.0") ? QStringLiteral("0.0") : text; // no signed zeros
 }
 
-QString reportXhtml(const ReportData& report, const ImageSource& imageSource,
-                    bool xmlDeclaration) {
+QString reportXhtml(const ReportData& report, const ImageSource& imageSource, bool xmlDeclaration) {
     QString html;
     if (xmlDeclaration)
         html += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE html>\n";

@@ -1,4 +1,4 @@
-#include "report_plots.h"
+#include "report/report_plots.h"
 
 #include <QPainter>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "report_sections.h"
+#include "report/report_sections.h"
 
 #include "geometry/panel_mesh.h"
 
@@ -9,8 +9,12 @@ namespace {
 
 using planning::HeatClass;
 
-QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
-QString count(std::size_t n) { return QString::number(static_cast<qulonglong>(n)); }
+QString number(double v, int decimals) {
+    return QString::number(v, 'f', decimals);
+}
+QString count(std::size_t n) {
+    return QString::number(static_cast<qulonglong>(n));
+}
 QString vec(const geometry::Vec3& v) {
     return millimetres(v.x()) + ", " + millimetres(v.y()) + ", " + millimetres(v.z());
 }
@@ -18,10 +22,12 @@ QString axis(const geometry::Vec3& v) {
     return number(v.x(), 4) + ", " + number(v.y(), 4) + ", " + number(v.z(), 4);
 }
 QString heading(const QString& title, bool newPage = false) {
-    return QString(newPage ? "<h2 style=\"page-break-before: always\">" : "<h2>") +
-           escaped(title) + "</h2>\n";
+    return QString(newPage ? "<h2 style=\"page-break-before: always\">" : "<h2>") + escaped(title) +
+           "</h2>\n";
 }
-QString paragraph(const QString& text) { return "<p>" + escaped(text) + "</p>\n"; }
+QString paragraph(const QString& text) {
+    return "<p>" + escaped(text) + "</p>\n";
+}
 QString image(const ReportImage& im, const ImageSource& source, int width) {
     return "<p><img src=\"" + escaped(source(im)) + "\" width=\"" + QString::number(width) +
            "\" alt=\"" + escaped(im.caption) + "\"/><br/>" + escaped(im.caption) + "</p>\n";
@@ -29,12 +35,18 @@ QString image(const ReportImage& im, const ImageSource& source, int width) {
 
 QString heatName(HeatClass c) {
     switch (c) {
-    case HeatClass::OutsideZone: return QStringLiteral("outside the zone");
-    case HeatClass::Uncoverable: return QStringLiteral("uncoverable (X)");
-    case HeatClass::Uncovered: return QStringLiteral("uncovered (U)");
-    case HeatClass::Once: return QStringLiteral("covered x1");
-    case HeatClass::Twice: return QStringLiteral("covered x2");
-    case HeatClass::ThreeOrMore: return QStringLiteral("covered x3+");
+    case HeatClass::OutsideZone:
+        return QStringLiteral("outside the zone");
+    case HeatClass::Uncoverable:
+        return QStringLiteral("uncoverable (X)");
+    case HeatClass::Uncovered:
+        return QStringLiteral("uncovered (U)");
+    case HeatClass::Once:
+        return QStringLiteral("covered x1");
+    case HeatClass::Twice:
+        return QStringLiteral("covered x2");
+    case HeatClass::ThreeOrMore:
+        return QStringLiteral("covered x3+");
     }
     return {};
 }
@@ -79,7 +91,9 @@ std::vector<QStringList> distributionRows(const Distribution& d, int decimals) {
 
 } // namespace
 
-QString escaped(const QString& text) { return text.toHtmlEscaped(); }
+QString escaped(const QString& text) {
+    return text.toHtmlEscaped();
+}
 
 QString projectName(const ReportSource& source) {
     return source.projectPath.isEmpty() ? QStringLiteral("untitled")
@@ -88,8 +102,8 @@ QString projectName(const ReportSource& source) {
 
 QString table(const QStringList& headers, const std::vector<QStringList>& rows,
               const QString& cssClass) {
-    QString html = cssClass.isEmpty() ? QStringLiteral("<table>")
-                                      : "<table class=\"" + cssClass + "\">";
+    QString html =
+        cssClass.isEmpty() ? QStringLiteral("<table>") : "<table class=\"" + cssClass + "\">";
     html += "\n<tr>";
     for (const QString& h : headers)
         html += "<th>" + escaped(h) + "</th>";
@@ -175,8 +189,7 @@ QString settingsSection(const ReportData& r) {
                   {"Coverage: max incidence (deg)", number(defaults.maxIncidenceDeg, 1)},
                   {"Coverage: depth band", "d0 x (1 ± " + number(defaults.depthTolerance, 2) + ")"},
                   {"Coverage: occlusion tested", defaults.checkOcclusion ? "yes" : "no"}}) +
-           "<p>Saved sets:</p>\n" +
-           table({"Set", "Viewpoints", "Criterion", "pf"}, sets);
+           "<p>Saved sets:</p>\n" + table({"Set", "Viewpoints", "Criterion", "pf"}, sets);
 }
 
 QString pluginSection(const ReportData& r) {
@@ -195,10 +208,10 @@ QString viewsSection(const ReportData& r, const ImageSource& source) {
             html += "<div style=\"page-break-before: always\"></div>\n";
         html += image(r.views[k], source, k == 0 ? 620 : 560);
     }
-    return html +
-           paragraph(QStringLiteral("Outlined: the boundaries of uncovered and uncoverable "
-                                    "patches; labels U (uncovered) and X (uncoverable) number the "
-                                    "regions of the table below, on each region near its centroid."));
+    return html + paragraph(QStringLiteral(
+                      "Outlined: the boundaries of uncovered and uncoverable "
+                      "patches; labels U (uncovered) and X (uncoverable) number the "
+                      "regions of the table below, on each region near its centroid."));
 }
 
 QString regionSection(const ReportData& r) {

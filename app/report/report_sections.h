@@ -1,6 +1,6 @@
 #pragma once
 
-#include "report_html.h"
+#include "report/report_html.h"
 
 #include <QStringList>
 #include <vector>

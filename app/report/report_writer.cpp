@@ -1,7 +1,7 @@
-#include "report_writer.h"
+#include "report/report_writer.h"
 
 #include "geometry/error.h"
-#include "report_html.h"
+#include "report/report_html.h"
 
 #include <QBuffer>
 #include <QPageSize>
@@ -15,8 +15,8 @@ namespace {
 
 void commit(QSaveFile& file, const QString& path) {
     if (!file.commit())
-        throw InputError((path + ": cannot write the report (" + file.errorString() + ")")
-                             .toStdString());
+        throw InputError(
+            (path + ": cannot write the report (" + file.errorString() + ")").toStdString());
 }
 
 QString dataUri(const QImage& image) {
@@ -32,8 +32,8 @@ QString dataUri(const QImage& image) {
 void writeReportPdf(const ReportData& report, const QString& path) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        throw InputError((path + ": cannot write the report (" + file.errorString() + ")")
-                             .toStdString());
+        throw InputError(
+            (path + ": cannot write the report (" + file.errorString() + ")").toStdString());
     QTextDocument document;
     // No ligatures: pdftotext (and a reader copying a hash) must get "ff", not "ﬀ".
     QFont font = document.defaultFont();
@@ -42,7 +42,8 @@ void writeReportPdf(const ReportData& report, const QString& path) {
     for (const std::vector<ReportImage>* images : {&report.views, &report.plots})
         for (const ReportImage& im : *images)
             document.addResource(QTextDocument::ImageResource, QUrl(im.name), im.image);
-    document.setHtml(reportXhtml(report, [](const ReportImage& im) { return im.name; }, false));
+    document.setHtml(reportXhtml(
+        report, [](const ReportImage& im) { return im.name; }, false));
     QPdfWriter writer(&file);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setResolution(300);
@@ -55,9 +56,10 @@ void writeReportPdf(const ReportData& report, const QString& path) {
 void writeReportHtml(const ReportData& report, const QString& path) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        throw InputError((path + ": cannot write the report (" + file.errorString() + ")")
-                             .toStdString());
-    file.write(reportXhtml(report, [](const ReportImage& im) { return dataUri(im.image); }, true)
+        throw InputError(
+            (path + ": cannot write the report (" + file.errorString() + ")").toStdString());
+    file.write(reportXhtml(
+                   report, [](const ReportImage& im) { return dataUri(im.image); }, true)
                    .toUtf8());
     commit(file, path);
 }

@@ -1,4 +1,4 @@
-#include "viewing_statistics.h"
+#include "report/viewing_statistics.h"
 
 #include "geometry/panel_mesh.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "report_data.h"
+#include "report/report_data.h"
 
 namespace geocover::report {
 
