@@ -59,6 +59,14 @@ if [ -e "$build/bin/geocover" ]; then
 fi
 plugins=("$build"/lib/geocover/plugins/*.so)
 [ -f "${plugins[0]}" ] || fail "$build/lib/geocover/plugins holds no plugin"
+# Every plugin GeoCover ships, by file (libgeocover_<kind>_<id>.so): one that was not built is
+# missed here rather than silently left out of the package and the listing checks below.
+for name in importer_step criterion_direct criterion_indirect coverage_geodesic \
+            coverage_optimise travel_boustrophedon travel_tsp post_kuka-krl post_abb-rapid \
+            post_gcode kinematics_opw kinematics_kdl; do
+  [ -f "$build/lib/geocover/plugins/libgeocover_$name.so" ] ||
+    fail "$build/lib/geocover/plugins has no libgeocover_$name.so"
+done
 for plugin in "${plugins[@]}"; do
   has "usr/lib/geocover/plugins/$(basename "$plugin")"
 done

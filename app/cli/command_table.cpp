@@ -27,8 +27,9 @@ std::span<const Command> commands() {
                 "[--saved PLAN.json]... [--name NAME] [-o PLAN.json]",
                 runPlanCommand},
         Command{"auto",
-                "auto MESH [--planner geodesic|optimise] [--criterion ID] [--param KEY=VALUE]... "
-                "[--pf F] [--grid-pf F] [--target-coverage F] [--max-sets N] [--no-fill] "
+                "auto MESH [--planner geodesic|optimise] [--planner-param KEY=VALUE]... "
+                "[--criterion ID] [--param KEY=VALUE]... [--pf F] [--grid-pf F] "
+                "[--target-coverage F] [--max-sets N] [--no-fill] "
                 "[--zone outer|all|FILE] [-o PLAN.json] [--d0 MM] [--vfov DEG] [--width PX] "
                 "[--height PX] [--search-angle DEG] [--flip-side] [--units U] "
                 "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion]",

@@ -8,12 +8,12 @@
 namespace geocover::pluginapi {
 
 /// What a plugin does; each kind has exactly one interface, named by a versioned IID.
-enum class PluginKind { Importer, Criterion, Travel, Post, Kinematics };
+enum class PluginKind { Importer, Criterion, Travel, Post, Kinematics, Coverage };
 
 /// Every kind, in a stable order (for listings and error messages).
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Importer, PluginKind::Criterion,
                                                  PluginKind::Travel, PluginKind::Post,
-                                                 PluginKind::Kinematics};
+                                                 PluginKind::Kinematics, PluginKind::Coverage};
 
 /// The name used in plugin metadata and on the command line: "importer", "criterion", ...
 QString pluginKindName(PluginKind kind);

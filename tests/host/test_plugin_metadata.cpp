@@ -96,6 +96,9 @@ private slots:
         QCOMPARE(pluginKindName(PluginKind::Kinematics), QStringLiteral("kinematics"));
         QCOMPARE(pluginKindIid(PluginKind::Kinematics),
                  QStringLiteral("org.geocover.KinematicsSolver/1"));
+        QCOMPARE(pluginKindName(PluginKind::Coverage), QStringLiteral("coverage"));
+        QCOMPARE(pluginKindIid(PluginKind::Coverage),
+                 QStringLiteral("org.geocover.CoveragePlanner/1"));
         for (PluginKind kind : kAllPluginKinds) {
             QCOMPARE(pluginKindFromName(pluginKindName(kind)), std::optional<PluginKind>(kind));
             QCOMPARE(pluginKindFromIid(pluginKindIid(kind)), std::optional<PluginKind>(kind));
@@ -103,7 +106,7 @@ private slots:
         QVERIFY(!pluginKindFromName(u"Importer"));
         QVERIFY(!pluginKindFromName(u""));
         QVERIFY(!pluginKindFromIid(u"org.geocover.Importer/2"));
-        QCOMPARE(knownPluginIids().size(), 5);
+        QCOMPARE(knownPluginIids().size(), 6);
     }
 
     void brokenMetadataIsRefused_data() {
@@ -121,7 +124,8 @@ private slots:
             << bytes(loaderObject(validMeta(), QStringLiteral("org.example.Brush/1")))
             << "unknown interface 'org.example.Brush/1' (known: org.geocover.Importer/1, "
                "org.geocover.StoppageCriterion/1, org.geocover.TravelPlanner/1, "
-               "org.geocover.PostProcessor/1, org.geocover.KinematicsSolver/1)";
+               "org.geocover.PostProcessor/1, org.geocover.KinematicsSolver/1, "
+               "org.geocover.CoveragePlanner/1)";
         QTest::newRow("other interface version")
             << bytes(loaderObject(validMeta(), QStringLiteral("org.geocover.Importer/2")))
             << "interface org.geocover.Importer/2 is not supported, this GeoCover speaks "
@@ -172,7 +176,8 @@ private slots:
             << "metadata has no Kind";
         QTest::newRow("unknown Kind")
             << bytes(withField(QStringLiteral("Kind"), QStringLiteral("exporter")))
-            << "Kind 'exporter' is not one of importer, criterion, travel, post, kinematics";
+            << "Kind 'exporter' is not one of importer, criterion, travel, post, kinematics, "
+               "coverage";
         QTest::newRow("Kind not matching IID")
             << bytes(withField(QStringLiteral("Kind"), QStringLiteral("criterion")))
             << "Kind 'criterion' does not match interface org.geocover.Importer/1 (kind importer)";

@@ -19,3 +19,9 @@ geocover_add_test(test_criteria SOURCES test_criteria.cpp
                   LIBRARIES geocover::host geocover::planning geocover::samples
                   LABELS plugins)
 add_dependencies(test_criteria geocover_criterion_indirect geocover_criterion_direct)
+
+geocover_add_test(test_coverage_planners SOURCES test_coverage_planners.cpp
+                  LIBRARIES geocover::host geocover::planning geocover_geometry_testkit
+                  LABELS plugins TIMEOUT 300)
+add_dependencies(test_coverage_planners geocover_coverage_geodesic geocover_coverage_optimise
+                 geocover_criterion_direct)

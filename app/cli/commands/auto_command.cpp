@@ -3,11 +3,10 @@
 #include "coverage_output.h"
 #include "document/plan_json.h"
 #include "geometry/error.h"
-#include "planning/auto_coverage.h"
+#include "host/plugin_lookup.h"
 #include "planning/coverage_model.h"
-#include "planning/gap_filling.h"
-#include "planning/optimised_coverage.h"
 #include "planning_options.h"
+#include "pluginapi/coverage_planner_plugin.h"
 
 #include <QFileInfo>
 
@@ -15,6 +14,24 @@
 #include <cmath>
 
 namespace geocover::cli {
+namespace {
+
+// The geodesic planner's parameters have options of their own (the command line had them before
+// planners were plugins); each is passed on only when given, so a planner without them is told.
+QStringList plannerAssignments(const QCommandLineParser& parser, const QCommandLineOption& gridPf,
+                               const QCommandLineOption& maxSets, const QCommandLineOption& noFill,
+                               const QCommandLineOption& plannerParam) {
+    QStringList assignments;
+    if (parser.isSet(gridPf))
+        assignments << QStringLiteral("grid_pf=") + parser.value(gridPf);
+    if (parser.isSet(maxSets))
+        assignments << QStringLiteral("max_sets=") + parser.value(maxSets);
+    if (parser.isSet(noFill))
+        assignments << QStringLiteral("fill=false");
+    return assignments + parser.values(plannerParam);
+}
+
+} // namespace
 
 int runAutoCommand(CliContext& context) {
     QCommandLineParser parser;
@@ -23,116 +40,91 @@ int runAutoCommand(CliContext& context) {
     CoverageCliOptions coverage;
     coverage.addTo(parser);
     const QCommandLineOption planner("planner",
-                                     "Coverage planner: geodesic (grids, then gap filling) or "
-                                     "optimise (set cover over candidates, with a lower bound).",
+                                     "Coverage planner plugin: geodesic (grids, then gap "
+                                     "filling) or optimise (set cover over candidates, with a "
+                                     "lower bound); `geocover-cli plugins` lists them.",
                                      "ID", "geodesic");
+    const QCommandLineOption plannerParam("planner-param",
+                                          "Coverage planner parameter KEY=VALUE (repeatable).",
+                                          "KEY=VALUE");
     const QCommandLineOption target("target-coverage", "Fraction of the coverable zone to see.",
                                     "F", "0.995");
-    const QCommandLineOption maxSets("max-sets", "Most grid sets to add.", "N", "40");
+    const QCommandLineOption maxSets("max-sets", "geodesic: most grid sets to add (max_sets).",
+                                     "N", "40");
     const QCommandLineOption gridPf("grid-pf",
-                                    "geodesic: pf of the grids (default: the best of 1.0, 0.95 "
-                                    "and 0.9).", "F");
+                                    "geodesic: pf of the grids (grid_pf; default: the best of "
+                                    "1.0, 0.95 and 0.9).", "F");
     const QCommandLineOption noFill("no-fill",
-                                    "geodesic: the grids alone, as far as they go (no gap "
-                                    "filling; the paper's method).");
+                                    "geodesic: the grids alone, as far as they go (fill=false; "
+                                    "no gap filling; the paper's method).");
     const QCommandLineOption output(QStringList{"o", "output"}, "Plan file to write.", "PLAN.json");
-    parser.addOptions({planner, target, maxSets, gridPf, noFill, output});
+    parser.addOptions({planner, plannerParam, target, maxSets, gridPf, noFill, output});
     parseOrThrow(parser, context.arguments(), 2,
-                 QStringLiteral("auto MESH [--planner geodesic|optimise] [--criterion ID] "
+                 QStringLiteral("auto MESH [--planner geodesic|optimise] "
+                                "[--planner-param KEY=VALUE]... [--criterion ID] "
                                 "[--param KEY=VALUE]... [--pf F] [--grid-pf F] "
                                 "[--target-coverage F] [--max-sets N] [--no-fill] "
                                 "[--zone outer|all|FILE] [-o PLAN.json]"));
     const QString plannerId = parser.value(planner);
-    if (plannerId != QLatin1String("geodesic") && plannerId != QLatin1String("optimise"))
-        throw InputError(("--planner: unknown coverage planner '" + plannerId +
-                          "' (available: geodesic, optimise)").toStdString());
-    planning::AutoCoverageOptions options;
-    options.insertion.camera = planning.camera(parser);
-    options.insertion.searchAngleDeg = planning.searchAngleDeg(parser);
-    options.insertion.flipOuterSide = planning.flipSide(parser);
-    options.targetCoverage = parseNumber(parser.value(target), "target-coverage");
-    if (options.targetCoverage <= 0.0 || options.targetCoverage > 1.0)
+    const auto& plannerPlugin =
+        host::pluginById<pluginapi::CoveragePlannerPlugin>(context.plugins(), plannerId);
+    const pluginapi::ParameterValues plannerValues = pluginapi::parseParameterAssignments(
+        plannerPlugin.parameters(),
+        plannerAssignments(parser, gridPf, maxSets, noFill, plannerParam), plannerId);
+    planning::InsertionOptions insertion;
+    insertion.camera = planning.camera(parser);
+    insertion.searchAngleDeg = planning.searchAngleDeg(parser);
+    insertion.flipOuterSide = planning.flipSide(parser);
+    const double targetCoverage = parseNumber(parser.value(target), "target-coverage");
+    if (targetCoverage <= 0.0 || targetCoverage > 1.0)
         throw InputError("--target-coverage: must lie in (0, 1]");
-    const double sets = parseNumber(parser.value(maxSets), "max-sets");
-    if (sets < 1 || sets > 10000 || sets != std::floor(sets))
-        throw InputError("--max-sets: a whole number from 1 to 10000 expected");
-    options.maxSets = static_cast<std::size_t>(sets);
-    const planning::CameraModel grids = options.insertion.camera;
-    std::vector<double> gridPfs = planning::kCompleteCoverageGridPfs;
-    if (parser.isSet(gridPf)) {
-        planning::CameraModel check = grids;
-        check.projectionFactor = parseNumber(parser.value(gridPf), "grid-pf");
-        check.validate();
-        gridPfs = {check.projectionFactor};
-    }
     const auto criterion = planning.criterion(context, parser);
 
     const QString meshPath = parser.positionalArguments().at(1);
     const LoadedPanel panel = loadPanel(context, meshPath, planning.units(parser));
-    options.coverage = coverage.options(parser);
-    options.coverage.flipOuterSide = options.insertion.flipOuterSide;
-    options.coverage.faceMask = coverage.zone(parser, *panel.mesh, options.insertion.flipOuterSide,
-                                              options.insertion.searchAngleDeg);
-    const planning::CoverageModel model(*panel.mesh, grids, options.coverage);
+    planning::CoverageOptions coverageOptions = coverage.options(parser);
+    coverageOptions.flipOuterSide = insertion.flipOuterSide;
+    coverageOptions.faceMask = coverage.zone(parser, *panel.mesh, insertion.flipOuterSide,
+                                             insertion.searchAngleDeg);
+    const planning::CoverageModel model(*panel.mesh, insertion.camera, coverageOptions);
+
+    pluginapi::CoverageRequest request{.model = model,
+                                       .criterion = *criterion,
+                                       .insertion = insertion,
+                                       .existing = {},
+                                       .targetCoverage = targetCoverage,
+                                       .progress = [](double, double covered) {
+                                           if (covered >= 0.0)
+                                               printMessage(QString("auto: %1% of the coverable "
+                                                                    "zone")
+                                                                .arg(covered * 100, 0, 'f', 1));
+                                           return true;
+                                       }};
+    const pluginapi::CoveragePlan result = plannerPlugin.plan(request, plannerValues);
 
     document::Plan plan;
     plan.meshFile = QFileInfo(meshPath).fileName();
-    plan.camera = grids;
-    plan.outerSideFlipped = options.insertion.flipOuterSide;
+    plan.camera = insertion.camera;
+    plan.camera.projectionFactor = result.gridPf.value_or(insertion.camera.projectionFactor);
+    plan.outerSideFlipped = insertion.flipOuterSide;
     const QString criterionId = planning.criterionId(parser);
-    QJsonObject extra;
-    std::string stopReason;
-    double elapsed = 0.0;
-    planning::CoverageResult final;
-    if (plannerId == QLatin1String("geodesic")) {
-        if (parser.isSet(noFill))
-            options.targetCoverage = 1.0; // grids only: as far as they go
-        const planning::CompleteCoverageResult r = planning::completeCoverage(
-            model, *criterion, {}, options, gridPfs, [](std::size_t n, double covered) {
-                printMessage(QString("auto: %1 sets, %2% of the coverable zone")
-                                 .arg(n).arg(covered * 100, 0, 'f', 1));
-                return true;
-            });
-        std::size_t gridNodes = 0;
-        for (const planning::AutoSet& s : r.grids.sets) {
-            plan.sets.push_back(planSet(QString("auto %1").arg(plan.sets.size() + 1),
-                                        s.insertion.nodes, s.start.angleDeg, criterionId));
-            plan.sets.back().criterionParameters = planning.criterionParameters(context, parser);
-            plan.sets.back().stats = s.insertion.stats;
-            gridNodes += s.insertion.nodes.size();
+    const QVariantMap criterionParameters = planning.criterionParameters(context, parser);
+    for (const pluginapi::CoveragePlanSet& s : result.sets) {
+        plan.sets.push_back(planSet(s.name, s.nodes, s.startAngleDeg,
+                                    s.grid ? criterionId : QStringLiteral("gap-fill")));
+        if (s.stats) {
+            plan.sets.back().criterionParameters = criterionParameters;
+            plan.sets.back().stats = *s.stats;
         }
-        std::vector<planning::Node> gaps = r.gapFill;
-        if (parser.isSet(noFill))
-            gaps.clear();
-        if (!gaps.empty())
-            plan.sets.push_back(planSet("gap fill", gaps, 0.0, "gap-fill"));
-        stopReason = parser.isSet(noFill) ? r.grids.stopReason : r.stopReason;
-        elapsed = r.elapsedMs;
-        final = parser.isSet(noFill) ? r.grids.coverage : r.coverage;
-        plan.camera.projectionFactor = r.gridPf;
-        extra.insert("grid_pf", r.gridPf);
-        extra.insert("grid_viewpoints", static_cast<qint64>(gridNodes));
-        extra.insert("gap_fill_viewpoints", static_cast<qint64>(gaps.size()));
-    } else {
-        planning::OptimiseOptions optimise;
-        optimise.insertion = options.insertion;
-        optimise.targetCoverage = options.targetCoverage;
-        const planning::OptimiseResult r = planning::optimiseCoverage(model, *criterion, {}, optimise);
-        for (const planning::OptimisedSet& s : r.sets)
-            plan.sets.push_back(planSet(QString::fromStdString(s.name), s.nodes, s.startAngleDeg,
-                                        criterionId));
-        stopReason = r.stopReason;
-        elapsed = r.elapsedMs;
-        final = r.coverage;
-        extra.insert("lower_bound", r.lowerBound);
-        extra.insert("lower_bound_rows", static_cast<qint64>(r.boundElements));
-        extra.insert("candidates", static_cast<qint64>(r.candidates));
-        extra.insert("greedy_viewpoints", static_cast<qint64>(r.greedyViewpoints));
-        extra.insert("optimal", r.optimal);
     }
-    if (final.coverableCoverage < options.targetCoverage)
+    const std::string stopReason = result.stopReason.toStdString();
+    const double elapsed = result.elapsedMs;
+    const planning::CoverageResult& final = result.coverage;
+    const QJsonObject extra = QJsonObject::fromVariantMap(result.figures);
+    const planning::CameraModel grids = insertion.camera;
+    if (final.coverableCoverage < targetCoverage)
         printMessage(QString("auto: the target %1% of the coverable zone was not reached (%2%): %3")
-                         .arg(options.targetCoverage * 100, 0, 'f', 1)
+                         .arg(targetCoverage * 100, 0, 'f', 1)
                          .arg(final.coverableCoverage * 100, 0, 'f', 2)
                          .arg(QString::fromStdString(stopReason)));
 

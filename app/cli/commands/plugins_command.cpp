@@ -1,8 +1,10 @@
 #include "cli_support.h"
 #include "commands/commands.h"
 #include "host/plugin_manager.h"
+#include "pluginapi/coverage_planner_plugin.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/importer_plugin.h"
+#include "pluginapi/kinematics_plugin.h"
 #include "pluginapi/post_plugin.h"
 #include "pluginapi/travel_plugin.h"
 
@@ -20,6 +22,10 @@ std::optional<pluginapi::ParameterSchema> schemaOf(QObject* instance) {
     if (auto* p = qobject_cast<pluginapi::TravelPlugin*>(instance))
         return p->parameters();
     if (auto* p = qobject_cast<pluginapi::PostPlugin*>(instance))
+        return p->parameters();
+    if (auto* p = qobject_cast<pluginapi::KinematicsPlugin*>(instance))
+        return p->parameters();
+    if (auto* p = qobject_cast<pluginapi::CoveragePlannerPlugin*>(instance))
         return p->parameters();
     return std::nullopt;
 }

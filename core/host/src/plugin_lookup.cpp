@@ -26,6 +26,8 @@ QString pluginKindNoun(PluginKind kind) {
         return QStringLiteral("post-processor");
     case PluginKind::Kinematics:
         return QStringLiteral("kinematics solver");
+    case PluginKind::Coverage:
+        return QStringLiteral("coverage planner");
     }
     return pluginapi::pluginKindName(kind);
 }

@@ -1,0 +1,62 @@
+#include "optimise_plugin.h"
+
+#include "planning/optimised_coverage.h"
+
+namespace geocover::plugins {
+
+pluginapi::ParameterSchema OptimiseCoveragePlugin::parameters() const {
+    using namespace pluginapi::param;
+    const planning::OptimiseOptions defaults;
+    return {
+        flag("seed_geodesic", defaults.seedWithGeodesic,
+             QStringLiteral("Start from the geodesic planner's plan (never worse than it)")),
+        flag("exact", defaults.exact,
+             QStringLiteral("Run CBC on the candidates after the heuristics, where they are few "
+                            "enough")),
+        number("exact_time_limit", defaults.exactTimeLimitS, 0.0, 3600.0, "s",
+               QStringLiteral("Time limit of the exact solver")),
+        number("bound_time_limit", defaults.boundTimeLimitS, 0.0, 3600.0, "s",
+               QStringLiteral("Time limit of each lower bound")),
+    };
+}
+
+pluginapi::CoveragePlan
+OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
+                             const pluginapi::ParameterValues& values) const {
+    planning::OptimiseOptions options;
+    options.insertion = request.insertion;
+    options.targetCoverage = request.targetCoverage;
+    options.seedWithGeodesic = values.value(QStringLiteral("seed_geodesic")).toBool();
+    options.exact = values.value(QStringLiteral("exact")).toBool();
+    options.exactTimeLimitS = values.value(QStringLiteral("exact_time_limit")).toDouble();
+    options.boundTimeLimitS = values.value(QStringLiteral("bound_time_limit")).toDouble();
+    const auto progress = [&request](double fraction) {
+        return !request.progress || request.progress(fraction, -1.0);
+    };
+    const planning::OptimiseResult r = planning::optimiseCoverage(
+        request.model, request.criterion, request.existing, options, progress);
+
+    pluginapi::CoveragePlan plan;
+    for (const planning::OptimisedSet& s : r.sets) {
+        pluginapi::CoveragePlanSet set;
+        set.name = QString::fromStdString(s.name);
+        set.nodes = s.nodes;
+        set.startAngleDeg = s.startAngleDeg;
+        plan.sets.push_back(std::move(set));
+    }
+    plan.coverage = r.coverage;
+    plan.stopReason = QString::fromStdString(r.stopReason);
+    plan.elapsedMs = r.elapsedMs;
+    if (r.lowerBound >= 0.0)
+        plan.lowerBound = r.lowerBound;
+    plan.figures.insert(QStringLiteral("lower_bound"), r.lowerBound);
+    plan.figures.insert(QStringLiteral("lower_bound_rows"),
+                        static_cast<qlonglong>(r.boundElements));
+    plan.figures.insert(QStringLiteral("candidates"), static_cast<qlonglong>(r.candidates));
+    plan.figures.insert(QStringLiteral("greedy_viewpoints"),
+                        static_cast<qlonglong>(r.greedyViewpoints));
+    plan.figures.insert(QStringLiteral("optimal"), r.optimal);
+    return plan;
+}
+
+} // namespace geocover::plugins

@@ -1,0 +1,190 @@
+// The coverage planner plugins (kind "coverage"): each loads through QPluginLoader and through
+// the PluginManager, and on a small plate gives exactly what the planning function it wraps gives
+// when called directly (geodesic: planning::completeCoverage, optimise:
+// planning::optimiseCoverage); an unknown id gets the host's one message naming the known planners.
+#include "geometry/error.h"
+#include "geometry/mesh_cleanup.h"
+#include "geometry/panel_mesh.h"
+#include "host/plugin_lookup.h"
+#include "host/plugin_manager.h"
+#include "planning/auto_coverage.h"
+#include "planning/coverage_model.h"
+#include "planning/optimised_coverage.h"
+#include "pluginapi/coverage_planner_plugin.h"
+#include "pluginapi/criterion_plugin.h"
+#include "test_meshes.h"
+
+#include <QDir>
+#include <QPluginLoader>
+#include <QTest>
+
+using namespace geocover;
+
+namespace {
+
+const QString kPluginDir =
+    QDir::cleanPath(QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins"));
+
+std::vector<planning::ViewpointPose> posesOf(const std::vector<planning::Node>& nodes) {
+    std::vector<planning::ViewpointPose> poses;
+    for (const planning::Node& n : nodes)
+        poses.push_back(n.viewpoint);
+    return poses;
+}
+
+void compareNodes(const std::vector<planning::Node>& a, const std::vector<planning::Node>& b) {
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        QCOMPARE(a[k].index.i, b[k].index.i);
+        QCOMPARE(a[k].index.j, b[k].index.j);
+        QVERIFY((a[k].viewpoint.position - b[k].viewpoint.position).norm() < 1e-9);
+    }
+}
+
+} // namespace
+
+class TestCoveragePlanners : public QObject {
+    Q_OBJECT
+
+    host::PluginManager m_plugins{QStringList{kPluginDir}};
+    std::unique_ptr<geometry::PanelMesh> m_plate;
+    planning::InsertionOptions m_insertion;
+    std::unique_ptr<planning::StoppageCriterion> m_criterion;
+
+    pluginapi::CoverageRequest request(const planning::CoverageModel& model) const {
+        return pluginapi::CoverageRequest{.model = model,
+                                          .criterion = *m_criterion,
+                                          .insertion = m_insertion,
+                                          .existing = {},
+                                          .targetCoverage = 0.995,
+                                          .progress = {}};
+    }
+
+    // The plugin's plan on the plate, with its defaults changed by `assignments`.
+    pluginapi::CoveragePlan planBy(const char* id, const planning::CoverageModel& model,
+                                   const QStringList& assignments = {}) const {
+        const auto& plugin =
+            host::pluginById<pluginapi::CoveragePlannerPlugin>(m_plugins, QLatin1String(id));
+        return plugin.plan(request(model), pluginapi::parseParameterAssignments(plugin.parameters(),
+                                                                                assignments, id));
+    }
+
+    std::vector<planning::Node> planNodes(const pluginapi::CoveragePlan& plan) const {
+        std::vector<planning::Node> nodes;
+        for (const pluginapi::CoveragePlanSet& set : plan.sets)
+            nodes.insert(nodes.end(), set.nodes.begin(), set.nodes.end());
+        return nodes;
+    }
+
+private slots:
+    void initTestCase() {
+        m_plugins.discover();
+        m_insertion.camera.projectionFactor = 1.0;
+        // A plate of 3 × 2 footprints: a few viewpoints, so the optimiser's exact stage is quick.
+        const double w = m_insertion.camera.footprintWidthMm();
+        const double h = m_insertion.camera.footprintHeightMm();
+        geometry::TriangleMesh mesh = testing::plate(0, 3 * w, 0, 2 * h, 24, 12);
+        geometry::cleanupMesh(mesh);
+        m_plate = std::make_unique<geometry::PanelMesh>(std::move(mesh));
+        const auto& direct = host::pluginById<pluginapi::CriterionPlugin>(m_plugins, u"direct");
+        m_criterion = direct.create(pluginapi::withDefaults(direct.parameters()));
+    }
+
+    void loadThroughQPluginLoader() {
+        for (const char* id : {"geodesic", "optimise"}) {
+            QPluginLoader loader(
+                kPluginDir + QStringLiteral("/libgeocover_coverage_%1.so").arg(QLatin1String(id)));
+            QVERIFY2(loader.load(), qPrintable(loader.errorString()));
+            QCOMPARE(loader.metaData().value(QLatin1String("IID")).toString(),
+                     QStringLiteral(GEOCOVER_COVERAGE_PLANNER_IID));
+            QCOMPARE(loader.metaData()
+                         .value(QLatin1String("MetaData"))
+                         .toObject()
+                         .value(QLatin1String("Kind"))
+                         .toString(),
+                     QStringLiteral("coverage"));
+            QVERIFY(qobject_cast<pluginapi::CoveragePlannerPlugin*>(loader.instance()));
+        }
+        QCOMPARE(host::pluginIds<pluginapi::CoveragePlannerPlugin>(m_plugins),
+                 (QStringList{"geodesic", "optimise"}));
+    }
+
+    void unknownPlannerNamesTheKnownOnes() {
+        try {
+            host::pluginById<pluginapi::CoveragePlannerPlugin>(m_plugins, u"annealing");
+            QFAIL("an unknown planner was found");
+        } catch (const InputError& e) {
+            QCOMPARE(QString::fromStdString(e.what()),
+                     QStringLiteral("unknown coverage planner 'annealing' (known: geodesic, "
+                                    "optimise)"));
+        }
+    }
+
+    void geodesicEqualsCompleteCoverage() {
+        const planning::CoverageModel model(*m_plate, m_insertion.camera);
+        const pluginapi::CoveragePlan plan = planBy("geodesic", model);
+
+        planning::AutoCoverageOptions options;
+        options.insertion = m_insertion;
+        options.targetCoverage = 0.995;
+        const planning::CompleteCoverageResult direct =
+            planning::completeCoverage(model, *m_criterion, {}, options);
+        QCOMPARE(plan.viewpoints(), direct.viewpoints());
+        std::vector<planning::Node> directNodes;
+        for (const planning::AutoSet& s : direct.grids.sets)
+            directNodes.insert(directNodes.end(), s.insertion.nodes.begin(),
+                               s.insertion.nodes.end());
+        directNodes.insert(directNodes.end(), direct.gapFill.begin(), direct.gapFill.end());
+        compareNodes(planNodes(plan), directNodes);
+        QCOMPARE(plan.coverage.coverableCoverage, direct.coverage.coverableCoverage);
+        QVERIFY(plan.coverage.coverableCoverage >= 0.995);
+        QCOMPARE(*plan.gridPf, direct.gridPf);
+        QVERIFY(!plan.lowerBound);
+        // The plan's own figures agree with a fresh evaluation of its viewpoints.
+        const planning::CoverageResult check =
+            model.summarize(model.viewCounts(posesOf(planNodes(plan))));
+        QVERIFY(std::abs(check.coverableCoverage - plan.coverage.coverableCoverage) < 1e-12);
+    }
+
+    void geodesicWithoutFillIsTheGridsAlone() {
+        const planning::CoverageModel model(*m_plate, m_insertion.camera);
+        const pluginapi::CoveragePlan plan = planBy("geodesic", model, {"fill=false"});
+        // The grids as completeCoverage grows them when only they count (target 1).
+        planning::AutoCoverageOptions options;
+        options.insertion = m_insertion;
+        options.targetCoverage = 1.0;
+        const planning::CompleteCoverageResult direct =
+            planning::completeCoverage(model, *m_criterion, {}, options);
+        QCOMPARE(plan.sets.size(), direct.grids.sets.size());
+        for (std::size_t k = 0; k < plan.sets.size(); ++k) {
+            QVERIFY(plan.sets[k].grid);
+            compareNodes(plan.sets[k].nodes, direct.grids.sets[k].insertion.nodes);
+        }
+        QCOMPARE(plan.coverage.coverableCoverage, direct.grids.coverage.coverableCoverage);
+        QCOMPARE(plan.figures.value(QStringLiteral("gap_fill_viewpoints")).toLongLong(), 0);
+    }
+
+    void optimiseEqualsOptimiseCoverage() {
+        const planning::CoverageModel model(*m_plate, m_insertion.camera);
+        const pluginapi::CoveragePlan plan = planBy("optimise", model);
+
+        planning::OptimiseOptions options;
+        options.insertion = m_insertion;
+        options.targetCoverage = 0.995;
+        const planning::OptimiseResult direct =
+            planning::optimiseCoverage(model, *m_criterion, {}, options);
+        QCOMPARE(plan.viewpoints(), direct.viewpoints);
+        std::vector<planning::Node> directNodes;
+        for (const planning::OptimisedSet& s : direct.sets)
+            directNodes.insert(directNodes.end(), s.nodes.begin(), s.nodes.end());
+        compareNodes(planNodes(plan), directNodes);
+        QCOMPARE(*plan.lowerBound, direct.lowerBound);
+        QVERIFY(plan.coverage.coverableCoverage >= 0.995);
+        QVERIFY(plan.lowerBound);
+        QVERIFY(*plan.lowerBound > 0.0);
+        QVERIFY(static_cast<double>(plan.viewpoints()) >= std::ceil(*plan.lowerBound - 1e-6));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCoveragePlanners)
+#include "test_coverage_planners.moc"
