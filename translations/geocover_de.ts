@@ -420,6 +420,14 @@
         <source>Choose the faces that must be seen: patches, brush, box (the Inspection Zone dock)</source>
         <translation>Die Flächen wählen, die gesehen werden müssen: Flächenstücke, Pinsel, Rechteck (Andockfenster Prüfzone)</translation>
     </message>
+    <message>
+        <source>Export Repor&amp;t…</source>
+        <translation>Berich&amp;t exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the inspection plan report (PDF or HTML)</source>
+        <translation>Den Prüfplanbericht schreiben (PDF oder HTML)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -1142,6 +1150,22 @@ Beides lässt sich rückgängig machen.</numerusform>
         <source>Inspection zone: %1</source>
         <translation>Prüfzone: %1</translation>
     </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf);;HTML report (*.html)</source>
+        <translation>PDF-Bericht (*.pdf);;HTML-Bericht (*.html)</translation>
+    </message>
+    <message>
+        <source>Cannot export the report</source>
+        <translation>Der Bericht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>Report written: %1</source>
+        <translation>Bericht geschrieben: %1</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1453,6 +1477,25 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Clear Menu</source>
         <translation>Liste leeren</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ReportExporter</name>
+    <message>
+        <source>Another task is running; export the report when it has finished.</source>
+        <translation>Eine andere Aufgabe läuft; exportieren Sie den Bericht, wenn sie beendet ist.</translation>
+    </message>
+    <message>
+        <source>There is nothing to report yet: the project has no saved viewpoints.</source>
+        <translation>Noch nichts zu berichten: Das Projekt hat keine gespeicherten Blickpunkte.</translation>
+    </message>
+    <message>
+        <source>Writing the report</source>
+        <translation>Bericht wird geschrieben</translation>
+    </message>
+    <message>
+        <source>out of memory while writing the report</source>
+        <translation>Speicher erschöpft beim Schreiben des Berichts</translation>
     </message>
 </context>
 <context>

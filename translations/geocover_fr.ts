@@ -420,6 +420,14 @@
         <source>Choose the faces that must be seen: patches, brush, box (the Inspection Zone dock)</source>
         <translation>Choisir les faces qui doivent être vues : carreaux, pinceau, rectangle (fenêtre Zone d&apos;inspection)</translation>
     </message>
+    <message>
+        <source>Export Repor&amp;t…</source>
+        <translation>Exporter le rappor&amp;t…</translation>
+    </message>
+    <message>
+        <source>Write the inspection plan report (PDF or HTML)</source>
+        <translation>Écrire le rapport du plan d&apos;inspection (PDF ou HTML)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -1142,6 +1150,22 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <source>Inspection zone: %1</source>
         <translation>Zone d&apos;inspection : %1</translation>
     </message>
+    <message>
+        <source>Export Report</source>
+        <translation>Exporter le rapport</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf);;HTML report (*.html)</source>
+        <translation>Rapport PDF (*.pdf);;Rapport HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>Cannot export the report</source>
+        <translation>Impossible d&apos;exporter le rapport</translation>
+    </message>
+    <message>
+        <source>Report written: %1</source>
+        <translation>Rapport écrit : %1</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1453,6 +1477,25 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Clear Menu</source>
         <translation>Effacer la liste</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::ReportExporter</name>
+    <message>
+        <source>Another task is running; export the report when it has finished.</source>
+        <translation>Une autre tâche est en cours ; exportez le rapport lorsqu&apos;elle sera terminée.</translation>
+    </message>
+    <message>
+        <source>There is nothing to report yet: the project has no saved viewpoints.</source>
+        <translation>Rien à signaler pour l&apos;instant : le projet n&apos;a aucun point de vue enregistré.</translation>
+    </message>
+    <message>
+        <source>Writing the report</source>
+        <translation>Écriture du rapport</translation>
+    </message>
+    <message>
+        <source>out of memory while writing the report</source>
+        <translation>mémoire insuffisante pendant l&apos;écriture du rapport</translation>
     </message>
 </context>
 <context>

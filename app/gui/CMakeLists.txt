@@ -14,6 +14,7 @@ add_library(geocover_gui STATIC
     panel_loader.cpp
     parameters_dock.cpp
     recent_files.cpp
+    report_exporter.cpp
     screenshot.cpp
     task_progress.cpp
     translations.cpp
@@ -30,6 +31,8 @@ target_link_libraries(geocover_gui PUBLIC
     geocover::guiwidgets geocover::viewport geocover::document geocover::pluginapi
     geocover::host geocover::samples geocover::io
     Qt6::Widgets Qt6::Concurrent)
+# File → Export Report: the inspection plan report (app/report).
+target_link_libraries(geocover_gui PUBLIC geocover::report)
 geocover_set_warnings(geocover_gui)
 
 # resources/geocover.qrc: the window icon where the installed hicolor theme is not there.

@@ -118,6 +118,7 @@ private:
     bool importLoadedPanel(const LoadOutcome& outcome);
     void updateTitle();
     void exportProgramDialog();
+    void connectReportExport(); ///< File → Export Report (report_exporter.h)
     void showPreferences();
     // plan and travel (main_window_plan.cpp)
     int ensureSession();

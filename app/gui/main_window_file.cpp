@@ -7,12 +7,14 @@
 #include "gui/document_binder.h"
 #include "gui/panel_loader.h"
 #include "gui/recent_files.h"
+#include "gui/report_exporter.h"
 #include "gui/task_progress.h"
 #include "gui/travel_runner.h"
 #include "host/plugin_manager.h"
 #include "io/mesh_reader.h"
 #include "pluginapi/criterion_plugin.h"
 #include "pluginapi/importer_plugin.h"
+#include "report/plugin_entries.h"
 #include "samples/samples.h"
 #include "viewport/viewport.h"
 #include "widgets/message_log.h"
@@ -131,6 +133,7 @@ void MainWindow::connectFileActions() {
     connect(a.save, &QAction::triggered, this, &MainWindow::save);
     connect(a.saveAs, &QAction::triggered, this, &MainWindow::saveAs);
     connect(a.exportProgram, &QAction::triggered, this, &MainWindow::exportProgramDialog);
+    connectReportExport();
     connect(a.quit, &QAction::triggered, this, &MainWindow::close);
     connect(a.preferences, &QAction::triggered, this, &MainWindow::showPreferences);
     connect(m_loader, &PanelLoader::finished, this, &MainWindow::loadFinished);
@@ -354,6 +357,25 @@ void MainWindow::exportProgramDialog() {
     } catch (const InputError& e) {
         fail(tr("Cannot export"), QString::fromStdString(e.what()));
     }
+}
+
+void MainWindow::connectReportExport() {
+    auto* reports = new ReportExporter(*m_document, report::pluginEntries(m_plugins->plugins()),
+                                       *m_progress, this);
+    connect(m_actions.exportReport, &QAction::triggered, reports, [this, reports] {
+        const QString path = m_prompts.chooseFile(
+            this, {UserPrompts::FileMode::Save, tr("Export Report"),
+                   tr("PDF report (*.pdf);;HTML report (*.html)"),
+                   m_settings.value("lastDirectory").toString()});
+        if (!path.isEmpty())
+            reports->start(path);
+    });
+    connect(reports, &ReportExporter::failed, this,
+            [this](const QString& message) { fail(tr("Cannot export the report"), message); });
+    connect(reports, &ReportExporter::written, this, [this](const QString& path) {
+        m_messages->append(MessageLog::Level::Info, tr("Report written: %1").arg(path));
+        statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+    });
 }
 
 void MainWindow::showPreferences() {

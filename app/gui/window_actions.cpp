@@ -81,6 +81,9 @@ void createFileMenu(QMainWindow& w, WindowActions& a) {
         m.add(QObject::tr("&Export Program…"),
               QObject::tr("Write the robot or machine program of the travel path"),
               QKeySequence(Qt::CTRL | Qt::Key_E), "document-export");
+    a.exportReport = m.add(QObject::tr("Export Repor&t…"),
+                           QObject::tr("Write the inspection plan report (PDF or HTML)"),
+                           QKeySequence(), "document-print");
     m.separator();
     a.quit = m.add(QObject::tr("&Quit"), QObject::tr("Quit GeoCover"), QKeySequence::Quit,
                    "application-exit");

@@ -26,6 +26,7 @@ struct WindowActions {
     QAction* save = nullptr;
     QAction* saveAs = nullptr;
     QAction* exportProgram = nullptr;
+    QAction* exportReport = nullptr; ///< the inspection plan report (PDF or HTML)
     QAction* quit = nullptr;
     // Edit
     QAction* undo = nullptr;

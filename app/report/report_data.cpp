@@ -7,6 +7,8 @@
 #include "report/report_plots.h"
 #include "report/viewing_statistics.h"
 
+#include <QDateTime>
+#include <QSysInfo>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -101,6 +103,12 @@ ReportSource snapshotOf(const document::Document& document) {
             document.plan(document::PlanFrame::World),
             document.hasPanel() ? document.inspectionZone() : planning::FaceMask{},
             document.hasCustomZone()};
+}
+
+QString generatedNow() {
+    // In English like the rest of the report, whatever the interface's language.
+    return "Generated " + QDateTime::currentDateTimeUtc().toString(Qt::ISODate) + " on " +
+           QSysInfo::machineHostName() + ".";
 }
 
 double Distribution::total() const {

@@ -43,6 +43,9 @@ struct ProgramFile {
     QString path, sha256;
 };
 
+/// "Generated <UTC date and time> on <host>.": ReportContext::generated for a report made now.
+QString generatedNow();
+
 /// What the caller knows that the project does not.
 struct ReportContext {
     QString programVersion;

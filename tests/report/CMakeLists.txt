@@ -8,3 +8,10 @@ target_compile_definitions(test_report PRIVATE
     GEOCOVER_PDFTOTEXT="${GEOCOVER_PDFTOTEXT}" GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
 add_dependencies(test_report geocover_cli geocover_criterion_indirect)
 
+# File → Export Report in the main window: the save dialog's path, background work with
+# progress, the written file, one clear message when there is nothing to report.
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+geocover_add_test(test_gui_report SOURCES test_gui_report.cpp
+                  LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+target_include_directories(test_gui_report PRIVATE "${PROJECT_SOURCE_DIR}/tests/gui")
+add_dependencies(test_gui_report geocover_cli geocover_criterion_indirect)

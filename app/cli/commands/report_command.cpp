@@ -7,9 +7,7 @@
 #include "report/plugin_entries.h"
 #include "report/report_writer.h"
 
-#include <QDateTime>
 #include <QFileInfo>
-#include <QSysInfo>
 
 namespace geocover::cli {
 
@@ -31,8 +29,7 @@ int runReportCommand(CliContext& context) {
     project.load(parser.positionalArguments().at(1));
     report::ReportContext about;
     about.programVersion = QStringLiteral(GEOCOVER_VERSION);
-    about.generated = "Generated " + QDateTime::currentDateTimeUtc().toString(Qt::ISODate) +
-                      " on " + QSysInfo::machineHostName() + ".";
+    about.generated = report::generatedNow();
     about.plugins = report::pluginEntries(context.plugins().plugins());
     for (const QString& file : parser.values(program))
         about.programs.push_back({QFileInfo(file).fileName(), document::sha256OfFile(file)});
