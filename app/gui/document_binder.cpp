@@ -236,12 +236,8 @@ void DocumentBinder::showCoverage(const planning::CoverageResult* coverage) {
         m_viewport.setFaceColours({});
         return;
     }
-    std::vector<std::array<std::uint8_t, 3>> colours;
-    colours.reserve(coverage->faceViewCount.size());
-    // By class (docs/algorithms.md): outside the zone, uncoverable, uncovered, seen 1, 2, 3+.
-    for (const planning::HeatClass c : planning::heatClasses(*coverage))
-        colours.push_back(planning::heatmapColour(c));
-    m_viewport.setFaceColours(colours);
+    viewport::HeatMapView heat = viewport::makeHeatMapView(*coverage);
+    m_viewport.setFaceColours(heat.colours, std::move(heat.detail));
 }
 
 std::optional<viewport::ViewpointRef>

@@ -40,8 +40,7 @@ ZoneEditor::ZoneEditor(document::Document& document, viewport::Viewport& view, Z
     connect(&m_document, &document::Document::zoneChanged, this, &ZoneEditor::refresh);
     connect(&m_document, &document::Document::documentReset, this, &ZoneEditor::refresh);
     connect(&m_document, &document::Document::panelChanged, this, &ZoneEditor::defaultBrushRadius);
-    connect(&m_document, &document::Document::documentReset, this,
-            &ZoneEditor::defaultBrushRadius);
+    connect(&m_document, &document::Document::documentReset, this, &ZoneEditor::defaultBrushRadius);
     connect(&m_tools, &ZoneTools::wholePanelRequested, this, [this] {
         if (m_document.hasPanel())
             commit(planning::FaceMask(m_document.panelMesh()->faceCount(), 1),
@@ -107,9 +106,8 @@ double ZoneEditor::panelArea() const {
 void ZoneEditor::defaultBrushRadius() {
     // A fifth of the camera's footprint: fine enough to trace a boundary, big enough to paint.
     const planning::CameraModel& camera = m_document.camera();
-    m_tools.setBrushRadiusMm(
-        std::max(1.0, std::round(0.2 * std::min(camera.footprintWidthMm(),
-                                                camera.footprintHeightMm()))));
+    m_tools.setBrushRadiusMm(std::max(
+        1.0, std::round(0.2 * std::min(camera.footprintWidthMm(), camera.footprintHeightMm()))));
 }
 
 void ZoneEditor::showZone(const planning::FaceMask& zone) {

@@ -1,6 +1,7 @@
 #include "viewport/panel_object.h"
 
 #include "geometry/panel_mesh.h"
+#include "planning/coverage.h"
 #include "viewport/materials.h"
 
 #include <cmath>
@@ -75,6 +76,8 @@ PanelObject::PanelObject(Qt3DCore::QEntity* parent, const Materials& materials)
 void PanelObject::setMesh(std::shared_ptr<const geometry::PanelMesh> mesh) {
     m_mesh = std::move(mesh);
     m_faceColours.clear();
+    m_detail.clear();
+    m_detailDrawn = false;
     if (!m_mesh) {
         m_surface.setTriangles({});
         m_features.setLines({});
@@ -84,11 +87,68 @@ void PanelObject::setMesh(std::shared_ptr<const geometry::PanelMesh> mesh) {
     m_features.setLines(featureBatch(*m_mesh));
 }
 
-bool PanelObject::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours) {
-    const bool valid = colours.empty() || (m_mesh && colours.size() == m_mesh->faceCount());
+bool PanelObject::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours,
+                                 std::vector<FaceDetail> detail) {
+    bool valid = colours.empty() || (m_mesh && colours.size() == m_mesh->faceCount());
+    for (const FaceDetail& d : detail)
+        valid = valid && d.k >= 1 && d.face >= 0 &&
+                static_cast<std::size_t>(d.face) < colours.size() &&
+                d.colours.size() == static_cast<std::size_t>(d.k) * d.k;
     m_faceColours = valid ? colours : std::vector<std::array<std::uint8_t, 3>>{};
+    m_detail = valid ? std::move(detail) : std::vector<FaceDetail>{};
     applyColours();
     return valid;
+}
+
+TriangleBatch PanelObject::detailBatch() const {
+    const geometry::PanelMesh& mesh = *m_mesh;
+    std::vector<const FaceDetail*> detailOf(mesh.faceCount(), nullptr);
+    double cells = 0.0;
+    for (const FaceDetail& d : m_detail) {
+        detailOf[static_cast<std::size_t>(d.face)] = &d;
+        cells += double(d.k) * d.k;
+    }
+    // Within the budget every detailed face is cut as finely as it was sampled; beyond it, all
+    // are cut coarser by the same factor, each cell coloured by the sample at its centre.
+    const double scale = cells > kDetailBudget ? std::sqrt(kDetailBudget / cells) : 1.0;
+    const double cosCrease = std::cos(kCreaseAngleDeg * std::numbers::pi / 180.0);
+    const auto rgb = [](const std::array<std::uint8_t, 3>& c) {
+        return Rgb{c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f};
+    };
+    TriangleBatch batch;
+    batch.reserve(
+        3 * (mesh.faceCount() + static_cast<std::size_t>(std::min(cells, double(kDetailBudget)))));
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto face = static_cast<std::int32_t>(f);
+        const geometry::Triangle& t = mesh.triangle(face);
+        std::array<Vec3, 3> n;
+        for (int c = 0; c < 3; ++c)
+            n[c] = cornerNormal(mesh, face, t[c], cosCrease);
+        const FaceDetail* d = detailOf[f];
+        if (!d) {
+            for (int c = 0; c < 3; ++c)
+                batch.addVertex(mesh.position(t[c]), n[c], rgb(m_faceColours[f]));
+            continue;
+        }
+        const Vec3& a = mesh.position(t[0]);
+        const Vec3 e1 = mesh.position(t[1]) - a, e2 = mesh.position(t[2]) - a;
+        const auto k =
+            std::max<std::int32_t>(1, static_cast<std::int32_t>(std::ceil(d->k * scale)));
+        for (std::int32_t i = 0; i < k * k; ++i) {
+            const auto corners = planning::subTriangle(k, i);
+            const double s = (corners[0][0] + corners[1][0] + corners[2][0]) / 3.0;
+            const double u = (corners[0][1] + corners[1][1] + corners[2][1]) / 3.0;
+            const Rgb colour =
+                rgb(d->colours[static_cast<std::size_t>(planning::subTriangleAt(d->k, s, u))]);
+            for (const auto& w : corners) {
+                const Vec3 normal = (1.0 - w[0] - w[1]) * n[0] + w[0] * n[1] + w[1] * n[2];
+                batch.addVertex(
+                    a + w[0] * e1 + w[1] * e2,
+                    normal.norm() > 0 ? Vec3(normal.normalized()) : mesh.faceNormal(face), colour);
+            }
+        }
+    }
+    return batch;
 }
 
 void PanelObject::setHeatMapVisible(bool visible) {
@@ -105,6 +165,15 @@ bool PanelObject::heatMapShown() const {
 void PanelObject::applyColours() {
     if (!m_mesh)
         return;
+    if (heatMapShown() && !m_detail.empty()) {
+        m_surface.setTriangles(detailBatch());
+        m_detailDrawn = true;
+        return;
+    }
+    if (m_detailDrawn) { // back to one triangle a face
+        m_surface.setTriangles(surfaceBatch(*m_mesh));
+        m_detailDrawn = false;
+    }
     const std::size_t faces = m_mesh->faceCount();
     std::vector<float> colours;
     colours.reserve(9 * faces);

@@ -73,8 +73,9 @@ const std::shared_ptr<const geometry::PanelMesh>& Scene::panel() const {
     return m_panel->mesh();
 }
 
-bool Scene::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours) {
-    return m_panel->setFaceColours(colours);
+bool Scene::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours,
+                           std::vector<FaceDetail> detail) {
+    return m_panel->setFaceColours(colours, std::move(detail));
 }
 
 void Scene::setStartFrame(std::optional<StartFrameView> frame) {

@@ -59,7 +59,8 @@ public:
 
     void setPanel(std::shared_ptr<const geometry::PanelMesh> mesh);
     const std::shared_ptr<const geometry::PanelMesh>& panel() const;
-    bool setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours);
+    bool setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours,
+                        std::vector<FaceDetail> detail = {});
     void setStartFrame(std::optional<StartFrameView> frame);
     void setPreview(const SetView& view);
     void clearPreview();

@@ -1,12 +1,31 @@
 #include "viewport/view_types.h"
 
 #include "geometry/panel_mesh.h"
+#include "planning/coverage.h"
 #include "planning/footprint.h"
 #include "planning/node.h"
 
 #include <cmath>
 
 namespace geocover::viewport {
+
+HeatMapView makeHeatMapView(const planning::CoverageResult& coverage) {
+    HeatMapView heat;
+    // By class (docs/algorithms.md): outside the zone, uncoverable, uncovered, seen 1, 2, 3+.
+    for (const planning::HeatClass c : planning::heatClasses(coverage))
+        heat.colours.push_back(planning::heatmapColour(c));
+    // Long CAD triangles by sample, not by triangle (one colour each would look like
+    // camouflage): their sub-triangles take their samples' classes.
+    heat.detail.reserve(coverage.sampleHeat.size());
+    for (const planning::FaceSampleHeat& h : coverage.sampleHeat) {
+        FaceDetail d{h.face, h.k, {}};
+        d.colours.reserve(h.views.size());
+        for (const std::uint16_t views : h.views)
+            d.colours.push_back(planning::heatmapColour(views));
+        heat.detail.push_back(std::move(d));
+    }
+    return heat;
+}
 
 ViewpointView makeViewpointView(const planning::Node& node, const planning::Footprint* footprint) {
     ViewpointView view;

@@ -12,6 +12,8 @@
 #include <QColor>
 #include <QMetaType>
 #include <QUuid>
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -19,11 +21,20 @@ namespace geocover::geometry {
 class PanelMesh;
 }
 namespace geocover::planning {
+struct CoverageResult;
 struct Node;
 struct Footprint;
 } // namespace geocover::planning
 
 namespace geocover::viewport {
+
+/// A face coloured finer than per triangle: cut k × k like the coverage samples
+/// (planning::subTriangle), one colour per sub-triangle.
+struct FaceDetail {
+    std::int32_t face = -1;
+    std::int32_t k = 1;
+    std::vector<std::array<std::uint8_t, 3>> colours; ///< k² entries
+};
 
 using geometry::Vec3;
 using Polyline = std::vector<Vec3>;
@@ -56,6 +67,14 @@ struct SetView {
     planning::CameraModel camera; ///< fields of view and stand-off shape the frustum glyphs
     std::optional<QColor> colour; ///< saved sets: frusta in this colour (default yellow)
 };
+
+/// The coverage heat map as the viewport draws it: a colour a face by its class, and the faces
+/// with several samples (long CAD triangles) by sample.
+struct HeatMapView {
+    std::vector<std::array<std::uint8_t, 3>> colours;
+    std::vector<FaceDetail> detail;
+};
+HeatMapView makeHeatMapView(const planning::CoverageResult& coverage);
 
 /// Names one viewpoint in the viewport: a saved set's id (null for the preview) and an index.
 struct ViewpointRef {

@@ -227,8 +227,9 @@ void Viewport::setPanel(std::shared_ptr<const geometry::PanelMesh> mesh) {
     syncCamera();
 }
 
-void Viewport::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours) {
-    if (!d->scene.setFaceColours(colours))
+void Viewport::setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours,
+                              std::vector<FaceDetail> detail) {
+    if (!d->scene.setFaceColours(colours, std::move(detail)))
         qWarning("Viewport: %zu heat map colours for a panel of another size; ignored",
                  colours.size());
 }

@@ -46,9 +46,11 @@ public:
     /// The panel, shaded with both sides visible; nullptr clears it. A panel of a new size
     /// re-frames the view (iso view, fitted).
     void setPanel(std::shared_ptr<const geometry::PanelMesh> mesh);
-    /// Coverage heat map: one colour per panel face; empty turns it off. A list of the wrong
-    /// size is ignored (no heat map).
-    void setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours);
+    /// Coverage heat map: one colour per panel face, finer on the faces in `detail` (coarse CAD
+    /// triangles coloured by sample); empty turns it off. A list of the wrong size is ignored
+    /// (no heat map).
+    void setFaceColours(const std::vector<std::array<std::uint8_t, 3>>& colours,
+                        std::vector<FaceDetail> detail = {});
     /// The start point with its frame and preview geodesics; nullopt hides it.
     void setStartFrame(std::optional<StartFrameView> frame);
     /// The preview set: green frusta, cyan footprints.

@@ -43,6 +43,16 @@ struct UncoveredRegion {
     std::size_t faceCount = 0;
 };
 
+/// The heat map at sample resolution on a face cut into several samples (a long CAD triangle):
+/// the face is cut k × k like the samples, into k² congruent sub-triangles (subTriangle), and
+/// `views` holds one entry each: how many viewpoints see its sample, or kUncoverableViews.
+struct FaceSampleHeat {
+    std::int32_t face = -1;
+    std::int32_t k = 1;
+    std::vector<std::uint16_t> views;
+};
+inline constexpr std::uint16_t kUncoverableViews = 0xFFFF;
+
 struct CoverageResult {
     double areaMm2 = 0.0, coveredAreaMm2 = 0.0; ///< area of the zone, and of its covered part
     double coverage = 0.0;    ///< coveredArea / area, 0..1
@@ -66,8 +76,17 @@ struct CoverageResult {
     std::vector<UncoveredRegion> uncovered;
     /// Connected patches of faces that are mostly uncoverable, largest first.
     std::vector<UncoveredRegion> uncoverable;
+    /// The faces of the zone with more than one sample, so a coarse tessellation's heat map can
+    /// be drawn by sample, not by triangle (a triangle's colour is its best-seen sample's).
+    std::vector<FaceSampleHeat> sampleHeat;
     std::size_t viewpoints = 0, samples = 0;
 };
+
+/// Sub-triangle `index` (0 ≤ index < k²) of a face cut k × k: its corners as barycentric
+/// weights (of the face's corners 1 and 2). Row by row from corner 0, upright then upside-down.
+std::array<std::array<double, 2>, 3> subTriangle(std::int32_t k, std::int32_t index);
+/// The sub-triangle of a face cut k × k holding the point of barycentric weights (s, t).
+std::int32_t subTriangleAt(std::int32_t k, double s, double t);
 
 /// A sample point is covered by a viewpoint when it lies inside the full field of view, its
 /// depth along the axis is in the band, the incidence is at most the limit (on the side its
@@ -86,7 +105,7 @@ enum class HeatClass { OutsideZone, Uncoverable, Uncovered, Once, Twice, ThreeOr
 /// uncovered red, seen once light green, twice green, three times and more blue — none of them
 /// the saved sets' yellow or the footprints' cyan, and uncovered never looks like shading.
 std::array<std::uint8_t, 3> heatmapColour(HeatClass heatClass);
-/// The class of a view count inside the zone (0 = uncovered).
+/// The class of a view count inside the zone (0 = uncovered; kUncoverableViews = uncoverable).
 HeatClass heatClassOf(std::uint16_t viewCount);
 /// The colour of a view count inside the zone.
 std::array<std::uint8_t, 3> heatmapColour(std::uint16_t viewCount);

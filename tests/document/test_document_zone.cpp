@@ -3,9 +3,9 @@
 // are refused before anything changes, format 1.1 saves the zone and 1.0 files still open.
 #include "document_test_support.h"
 #include "geometry/error.h"
+#include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "samples/samples.h"
-#include "geometry/mesh_cleanup.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -233,8 +233,8 @@ void TestDocumentZone::damagedZoneIsOneClearMessage_data() {
     QTest::newRow("not a pair") << QJsonValue(QJsonArray{QJsonArray{0, 4, 8}}) << "[begin, end)";
     QTest::newRow("beyond the panel")
         << QJsonValue(QJsonArray{QJsonArray{0, 1000000}}) << "beyond the panel";
-    QTest::newRow("out of order")
-        << QJsonValue(QJsonArray{QJsonArray{10, 20}, QJsonArray{0, 5}}) << "out of order";
+    QTest::newRow("out of order") << QJsonValue(QJsonArray{QJsonArray{10, 20}, QJsonArray{0, 5}})
+                                  << "out of order";
     QTest::newRow("negative") << QJsonValue(QJsonArray{QJsonArray{-3, 5}}) << "panel.zone[0][0]";
 }
 

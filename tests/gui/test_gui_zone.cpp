@@ -186,7 +186,8 @@ private slots:
             const auto& t = m.triangles[f];
             const double y =
                 (m.positions[t[0]].y() + m.positions[t[1]].y() + m.positions[t[2]].y()) / 3.0;
-            QVERIFY2(std::abs(y) < 40.0 + 40.0, qPrintable(QString("face %1 at y %2").arg(f).arg(y)));
+            QVERIFY2(std::abs(y) < 40.0 + 40.0,
+                     qPrintable(QString("face %1 at y %2").arg(f).arg(y)));
         }
     }
 

@@ -115,6 +115,65 @@ private slots:
         QVERIFY(near(holed.overlapHistogramMm2[0], t.w * t.h, 1e-6));
     }
 
+    void coarseFacesKeepTheirHeatBySample() {
+        // A plate of two long triangles (a coarse CAD tessellation) and one camera near a
+        // corner: the heat map of each face follows its samples, so exactly the sub-triangles
+        // inside the footprint are seen, and they add up to the covered area.
+        CameraModel cam;
+        const auto mesh = panel(plate(0, 1200, 0, 800, 1, 1));
+        const Vec3 c(300.0, 250.0, 0.0);
+        const auto poses = std::vector{lookingDown(c.x(), c.y(), cam.standoffMm)};
+        const CoverageResult r = evaluateCoverage(*mesh, poses, cam);
+        QCOMPARE(r.sampleHeat.size(), mesh->faceCount());
+        const double halfW = cam.footprintWidthMm() / 2, halfH = cam.footprintHeightMm() / 2;
+        double seenArea = 0.0;
+        for (const FaceSampleHeat& h : r.sampleHeat) {
+            QVERIFY(h.k > 10);
+            QCOMPARE(h.views.size(), static_cast<std::size_t>(h.k * h.k));
+            const auto& t = mesh->triangle(h.face);
+            const Vec3& a = mesh->position(t[0]);
+            const Vec3 e1 = mesh->position(t[1]) - a, e2 = mesh->position(t[2]) - a;
+            const double cellArea = mesh->faceArea(h.face) / (h.k * h.k);
+            const double margin = 1.5 * std::sqrt(2.0 * cellArea); // a cell's size
+            for (std::int32_t i = 0; i < h.k * h.k; ++i) {
+                Vec3 centre = Vec3::Zero();
+                for (const auto& w : subTriangle(h.k, i))
+                    centre += (a + w[0] * e1 + w[1] * e2) / 3.0;
+                const double dx = std::abs(centre.x() - c.x()), dy = std::abs(centre.y() - c.y());
+                const bool inside = dx < halfW - margin && dy < halfH - margin;
+                const bool outside = dx > halfW + margin || dy > halfH + margin;
+                const std::uint16_t v = h.views[static_cast<std::size_t>(i)];
+                QVERIFY2(!inside || v == 1,
+                         qPrintable(QString("cell %1 inside, views %2").arg(i).arg(v)));
+                QVERIFY2(!outside || v == 0,
+                         qPrintable(QString("cell %1 outside, views %2").arg(i).arg(v)));
+                seenArea += v == 1 ? cellArea : 0.0;
+            }
+        }
+        QVERIFY2(near(seenArea, r.coveredAreaMm2, 1e-6 * r.areaMm2),
+                 qPrintable(QString("%1 vs %2").arg(seenArea).arg(r.coveredAreaMm2)));
+        // The sub-triangles tile the face: their areas add up and the corners are the face's.
+        for (const std::int32_t k : {1, 2, 5}) {
+            double area = 0.0;
+            for (std::int32_t i = 0; i < k * k; ++i) {
+                const auto w = subTriangle(k, i);
+                area += std::abs((w[1][0] - w[0][0]) * (w[2][1] - w[0][1]) -
+                                 (w[2][0] - w[0][0]) * (w[1][1] - w[0][1])) /
+                        2.0;
+            }
+            QVERIFY(near(area, 0.5, 1e-12));
+            for (std::int32_t i = 0; i < k * k; ++i) {
+                const auto w = subTriangle(k, i);
+                QCOMPARE(subTriangleAt(k, (w[0][0] + w[1][0] + w[2][0]) / 3,
+                                       (w[0][1] + w[1][1] + w[2][1]) / 3),
+                         i);
+            }
+        }
+        // A fine tessellation has no face with more than one sample: nothing extra to keep.
+        const auto fine = panel(plate(0, 1200, 0, 800, 300, 200));
+        QVERIFY(evaluateCoverage(*fine, poses, cam).sampleHeat.empty());
+    }
+
     void partialCoverageIsMeasuredAcrossFaces() {
         // Footprint borders crossing the faces: the sampled area converges on the exact one.
         CameraModel cam;

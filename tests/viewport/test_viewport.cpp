@@ -108,6 +108,28 @@ private slots:
         QVERIFY(!view.scene().panelObject().heatMapShown());
     }
 
+    void heatMapOfCoarseFacesIsDrawnBySample() {
+        Viewport view;
+        prepare(view, m_plate);
+        const std::size_t faces = m_plate->faceCount();
+        std::vector<std::array<std::uint8_t, 3>> colours(faces, {255, 0, 0});
+        std::vector<FaceDetail> detail{{0, 4, std::vector<std::array<std::uint8_t, 3>>(16)}};
+        view.setFaceColours(colours, detail);
+        const PanelObject& panel = view.scene().panelObject();
+        QVERIFY(panel.heatMapShown());
+        QCOMPARE(panel.surfaceVertexCount(), 3 * (faces - 1 + 16)); // face 0 cut 4 × 4
+        view.setHeatMapVisible(false);
+        QCOMPARE(panel.surfaceVertexCount(), 3 * faces); // plain: one triangle a face again
+        view.setHeatMapVisible(true);
+        QCOMPARE(panel.surfaceVertexCount(), 3 * (faces - 1 + 16));
+        // A detail of the wrong size is refused with the colours.
+        detail[0].colours.pop_back();
+        QTest::ignoreMessage(QtWarningMsg, QRegularExpression("heat map colours"));
+        view.setFaceColours(colours, detail);
+        QVERIFY(!panel.heatMapShown());
+        QCOMPARE(panel.surfaceVertexCount(), 3 * faces);
+    }
+
     void gridAndAxes() {
         Viewport view;
         prepare(view, m_cylinder);

@@ -4,6 +4,8 @@
 // Registered with ctest as `xvfb-run -a -s '-screen 0 1600x1000x24' test_viewport_render`;
 // exits with 77 (skipped) when there is no X server with OpenGL.
 
+#include "pixel_colours.h"
+#include "planning/coverage.h"
 #include "viewport/background_object.h"
 #include "viewport/gl_probe.h"
 #include "viewport/grid_object.h"
@@ -11,7 +13,6 @@
 #include "viewport/view_camera.h"
 #include "viewport/viewport.h"
 #include "viewport/widget_grab.h"
-#include "pixel_colours.h"
 #include "viewport_fixtures.h"
 
 #include <QApplication>
@@ -189,6 +190,39 @@ private slots:
         view.setHeatMapVisible(false);
         const QImage plain = view.renderToImage();
         QVERIFY(isNeutralGrey(at(plain, left.x(), left.y())));
+    }
+
+    void coarseTrianglesShowTheirSamples() {
+        // Issue 14: a plate of two long triangles seen by one camera near its middle. Coloured
+        // by triangle, each would be one colour; by sample, the footprint is green inside the
+        // same triangle whose far corner stays red (uncovered).
+        geometry::TriangleMesh mesh;
+        mesh.positions = {{-1000, -600, 0}, {1000, -600, 0}, {1000, 600, 0}, {-1000, 600, 0}};
+        mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+        geometry::cleanupMesh(mesh);
+        const auto plate = std::make_shared<const geometry::PanelMesh>(std::move(mesh));
+        const Vec3 centre(-300, 150, 0); // in the second triangle
+        const std::vector<planning::ViewpointPose> poses{planning::viewpointAt(
+            centre, Vec3::UnitZ(), Vec3::UnitX(), Vec3::UnitY(), m_camera.standoffMm)};
+        const planning::CoverageResult coverage =
+            planning::evaluateCoverage(*plate, poses, m_camera);
+        QCOMPARE(coverage.sampleHeat.size(), std::size_t(2));
+        Viewport view;
+        view.resize(kWidth, kHeight);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setPanel(plate);
+        HeatMapView heat = makeHeatMapView(coverage);
+        view.setFaceColours(heat.colours, std::move(heat.detail));
+        view.viewTop();
+        const QImage image = render(view, QStringLiteral("viewport-render-coarse-heatmap.png"));
+        QVERIFY(!image.isNull());
+        const QPoint seen = view.projectToWidget(centre)->toPoint();
+        const QPoint farCorner = view.projectToWidget(Vec3(-900, 500, 0))->toPoint();
+        const Colour s = at(image, seen.x(), seen.y()), f = at(image, farCorner.x(), farCorner.y());
+        QVERIFY2(s.g > s.r + 0.2 && s.g > s.b + 0.2, "the footprint is not green");
+        QVERIFY2(f.r > f.g + 0.3 && f.r > f.b + 0.3,
+                 "the unseen corner of the same face is not red");
     }
 
     void travelPathAndHighlightFromTheTop() {

@@ -32,12 +32,12 @@ ZoneTools::ZoneTools(QWidget* parent)
         m_tools->addButton(button, static_cast<int>(tool));
         toolRow->addWidget(button);
     }
-    m_tools->button(static_cast<int>(Tool::Patch))->setToolTip(
-        tr("Click a patch bounded by sharp edges (or drag across several)"));
-    m_tools->button(static_cast<int>(Tool::Brush))->setToolTip(
-        tr("Paint on the surface within the brush radius"));
-    m_tools->button(static_cast<int>(Tool::Box))->setToolTip(
-        tr("Drag a box: the faces seen inside it"));
+    m_tools->button(static_cast<int>(Tool::Patch))
+        ->setToolTip(tr("Click a patch bounded by sharp edges (or drag across several)"));
+    m_tools->button(static_cast<int>(Tool::Brush))
+        ->setToolTip(tr("Paint on the surface within the brush radius"));
+    m_tools->button(static_cast<int>(Tool::Box))
+        ->setToolTip(tr("Drag a box: the faces seen inside it"));
     m_tools->button(static_cast<int>(Tool::Patch))->setChecked(true);
     toolRow->addStretch();
     layout->addLayout(toolRow);

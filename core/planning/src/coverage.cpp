@@ -25,6 +25,8 @@ HeatClass heatClassOf(std::uint16_t viewCount) {
         return HeatClass::Once;
     case 2:
         return HeatClass::Twice;
+    case kUncoverableViews:
+        return HeatClass::Uncoverable;
     default:
         return HeatClass::ThreeOrMore;
     }
@@ -50,6 +52,30 @@ std::array<std::uint8_t, 3> heatmapColour(HeatClass heatClass) {
 
 std::array<std::uint8_t, 3> heatmapColour(std::uint16_t viewCount) {
     return heatmapColour(heatClassOf(viewCount));
+}
+
+std::array<std::array<double, 2>, 3> subTriangle(std::int32_t k, std::int32_t index) {
+    // Row i holds 2(k − i) − 1 sub-triangles and starts at 2ki − i² (the samples' order).
+    std::int32_t i = 0;
+    while (i + 1 < k && 2 * k * (i + 1) - (i + 1) * (i + 1) <= index)
+        ++i;
+    const std::int32_t rest = index - (2 * k * i - i * i);
+    const std::int32_t j = rest / 2;
+    const double inv = 1.0 / k;
+    const double a = i * inv, b = j * inv;
+    if (rest % 2 == 0) // upright
+        return {{{a, b}, {a + inv, b}, {a, b + inv}}};
+    return {{{a + inv, b}, {a + inv, b + inv}, {a, b + inv}}};
+}
+
+std::int32_t subTriangleAt(std::int32_t k, double s, double t) {
+    const double ks = k * s, kt = k * t;
+    const bool down = (ks - std::floor(ks)) + (kt - std::floor(kt)) > 1.0;
+    const auto row = std::clamp<std::int32_t>(static_cast<std::int32_t>(std::floor(ks)), 0, k - 1);
+    const auto col =
+        std::clamp<std::int32_t>(static_cast<std::int32_t>(std::floor(kt)), 0, k - 1 - row);
+    const bool upsideDown = down && row + col + 1 < k; // the last of a row is upright
+    return 2 * k * row - row * row + 2 * col + (upsideDown ? 1 : 0);
 }
 
 std::vector<HeatClass> heatClasses(const CoverageResult& result,

@@ -370,6 +370,51 @@ void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) c
     });
 }
 
+namespace {
+
+/// Per face cut into several samples, each sample's views in subTriangle order: the sample's
+/// place is read back from its position (the samples are stored by grid cell, not by face).
+std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
+                                       const std::vector<std::uint32_t>& views) {
+    const geometry::PanelMesh& mesh = *d.mesh;
+    std::vector<FaceSampleHeat> heat;
+    std::vector<std::int32_t> slot(mesh.faceCount(), -1);
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto face = static_cast<std::int32_t>(f);
+        const std::uint32_t n = d.samples.sampleCount(face);
+        if (n <= 1)
+            continue;
+        slot[f] = static_cast<std::int32_t>(heat.size());
+        const auto k = static_cast<std::int32_t>(std::lround(std::sqrt(double(n))));
+        heat.push_back({face, k, std::vector<std::uint16_t>(n, 0)});
+    }
+    for (std::uint32_t i = 0; i < d.samples.size(); ++i) {
+        const std::int32_t f = d.samples.face[i];
+        if (slot[f] < 0)
+            continue;
+        FaceSampleHeat& h = heat[static_cast<std::size_t>(slot[f])];
+        // Barycentric (s, t) of the sample: it sits at a sub-triangle's centroid, at
+        // (i + 1/3, j + 1/3) / k upright or (i + 2/3, j + 2/3) / k upside down.
+        const auto& t = mesh.triangle(f);
+        const Vec3& a = mesh.position(t[0]);
+        const Vec3 e1 = mesh.position(t[1]) - a, e2 = mesh.position(t[2]) - a;
+        const Vec3 p = d.samples.point[i] - a;
+        const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+        const double det = g11 * g22 - g12 * g12;
+        const double s = (g22 * p.dot(e1) - g12 * p.dot(e2)) / det;
+        const double u = (g11 * p.dot(e2) - g12 * p.dot(e1)) / det;
+        const std::int32_t index = subTriangleAt(h.k, s, u);
+        const std::uint32_t v = views[i];
+        h.views[static_cast<std::size_t>(index)] =
+            v == 0 && d.probe[i] == detail::kUncoverable
+                ? kUncoverableViews
+                : static_cast<std::uint16_t>(std::min<std::uint32_t>(v, kUncoverableViews - 1));
+    }
+    return heat;
+}
+
+} // namespace
+
 CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views) const {
     const CoverageModelData& d = *m_data;
     if (views.size() != d.samples.size())
@@ -425,6 +470,7 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     // The buckets above the most views seen are empty.
     histogram.resize(std::clamp<std::size_t>(maxViews, 1, kMaxOverlapBucket) + 1);
     r.overlapHistogramMm2 = std::move(histogram);
+    r.sampleHeat = sampleHeat(d, views);
     r.uncovered = detail::findUncoveredRegions(mesh, missing, d.options.faceMask);
     r.uncoverable = detail::findUncoveredRegions(mesh, r.faceUncoverable, d.options.faceMask);
     return r;
