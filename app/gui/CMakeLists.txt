@@ -22,6 +22,7 @@ add_library(geocover_gui STATIC
     user_prompts.cpp
     viewport_shortcuts.cpp
     window_actions.cpp
+    zone_editor.cpp
 )
 add_library(geocover::gui ALIAS geocover_gui)
 set_target_properties(geocover_gui PROPERTIES AUTOMOC ON)

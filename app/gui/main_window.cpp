@@ -9,6 +9,7 @@
 #include "gui/recent_files.h"
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
+#include "gui/zone_editor.h"
 #include "host/plugin_criterion_provider.h"
 #include "host/plugin_manager.h"
 #include "viewport/viewport.h"
@@ -18,6 +19,7 @@
 #include "widgets/project_tree.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
+#include "widgets/zone_tools.h"
 
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -34,9 +36,37 @@
 namespace geocover::gui {
 
 void MainWindow::showHeatmap(const planning::CoverageResult* coverage) {
-    m_binder->showCoverage(coverage);
+    if (!m_zoneEditor || !m_zoneEditor->isActive()) // while editing, the panel shows the zone
+        m_binder->showCoverage(coverage);
     m_legend->showCoverage(coverage);
     m_regions->setCoverage(coverage);
+}
+
+void MainWindow::createZoneEditor(QDockWidget* history) {
+    m_zoneTools = new ZoneTools(this);
+    QDockWidget* dock =
+        addDock(m_zoneTools, tr("Inspection Zone"), "zoneDock", Qt::RightDockWidgetArea);
+    // A tab beside History: the whole height of the side, so its text is never cut.
+    tabifyDockWidget(history, dock);
+    dock->hide();
+    m_zoneEditor = new ZoneEditor(*m_document, *m_viewport, *m_zoneTools, this);
+    // The Plan menu's toggle and the dock go together: editing is on while the dock is shown.
+    connect(m_actions.editZone, &QAction::toggled, dock, [dock](bool on) {
+        dock->setVisible(on);
+        if (on)
+            dock->raise();
+    });
+    connect(dock, &QDockWidget::visibilityChanged, this, [this, dock](bool) {
+        const bool editing = !dock->isHidden();
+        m_actions.editZone->setChecked(editing);
+        if (editing && m_actions.pickStart->isChecked())
+            m_actions.pickStart->setChecked(false); // the left button belongs to the zone tool
+        m_zoneEditor->setActive(editing);
+    });
+    connect(m_zoneEditor, &ZoneEditor::restoreColours, this,
+            [this] { showHeatmap(m_coverage ? &*m_coverage : nullptr); });
+    connect(m_zoneEditor, &ZoneEditor::failed, this,
+            [this](const QString& message) { report(tr("Inspection zone: %1").arg(message)); });
 }
 
 void MainWindow::flyToRegion(const geometry::Vec3& centroid, int seedFace) {
@@ -147,7 +177,9 @@ void MainWindow::createDocks() {
     connect(m_regions, &CoverageRegionsView::regionChosen, this, &MainWindow::flyToRegion);
     m_history = new QUndoView(m_document->undoStack(), this);
     m_history->setEmptyLabel(tr("<empty project>"));
-    addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
+    QDockWidget* history =
+        addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
+    createZoneEditor(history);
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
@@ -234,7 +266,7 @@ void MainWindow::connectDocument() {
             updateStatus();
         },
         &Document::documentReset, &Document::panelChanged, &Document::setAdded,
-        &Document::setRemoved, &Document::cameraChanged);
+        &Document::setRemoved, &Document::cameraChanged, &Document::zoneChanged);
     connectAll(d, this, [this] { syncPlanMenus(); }, &Document::documentReset,
                &Document::sessionChanged, &Document::currentSessionChanged,
                &Document::outerSideChanged, &Document::travelSettingsChanged,

@@ -43,6 +43,8 @@ class ProjectTree;
 class RecentFiles;
 class TaskProgress;
 class ViewpointsView;
+class ZoneEditor;
+class ZoneTools;
 struct LoadOutcome;
 struct ViewpointKey;
 
@@ -68,6 +70,7 @@ public:
     ProjectTree& projectTree() const { return *m_projectTree; }
     MessageLog& messages() const { return *m_messages; }
     TaskProgress& taskProgress() const { return *m_progress; }
+    ZoneTools& zoneTools() const { return *m_zoneTools; }
     /// The last coverage evaluation (heat map, status bar); empty before one.
     const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
 
@@ -135,6 +138,8 @@ private:
     void showHeatmap(const planning::CoverageResult* coverage);
     /// Points the view at a coverage region (from the Coverage Regions dock).
     void flyToRegion(const geometry::Vec3& centroid, int seedFace);
+    /// The Inspection Zone dock and its editor (Plan → Edit Inspection Zone).
+    void createZoneEditor(QDockWidget* history);
     void coverageFinished();
     void planPath();
     void syncPlanMenus();
@@ -154,6 +159,8 @@ private:
     DocumentBinder* m_binder = nullptr;
     HeatmapLegend* m_legend = nullptr;
     CoverageRegionsView* m_regions = nullptr;
+    ZoneTools* m_zoneTools = nullptr;
+    ZoneEditor* m_zoneEditor = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

@@ -285,7 +285,9 @@ void MainWindow::startCoverageEvaluation() {
     planning::CoverageOptions options;
     options.bothSides = false;
     options.flipOuterSide = m_document->outerSideFlipped();
-    const double sharpAngle = m_document->planningSettings().searchAngleDeg;
+    // The zone as planning counts it: the engineer's, or the outer skin on the inspected side
+    // (docs/algorithms.md, "Inspection zone").
+    options.faceMask = m_document->inspectionZone();
     auto cancel = std::make_shared<std::atomic_bool>(false);
     m_coverageCancel = cancel;
     m_coverageWatcher = new QFutureWatcher<CoverageRun>(this);
@@ -299,14 +301,8 @@ void MainWindow::startCoverageEvaluation() {
         return !*cancel;
     };
     m_coverageWatcher->setFuture(QtConcurrent::run(
-        [mesh, poses, camera, options, keepGoing, sharpAngle]() mutable -> CoverageRun {
+        [mesh, poses, camera, options, keepGoing]() -> CoverageRun {
             try {
-                // The zone as planning counts it: the outer skin of a thin solid, on the
-                // inspected side (docs/algorithms.md, "Inspection zone").
-                planning::ZoneOptions zone;
-                zone.flipOuterSide = options.flipOuterSide;
-                zone.sharpAngleDeg = sharpAngle;
-                options.faceMask = planning::defaultInspectionZone(*mesh, zone);
                 return {planning::evaluateCoverage(*mesh, poses, camera, options, keepGoing), {}};
             } catch (const planning::Cancelled&) {
                 return {};

@@ -174,6 +174,10 @@ void createPlanMenu(QMainWindow& w, WindowActions& a) {
     a.evaluateCoverage = m.add(QObject::tr("&Evaluate Coverage"),
                                QObject::tr("Compute the coverage of the saved sets (heat map)"),
                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+    a.editZone = m.toggle(QObject::tr("Edit Inspection &Zone"),
+                          QObject::tr("Choose the faces that must be seen: patches, brush, box "
+                                      "(the Inspection Zone dock)"),
+                          Qt::Key_Z, false);
     a.flipOuterSide = m.toggle(QObject::tr("&Flip Outer Side"),
                                QObject::tr("Inspect the side opposite to the face normals"), {},
                                false);

@@ -59,6 +59,7 @@ struct WindowActions {
     QAction* fillGaps = nullptr;
     QAction* optimiseCoverage = nullptr;
     QAction* evaluateCoverage = nullptr;
+    QAction* editZone = nullptr;
     QAction* flipOuterSide = nullptr;
     // Travel
     QAction* planPath = nullptr;

@@ -16,6 +16,7 @@ add_library(geocover_gui_widgets STATIC
     tolerant_spin_box.cpp
     viewpoints_model.cpp
     viewpoints_view.cpp
+    zone_tools.cpp
 )
 add_library(geocover::guiwidgets ALIAS geocover_gui_widgets)
 set_target_properties(geocover_gui_widgets PROPERTIES AUTOMOC ON)
