@@ -160,13 +160,22 @@ void computeSets(const CoverageModel& model, const std::vector<Candidate>& candi
 // Above this many merged rows the Lagrangian bound starts from a grouped problem's multipliers.
 constexpr std::size_t kWarmLagrangianRows = 200000;
 
+// The axis direction (0..5: ±x, ±y, ±z) nearest to n.
+std::int64_t normalClass(const Vec3& n) {
+    int axis = 0;
+    n.cwiseAbs().maxCoeff(&axis);
+    return 2 * axis + (n[axis] < 0.0 ? 1 : 0);
+}
+
 // Spatial cells of the weighted samples (group 0: the weightless ones), grown until at most
-// `most` hold weight; returns the number of groups.
+// `most` hold weight; returns the number of groups. Samples facing apart (by normalClass) never
+// share a cell: the two skins of a thin wing stay apart, or a view of one would count for both.
 std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& problem,
                        std::size_t most, std::vector<std::uint32_t>& groupOf) {
     double cell = std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
     while (true) {
-        std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> ids;
+        std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t>
+            ids;
         groupOf.assign(problem.weight.size(), 0);
         for (std::uint32_t i = 0; i < problem.weight.size(); ++i) {
             if (!(problem.weight[i] > 0.0))
@@ -174,7 +183,8 @@ std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& proble
             const Vec3& p = model.samplePoint(i);
             const auto key = std::make_tuple(static_cast<std::int64_t>(std::floor(p.x() / cell)),
                                              static_cast<std::int64_t>(std::floor(p.y() / cell)),
-                                             static_cast<std::int64_t>(std::floor(p.z() / cell)));
+                                             static_cast<std::int64_t>(std::floor(p.z() / cell)),
+                                             normalClass(model.sampleNormal(i)));
             groupOf[i] =
                 ids.emplace(key, static_cast<std::uint32_t>(ids.size() + 1)).first->second;
         }
