@@ -19,6 +19,9 @@
 #include <QMenu>
 #include <QSignalSpy>
 #include <QTest>
+#include <QHeaderView>
+#include <QTreeWidgetItemIterator>
+#include <QScrollBar>
 #include <QUndoStack>
 #include <cmath>
 #include <numbers>
@@ -309,6 +312,42 @@ private slots:
         for (int i = 0; i < tree.travelItem()->childCount(); ++i)
             travelInfo << tree.travelItem()->child(i)->text(1);
         QVERIFY2(travelInfo.contains(QLocale().toString(5)), qPrintable(travelInfo.join(',')));
+    }
+
+    void treeNeverCutsAValue() {
+        // Issue 14 item 8: a start far from the origin ("11,818 mm") shown whole whatever the
+        // dock's width: the value column is as wide as its widest text and a narrow tree
+        // scrolls sideways; shrinking and growing again changes nothing.
+        document::SessionId session = 0;
+        auto doc = makeDocument(&session);
+        Eigen::Matrix4d far = Eigen::Matrix4d::Identity();
+        far(0, 3) = 11818.0;
+        far(1, 3) = -20475.5;
+        doc->setPlacement(far);
+        ProjectTree tree(doc.get());
+        tree.expandAll();
+        tree.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tree));
+        const auto widestValue = [&] {
+            int widest = 0;
+            QTreeWidgetItemIterator it(&tree);
+            for (; *it; ++it)
+                widest = std::max(widest, tree.fontMetrics().horizontalAdvance((*it)->text(1)));
+            return widest;
+        };
+        QVERIFY(tree.sessionItem(session)->text(1).contains(QLocale().toString(11818.0, 'f', 1)));
+        for (const int width : {240, 900, 240}) {
+            tree.resize(width, 400);
+            QCoreApplication::processEvents();
+            QVERIFY2(tree.header()->sectionSize(1) >= widestValue(),
+                     qPrintable(QString("value column %1 px for %2 px of text at width %3")
+                                    .arg(tree.header()->sectionSize(1))
+                                    .arg(widestValue())
+                                    .arg(width)));
+            QCOMPARE(tree.textElideMode(), Qt::ElideNone);
+        }
+        QVERIFY(tree.horizontalScrollBar()->maximum() > 0); // narrow: it scrolls, it does not cut
+        QCOMPARE(tree.sessionItem(session)->toolTip(1), tree.sessionItem(session)->text(1));
     }
 
     void treeEditsSetsThroughTheDocument() {
