@@ -34,9 +34,13 @@ planning::CoverageOptions coverageOptions(const ReportSource& source) {
 
 std::vector<RegionMark> regionMarks(const planning::CoverageResult& coverage) {
     std::vector<RegionMark> marks;
+    // Slivers between footprints would bury the picture in labels: only regions of at least
+    // 0.1 % of the zone are labelled (largest first, so the numbers stay the table's).
+    const double smallest = 1e-3 * coverage.areaMm2;
     const auto addAll = [&](const std::vector<planning::UncoveredRegion>& regions, char prefix) {
         for (std::size_t k = 0; k < regions.size() && k < kMaxMarksPerKind; ++k)
-            marks.push_back({QString("%1%2").arg(prefix).arg(k + 1), regions[k].seedFace});
+            if (regions[k].areaMm2 >= smallest)
+                marks.push_back({QString("%1%2").arg(prefix).arg(k + 1), regions[k].seedFace});
     };
     addAll(coverage.uncovered, 'U');
     addAll(coverage.uncoverable, 'X');

@@ -208,10 +208,11 @@ QString viewsSection(const ReportData& r, const ImageSource& source) {
             html += "<div style=\"page-break-before: always\"></div>\n";
         html += image(r.views[k], source, k == 0 ? 620 : 560);
     }
-    return html + paragraph(QStringLiteral(
-                      "Outlined: the boundaries of uncovered and uncoverable "
-                      "patches; labels U (uncovered) and X (uncoverable) number the "
-                      "regions of the table below, on each region near its centroid."));
+    return html +
+           paragraph(QStringLiteral("Outlined: the boundaries of uncovered and uncoverable "
+                                    "patches; labels U (uncovered) and X (uncoverable) number the "
+                                    "regions of at least 0.1 % of the zone as in the table below, "
+                                    "on each region near its centroid."));
 }
 
 QString regionSection(const ReportData& r) {
