@@ -28,7 +28,7 @@ TESTS=(
   test_plugin_metadata test_parameter_schema test_plugin_manager
   test_step_importer test_criteria
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
-  test_post_processors test_cli
+  test_post_processors test_cli test_report
 )
 
 # The same options as the asan test preset (CMakePresets.json); the suppressions file says why

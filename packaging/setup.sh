@@ -16,6 +16,8 @@ GEOCOVER_PACKAGES=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev
   xvfb xauth libgl1-mesa-dri dpkg-dev file desktop-file-utils
+  # test_report reads the inspection plan report back (pdftotext, pdftoppm).
+  poppler-utils
   # The exact set cover and its LP lower bound (CBC, CLP).
   coinor-libcbc-dev
   # core/robot: URDF robot models (urdfdom) and the numeric IK / reference FK (orocos KDL).
