@@ -64,7 +64,7 @@ class TestCoveragePlanners : public QObject {
     pluginapi::CoveragePlan planBy(const char* id, const planning::CoverageModel& model,
                                    const QStringList& assignments = {}) const {
         const auto& plugin =
-            host::pluginById<pluginapi::CoveragePlannerPlugin>(m_plugins, QLatin1String(id));
+            host::pluginById<pluginapi::CoveragePlannerPlugin>(m_plugins, QString::fromLatin1(id));
         return plugin.plan(request(model), pluginapi::parseParameterAssignments(plugin.parameters(),
                                                                                 assignments, id));
     }
