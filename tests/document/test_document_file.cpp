@@ -190,7 +190,7 @@ void TestDocumentFile::unknownFieldsOfNewerMinorAreKept() {
 
 void TestDocumentFile::newerMajorIsRefused() {
     const QString path = m_dir.filePath("future-major.cppproj");
-    writeFile(path, bytes(setAt(m_json, {"version", "major"}, 2)));
+    writeFile(path, bytes(setAt(m_json, {"version"}, QJsonObject{{"major", 2}, {"minor", 0}})));
     Document d(&m_criteria);
     try {
         d.load(path);
