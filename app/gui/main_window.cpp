@@ -255,7 +255,8 @@ void MainWindow::connectDocument() {
                &Document::setAdded, &Document::setRemoved, &Document::setChanged,
                &Document::documentReset, &Document::panelChanged,
                &Document::currentSessionChanged);
-    // A coverage evaluation is of the sets and mesh it was computed on.
+    // A coverage evaluation is of the sets (and which are shown), mesh, camera, side and zone it
+    // was computed on: any change to those drops it rather than showing a stale heat map.
     connectAll(
         d, this,
         [this] {
@@ -266,7 +267,8 @@ void MainWindow::connectDocument() {
             updateStatus();
         },
         &Document::documentReset, &Document::panelChanged, &Document::setAdded,
-        &Document::setRemoved, &Document::cameraChanged, &Document::zoneChanged);
+        &Document::setRemoved, &Document::setChanged, &Document::cameraChanged,
+        &Document::outerSideChanged, &Document::zoneChanged);
     connectAll(d, this, [this] { syncPlanMenus(); }, &Document::documentReset,
                &Document::sessionChanged, &Document::currentSessionChanged,
                &Document::outerSideChanged, &Document::travelSettingsChanged,
