@@ -23,15 +23,17 @@
 
 #include <QCloseEvent>
 #include <QCoreApplication>
-#include <QElapsedTimer>
-#include <QMenu>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QLabel>
+#include <QMenu>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
-#include <QVBoxLayout>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QVBoxLayout>
 
 namespace geocover::gui {
 
@@ -189,6 +191,25 @@ void MainWindow::createDocks() {
     // override with the user's own layout).
     resizeDocks({viewpoints}, {170}, Qt::Vertical);
     resizeDocks({project, findChild<QDockWidget*>("historyDock")}, {330, 220}, Qt::Horizontal);
+    // The Project dock grows with its values (a start at "-11,818.0, 20,475.5, 1,313.3 mm")
+    // up to two fifths of the window, so they are read whole rather than scrolled to; beyond
+    // that the tree scrolls sideways and never cuts a value.
+    const auto fitProject = [this, project] {
+        // QTreeView hides sizeHintForColumn; the item view's public one dispatches to it.
+        const QAbstractItemView* tree = m_projectTree;
+        const int wanted = tree->sizeHintForColumn(0) + tree->sizeHintForColumn(1) +
+                           2 * tree->frameWidth() + tree->verticalScrollBar()->sizeHint().width() +
+                           8;
+        const int limit = 2 * width() / 5;
+        if (!project->isHidden() && !project->isFloating() && wanted > project->width())
+            resizeDocks({project}, {std::min(wanted, limit)}, Qt::Horizontal);
+    };
+    // Queued: the tree's texts are final once the change that added or edited them is done.
+    const auto fitLater = [this, fitProject] {
+        QMetaObject::invokeMethod(this, fitProject, Qt::QueuedConnection);
+    };
+    connect(m_projectTree->model(), &QAbstractItemModel::dataChanged, this, fitLater);
+    connect(m_projectTree->model(), &QAbstractItemModel::rowsInserted, this, fitLater);
     connect(m_parameters, &ParametersPanel::problem, this, &MainWindow::report);
 }
 

@@ -16,14 +16,18 @@
 #include "widgets/coverage_regions_view.h"
 #include "widgets/heatmap_legend.h"
 #include "widgets/parameter_form.h"
+#include "widgets/project_tree.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
 
 #include <QAbstractSpinBox>
 #include <QActionGroup>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QHeaderView>
 #include <QLineEdit>
+#include <QScrollBar>
 #include <QUndoStack>
 
 using namespace geocover;
@@ -74,6 +78,20 @@ private slots:
         doc().undoStack()->setClean(); // no prompt on close
         m_window.reset();
         QVERIFY2(m_prompts.errors.isEmpty(), qPrintable(m_prompts.errors.join('\n')));
+    }
+
+    void projectDockFitsItsValues() {
+        // Issue 14 item 8: the session's start coordinates are read whole in the default
+        // layout: the Project dock grows to its tree's values (the tree then needs no scrolling).
+        auto* tree = m_window->findChild<ProjectTree*>();
+        QVERIFY(tree);
+        QCoreApplication::processEvents();
+        QVERIFY2(tree->horizontalScrollBar()->maximum() == 0,
+                 qPrintable(QString("the tree scrolls %1 px (header %2, viewport %3, dock %4)")
+                                .arg(tree->horizontalScrollBar()->maximum())
+                                .arg(tree->header()->length())
+                                .arg(tree->viewport()->width())
+                                .arg(m_window->findChild<QDockWidget*>("projectDock")->width())));
     }
 
     void criterionFormFollowsThePluginSchema() {

@@ -54,8 +54,9 @@ private slots:
         QVERIFY(image.width() >= 800 && image.height() >= 600);
 
         const auto pixels = std::size_t(image.width()) * std::size_t(image.height());
-        // Not a black or blank frame: the blue viewport background fills much of it.
-        QVERIFY2(count(image, isBlue) > pixels / 10, "no blue viewport background");
+        // Not a black or blank frame: the blue floor fills much of the viewport (the docks
+        // around it are as wide as their values).
+        QVERIFY2(count(image, isBlue) > pixels / 20, "no blue viewport background");
         QVERIFY(count(image, [](const Colour& c) { return c.max() < 0.03; }) < pixels / 2);
         // The panel, shaded grey.
         QVERIFY2(count(image, isNeutralGrey) > pixels / 50, "no shaded panel");
@@ -143,7 +144,7 @@ private slots:
         const QImage image = shoot({"#ff00ff", "#ff8000"}, "gui-screenshot-colours");
         QVERIFY2(!baseline.isNull() && !image.isNull(), "no screenshot");
         const auto pixels = std::size_t(image.width()) * std::size_t(image.height());
-        QVERIFY2(count(image, isBlue) > pixels / 10, "no blue viewport background");
+        QVERIFY2(count(image, isBlue) > pixels / 20, "no blue viewport background");
         QVERIFY2(count(image, isNeutralGrey) > pixels / 50, "no shaded panel");
         const std::size_t magenta = count(image, isMagenta), orange = count(image, isOrange);
         const std::size_t magenta0 = count(baseline, isMagenta), orange0 = count(baseline, isOrange);
