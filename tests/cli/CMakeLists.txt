@@ -1,3 +1,4 @@
 geocover_add_test(test_cli SOURCES test_cli.cpp TIMEOUT 600)
+# auto, fill and the optimiser run through the coverage planner plugins.
 add_dependencies(test_cli geocover_cli geocover_importer_step geocover_criterion_indirect
-                 geocover_criterion_direct)
+                 geocover_criterion_direct geocover_coverage_geodesic geocover_coverage_optimise)

@@ -460,7 +460,7 @@ private slots:
         const QString project = path("zone.cppproj");
         QCOMPARE(cli({"project", "new", "--panel", stl, "-o", project}).status, 0);
         const Run unedited = cli({"coverage", stl, up, "--zone", project});
-        QCOMPARE(unedited.status, 0);
+        QVERIFY2(unedited.status == 0, qPrintable(unedited.err));
         QVERIFY(std::abs(unedited.json().object().value("zone_area_mm2").toDouble() - 600000) < 1);
         QJsonObject json = readJson(project);
         QJsonObject panel = json.value("panel").toObject();
@@ -470,7 +470,7 @@ private slots:
         json.insert("panel", panel);
         writeFile(project, QJsonDocument(json).toJson());
         const Run edited = cli({"coverage", stl, up, "--zone", project});
-        QCOMPARE(edited.status, 0);
+        QVERIFY2(edited.status == 0, qPrintable(edited.err));
         const double area = edited.json().object().value("zone_area_mm2").toDouble();
         QVERIFY2(area > 0.45 * 600000 && area < 0.55 * 600000, qPrintable(QString::number(area)));
     }
