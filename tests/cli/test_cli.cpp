@@ -466,7 +466,9 @@ private slots:
         QJsonObject panel = json.value("panel").toObject();
         const int faces = panel.value("mesh").toObject().value("triangles").toInt();
         QVERIFY(faces > 2);
-        panel.insert("zone", QJsonArray{QJsonArray{0, faces / 2}});
+        QJsonArray zone; // not QJsonArray{QJsonArray{...}}: compilers differ on a lone element
+        zone.append(QJsonArray{0, faces / 2});
+        panel.insert("zone", zone);
         json.insert("panel", panel);
         writeFile(project, QJsonDocument(json).toJson());
         const Run edited = cli({"coverage", stl, up, "--zone", project});

@@ -15,6 +15,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <algorithm>
+#include <initializer_list>
 #include <numeric>
 
 using namespace geocover;
@@ -52,6 +53,15 @@ QJsonObject readJson(const QString& path) {
     if (!file.open(QIODevice::ReadOnly))
         return {};
     return QJsonDocument::fromJson(file.readAll()).object();
+}
+
+/// An array of the given arrays. Not QJsonArray{QJsonArray{...}}: with one element, compilers
+/// differ on whether that is a copy of the inner array (CWG 1467) or an array holding it.
+QJsonValue ranges(std::initializer_list<QJsonArray> items) {
+    QJsonArray outer;
+    for (const QJsonArray& item : items)
+        outer.append(item);
+    return outer;
 }
 
 void writeJson(const QString& path, const QJsonObject& json) {
@@ -230,12 +240,12 @@ void TestDocumentZone::damagedZoneIsOneClearMessage_data() {
     QTest::addColumn<QString>("expected");
     QTest::newRow("not an array") << QJsonValue("left half") << "panel.zone";
     QTest::newRow("empty") << QJsonValue(QJsonArray{}) << "holds no face";
-    QTest::newRow("not a pair") << QJsonValue(QJsonArray{QJsonArray{0, 4, 8}}) << "[begin, end)";
+    QTest::newRow("not a pair") << ranges({QJsonArray{0, 4, 8}}) << "[begin, end)";
     QTest::newRow("beyond the panel")
-        << QJsonValue(QJsonArray{QJsonArray{0, 1000000}}) << "beyond the panel";
-    QTest::newRow("out of order") << QJsonValue(QJsonArray{QJsonArray{10, 20}, QJsonArray{0, 5}})
+        << ranges({QJsonArray{0, 1000000}}) << "beyond the panel";
+    QTest::newRow("out of order") << ranges({QJsonArray{10, 20}, QJsonArray{0, 5}})
                                   << "out of order";
-    QTest::newRow("negative") << QJsonValue(QJsonArray{QJsonArray{-3, 5}}) << "panel.zone[0][0]";
+    QTest::newRow("negative") << ranges({QJsonArray{-3, 5}}) << "panel.zone[0][0]";
 }
 
 void TestDocumentZone::damagedZoneIsOneClearMessage() {
