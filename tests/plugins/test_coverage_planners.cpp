@@ -166,11 +166,17 @@ private slots:
 
     void optimiseEqualsOptimiseCoverage() {
         const planning::CoverageModel model(*m_plate, m_insertion.camera);
-        const pluginapi::CoveragePlan plan = planBy("optimise", model);
+        // Limits far beyond what this plate needs, so the bound and the exact cover stop on
+        // their iteration counts and proofs, not on the clock: the same answer however slow the
+        // machine (the sanitizer build is several times slower).
+        const pluginapi::CoveragePlan plan =
+            planBy("optimise", model, {"bound_time_limit=600", "exact_time_limit=600"});
 
         planning::OptimiseOptions options;
         options.insertion = m_insertion;
         options.targetCoverage = 0.995;
+        options.boundTimeLimitS = 600.0;
+        options.exactTimeLimitS = 600.0;
         const planning::OptimiseResult direct =
             planning::optimiseCoverage(model, *m_criterion, {}, options);
         QCOMPARE(plan.viewpoints(), direct.viewpoints);
