@@ -309,6 +309,7 @@ private:
     void replaceAll(ProjectData data, const QString& filePath);
     void setFilePath(const QString& path);
     void touched();
+    const planning::FaceMask& defaultZone() const; ///< with a panel; cached in m_defaultZone
     ProjectData withCurrentSession() const; ///< what save and autosave write
     void markSavedPreviews();               ///< after a load: sessions whose set is saved
     ImportReport pushImport(PanelData panel, const Eigen::Matrix4d& placement, bool flipped,

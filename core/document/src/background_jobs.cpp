@@ -100,12 +100,7 @@ void runAutoCoverageJob(AutoCoverageJob& job,
     try {
         planning::CoverageOptions coverage = job.options.coverage;
         coverage.flipOuterSide = job.options.insertion.flipOuterSide;
-        if (coverage.faceMask.empty()) {
-            planning::ZoneOptions zone;
-            zone.flipOuterSide = coverage.flipOuterSide;
-            zone.sharpAngleDeg = job.options.insertion.searchAngleDeg;
-            coverage.faceMask = planning::defaultInspectionZone(*job.mesh, zone);
-        }
+        // The zone comes with the request (Document::inspectionZone, derived once per panel).
         const auto keepGoing = [&job] { return !job.cancel.load(std::memory_order_relaxed); };
         const planning::CoverageModel model(*job.mesh, job.options.insertion.camera, coverage,
                                             [&](double) { return keepGoing(); });

@@ -22,8 +22,10 @@ const planning::FaceMask kNoZone;
 const planning::FaceMask& Document::inspectionZone() const {
     if (!hasPanel())
         return kNoZone;
-    if (m_data.panel.zone)
-        return *m_data.panel.zone;
+    return m_data.panel.zone ? *m_data.panel.zone : defaultZone();
+}
+
+const planning::FaceMask& Document::defaultZone() const {
     // Derived from the mesh, the side and the sharp angle; every change to those resets it.
     if (!m_defaultZone) {
         planning::ZoneOptions options;
@@ -51,15 +53,9 @@ void Document::setInspectionZone(planning::FaceMask zone, const QString& text) {
     if (zone == inspectionZone())
         return;
     // Stored as the default when it is the default, so it keeps following the inspected side.
-    const bool isDefault = [&] {
-        const ZonePointer custom = m_data.panel.zone;
-        m_data.panel.zone.reset();
-        const bool same = zone == inspectionZone();
-        m_data.panel.zone = custom;
-        return same;
-    }();
-    ZonePointer after =
-        isDefault ? nullptr : std::make_shared<const planning::FaceMask>(std::move(zone));
+    ZonePointer after = zone == defaultZone()
+                            ? nullptr
+                            : std::make_shared<const planning::FaceMask>(std::move(zone));
     m_undo->push(new SetZoneCommand(*this, &Document::applyZone, m_data.panel.zone,
                                     std::move(after),
                                     text.isEmpty() ? tr("Edit inspection zone") : text));

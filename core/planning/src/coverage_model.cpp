@@ -372,8 +372,8 @@ void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) c
 
 namespace {
 
-/// Per face cut into several samples, each sample's views in subTriangle order: the sample's
-/// place is read back from its position (the samples are stored by grid cell, not by face).
+/// Per face cut into several samples, each sample's views in subTriangle order (the order the
+/// samples were made in, kept by CoverageSamples::indexInFace).
 std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
                                        const std::vector<std::uint32_t>& views) {
     const geometry::PanelMesh& mesh = *d.mesh;
@@ -392,20 +392,8 @@ std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
         const std::int32_t f = d.samples.face[i];
         if (slot[f] < 0)
             continue;
-        FaceSampleHeat& h = heat[static_cast<std::size_t>(slot[f])];
-        // Barycentric (s, t) of the sample: it sits at a sub-triangle's centroid, at
-        // (i + 1/3, j + 1/3) / k upright or (i + 2/3, j + 2/3) / k upside down.
-        const auto& t = mesh.triangle(f);
-        const Vec3& a = mesh.position(t[0]);
-        const Vec3 e1 = mesh.position(t[1]) - a, e2 = mesh.position(t[2]) - a;
-        const Vec3 p = d.samples.point[i] - a;
-        const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
-        const double det = g11 * g22 - g12 * g12;
-        const double s = (g22 * p.dot(e1) - g12 * p.dot(e2)) / det;
-        const double u = (g11 * p.dot(e2) - g12 * p.dot(e1)) / det;
-        const std::int32_t index = subTriangleAt(h.k, s, u);
         const std::uint32_t v = views[i];
-        h.views[static_cast<std::size_t>(index)] =
+        heat[static_cast<std::size_t>(slot[f])].views[d.samples.indexInFace[i]] =
             v == 0 && d.probe[i] == detail::kUncoverable
                 ? kUncoverableViews
                 : static_cast<std::uint16_t>(std::min<std::uint32_t>(v, kUncoverableViews - 1));

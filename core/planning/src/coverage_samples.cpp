@@ -140,12 +140,14 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
     std::vector<std::uint32_t> next(s.cellStart.begin(), s.cellStart.end() - 1);
     s.point.resize(n); // Eigen vectors: not zero-filled
     s.face.resize(n);
+    s.indexInFace.resize(n);
     for (std::int32_t f = 0; f < faces; ++f) {
         std::uint32_t i = s.faceStart[f];
         sampleFace(mesh, f, k[f], [&](const Vec3& p) {
-            const std::uint32_t slot = next[cellOfSample[i++]]++;
+            const std::uint32_t slot = next[cellOfSample[i]]++;
             s.point[slot] = p;
             s.face[slot] = f;
+            s.indexInFace[slot] = i++ - s.faceStart[f];
         });
     }
     return s;

@@ -29,6 +29,8 @@ struct CoverageSamples {
     // Entry i is a sample of face face[i] at point[i].
     std::vector<Vec3> point;
     std::vector<std::int32_t> face;
+    /// Which of its face's k² sub-triangles it samples, in planning::subTriangle's order.
+    std::vector<std::uint32_t> indexInFace;
 
     Vec3 origin = Vec3::Zero();
     double cell = 1.0;
