@@ -203,7 +203,8 @@ private slots:
     }
 
     void sameProjectGivesTheSameText() {
-        QCOMPARE(cli({"report", path("plate.cppproj"), "-o", path("again.pdf")}).status, 0);
+        const Run again = cli({"report", path("plate.cppproj"), "-o", path("again.pdf")});
+        QVERIFY2(again.status == 0, again.err.constData()); // -2: it crashed (say how)
         QCOMPARE(withoutGeneratedLine(pdfText(path("again.pdf"))),
                  withoutGeneratedLine(pdfText(path("report.pdf"))));
     }
