@@ -22,6 +22,8 @@ GEOCOVER_PACKAGES=(
   coinor-libcbc-dev
   # core/robot: URDF robot models (urdfdom) and the numeric IK / reference FK (orocos KDL).
   liburdfdom-dev liborocos-kdl-dev
+  # core/motion: collision checks of the robot cell (FCL).
+  libfcl-dev
   # sanitize.sh: clang with its sanitizer and libFuzzer runtimes, llvm-symbolizer for the reports.
   clang libclang-rt-14-dev llvm-14
 )
