@@ -29,10 +29,18 @@ target_sources(geocover_document PRIVATE
     src/document_zone.cpp
     src/document_background.cpp
     src/document_autosave.cpp
+    src/robot_cell.cpp
+    src/cell_json.cpp
+    src/cell_reachability.cpp
+    src/robot_jobs.cpp
+    src/document_cell.cpp
+    src/document_robot_jobs.cpp
     src/commands/panel_commands.cpp
     src/commands/session_commands.cpp
     src/commands/set_commands.cpp
     document.h
 )
-target_link_libraries(geocover_document PUBLIC Qt6::Gui)
+# robot: the robot cell's reachability and base placement jobs (solvers come from the
+# programs through RobotProvider).
+target_link_libraries(geocover_document PUBLIC Qt6::Gui geocover::robot)
 set_target_properties(geocover_document PROPERTIES AUTOMOC ON)

@@ -22,9 +22,14 @@ class QUndoStack;
 namespace geocover::document {
 
 class CriterionProvider;
+class RobotProvider;
+struct CellReachability;
+struct BaseMap;
 namespace detail {
 struct PreviewJob;
 struct AutoCoverageJob;
+struct RobotJob;
+struct RobotJobs;
 } // namespace detail
 
 /// An autosave file found on disk, to offer for recovery after a crash.
@@ -243,6 +248,34 @@ public:
     bool isAutoCoverageRunning() const { return m_autoJob != nullptr; }
     const AutoCoverageOutcome& lastAutoCoverage() const { return m_autoOutcome; }
 
+    // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
+    /// The robot cell (SPEC §10); empty when no robot is chosen.
+    const std::optional<RobotCell>& cell() const { return m_data.cell; }
+    /// Makes `cell` the robot cell, one undo step named `text` (default "Change robot cell");
+    /// nothing when it is the cell already. Throws InputError (validateCell) before pushing.
+    void setCell(std::optional<RobotCell> cell, const QString& text = {});
+    /// Where robots and solvers come from (null: no robot jobs); must outlive the document.
+    void setRobotProvider(const RobotProvider* robots);
+    const RobotProvider* robotProvider() const;
+    /// Checks in the background which saved viewpoints (world frame, every set) the cell's
+    /// robot reaches; the result is reachability() until the cell, the panel placement or a
+    /// set's nodes change. Throws InputError without a cell, a provider or viewpoints, or when
+    /// the robot cannot be loaded.
+    void requestReachability();
+    /// Searches the base position in the background (robot::placeBase, x, y and yaw on the
+    /// floor at the base's z) over every saved viewpoint; the best base becomes the cell's as
+    /// one undo step, its reachability and the floor map (baseMap()) are kept.
+    void requestRobotPlacement(double stepMm = 200.0, double yawStepDeg = 30.0);
+    void cancelRobotJob();
+    /// Waits for the running robot job and delivers it (signals emitted). False on timeout.
+    bool waitForRobotJob(int timeoutMs = -1);
+    bool isRobotJobRunning() const;
+    /// The last reachability check of the current cell and sets; null when none.
+    std::shared_ptr<const CellReachability> reachability() const;
+    /// The last placement search's floor map, while robot, mount, thresholds and viewpoints
+    /// are unchanged (moving the base keeps it); null when none.
+    std::shared_ptr<const BaseMap> baseMap() const;
+
     // --- Direct edits (for the undo commands) --------------------------------------------------
     /// Replaces the panel and, before any signal, the sessions with these ids (their start
     /// points moved onto the new mesh), so no view sees a start point on the wrong mesh.
@@ -265,6 +298,7 @@ public:
     void applySet(const SavedSet& set); ///< replaces the set with its id
     void applyTravelSettings(const TravelSettings& settings);
     void applyExportSettings(const ExportSettings& settings);
+    void applyCell(const std::optional<RobotCell>& cell);
     SessionId allocateSessionId() { return m_nextSessionId++; }
     SetId allocateSetId() { return m_nextSetId++; }
     /// Position in sessions() / sets(), or -1.
@@ -301,6 +335,11 @@ signals:
     void filePathChanged(const QString& path);
     void autosaved(const QString& path);
     void autosaveFailed(const QString& message);
+    void cellChanged();
+    /// reachability() or baseMap() changed (computed, or dropped as stale).
+    void reachabilityChanged();
+    void robotJobProgress(int done, int total);
+    void robotJobFinished(bool finished, const QString& message);
 
 private:
     const StartSession& requireSession(SessionId id) const;
@@ -327,6 +366,11 @@ private:
     void abandonAutoCoverage(const QString& reason);
     // autosave
     void autosaveTick();
+    // robot cell
+    void initRobotJobs();
+    void dropRobotResults(bool keepMap, const QString& reason);
+    void startRobotJob(std::shared_ptr<detail::RobotJob> job);
+    void deliverRobotJob(quint64 generation);
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;
@@ -355,6 +399,8 @@ private:
     QTimer* m_autosaveTimer;
     QString m_untitledRecoveryPath;
     quint64 m_revision = 0, m_autosavedRevision = 0;
+
+    std::shared_ptr<detail::RobotJobs> m_robot; // last: its jobs stop before the rest goes
 };
 
 } // namespace geocover::document

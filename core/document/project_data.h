@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/robot_cell.h"
 #include "geometry/mesh.h"
 #include "geometry/surface_point.h"
 #include "planning/camera_model.h"
@@ -127,6 +128,8 @@ struct ProjectData {
     std::vector<SavedSet> sets;
     TravelSettings travel;
     ExportSettings exportSettings;
+    /// The robot cell (SPEC §10); empty: no robot chosen yet (and in files before format 1.2).
+    std::optional<RobotCell> cell;
     /// The session the user was working on when the file was saved (view state, not undone:
     /// Document::save writes it, loading makes it current again); 0: none or not recorded.
     SessionId currentSession = 0;

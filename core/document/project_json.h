@@ -13,9 +13,9 @@ class CriterionProvider;
 /// The .cppproj format version this build writes. A file with a newer major version is refused;
 /// a newer minor version is read, and its unknown fields are kept and written back.
 /// 1.1 added the panel's "zone" (the engineer's inspection zone); 1.0 files still open (their
-/// zone is the default).
+/// zone is the default). 1.2 added the optional "cell" (the robot cell); older files have none.
 inline constexpr int kProjectFormatMajor = 1;
-inline constexpr int kProjectFormatMinor = 1;
+inline constexpr int kProjectFormatMinor = 2;
 
 struct ProjectJsonOptions {
     /// false: the mesh's counts and SHA-256 instead of its data (for comparing documents).

@@ -13,6 +13,7 @@ add_library(geocover_host STATIC
     src/plugin_lookup.cpp
     src/plugin_manager.cpp
     src/program_files.cpp
+    src/robot_loading.cpp
 )
 add_library(geocover::host ALIAS geocover_host)
 target_include_directories(geocover_host PUBLIC "${PROJECT_SOURCE_DIR}/core")

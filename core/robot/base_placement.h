@@ -2,6 +2,7 @@
 
 #include "robot/reachability.h"
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct PlacementOptions {
     double yawStepDeg = 30.0;
     int refineCandidates = 4; ///< the best grid cells refined further
     int refineRounds = 5;     ///< halvings of the pattern-search step
+    /// Polled from the search's threads; true stops it with planning::Cancelled.
+    std::function<bool()> cancelled;
+    /// Called now and then from the search's threads: grid candidates done, grid size.
+    std::function<void(int done, int total)> progress;
 };
 
 /// One base pose and how well it does.

@@ -43,3 +43,10 @@ if(TARGET geocover_cli)
         endif()
     endforeach()
 endif()
+
+# The robot cell: its undo step and .cppproj field, and the reachability and placement jobs
+# (the library robots solved by OPW directly, no plugins).
+geocover_add_test(test_document_cell SOURCES test_document_cell.cpp
+                  LIBRARIES geocover::document LABELS document TIMEOUT 180)
+target_compile_definitions(test_document_cell PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")

@@ -200,7 +200,7 @@ void TestDocumentZone::savedZoneRoundTrips() {
     d.setInspectionZone(half);
     d.save(path);
     const QJsonObject json = readJson(path);
-    QCOMPARE(json["version"]["minor"].toInt(), 1);
+    QVERIFY(json["version"]["minor"].toInt() >= 1); // 1.1 brought the zone
     const QJsonArray ranges = json["panel"]["zone"].toArray();
     QVERIFY(!ranges.isEmpty());
     std::size_t inRanges = 0;

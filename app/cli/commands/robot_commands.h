@@ -19,6 +19,7 @@ class CliContext;
 int runRobotsCommand(CliContext& context);
 int runReachCommand(CliContext& context);
 
+// Thin over host/robot_loading.h (shared with the workstation), with the CLI's folders.
 /// The robots folders of the CLI (robot::defaultRobotDirs beside the executable).
 std::vector<std::string> robotDirs();
 /// --robot ID (from the robots folders) or --robot-file URDF; throws InputError.

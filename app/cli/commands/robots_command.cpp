@@ -4,6 +4,7 @@
 #include "commands/robot_commands.h"
 #include "geometry/error.h"
 #include "host/plugin_lookup.h"
+#include "host/robot_loading.h"
 #include "pluginapi/kinematics_plugin.h"
 #include "robot/kinematics_solver.h"
 #include "robot/robot_library.h"
@@ -38,39 +39,18 @@ QJsonObject modelJson(CliContext& context, const robot::RobotModel& model) {
 } // namespace
 
 std::vector<std::string> robotDirs() {
-    return robot::defaultRobotDirs(QCoreApplication::applicationDirPath().toStdString());
+    return host::robotDirs(QCoreApplication::applicationDirPath());
 }
 
 robot::RobotModel loadRobot(const QString& id, const QString& file) {
-    if (!file.isEmpty())
-        return robot::loadRobotModel(file.toStdString());
-    return robot::loadRobotModel(robot::findRobot(id.toStdString(), robotDirs()));
+    return host::loadRobot(id, file, robotDirs());
 }
 
 std::unique_ptr<robot::KinematicsSolver> makeSolver(CliContext& context,
                                                     const robot::RobotModel& model,
                                                     const QString& id, const QStringList& params,
                                                     QString* chosenId) {
-    const QStringList known = host::pluginIds<pluginapi::KinematicsPlugin>(context.plugins());
-    QString chosen = id;
-    if (chosen.isEmpty()) {
-        const bool opwFits =
-            known.contains(QStringLiteral("opw")) &&
-            host::pluginById<pluginapi::KinematicsPlugin>(context.plugins(), u"opw")
-                .unsupportedReason(model)
-                .isEmpty();
-        chosen = opwFits ? QStringLiteral("opw") : QStringLiteral("kdl");
-    }
-    pluginapi::KinematicsPlugin* plugin =
-        &host::pluginById<pluginapi::KinematicsPlugin>(context.plugins(), chosen);
-    const QString reason = plugin->unsupportedReason(model);
-    if (!reason.isEmpty())
-        throw InputError(reason.toStdString());
-    const pluginapi::ParameterValues values =
-        pluginapi::parseParameterAssignments(plugin->parameters(), params, chosen);
-    if (chosenId)
-        *chosenId = chosen;
-    return plugin->create(model, values);
+    return host::makeSolver(context.plugins(), model, id, params, chosenId);
 }
 
 int runRobotsCommand(CliContext& context) {

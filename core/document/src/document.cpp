@@ -43,6 +43,7 @@ Document::Document(const CriterionProvider* criteria, QObject* parent)
     m_untitledRecoveryPath = untitledRecoveryDir() + QStringLiteral("/untitled-") +
                              QUuid::createUuid().toString(QUuid::WithoutBraces) +
                              QStringLiteral(".cppproj.autosave");
+    initRobotJobs();
 }
 
 Document::~Document() {

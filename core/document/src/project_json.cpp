@@ -6,6 +6,7 @@
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "cell_json.h"
 #include "json_extras.h"
 #include "node_json.h"
 #include "project_json_parts.h"
@@ -232,6 +233,8 @@ QJsonObject projectToJson(const ProjectData& d, const ProjectJsonOptions& option
         {"export", QJsonObject{{"post", d.exportSettings.postId},
                                {"parameters", d.exportSettings.parameters}}},
     };
+    if (d.cell)
+        json.insert(u"cell"_s, detail::cellToJson(*d.cell));
     if (d.currentSession != 0)
         json.insert(u"current_session"_s, d.currentSession);
     detail::mergeUnknown(json, d.extras);
@@ -252,6 +255,8 @@ ProjectData projectFromJson(const QJsonObject& json, const QString& source,
         return detail::sessionFromJson(f, mesh, criteria);
     });
     d.sets = readEntities<SavedSet>(root["sets"], detail::setFromJson);
+    if (auto cell = root.optional(u"cell"_s))
+        d.cell = detail::cellFromJson(*cell);
     // Optional (files written before it was recorded lack it); an unknown id falls back to the
     // first session rather than failing the file over view state.
     if (auto current = root.optional(u"current_session"_s)) {
@@ -267,7 +272,7 @@ ProjectData projectFromJson(const QJsonObject& json, const QString& source,
     const QJsonObject rootExtras = detail::unknownFields(
         json, {"format"_L1, "version"_L1, "panel"_L1, "camera"_L1, "planning"_L1,
                "sessions"_L1, "sets"_L1, "travel"_L1, "export"_L1, "autosave"_L1,
-               "current_session"_L1});
+               "current_session"_L1, "cell"_L1});
     detail::mergeUnknown(d.extras, rootExtras);
     return d;
 }

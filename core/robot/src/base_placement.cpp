@@ -1,7 +1,10 @@
 #include "robot/base_placement.h"
 
+#include "planning/cancel.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <tbb/parallel_for.h>
 
@@ -72,14 +75,24 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
     PlacementResult result;
     result.map.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) *
                       static_cast<std::size_t>(nyaw));
+    const auto stop = [&o] { return o.cancelled && o.cancelled(); };
+    const int total = static_cast<int>(result.map.size());
+    std::atomic<int> done{0};
     tbb::parallel_for(std::size_t{0}, result.map.size(), [&](std::size_t k) {
+        if (stop())
+            return;
         const auto ix = static_cast<int>(k / static_cast<std::size_t>(ny * nyaw));
         const auto iy =
             static_cast<int>((k / static_cast<std::size_t>(nyaw)) % static_cast<std::size_t>(ny));
         const auto iw = static_cast<int>(k % static_cast<std::size_t>(nyaw));
         result.map[k] = evaluatePlacement(evaluator, viewpoints, o.xMin + ix * step,
                                           o.yMin + iy * step, iw * yawStep, o.z);
+        const int n = ++done;
+        if (o.progress && (n % 16 == 0 || n == total))
+            o.progress(n, total);
     });
+    if (stop())
+        throw planning::Cancelled();
     result.evaluated = static_cast<int>(result.map.size());
 
     // Pattern search from the best few grid cells, each on its own thread.
@@ -93,7 +106,7 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
     tbb::parallel_for(std::size_t{0}, keep, [&](std::size_t s) {
         PlacementCandidate current = starts[s];
         double d = step / 2.0, w = yawStep / 2.0;
-        for (int round = 0; round < o.refineRounds; ++round, d /= 2.0, w /= 2.0) {
+        for (int round = 0; round < o.refineRounds && !stop(); ++round, d /= 2.0, w /= 2.0) {
             for (bool moved = true; moved;) {
                 moved = false;
                 const double moves[6][3] = {{d, 0, 0},  {-d, 0, 0}, {0, d, 0},
@@ -112,6 +125,8 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
         }
         starts[s] = current;
     });
+    if (stop())
+        throw planning::Cancelled();
     result.best = starts.empty() ? PlacementCandidate{} : starts.front();
     for (std::size_t s = 0; s < keep; ++s) {
         if (starts[s].betterThan(result.best))

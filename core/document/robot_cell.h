@@ -1,0 +1,57 @@
+#pragma once
+
+#include "planning/robot_frames.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <array>
+
+namespace geocover::robot {
+struct ReachOptions;
+}
+
+/// The robot cell of a project (SPEC §10): which robot, which solver, where its base stands and
+/// how the camera is mounted, and how much freedom a viewpoint leaves the robot. Plain data,
+/// saved in the .cppproj's "cell" object (format 1.2); the Document changes it as one undo step.
+namespace geocover::document {
+
+/// x, y, z (mm), A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C), KUKA's convention.
+using XyzAbc = std::array<double, 6>;
+
+struct RobotCell {
+    /// A robot of the robot library (file name without ".urdf"); empty when robotFile is given.
+    QString robotId;
+    /// A user's URDF file instead of a library robot; empty when robotId is given.
+    QString robotFile;
+    /// Kinematics solver plugin; empty: automatic (opw where it applies, else kdl).
+    QString solverId;
+    XyzAbc base{};  ///< base_link in the world
+    XyzAbc mount{}; ///< the camera frame in tool0 (zero: the camera frame is tool0)
+    /// The viewpoint's freedom and the thresholds of "reachable" (robot::ReachOptions).
+    bool allowRoll180 = true;
+    double limitMarginDeg = 1.0;
+    double wristSingularDeg = 5.0;
+    double minManipulability = 0.02;
+    QJsonObject extras; ///< unknown fields of a newer file, written back
+
+    bool operator==(const RobotCell&) const = default;
+
+    /// The robot as the user would name it: the id, or the file's name.
+    QString robotName() const;
+    planning::RigidTransform baseFrame() const;
+    planning::RigidTransform mountFrame() const;
+    /// Everything the reach evaluator needs but the robot and solver.
+    robot::ReachOptions reachOptions() const;
+    /// Equal but for the base pose (a placement map stays valid across such a change).
+    bool sameButBase(const RobotCell& other) const;
+};
+
+/// The frame of six numbers, and back (angles by planning::eulerZyxFromRotation).
+planning::RigidTransform frameFromXyzAbc(const XyzAbc& v);
+XyzAbc xyzAbcFromFrame(const planning::RigidTransform& frame);
+
+/// Throws InputError naming the field (robot, base, mount, thresholds) when the cell cannot be
+/// used: no robot or both id and file, a non-finite number, a threshold out of its range.
+void validateCell(const RobotCell& cell);
+
+} // namespace geocover::document

@@ -1,0 +1,79 @@
+// The robot cell in the .cppproj (since format 1.2): an optional "cell" object.
+#include "cell_json.h"
+
+#include "geometry/error.h"
+#include "json_extras.h"
+
+namespace geocover::document::detail {
+
+using namespace Qt::StringLiterals;
+
+namespace {
+
+const char* const kPoseKeys[6] = {"x", "y", "z", "a", "b", "c"};
+
+QJsonObject poseToJson(const XyzAbc& v) {
+    QJsonObject json;
+    for (int k = 0; k < 6; ++k)
+        json.insert(QLatin1String(kPoseKeys[k]), v[static_cast<std::size_t>(k)]);
+    return json;
+}
+
+XyzAbc poseFromJson(const JsonField& f) {
+    f.object(); // an object, or a message saying what it is instead
+    XyzAbc v{};
+    for (int k = 0; k < 6; ++k)
+        v[static_cast<std::size_t>(k)] = f[QLatin1String(kPoseKeys[k])].number();
+    return v;
+}
+
+} // namespace
+
+QJsonObject cellToJson(const RobotCell& cell) {
+    QJsonObject json{{"solver", cell.solverId},
+                     {"base", poseToJson(cell.base)},
+                     {"mount", poseToJson(cell.mount)},
+                     {"roll_180", cell.allowRoll180},
+                     {"thresholds", QJsonObject{{"limit_margin_deg", cell.limitMarginDeg},
+                                                {"wrist_singular_deg", cell.wristSingularDeg},
+                                                {"min_manipulability", cell.minManipulability}}}};
+    if (cell.robotFile.isEmpty())
+        json.insert(u"robot"_s, cell.robotId);
+    else
+        json.insert(u"robot_file"_s, cell.robotFile);
+    mergeUnknown(json, cell.extras);
+    return json;
+}
+
+RobotCell cellFromJson(const JsonField& f) {
+    RobotCell cell;
+    const auto id = f.optional(u"robot"_s);
+    const auto file = f.optional(u"robot_file"_s);
+    if (id.has_value() == file.has_value())
+        f.fail(u"expected one of \"robot\" (a library id) and \"robot_file\" (a URDF path)"_s);
+    if (id) {
+        cell.robotId = id->string();
+        if (cell.robotId.isEmpty())
+            id->fail(u"empty robot id"_s);
+    } else {
+        cell.robotFile = file->string();
+        if (cell.robotFile.isEmpty())
+            file->fail(u"empty file name"_s);
+    }
+    cell.solverId = f["solver"].string();
+    cell.base = poseFromJson(f["base"]);
+    cell.mount = poseFromJson(f["mount"]);
+    cell.allowRoll180 = f["roll_180"].boolean();
+    const JsonField t = f["thresholds"];
+    cell.limitMarginDeg = t["limit_margin_deg"].number(0.0, 90.0);
+    cell.wristSingularDeg = t["wrist_singular_deg"].number(0.0, 90.0);
+    cell.minManipulability = t["min_manipulability"].number(0.0, 1.0);
+    cell.extras = unknownFields(f.object(), {"robot"_L1, "robot_file"_L1, "solver"_L1, "base"_L1,
+                                             "mount"_L1, "roll_180"_L1, "thresholds"_L1});
+    addNestedUnknown(cell.extras, u"thresholds"_s,
+                     unknownFields(t.object(), {"limit_margin_deg"_L1, "wrist_singular_deg"_L1,
+                                                "min_manipulability"_L1}));
+    return cell;
+}
+
+} // namespace geocover::document::detail

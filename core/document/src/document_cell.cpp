@@ -1,0 +1,92 @@
+// The robot cell of the Document: the cell as an undo step, and which derived robot results a
+// change leaves standing. The jobs themselves are in document_robot_jobs.cpp.
+#include "document/commands/settings_commands.h"
+#include "document/document.h"
+#include "robot_jobs.h"
+
+#include <QUndoStack>
+
+namespace geocover::document {
+
+namespace {
+
+using SetCellCommand = SetValueCommand<std::optional<RobotCell>>;
+
+} // namespace
+
+void Document::initRobotJobs() {
+    m_robot = std::make_shared<detail::RobotJobs>();
+    // Viewpoints moved, added or removed: every answer and the map are of other viewpoints.
+    const auto dropAll = [this] { dropRobotResults(false, tr("the viewpoints changed")); };
+    connect(this, &Document::placementChanged, this, dropAll);
+    connect(this, &Document::setAdded, this, dropAll);
+    connect(this, &Document::setRemoved, this, dropAll);
+    connect(this, &Document::documentReset, this, dropAll);
+    // Renaming, recolouring or hiding a set keeps its nodes (shared, immutable): keep the answers.
+    connect(this, &Document::setChanged, this, [this, dropAll](int id) {
+        const SavedSet* s = set(id);
+        bool stale = !s;
+        if (const auto& reach = m_robot->reach; reach && !stale) {
+            const auto it = reach->sets.find(id);
+            stale = it != reach->sets.end() && it->second.nodes != s->nodes;
+        }
+        if (const auto& job = m_robot->job; job && !stale)
+            for (std::size_t k = 0; k < job->setIds.size(); ++k)
+                stale = stale || (job->setIds[k] == id && job->setNodes[k] != s->nodes);
+        if (stale)
+            dropAll();
+    });
+}
+
+void Document::setCell(std::optional<RobotCell> cell, const QString& text) {
+    if (cell)
+        validateCell(*cell);
+    if (cell == m_data.cell)
+        return;
+    m_undo->push(new SetCellCommand(*this, &Document::applyCell, m_data.cell, std::move(cell),
+                                    text.isEmpty() ? tr("Change robot cell") : text));
+}
+
+void Document::applyCell(const std::optional<RobotCell>& cell) {
+    if (cell == m_data.cell)
+        return;
+    m_data.cell = cell;
+    touched();
+    if (!m_robot->delivering) {
+        const bool keepMap = cell && m_robot->map && m_robot->mapCell.sameButBase(*cell);
+        dropRobotResults(keepMap, tr("the robot cell changed"));
+    }
+    emit cellChanged();
+}
+
+void Document::setRobotProvider(const RobotProvider* robots) {
+    m_robot->provider = robots;
+}
+
+const RobotProvider* Document::robotProvider() const {
+    return m_robot->provider;
+}
+
+std::shared_ptr<const CellReachability> Document::reachability() const {
+    return m_robot->reach;
+}
+
+std::shared_ptr<const BaseMap> Document::baseMap() const {
+    return m_robot->map;
+}
+
+void Document::dropRobotResults(bool keepMap, const QString& reason) {
+    if (m_robot->job) {
+        m_robot->job->cancel = true;
+        m_robot->job.reset();
+        emit robotJobFinished(false, reason);
+    }
+    const bool had = m_robot->reach || (!keepMap && m_robot->map);
+    m_robot->reach.reset();
+    if (!keepMap)
+        m_robot->map.reset();
+    if (had)
+        emit reachabilityChanged();
+}
+
+} // namespace geocover::document

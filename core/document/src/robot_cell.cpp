@@ -1,0 +1,76 @@
+#include "document/robot_cell.h"
+
+#include "geometry/error.h"
+#include "robot/reachability.h"
+
+#include <QFileInfo>
+#include <cmath>
+
+namespace geocover::document {
+
+QString RobotCell::robotName() const {
+    return robotId.isEmpty() ? QFileInfo(robotFile).fileName() : robotId;
+}
+
+planning::RigidTransform RobotCell::baseFrame() const {
+    return frameFromXyzAbc(base);
+}
+
+planning::RigidTransform RobotCell::mountFrame() const {
+    return frameFromXyzAbc(mount);
+}
+
+robot::ReachOptions RobotCell::reachOptions() const {
+    robot::ReachOptions o;
+    o.base = baseFrame();
+    o.mount = mountFrame();
+    o.allowRoll180 = allowRoll180;
+    o.limitMarginDeg = limitMarginDeg;
+    o.wristSingularDeg = wristSingularDeg;
+    o.minManipulability = minManipulability;
+    return o;
+}
+
+bool RobotCell::sameButBase(const RobotCell& other) const {
+    RobotCell a = *this;
+    a.base = other.base;
+    return a == other;
+}
+
+planning::RigidTransform frameFromXyzAbc(const XyzAbc& v) {
+    return planning::frameFromXyzAbc(geometry::Vec3(v[0], v[1], v[2]), {v[3], v[4], v[5]});
+}
+
+XyzAbc xyzAbcFromFrame(const planning::RigidTransform& frame) {
+    const planning::EulerZyx e = planning::eulerZyxFromRotation(frame.rotation);
+    const geometry::Vec3& t = frame.translation;
+    return {t.x(), t.y(), t.z(), e.a, e.b, e.c};
+}
+
+namespace {
+
+void requireFinite(const XyzAbc& v, const char* field) {
+    for (const double x : v)
+        if (!std::isfinite(x))
+            throw InputError(std::string("robot cell: ") + field + ": not a finite number");
+}
+
+void requireRange(double v, double lo, double hi, const char* field) {
+    if (!(v >= lo && v <= hi))
+        throw InputError(std::string("robot cell: ") + field + ": " + std::to_string(v) +
+                         " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+} // namespace
+
+void validateCell(const RobotCell& cell) {
+    if (cell.robotId.isEmpty() == cell.robotFile.isEmpty())
+        throw InputError("robot cell: robot: give either a robot of the library or a URDF file");
+    requireFinite(cell.base, "base");
+    requireFinite(cell.mount, "mount");
+    requireRange(cell.limitMarginDeg, 0.0, 90.0, "limit margin (degrees)");
+    requireRange(cell.wristSingularDeg, 0.0, 90.0, "wrist singularity (degrees)");
+    requireRange(cell.minManipulability, 0.0, 1.0, "minimum manipulability");
+}
+
+} // namespace geocover::document
