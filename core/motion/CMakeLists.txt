@@ -11,6 +11,10 @@ find_package(TBB REQUIRED)
 add_library(geocover_motion STATIC
     src/collision_scene.cpp
     src/collision_shapes.cpp
+    src/ptp_timing.cpp
+    src/ladder.cpp
+    src/sequencing.cpp
+    src/simulation.cpp
 )
 add_library(geocover::motion ALIAS geocover_motion)
 target_link_libraries(geocover_motion PUBLIC geocover::robot geocover::planning

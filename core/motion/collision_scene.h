@@ -81,6 +81,9 @@ public:
     /// then self-collision of non-adjacent links. With `measure`, also the exact clearance to the
     /// panel (FCL distance: several times slower on a big panel, docs/motion.md).
     CollisionReport check(const JointVector& q, bool measure = true) const;
+    /// check(q, true) when some shape is within the watch distance of the panel, else the
+    /// contact checks only (then nothing comes near the panel: `measured` is false).
+    CollisionReport checkMeasuringNear(const JointVector& q) const;
     /// Whether any shape comes within options().watchMm of the panel or the floor (fast).
     bool nearPanelOrFloor(const JointVector& q) const;
 

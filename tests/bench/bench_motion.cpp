@@ -1,8 +1,10 @@
 // Robot motion speed (issue 16 targets): one robot pose against a 100k-triangle panel,
 // collision or clearance, ≤ 0.2 ms (the yes/no check with the margin; measuring the exact
-// clearance far from the panel is slower, docs/motion.md).
+// clearance far from the panel is slower, docs/motion.md); sequencing plus collision checking
+// of a 500-viewpoint program ≤ 2 s wall.
 
 #include "motion/collision_scene.h"
+#include "motion/simulation.h"
 #include "planning/robot_frames.h"
 #include "robot/opw_solver.h"
 
@@ -124,6 +126,54 @@ void BM_BuildScene(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond);
+
+/// 500 viewpoints 300 mm off the skin, row by row (25 × 20 over y −600..600, z 300..1200):
+/// every solution checked, the ladder sequenced, each leg built and checked along its joints.
+void BM_Simulate500(benchmark::State& state) {
+    const Cell& c = cell();
+    const CollisionScene scene(c.model, c.panel, c.options);
+    const robot::OpwSolver solver(c.model);
+    robot::ReachOptions reach;
+    reach.base = c.options.base;
+    reach.mount = c.options.mount;
+    const robot::ReachEvaluator evaluator(c.model, solver, reach);
+    std::vector<planning::ViewpointPose> viewpoints;
+    for (int row = 0; row < 20; ++row)
+        for (int k = 0; k < 25; ++k) {
+            const int col = row % 2 == 0 ? k : 24 - k;
+            planning::ViewpointPose v;
+            v.position = Vec3(1100.0 - kStandOffMm, -600.0 + 50.0 * col, 300.0 + 45.0 * row);
+            v.axis = Vec3(1, 0, 0);
+            v.right = Vec3(0, 1, 0);
+            v.up = Vec3(0, 0, 1);
+            viewpoints.push_back(v);
+        }
+    SimulationSettings settings;
+    settings.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
+    settings.limits = motionLimits(c.model);
+    SimulationResult r;
+    for (auto _ : state) {
+        // (DoNotOptimize on a double member garbles it with GCC 12 and benchmark 1.7: the
+        // whole result is kept instead.)
+        r = simulate(evaluator, solver, scene, viewpoints, settings);
+        benchmark::DoNotOptimize(r.moves.data());
+    }
+    std::size_t samples = 0, rungs = 0, visited = 0;
+    for (const MoveReport& m : r.moves)
+        samples += static_cast<std::size_t>(m.samples);
+    for (std::size_t k = 0; k < r.ladder.size(); ++k) {
+        rungs += r.ladder[k].rungs.size();
+        visited += r.chosen(k) ? 1 : 0;
+    }
+    state.counters["visited"] = static_cast<double>(visited);
+    state.counters["rungs"] = static_cast<double>(rungs);
+    state.counters["samples"] = static_cast<double>(samples);
+    state.counters["collisions"] = r.collisions;
+    state.counters["flips"] = static_cast<double>(r.sequence.flipsAt.size());
+    state.counters["cycle_s"] = r.cycleTimeS;
+    state.counters["moves"] = static_cast<double>(r.moves.size());
+}
+BENCHMARK(BM_Simulate500)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 } // namespace
 

@@ -92,6 +92,9 @@ struct CollisionScene::Impl {
         return {result.min_distance, Vec3(result.nearest_points[0])};
     }
 
+    CollisionReport check(const std::vector<RigidTransform>& pose, bool measure,
+                          bool withPanel) const;
+
     bool selfContact(const std::vector<RigidTransform>& pose, CollisionReport& report) const {
         for (const auto& [i, j] : selfPairs) {
             const fcl::CollisionObjectd a(shapes[i].geometry, toFcl(pose[i]));
@@ -176,9 +179,23 @@ bool CollisionScene::nearPanelOrFloor(const JointVector& q) const {
     return false;
 }
 
-CollisionReport CollisionScene::check(const JointVector& q, bool measure) const {
+CollisionReport CollisionScene::checkMeasuringNear(const JointVector& q) const {
     const Impl& d = *m_impl;
     const std::vector<RigidTransform> pose = d.poses(q);
+    bool near = false;
+    for (std::size_t i = 0; i < d.shapes.size() && d.panelObject && !near; ++i)
+        near = d.touchesPanel(d.shapes[i].withWatch, pose[i]);
+    return d.check(pose, near, near);
+}
+
+CollisionReport CollisionScene::check(const JointVector& q, bool measure) const {
+    const Impl& d = *m_impl;
+    return d.check(d.poses(q), measure, true);
+}
+
+CollisionReport CollisionScene::Impl::check(const std::vector<RigidTransform>& pose, bool measure,
+                                            bool withPanel) const {
+    const Impl& d = *this;
     CollisionReport report;
     const auto nearer = [&](double clearance, std::size_t shape, Obstacle what, const Vec3& at) {
         if (clearance >= report.minClearanceMm)
@@ -195,7 +212,7 @@ CollisionReport CollisionScene::check(const JointVector& q, bool measure) const 
             nearer(low.z() - d.options.floorZ, i, Obstacle::Floor, low);
         }
     bool panelHit = false;
-    if (d.panelObject) {
+    if (d.panelObject && withPanel) {
         // The wrist and the camera first: nearest the panel in an inspection pose.
         for (std::size_t k = d.shapes.size(); k-- > 0 && !panelHit;) {
             if (!d.touchesPanel(d.shapes[k].withMargin, pose[k]))

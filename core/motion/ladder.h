@@ -1,0 +1,61 @@
+#pragma once
+
+#include "motion/collision_scene.h"
+#include "motion/ptp_timing.h"
+#include "robot/reachability.h"
+
+#include <span>
+#include <vector>
+
+/// The ladder of joint solutions over a viewpoint order and the shortest path through it
+/// (docs/motion.md "Sequencing").
+namespace geocover::motion {
+
+/// One usable joint solution of a viewpoint: within the limits (with the margin), away from
+/// singularities by the reach thresholds, and collision-free.
+struct Rung {
+    JointVector q{};
+    double rollDeg = 0.0; ///< 0 or 180 about the optical axis
+    int config = 0;       ///< shoulder back (1) | elbow down (2) | wrist flipped (4)
+    double score = 0.0;   ///< robot::SolutionQuality::score
+};
+
+/// Every rung of one viewpoint, and why there is none.
+struct ViewpointRungs {
+    std::vector<Rung> rungs;
+    robot::ReachStatus status = robot::ReachStatus::OutOfReach; ///< the reach answer
+    int colliding = 0; ///< solutions dropped because they collide
+};
+
+/// All solutions of the viewpoint (both rolls when the options allow it), each joint also turned
+/// by ±360° where its range allows (a different turn, the same pose), kept when usable; `scene`
+/// may be null (no collision check). `solver` must be the evaluator's.
+ViewpointRungs viewpointRungs(const robot::ReachEvaluator& evaluator,
+                              const robot::KinematicsSolver& solver,
+                              const planning::ViewpointPose& viewpoint,
+                              const CollisionScene* scene);
+
+/// The configuration bits of a joint vector (Rung::config).
+int configurationBits(const robot::RobotModel& model, const JointVector& q);
+
+struct SequenceOptions {
+    /// Added to a move's cost for each change of configuration: large, so that a flip-free
+    /// path wins whenever one exists, then the fewest flips (seconds).
+    double flipPenaltyS = 1.0e4;
+};
+
+/// The chosen rung of every viewpoint.
+struct Sequence {
+    std::vector<int> choice;          ///< rung index per viewpoint; −1 for one without rungs
+    std::vector<std::size_t> flipsAt; ///< viewpoints entered with a change of configuration
+    double moveTimeS = 0.0;           ///< PTP time of home → … → home along the choice
+};
+
+/// The shortest path home → one rung per viewpoint (in order; viewpoints without rungs are
+/// passed over) → home, the cost of a step its synchronised PTP time plus the flip penalty when
+/// the configuration changes (not counted for the moves from and to home). Dynamic programming
+/// over the ladder: O(Σ kᵢ·kᵢ₊₁).
+Sequence sequenceLadder(std::span<const ViewpointRungs> ladder, const JointVector& home,
+                        const JointMotionLimits& limits, const SequenceOptions& options = {});
+
+} // namespace geocover::motion

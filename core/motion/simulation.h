@@ -1,0 +1,73 @@
+#pragma once
+
+#include "motion/ladder.h"
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+/// A program simulated before it is run (issue 16, docs/motion.md): the joint solution of each
+/// viewpoint, the moves between them with their collision checks, and the cycle time.
+namespace geocover::motion {
+
+struct SimulationSettings {
+    JointVector home{};             ///< start and end pose
+    JointMotionLimits limits;       ///< PTP speed and acceleration (motionLimits())
+    double approachMm = 50.0;       ///< approach and retract along the optical axis; 0: none
+    double approachSpeedMmS = 50.0; ///< LIN speed of approach and retract
+    double linearAccelMmS2 = 500.0; ///< LIN acceleration
+    double dwellS = 2.0;            ///< held at each viewpoint
+    double triggerS = 0.1;          ///< camera trigger at each viewpoint
+    std::vector<double> viaLiftsMm{100.0, 200.0, 400.0}; ///< via heights tried, in turn
+    /// No point of the robot moves more than this between two checked samples of a move (mm);
+    /// 0: the collision margin, so a move clear at every sample keeps half the margin.
+    double sampleStepMm = 0.0;
+    SequenceOptions sequence;
+};
+
+/// One leg of the program: from a viewpoint (or home) to the next (or home): retract, PTP
+/// (through a via point when the direct one collides), approach.
+struct MoveReport {
+    int from = -1; ///< viewpoint index, −1 for home
+    int to = -1;
+    JointVector joints{}; ///< at the end
+    double timeS = 0.0;   ///< motion only (dwell and trigger are counted per viewpoint)
+    /// Exact wherever the move (a sample or its end) came within the scene's watch distance;
+    /// infinity when it never did (then every sample kept at least that far).
+    double minClearanceMm = 0.0;
+    std::optional<CollisionReport> collision; ///< the first contact along the move
+    std::optional<double> viaLiftMm;          ///< the via point's lift, when one was needed
+    bool flip = false;                        ///< the configuration changes on this move
+    int samples = 0;                          ///< poses checked
+};
+
+struct SimulationResult {
+    std::vector<ViewpointRungs> ladder; ///< per viewpoint
+    Sequence sequence;
+    std::vector<MoveReport> moves;
+    double cycleTimeS = 0.0; ///< moves + (dwell + trigger) per visited viewpoint
+    int collisions = 0;      ///< moves with a contact
+    double minClearanceMm = 0.0;
+    bool cancelled = false;
+
+    /// The chosen solution of viewpoint k, or null when it has none.
+    const Rung* chosen(std::size_t k) const;
+};
+
+/// Progress 0..1; return false to cancel.
+using Progress = std::function<bool(double)>;
+
+/// Every viewpoint's rungs (parallel), the sequence over them, then each leg built and checked
+/// (parallel). Viewpoints without a usable solution are passed over.
+SimulationResult simulate(const robot::ReachEvaluator& evaluator,
+                          const robot::KinematicsSolver& solver, const CollisionScene& scene,
+                          std::span<const planning::ViewpointPose> viewpoints,
+                          const SimulationSettings& settings, const Progress& progress = {});
+
+/// The bounds used for sampling: for each joint, an upper bound on how far (mm) any point of the
+/// links after it or of the camera moves per radian of that joint.
+std::array<double, robot::kJointCount> sweepRadii(const robot::RobotModel& model,
+                                                  const CollisionOptions& cell);
+
+} // namespace geocover::motion
