@@ -14,6 +14,8 @@ add_library(geocover_gui STATIC
     panel_loader.cpp
     parameters_dock.cpp
     recent_files.cpp
+    robot_cell_ui.cpp
+    robot_cell_view.cpp
     report_exporter.cpp
     screenshot.cpp
     task_progress.cpp

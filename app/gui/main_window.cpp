@@ -7,6 +7,7 @@
 #include "gui/panel_loader.h"
 #include "gui/parameters_dock.h"
 #include "gui/recent_files.h"
+#include "gui/robot_cell_ui.h"
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
 #include "gui/zone_editor.h"
@@ -17,6 +18,7 @@
 #include "widgets/heatmap_legend.h"
 #include "widgets/message_log.h"
 #include "widgets/project_tree.h"
+#include "widgets/robot_dock.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
 #include "widgets/zone_tools.h"
@@ -141,6 +143,7 @@ MainWindow::~MainWindow() {
         *m_coverageCancel = true;
     if (m_coverageWatcher)
         m_coverageWatcher->waitForFinished();
+    m_document->cancelRobotJob();
     delete m_loader;
     m_loader = nullptr;
     delete m_binder;
@@ -182,6 +185,12 @@ void MainWindow::createDocks() {
     QDockWidget* history =
         addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
     createZoneEditor(history);
+    m_robotCell = new RobotCellUi(*m_document, *m_plugins, *m_viewport, *m_viewpoints, this);
+    QDockWidget* robot = addDock(m_robotCell->dockContent(), tr("Robot"), "robotDock",
+                                 Qt::RightDockWidgetArea);
+    tabifyDockWidget(history, robot);
+    history->raise();
+    connect(&m_robotCell->dock(), &RobotDock::problem, this, &MainWindow::report);
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);

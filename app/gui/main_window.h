@@ -41,6 +41,7 @@ class PanelLoader;
 class ParametersPanel;
 class ProjectTree;
 class RecentFiles;
+class RobotCellUi;
 class TaskProgress;
 class ViewpointsView;
 class ZoneEditor;
@@ -71,6 +72,8 @@ public:
     MessageLog& messages() const { return *m_messages; }
     TaskProgress& taskProgress() const { return *m_progress; }
     ZoneTools& zoneTools() const { return *m_zoneTools; }
+    /// The robot cell: provider, Robot dock and the cell in the viewport (robot_cell_ui.h).
+    RobotCellUi& robotCell() const { return *m_robotCell; }
     /// The last coverage evaluation (heat map, status bar); empty before one.
     const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
 
@@ -161,6 +164,7 @@ private:
     CoverageRegionsView* m_regions = nullptr;
     ZoneTools* m_zoneTools = nullptr;
     ZoneEditor* m_zoneEditor = nullptr;
+    RobotCellUi* m_robotCell = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

@@ -7,6 +7,7 @@
 #include "gui/document_binder.h"
 #include "gui/panel_loader.h"
 #include "gui/recent_files.h"
+#include "gui/robot_cell_ui.h"
 #include "gui/report_exporter.h"
 #include "gui/task_progress.h"
 #include "gui/travel_runner.h"
@@ -397,6 +398,7 @@ void MainWindow::applyPreferences() {
     m_document->setAutoPreview(p.autoPreview);
     m_binder->setPreviewLineLength(p.previewLineLengthMm);
     m_binder->setPaperYellowSets(p.paperYellowSets);
+    m_robotCell->setRobotsFolder(p.robotsFolder);
 }
 
 void MainWindow::offerRecovery() {

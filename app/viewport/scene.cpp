@@ -3,6 +3,7 @@
 #include "geometry/panel_mesh.h"
 #include "viewport/axes_object.h"
 #include "viewport/background_object.h"
+#include "viewport/cell_object.h"
 #include "viewport/grid_object.h"
 #include "viewport/highlight_object.h"
 #include "viewport/materials.h"
@@ -41,10 +42,12 @@ Scene::Scene()
     m_travel = std::make_unique<TravelObject>(m_root, *m_materials);
     m_startFrame = std::make_unique<StartFrameObject>(m_root, *m_materials);
     m_highlightObject = std::make_unique<HighlightObject>(m_root, *m_materials);
+    m_cell = std::make_unique<CellObject>(m_root, *m_materials);
 }
 
 Scene::~Scene() {
     // View objects first (they delete their entities), then the root with what is left.
+    m_cell.reset();
     m_highlightObject.reset();
     m_saved.clear();
     m_preview.reset();
@@ -189,7 +192,20 @@ geometry::Aabb Scene::bounds() const {
         addBox(box, m_panel->mesh()->bounds());
     addBox(box, m_grid->bounds());
     addBox(box, m_axes->bounds());
+    addBox(box, m_cell->bounds());
     return box;
+}
+
+void Scene::setRobot(std::optional<RobotView> robot) {
+    m_cell->setRobot(std::move(robot));
+}
+
+void Scene::setReachMarkers(std::vector<ReachMarker> markers, double radiusMm) {
+    m_cell->setReachMarkers(std::move(markers), radiusMm);
+}
+
+void Scene::setBaseMap(std::optional<BaseMapView> map) {
+    m_cell->setBaseMap(std::move(map));
 }
 
 geometry::Aabb Scene::fitBounds() const {

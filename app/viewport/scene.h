@@ -1,5 +1,6 @@
 #pragma once
 
+#include "viewport/cell_views.h"
 #include "viewport/view_camera.h"
 #include "viewport/view_types.h"
 
@@ -24,6 +25,7 @@ namespace geocover::viewport {
 
 class AxesObject;
 class BackgroundObject;
+class CellObject;
 class GridObject;
 class HighlightObject;
 class Materials;
@@ -71,6 +73,10 @@ public:
     void setSavedSetColour(const QUuid& id, const std::optional<QColor>& colour);
     void setTravelPath(std::vector<Vec3> points);
     void setHighlight(std::optional<ViewpointRef> ref);
+    /// The robot cell: the posed robot, reachability dots, the base map (cell_object.h).
+    void setRobot(std::optional<RobotView> robot);
+    void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
+    void setBaseMap(std::optional<BaseMapView> map);
     const std::optional<ViewpointRef>& highlight() const { return m_highlight; }
 
     /// Where the camera is: the floor grid is hidden when seen from below.
@@ -100,6 +106,7 @@ public:
     std::size_t savedSetCount() const { return m_saved.size(); }
     const TravelObject& travelObject() const { return *m_travel; }
     const HighlightObject& highlightObject() const { return *m_highlightObject; }
+    const CellObject& cellObject() const { return *m_cell; }
 
 private:
     void applyToggles(SetObject& set) const;
@@ -120,6 +127,7 @@ private:
     std::map<QUuid, std::unique_ptr<SetObject>> m_saved;
     std::unique_ptr<TravelObject> m_travel;
     std::unique_ptr<HighlightObject> m_highlightObject;
+    std::unique_ptr<CellObject> m_cell;
     std::optional<ViewpointRef> m_highlight;
     SceneToggles m_toggles;
     bool m_eyeBelowFloor = false;

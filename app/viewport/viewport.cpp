@@ -270,6 +270,20 @@ void Viewport::setTravelPath(std::vector<geometry::Vec3> points) {
     syncCamera();
 }
 
+void Viewport::setRobot(std::optional<RobotView> robot) {
+    d->scene.setRobot(std::move(robot));
+    syncCamera(); // the clipping planes take the robot in
+}
+
+void Viewport::setReachMarkers(std::vector<ReachMarker> markers, double radiusMm) {
+    d->scene.setReachMarkers(std::move(markers), radiusMm);
+}
+
+void Viewport::setBaseMap(std::optional<BaseMapView> map) {
+    d->scene.setBaseMap(std::move(map));
+    syncCamera();
+}
+
 void Viewport::setHighlightedViewpoint(std::optional<ViewpointRef> ref) {
     d->scene.setHighlight(ref);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/surface_point.h"
+#include "viewport/cell_views.h"
 #include "viewport/view_types.h"
 
 #include <QImage>
@@ -65,6 +66,10 @@ public:
     void setSavedSetColour(QUuid id, const std::optional<QColor>& colour);
     /// The travel path through the viewpoints in visiting order; empty hides it.
     void setTravelPath(std::vector<geometry::Vec3> points);
+    /// The robot cell (cell_views.h): the robot posed, reachability dots, the base map.
+    void setRobot(std::optional<RobotView> robot);
+    void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
+    void setBaseMap(std::optional<BaseMapView> map);
     /// The viewpoint drawn highlighted (selection sync with the Viewpoints table).
     void setHighlightedViewpoint(std::optional<ViewpointRef> ref);
     std::optional<ViewpointRef> highlightedViewpoint() const;

@@ -21,3 +21,9 @@ add_dependencies(test_gui_screenshot geocover geocover_cli geocover_plugins)
 geocover_add_test(test_translations SOURCES test_translations.cpp
     LIBRARIES geocover::gui LABELS gui)
 target_compile_definitions(test_translations PRIVATE GEOCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The Robot dock: the cell edited as undo steps, reachability in the table and the viewport,
+# base placement and its map (the kinematics plugins are among geocover_plugins).
+geocover_add_test(test_gui_robot SOURCES test_gui_robot.cpp robot_fixtures.h
+    LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+add_dependencies(test_gui_robot geocover_plugins)

@@ -12,6 +12,8 @@ add_library(geocover_gui_widgets STATIC
     preferences.cpp
     preferences_dialog.cpp
     project_tree.cpp
+    reach_text.cpp
+    robot_dock.cpp
     shortcuts_dialog.cpp
     tolerant_spin_box.cpp
     viewpoints_model.cpp

@@ -12,6 +12,7 @@ const QString kAutosaveKey = QStringLiteral("preferences/autosaveMinutes");
 const QString kAutoPreviewKey = QStringLiteral("preferences/autoPreview");
 const QString kLineLengthKey = QStringLiteral("preferences/previewLineLengthMm");
 const QString kPaperYellowKey = QStringLiteral("preferences/paperYellowSets");
+const QString kRobotsFolderKey = QStringLiteral("preferences/robotsFolder");
 
 /// "true" or "false" as written by QSettings; anything else keeps `fallback`.
 bool flag(QSettings& settings, const QString& key, bool fallback) {
@@ -52,6 +53,7 @@ Preferences Preferences::load(QSettings& settings) {
         length <= kMaxPreviewLineLengthMm)
         p.previewLineLengthMm = length;
     p.paperYellowSets = flag(settings, kPaperYellowKey, p.paperYellowSets);
+    p.robotsFolder = settings.value(kRobotsFolderKey, p.robotsFolder).toString().trimmed();
     return p;
 }
 
@@ -61,6 +63,7 @@ void Preferences::save(QSettings& settings) const {
     settings.setValue(kAutoPreviewKey, autoPreview);
     settings.setValue(kLineLengthKey, previewLineLengthMm);
     settings.setValue(kPaperYellowKey, paperYellowSets);
+    settings.setValue(kRobotsFolderKey, robotsFolder);
 }
 
 } // namespace geocover::gui

@@ -13,6 +13,7 @@ struct Preferences {
     bool autoPreview = true;          ///< recompute the preview after every change
     double previewLineLengthMm = 200; ///< length of the start direction line in the viewport
     bool paperYellowSets = false;     ///< every saved set in the paper's yellow, not its colour
+    QString robotsFolder; ///< the user's URDF files, searched before the robot library; "": none
 
     static constexpr int kMaxAutosaveMinutes = 120;
     static constexpr double kMinPreviewLineLengthMm = 1.0;

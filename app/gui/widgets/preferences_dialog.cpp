@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -17,7 +18,8 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
     , m_autosave(new QSpinBox(this))
     , m_autoPreview(new QCheckBox(this))
     , m_lineLength(new QDoubleSpinBox(this))
-    , m_paperYellow(new QCheckBox(this)) {
+    , m_paperYellow(new QCheckBox(this))
+    , m_robotsFolder(new QLineEdit(this)) {
     setWindowTitle(tr("Preferences"));
 
     m_language->setObjectName(QStringLiteral("language"));
@@ -51,6 +53,11 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
     m_paperYellow->setText(tr("Draw every saved set in the paper's yellow"));
     m_paperYellow->setToolTip(tr("Off: each saved set in its own colour, as in the Project tree"));
 
+    m_robotsFolder->setObjectName(QStringLiteral("robotsFolder"));
+    m_robotsFolder->setPlaceholderText(tr("None: the robot library only"));
+    m_robotsFolder->setToolTip(tr("A folder of your own robot URDF files, offered in the Robot "
+                                  "dock beside the robot library"));
+
     auto* form = new QFormLayout;
     form->addRow(tr("Language:"), m_language);
     form->addRow(QString(), restartNote);
@@ -58,6 +65,7 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
     form->addRow(tr("Preview:"), m_autoPreview);
     form->addRow(tr("Start line length:"), m_lineLength);
     form->addRow(tr("Saved sets:"), m_paperYellow);
+    form->addRow(tr("Robots folder:"), m_robotsFolder);
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -77,6 +85,7 @@ Preferences PreferencesDialog::preferences() const {
     p.autoPreview = m_autoPreview->isChecked();
     p.previewLineLengthMm = m_lineLength->value();
     p.paperYellowSets = m_paperYellow->isChecked();
+    p.robotsFolder = m_robotsFolder->text().trimmed();
     return p;
 }
 
@@ -87,6 +96,7 @@ void PreferencesDialog::setPreferences(const Preferences& preferences) {
     m_autoPreview->setChecked(preferences.autoPreview);
     m_lineLength->setValue(preferences.previewLineLengthMm);
     m_paperYellow->setChecked(preferences.paperYellowSets);
+    m_robotsFolder->setText(preferences.robotsFolder);
 }
 
 } // namespace geocover::gui

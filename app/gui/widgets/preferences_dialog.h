@@ -7,6 +7,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLineEdit;
 class QSpinBox;
 
 namespace geocover::gui {
@@ -29,6 +30,7 @@ private:
     QCheckBox* m_autoPreview;
     QDoubleSpinBox* m_lineLength;
     QCheckBox* m_paperYellow;
+    QLineEdit* m_robotsFolder;
 };
 
 } // namespace geocover::gui

@@ -1,7 +1,9 @@
 #include "viewpoints_model.h"
 
+#include "document/cell_reachability.h"
 #include "document/document.h"
 #include "document/placement.h"
+#include "widgets/reach_text.h"
 
 #include <QLocale>
 
@@ -38,6 +40,8 @@ ViewpointsModel::ViewpointsModel(document::Document* document, QObject* parent)
     connect(document, &Document::previewReady, this, &ViewpointsModel::refreshPreview);
     connect(document, &Document::currentSessionChanged, this, &ViewpointsModel::refreshPreview);
     connect(document, &Document::placementChanged, this, &ViewpointsModel::onPlacementChanged);
+    connect(document, &Document::reachabilityChanged, this,
+            &ViewpointsModel::onReachabilityChanged);
     connect(document, &QObject::destroyed, this, [this] {
         beginResetModel();
         m_segments.assign(1, Segment{});
@@ -65,6 +69,8 @@ QVariant ViewpointsModel::data(const QModelIndex& index, int role) const {
     const Segment& segment = m_segments[static_cast<std::size_t>(segmentIndex(key->set))];
     const planning::Node& node = (*segment.nodes)[static_cast<std::size_t>(key->index)];
     const int column = index.column();
+    if (column == ReachColumn)
+        return reachData(*key, role);
     if (role == Qt::TextAlignmentRole)
         return column == SetColumn ? QVariant() : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::DecorationRole)
@@ -104,6 +110,9 @@ QVariant ViewpointsModel::headerData(int section, Qt::Orientation orientation, i
             return tr("The panel's outward normal at the point (world frame)");
         if (section == IColumn || section == JColumn)
             return tr("Grid position from the set's start node (0, 0)");
+        if (section == ReachColumn)
+            return tr("Whether the cell's robot reaches the viewpoint, or why not (Robot dock, "
+                      "Check Reachability)");
         return {};
     }
     switch (section) {
@@ -131,6 +140,8 @@ QVariant ViewpointsModel::headerData(int section, Qt::Orientation orientation, i
         return tr("Ny");
     case NzColumn:
         return tr("Nz");
+    case ReachColumn:
+        return tr("Reach");
     default:
         return {};
     }
@@ -272,6 +283,32 @@ void ViewpointsModel::onSetChanged(int id) {
         return;
     }
     replaceSegment(std::size_t(at), setSegment(id));
+}
+
+QVariant ViewpointsModel::reachData(const ViewpointKey& key, int role) const {
+    const auto reach = m_document ? m_document->reachability() : nullptr;
+    const robot::ViewpointReach* r =
+        reach && key.set != 0 ? reach->find(key.set, std::size_t(key.index)) : nullptr;
+    if (!r)
+        return {};
+    switch (role) {
+    case Qt::DisplayRole:
+        return ReachText::status(r->status);
+    case Qt::EditRole:
+        return static_cast<int>(r->status);
+    case Qt::ToolTipRole:
+        return ReachText::toolTip(*reach->robot.model, *r);
+    case Qt::ForegroundRole:
+        return ReachText::colour(r->status);
+    default:
+        return {};
+    }
+}
+
+void ViewpointsModel::onReachabilityChanged() {
+    const int rows = rowCount();
+    if (rows > 0)
+        emit dataChanged(index(0, ReachColumn), index(rows - 1, ReachColumn));
 }
 
 void ViewpointsModel::onPlacementChanged() {

@@ -46,6 +46,7 @@ public:
         NxColumn,
         NyColumn,
         NzColumn,
+        ReachColumn, ///< the robot cell's answer (empty before a reachability check)
         ColumnCount
     };
 
@@ -85,12 +86,15 @@ private:
     /// Replaces segment `at`: rows removed and inserted, or dataChanged when the count stays.
     void replaceSegment(std::size_t at, Segment segment);
 
+    /// The Reach column: status text, status number, tooltip, colour.
+    QVariant reachData(const ViewpointKey& key, int role) const;
     void rebuild();
     void refreshPreview();
     void onSetAdded(int id);
     void onSetRemoved(int id);
     void onSetChanged(int id);
     void onPlacementChanged();
+    void onReachabilityChanged();
 
     QPointer<document::Document> m_document;
     std::vector<Segment> m_segments; ///< [0] is the preview (possibly empty), then the sets

@@ -1,0 +1,146 @@
+#include "gui/robot_cell_view.h"
+
+#include "document/cell_reachability.h"
+#include "document/document.h"
+#include "document/placement.h"
+#include "document/robot_provider.h"
+#include "viewport/viewport.h"
+#include "widgets/viewpoints_view.h"
+
+#include <QItemSelectionModel>
+#include <algorithm>
+
+namespace geocover::gui {
+
+namespace {
+
+/// The pose the robot is drawn in when no viewpoint is chosen: every joint at 0, or the
+/// nearest limit when 0 is outside its range.
+robot::JointVector homeJoints(const robot::RobotModel& model) {
+    robot::JointVector q{};
+    for (std::size_t k = 0; k < q.size(); ++k)
+        q[k] = std::clamp(0.0, model.joints[k].limits.lower, model.joints[k].limits.upper);
+    return q;
+}
+
+viewport::RobotView robotView(const robot::RobotModel& model, const robot::JointVector& q,
+                              const planning::RigidTransform& base) {
+    const auto frames = robot::jointFrames(model, q);
+    const bool anyVisual = std::any_of(model.shapes.begin(), model.shapes.end(),
+                                       [](const robot::LinkShape& s) { return !s.collision; });
+    viewport::RobotView view;
+    view.base = base;
+    for (const robot::LinkShape& s : model.shapes) {
+        // Visual shapes when the URDF has them (collision ones are coarser), meshes not yet.
+        if (s.collision == anyVisual || s.type == robot::LinkShape::Type::Mesh)
+            continue;
+        const planning::RigidTransform link =
+            s.frame < 0 ? planning::RigidTransform{} : frames[std::size_t(s.frame)];
+        viewport::RobotPrimitive p;
+        p.pose = base * link * s.origin;
+        p.size = s.size;
+        p.radius = s.radius;
+        p.length = s.length;
+        p.type = s.type == robot::LinkShape::Type::Box ? viewport::RobotPrimitive::Type::Box
+                 : s.type == robot::LinkShape::Type::Cylinder
+                     ? viewport::RobotPrimitive::Type::Cylinder
+                     : viewport::RobotPrimitive::Type::Sphere;
+        view.shapes.push_back(p);
+    }
+    return view;
+}
+
+} // namespace
+
+RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& viewport,
+                             ViewpointsView& viewpoints, QObject* parent)
+    : QObject(parent)
+    , m_document(document)
+    , m_viewport(&viewport)
+    , m_viewpoints(viewpoints) {
+    using document::Document;
+    connect(&document, &Document::cellChanged, this, &RobotCellView::refresh);
+    connect(&document, &Document::documentReset, this, &RobotCellView::refresh);
+    connect(&document, &Document::reachabilityChanged, this, [this] {
+        updateMarkers();
+        updateMap();
+        updateRobot();
+    });
+    connect(viewpoints.selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &RobotCellView::updateRobot);
+    refresh();
+}
+
+void RobotCellView::refresh() {
+    loadModel();
+    updateMarkers();
+    updateMap();
+    updateRobot();
+}
+
+void RobotCellView::loadModel() {
+    m_model.reset();
+    const auto& cell = m_document.cell();
+    const document::RobotProvider* provider = m_document.robotProvider();
+    if (!cell || !provider)
+        return;
+    try {
+        m_model = provider->load(*cell).model;
+    } catch (const std::exception&) {
+        // The dock says what is wrong when the user checks; the view just draws no robot.
+    }
+}
+
+void RobotCellView::updateRobot() {
+    if (!m_viewport)
+        return;
+    const auto reach = m_document.reachability();
+    const auto& cell = m_document.cell();
+    std::shared_ptr<const robot::RobotModel> model = reach ? reach->robot.model : m_model;
+    if (!cell || !model) {
+        m_drawnJoints.reset();
+        m_viewport->setRobot(std::nullopt);
+        return;
+    }
+    robot::JointVector q = homeJoints(*model);
+    if (const std::optional<ViewpointKey> key = m_viewpoints.selectedViewpoint(); key && reach)
+        if (const robot::ViewpointReach* r = reach->find(key->set, std::size_t(key->index));
+            r && r->reachable())
+            q = r->joints;
+    m_drawnJoints = q;
+    m_viewport->setRobot(robotView(*model, q, cell->baseFrame()));
+}
+
+void RobotCellView::updateMarkers() {
+    if (!m_viewport)
+        return;
+    const auto reach = m_document.reachability();
+    std::vector<viewport::ReachMarker> markers;
+    if (reach)
+        for (const auto& [id, set] : reach->sets)
+            for (std::size_t k = 0; k < set.viewpoints.size(); ++k)
+                markers.push_back({document::placePoint(m_document.placement(),
+                                                        set.nodes->nodes[k].viewpoint.position),
+                                   set.viewpoints[k].reachable()});
+    // A dot a little larger than the frustum glyph's apex, at any stand-off.
+    const double radius = std::max(4.0, 0.04 * m_document.camera().standoffMm);
+    m_viewport->setReachMarkers(std::move(markers), radius);
+}
+
+void RobotCellView::updateMap() {
+    if (!m_viewport)
+        return;
+    const auto map = m_document.baseMap();
+    if (!map) {
+        m_viewport->setBaseMap(std::nullopt);
+        return;
+    }
+    viewport::BaseMapView view;
+    view.step = map->step;
+    view.z = map->z;
+    for (const document::BaseMap::Cell& c : map->cells)
+        view.cells.push_back({c.x, c.y, c.fraction});
+    m_viewport->setBaseMap(std::move(view));
+}
+
+} // namespace geocover::gui

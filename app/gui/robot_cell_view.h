@@ -1,0 +1,53 @@
+#pragma once
+
+#include "widgets/viewpoints_model.h"
+
+#include <QObject>
+#include <QPointer>
+#include <memory>
+#include <optional>
+
+namespace geocover::document {
+class Document;
+}
+namespace geocover::robot {
+struct RobotModel;
+}
+namespace geocover::viewport {
+class Viewport;
+}
+
+namespace geocover::gui {
+
+class ViewpointsView;
+
+/// Draws the Document's robot cell in the viewport (FreeCAD's Gui side of the cell): the robot
+/// from its link shapes, posed at the best solution of the viewpoint selected in the table (at
+/// home otherwise), the viewpoints as green (reachable) and red dots, and the base placement
+/// map on the floor. Follows the document's cell, reachability and placement signals.
+class RobotCellView : public QObject {
+    Q_OBJECT
+
+public:
+    RobotCellView(document::Document& document, viewport::Viewport& viewport,
+                  ViewpointsView& viewpoints, QObject* parent = nullptr);
+
+    /// Everything again (after the robots folder changed, for example).
+    void refresh();
+    /// The joint vector the robot is drawn at (radians); empty when no robot is drawn.
+    std::optional<std::array<double, 6>> drawnJoints() const { return m_drawnJoints; }
+
+private:
+    void loadModel(); ///< the cell's robot, for drawing before any check
+    void updateRobot();
+    void updateMarkers();
+    void updateMap();
+
+    document::Document& m_document;
+    QPointer<viewport::Viewport> m_viewport;
+    ViewpointsView& m_viewpoints;
+    std::shared_ptr<const robot::RobotModel> m_model;
+    std::optional<std::array<double, 6>> m_drawnJoints;
+};
+
+} // namespace geocover::gui

@@ -1,0 +1,356 @@
+#include "widgets/robot_dock.h"
+
+#include "document/cell_reachability.h"
+#include "document/document.h"
+#include "document/robot_provider.h"
+#include "geometry/error.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace geocover::gui {
+
+namespace {
+
+constexpr double kMaxMm = 100000.0;
+const char* const kAxes[6] = {"X", "Y", "Z", "A", "B", "C"};
+
+QDoubleSpinBox* poseBox(QWidget* parent, const QString& name, int axis) {
+    auto* box = new QDoubleSpinBox(parent);
+    box->setObjectName(name + QLatin1String(kAxes[axis]));
+    const bool angle = axis >= 3;
+    box->setRange(angle ? -180.0 : -kMaxMm, angle ? 180.0 : kMaxMm);
+    box->setDecimals(angle ? 2 : 1);
+    box->setSingleStep(angle ? 5.0 : 10.0);
+    box->setSuffix(angle ? QStringLiteral(" °") : QStringLiteral(" mm"));
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+/// Item data of the robot combo: "id:<id>", "file:<path>", or empty for no robot.
+QString robotKey(const document::RobotCell& cell) {
+    return cell.robotFile.isEmpty() ? QStringLiteral("id:") + cell.robotId
+                                    : QStringLiteral("file:") + cell.robotFile;
+}
+
+} // namespace
+
+RobotDock::RobotDock(document::Document* document, QStringList solvers, QWidget* parent)
+    : QWidget(parent)
+    , m_document(document)
+    , m_solvers(std::move(solvers))
+    , m_robot(new QComboBox(this))
+    , m_solver(new QComboBox(this))
+    , m_roll(new QCheckBox(tr("Also turned 180° about the optical axis"), this))
+    , m_limitMargin(new QDoubleSpinBox(this))
+    , m_wristSingular(new QDoubleSpinBox(this))
+    , m_minManipulability(new QDoubleSpinBox(this))
+    , m_check(new QPushButton(tr("Check Reachability"), this))
+    , m_place(new QPushButton(tr("Place Robot Automatically"), this))
+    , m_cancel(new QPushButton(tr("Cancel"), this))
+    , m_progress(new QProgressBar(this))
+    , m_summary(new QLabel(this)) {
+    buildForm();
+    refreshRobots();
+    showCell();
+    if (!document)
+        return;
+    using document::Document;
+    connect(document, &Document::cellChanged, this, &RobotDock::showCell);
+    connect(document, &Document::documentReset, this, &RobotDock::showCell);
+    connect(document, &Document::reachabilityChanged, this, &RobotDock::updateSummary);
+    connect(document, &Document::robotJobProgress, this, &RobotDock::jobProgress);
+    connect(document, &Document::robotJobFinished, this, &RobotDock::jobFinished);
+    for (const auto signal : {&Document::setAdded, &Document::setRemoved})
+        connect(document, signal, this, &RobotDock::updateEnabled);
+}
+
+void RobotDock::buildForm() {
+    m_robot->setObjectName(QStringLiteral("robotModel"));
+    m_robot->setToolTip(tr("The robot of the cell: the robot library (and the robots folder of "
+                           "Preferences), or a URDF file"));
+    auto* file = new QPushButton(tr("URDF…"), this);
+    file->setObjectName(QStringLiteral("robotFileButton"));
+    file->setToolTip(tr("Use a robot from a URDF file"));
+    m_solver->setObjectName(QStringLiteral("robotSolver"));
+    m_solver->addItem(tr("Automatic"), QString());
+    for (const QString& id : m_solvers)
+        m_solver->addItem(id, id);
+    m_solver->setToolTip(tr("Inverse kinematics: automatic takes opw (closed form) where it "
+                            "applies, else kdl (numeric)"));
+
+    auto* robotRow = new QHBoxLayout;
+    robotRow->addWidget(m_robot, 1);
+    robotRow->addWidget(file);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Robot:"), robotRow);
+    form->addRow(tr("Solver:"), m_solver);
+
+    auto* poses = new QGroupBox(tr("Base in the world, camera on the flange"), this);
+    auto* grid = new QGridLayout(poses);
+    grid->addWidget(new QLabel(tr("Base"), poses), 0, 1);
+    grid->addWidget(new QLabel(tr("Camera mount"), poses), 0, 2);
+    for (int k = 0; k < 6; ++k) {
+        grid->addWidget(new QLabel(QLatin1String(kAxes[k]), poses), k + 1, 0);
+        m_base[std::size_t(k)] = poseBox(poses, QStringLiteral("base"), k);
+        m_mount[std::size_t(k)] = poseBox(poses, QStringLiteral("mount"), k);
+        grid->addWidget(m_base[std::size_t(k)], k + 1, 1);
+        grid->addWidget(m_mount[std::size_t(k)], k + 1, 2);
+    }
+    poses->setToolTip(tr("x, y, z (mm) and A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C); the "
+                         "mount is the camera frame in tool0"));
+
+    m_roll->setObjectName(QStringLiteral("allowRoll180"));
+    m_roll->setToolTip(tr("The footprint is symmetric: the robot may hold the camera either way"));
+    m_limitMargin->setObjectName(QStringLiteral("limitMargin"));
+    m_limitMargin->setRange(0.0, 90.0);
+    m_limitMargin->setSuffix(QStringLiteral(" °"));
+    m_limitMargin->setToolTip(tr("Every joint stays this far inside its limits"));
+    m_wristSingular->setObjectName(QStringLiteral("wristSingular"));
+    m_wristSingular->setRange(0.0, 90.0);
+    m_wristSingular->setSuffix(QStringLiteral(" °"));
+    m_wristSingular->setToolTip(tr("Joints 4 and 6 closer to parallel than this are singular"));
+    m_minManipulability->setObjectName(QStringLiteral("minManipulability"));
+    m_minManipulability->setRange(0.0, 1.0);
+    m_minManipulability->setDecimals(3);
+    m_minManipulability->setSingleStep(0.01);
+    m_minManipulability->setToolTip(tr("Normalised manipulability below this is singular"));
+    for (QDoubleSpinBox* box : {m_limitMargin, m_wristSingular, m_minManipulability})
+        box->setKeyboardTracking(false);
+    auto* freedom = new QFormLayout;
+    freedom->addRow(tr("Viewpoint:"), m_roll);
+    freedom->addRow(tr("Limit margin:"), m_limitMargin);
+    freedom->addRow(tr("Wrist singularity:"), m_wristSingular);
+    freedom->addRow(tr("Min. manipulability:"), m_minManipulability);
+
+    m_check->setObjectName(QStringLiteral("checkReachability"));
+    m_place->setObjectName(QStringLiteral("placeRobot"));
+    m_place->setToolTip(tr("Search the base position on the floor (x, y and yaw) where the most "
+                           "viewpoints are reachable; one undo step"));
+    m_cancel->setObjectName(QStringLiteral("cancelRobotJob"));
+    m_progress->setObjectName(QStringLiteral("robotProgress"));
+    m_progress->setVisible(false);
+    m_summary->setObjectName(QStringLiteral("robotSummary"));
+    m_summary->setWordWrap(true);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(m_check);
+    buttons->addWidget(m_place);
+    auto* progressRow = new QHBoxLayout;
+    progressRow->addWidget(m_progress, 1);
+    progressRow->addWidget(m_cancel);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(poses);
+    layout->addLayout(freedom);
+    layout->addLayout(buttons);
+    layout->addLayout(progressRow);
+    layout->addWidget(m_summary);
+    layout->addStretch();
+
+    connect(m_robot, &QComboBox::activated, this, &RobotDock::commit);
+    connect(m_solver, &QComboBox::activated, this, &RobotDock::commit);
+    connect(file, &QPushButton::clicked, this, &RobotDock::chooseFile);
+    for (QDoubleSpinBox* box : m_base)
+        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
+    for (QDoubleSpinBox* box : m_mount)
+        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
+    for (QDoubleSpinBox* box : {m_limitMargin, m_wristSingular, m_minManipulability})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
+    connect(m_roll, &QCheckBox::toggled, this, &RobotDock::commit);
+    connect(m_check, &QPushButton::clicked, this, &RobotDock::checkReachability);
+    connect(m_place, &QPushButton::clicked, this, &RobotDock::placeRobot);
+    connect(m_cancel, &QPushButton::clicked, this, [this] {
+        if (m_document)
+            m_document->cancelRobotJob();
+    });
+}
+
+void RobotDock::refreshRobots() {
+    m_showing = true;
+    m_robot->clear();
+    m_robot->addItem(tr("No robot"), QString());
+    const document::RobotProvider* provider = m_document ? m_document->robotProvider() : nullptr;
+    if (provider) {
+        try {
+            for (const QString& id : provider->robotIds())
+                m_robot->addItem(id, QStringLiteral("id:") + id);
+        } catch (const std::exception& e) {
+            emit problem(QString::fromStdString(e.what()));
+        }
+    }
+    m_showing = false;
+    showCell();
+}
+
+void RobotDock::showCell() {
+    m_showing = true;
+    const std::optional<document::RobotCell> cell =
+        m_document ? m_document->cell() : std::optional<document::RobotCell>{};
+    const document::RobotCell shown = cell.value_or(document::RobotCell{});
+    int robot = 0;
+    if (cell) {
+        const QString key = robotKey(*cell);
+        robot = m_robot->findData(key);
+        if (robot < 0) { // a file, or a robot the folders no longer hold: still the cell's
+            m_robot->addItem(cell->robotName(), key);
+            robot = m_robot->count() - 1;
+        }
+    }
+    m_robot->setCurrentIndex(robot);
+    const int solver = m_solver->findData(shown.solverId);
+    if (solver < 0)
+        m_solver->addItem(shown.solverId, shown.solverId);
+    m_solver->setCurrentIndex(m_solver->findData(shown.solverId));
+    for (std::size_t k = 0; k < 6; ++k) {
+        m_base[k]->setValue(shown.base[k]);
+        m_mount[k]->setValue(shown.mount[k]);
+    }
+    m_roll->setChecked(shown.allowRoll180);
+    m_limitMargin->setValue(shown.limitMarginDeg);
+    m_wristSingular->setValue(shown.wristSingularDeg);
+    m_minManipulability->setValue(shown.minManipulability);
+    m_showing = false;
+    updateSummary();
+}
+
+std::optional<document::RobotCell> RobotDock::formCell() const {
+    const QString key = m_robot->currentData().toString();
+    if (key.isEmpty())
+        return std::nullopt;
+    // Fields the form does not show (a newer file's extras) stay as the document has them.
+    document::RobotCell cell =
+        m_document && m_document->cell() ? *m_document->cell() : document::RobotCell{};
+    cell.robotId.clear();
+    cell.robotFile.clear();
+    if (key.startsWith(QLatin1String("id:")))
+        cell.robotId = key.mid(3);
+    else
+        cell.robotFile = key.mid(5);
+    cell.solverId = m_solver->currentData().toString();
+    for (std::size_t k = 0; k < 6; ++k) {
+        cell.base[k] = m_base[k]->value();
+        cell.mount[k] = m_mount[k]->value();
+    }
+    cell.allowRoll180 = m_roll->isChecked();
+    cell.limitMarginDeg = m_limitMargin->value();
+    cell.wristSingularDeg = m_wristSingular->value();
+    cell.minManipulability = m_minManipulability->value();
+    return cell;
+}
+
+void RobotDock::commit() {
+    if (m_showing || !m_document)
+        return;
+    try {
+        m_document->setCell(formCell());
+    } catch (const InputError& e) {
+        emit problem(QString::fromStdString(e.what()));
+        showCell();
+    }
+}
+
+void RobotDock::chooseFile() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Robot URDF File"), QString(),
+                                                      tr("URDF files (*.urdf);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const QString key = QStringLiteral("file:") + path;
+    if (m_robot->findData(key) < 0)
+        m_robot->addItem(QFileInfo(path).fileName(), key);
+    m_robot->setCurrentIndex(m_robot->findData(key));
+    commit();
+}
+
+void RobotDock::checkReachability() {
+    if (!m_document)
+        return;
+    try {
+        m_jobMessage.clear();
+        m_progress->setRange(0, 0); // busy until the first progress report
+        m_document->requestReachability();
+    } catch (const InputError& e) {
+        emit problem(QString::fromStdString(e.what()));
+    }
+    updateSummary();
+}
+
+void RobotDock::placeRobot() {
+    if (!m_document)
+        return;
+    try {
+        m_jobMessage.clear();
+        m_progress->setRange(0, 0); // busy until the first progress report
+        m_document->requestRobotPlacement();
+    } catch (const InputError& e) {
+        emit problem(QString::fromStdString(e.what()));
+    }
+    updateSummary();
+}
+
+void RobotDock::jobProgress(int done, int total) {
+    m_progress->setRange(0, std::max(1, total));
+    m_progress->setValue(done);
+}
+
+void RobotDock::jobFinished(bool finished, const QString& message) {
+    m_jobMessage = finished ? QString() : message;
+    if (!finished && message != tr("cancelled"))
+        emit problem(tr("Robot: %1").arg(message));
+    updateSummary();
+}
+
+QString RobotDock::summary() const {
+    return m_summary->text();
+}
+
+void RobotDock::updateSummary() {
+    const auto reach = m_document ? m_document->reachability() : nullptr;
+    QString text;
+    if (!m_document || !m_document->cell())
+        text = tr("Choose a robot to check which viewpoints it reaches.");
+    else if (m_document->isRobotJobRunning())
+        text = tr("Working…");
+    else if (reach)
+        text = tr("%1 of %2 viewpoints reachable (singular %3, joint limits %4, out of reach "
+                  "%5); solver %6")
+                   .arg(reach->reachable())
+                   .arg(reach->total())
+                   .arg(reach->counts[1])
+                   .arg(reach->counts[2])
+                   .arg(reach->counts[3])
+                   .arg(reach->robot.solverId);
+    else
+        text = tr("Not checked yet.");
+    if (!m_jobMessage.isEmpty())
+        text += QLatin1Char(' ') + tr("Last run: %1.").arg(m_jobMessage);
+    if (const auto map = m_document ? m_document->baseMap() : nullptr)
+        text += QLatin1Char(' ') + tr("Base map: %1 floor cells, best %2 of %3 reachable.")
+                                       .arg(map->cells.size())
+                                       .arg(map->best.reachable)
+                                       .arg(map->viewpoints);
+    m_summary->setText(text);
+    updateEnabled();
+}
+
+void RobotDock::updateEnabled() {
+    const bool running = m_document && m_document->isRobotJobRunning();
+    const bool ready = m_document && m_document->cell() && !m_document->sets().empty();
+    m_check->setEnabled(ready && !running);
+    m_place->setEnabled(ready && !running);
+    m_cancel->setEnabled(running);
+    m_progress->setVisible(running);
+}
+
+} // namespace geocover::gui

@@ -1,0 +1,78 @@
+#pragma once
+
+#include "document/robot_cell.h"
+
+#include <QPointer>
+#include <QStringList>
+#include <QWidget>
+#include <array>
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace geocover::document {
+class Document;
+}
+
+namespace geocover::gui {
+
+/// The Robot dock (SPEC §10, issue 15): the cell's robot (the robot library, or a URDF file),
+/// solver, base pose and camera mount (x, y, z mm, A, B, C degrees), the viewpoint's freedom and
+/// the thresholds of "reachable"; Check Reachability and Place Robot Automatically with progress
+/// and Cancel; a summary line. Every edit is one Document::setCell (one undo step); the form
+/// follows the document (undo, load).
+class RobotDock : public QWidget {
+    Q_OBJECT
+
+public:
+    /// The document must outlive the dock. `solvers`: the kinematics plugin ids.
+    RobotDock(document::Document* document, QStringList solvers, QWidget* parent = nullptr);
+
+    /// The library's robots (from the document's RobotProvider) again, e.g. after the robots
+    /// folder in Preferences changed.
+    void refreshRobots();
+    /// The cell the form shows; nullopt when "No robot" is chosen.
+    std::optional<document::RobotCell> formCell() const;
+    QString summary() const;
+
+signals:
+    /// A user action failed (one line, for the message log).
+    void problem(const QString& message);
+
+private:
+    void buildForm();
+    void showCell();   ///< document → form
+    void commit();     ///< form → document (one undo step when it differs)
+    void chooseFile(); ///< a user URDF through a file dialog
+    void checkReachability();
+    void placeRobot();
+    void jobProgress(int done, int total);
+    void jobFinished(bool finished, const QString& message);
+    void updateSummary();
+    void updateEnabled();
+
+    QPointer<document::Document> m_document;
+    QStringList m_solvers;
+    QComboBox* m_robot;
+    QComboBox* m_solver;
+    std::array<QDoubleSpinBox*, 6> m_base{};
+    std::array<QDoubleSpinBox*, 6> m_mount{};
+    QCheckBox* m_roll;
+    QDoubleSpinBox* m_limitMargin;
+    QDoubleSpinBox* m_wristSingular;
+    QDoubleSpinBox* m_minManipulability;
+    QPushButton* m_check;
+    QPushButton* m_place;
+    QPushButton* m_cancel;
+    QProgressBar* m_progress;
+    QLabel* m_summary;
+    QString m_jobMessage;   ///< the last job's outcome when it did not finish
+    bool m_showing = false; ///< the form is being filled from the document
+};
+
+} // namespace geocover::gui
