@@ -68,7 +68,7 @@ void MainWindow::createZoneEditor(QDockWidget* history) {
         m_zoneEditor->setActive(editing);
     });
     connect(m_zoneEditor, &ZoneEditor::restoreColours, this,
-            [this] { showHeatmap(m_coverage ? &*m_coverage : nullptr); });
+            [this] { showHeatmap(coverage() ? &*coverage() : nullptr); });
     connect(m_zoneEditor, &ZoneEditor::failed, this,
             [this](const QString& message) { report(tr("Inspection zone: %1").arg(message)); });
 }
@@ -135,14 +135,15 @@ MainWindow::MainWindow(QWidget* parent)
                            tr("No 3-D view: %1").arg(m_viewport->renderingUnavailableReason()));
 }
 
+const std::optional<planning::CoverageResult>& MainWindow::coverage() const {
+    return m_document->coverage();
+}
+
 MainWindow::~MainWindow() {
     // Stop background work before the document and the plugins it uses go away.
     m_document->cancelAllPreviews();
     m_document->cancelAutoCoverage();
-    if (m_coverageCancel)
-        *m_coverageCancel = true;
-    if (m_coverageWatcher)
-        m_coverageWatcher->waitForFinished();
+    m_document->cancelCoverageEvaluation();
     m_document->cancelRobotJob();
     delete m_loader;
     m_loader = nullptr;
@@ -285,20 +286,11 @@ void MainWindow::connectDocument() {
                &Document::setAdded, &Document::setRemoved, &Document::setChanged,
                &Document::documentReset, &Document::panelChanged,
                &Document::currentSessionChanged);
-    // A coverage evaluation is of the sets (and which are shown), mesh, camera, side and zone it
-    // was computed on: any change to those drops it rather than showing a stale heat map.
-    connectAll(
-        d, this,
-        [this] {
-            if (!m_coverage || m_document->isAutoCoverageRunning())
-                return;
-            m_coverage.reset();
-            showHeatmap(nullptr);
-            updateStatus();
-        },
-        &Document::documentReset, &Document::panelChanged, &Document::setAdded,
-        &Document::setRemoved, &Document::setChanged, &Document::cameraChanged,
-        &Document::outerSideChanged, &Document::zoneChanged);
+    // The Document drops its coverage evaluation when what it was computed on changes.
+    connect(d, &Document::coverageChanged, this, [this] {
+        showHeatmap(coverage() ? &*coverage() : nullptr);
+        updateStatus();
+    });
     connectAll(d, this, [this] { syncPlanMenus(); }, &Document::documentReset,
                &Document::sessionChanged, &Document::currentSessionChanged,
                &Document::outerSideChanged, &Document::travelSettingsChanged,
@@ -330,9 +322,10 @@ void MainWindow::updateStatus() {
                               .arg(previewNodes)
                               .arg(saved)
                               .arg(d.sets().size()));
+    const auto& coverage = d.coverage();
     m_coverageLabel->setText(
-        m_coverage ? tr("Coverage %1 %").arg(QLocale().toString(m_coverage->coverage * 100.0, 'f', 1))
-                   : tr("Coverage —"));
+        coverage ? tr("Coverage %1 %").arg(QLocale().toString(coverage->coverage * 100.0, 'f', 1))
+                 : tr("Coverage —"));
     m_unitsLabel->setText(tr("Units: mm"));
     if (d.hasPanel() && d.panel().units != QLatin1String("mm"))
         m_unitsLabel->setText(tr("Units: mm (imported from %1)").arg(d.panel().units));
@@ -380,7 +373,7 @@ bool MainWindow::waitForIdle(int timeoutMs) {
     if (!m_loader->waitForFinished(left()))
         return false;
     while (m_document->isPreviewRunning() || m_document->isAutoCoverageRunning() ||
-           m_coverageWatcher) {
+           m_document->isCoverageEvaluationRunning()) {
         if (timeoutMs >= 0 && timer.elapsed() > timeoutMs)
             return false;
         m_document->waitForPreview(50);

@@ -7,10 +7,8 @@
 #include "document/planning_jobs.h"
 #include "planning/coverage.h"
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QSettings>
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,8 +72,8 @@ public:
     ZoneTools& zoneTools() const { return *m_zoneTools; }
     /// The robot cell: provider, Robot dock and the cell in the viewport (robot_cell_ui.h).
     RobotCellUi& robotCell() const { return *m_robotCell; }
-    /// The last coverage evaluation (heat map, status bar); empty before one.
-    const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
+    /// The document's coverage evaluation (heat map, status bar); empty when there is none.
+    const std::optional<planning::CoverageResult>& coverage() const;
 
     /// Replaces the dialogs that ask for files and confirmations.
     void setPrompts(UserPrompts prompts) { m_prompts = std::move(prompts); }
@@ -143,7 +141,7 @@ private:
     void flyToRegion(const geometry::Vec3& centroid, int seedFace);
     /// The Inspection Zone dock and its editor (Plan → Edit Inspection Zone).
     void createZoneEditor(QDockWidget* history);
-    void coverageFinished();
+    void coverageFinished(bool finished, const QString& message);
     void planPath();
     void syncPlanMenus();
     void updateStatus();
@@ -179,14 +177,6 @@ private:
     QLabel* m_coverageLabel = nullptr;
     QLabel* m_unitsLabel = nullptr;
     QDoubleSpinBox* m_targetCoverage = nullptr; ///< Plan toolbar, beside Automatic Coverage
-    std::optional<planning::CoverageResult> m_coverage;
-    /// A background coverage evaluation: its result, or why there is none.
-    struct CoverageRun {
-        std::optional<planning::CoverageResult> result;
-        QString error; ///< empty with a result, or when cancelled
-    };
-    QFutureWatcher<CoverageRun>* m_coverageWatcher = nullptr;
-    std::shared_ptr<std::atomic_bool> m_coverageCancel;
     std::optional<GuiOptions> m_pendingStart; ///< applied when the running load has finished
 };
 

@@ -26,7 +26,6 @@
 #include <QToolBar>
 #include <algorithm>
 #include <cmath>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace geocover::gui {
 namespace {
@@ -86,6 +85,10 @@ void MainWindow::connectPlanActions() {
             [this] { startAutoCoverage(document::CoveragePlanner::Optimise); });
     addTargetCoverageBox();
     connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
+    connect(m_document.get(), &document::Document::coverageProgress, this,
+            [this](double fraction) { m_progress->setProgress(fraction); });
+    connect(m_document.get(), &document::Document::coverageEvaluationFinished, this,
+            &MainWindow::coverageFinished);
     connect(a.flipOuterSide, &QAction::triggered, this, [this](bool flipped) {
         if (m_document->hasPanel())
             m_document->setOuterSideFlipped(flipped);
@@ -116,11 +119,6 @@ void MainWindow::connectPlanActions() {
                                        tr("Optimiser: no plan from its candidates needs fewer "
                                           "than %1 viewpoints (LP lower bound)")
                                            .arg(std::ceil(outcome.lowerBound - 1e-6), 0, 'f', 0));
-                if (finished) {
-                    m_coverage = outcome.coverage;
-                    showHeatmap(&*m_coverage);
-                    updateStatus();
-                }
             });
 }
 
@@ -276,64 +274,30 @@ void MainWindow::startAutoCoverage(document::CoveragePlanner planner) {
 void MainWindow::startCoverageEvaluation() {
     if (!m_document->hasPanel() || m_progress->isRunning())
         return;
-    const std::vector<planning::ViewpointPose> poses =
-        m_document->plan(document::PlanFrame::Panel, true).viewpoints();
-    if (poses.empty())
-        return report(tr("Coverage: there are no visible saved viewpoints"));
-    auto mesh = m_document->panelMesh();
-    const planning::CameraModel camera = m_document->camera();
-    planning::CoverageOptions options;
-    options.bothSides = false;
-    options.flipOuterSide = m_document->outerSideFlipped();
-    // The zone as planning counts it: the engineer's, or the outer skin on the inspected side
-    // (docs/algorithms.md, "Inspection zone").
-    options.faceMask = m_document->inspectionZone();
-    auto cancel = std::make_shared<std::atomic_bool>(false);
-    m_coverageCancel = cancel;
-    m_coverageWatcher = new QFutureWatcher<CoverageRun>(this);
-    connect(m_coverageWatcher, &QFutureWatcherBase::finished, this,
-            &MainWindow::coverageFinished);
-    m_progress->begin(tr("Evaluating coverage"), [cancel] { *cancel = true; });
-    // Progress comes from a worker thread: queued to this window, which waits for the worker
-    // before it is destroyed.
-    const auto keepGoing = [this, cancel](double fraction) {
-        QMetaObject::invokeMethod(this, [this, fraction] { m_progress->setProgress(fraction); });
-        return !*cancel;
-    };
-    m_coverageWatcher->setFuture(QtConcurrent::run(
-        [mesh, poses, camera, options, keepGoing]() -> CoverageRun {
-            try {
-                return {planning::evaluateCoverage(*mesh, poses, camera, options, keepGoing), {}};
-            } catch (const planning::Cancelled&) {
-                return {};
-            } catch (const std::bad_alloc&) {
-                return {std::nullopt, tr("out of memory while evaluating coverage")};
-            } catch (const std::exception& e) {
-                return {std::nullopt, QString::fromStdString(e.what())};
-            }
-        }));
+    try {
+        m_document->requestCoverageEvaluation();
+    } catch (const InputError& e) {
+        return report(QString::fromStdString(e.what()));
+    }
+    m_progress->begin(tr("Evaluating coverage"),
+                      [this] { m_document->cancelCoverageEvaluation(); });
 }
 
-void MainWindow::coverageFinished() {
-    auto* watcher = m_coverageWatcher;
-    m_coverageWatcher = nullptr;
-    watcher->deleteLater();
+void MainWindow::coverageFinished(bool finished, const QString& message) {
     m_progress->finish();
-    CoverageRun run = watcher->result();
-    if (!run.error.isEmpty())
-        return fail(tr("Coverage"), run.error);
-    if (!run.result) {
-        statusBar()->showMessage(tr("Coverage evaluation cancelled"), 5000);
+    if (!finished) {
+        if (message == document::Document::tr("cancelled"))
+            statusBar()->showMessage(tr("Coverage evaluation cancelled"), 5000);
+        else
+            report(tr("Coverage: %1").arg(message));
         return;
     }
-    m_coverage = std::move(run.result);
-    showHeatmap(&*m_coverage);
+    const auto& result = *coverage();
     m_messages->append(MessageLog::Level::Info,
                        tr("Coverage %1 %, mean overlap %2, %3 uncovered regions")
-                           .arg(m_coverage->coverage * 100.0, 0, 'f', 1)
-                           .arg(m_coverage->meanOverlap, 0, 'f', 2)
-                           .arg(m_coverage->uncovered.size()));
-    updateStatus();
+                           .arg(result.coverage * 100.0, 0, 'f', 1)
+                           .arg(result.meanOverlap, 0, 'f', 2)
+                           .arg(result.uncovered.size()));
 }
 
 void MainWindow::planPath() {

@@ -7,13 +7,11 @@
 #include "geometry/panel_mesh.h"
 #include "host/panel_import.h"
 #include "io/units.h"
-#include "planning/cancel.h"
 #include "samples/samples.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace geocover::gui {
 namespace {
@@ -38,7 +36,9 @@ LoadOutcome outcomeOf(LoadOutcome::Kind kind, const QString& path, const QString
 
 PanelLoader::PanelLoader(const host::PluginManager& plugins,
                          const document::CriterionProvider* criteria, QObject* parent)
-    : QObject(parent), m_plugins(plugins), m_criteria(criteria) {}
+    : QObject(parent)
+    , m_plugins(plugins)
+    , m_criteria(criteria) {}
 
 PanelLoader::~PanelLoader() {
     // A load still running (or cancelled but not yet ended) may use the plugin manager, which
@@ -50,30 +50,27 @@ void PanelLoader::loadMesh(const QString& path, const QString& units) {
     const host::PluginManager& plugins = m_plugins;
     const QString fileName = QFileInfo(path).fileName();
     emit stageChanged(tr("Importing %1").arg(fileName));
-    start([this, &plugins, path, units, fileName](const std::atomic_bool& cancelled) {
+    auto work = [this, &plugins, path, units, fileName](const document::CancelToken& token) {
         host::PanelImportOptions options;
         options.units = io::parseLengthUnit(units.toStdString());
-        // Polled by the importer (OpenCASCADE's mesher from its own threads): Cancel now stops
-        // a STEP import within its current step instead of letting it run to the end.
-        options.monitor.cancelled = [&cancelled] { return cancelled.load(); };
-        options.monitor.progress = [this, &cancelled, fileName,
+        // Polled by the importer (OpenCASCADE's mesher from its own threads): Cancel now
+        // stops a STEP import within its current step instead of letting it run to the end.
+        options.monitor.cancelled = [token] { return token.isCancelled(); };
+        options.monitor.progress = [this, token, fileName,
                                     percent = std::make_shared<int>(-1)](double fraction) {
             const int now = static_cast<int>(100.0 * fraction);
             if (now == *percent)
                 return;
             *percent = now;
-            const std::atomic_bool* load = &cancelled;
             // To the GUI thread; a load cancelled or replaced meanwhile shows nothing more.
-            QMetaObject::invokeMethod(
-                this,
-                [this, load, text = tr("Importing %1: %2 %").arg(fileName).arg(now)] {
-                    if (m_running && m_cancelled.get() == load && !*m_cancelled)
+            document::postToThreadOf(
+                this, [this, token, text = tr("Importing %1: %2 %").arg(fileName).arg(now)] {
+                    if (m_running && !token.isCancelled())
                         emit stageChanged(text);
-                },
-                Qt::QueuedConnection);
+                });
         };
         host::PanelImportResult imported = host::importPanel(path, plugins, options);
-        if (cancelled)
+        if (token.isCancelled())
             return outcomeOf(LoadOutcome::Kind::Cancelled, path);
         LoadOutcome outcome;
         outcome.kind = LoadOutcome::Kind::Panel;
@@ -84,12 +81,13 @@ void PanelLoader::loadMesh(const QString& path, const QString& units) {
         outcome.triangles = imported.mesh.triangles.size();
         outcome.mesh = finishPanel(std::move(imported.mesh));
         return outcome;
-    });
+    };
+    start(path, tr("loading %1").arg(fileName), std::move(work));
 }
 
 void PanelLoader::loadSample(const QString& name) {
     emit stageChanged(tr("Building the %1 panel").arg(name));
-    start([name](const std::atomic_bool&) {
+    auto work = [name](const document::CancelToken&) {
         geometry::TriangleMesh mesh = samples::makeSample(name.toStdString());
         geometry::cleanupMesh(mesh);
         LoadOutcome outcome;
@@ -99,13 +97,15 @@ void PanelLoader::loadSample(const QString& name) {
         outcome.triangles = mesh.triangles.size();
         outcome.mesh = finishPanel(std::move(mesh));
         return outcome;
-    });
+    };
+    start(QStringLiteral("sample:") + name, tr("building the %1 panel").arg(name), std::move(work));
 }
 
 void PanelLoader::loadProject(const QString& path) {
     const document::CriterionProvider* criteria = m_criteria;
-    emit stageChanged(tr("Opening %1").arg(QFileInfo(path).fileName()));
-    start([criteria, path](const std::atomic_bool&) {
+    const QString fileName = QFileInfo(path).fileName();
+    emit stageChanged(tr("Opening %1").arg(fileName));
+    start(path, tr("opening %1").arg(fileName), [criteria, path](const document::CancelToken&) {
         LoadOutcome outcome;
         outcome.kind = LoadOutcome::Kind::Project;
         outcome.path = path;
@@ -118,49 +118,38 @@ void PanelLoader::loadProject(const QString& path) {
     });
 }
 
-void PanelLoader::start(std::function<LoadOutcome(const std::atomic_bool&)> work) {
+void PanelLoader::start(const QString& path, const QString& what,
+                        std::function<LoadOutcome(const document::CancelToken&)> work) {
     cancel();
-    m_cancelled = std::make_shared<std::atomic_bool>(false);
-    auto* watcher = new QFutureWatcher<LoadOutcome>(this);
-    m_watcher = watcher;
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] { deliver(watcher); });
+    auto task = std::make_shared<LoadTask>(what);
+    m_task = task;
     m_running = true;
-    const std::shared_ptr<std::atomic_bool> flag = m_cancelled;
-    m_watcher->setFuture(QtConcurrent::run(&m_pool, [work = std::move(work), flag]() -> LoadOutcome {
-        try {
-            return work(*flag);
-        } catch (const planning::Cancelled&) {
-            return outcomeOf(LoadOutcome::Kind::Cancelled, {});
-        } catch (const InputError& e) {
-            return outcomeOf(LoadOutcome::Kind::Failed, {}, QString::fromStdString(e.what()));
-        } catch (const std::bad_alloc&) {
-            return outcomeOf(LoadOutcome::Kind::Failed, {}, QCoreApplication::translate(
-                                  "PanelLoader", "not enough memory to load this file"));
-        } catch (const std::exception& e) {
-            return outcomeOf(LoadOutcome::Kind::Failed, {}, QString::fromStdString(e.what()));
-        }
-    }));
+    document::runInBackground(
+        m_pool, this, task, [work = std::move(work)](LoadTask& t) { return work(t.token()); },
+        [this, path](const std::shared_ptr<LoadTask>& t) { deliver(t, path); });
 }
 
-void PanelLoader::deliver(QFutureWatcher<LoadOutcome>* watcher) {
-    watcher->deleteLater();
-    if (watcher != m_watcher)
+void PanelLoader::deliver(const std::shared_ptr<LoadTask>& task, const QString& path) {
+    if (task != m_task)
         return; // a cancelled load that finished after all: dropped
-    m_watcher = nullptr;
+    m_task.reset();
     m_running = false;
-    LoadOutcome outcome = watcher->result();
-    if (m_cancelled && *m_cancelled)
-        outcome.kind = LoadOutcome::Kind::Cancelled;
-    emit finished(outcome);
+    document::TaskOutcome<LoadOutcome>& outcome = task->outcome();
+    if (outcome.succeeded())
+        emit finished(*outcome.result);
+    else if (outcome.cancelled)
+        emit finished(outcomeOf(LoadOutcome::Kind::Cancelled, path));
+    else
+        emit finished(outcomeOf(LoadOutcome::Kind::Failed, path, outcome.error));
 }
 
 void PanelLoader::cancel() {
     if (!m_running)
         return;
-    *m_cancelled = true;
+    m_task->cancel();
     m_running = false;
-    // Detach: its result is dropped in deliver(); the watcher deletes itself when it ends.
-    m_watcher = nullptr;
+    // Detach: its result is dropped in deliver().
+    m_task.reset();
     emit finished(outcomeOf(LoadOutcome::Kind::Cancelled, {}));
 }
 

@@ -1,13 +1,13 @@
 #pragma once
 
+#include "document/background_task.h"
 #include "document/project_data.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <QStringList>
 #include <QThreadPool>
-#include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -63,13 +63,15 @@ signals:
     void finished(const geocover::gui::LoadOutcome& outcome);
 
 private:
-    void start(std::function<LoadOutcome(const std::atomic_bool& cancelled)> work);
-    void deliver(QFutureWatcher<LoadOutcome>* watcher);
+    using LoadTask = document::BackgroundTask<LoadOutcome>;
+    /// Runs `work` as the one load (document/background_task.h); `what` names it in messages.
+    void start(const QString& path, const QString& what,
+               std::function<LoadOutcome(const document::CancelToken&)> work);
+    void deliver(const std::shared_ptr<LoadTask>& task, const QString& path);
 
     const host::PluginManager& m_plugins;
     const document::CriterionProvider* m_criteria;
-    QFutureWatcher<LoadOutcome>* m_watcher = nullptr;
-    std::shared_ptr<std::atomic_bool> m_cancelled;
+    std::shared_ptr<LoadTask> m_task; ///< the running load; null when none
     bool m_running = false;
     QThreadPool m_pool; ///< its own, so the destructor can wait for a dropped load too
 };

@@ -3,12 +3,9 @@
 #include "document/document.h"
 #include "geometry/error.h"
 #include "gui/task_progress.h"
-#include "planning/cancel.h"
 #include "report/report_writer.h"
 
 #include <QFileInfo>
-#include <QFutureWatcher>
-#include <QtConcurrent>
 
 namespace geocover::gui {
 
@@ -18,17 +15,18 @@ ReportExporter::ReportExporter(const document::Document& document,
     : QObject(parent)
     , m_document(document)
     , m_plugins(std::move(plugins))
-    , m_progress(progress) {}
+    , m_progress(progress) {
+    m_pool.setMaxThreadCount(1);
+}
 
 ReportExporter::~ReportExporter() {
-    if (m_cancel)
-        *m_cancel = true;
-    if (m_watcher)
-        m_watcher->waitForFinished();
+    if (m_task)
+        m_task->cancel();
+    m_pool.waitForDone();
 }
 
 bool ReportExporter::start(const QString& requested) {
-    if (m_watcher || m_progress.isRunning()) {
+    if (m_task || m_progress.isRunning()) {
         emit failed(tr("Another task is running; export the report when it has finished."));
         return false;
     }
@@ -46,60 +44,43 @@ bool ReportExporter::start(const QString& requested) {
     context.generated = report::generatedNow();
     context.plugins = m_plugins;
 
-    auto cancel = std::make_shared<std::atomic_bool>(false);
-    m_cancel = cancel;
-    m_watcher = new QFutureWatcher<std::optional<QString>>(this);
-    connect(m_watcher, &QFutureWatcherBase::finished, this, &ReportExporter::finished);
-    m_progress.begin(tr("Writing the report"), [cancel] { *cancel = true; });
-    // Progress comes from the worker: queued to this object, which waits for the worker before
-    // it is destroyed.
-    const auto progress = [this, cancel](double fraction) {
-        QMetaObject::invokeMethod(this, [this, fraction] { m_progress.setProgress(fraction); });
-        return !*cancel;
+    auto task = std::make_shared<ReportTask>(tr("writing the report"));
+    m_task = task;
+    m_progress.begin(tr("Writing the report"), [task] { task->cancel(); });
+    const auto work = [this, source, context, path = m_path, html](ReportTask& t) {
+        const auto keepGoing = t.token().keepGoing();
+        const auto progress = [this, keepGoing](double fraction) {
+            document::postToThreadOf(this, [this, fraction] { m_progress.setProgress(fraction); });
+            return keepGoing();
+        };
+        const report::ReportData data = report::buildReport(source, context, progress);
+        if (html)
+            report::writeReportHtml(data, path);
+        else
+            report::writeReportPdf(data, path);
+        return true;
     };
-    const QString path = m_path;
-    m_watcher->setFuture(
-        QtConcurrent::run([source, context, progress, path, html]() -> std::optional<QString> {
-            try {
-                const report::ReportData data = report::buildReport(source, context, progress);
-                if (html)
-                    report::writeReportHtml(data, path);
-                else
-                    report::writeReportPdf(data, path);
-                return QString();
-            } catch (const planning::Cancelled&) {
-                return std::nullopt;
-            } catch (const std::bad_alloc&) {
-                return tr("out of memory while writing the report");
-            } catch (const std::exception& e) {
-                return QString::fromStdString(e.what());
-            }
-        }));
+    document::runInBackground(m_pool, this, task, work,
+                              [this](const std::shared_ptr<ReportTask>& t) { finished(t); });
     return true;
 }
 
 void ReportExporter::waitForFinished() {
-    if (m_watcher) {
-        m_watcher->waitForFinished();
-        finished();
-    }
+    m_pool.waitForDone();
+    if (const auto task = m_task; task && task->claim())
+        finished(task);
 }
 
-void ReportExporter::finished() {
-    if (!m_watcher)
-        return; // delivered already by waitForFinished
-    QFutureWatcher<std::optional<QString>>* watcher = m_watcher;
-    m_watcher = nullptr;
-    m_cancel.reset();
-    watcher->deleteLater();
+void ReportExporter::finished(const std::shared_ptr<ReportTask>& task) {
+    if (task != m_task)
+        return;
+    m_task.reset();
     m_progress.finish();
-    const std::optional<QString> error = watcher->result();
-    if (!error)
-        return; // cancelled
-    if (!error->isEmpty())
-        emit failed(*error);
-    else
+    const document::TaskOutcome<bool>& outcome = task->outcome();
+    if (outcome.succeeded())
         emit written(m_path);
+    else if (!outcome.cancelled)
+        emit failed(outcome.error);
 }
 
 } // namespace geocover::gui

@@ -1,14 +1,12 @@
 #pragma once
 
+#include "document/background_task.h"
 #include "report/report_data.h"
 
 #include <QObject>
 #include <QString>
-#include <atomic>
+#include <QThreadPool>
 #include <memory>
-#include <optional>
-
-template <typename T> class QFutureWatcher;
 
 namespace geocover::document {
 class Document;
@@ -32,7 +30,7 @@ public:
     /// Starts writing `path` (".pdf" appended when it has no suffix). False, with failed()
     /// emitted, when there is nothing to report or another task runs.
     bool start(const QString& path);
-    bool isRunning() const { return m_watcher != nullptr; }
+    bool isRunning() const { return m_task != nullptr; }
     /// Waits for the running report and delivers its signal (tests).
     void waitForFinished();
 
@@ -41,15 +39,15 @@ signals:
     void failed(const QString& message);
 
 private:
-    void finished();
+    using ReportTask = document::BackgroundTask<bool>;
+    void finished(const std::shared_ptr<ReportTask>& task);
 
     const document::Document& m_document;
     const std::vector<report::PluginEntry> m_plugins;
     TaskProgress& m_progress;
-    /// The running report: its error when it finishes (empty: written, nullopt: cancelled).
-    QFutureWatcher<std::optional<QString>>* m_watcher = nullptr;
-    std::shared_ptr<std::atomic_bool> m_cancel;
+    std::shared_ptr<ReportTask> m_task; ///< the running report (document/background_task.h)
     QString m_path;
+    QThreadPool m_pool; ///< its own, so the destructor waits for the report it runs only
 };
 
 } // namespace geocover::gui

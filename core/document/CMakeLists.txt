@@ -23,11 +23,13 @@ target_sources(geocover_document PRIVATE
     src/project_json.cpp
     src/project_entities_json.cpp
     src/file_hash.cpp
+    src/background_task.cpp
     src/background_jobs.cpp
     src/document.cpp
     src/document_actions.cpp
     src/document_zone.cpp
     src/document_background.cpp
+    src/document_coverage.cpp
     src/document_autosave.cpp
     src/robot_cell.cpp
     src/cell_json.cpp

@@ -28,6 +28,7 @@ struct BaseMap;
 namespace detail {
 struct PreviewJob;
 struct AutoCoverageJob;
+struct CoverageJob;
 struct RobotJob;
 struct RobotJobs;
 } // namespace detail
@@ -248,6 +249,19 @@ public:
     bool isAutoCoverageRunning() const { return m_autoJob != nullptr; }
     const AutoCoverageOutcome& lastAutoCoverage() const { return m_autoOutcome; }
 
+    // --- Coverage evaluation (background) ----------------------------------------------------
+    /// Evaluates the coverage of the visible saved sets: the inspection zone on the inspected
+    /// side, with the document's camera. Supersedes a running evaluation. The result stays (and
+    /// a finished automatic coverage run leaves its own) until the panel, the camera, the side,
+    /// the zone or the sets (which are shown included) change: then it is dropped, and a running
+    /// evaluation stops. Throws InputError without a panel or a visible saved viewpoint.
+    void requestCoverageEvaluation();
+    void cancelCoverageEvaluation();
+    bool waitForCoverageEvaluation(int timeoutMs = -1);
+    bool isCoverageEvaluationRunning() const { return m_coverageJob != nullptr; }
+    /// The coverage of the sets as they are now; empty when not evaluated since the last change.
+    const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
+
     // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
     /// The robot cell (SPEC §10); empty when no robot is chosen.
     const std::optional<RobotCell>& cell() const { return m_data.cell; }
@@ -329,6 +343,12 @@ signals:
     void exportSettingsChanged();
     void autoCoverageProgress(int sets, double coverage);
     void autoCoverageFinished(bool finished, const QString& message);
+    /// Fraction of a running coverage evaluation.
+    void coverageProgress(double fraction);
+    /// A coverage evaluation ended: finished, or not (cancelled, failed or superseded: why).
+    void coverageEvaluationFinished(bool finished, const QString& message);
+    /// coverage() was set or dropped.
+    void coverageChanged();
     /// Everything changed (load, clear): views rebuild from scratch.
     void documentReset();
     void modifiedChanged(bool modified);
@@ -364,6 +384,11 @@ private:
     // automatic coverage
     void deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job);
     void abandonAutoCoverage(const QString& reason);
+    // coverage evaluation
+    void deliverCoverage(const std::shared_ptr<detail::CoverageJob>& job);
+    void abandonCoverageEvaluation(const QString& reason);
+    void setCoverage(std::optional<planning::CoverageResult> coverage);
+    void dropCoverage(); ///< what it was computed on changed
     // autosave
     void autosaveTick();
     // robot cell
@@ -394,6 +419,10 @@ private:
     std::shared_ptr<detail::AutoCoverageJob> m_autoJob;
     AutoCoverageOutcome m_autoOutcome;
     QThreadPool* m_autoPool;
+
+    std::shared_ptr<detail::CoverageJob> m_coverageJob;
+    std::optional<planning::CoverageResult> m_coverage;
+    QThreadPool* m_coveragePool;
     QThreadPool* m_savePool;
 
     QTimer* m_autosaveTimer;

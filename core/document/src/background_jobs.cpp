@@ -1,34 +1,29 @@
 #include "background_jobs.h"
 
-#include "planning/cancel.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
-#include "planning/optimised_coverage.h"
 #include "planning/inspection_zone.h"
+#include "planning/optimised_coverage.h"
 #include "planning/saved_node_index.h"
 
-#include <exception>
-#include <new>
+#include <stdexcept>
 
 namespace geocover::document::detail {
 
-void runPreviewJob(PreviewJob& job) noexcept {
-    try {
-        const planning::SavedNodeIndex saved(std::move(job.savedPositions));
-        auto result = std::make_shared<planning::InsertionResult>(
-            planning::insertNodes(*job.mesh, job.start, *job.criterion, saved, job.options,
-                                  [&job] { return job.cancel.load(std::memory_order_relaxed); }));
-        job.result = std::move(result);
-    } catch (const planning::Cancelled&) {
-        job.cancelled = true;
-    } catch (const std::bad_alloc&) {
-        job.error = QStringLiteral("out of memory while computing the preview");
-    } catch (const std::exception& e) {
-        job.error = QString::fromStdString(e.what());
-    } catch (...) {
-        job.error = QStringLiteral("unknown error while computing the preview");
-    }
-    job.done.store(true, std::memory_order_release);
+PreviewJob::PreviewJob()
+    : BackgroundTask(QStringLiteral("computing the preview")) {}
+
+AutoCoverageJob::AutoCoverageJob()
+    : BackgroundTask(QStringLiteral("planning coverage")) {}
+
+CoverageJob::CoverageJob()
+    : BackgroundTask(QStringLiteral("evaluating coverage")) {}
+
+PreviewResult computePreview(PreviewJob& job) {
+    const planning::SavedNodeIndex saved(std::move(job.savedPositions));
+    const auto cancelled = [&job] { return job.isCancelled(); };
+    return std::make_shared<planning::InsertionResult>(
+        planning::insertNodes(*job.mesh, job.start, *job.criterion, saved, job.options, cancelled));
 }
 
 namespace {
@@ -45,92 +40,83 @@ planning::AutoSet singlesSet(std::vector<planning::Node> nodes, double coverageA
     return set;
 }
 
-void runCompleteCoverage(AutoCoverageJob& job, const planning::CoverageModel& model,
-                         const Progress& progress) {
-    planning::CompleteCoverageResult complete = planning::completeCoverage(
-        model, *job.criterion, job.existing, job.options, planning::kCompleteCoverageGridPfs,
-        progress);
-    job.result = std::move(complete.grids);
+AutoCoverageRun runCompleteCoverage(AutoCoverageJob& job, const planning::CoverageModel& model,
+                                    const Progress& progress) {
+    planning::CompleteCoverageResult complete =
+        planning::completeCoverage(model, *job.criterion, job.existing, job.options,
+                                   planning::kCompleteCoverageGridPfs, progress);
+    AutoCoverageRun run;
+    run.result = std::move(complete.grids);
     // The grids leave slivers between them and along rims: single viewpoints close them.
     if (!complete.gapFill.empty())
-        job.result.sets.push_back(
+        run.result.sets.push_back(
             singlesSet(std::move(complete.gapFill), complete.coverage.coverableCoverage));
-    job.result.coverage = std::move(complete.coverage);
-    job.result.stopReason = complete.stopReason;
-    job.gridPf = complete.gridPf;
+    run.result.coverage = std::move(complete.coverage);
+    run.result.stopReason = complete.stopReason;
+    run.gridPf = complete.gridPf;
+    return run;
 }
 
-void runGapFill(AutoCoverageJob& job, const planning::CoverageModel& model,
-                const Progress& progress) {
+AutoCoverageRun runGapFill(const AutoCoverageJob& job, const planning::CoverageModel& model,
+                           const Progress& progress) {
     planning::GapFillOptions fill;
     fill.targetCoverage = job.options.targetCoverage;
     planning::GapFillResult filled = planning::fillGaps(model, job.existing, fill, progress);
-    job.result = {};
+    AutoCoverageRun run;
     if (!filled.nodes.empty())
-        job.result.sets.push_back(
+        run.result.sets.push_back(
             singlesSet(std::move(filled.nodes), filled.coverage.coverableCoverage));
-    job.result.coverage = std::move(filled.coverage);
-    job.result.stopReason = filled.stopReason;
-    job.result.elapsedMs = filled.elapsedMs;
+    run.result.coverage = std::move(filled.coverage);
+    run.result.stopReason = filled.stopReason;
+    run.result.elapsedMs = filled.elapsedMs;
+    return run;
 }
 
-void runOptimiser(AutoCoverageJob& job, const planning::CoverageModel& model,
-                  const std::function<bool(double)>& progress) {
+AutoCoverageRun runOptimiser(AutoCoverageJob& job, const planning::CoverageModel& model,
+                             const std::function<bool(double)>& progress) {
     planning::OptimiseOptions options;
     options.insertion = job.options.insertion;
     options.targetCoverage = job.options.targetCoverage;
     planning::OptimiseResult r =
         planning::optimiseCoverage(model, *job.criterion, job.existing, options, progress);
-    job.result = {};
+    AutoCoverageRun run;
     for (planning::OptimisedSet& s : r.sets) {
         planning::AutoSet set = singlesSet(std::move(s.nodes), r.coverage.coverableCoverage);
         set.start.angleDeg = s.startAngleDeg;
-        job.result.sets.push_back(std::move(set));
+        run.result.sets.push_back(std::move(set));
     }
-    job.result.coverage = std::move(r.coverage);
-    job.result.stopReason = r.stopReason;
-    job.result.elapsedMs = r.elapsedMs;
-    job.lowerBound = r.lowerBound;
+    run.result.coverage = std::move(r.coverage);
+    run.result.stopReason = r.stopReason;
+    run.result.elapsedMs = r.elapsedMs;
+    run.lowerBound = r.lowerBound;
+    return run;
 }
 
 } // namespace
 
-void runAutoCoverageJob(AutoCoverageJob& job,
-                        const std::function<void(std::size_t, double)>& progress) noexcept {
-    try {
-        planning::CoverageOptions coverage = job.options.coverage;
-        coverage.flipOuterSide = job.options.insertion.flipOuterSide;
-        // The zone comes with the request (Document::inspectionZone, derived once per panel).
-        const auto keepGoing = [&job] { return !job.cancel.load(std::memory_order_relaxed); };
-        const planning::CoverageModel model(*job.mesh, job.options.insertion.camera, coverage,
-                                            [&](double) { return keepGoing(); });
-        const auto report = [&](std::size_t sets, double covered) {
-            if (!keepGoing())
-                return false;
-            progress(sets, covered);
-            return true;
-        };
-        switch (job.request.planner) {
-        case CoveragePlanner::Geodesic:
-            runCompleteCoverage(job, model, report);
-            break;
-        case CoveragePlanner::GapFill:
-            runGapFill(job, model, report);
-            break;
-        case CoveragePlanner::Optimise:
-            runOptimiser(job, model, [&](double stage) { return report(0, stage); });
-            break;
-        }
-    } catch (const planning::Cancelled&) {
-        job.cancelled = true;
-    } catch (const std::bad_alloc&) {
-        job.error = QStringLiteral("out of memory during automatic coverage");
-    } catch (const std::exception& e) {
-        job.error = QString::fromStdString(e.what());
-    } catch (...) {
-        job.error = QStringLiteral("unknown error during automatic coverage");
+AutoCoverageRun computeAutoCoverage(AutoCoverageJob& job,
+                                    const std::function<void(std::size_t, double)>& progress) {
+    planning::CoverageOptions coverage = job.options.coverage;
+    coverage.flipOuterSide = job.options.insertion.flipOuterSide;
+    // The zone comes with the request (Document::inspectionZone, derived once per panel).
+    const auto keepGoing = job.token().keepGoing();
+    const planning::CoverageModel model(*job.mesh, job.options.insertion.camera, coverage,
+                                        [&](double) { return keepGoing(); });
+    const auto report = [&](std::size_t sets, double covered) {
+        if (!keepGoing())
+            return false;
+        progress(sets, covered);
+        return true;
+    };
+    switch (job.request.planner) {
+    case CoveragePlanner::Geodesic:
+        return runCompleteCoverage(job, model, report);
+    case CoveragePlanner::GapFill:
+        return runGapFill(job, model, report);
+    case CoveragePlanner::Optimise:
+        return runOptimiser(job, model, [&](double stage) { return report(0, stage); });
     }
-    job.done.store(true, std::memory_order_release);
+    throw std::logic_error("unknown coverage planner");
 }
 
 planning::Node savedNode(const planning::Node& node) {

@@ -27,17 +27,27 @@ Document::Document(const CriterionProvider* criteria, QObject* parent)
     , m_previewTimer(new QTimer(this))
     , m_previewPool(new QThreadPool(this))
     , m_autoPool(new QThreadPool(this))
+    , m_coveragePool(new QThreadPool(this))
     , m_savePool(new QThreadPool(this))
     , m_autosaveTimer(new QTimer(this)) {
     // One preview thread per spare core: a newer request cancels the older one for the same
     // session, so more threads would only help several sessions at once.
     m_previewPool->setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
     m_autoPool->setMaxThreadCount(1);
+    m_coveragePool->setMaxThreadCount(1);
     m_savePool->setMaxThreadCount(1);
     m_previewTimer->setSingleShot(true);
     m_previewTimer->setInterval(0);
     connect(m_previewTimer, &QTimer::timeout, this, &Document::flushPreviewRequests);
     connect(m_autosaveTimer, &QTimer::timeout, this, &Document::autosaveTick);
+    // A coverage evaluation is of the sets (and which are shown), the mesh, camera, side and
+    // zone it was computed on: a change to any of them drops it rather than keep a stale one.
+    for (const auto signal : {&Document::documentReset, &Document::panelChanged,
+                              &Document::cameraChanged, &Document::outerSideChanged,
+                              &Document::zoneChanged})
+        connect(this, signal, this, &Document::dropCoverage);
+    for (const auto signal : {&Document::setAdded, &Document::setRemoved, &Document::setChanged})
+        connect(this, signal, this, &Document::dropCoverage);
     connect(m_undo, &QUndoStack::cleanChanged, this,
             [this](bool clean) { emit modifiedChanged(!clean); });
     m_untitledRecoveryPath = untitledRecoveryDir() + QStringLiteral("/untitled-") +
@@ -50,11 +60,14 @@ Document::~Document() {
     // Workers hold snapshots only, but they post their results to this object: stop them and
     // wait, so nothing runs or arrives once the members are gone.
     for (auto& [id, job] : m_previewJobs)
-        job->cancel = true;
+        job->cancel();
     if (m_autoJob)
-        m_autoJob->cancel = true;
+        m_autoJob->cancel();
+    if (m_coverageJob)
+        m_coverageJob->cancel();
     m_previewPool->waitForDone();
     m_autoPool->waitForDone();
+    m_coveragePool->waitForDone();
     m_savePool->waitForDone();
     m_undo->clear(); // commands refer to this document
 }
@@ -368,7 +381,7 @@ void Document::applyPreviewSaved(SessionId id, bool saved) {
         return;
     if (saved) {
         if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
-            it->second->cancel = true;
+            it->second->cancel();
             m_previewJobs.erase(it);
         }
         m_previewRequests.erase(id);

@@ -10,11 +10,10 @@
 #include "geometry/panel_mesh.h"
 
 #include <QDeadlineTimer>
-
-#include <algorithm>
 #include <QThreadPool>
 #include <QTimer>
 #include <QUndoStack>
+#include <algorithm>
 
 namespace geocover::document {
 namespace {
@@ -62,7 +61,7 @@ bool Document::requestPreview(SessionId id) {
     m_previewRequests.erase(id);
     m_spentPreviews.erase(id); // asked for explicitly: computed again even after a save
     if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
-        it->second->cancel = true; // superseded
+        it->second->cancel(); // superseded
         m_previewJobs.erase(it);
     }
     const quint64 generation = ++m_generationCounter;
@@ -94,11 +93,9 @@ bool Document::requestPreview(SessionId id) {
     job->savedPositions = savedPositions();
     m_previewJobs[id] = job;
     setPreviewState(id, PreviewState::Pending);
-    m_previewPool->start([this, job] {
-        detail::runPreviewJob(*job);
-        QMetaObject::invokeMethod(
-            this, [this, job] { deliverPreview(job); }, Qt::QueuedConnection);
-    });
+    runInBackground(
+        *m_previewPool, this, job, [](detail::PreviewJob& j) { return detail::computePreview(j); },
+        [this](const std::shared_ptr<detail::PreviewJob>& j) { deliverPreview(j); });
     return true;
 }
 
@@ -108,22 +105,20 @@ void Document::requestAllPreviews() {
 }
 
 void Document::deliverPreview(std::shared_ptr<detail::PreviewJob> job) {
-    if (job->delivered || !job->done.load(std::memory_order_acquire))
-        return;
-    job->delivered = true;
     const auto it = m_previewJobs.find(job->session);
     if (it == m_previewJobs.end() || it->second != job)
         return; // superseded or cancelled: dropped
     m_previewJobs.erase(it);
     if (m_previewGeneration[job->session] != job->generation)
         return;
-    if (job->cancelled) {
+    const TaskOutcome<detail::PreviewResult>& outcome = job->outcome();
+    if (outcome.cancelled) {
         setPreviewState(job->session,
                         m_previews[job->session].result ? PreviewState::Stale : PreviewState::None);
-    } else if (!job->error.isEmpty()) {
-        setPreviewState(job->session, PreviewState::Failed, job->error);
+    } else if (!outcome.succeeded()) {
+        setPreviewState(job->session, PreviewState::Failed, outcome.error);
     } else {
-        m_previews[job->session].result = job->result;
+        m_previews[job->session].result = *outcome.result;
         setPreviewState(job->session, PreviewState::Ready);
         emit previewReady(job->session);
     }
@@ -134,7 +129,7 @@ void Document::cancelPreview(SessionId id) {
     const auto it = m_previewJobs.find(id);
     if (it == m_previewJobs.end())
         return;
-    it->second->cancel = true;
+    it->second->cancel();
     m_previewJobs.erase(it);
     m_previewGeneration[id] = ++m_generationCounter;
     setPreviewState(id, m_previews[id].result ? PreviewState::Stale : PreviewState::None);
@@ -162,7 +157,8 @@ bool Document::waitForPreview(int timeoutMs) {
         for (const auto& [id, job] : m_previewJobs)
             jobs.push_back(job);
         for (const auto& job : jobs)
-            deliverPreview(job); // may start new requests through the signals
+            if (job->claim())
+                deliverPreview(job); // may start new requests through the signals
         if (deadline.hasExpired() && (!m_previewRequests.empty() || !m_previewJobs.empty()))
             return false;
     }
@@ -184,7 +180,7 @@ void Document::setAutoPreview(bool on) {
 
 void Document::invalidatePreview(SessionId id) {
     if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
-        it->second->cancel = true;
+        it->second->cancel();
         m_previewJobs.erase(it);
     }
     m_previewGeneration[id] = ++m_generationCounter;
@@ -245,35 +241,35 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
     job->request = checked;
     abandonAutoCoverage(tr("superseded by a new request"));
     m_autoJob = job;
-    m_autoPool->start([this, job] {
-        detail::runAutoCoverageJob(*job, [this, job](std::size_t sets, double coverage) {
-            QMetaObject::invokeMethod(
-                this,
-                [this, job, sets, coverage] {
-                    if (job == m_autoJob)
-                        emit autoCoverageProgress(static_cast<int>(sets), coverage);
-                },
-                Qt::QueuedConnection);
+    const auto work = [this, job](detail::AutoCoverageJob& j) {
+        return detail::computeAutoCoverage(j, [this, job](std::size_t sets, double coverage) {
+            postToThreadOf(this, [this, job, sets, coverage] {
+                if (job == m_autoJob)
+                    emit autoCoverageProgress(static_cast<int>(sets), coverage);
+            });
         });
-        QMetaObject::invokeMethod(
-            this, [this, job] { deliverAutoCoverage(job); }, Qt::QueuedConnection);
-    });
+    };
+    runInBackground(
+        *m_autoPool, this, job, work,
+        [this](const std::shared_ptr<detail::AutoCoverageJob>& j) { deliverAutoCoverage(j); });
 }
 
 void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job) {
-    if (job != m_autoJob || !job->done.load(std::memory_order_acquire))
+    if (job != m_autoJob)
         return;
     m_autoJob.reset();
-    if (job->cancelled || !job->error.isEmpty()) {
-        m_autoOutcome = {false, job->cancelled ? tr("cancelled") : job->error, 0, {}};
+    const TaskOutcome<detail::AutoCoverageRun>& outcome = job->outcome();
+    if (!outcome.succeeded()) {
+        m_autoOutcome = {false, outcome.cancelled ? tr("cancelled") : outcome.error, 0, {}};
         emit autoCoverageFinished(false, m_autoOutcome.message);
         return;
     }
+    const detail::AutoCoverageRun& run = *outcome.result;
     const AutoCoverageRequest& r = job->request;
-    if (!job->result.sets.empty()) {
+    if (!run.result.sets.empty()) {
         m_undo->beginMacro(tr("Automatic coverage"));
         int n = static_cast<int>(m_data.sets.size());
-        for (const planning::AutoSet& a : job->result.sets) {
+        for (const planning::AutoSet& a : run.result.sets) {
             if (a.insertion.nodes.empty())
                 continue;
             SavedSet set;
@@ -283,7 +279,7 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
             else
                 set.name = a.start.point.valid() ? tr("auto %1").arg(++n) : tr("gap fill");
             set.colour = defaultSetColour(set.id);
-            set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, job->gridPf,
+            set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, run.gridPf,
                           r.criterionId, r.criterionParameters};
             auto nodes = std::make_shared<SetNodes>();
             for (const planning::Node& node : a.insertion.nodes)
@@ -294,16 +290,17 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
         }
         m_undo->endMacro();
     }
-    m_autoOutcome = {true, QString::fromStdString(job->result.stopReason),
-                     static_cast<int>(job->result.sets.size()), job->result.coverage,
-                     job->lowerBound};
+    m_autoOutcome = {true, QString::fromStdString(run.result.stopReason),
+                     static_cast<int>(run.result.sets.size()), run.result.coverage, run.lowerBound};
+    // The run's own evaluation is of the sets as they are now (the ones it added included).
+    setCoverage(run.result.coverage);
     emit autoCoverageFinished(true, m_autoOutcome.message);
 }
 
 void Document::abandonAutoCoverage(const QString& reason) {
     if (!m_autoJob)
         return;
-    m_autoJob->cancel = true;
+    m_autoJob->cancel();
     m_autoJob.reset();
     m_autoOutcome = {false, reason, 0, {}};
     emit autoCoverageFinished(false, reason);
@@ -318,7 +315,8 @@ bool Document::waitForAutoCoverage(int timeoutMs) {
         return true;
     if (!m_autoPool->waitForDone(timeoutMs))
         return false;
-    deliverAutoCoverage(m_autoJob);
+    if (const auto job = m_autoJob; job->claim())
+        deliverAutoCoverage(job);
     return true;
 }
 
