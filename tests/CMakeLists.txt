@@ -1,5 +1,8 @@
 # geocover_add_test(<name> SOURCES ... [LIBRARIES ...] [LABELS ...] [TIMEOUT s])
 # One Qt Test executable registered with ctest, run offscreen with a private runtime dir.
+# Sanitizer builds run several times slower than release ones: their preset scales every
+# test's time limit (a limit catches a hang, not a slow machine).
+set(GEOCOVER_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor applied to every test's TIMEOUT")
 function(geocover_add_test name)
     cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
@@ -14,6 +17,7 @@ function(geocover_add_test name)
     if(NOT T_TIMEOUT)
         set(T_TIMEOUT 300)
     endif()
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GEOCOVER_TEST_TIMEOUT_SCALE}")
     set_tests_properties(${name} PROPERTIES
         TIMEOUT ${T_TIMEOUT}
         LABELS "${T_LABELS}"
