@@ -604,6 +604,30 @@
         <source>the inspection zone changed</source>
         <translation>die Prüfzone hat sich geändert</translation>
     </message>
+    <message>
+        <source>the viewpoints changed</source>
+        <translation>die Blickpunkte haben sich geändert</translation>
+    </message>
+    <message>
+        <source>Change robot cell</source>
+        <translation>Roboterzelle ändern</translation>
+    </message>
+    <message>
+        <source>the robot cell changed</source>
+        <translation>die Roboterzelle hat sich geändert</translation>
+    </message>
+    <message>
+        <source>Place robot automatically</source>
+        <translation>Roboter automatisch platzieren</translation>
+    </message>
+    <message>
+        <source>robot placed at x %1, y %2 mm, yaw %3°: </source>
+        <translation>Roboter platziert bei x %1, y %2 mm, Drehung %3°: </translation>
+    </message>
+    <message>
+        <source>%1 of %2 viewpoints reachable</source>
+        <translation>%1 von %2 Blickpunkten erreichbar</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -1166,6 +1190,10 @@ Beides lässt sich rückgängig machen.</numerusform>
         <source>Report written: %1</source>
         <translation>Bericht geschrieben: %1</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1357,6 +1385,18 @@ Beides lässt sich rückgängig machen.</numerusform>
         <source>Saved sets:</source>
         <translation>Gespeicherte Sätze:</translation>
     </message>
+    <message>
+        <source>None: the robot library only</source>
+        <translation>Keiner: nur die Roboterbibliothek</translation>
+    </message>
+    <message>
+        <source>A folder of your own robot URDF files, offered in the Robot dock beside the robot library</source>
+        <translation>Ein Ordner mit eigenen Roboter-URDF-Dateien, im Roboter-Fenster neben der Roboterbibliothek angeboten</translation>
+    </message>
+    <message>
+        <source>Robots folder:</source>
+        <translation>Roboterordner:</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::ProjectTree</name>
@@ -1469,6 +1509,93 @@ Beides lässt sich rückgängig machen.</numerusform>
     </message>
 </context>
 <context>
+    <name>geocover::gui::ReachText</name>
+    <message>
+        <source>reachable</source>
+        <translation>erreichbar</translation>
+    </message>
+    <message>
+        <source>singular</source>
+        <translation>singulär</translation>
+    </message>
+    <message>
+        <source>joint limits</source>
+        <translation>Achsgrenzen</translation>
+    </message>
+    <message>
+        <source>out of reach</source>
+        <translation>außer Reichweite</translation>
+    </message>
+    <message>
+        <source>Reachable within the joint limits, away from singularities.</source>
+        <translation>Erreichbar innerhalb der Achsgrenzen, fern von Singularitäten.</translation>
+    </message>
+    <message>
+        <source>Singular: every solution within the limits is too close to a singularity.</source>
+        <translation>Singulär: jede Lösung innerhalb der Grenzen liegt zu nah an einer Singularität.</translation>
+    </message>
+    <message>
+        <source>Joint limits: the pose has solutions, none inside the limits and margin.</source>
+        <translation>Achsgrenzen: die Pose hat Lösungen, keine innerhalb der Grenzen und des Abstands.</translation>
+    </message>
+    <message>
+        <source>Out of reach: no joint solution reaches this pose.</source>
+        <translation>Außer Reichweite: keine Achslösung erreicht diese Pose.</translation>
+    </message>
+    <message>
+        <source>shoulder %1, elbow %2, wrist %3</source>
+        <translation>Schulter %1, Ellbogen %2, Handgelenk %3</translation>
+    </message>
+    <message>
+        <source>back</source>
+        <translation>hinten</translation>
+    </message>
+    <message>
+        <source>front</source>
+        <translation>vorne</translation>
+    </message>
+    <message>
+        <source>down</source>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <source>flipped</source>
+        <translation>gedreht</translation>
+    </message>
+    <message>
+        <source>not flipped</source>
+        <translation>nicht gedreht</translation>
+    </message>
+    <message>
+        <source> (KUKA S %1, T %2)</source>
+        <translation> (KUKA S %1, T %2)</translation>
+    </message>
+    <message>
+        <source> (ABB confdata %1, %2, %3, %4)</source>
+        <translation> (ABB confdata %1, %2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>Joints (°): %1</source>
+        <translation>Achsen (°): %1</translation>
+    </message>
+    <message>
+        <source>Configuration: %1</source>
+        <translation>Konfiguration: %1</translation>
+    </message>
+    <message>
+        <source>Camera roll: %1°</source>
+        <translation>Kameradrehung: %1°</translation>
+    </message>
+    <message>
+        <source>Score: %1 (limit margin %2°, wrist %3°, manipulability %4)</source>
+        <translation>Bewertung: %1 (Grenzabstand %2°, Handgelenk %3°, Manipulierbarkeit %4)</translation>
+    </message>
+</context>
+<context>
     <name>geocover::gui::RecentFiles</name>
     <message>
         <source>No recent files</source>
@@ -1496,6 +1623,145 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>out of memory while writing the report</source>
         <translation>Speicher erschöpft beim Schreiben des Berichts</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::RobotDock</name>
+    <message>
+        <source>Also turned 180° about the optical axis</source>
+        <translation>Auch um 180° um die optische Achse gedreht</translation>
+    </message>
+    <message>
+        <source>Check Reachability</source>
+        <translation>Erreichbarkeit prüfen</translation>
+    </message>
+    <message>
+        <source>Place Robot Automatically</source>
+        <translation>Roboter automatisch platzieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>The robot of the cell: the robot library (and the robots folder of Preferences), or a URDF file</source>
+        <translation>Der Roboter der Zelle: aus der Roboterbibliothek (und dem Roboterordner der Einstellungen) oder eine URDF-Datei</translation>
+    </message>
+    <message>
+        <source>URDF…</source>
+        <translation>URDF…</translation>
+    </message>
+    <message>
+        <source>Use a robot from a URDF file</source>
+        <translation>Einen Roboter aus einer URDF-Datei verwenden</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatisch</translation>
+    </message>
+    <message>
+        <source>Inverse kinematics: automatic takes opw (closed form) where it applies, else kdl (numeric)</source>
+        <translation>Inverse Kinematik: automatisch nimmt opw (geschlossen), wo es passt, sonst kdl (numerisch)</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Roboter:</translation>
+    </message>
+    <message>
+        <source>Solver:</source>
+        <translation>Löser:</translation>
+    </message>
+    <message>
+        <source>Base in the world, camera on the flange</source>
+        <translation>Sockel in der Welt, Kamera am Flansch</translation>
+    </message>
+    <message>
+        <source>Base</source>
+        <translation>Sockel</translation>
+    </message>
+    <message>
+        <source>Camera mount</source>
+        <translation>Kamerahalterung</translation>
+    </message>
+    <message>
+        <source>x, y, z (mm) and A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C); the mount is the camera frame in tool0</source>
+        <translation>x, y, z (mm) und A, B, C (Grad) mit R = Rz(A)·Ry(B)·Rx(C); die Halterung ist das Kamerasystem in tool0</translation>
+    </message>
+    <message>
+        <source>The footprint is symmetric: the robot may hold the camera either way</source>
+        <translation>Der Bildausschnitt ist symmetrisch: der Roboter darf die Kamera in beiden Lagen halten</translation>
+    </message>
+    <message>
+        <source>Every joint stays this far inside its limits</source>
+        <translation>Jede Achse bleibt so weit innerhalb ihrer Grenzen</translation>
+    </message>
+    <message>
+        <source>Joints 4 and 6 closer to parallel than this are singular</source>
+        <translation>Achsen 4 und 6 näher an parallel als dies sind singulär</translation>
+    </message>
+    <message>
+        <source>Normalised manipulability below this is singular</source>
+        <translation>Normierte Manipulierbarkeit darunter ist singulär</translation>
+    </message>
+    <message>
+        <source>Viewpoint:</source>
+        <translation>Blickpunkt:</translation>
+    </message>
+    <message>
+        <source>Limit margin:</source>
+        <translation>Grenzabstand:</translation>
+    </message>
+    <message>
+        <source>Wrist singularity:</source>
+        <translation>Handgelenk-Singularität:</translation>
+    </message>
+    <message>
+        <source>Min. manipulability:</source>
+        <translation>Min. Manipulierbarkeit:</translation>
+    </message>
+    <message>
+        <source>Search the base position on the floor (x, y and yaw) where the most viewpoints are reachable; one undo step</source>
+        <translation>Die Sockelposition auf dem Boden (x, y und Drehung) suchen, von der die meisten Blickpunkte erreichbar sind; ein Rückgängig-Schritt</translation>
+    </message>
+    <message>
+        <source>No robot</source>
+        <translation>Kein Roboter</translation>
+    </message>
+    <message>
+        <source>Robot URDF File</source>
+        <translation>Roboter-URDF-Datei</translation>
+    </message>
+    <message>
+        <source>URDF files (*.urdf);;All files (*)</source>
+        <translation>URDF-Dateien (*.urdf);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <source>Choose a robot to check which viewpoints it reaches.</source>
+        <translation>Einen Roboter wählen, um zu prüfen, welche Blickpunkte er erreicht.</translation>
+    </message>
+    <message>
+        <source>Working…</source>
+        <translation>In Arbeit…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 viewpoints reachable (singular %3, joint limits %4, out of reach %5); solver %6</source>
+        <translation>%1 von %2 Blickpunkten erreichbar (singulär %3, Achsgrenzen %4, außer Reichweite %5); Löser %6</translation>
+    </message>
+    <message>
+        <source>Not checked yet.</source>
+        <translation>Noch nicht geprüft.</translation>
+    </message>
+    <message>
+        <source>Last run: %1.</source>
+        <translation>Letzter Lauf: %1.</translation>
+    </message>
+    <message>
+        <source>Base map: %1 floor cells, best %2 of %3 reachable.</source>
+        <translation>Sockelkarte: %1 Bodenzellen, beste %2 von %3 erreichbar.</translation>
     </message>
 </context>
 <context>
@@ -1609,6 +1875,14 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Camera Z (mm)</source>
         <translation>Kamera Z (mm)</translation>
+    </message>
+    <message>
+        <source>Whether the cell&apos;s robot reaches the viewpoint, or why not (Robot dock, Check Reachability)</source>
+        <translation>Ob der Roboter der Zelle den Blickpunkt erreicht, oder warum nicht (Roboter-Fenster, Erreichbarkeit prüfen)</translation>
+    </message>
+    <message>
+        <source>Reach</source>
+        <translation>Reichweite</translation>
     </message>
 </context>
 <context>

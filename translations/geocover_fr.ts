@@ -604,6 +604,30 @@
         <source>the inspection zone changed</source>
         <translation>la zone d&apos;inspection a changé</translation>
     </message>
+    <message>
+        <source>the viewpoints changed</source>
+        <translation>les points de vue ont changé</translation>
+    </message>
+    <message>
+        <source>Change robot cell</source>
+        <translation>Modifier la cellule robot</translation>
+    </message>
+    <message>
+        <source>the robot cell changed</source>
+        <translation>la cellule robot a changé</translation>
+    </message>
+    <message>
+        <source>Place robot automatically</source>
+        <translation>Placer le robot automatiquement</translation>
+    </message>
+    <message>
+        <source>robot placed at x %1, y %2 mm, yaw %3°: </source>
+        <translation>robot placé en x %1, y %2 mm, lacet %3° : </translation>
+    </message>
+    <message>
+        <source>%1 of %2 viewpoints reachable</source>
+        <translation>%1 points de vue sur %2 atteignables</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -1166,6 +1190,10 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <source>Report written: %1</source>
         <translation>Rapport écrit : %1</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>
@@ -1357,6 +1385,18 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <source>Saved sets:</source>
         <translation>Ensembles enregistrés :</translation>
     </message>
+    <message>
+        <source>None: the robot library only</source>
+        <translation>Aucun : la bibliothèque de robots seule</translation>
+    </message>
+    <message>
+        <source>A folder of your own robot URDF files, offered in the Robot dock beside the robot library</source>
+        <translation>Un dossier de vos propres fichiers URDF de robots, proposés dans le fenêtre Robot à côté de la bibliothèque</translation>
+    </message>
+    <message>
+        <source>Robots folder:</source>
+        <translation>Dossier des robots :</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::ProjectTree</name>
@@ -1469,6 +1509,93 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     </message>
 </context>
 <context>
+    <name>geocover::gui::ReachText</name>
+    <message>
+        <source>reachable</source>
+        <translation>atteignable</translation>
+    </message>
+    <message>
+        <source>singular</source>
+        <translation>singulier</translation>
+    </message>
+    <message>
+        <source>joint limits</source>
+        <translation>limites articulaires</translation>
+    </message>
+    <message>
+        <source>out of reach</source>
+        <translation>hors de portée</translation>
+    </message>
+    <message>
+        <source>Reachable within the joint limits, away from singularities.</source>
+        <translation>Atteignable dans les limites articulaires, loin des singularités.</translation>
+    </message>
+    <message>
+        <source>Singular: every solution within the limits is too close to a singularity.</source>
+        <translation>Singulier : toute solution dans les limites est trop proche d’une singularité.</translation>
+    </message>
+    <message>
+        <source>Joint limits: the pose has solutions, none inside the limits and margin.</source>
+        <translation>Limites articulaires : la pose a des solutions, aucune dans les limites et la marge.</translation>
+    </message>
+    <message>
+        <source>Out of reach: no joint solution reaches this pose.</source>
+        <translation>Hors de portée : aucune solution articulaire n’atteint cette pose.</translation>
+    </message>
+    <message>
+        <source>shoulder %1, elbow %2, wrist %3</source>
+        <translation>épaule %1, coude %2, poignet %3</translation>
+    </message>
+    <message>
+        <source>back</source>
+        <translation>arrière</translation>
+    </message>
+    <message>
+        <source>front</source>
+        <translation>avant</translation>
+    </message>
+    <message>
+        <source>down</source>
+        <translation>bas</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>haut</translation>
+    </message>
+    <message>
+        <source>flipped</source>
+        <translation>retourné</translation>
+    </message>
+    <message>
+        <source>not flipped</source>
+        <translation>non retourné</translation>
+    </message>
+    <message>
+        <source> (KUKA S %1, T %2)</source>
+        <translation> (KUKA S %1, T %2)</translation>
+    </message>
+    <message>
+        <source> (ABB confdata %1, %2, %3, %4)</source>
+        <translation> (ABB confdata %1, %2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>Joints (°): %1</source>
+        <translation>Articulations (°) : %1</translation>
+    </message>
+    <message>
+        <source>Configuration: %1</source>
+        <translation>Configuration : %1</translation>
+    </message>
+    <message>
+        <source>Camera roll: %1°</source>
+        <translation>Rotation de la caméra : %1°</translation>
+    </message>
+    <message>
+        <source>Score: %1 (limit margin %2°, wrist %3°, manipulability %4)</source>
+        <translation>Score : %1 (marge aux limites %2°, poignet %3°, manipulabilité %4)</translation>
+    </message>
+</context>
+<context>
     <name>geocover::gui::RecentFiles</name>
     <message>
         <source>No recent files</source>
@@ -1496,6 +1623,145 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>out of memory while writing the report</source>
         <translation>mémoire insuffisante pendant l&apos;écriture du rapport</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::RobotDock</name>
+    <message>
+        <source>Also turned 180° about the optical axis</source>
+        <translation>Aussi tourné de 180° autour de l’axe optique</translation>
+    </message>
+    <message>
+        <source>Check Reachability</source>
+        <translation>Vérifier l’atteignabilité</translation>
+    </message>
+    <message>
+        <source>Place Robot Automatically</source>
+        <translation>Placer le robot automatiquement</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>The robot of the cell: the robot library (and the robots folder of Preferences), or a URDF file</source>
+        <translation>Le robot de la cellule : de la bibliothèque de robots (et du dossier des robots des préférences), ou un fichier URDF</translation>
+    </message>
+    <message>
+        <source>URDF…</source>
+        <translation>URDF…</translation>
+    </message>
+    <message>
+        <source>Use a robot from a URDF file</source>
+        <translation>Utiliser un robot d’un fichier URDF</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatique</translation>
+    </message>
+    <message>
+        <source>Inverse kinematics: automatic takes opw (closed form) where it applies, else kdl (numeric)</source>
+        <translation>Cinématique inverse : automatique prend opw (forme close) là où il s’applique, sinon kdl (numérique)</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Robot :</translation>
+    </message>
+    <message>
+        <source>Solver:</source>
+        <translation>Solveur :</translation>
+    </message>
+    <message>
+        <source>Base in the world, camera on the flange</source>
+        <translation>Base dans le monde, caméra sur la bride</translation>
+    </message>
+    <message>
+        <source>Base</source>
+        <translation>Base</translation>
+    </message>
+    <message>
+        <source>Camera mount</source>
+        <translation>Montage de la caméra</translation>
+    </message>
+    <message>
+        <source>x, y, z (mm) and A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C); the mount is the camera frame in tool0</source>
+        <translation>x, y, z (mm) et A, B, C (degrés) avec R = Rz(A)·Ry(B)·Rx(C) ; le montage est le repère caméra dans tool0</translation>
+    </message>
+    <message>
+        <source>The footprint is symmetric: the robot may hold the camera either way</source>
+        <translation>L’empreinte est symétrique : le robot peut tenir la caméra dans les deux sens</translation>
+    </message>
+    <message>
+        <source>Every joint stays this far inside its limits</source>
+        <translation>Chaque articulation reste à cette distance de ses limites</translation>
+    </message>
+    <message>
+        <source>Joints 4 and 6 closer to parallel than this are singular</source>
+        <translation>Les articulations 4 et 6 plus proches du parallèle que ceci sont singulières</translation>
+    </message>
+    <message>
+        <source>Normalised manipulability below this is singular</source>
+        <translation>Une manipulabilité normalisée inférieure est singulière</translation>
+    </message>
+    <message>
+        <source>Viewpoint:</source>
+        <translation>Point de vue :</translation>
+    </message>
+    <message>
+        <source>Limit margin:</source>
+        <translation>Marge aux limites :</translation>
+    </message>
+    <message>
+        <source>Wrist singularity:</source>
+        <translation>Singularité du poignet :</translation>
+    </message>
+    <message>
+        <source>Min. manipulability:</source>
+        <translation>Manipulabilité min. :</translation>
+    </message>
+    <message>
+        <source>Search the base position on the floor (x, y and yaw) where the most viewpoints are reachable; one undo step</source>
+        <translation>Chercher la position de la base au sol (x, y et lacet) d’où le plus de points de vue sont atteignables ; une étape d’annulation</translation>
+    </message>
+    <message>
+        <source>No robot</source>
+        <translation>Aucun robot</translation>
+    </message>
+    <message>
+        <source>Robot URDF File</source>
+        <translation>Fichier URDF du robot</translation>
+    </message>
+    <message>
+        <source>URDF files (*.urdf);;All files (*)</source>
+        <translation>Fichiers URDF (*.urdf);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Robot : %1</translation>
+    </message>
+    <message>
+        <source>Choose a robot to check which viewpoints it reaches.</source>
+        <translation>Choisissez un robot pour vérifier quels points de vue il atteint.</translation>
+    </message>
+    <message>
+        <source>Working…</source>
+        <translation>En cours…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 viewpoints reachable (singular %3, joint limits %4, out of reach %5); solver %6</source>
+        <translation>%1 points de vue sur %2 atteignables (singuliers %3, limites articulaires %4, hors de portée %5) ; solveur %6</translation>
+    </message>
+    <message>
+        <source>Not checked yet.</source>
+        <translation>Pas encore vérifié.</translation>
+    </message>
+    <message>
+        <source>Last run: %1.</source>
+        <translation>Dernière exécution : %1.</translation>
+    </message>
+    <message>
+        <source>Base map: %1 floor cells, best %2 of %3 reachable.</source>
+        <translation>Carte de la base : %1 cases au sol, la meilleure atteint %2 sur %3.</translation>
     </message>
 </context>
 <context>
@@ -1609,6 +1875,14 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Camera Z (mm)</source>
         <translation>Caméra Z (mm)</translation>
+    </message>
+    <message>
+        <source>Whether the cell&apos;s robot reaches the viewpoint, or why not (Robot dock, Check Reachability)</source>
+        <translation>Si le robot de la cellule atteint le point de vue, ou pourquoi non (fenêtre Robot, Vérifier l’atteignabilité)</translation>
+    </message>
+    <message>
+        <source>Reach</source>
+        <translation>Portée</translation>
     </message>
 </context>
 <context>

@@ -401,7 +401,7 @@ void TestDocumentCell::reachabilityMatchesForwardKinematics() {
     }
     QCOMPARE(reach->find(far, 0)->status, robot::ReachStatus::OutOfReach);
     QVERIFY(reach->find(far, 4) == nullptr);
-    QVERIFY(reach->find(999, 0) == nullptr);
+    QVERIFY(reach->find(SetId{999}, 0) == nullptr);
 }
 
 void TestDocumentCell::reachabilityIsDroppedWhenItsInputsChange() {

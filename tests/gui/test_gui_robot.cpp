@@ -33,7 +33,7 @@ class TestGuiRobot : public QObject {
 private:
     test::ScriptedPrompts m_prompts;
     std::unique_ptr<MainWindow> m_window;
-    document::SetId m_near = 0, m_far = 0;
+    document::SetId m_near{}, m_far{};
 
     document::Document& doc() { return m_window->document(); }
     RobotDock& dock() { return m_window->robotCell().dock(); }

@@ -306,7 +306,7 @@ void RobotDock::jobProgress(int done, int total) {
 
 void RobotDock::jobFinished(bool finished, const QString& message) {
     m_jobMessage = finished ? QString() : message;
-    if (!finished && message != tr("cancelled"))
+    if (!finished && message != document::Document::tr("cancelled"))
         emit problem(tr("Robot: %1").arg(message));
     updateSummary();
 }

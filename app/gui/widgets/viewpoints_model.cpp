@@ -287,8 +287,9 @@ void ViewpointsModel::onSetChanged(int id) {
 
 QVariant ViewpointsModel::reachData(const ViewpointKey& key, int role) const {
     const auto reach = m_document ? m_document->reachability() : nullptr;
+    const bool saved = key.set != document::SetId{}; // the preview is never checked
     const robot::ViewpointReach* r =
-        reach && key.set != 0 ? reach->find(key.set, std::size_t(key.index)) : nullptr;
+        reach && saved ? reach->find(key.set, std::size_t(key.index)) : nullptr;
     if (!r)
         return {};
     switch (role) {

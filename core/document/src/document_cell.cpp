@@ -23,7 +23,7 @@ void Document::initRobotJobs() {
     connect(this, &Document::setRemoved, this, dropAll);
     connect(this, &Document::documentReset, this, dropAll);
     // Renaming, recolouring or hiding a set keeps its nodes (shared, immutable): keep the answers.
-    connect(this, &Document::setChanged, this, [this, dropAll](int id) {
+    connect(this, &Document::setChanged, this, [this, dropAll](auto id) {
         const SavedSet* s = set(id);
         bool stale = !s;
         if (const auto& reach = m_robot->reach; reach && !stale) {
