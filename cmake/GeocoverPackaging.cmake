@@ -71,8 +71,10 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
 # plugins (libopenglrenderer.so, in libqt63drender6) and the libQt6OpenGL they need, and Mesa's
 # drivers. (A font comes through libqt6gui6 -> libfontconfig1 -> fontconfig-config.)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libfcl0.7 (core/motion's collision checks) is linked and found by dpkg-shlibdeps too; it is
+# named so the dependency stays if the CLI ever loads it another way.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "qt6-qpa-plugins, libqt63drender6, libqt6opengl6, libgl1-mesa-dri")
+    "qt6-qpa-plugins, libqt63drender6, libqt6opengl6, libgl1-mesa-dri, libfcl0.7")
 set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
 
 include(CPack)

@@ -19,6 +19,8 @@ add_executable(geocover_cli
     commands/project_command.cpp
     commands/robots_command.cpp
     commands/reach_command.cpp
+    commands/robot_options.cpp
+    commands/simulate_command.cpp
     commands/report_command.cpp
     coverage_output.cpp
     planning_options.cpp
@@ -28,7 +30,7 @@ target_include_directories(geocover_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(geocover_cli PRIVATE GEOCOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(geocover_cli PRIVATE
     geocover::geometry geocover::io geocover::samples geocover::planning geocover::document
-    geocover::pluginapi geocover::host geocover::robot Qt6::Core)
+    geocover::pluginapi geocover::host geocover::robot geocover::motion Qt6::Core)
 # `report`: the inspection plan report (app/report).
 target_link_libraries(geocover_cli PRIVATE geocover::report)
 geocover_set_warnings(geocover_cli)

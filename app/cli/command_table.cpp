@@ -71,6 +71,15 @@ std::span<const Command> commands() {
                 "[--place [--place-step MM] [--place-yaw-step DEG] "
                 "[--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
                 runReachCommand},
+        Command{"simulate",
+                "simulate PLAN.json|PATH.json|P.cppproj (--robot ID | --robot-file URDF) "
+                "[--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] "
+                "[--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
+                "[--min-manipulability F] [--mesh MESH] [--units U] [--margin MM] "
+                "[--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] [--speed F] "
+                "[--accel DEG_S2|A1,...,A6] [--approach MM] [--dwell S] [--trigger S] "
+                "[--watch MM] [--flip-penalty S] [--near-clearance-only] [-o SIM.json]",
+                runSimulateCommand},
         Command{"report", "report P.cppproj -o FILE [--html] [--program FILE]...",
                 runReportCommand},
         Command{"demo", "demo [--sample NAME]", runDemoCommand},

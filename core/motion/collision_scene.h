@@ -87,8 +87,8 @@ public:
     /// Whether any shape comes within options().watchMm of the panel or the floor (fast).
     bool nearPanelOrFloor(const JointVector& q) const;
 
-    /// Self-collision pairs left out besides adjacent links: those already touching at q = 0
-    /// (coarse shapes overlapping at a joint), by link name.
+    /// Self-collision pairs left out besides adjacent links and the wrist's links among
+    /// themselves: those already touching at q = 0 (coarse shapes overlapping at a joint).
     const std::vector<std::pair<std::string, std::string>>& exemptPairs() const;
     const CollisionOptions& options() const;
     /// The number of shapes checked (robot links and the camera body).

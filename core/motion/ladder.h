@@ -42,6 +42,9 @@ struct SequenceOptions {
     /// Added to a move's cost for each change of configuration: large, so that a flip-free
     /// path wins whenever one exists, then the fewest flips (seconds).
     double flipPenaltyS = 1.0e4;
+    /// Added per viewpoint as (1 − score) · this: of two paths about as fast, the one through
+    /// better solutions (limit margin, wrist angle, manipulability) wins (seconds).
+    double qualityWeightS = 0.5;
 };
 
 /// The chosen rung of every viewpoint.
@@ -52,8 +55,9 @@ struct Sequence {
 };
 
 /// The shortest path home → one rung per viewpoint (in order; viewpoints without rungs are
-/// passed over) → home, the cost of a step its synchronised PTP time plus the flip penalty when
-/// the configuration changes (not counted for the moves from and to home). Dynamic programming
+/// passed over) → home, the cost of a step its synchronised PTP time, plus the flip penalty when
+/// the configuration changes (not counted for the moves from and to home), plus the rung's
+/// quality term. Dynamic programming
 /// over the ladder: O(Σ kᵢ·kᵢ₊₁).
 Sequence sequenceLadder(std::span<const ViewpointRungs> ladder, const JointVector& home,
                         const JointMotionLimits& limits, const SequenceOptions& options = {});

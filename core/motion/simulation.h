@@ -23,6 +23,9 @@ struct SimulationSettings {
     /// No point of the robot moves more than this between two checked samples of a move (mm);
     /// 0: the collision margin, so a move clear at every sample keeps half the margin.
     double sampleStepMm = 0.0;
+    /// Measure the exact clearance at every viewpoint (several ms a pose on a big panel), or
+    /// only where a shape comes within the watch distance.
+    bool measureEveryViewpoint = true;
     SequenceOptions sequence;
 };
 
@@ -33,8 +36,9 @@ struct MoveReport {
     int to = -1;
     JointVector joints{}; ///< at the end
     double timeS = 0.0;   ///< motion only (dwell and trigger are counted per viewpoint)
-    /// Exact wherever the move (a sample or its end) came within the scene's watch distance;
-    /// infinity when it never did (then every sample kept at least that far).
+    /// Exact at its end when that is a viewpoint (SimulationSettings::measureEveryViewpoint), and
+    /// wherever a sample came within the scene's watch distance (farther samples are only known
+    /// to keep at least that far); infinity when nothing was measured.
     double minClearanceMm = 0.0;
     std::optional<CollisionReport> collision; ///< the first contact along the move
     std::optional<double> viaLiftMm;          ///< the via point's lift, when one was needed

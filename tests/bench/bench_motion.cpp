@@ -130,6 +130,7 @@ BENCHMARK(BM_BuildScene)->Unit(benchmark::kMillisecond);
 /// 500 viewpoints 300 mm off the skin, row by row (25 × 20 over y −600..600, z 300..1200):
 /// every solution checked, the ladder sequenced, each leg built and checked along its joints.
 void BM_Simulate500(benchmark::State& state) {
+    const bool measureEvery = state.range(0) != 0;
     const Cell& c = cell();
     const CollisionScene scene(c.model, c.panel, c.options);
     const robot::OpwSolver solver(c.model);
@@ -151,6 +152,7 @@ void BM_Simulate500(benchmark::State& state) {
     SimulationSettings settings;
     settings.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
     settings.limits = motionLimits(c.model);
+    settings.measureEveryViewpoint = measureEvery;
     SimulationResult r;
     for (auto _ : state) {
         // (DoNotOptimize on a double member garbles it with GCC 12 and benchmark 1.7: the
@@ -173,7 +175,13 @@ void BM_Simulate500(benchmark::State& state) {
     state.counters["cycle_s"] = r.cycleTimeS;
     state.counters["moves"] = static_cast<double>(r.moves.size());
 }
-BENCHMARK(BM_Simulate500)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+// Arg 1: the exact clearance at every viewpoint; 0: only where something comes within 100 mm.
+BENCHMARK(BM_Simulate500)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 } // namespace
 

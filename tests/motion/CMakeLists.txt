@@ -5,3 +5,7 @@ foreach(name test_collision test_sequencing)
     target_compile_definitions(${name} PRIVATE
         GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 endforeach()
+
+geocover_add_test(test_simulate_cli SOURCES test_simulate_cli.cpp
+                  LIBRARIES geocover::document geocover::planning LABELS cli)
+add_dependencies(test_simulate_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl)

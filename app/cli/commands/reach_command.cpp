@@ -2,17 +2,11 @@
 // solution and configuration, and (--place) where to put the robot's base.
 #include "cli_support.h"
 #include "commands/robot_commands.h"
-#include "document/document.h"
-#include "document/plan_json.h"
+#include "commands/robot_options.h"
 #include "geometry/error.h"
-#include "host/plugin_criterion_provider.h"
 #include "robot/arm_configuration.h"
 #include "robot/base_placement.h"
 #include "robot/reachability.h"
-
-#include <QFileInfo>
-#include <QJsonDocument>
-#include <QSaveFile>
 
 namespace geocover::cli {
 namespace {
@@ -25,64 +19,6 @@ const char* const kUsage =
     "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--place "
     "[--place-step MM] [--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] "
     "[-o REACH.json]";
-
-/// "X,Y,Z,A,B,C" (mm, degrees, R = Rz(A)·Ry(B)·Rx(C)) → frame; throws InputError naming the
-/// option.
-std::array<double, 6> parseSix(const QString& text, const QString& option, int count = 6) {
-    const QStringList parts = text.split(',');
-    if (parts.size() != count)
-        throw InputError(("--" + option + ": expected " + QString::number(count) +
-                          " comma-separated numbers, got '" + text + "'")
-                             .toStdString());
-    std::array<double, 6> v{};
-    for (int k = 0; k < count; ++k)
-        v[static_cast<std::size_t>(k)] = parseNumber(parts[k].trimmed(), option);
-    return v;
-}
-
-planning::RigidTransform frameOption(const QCommandLineParser& parser, const QString& option) {
-    if (!parser.isSet(option))
-        return {};
-    const auto v = parseSix(parser.value(option), option);
-    return planning::frameFromXyzAbc(geometry::Vec3(v[0], v[1], v[2]), {v[3], v[4], v[5]});
-}
-
-QJsonObject frameJson(const planning::RigidTransform& t) {
-    const planning::EulerZyx e = planning::eulerZyxFromRotation(t.rotation);
-    return QJsonObject{{"x", t.translation.x()},
-                       {"y", t.translation.y()},
-                       {"z", t.translation.z()},
-                       {"a", e.a},
-                       {"b", e.b},
-                       {"c", e.c}};
-}
-
-/// The plan's sets in the world frame: a plan file as it is, a project's saved sets placed.
-document::Plan readViewpoints(CliContext& context, const QString& path) {
-    if (QFileInfo(path).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
-        host::PluginCriterionProvider criteria(context.plugins());
-        document::Document d(&criteria);
-        d.load(path);
-        return d.plan(document::PlanFrame::World);
-    }
-    return document::readPlanFile(path);
-}
-
-QJsonObject configJson(const robot::RobotModel& model, const robot::JointVector& q) {
-    const robot::ArmConfiguration c = robot::armConfiguration(model, q);
-    QJsonObject out{{"shoulder", c.shoulderBack ? "back" : "front"},
-                    {"elbow", c.elbowDown ? "down" : "up"},
-                    {"wrist", c.wristFlipped ? "flip" : "noflip"}};
-    const std::string family = robot::controllerFamily(model);
-    if (family == "kuka")
-        out.insert("kuka", QJsonObject{{"s", c.kukaStatus}, {"t", c.kukaTurn}});
-    else if (family == "abb")
-        out.insert("abb", QJsonObject{{"cf1", c.abbConfdata[0]},
-                                      {"cf4", c.abbConfdata[1]},
-                                      {"cf6", c.abbConfdata[2]},
-                                      {"cfx", c.abbConfdata[3]}});
-    return out;
-}
 
 QJsonObject viewpointJson(const robot::RobotModel& model, const robot::ViewpointReach& r, int set,
                           const planning::GridIndex& index) {
@@ -126,7 +62,7 @@ robot::PlacementOptions placementOptions(const QCommandLineParser& parser, doubl
     if (!(o.step >= 10.0) || !(o.yawStepDeg >= 1.0 && o.yawStepDeg <= 360.0))
         throw InputError("--place-step must be ≥ 10 mm and --place-yaw-step in [1, 360] degrees");
     if (parser.isSet("place-region")) {
-        const auto v = parseSix(parser.value("place-region"), "place-region", 4);
+        const auto v = parseNumbers(parser.value("place-region"), "place-region", 4);
         o.xMin = v[0];
         o.xMax = v[1];
         o.yMin = v[2];
@@ -137,28 +73,12 @@ robot::PlacementOptions placementOptions(const QCommandLineParser& parser, doubl
     return o;
 }
 
-void writeJson(const QJsonObject& json, const QString& path) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(QJsonDocument(json).toJson(QJsonDocument::Indented)) < 0 || !file.commit())
-        throw InputError((path + ": cannot write the file").toStdString());
-}
-
 } // namespace
 
 int runReachCommand(CliContext& context) {
     QCommandLineParser parser;
+    parser.addOptions(robotCellOptions());
     const QList<QCommandLineOption> options{
-        {"robot", "Robot id (see `robots`).", "ID"},
-        {"robot-file", "A URDF file instead of --robot.", "URDF"},
-        {"solver", "Kinematics solver plugin (default: opw where it applies, else kdl).", "ID"},
-        {"param", "Solver parameter (repeatable).", "KEY=VALUE"},
-        {"base", "Robot base in the world: mm and degrees.", "X,Y,Z,A,B,C"},
-        {"tool", "Camera frame in tool0: mm and degrees.", "X,Y,Z,A,B,C"},
-        {"no-roll", "Do not turn the camera 180° about its axis."},
-        {"limit-margin", "Joint-limit margin.", "DEG", "1"},
-        {"wrist-singular", "Joints 4 and 6 closer to parallel are singular.", "DEG", "5"},
-        {"min-manipulability", "Normalised manipulability below is singular.", "F", "0.02"},
         {"place", "Search the base position (x, y, yaw) first."},
         {"place-step", "Grid spacing of the search.", "MM"},
         {"place-yaw-step", "Yaw step of the search.", "DEG"},
@@ -168,24 +88,13 @@ int runReachCommand(CliContext& context) {
     };
     parser.addOptions(options);
     parseOrThrow(parser, context.arguments(), 2, QString::fromLatin1(kUsage));
-    if (parser.isSet("robot") == parser.isSet("robot-file"))
-        throw UsageError("reach: give one of --robot ID and --robot-file URDF\nusage: " +
-                         QString::fromLatin1(kUsage));
-
+    RobotCellArgs cell = parseRobotCell(context, parser, "reach", QString::fromLatin1(kUsage));
     const QString input = parser.positionalArguments().at(1);
     const document::Plan plan = readViewpoints(context, input);
-    const robot::RobotModel model = loadRobot(parser.value("robot"), parser.value("robot-file"));
-    QString solverId;
-    const auto solver =
-        makeSolver(context, model, parser.value("solver"), parser.values("param"), &solverId);
-
-    robot::ReachOptions reach;
-    reach.base = frameOption(parser, "base");
-    reach.mount = frameOption(parser, "tool");
-    reach.allowRoll180 = !parser.isSet("no-roll");
-    reach.limitMarginDeg = parseNumber(parser.value("limit-margin"), "limit-margin");
-    reach.wristSingularDeg = parseNumber(parser.value("wrist-singular"), "wrist-singular");
-    reach.minManipulability = parseNumber(parser.value("min-manipulability"), "min-manipulability");
+    const robot::RobotModel& model = cell.model;
+    const auto& solver = cell.solver;
+    const QString& solverId = cell.solverId;
+    robot::ReachOptions& reach = cell.reach;
     const std::vector<planning::ViewpointPose> poses = plan.viewpoints();
 
     QJsonObject result{{"robot", QString::fromStdString(model.name)},
@@ -229,7 +138,7 @@ int runReachCommand(CliContext& context) {
                               {"out_of_reach", counts[3]}};
     result.insert("summary", summary);
     if (parser.isSet("output")) {
-        writeJson(result, parser.value("output"));
+        writeJsonFile(result, parser.value("output"));
         QJsonObject brief = summary;
         brief.insert("file", parser.value("output"));
         if (result.contains("placement"))

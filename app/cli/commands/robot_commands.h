@@ -18,6 +18,7 @@ class CliContext;
 
 int runRobotsCommand(CliContext& context);
 int runReachCommand(CliContext& context);
+int runSimulateCommand(CliContext& context);
 
 // Thin over host/robot_loading.h (shared with the workstation), with the CLI's folders.
 /// The robots folders of the CLI (robot::defaultRobotDirs beside the executable).

@@ -143,6 +143,11 @@ CollisionScene::CollisionScene(const robot::RobotModel& model, const geometry::T
         for (std::size_t j = i + 1; j < d.shapes.size(); ++j) {
             if (std::abs(d.shapes[i].frame - d.shapes[j].frame) <= 1)
                 continue;
+            // The wrist's links (after joints 4, 5, 6) sit around one point: their coarse shapes
+            // overlap whenever joint 5 bends, which its own limits keep safe on the arm.
+            if (d.shapes[i].frame >= 3 && d.shapes[j].frame >= 3 && d.shapes[i].link != "camera" &&
+                d.shapes[j].link != "camera")
+                continue;
             const fcl::CollisionObjectd a(d.shapes[i].geometry, toFcl(zero[i]));
             const fcl::CollisionObjectd b(d.shapes[j].geometry, toFcl(zero[j]));
             if (Impl::contact(a, b))

@@ -152,13 +152,15 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
         checkLine(end, to.q, move);
         move.timeS += linTime(toTransit, to.camera, end, to.q);
     }
-    // The end pose itself, measured exactly when near.
-    const CollisionReport last = scene.checkMeasuringNear(to.q);
+    // The end pose itself: a viewpoint measured exactly (unless asked not to), home when near.
+    const CollisionReport last = to.viewpoint && settings.measureEveryViewpoint
+                                     ? scene.check(to.q, true)
+                                     : scene.checkMeasuringNear(to.q);
     if (last.measured)
         move.minClearanceMm = std::min(move.minClearanceMm, last.minClearanceMm);
     if (last.collision && !move.collision)
         move.collision = last;
-    if (move.collision)
+    if (move.collision && move.collision->obstacle != Obstacle::Link)
         move.minClearanceMm = std::min(move.minClearanceMm, move.collision->minClearanceMm);
     return move;
 }

@@ -1,0 +1,118 @@
+#include "commands/robot_options.h"
+
+#include "cli_support.h"
+#include "commands/robot_commands.h"
+#include "document/document.h"
+#include "document/plan_json.h"
+#include "geometry/error.h"
+#include "host/plugin_criterion_provider.h"
+#include "robot/arm_configuration.h"
+
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace geocover::cli {
+
+const char* const kRobotCellUsage =
+    "(--robot ID | --robot-file URDF) [--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] "
+    "[--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
+    "[--min-manipulability F]";
+
+QList<QCommandLineOption> robotCellOptions() {
+    return {
+        {"robot", "Robot id (see `robots`).", "ID"},
+        {"robot-file", "A URDF file instead of --robot.", "URDF"},
+        {"solver", "Kinematics solver plugin (default: opw where it applies, else kdl).", "ID"},
+        {"param", "Solver parameter (repeatable).", "KEY=VALUE"},
+        {"base", "Robot base in the world: mm and degrees.", "X,Y,Z,A,B,C"},
+        {"tool", "Camera frame in tool0: mm and degrees.", "X,Y,Z,A,B,C"},
+        {"no-roll", "Do not turn the camera 180° about its axis."},
+        {"limit-margin", "Joint-limit margin.", "DEG", "1"},
+        {"wrist-singular", "Joints 4 and 6 closer to parallel are singular.", "DEG", "5"},
+        {"min-manipulability", "Normalised manipulability below is singular.", "F", "0.02"},
+    };
+}
+
+std::array<double, 6> parseNumbers(const QString& text, const QString& option, int count) {
+    const QStringList parts = text.split(',');
+    if (parts.size() != count)
+        throw InputError(("--" + option + ": expected " + QString::number(count) +
+                          " comma-separated numbers, got '" + text + "'")
+                             .toStdString());
+    std::array<double, 6> v{};
+    for (int k = 0; k < count; ++k)
+        v[static_cast<std::size_t>(k)] = parseNumber(parts[k].trimmed(), option);
+    return v;
+}
+
+planning::RigidTransform frameOption(const QCommandLineParser& parser, const QString& option) {
+    if (!parser.isSet(option))
+        return {};
+    const auto v = parseNumbers(parser.value(option), option);
+    return planning::frameFromXyzAbc(geometry::Vec3(v[0], v[1], v[2]), {v[3], v[4], v[5]});
+}
+
+QJsonObject frameJson(const planning::RigidTransform& t) {
+    const planning::EulerZyx e = planning::eulerZyxFromRotation(t.rotation);
+    return QJsonObject{{"x", t.translation.x()},
+                       {"y", t.translation.y()},
+                       {"z", t.translation.z()},
+                       {"a", e.a},
+                       {"b", e.b},
+                       {"c", e.c}};
+}
+
+RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& parser,
+                             const QString& command, const QString& usage) {
+    if (parser.isSet("robot") == parser.isSet("robot-file"))
+        throw UsageError(command +
+                         ": give one of --robot ID and --robot-file URDF\nusage: " + usage);
+    RobotCellArgs out;
+    out.model = loadRobot(parser.value("robot"), parser.value("robot-file"));
+    out.solver = makeSolver(context, out.model, parser.value("solver"), parser.values("param"),
+                            &out.solverId);
+    out.reach.base = frameOption(parser, "base");
+    out.reach.mount = frameOption(parser, "tool");
+    out.reach.allowRoll180 = !parser.isSet("no-roll");
+    out.reach.limitMarginDeg = parseNumber(parser.value("limit-margin"), "limit-margin");
+    out.reach.wristSingularDeg = parseNumber(parser.value("wrist-singular"), "wrist-singular");
+    out.reach.minManipulability =
+        parseNumber(parser.value("min-manipulability"), "min-manipulability");
+    return out;
+}
+
+document::Plan readViewpoints(CliContext& context, const QString& path) {
+    if (QFileInfo(path).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
+        host::PluginCriterionProvider criteria(context.plugins());
+        document::Document d(&criteria);
+        d.load(path);
+        return d.plan(document::PlanFrame::World);
+    }
+    return document::readPlanFile(path);
+}
+
+QJsonObject configJson(const robot::RobotModel& model, const robot::JointVector& q) {
+    const robot::ArmConfiguration c = robot::armConfiguration(model, q);
+    QJsonObject out{{"shoulder", c.shoulderBack ? "back" : "front"},
+                    {"elbow", c.elbowDown ? "down" : "up"},
+                    {"wrist", c.wristFlipped ? "flip" : "noflip"}};
+    const std::string family = robot::controllerFamily(model);
+    if (family == "kuka")
+        out.insert("kuka", QJsonObject{{"s", c.kukaStatus}, {"t", c.kukaTurn}});
+    else if (family == "abb")
+        out.insert("abb", QJsonObject{{"cf1", c.abbConfdata[0]},
+                                      {"cf4", c.abbConfdata[1]},
+                                      {"cf6", c.abbConfdata[2]},
+                                      {"cfx", c.abbConfdata[3]}});
+    return out;
+}
+
+void writeJsonFile(const QJsonObject& json, const QString& path) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(QJsonDocument(json).toJson(QJsonDocument::Indented)) < 0 || !file.commit())
+        throw InputError((path + ": cannot write the file").toStdString());
+}
+
+} // namespace geocover::cli

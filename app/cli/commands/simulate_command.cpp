@@ -1,0 +1,354 @@
+// `geocover-cli simulate`: the program a robot would run over a plan, a travel path or a
+// project, checked before it runs (issue 16): one joint solution per viewpoint, sequenced without
+// flips where possible, every move checked for collisions, and the cycle time.
+#include "cli_support.h"
+#include "commands/robot_commands.h"
+#include "commands/robot_options.h"
+#include "document/document.h"
+#include "document/path_json.h"
+#include "document/plan_json.h"
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "host/plugin_criterion_provider.h"
+#include "motion/simulation.h"
+#include "robot/arm_configuration.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <cmath>
+
+namespace geocover::cli {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+const QString kUsage =
+    QStringLiteral(
+        "simulate PLAN.json|PATH.json|P.cppproj %1 [--mesh MESH] [--units U] [--margin MM] "
+        "[--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] [--speed F] "
+        "[--accel DEG_S2|A1,...,A6] [--approach MM] [--dwell S] [--trigger S] [--watch MM] "
+        "[--flip-penalty S] [--near-clearance-only] [-o SIM.json]")
+        .arg(QString::fromLatin1(kRobotCellUsage));
+
+/// One viewpoint of the program, where it came from and its pose in the world.
+struct Stop {
+    int set = 0;
+    planning::GridIndex index;
+    planning::ViewpointPose pose;
+};
+
+/// What the input gives: the viewpoints in visiting order, the panel in the world, and the path's
+/// own approach and dwell when it is a travel path.
+struct SimulationInput {
+    std::vector<Stop> stops;
+    geometry::TriangleMesh panel;
+    QString panelFile;
+    std::optional<double> approachMm;
+    std::optional<double> dwellS;
+};
+
+QString besideFile(const QString& input, const QString& meshFile) {
+    if (meshFile.isEmpty())
+        return {};
+    const QString beside = QFileInfo(input).absoluteDir().filePath(meshFile);
+    return QFileInfo::exists(beside) ? beside : QString();
+}
+
+geometry::TriangleMesh loadWorldPanel(CliContext& context, const QString& file,
+                                      const QString& units) {
+    LoadedPanel panel = loadPanel(context, file, units);
+    return panel.mesh->mesh();
+}
+
+SimulationInput readInput(CliContext& context, const QString& input, const QString& mesh,
+                          const QString& units) {
+    SimulationInput out;
+    QString meshFile;
+    if (QFileInfo(input).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
+        host::PluginCriterionProvider criteria(context.plugins());
+        document::Document d(&criteria);
+        d.load(input);
+        const document::Plan plan = d.plan(document::PlanFrame::World);
+        for (std::size_t s = 0; s < plan.sets.size(); ++s)
+            for (const planning::Node& node : plan.sets[s].nodes)
+                out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
+        if (mesh.isEmpty() && d.panelMesh()) {
+            // The project's panel, placed in the world as its viewpoints are.
+            out.panel = d.panelMesh()->mesh();
+            const Eigen::Matrix4d& m = d.placement();
+            for (geometry::Vec3& p : out.panel.positions)
+                p = m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
+            out.panelFile = input;
+            return out;
+        }
+    } else {
+        const QJsonObject json = document::readJsonObjectFile(input);
+        if (document::isTravelJson(json)) {
+            const document::TravelResult path = document::travelFromJson(json, input);
+            for (const planning::TravelStop& stop : path.path.order)
+                out.stops.push_back({stop.set, stop.index, stop.pose});
+            out.approachMm = path.path.settings.clearanceMm;
+            out.dwellS = path.path.settings.dwellS;
+            meshFile = path.meshFile;
+        } else {
+            const document::Plan plan = document::readPlanFile(input);
+            for (std::size_t s = 0; s < plan.sets.size(); ++s)
+                for (const planning::Node& node : plan.sets[s].nodes)
+                    out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
+            meshFile = plan.meshFile;
+        }
+    }
+    out.panelFile = mesh.isEmpty() ? besideFile(input, meshFile) : mesh;
+    if (out.panelFile.isEmpty())
+        throw InputError(("simulate: no panel to check the robot against: give --mesh MESH" +
+                          (meshFile.isEmpty() ? QString()
+                                              : " (the input's mesh '" + meshFile +
+                                                    "' is not beside " + input + ")"))
+                             .toStdString());
+    out.panel = loadWorldPanel(context, out.panelFile, units);
+    return out;
+}
+
+/// The home pose: --home (degrees), else one the family's robots park in.
+robot::JointVector homePose(const QCommandLineParser& parser, const robot::RobotModel& model) {
+    robot::JointVector home{};
+    if (parser.isSet("home")) {
+        const auto v = parseNumbers(parser.value("home"), "home");
+        for (std::size_t i = 0; i < robot::kJointCount; ++i)
+            home[i] = v[i] * kDeg;
+    } else if (robot::controllerFamily(model) == "kuka") {
+        home = {0, -90 * kDeg, 90 * kDeg, 0, 45 * kDeg, 0};
+    } else if (robot::controllerFamily(model) == "abb") {
+        home = {0, 0, 0, 0, 30 * kDeg, 0};
+    }
+    if (!robot::withinLimits(model, home))
+        throw InputError("--home: the pose is outside the joint limits of " + model.name);
+    return home;
+}
+
+double positiveOption(const QCommandLineParser& parser, const QString& option, bool zeroOk) {
+    const double v = parseNumber(parser.value(option), option);
+    if (v < 0 || (!zeroOk && v == 0))
+        throw InputError(("--" + option + ": expected a " + (zeroOk ? "non-negative" : "positive") +
+                          " number, got '" + parser.value(option) + "'")
+                             .toStdString());
+    return v;
+}
+
+motion::JointMotionLimits limitsOption(const QCommandLineParser& parser,
+                                       const robot::RobotModel& model) {
+    const double speed = positiveOption(parser, "speed", false);
+    if (speed > 1.0)
+        throw InputError("--speed: expected a factor in (0, 1], got '" +
+                         parser.value("speed").toStdString() + "'");
+    std::optional<std::array<double, robot::kJointCount>> accel;
+    if (parser.isSet("accel")) {
+        const QString text = parser.value("accel");
+        std::array<double, robot::kJointCount> a{};
+        if (text.contains(','))
+            a = parseNumbers(text, "accel");
+        else
+            a.fill(parseNumber(text, "accel"));
+        for (double& v : a) {
+            if (!(v > 0))
+                throw InputError("--accel: expected positive accelerations (deg/s²), got '" +
+                                 text.toStdString() + "'");
+            v *= kDeg;
+        }
+        accel = a;
+    }
+    return motion::motionLimits(model, speed, accel);
+}
+
+QJsonArray degrees(const robot::JointVector& q) {
+    QJsonArray out;
+    for (const double v : q)
+        out.append(v / kDeg);
+    return out;
+}
+
+QJsonValue clearanceJson(double mm) {
+    return std::isfinite(mm) ? QJsonValue(mm) : QJsonValue();
+}
+
+QJsonValue collisionJson(const std::optional<motion::CollisionReport>& c) {
+    if (!c)
+        return QJsonValue();
+    QJsonObject out{{"link", QString::fromStdString(c->link)},
+                    {"with", QString::fromLatin1(motion::obstacleName(c->obstacle))},
+                    {"where_mm", toJson(c->where)},
+                    {"depth_mm", c->depthMm},
+                    {"clearance_mm", clearanceJson(c->minClearanceMm)}};
+    if (c->obstacle == motion::Obstacle::Link)
+        out.insert("other_link", QString::fromStdString(c->otherLink));
+    return out;
+}
+
+QJsonValue endJson(int index) {
+    return index < 0 ? QJsonValue(QStringLiteral("home")) : QJsonValue(index);
+}
+
+QJsonArray viewpointsJson(const robot::RobotModel& model, const std::vector<Stop>& stops,
+                          const motion::SimulationResult& r) {
+    QJsonArray out;
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+        const motion::ViewpointRungs& rungs = r.ladder[k];
+        const motion::Rung* chosen = r.chosen(k);
+        QString reason = QString::fromLatin1(robot::reachStatusName(rungs.status).data());
+        if (!chosen && rungs.status == robot::ReachStatus::Reachable)
+            reason = QStringLiteral("collision");
+        QJsonObject v{{"index", static_cast<int>(k)},
+                      {"set", stops[k].set},
+                      {"i", stops[k].index.i},
+                      {"j", stops[k].index.j},
+                      {"reachable", chosen != nullptr},
+                      {"reason", chosen ? QStringLiteral("reachable") : reason},
+                      {"solutions", static_cast<qint64>(rungs.rungs.size())},
+                      {"colliding_solutions", rungs.colliding}};
+        v.insert("joints_deg", chosen ? QJsonValue(degrees(chosen->q)) : QJsonValue());
+        v.insert("config", chosen ? QJsonValue(configJson(model, chosen->q)) : QJsonValue());
+        if (chosen)
+            v.insert("roll_deg", chosen->rollDeg);
+        out.append(v);
+    }
+    return out;
+}
+
+QJsonArray movesJson(const motion::SimulationResult& r) {
+    QJsonArray out;
+    for (const motion::MoveReport& m : r.moves)
+        out.append(
+            QJsonObject{{"from", endJson(m.from)},
+                        {"to", endJson(m.to)},
+                        {"joints_deg", degrees(m.joints)},
+                        {"time_s", m.timeS},
+                        {"min_clearance_mm", clearanceJson(m.minClearanceMm)},
+                        {"collision", collisionJson(m.collision)},
+                        {"via_lift_mm", m.viaLiftMm ? QJsonValue(*m.viaLiftMm) : QJsonValue()},
+                        {"flip", m.flip},
+                        {"samples", m.samples}});
+    return out;
+}
+
+} // namespace
+
+int runSimulateCommand(CliContext& context) {
+    QCommandLineParser parser;
+    parser.addOptions(robotCellOptions());
+    parser.addOptions({
+        {"mesh", "The panel (default: the plan's or path's mesh beside it, a project's own).",
+         "MESH"},
+        {"units", "Units of a unit-less mesh file.", "U", "mm"},
+        {"margin", "Clearance every shape keeps from the panel and the floor.", "MM", "10"},
+        {"floor", "World z of the floor (default: the base's z).", "Z"},
+        {"no-floor", "Do not check against the floor."},
+        {"camera-box", "Camera body edges along its X, Y, Z, behind the lens.", "X,Y,Z",
+         "100,100,150"},
+        {"home", "Start and end pose, joint degrees (default: the family's home).", "J1,...,J6"},
+        {"speed", "Fraction of the joints' speed limits.", "F", "1"},
+        {"accel", "Joint acceleration, one or six values (default: full speed in 0.5 s).",
+         "DEG_S2|A1,...,A6"},
+        {"approach", "Approach and retract along the optical axis (default: the path's, 50).",
+         "MM"},
+        {"dwell", "Held at each viewpoint (default: the path's, 2).", "S"},
+        {"trigger", "Camera trigger at each viewpoint.", "S", "0.1"},
+        {"watch", "Clearances below this are measured exactly.", "MM", "100"},
+        {"flip-penalty", "Cost of a configuration change in the sequencing.", "S", "10000"},
+        {"near-clearance-only",
+         "Measure clearances only within the watch distance, not at every viewpoint (faster)."},
+        {{"o", "output"}, "Simulation file to write.", "SIM.json"},
+    });
+    parseOrThrow(parser, context.arguments(), 2, kUsage);
+    motion::CollisionOptions cellOptions;
+    RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage);
+    const QString input = parser.positionalArguments().at(1);
+    const SimulationInput in =
+        readInput(context, input, parser.value("mesh"), parser.value("units"));
+
+    cellOptions.base = cell.reach.base;
+    cellOptions.mount = cell.reach.mount;
+    cellOptions.marginMm = positiveOption(parser, "margin", true);
+    cellOptions.watchMm = std::max(cellOptions.marginMm, positiveOption(parser, "watch", true));
+    cellOptions.withFloor = !parser.isSet("no-floor");
+    cellOptions.floorZ = parser.isSet("floor") ? parseNumber(parser.value("floor"), "floor")
+                                               : cell.reach.base.translation.z();
+    const auto box = parseNumbers(parser.value("camera-box"), "camera-box", 3);
+    if (!(box[0] > 0 && box[1] > 0 && box[2] > 0))
+        throw InputError("--camera-box: expected three positive edge lengths (mm)");
+    cellOptions.camera.size = geometry::Vec3(box[0], box[1], box[2]);
+    cellOptions.camera.center = geometry::Vec3(0, 0, -0.5 * box[2]);
+
+    motion::SimulationSettings settings;
+    settings.home = homePose(parser, cell.model);
+    settings.limits = limitsOption(parser, cell.model);
+    settings.approachMm = parser.isSet("approach") ? positiveOption(parser, "approach", true)
+                                                   : in.approachMm.value_or(50.0);
+    settings.dwellS =
+        parser.isSet("dwell") ? positiveOption(parser, "dwell", true) : in.dwellS.value_or(2.0);
+    settings.triggerS = positiveOption(parser, "trigger", true);
+    settings.sequence.flipPenaltyS = positiveOption(parser, "flip-penalty", true);
+    settings.measureEveryViewpoint = !parser.isSet("near-clearance-only");
+
+    const motion::CollisionScene scene(cell.model, in.panel, cellOptions);
+    const robot::ReachEvaluator evaluator(cell.model, *cell.solver, cell.reach);
+    std::vector<planning::ViewpointPose> poses;
+    for (const Stop& s : in.stops)
+        poses.push_back(s.pose);
+    const motion::SimulationResult r =
+        motion::simulate(evaluator, *cell.solver, scene, poses, settings);
+
+    int unreachable = 0;
+    for (std::size_t k = 0; k < in.stops.size(); ++k)
+        unreachable += r.chosen(k) ? 0 : 1;
+    QJsonArray flipsAt;
+    for (const std::size_t k : r.sequence.flipsAt)
+        flipsAt.append(static_cast<qint64>(k));
+    QJsonArray velocity, acceleration;
+    for (std::size_t i = 0; i < robot::kJointCount; ++i) {
+        velocity.append(settings.limits.velocity[i] / kDeg);
+        acceleration.append(settings.limits.acceleration[i] / kDeg);
+    }
+    const QJsonObject summary{{"cycle_time_s", r.cycleTimeS},
+                              {"collisions", r.collisions},
+                              {"flips", static_cast<qint64>(r.sequence.flipsAt.size())},
+                              {"min_clearance_mm", clearanceJson(r.minClearanceMm)},
+                              {"unreachable", unreachable},
+                              {"viewpoints", static_cast<qint64>(in.stops.size())}};
+    QJsonObject result = summary;
+    result.insert("format", "geocover-simulation");
+    result.insert("version", 1);
+    result.insert("robot", QString::fromStdString(cell.model.name));
+    result.insert("robot_file", QString::fromStdString(cell.model.source));
+    result.insert("solver", cell.solverId);
+    result.insert("input", QFileInfo(input).fileName());
+    result.insert("panel", QFileInfo(in.panelFile).fileName());
+    result.insert("base", frameJson(cell.reach.base));
+    result.insert("tool", frameJson(cell.reach.mount));
+    result.insert("settings",
+                  QJsonObject{{"margin_mm", cellOptions.marginMm},
+                              {"watch_mm", cellOptions.watchMm},
+                              {"floor_z_mm", cellOptions.withFloor ? QJsonValue(cellOptions.floorZ)
+                                                                   : QJsonValue()},
+                              {"camera_box_mm", toJson(cellOptions.camera.size)},
+                              {"home_deg", degrees(settings.home)},
+                              {"velocity_deg_s", velocity},
+                              {"acceleration_deg_s2", acceleration},
+                              {"approach_mm", settings.approachMm},
+                              {"dwell_s", settings.dwellS},
+                              {"trigger_s", settings.triggerS},
+                              {"flip_penalty_s", settings.sequence.flipPenaltyS}});
+    result.insert("flips_at", flipsAt);
+    result.insert("viewpoint_results", viewpointsJson(cell.model, in.stops, r));
+    result.insert("moves", movesJson(r));
+    if (parser.isSet("output")) {
+        writeJsonFile(result, parser.value("output"));
+        QJsonObject brief = summary;
+        brief.insert("file", parser.value("output"));
+        printJson(brief);
+    } else {
+        printJson(result);
+    }
+    return kExitOk;
+}
+
+} // namespace geocover::cli
