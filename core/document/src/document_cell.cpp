@@ -25,6 +25,8 @@ void Document::initRobotJobs() {
     // Renaming, recolouring or hiding a set keeps its nodes (shared, immutable): keep the answers.
     connect(this, &Document::setChanged, this, [this, dropAll](auto id) {
         const SavedSet* s = set(id);
+        if (!m_robot)
+            return;
         bool stale = !s;
         if (const auto& reach = m_robot->reach; reach && !stale) {
             const auto it = reach->sets.find(id);
@@ -63,19 +65,22 @@ void Document::setRobotProvider(const RobotProvider* robots) {
     m_robot->provider = robots;
 }
 
+// m_robot goes first when the document is destroyed: views asking while it dies see nothing.
 const RobotProvider* Document::robotProvider() const {
-    return m_robot->provider;
+    return m_robot ? m_robot->provider : nullptr;
 }
 
 std::shared_ptr<const CellReachability> Document::reachability() const {
-    return m_robot->reach;
+    return m_robot ? m_robot->reach : nullptr;
 }
 
 std::shared_ptr<const BaseMap> Document::baseMap() const {
-    return m_robot->map;
+    return m_robot ? m_robot->map : nullptr;
 }
 
 void Document::dropRobotResults(bool keepMap, const QString& reason) {
+    if (!m_robot)
+        return;
     if (m_robot->job) {
         m_robot->job->cancel = true;
         m_robot->job.reset();

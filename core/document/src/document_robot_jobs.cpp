@@ -123,7 +123,7 @@ bool Document::waitForRobotJob(int timeoutMs) {
 }
 
 bool Document::isRobotJobRunning() const {
-    return m_robot->job != nullptr;
+    return m_robot && m_robot->job != nullptr;
 }
 
 } // namespace geocover::document
