@@ -15,6 +15,7 @@ add_library(geocover_motion STATIC
     src/ladder.cpp
     src/sequencing.cpp
     src/simulation.cpp
+    src/controller_config.cpp
 )
 add_library(geocover::motion ALIAS geocover_motion)
 target_link_libraries(geocover_motion PUBLIC geocover::robot geocover::planning
