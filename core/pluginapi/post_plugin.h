@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <array>
 #include <vector>
 
 /// The interface id of PostPlugin; bump the suffix on any incompatible change.
@@ -21,6 +22,16 @@ struct PostFile {
     QByteArray content;
 };
 
+/// The joints a robot takes at one waypoint and the configuration its controller needs to take
+/// that solution for a Cartesian target (robot::armConfiguration; SPEC §10).
+struct PostJointTarget {
+    bool valid = false;                ///< false: no solution for this waypoint
+    std::array<double, 6> jointsDeg{}; ///< the robot's own joint convention
+    int kukaStatus = 0;                ///< KUKA E6POS S
+    int kukaTurn = 0;                  ///< KUKA E6POS T
+    std::array<int, 4> abbConfdata{};  ///< ABB robtarget [cf1, cf4, cf6, cfx]
+};
+
 /// What a post-processor turns into a program: the travel path (poses in the panel frame,
 /// millimetres), the plan's set names (indexed by TravelStop::set, for comments) and the file
 /// name the user chose, e.g. "inspect.src".
@@ -28,6 +39,10 @@ struct PostRequest {
     const planning::TravelPath& path;
     QStringList setNames;
     QString fileName;
+    /// The robot cell's joint target of each waypoint (indexed like path.waypoints), when the
+    /// program is made for a robot whose solutions were chosen (core/motion); null or shorter:
+    /// none, the program carries no configuration (as before this field existed).
+    const std::vector<PostJointTarget>* joints = nullptr;
 };
 
 /// A robot or machine program writer (kind "post", docs/plugins.md): KUKA KRL, ABB RAPID, G-code...

@@ -84,8 +84,16 @@ public:
                 fail(file, line, QStringLiteral("bad aggregate component '%1'").arg(part));
             parts.insert(kv[0], v);
         }
+        // An E6POS may carry the status S and turn T (whole numbers) after the frame.
+        for (const char* key : {"S", "T"}) {
+            if (!parts.contains(key))
+                continue;
+            const double v = parts.take(key);
+            if (v != std::floor(v) || v < 0 || v > 63)
+                fail(file, line, QStringLiteral("%1 must be a whole number 0..63").arg(key));
+        }
         if (parts.keys() != QStringList({"A", "B", "C", "X", "Y", "Z"}))
-            fail(file, line, QStringLiteral("expected X, Y, Z, A, B, C"));
+            fail(file, line, QStringLiteral("expected X, Y, Z, A, B, C (then S, T)"));
         return {Vec(parts["X"], parts["Y"], parts["Z"]),
                 zyxRotation(parts["A"], parts["B"], parts["C"])};
     }

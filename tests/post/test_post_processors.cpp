@@ -100,7 +100,91 @@ class TestPostProcessors : public QObject {
         return generate(m_plugins, id, path, params, file, m_sets);
     }
 
+    /// A joint target for every waypoint with distinct S, T and confdata, as a robot cell's
+    /// sequencing would hand them over.
+    static std::vector<pluginapi::PostJointTarget> jointTargets(const planning::TravelPath& path) {
+        std::vector<pluginapi::PostJointTarget> out(path.waypoints.size());
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            const int n = static_cast<int>(k);
+            out[k].valid = true;
+            out[k].jointsDeg = {1.0 * n, -90, 90, 0.5 * n, 45, -n * 2.0};
+            out[k].kukaStatus = n % 8;
+            out[k].kukaTurn = (7 * n) % 64;
+            out[k].abbConfdata = {n % 4 - 2, n % 3, -(n % 2), n % 8};
+        }
+        return out;
+    }
+
+    std::vector<pluginapi::PostFile>
+    runWithJoints(const char* id, const planning::TravelPath& path, const QStringList& params,
+                  const QString& file, const std::vector<pluginapi::PostJointTarget>& joints) {
+        pluginapi::PostPlugin* post = postPlugin(m_plugins, id);
+        const auto values = pluginapi::parseParameterAssignments(post->parameters(), params,
+                                                                 QString::fromLatin1(id));
+        pluginapi::PostRequest request{path, m_sets, file};
+        request.joints = &joints;
+        return post->generate(request, values);
+    }
+
 private slots:
+    // Issue 16: with the cell's joints the KRL E6POS carry S and T (or become E6AXIS), the RAPID
+    // robtargets carry confdata, the poses still match the path, and G-code is unchanged.
+    void programsCarryTheChosenConfiguration() {
+        const auto joints = jointTargets(m_large);
+        const auto krl = runWithJoints("kuka-krl", m_large, kWobj + kTool, "inspect.src", joints);
+        const QString dat = QString::fromLatin1(fileNamed(krl, "inspect.dat")->content);
+        for (std::size_t k = 0; k < joints.size(); ++k)
+            QVERIFY2(dat.contains(QRegularExpression(
+                         QStringLiteral("DECL E6POS XP%1=\\{X [^}]*,S %2,T %3\\}")
+                             .arg(k + 1)
+                             .arg(joints[k].kukaStatus)
+                             .arg(joints[k].kukaTurn))),
+                     qPrintable(QString("XP%1 lacks its S and T").arg(k + 1)));
+        try {
+            checkAgainstPath(krlSteps(readKrlFiles(krl)), m_large, true, 1.5, true);
+        } catch (const ReadError& e) {
+            QFAIL(e.what());
+        }
+        const auto axis =
+            runWithJoints("kuka-krl", m_large, kWobj + kTool + QStringList{"axis_targets=true"},
+                          "inspect.src", joints);
+        const QString axisDat = QString::fromLatin1(fileNamed(axis, "inspect.dat")->content);
+        QVERIFY(axisDat.contains("DECL E6AXIS XP3={A1 2.0000,A2 -90.0000,A3 90.0000,A4 1.0000,"
+                                 "A5 45.0000,A6 -4.0000}"));
+        QVERIFY(!axisDat.contains("E6POS XP"));
+        // E6AXIS without joints is refused; a re-cleared path drops the joints (other points).
+        QVERIFY_THROWS_EXCEPTION(
+            InputError, run("kuka-krl", m_large, QStringList{"axis_targets=true"}, "inspect.src"));
+        const auto recleared = runWithJoints("kuka-krl", m_large, QStringList{"clearance_mm=80"},
+                                             "inspect.src", joints);
+        QVERIFY(!fileNamed(recleared, "inspect.dat")->content.contains(",S "));
+
+        const auto rapid =
+            runWithJoints("abb-rapid", m_large, kWobj + kTool, "inspect.mod", joints);
+        const QString mod = QString::fromLatin1(rapid[0].content);
+        for (std::size_t k = 0; k < joints.size(); ++k) {
+            const auto& c = joints[k].abbConfdata;
+            QVERIFY2(mod.contains(QStringLiteral("robtarget p%1 := [").arg(k + 1)) &&
+                         mod.contains(QRegularExpression(
+                             QStringLiteral("robtarget p%1 := \\[\\[[^]]*\\],\\[[^]]*\\],"
+                                            "\\[%2,%3,%4,%5\\],")
+                                 .arg(k + 1)
+                                 .arg(c[0])
+                                 .arg(c[1])
+                                 .arg(c[2])
+                                 .arg(c[3]))),
+                     qPrintable(QString("p%1 lacks its confdata").arg(k + 1)));
+        }
+        try {
+            checkAgainstPath(rapidSteps(rapid), m_large, true, 1.5, true);
+        } catch (const ReadError& e) {
+            QFAIL(e.what());
+        }
+        const QStringList gcode{"rotary=ac-head"};
+        QCOMPARE(runWithJoints("gcode", m_large, gcode, "inspect.nc", joints)[0].content,
+                 run("gcode", m_large, gcode, "inspect.nc")[0].content);
+    }
+
     void initTestCase() {
         m_plugins.discover();
         for (const char* id : {"kuka-krl", "abb-rapid", "gcode"}) {
@@ -128,8 +212,8 @@ private slots:
         for (QString line : QString::fromUtf8(files[0].content).split('\n')) {
             line = line.trimmed(); // CR LF
             QVERIFY2(line.size() <= 74, qPrintable(line));
-            inHeader = line.startsWith("; GeoCover inspection") ||
-                       (inHeader && line.startsWith("; "));
+            inHeader =
+                line.startsWith("; GeoCover inspection") || (inHeader && line.startsWith("; "));
             if (inHeader)
                 header << line.mid(2);
         }

@@ -62,6 +62,8 @@ struct RapidOptions {
     bool pulse = false;
     double pulseS = 0.2;
     double toolMassKg = 1.0;
+    /// The cell's joints, when the program is made for a robot whose solutions were chosen.
+    const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
 };
 
 class ModuleWriter {
@@ -109,11 +111,20 @@ private:
                              .arg(post::fixed(m_s.approachSpeedMmS, 1), ori);
         for (std::size_t k = begin; k < end; ++k) {
             const Waypoint& w = m_path.waypoints[k];
-            out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,[0,0,0,0],"
+            out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,%4,"
                                             "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
                                  .arg(k - begin + 1)
-                                 .arg(pos(w.pose.position), orient(planning::toolRotation(w.pose)));
+                                 .arg(pos(w.pose.position), orient(planning::toolRotation(w.pose)),
+                                      confdata(k));
         }
+    }
+
+    /// [cf1,cf4,cf6,cfx] of the chosen solution, so the controller takes it; [0,0,0,0] without.
+    QString confdata(std::size_t k) const {
+        if (!m_o.joints || k >= m_o.joints->size() || !(*m_o.joints)[k].valid)
+            return QStringLiteral("[0,0,0,0]");
+        const std::array<int, 4>& c = (*m_o.joints)[k].abbConfdata;
+        return QStringLiteral("[%1,%2,%3,%4]").arg(c[0]).arg(c[1]).arg(c[2]).arg(c[3]);
     }
 
     void moves(QStringList& out, std::size_t begin, std::size_t end) const {
@@ -213,7 +224,8 @@ AbbRapidPlugin::generate(const pluginapi::PostRequest& request,
                          const pluginapi::ParameterValues& values) const {
     const TravelPath path = post::programPath(values, request.path);
     const PostSettings settings = post::readSettings(values, path);
-    const RapidOptions options = readOptions(values, settings);
+    RapidOptions options = readOptions(values, settings);
+    options.joints = post::jointTargets(request, path);
     const QString name = moduleName(request, settings);
     const QString suffix = post::fileSuffix(request.fileName);
     const QString ext = suffix.isEmpty() ? QStringLiteral("mod") : suffix;

@@ -103,6 +103,18 @@ planning::TravelPath programPath(const pluginapi::ParameterValues& values,
     return clearance < 0.0 ? path : planning::withClearance(path, clearance);
 }
 
+const std::vector<pluginapi::PostJointTarget>*
+jointTargets(const pluginapi::PostRequest& request, const planning::TravelPath& programPath) {
+    if (!request.joints || request.joints->size() != request.path.waypoints.size() ||
+        programPath.waypoints.size() != request.path.waypoints.size())
+        return nullptr;
+    for (std::size_t k = 0; k < programPath.waypoints.size(); ++k)
+        if ((programPath.waypoints[k].pose.position - request.path.waypoints[k].pose.position)
+                .norm() > 1e-9)
+            return nullptr; // re-cleared: the joints were solved for other points
+    return request.joints;
+}
+
 QString fixed(double value, int decimals) {
     QString s = QString::number(value, 'f', decimals);
     bool allZero = true;

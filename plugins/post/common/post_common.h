@@ -49,6 +49,11 @@ PostSettings readSettings(const pluginapi::ParameterValues& values,
 planning::TravelPath programPath(const pluginapi::ParameterValues& values,
                                  const planning::TravelPath& path);
 
+/// The request's joint targets when they belong to `programPath` (one a waypoint of the path
+/// the request came with, not re-cleared by clearance_mm); null otherwise.
+const std::vector<pluginapi::PostJointTarget>*
+jointTargets(const pluginapi::PostRequest& request, const planning::TravelPath& programPath);
+
 /// Fixed-point text that never reads "-0.000".
 QString fixed(double value, int decimals);
 /// "set 2 (i -1, j 3)", with the plan's set name when known; printable ASCII only.

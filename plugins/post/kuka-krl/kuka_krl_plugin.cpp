@@ -77,7 +77,18 @@ QString velocity(double mmPerS) {
 struct KrlOptions {
     bool home = true;
     int ptpVelocityPercent = 20;
+    /// With the cell's joints: E6AXIS joint targets instead of E6POS with S and T.
+    bool axisTargets = false;
+    const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
 };
+
+/// "A1 …,A2 …,…,A6 …" (degrees).
+QString axisText(const std::array<double, 6>& deg) {
+    QStringList parts;
+    for (std::size_t i = 0; i < deg.size(); ++i)
+        parts << QStringLiteral("A%1 %2").arg(i + 1).arg(post::fixed(deg[i], 4));
+    return parts.join(QLatin1Char(','));
+}
 
 /// One KRL module (a .src with its .dat) and what goes into both.
 struct Module {
@@ -124,15 +135,33 @@ public:
             const Waypoint& w = m_path.waypoints[k];
             const planning::EulerZyx e =
                 planning::eulerZyxFromRotation(planning::toolRotation(w.pose));
-            m.dat << QStringLiteral("DECL E6POS XP%1={%2}")
-                         .arg(k - begin + 1)
-                         .arg(frameText(w.pose.position, e));
+            const pluginapi::PostJointTarget* joint = jointTarget(k);
+            if (joint && m_o.axisTargets)
+                m.dat << QStringLiteral("DECL E6AXIS XP%1={%2}")
+                             .arg(k - begin + 1)
+                             .arg(axisText(joint->jointsDeg));
+            else if (joint) // S and T make the controller take the chosen solution
+                m.dat << QStringLiteral("DECL E6POS XP%1={%2,S %3,T %4}")
+                             .arg(k - begin + 1)
+                             .arg(frameText(w.pose.position, e))
+                             .arg(joint->kukaStatus)
+                             .arg(joint->kukaTurn);
+            else
+                m.dat << QStringLiteral("DECL E6POS XP%1={%2}")
+                             .arg(k - begin + 1)
+                             .arg(frameText(w.pose.position, e));
         }
         m.dat << QStringLiteral("ENDDAT");
         return m;
     }
 
 private:
+    const pluginapi::PostJointTarget* jointTarget(std::size_t k) const {
+        if (!m_o.joints || k >= m_o.joints->size() || !(*m_o.joints)[k].valid)
+            return nullptr;
+        return &(*m_o.joints)[k];
+    }
+
     static void initFold(QStringList& src) {
         src << QStringLiteral(";FOLD INI") << QStringLiteral(";FOLD BASISTECH INI")
             << QStringLiteral("GLOBAL INTERRUPT DECL 3 WHEN $STOPMESS==TRUE DO IR_STOPM ( )")
@@ -234,6 +263,9 @@ pluginapi::ParameterSchema KukaKrlPlugin::parameters() const {
     schema.push_back(post::flag("home", true, tr("PTP XHOME at the start and the end")));
     schema.push_back(
         post::whole("ptp_velocity", 20, 1, 100, tr("PTP velocity, percent of the axis maximum")));
+    schema.push_back(post::flag("axis_targets", false,
+                                tr("E6AXIS joint targets instead of E6POS with S and T (needs "
+                                   "the robot cell's joints)")));
     return schema;
 }
 
@@ -246,6 +278,11 @@ KukaKrlPlugin::generate(const pluginapi::PostRequest& request,
     KrlOptions options;
     options.home = values.value(QStringLiteral("home"), true).toBool();
     options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity"), 20).toInt();
+    options.axisTargets = values.value(QStringLiteral("axis_targets"), false).toBool();
+    options.joints = post::jointTargets(request, path);
+    if (options.axisTargets && !options.joints)
+        throw InputError("parameter 'axis_targets' = true needs the robot's joints: export with "
+                         "--robot (the cell's solutions), or leave it false");
 
     const ProgramWriter writer(path, settings, options, request.setNames);
     const auto ranges = post::programRanges(path, settings);
