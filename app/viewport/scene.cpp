@@ -205,6 +205,9 @@ void Scene::setReachMarkers(std::vector<ReachMarker> markers, double radiusMm) {
 }
 
 void Scene::setBaseMap(std::optional<BaseMapView> map) {
+    // Never under the floor grid (a base searched below it would hide its map there).
+    if (map)
+        map->z = std::max(map->z, m_grid->floorZ());
     m_cell->setBaseMap(std::move(map));
 }
 
