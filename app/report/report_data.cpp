@@ -101,12 +101,14 @@ std::vector<ReportImage> plots(const ReportData& r) {
 } // namespace
 
 ReportSource snapshotOf(const document::Document& document) {
-    return {document.data(),
-            document.filePath(),
-            document.plan(document::PlanFrame::Panel),
-            document.plan(document::PlanFrame::World),
-            document.hasPanel() ? document.inspectionZone() : planning::FaceMask{},
-            document.hasCustomZone()};
+    ReportSource source{document.data(),
+                        document.filePath(),
+                        document.plan(document::PlanFrame::Panel),
+                        document.plan(document::PlanFrame::World),
+                        document.hasPanel() ? document.inspectionZone() : planning::FaceMask{},
+                        document.hasCustomZone()};
+    source.reach = document.reachability(); // immutable, shared with the worker
+    return source;
 }
 
 QString generatedNow() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/cell_reachability.h"
 #include "document/path_json.h"
 #include "document/plan.h"
 #include "document/project_data.h"
@@ -28,6 +29,8 @@ struct ReportSource {
     document::Plan worldPlan; ///< the same in world coordinates (the viewpoint table)
     planning::FaceMask zone;  ///< the document's inspection zone
     bool customZone = false;  ///< the engineer edited the zone (else the default)
+    /// The robot cell's last reachability check of these sets (null: none, or no cell).
+    std::shared_ptr<const document::CellReachability> reach;
 };
 
 /// The snapshot of a document (call on the document's thread).

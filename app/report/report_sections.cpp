@@ -246,19 +246,54 @@ QString distributionSection(const ReportData& r, const ImageSource& source) {
 }
 
 QString viewpointSection(const ReportData& r) {
+    const auto& cell = r.source.data.cell;
+    // The check of this very cell only (the snapshot's answers were computed for its sets).
+    const document::CellReachability* reach =
+        r.source.reach && cell && r.source.reach->cell == *cell ? r.source.reach.get() : nullptr;
     std::vector<QStringList> rows;
     std::size_t n = 0;
-    for (const document::ViewpointSet& set : r.source.worldPlan.sets)
-        for (const planning::Node& node : set.nodes)
-            rows.push_back({"=" + count(++n), set.name, "=" + QString::number(node.index.i),
-                            "=" + QString::number(node.index.j), vec(node.viewpoint.position),
-                            axis(node.viewpoint.axis)});
-    return heading(QStringLiteral("Viewpoints"), true) +
-           paragraph(count(n) + " viewpoints, world coordinates (camera position in mm, optical "
-                                "axis as a unit vector). Robot reachability and joint values are "
-                                "not part of the project yet.") +
-           table({"#", "Set", "i", "j", "Camera position (mm)", "Optical axis"}, rows,
-                 QStringLiteral("small"));
+    const auto& sets = r.source.worldPlan.sets;
+    for (std::size_t s = 0; s < sets.size(); ++s)
+        for (std::size_t k = 0; k < sets[s].nodes.size(); ++k) {
+            const planning::Node& node = sets[s].nodes[k];
+            QStringList row{"=" + count(++n),
+                            sets[s].name,
+                            "=" + QString::number(node.index.i),
+                            "=" + QString::number(node.index.j),
+                            vec(node.viewpoint.position),
+                            axis(node.viewpoint.axis)};
+            if (reach) {
+                const robot::ViewpointReach* v = s < r.source.data.sets.size()
+                                                     ? reach->find(r.source.data.sets[s].id, k)
+                                                     : nullptr;
+                QStringList joints;
+                if (v && v->reachable())
+                    for (const double q : v->joints)
+                        joints << number(q * 180.0 / M_PI, 1);
+                row << (v ? QString::fromLatin1(robot::reachStatusName(v->status).data())
+                          : QStringLiteral("-"))
+                    << joints.join(QStringLiteral(" "));
+            }
+            rows.push_back(row);
+        }
+    QString about = count(n) + " viewpoints, world coordinates (camera position in mm, optical "
+                               "axis as a unit vector).";
+    if (reach)
+        about += " Reachability by " + cell->robotName() + " (solver " + reach->robot.solverId +
+                 "): " + count(std::size_t(reach->reachable())) + " of " +
+                 count(std::size_t(reach->total())) +
+                 " reachable; joints in degrees, the robot's own convention.";
+    else if (cell)
+        about += " The robot cell (" + cell->robotName() +
+                 ") was not checked: no reachability in this report.";
+    else
+        about += " The project has no robot cell.";
+    QStringList headers{"#", "Set", "i", "j", "Camera position (mm)", "Optical axis"};
+    if (reach)
+        headers << "Reach"
+                << "Joints (°)";
+    return heading(QStringLiteral("Viewpoints"), true) + paragraph(about) +
+           table(headers, rows, QStringLiteral("small"));
 }
 
 QString travelSection(const ReportData& r) {

@@ -7,6 +7,8 @@ geocover_add_test(test_report SOURCES test_report.cpp
 target_compile_definitions(test_report PRIVATE
     GEOCOVER_PDFTOTEXT="${GEOCOVER_PDFTOTEXT}" GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
 add_dependencies(test_report geocover_cli geocover_criterion_indirect)
+# A project with a robot cell: the report checks its reachability through the solvers.
+add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 
 # File → Export Report in the main window: the save dialog's path, background work with
 # progress, the written file, one clear message when there is nothing to report.

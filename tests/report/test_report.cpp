@@ -209,6 +209,50 @@ private slots:
                  withoutGeneratedLine(pdfText(path("report.pdf"))));
     }
 
+    // A project with a robot cell: the viewpoint table gains Reach and Joints columns, and the
+    // count of reachable viewpoints is the one `geocover-cli reach` finds for the same cell.
+    void cellAddsReachabilityToTheViewpointTable() {
+        geocover::document::Document project;
+        project.load(path("plate.cppproj"));
+        geocover::document::RobotCell cell;
+        cell.robotId = QStringLiteral("kuka-kr16-2");
+        cell.base = {-1100.0, 0.0, -300.0, 0.0, 0.0, 0.0};
+        project.setCell(cell);
+        project.save(path("cell.cppproj"));
+        const Run html = cli({"report", path("cell.cppproj"), "--html", "-o", path("cell.html")});
+        QVERIFY2(html.status == 0, html.err.constData());
+        QFile file(path("cell.html"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(file.readAll());
+        QVERIFY(text.contains("<th>Reach</th>"));
+        QVERIFY(text.contains("<th>Joints (°)</th>"));
+
+        const Run reach = cli({"reach", path("cell.cppproj"), "--robot", "kuka-kr16-2", "--base",
+                               "-1100,0,-300,0,0,0", "-o", path("reach.json")});
+        QVERIFY2(reach.status == 0, reach.err.constData());
+        const QJsonObject summary = QJsonDocument::fromJson(reach.out).object();
+        const int reachable = summary.value("reachable").toInt();
+        const int total = summary.value("total").toInt();
+        QVERIFY(total > 10);
+        QVERIFY2(reachable > 0, "choose a base that reaches some of the plate");
+        const QString expected = QString("Reachability by kuka-kr16-2 (solver opw): %1 of %2 "
+                                         "reachable")
+                                     .arg(reachable)
+                                     .arg(total);
+        QVERIFY2(text.contains(expected), qPrintable(expected));
+        QCOMPARE(text.count("<td>reachable</td>"), reachable);
+
+        // Without a cell the report says so; the plain project keeps its table.
+        QCOMPARE(cli({"report", path("plate.cppproj"), "--html", "-o", path("plain.html")}).status,
+                 0);
+        const QString plain = QString::fromUtf8([&] {
+            QFile f(path("plain.html"));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        }());
+        QVERIFY(plain.contains("The project has no robot cell."));
+        QVERIFY(!plain.contains("<th>Reach</th>"));
+    }
+
     void projectWithoutViewpointsIsOneMessage() {
         QCOMPARE(cli({"project", "new", "--panel", path("plate.stl"), "-o", path("empty.cppproj")})
                      .status,

@@ -3,13 +3,35 @@
 #include "commands/commands.h"
 #include "document/document.h"
 #include "document/file_hash.h"
+#include "geometry/error.h"
 #include "host/plugin_manager.h"
+#include "host/robot_loading.h"
 #include "report/plugin_entries.h"
 #include "report/report_writer.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <cstdio>
 
 namespace geocover::cli {
+
+namespace {
+
+/// A project with a robot cell: its viewpoints' reachability for the report's table. A robot
+/// that cannot be loaded is said on stderr and the report says the cell was not checked.
+void checkReachability(document::Document& project, const document::RobotProvider& robots) {
+    if (!project.cell() || project.sets().empty())
+        return;
+    project.setRobotProvider(&robots);
+    try {
+        project.requestReachability();
+        project.waitForRobotJob();
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "report: the robot cell is not checked: %s\n", e.what());
+    }
+}
+
+} // namespace
 
 int runReportCommand(CliContext& context) {
     QCommandLineParser parser;
@@ -25,8 +47,11 @@ int runReportCommand(CliContext& context) {
     if (!parser.isSet(output))
         throw UsageError("report: -o FILE is required\nusage: " + usage);
 
+    host::PluginRobotProvider robots(context.plugins(),
+                                     host::robotDirs(QCoreApplication::applicationDirPath()));
     document::Document project;
     project.load(parser.positionalArguments().at(1));
+    checkReachability(project, robots);
     report::ReportContext about;
     about.programVersion = QStringLiteral(GEOCOVER_VERSION);
     about.generated = report::generatedNow();
