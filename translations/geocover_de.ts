@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>BackgroundTask</name>
+    <message>
+        <source>out of memory while %1</source>
+        <translation>Kein Speicher mehr beim %1</translation>
+    </message>
+    <message>
+        <source>unknown error while %1</source>
+        <translation>Unbekannter Fehler beim %1</translation>
+    </message>
+    <message>
+        <source>failed while %1</source>
+        <translation>Fehlgeschlagen beim %1</translation>
+    </message>
+</context>
+<context>
     <name>GuiOptions</name>
     <message>
         <source>GeoCover: camera viewpoints and robot paths for NDT inspection.</source>
@@ -13,13 +28,6 @@
     <message>
         <source>GeoCover projects (*.cppproj)</source>
         <translation>GeoCover-Projekte (*.cppproj)</translation>
-    </message>
-</context>
-<context>
-    <name>PanelLoader</name>
-    <message>
-        <source>not enough memory to load this file</source>
-        <translation>nicht genug Arbeitsspeicher, um diese Datei zu laden</translation>
     </message>
 </context>
 <context>
@@ -617,6 +625,14 @@
         <translation>die Roboterzelle hat sich geändert</translation>
     </message>
     <message>
+        <source>superseded by a new evaluation</source>
+        <translation>durch eine neue Auswertung ersetzt</translation>
+    </message>
+    <message>
+        <source>the sets, the panel or the camera changed</source>
+        <translation>Sätze, Bauteil oder Kamera haben sich geändert</translation>
+    </message>
+    <message>
         <source>Place robot automatically</source>
         <translation>Roboter automatisch platzieren</translation>
     </message>
@@ -981,16 +997,8 @@
         <translation>Kein Kriterien-Plugin geladen</translation>
     </message>
     <message>
-        <source>Coverage: there are no visible saved viewpoints</source>
-        <translation>Abdeckung: Es gibt keine sichtbaren gespeicherten Blickpunkte</translation>
-    </message>
-    <message>
         <source>Evaluating coverage</source>
         <translation>Abdeckung wird ausgewertet</translation>
-    </message>
-    <message>
-        <source>Coverage</source>
-        <translation>Abdeckung</translation>
     </message>
     <message>
         <source>Coverage evaluation cancelled</source>
@@ -1159,10 +1167,6 @@ Beides lässt sich rückgängig machen.</numerusform>
         <translation>Abdeckung wird optimiert</translation>
     </message>
     <message>
-        <source>out of memory while evaluating coverage</source>
-        <translation>Speicher erschöpft bei der Abdeckungsbewertung</translation>
-    </message>
-    <message>
         <source>Coverage Regions</source>
         <translation>Abdeckungsbereiche</translation>
     </message>
@@ -1193,6 +1197,10 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Robot</source>
         <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Coverage: %1</source>
+        <translation>Abdeckung: %1</translation>
     </message>
 </context>
 <context>
@@ -1227,6 +1235,18 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Importing %1: %2 %</source>
         <translation>Importiere %1: %2 %</translation>
+    </message>
+    <message>
+        <source>loading %1</source>
+        <translation>Laden von %1</translation>
+    </message>
+    <message>
+        <source>building the %1 panel</source>
+        <translation>Erzeugen des Bauteils %1</translation>
+    </message>
+    <message>
+        <source>opening %1</source>
+        <translation>Öffnen von %1</translation>
     </message>
 </context>
 <context>
@@ -1621,8 +1641,8 @@ Beides lässt sich rückgängig machen.</numerusform>
         <translation>Bericht wird geschrieben</translation>
     </message>
     <message>
-        <source>out of memory while writing the report</source>
-        <translation>Speicher erschöpft beim Schreiben des Berichts</translation>
+        <source>writing the report</source>
+        <translation>Schreiben des Berichts</translation>
     </message>
 </context>
 <context>

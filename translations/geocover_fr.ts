@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
+    <name>BackgroundTask</name>
+    <message>
+        <source>out of memory while %1</source>
+        <translation>mémoire insuffisante pendant : %1</translation>
+    </message>
+    <message>
+        <source>unknown error while %1</source>
+        <translation>erreur inconnue pendant : %1</translation>
+    </message>
+    <message>
+        <source>failed while %1</source>
+        <translation>échec pendant : %1</translation>
+    </message>
+</context>
+<context>
     <name>GuiOptions</name>
     <message>
         <source>GeoCover: camera viewpoints and robot paths for NDT inspection.</source>
@@ -13,13 +28,6 @@
     <message>
         <source>GeoCover projects (*.cppproj)</source>
         <translation>Projets GeoCover (*.cppproj)</translation>
-    </message>
-</context>
-<context>
-    <name>PanelLoader</name>
-    <message>
-        <source>not enough memory to load this file</source>
-        <translation>mémoire insuffisante pour charger ce fichier</translation>
     </message>
 </context>
 <context>
@@ -617,6 +625,14 @@
         <translation>la cellule robot a changé</translation>
     </message>
     <message>
+        <source>superseded by a new evaluation</source>
+        <translation>remplacée par une nouvelle évaluation</translation>
+    </message>
+    <message>
+        <source>the sets, the panel or the camera changed</source>
+        <translation>les ensembles, le panneau ou la caméra ont changé</translation>
+    </message>
+    <message>
         <source>Place robot automatically</source>
         <translation>Placer le robot automatiquement</translation>
     </message>
@@ -981,16 +997,8 @@
         <translation>Aucun module d&apos;extension de critère n&apos;est chargé</translation>
     </message>
     <message>
-        <source>Coverage: there are no visible saved viewpoints</source>
-        <translation>Couverture&#xa0;: aucun point de vue enregistré n&apos;est visible</translation>
-    </message>
-    <message>
         <source>Evaluating coverage</source>
         <translation>Évaluation de la couverture</translation>
-    </message>
-    <message>
-        <source>Coverage</source>
-        <translation>Couverture</translation>
     </message>
     <message>
         <source>Coverage evaluation cancelled</source>
@@ -1159,10 +1167,6 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <translation>Optimisation de la couverture</translation>
     </message>
     <message>
-        <source>out of memory while evaluating coverage</source>
-        <translation>mémoire épuisée pendant l’évaluation de la couverture</translation>
-    </message>
-    <message>
         <source>Coverage Regions</source>
         <translation>Régions de couverture</translation>
     </message>
@@ -1193,6 +1197,10 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Robot</source>
         <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Coverage: %1</source>
+        <translation>Couverture : %1</translation>
     </message>
 </context>
 <context>
@@ -1227,6 +1235,18 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Importing %1: %2 %</source>
         <translation>Import de %1 : %2 %</translation>
+    </message>
+    <message>
+        <source>loading %1</source>
+        <translation>chargement de %1</translation>
+    </message>
+    <message>
+        <source>building the %1 panel</source>
+        <translation>construction du panneau %1</translation>
+    </message>
+    <message>
+        <source>opening %1</source>
+        <translation>ouverture de %1</translation>
     </message>
 </context>
 <context>
@@ -1621,8 +1641,8 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <translation>Écriture du rapport</translation>
     </message>
     <message>
-        <source>out of memory while writing the report</source>
-        <translation>mémoire insuffisante pendant l&apos;écriture du rapport</translation>
+        <source>writing the report</source>
+        <translation>écriture du rapport</translation>
     </message>
 </context>
 <context>

@@ -49,19 +49,19 @@ DocumentBinder::DocumentBinder(Document& document, viewport::Viewport& viewport,
         &Document::placementChanged, &Document::outerSideChanged,
         &Document::currentSessionChanged);
     connect(&document, &Document::placementChanged, this, &DocumentBinder::updateTravelPath);
-    connect(&document, &Document::sessionChanged, this, [this](int id) {
+    connect(&document, &Document::sessionChanged, this, [this](document::SessionId id) {
         if (isCurrent(id))
             updateStartFrame();
     });
-    connect(&document, &Document::sessionRemoved, this, [this](int) {
+    connect(&document, &Document::sessionRemoved, this, [this](document::SessionId) {
         updateStartFrame();
         updatePreview();
     });
-    connect(&document, &Document::previewStateChanged, this, [this](int id) {
+    connect(&document, &Document::previewStateChanged, this, [this](document::SessionId id) {
         if (isCurrent(id))
             updatePreview();
     });
-    connect(&document, &Document::setAdded, this, [this](int id) {
+    connect(&document, &Document::setAdded, this, [this](document::SetId id) {
         const document::SavedSet* set = m_document.set(id);
         if (set && isCurrent(set->session)) {
             m_savedResult = m_document.preview(set->session).result.get();
@@ -70,7 +70,7 @@ DocumentBinder::DocumentBinder(Document& document, viewport::Viewport& viewport,
         updateSet(id);
     });
     connect(&document, &Document::setChanged, this, &DocumentBinder::setChanged);
-    connect(&document, &Document::setRemoved, this, [this](int id) {
+    connect(&document, &Document::setRemoved, this, [this](document::SetId id) {
         removeSet(id);
         m_savedResult = nullptr; // an undone save shows its preview again
         updatePreview();
@@ -104,7 +104,7 @@ std::optional<QColor> DocumentBinder::drawnColour(const document::SavedSet& set)
     return set.colour;
 }
 
-bool DocumentBinder::isCurrent(int sessionId) const {
+bool DocumentBinder::isCurrent(document::SessionId sessionId) const {
     return sessionId == m_document.currentSession();
 }
 
@@ -242,7 +242,7 @@ void DocumentBinder::showCoverage(const planning::CoverageResult* coverage) {
 
 std::optional<viewport::ViewpointRef>
 DocumentBinder::refFor(const ViewpointKey& address) const {
-    if (address.set == 0)
+    if (address.set == document::SetId::None)
         return viewport::ViewpointRef{QUuid(), address.index};
     const auto it = m_setViews.find(address.set);
     if (it == m_setViews.end())
@@ -252,7 +252,7 @@ DocumentBinder::refFor(const ViewpointKey& address) const {
 
 std::optional<ViewpointKey> DocumentBinder::keyFor(const viewport::ViewpointRef& ref) const {
     if (ref.isPreview())
-        return ViewpointKey{0, ref.index};
+        return ViewpointKey{document::SetId::None, ref.index};
     for (const auto& [id, uuid] : m_setViews)
         if (uuid == ref.set)
             return ViewpointKey{id, ref.index};

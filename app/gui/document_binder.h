@@ -62,7 +62,7 @@ private:
     void setChanged(document::SetId id);
     void removeSet(document::SetId id);
     void updateTravelPath();
-    bool isCurrent(int sessionId) const;
+    bool isCurrent(document::SessionId sessionId) const;
     std::optional<QColor> drawnColour(const document::SavedSet& set) const;
 
     document::Document& m_document;

@@ -281,7 +281,7 @@ void MainWindow::connectDocument() {
     connect(d, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(d, &Document::autosaveFailed, this, &MainWindow::report);
     connect(d, &Document::previewFailed, this,
-            [this](int, const QString& message) { report(tr("Preview: %1").arg(message)); });
+            [this](document::SessionId, const QString& message) { report(tr("Preview: %1").arg(message)); });
     connectAll(d, this, [this] { updateStatus(); }, &Document::previewStateChanged,
                &Document::setAdded, &Document::setRemoved, &Document::setChanged,
                &Document::documentReset, &Document::panelChanged,

@@ -5,6 +5,7 @@
 #include "gui/window_actions.h"
 #include "geometry/surface_point.h"
 #include "document/planning_jobs.h"
+#include "document/project_data.h"
 #include "planning/coverage.h"
 
 #include <QMainWindow>
@@ -125,7 +126,7 @@ private:
     void connectReportExport(); ///< File → Export Report (report_exporter.h)
     void showPreferences();
     // plan and travel (main_window_plan.cpp)
-    int ensureSession();
+    document::SessionId ensureSession();
     void pickStart(const geometry::SurfacePoint& point);
     void rotateStart(double deltaDeg);
     void generatePreview();

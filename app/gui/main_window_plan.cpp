@@ -163,7 +163,7 @@ void MainWindow::connectTravelAndHelpActions() {
     connect(a.aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
 }
 
-int MainWindow::ensureSession() {
+document::SessionId MainWindow::ensureSession() {
     if (m_document->session(m_document->currentSession()))
         return m_document->currentSession();
     return m_document->addSession();
@@ -172,7 +172,7 @@ int MainWindow::ensureSession() {
 void MainWindow::pickStart(const geometry::SurfacePoint& point) {
     if (!m_document->hasPanel())
         return;
-    const int id = ensureSession();
+    const document::SessionId id = ensureSession();
     try {
         m_document->setStartPoint(id, point);
     } catch (const InputError& e) {

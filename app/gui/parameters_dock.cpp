@@ -59,7 +59,7 @@ ParametersPanel::ParametersPanel(document::Document& document,
         refreshSession();
     });
     connect(&document, &Document::currentSessionChanged, this, &ParametersPanel::refreshSession);
-    connect(&document, &Document::sessionChanged, this, [this](int id) {
+    connect(&document, &Document::sessionChanged, this, [this](document::SessionId id) {
         if (id == m_document.currentSession())
             refreshSession();
     });

@@ -66,8 +66,8 @@ struct ImportReport {
 /// * Reading: the state as it is now, plus previews.
 /// * User actions: every user-visible change, each pushed onto undoStack() as a command (the
 ///   GUI and the CLI call these). They validate their input and throw InputError before pushing.
-/// * Direct edits (`apply...`): the primitives the undo commands use. They change the state and
-///   emit the change signals but record nothing; do not call them from views.
+/// * Direct edits (`apply...`, private): the primitives the undo commands use, which are the
+///   Document's friends. They change the state and emit the change signals but record nothing.
 ///
 /// Change signals are fine-grained and carry stable ids, so views keep one view object per
 /// session or set. Background work (previews, automatic coverage, autosave) never blocks the
@@ -114,7 +114,7 @@ public:
     const CriterionProvider* criteria() const { return m_criteria; }
     QUndoStack* undoStack() const { return m_undo; }
 
-    /// The session the user is working on (view state: not saved, not undone); 0 when none.
+    /// The session the user is working on (view state: not saved, not undone); None when none.
     SessionId currentSession() const { return m_currentSession; }
     void setCurrentSession(SessionId id);
 
@@ -290,31 +290,6 @@ public:
     /// are unchanged (moving the base keeps it); null when none.
     std::shared_ptr<const BaseMap> baseMap() const;
 
-    // --- Direct edits (for the undo commands) --------------------------------------------------
-    /// Replaces the panel and, before any signal, the sessions with these ids (their start
-    /// points moved onto the new mesh), so no view sees a start point on the wrong mesh.
-    void applyPanel(const PanelData& panel, const std::vector<StartSession>& sessions);
-    void applyPlacement(const Eigen::Matrix4d& placement);
-    void applyOuterSide(bool flipped);
-    void applyCamera(const planning::CameraModel& camera);
-    void applyPlanningSettings(const PlanningSettings& settings);
-    /// null: the default zone.
-    void applyZone(const std::shared_ptr<const planning::FaceMask>& zone);
-    void applyInsertSession(std::size_t index, const StartSession& session);
-    void applyRemoveSession(SessionId id);
-    void applySession(const StartSession& session); ///< replaces the session with its id
-    void applyInsertSet(std::size_t index, const SavedSet& set);
-    /// Makes the saved sets exactly `sets` (removing, inserting and replacing by id).
-    void applySets(const std::vector<SavedSet>& sets);
-    /// Marks the session's preview as saved (empty, not recomputed) or not.
-    void applyPreviewSaved(SessionId id, bool saved);
-    void applyRemoveSet(SetId id);
-    void applySet(const SavedSet& set); ///< replaces the set with its id
-    void applyTravelSettings(const TravelSettings& settings);
-    void applyExportSettings(const ExportSettings& settings);
-    void applyCell(const std::optional<RobotCell>& cell);
-    SessionId allocateSessionId() { return m_nextSessionId++; }
-    SetId allocateSetId() { return m_nextSetId++; }
     /// Position in sessions() / sets(), or -1.
     std::ptrdiff_t sessionIndex(SessionId id) const;
     std::ptrdiff_t setIndex(SetId id) const;
@@ -328,17 +303,17 @@ signals:
     /// inspectionZone() may have changed: the zone was edited, or the panel, inspected side or
     /// sharp angle it is derived from changed.
     void zoneChanged();
-    void sessionAdded(int sessionId);
-    void sessionRemoved(int sessionId);
-    void sessionChanged(int sessionId);
-    void currentSessionChanged(int sessionId);
+    void sessionAdded(geocover::document::SessionId sessionId);
+    void sessionRemoved(geocover::document::SessionId sessionId);
+    void sessionChanged(geocover::document::SessionId sessionId);
+    void currentSessionChanged(geocover::document::SessionId sessionId);
     /// preview(sessionId).state changed (also when only the result became stale).
-    void previewStateChanged(int sessionId);
-    void previewReady(int sessionId);
-    void previewFailed(int sessionId, const QString& message);
-    void setAdded(int setId);
-    void setRemoved(int setId);
-    void setChanged(int setId);
+    void previewStateChanged(geocover::document::SessionId sessionId);
+    void previewReady(geocover::document::SessionId sessionId);
+    void previewFailed(geocover::document::SessionId sessionId, const QString& message);
+    void setAdded(geocover::document::SetId setId);
+    void setRemoved(geocover::document::SetId setId);
+    void setChanged(geocover::document::SetId setId);
     void travelSettingsChanged();
     void exportSettingsChanged();
     void autoCoverageProgress(int sets, double coverage);
@@ -362,6 +337,43 @@ signals:
     void robotJobFinished(bool finished, const QString& message);
 
 private:
+    // --- Direct edits: for the undo commands only (they are friends) ------------------------
+    friend class ImportPanelCommand;
+    friend class SetPlacementCommand;
+    friend class SetOuterSideCommand;
+    friend class AddSessionCommand;
+    friend class RemoveSessionCommand;
+    friend class SessionEditCommand;
+    friend class AddSetCommand;
+    friend class RemoveSetCommand;
+    friend class EditSetCommand;
+    // The settings commands (SetValueCommand) get a pointer to their apply member from the
+    // Document's own user actions.
+    /// Replaces the panel and, before any signal, the sessions with these ids (their start
+    /// points moved onto the new mesh), so no view sees a start point on the wrong mesh.
+    void applyPanel(const PanelData& panel, const std::vector<StartSession>& sessions);
+    void applyPlacement(const Eigen::Matrix4d& placement);
+    void applyOuterSide(bool flipped);
+    void applyCamera(const planning::CameraModel& camera);
+    void applyPlanningSettings(const PlanningSettings& settings);
+    /// null: the default zone.
+    void applyZone(const std::shared_ptr<const planning::FaceMask>& zone);
+    void applyInsertSession(std::size_t index, const StartSession& session);
+    void applyRemoveSession(SessionId id);
+    void applySession(const StartSession& session); ///< replaces the session with its id
+    void applyInsertSet(std::size_t index, const SavedSet& set);
+    /// Makes the saved sets exactly `sets` (removing, inserting and replacing by id).
+    void applySets(const std::vector<SavedSet>& sets);
+    /// Marks the session's preview as saved (empty, not recomputed) or not.
+    void applyPreviewSaved(SessionId id, bool saved);
+    void applyRemoveSet(SetId id);
+    void applySet(const SavedSet& set); ///< replaces the set with its id
+    void applyTravelSettings(const TravelSettings& settings);
+    void applyExportSettings(const ExportSettings& settings);
+    void applyCell(const std::optional<RobotCell>& cell);
+    SessionId allocateSessionId() { return SessionId{m_nextSessionId++}; }
+    SetId allocateSetId() { return SetId{m_nextSetId++}; }
+
     const StartSession& requireSession(SessionId id) const;
     const SavedSet& requireSet(SetId id) const;
     void pushSessionEdit(const StartSession& after, int mergeId, const QString& text);
@@ -402,9 +414,9 @@ private:
     mutable std::shared_ptr<const planning::FaceMask> m_defaultZone; // derived; null: not yet
     QUndoStack* m_undo;
     QString m_filePath;
-    SessionId m_currentSession = 0;
-    SessionId m_nextSessionId = 1;
-    SetId m_nextSetId = 1;
+    SessionId m_currentSession = SessionId::None;
+    int m_nextSessionId = 1; // the next ids' values
+    int m_nextSetId = 1;
 
     std::map<SessionId, Preview> m_previews;
     std::map<SessionId, quint64> m_previewGeneration;

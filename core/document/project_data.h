@@ -30,9 +30,17 @@ class PanelMesh;
 /// for travel planning and export.
 namespace geocover::document {
 
-/// Stable identity of a start session or a saved set (never reused within a document; 0: none).
-using SessionId = int;
-using SetId = int;
+/// Stable identity of a start session or a saved set (never reused within a document). Their
+/// own types, so a set id cannot be passed for a session id, or either for an index: made from a
+/// number only explicitly (SessionId{3}), read with idValue(). The value 0 is "none".
+enum class SessionId : int { None = 0 };
+enum class SetId : int { None = 0 };
+constexpr int idValue(SessionId id) {
+    return static_cast<int>(id);
+}
+constexpr int idValue(SetId id) {
+    return static_cast<int>(id);
+}
 
 /// The imported panel: the cleaned mesh (shared read-only, also across threads) and where it
 /// came from, so it can be offered for re-import.
@@ -58,7 +66,7 @@ struct PlanningSettings {
 /// A start session: where the user starts node insertion and how; its preview is derived
 /// (Document::preview) and not part of the project.
 struct StartSession {
-    SessionId id = 0;
+    SessionId id = SessionId::None;
     std::optional<geometry::SurfacePoint> start; ///< not placed yet when empty
     double angleDeg = 0.0;                       ///< start direction turned about the normal
     double projectionFactor = 1.1; ///< pf of this session (the camera's pf is the default)
@@ -87,11 +95,11 @@ struct SetNodes {
 
 /// A saved set of viewpoints.
 struct SavedSet {
-    SetId id = 0;
+    SetId id = SetId::None;
     QString name;
     QColor colour;
     bool visible = true;
-    SessionId session = 0; ///< the session it came from; 0 for automatic coverage
+    SessionId session = SessionId::None; ///< the session it came from; None: automatic coverage
     SetOrigin origin;
     std::shared_ptr<const SetNodes> nodes = std::make_shared<SetNodes>();
     planning::InsertionStats stats;
@@ -132,7 +140,7 @@ struct ProjectData {
     std::optional<RobotCell> cell;
     /// The session the user was working on when the file was saved (view state, not undone:
     /// Document::save writes it, loading makes it current again); 0: none or not recorded.
-    SessionId currentSession = 0;
+    SessionId currentSession = SessionId::None;
     /// Unknown fields of a newer file outside sessions and sets, by object (written back).
     QJsonObject extras;
 };

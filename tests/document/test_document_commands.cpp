@@ -253,8 +253,8 @@ void TestDocumentCommands::invalidInputPushesNothing() {
     Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
     mirror(2, 2) = -1.0;
     QVERIFY_THROWS_EXCEPTION(InputError, d.setPlacement(mirror));
-    QVERIFY_THROWS_EXCEPTION(InputError, d.removeSession(9999));
-    QVERIFY_THROWS_EXCEPTION(InputError, d.renameSet(9999, "x"));
+    QVERIFY_THROWS_EXCEPTION(InputError, d.removeSession(SessionId{9999}));
+    QVERIFY_THROWS_EXCEPTION(InputError, d.renameSet(SetId{9999}, "x"));
     QVERIFY_THROWS_EXCEPTION(InputError, d.savePreview(secondSession(d))); // never computed
     geometry::SurfacePoint off;
     off.face = 1 << 30;
@@ -298,17 +298,17 @@ void TestDocumentCommands::signalsNameTheEntity() {
     QSignalSpy camera(&d, &Document::cameraChanged);
     const SetId id = d.addSet(test::syntheticSet(3, -5000, "s"));
     QCOMPARE(added.count(), 1);
-    QCOMPARE(added.at(0).at(0).toInt(), id);
+    QCOMPARE(added.at(0).at(0).value<SetId>(), id);
     d.renameSet(id, "t");
     QCOMPARE(changed.count(), 1);
-    QCOMPARE(changed.at(0).at(0).toInt(), id);
+    QCOMPARE(changed.at(0).at(0).value<SetId>(), id);
     d.undoStack()->undo();
     d.undoStack()->undo();
     QCOMPARE(removed.count(), 1);
-    QCOMPARE(removed.at(0).at(0).toInt(), id);
+    QCOMPARE(removed.at(0).at(0).value<SetId>(), id);
     d.rotateStart(secondSession(d), 1.0);
     QCOMPARE(session.count(), 1);
-    QCOMPARE(session.at(0).at(0).toInt(), secondSession(d));
+    QCOMPARE(session.at(0).at(0).value<SessionId>(), secondSession(d));
     QCOMPARE(camera.count(), 0);
     // Ids are never reused, even after undo.
     const SetId next = d.addSet(test::syntheticSet(3, -5000, "u"));

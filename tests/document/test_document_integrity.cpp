@@ -250,7 +250,7 @@ void TestDocumentIntegrity::currentSessionIsReopened() {
 
     // An older file has no current session: the first one is current, as before.
     QJsonObject json = QJsonDocument::fromJson(readFile(path)).object();
-    QCOMPARE(json.value("current_session").toInt(), second);
+    QCOMPARE(json.value("current_session").toInt(), idValue(second));
     QCOMPARE(json.value("version").toObject().value("major").toInt(), kProjectFormatMajor);
     json.remove("current_session");
     writeFile(dir.filePath("old.cppproj"), QJsonDocument(json).toJson());

@@ -78,7 +78,7 @@ void TestDocumentPreview::previewIsTheAnalyticGridOnAFlatPlate() {
     QCOMPARE(d.preview(s).state, PreviewState::Pending);
     QVERIFY(ready.wait(60000));
     QCOMPARE(ready.count(), 1);
-    QCOMPARE(ready.at(0).at(0).toInt(), s);
+    QCOMPARE(ready.at(0).at(0).value<SessionId>(), s);
     const Preview& p = d.preview(s);
     QCOMPARE(p.state, PreviewState::Ready);
     const planning::CameraModel camera = d.sessionCamera(s);
@@ -258,7 +258,7 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
     // The mode chose its own grid spacing (the best of 1.0, 0.95 and 0.9), not the request's.
     const double gridPf = d.sets().front().origin.projectionFactor;
     QVERIFY(gridPf == 1.0 || gridPf == 0.95 || gridPf == 0.9);
-    QCOMPARE(d.sets().front().session, 0);
+    QCOMPARE(d.sets().front().session, SessionId::None);
     const QByteArray after = test::canonical(d);
     d.undoStack()->undo();
     QVERIFY(d.sets().empty());

@@ -39,31 +39,31 @@ public:
             m_d.addSession(m_rng() % 2 ? std::optional(randomPoint()) : std::nullopt);
             return "add session";
         case 3:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.removeSession(s);
             return "remove session";
         case 4:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.setStartPoint(s, randomPoint(), m_rng() % 2);
             return "move start";
         case 5:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.rotateStart(s, uniform(-30, 30));
             return "rotate";
         case 6:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.setStartAngle(s, uniform(-400, 400));
             return "angle";
         case 7:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.stepProjectionFactor(s, pick(5) - 2);
             return "pf step";
         case 8:
-            if (auto s = session())
+            if (const SessionId s = session(); s != SessionId::None)
                 m_d.setProjectionFactor(s, uniform(0.5, 2.0));
             return "pf";
         case 9:
-            if (auto s = session()) {
+            if (const SessionId s = session(); s != SessionId::None) {
                 if (m_rng() % 2)
                     m_d.setCriterion(s, "direct",
                                      {{"rmin", uniform(0.5, 0.8)}, {"rmax", uniform(1.1, 1.5)}});
@@ -96,19 +96,19 @@ public:
             m_d.addSet(test::syntheticSet(1 + pick(12), uniform(-500, 500), "r"));
             return "add set";
         case 16:
-            if (auto s = set())
+            if (const SetId s = set(); s != SetId::None)
                 m_d.renameSet(s, "n" + QString::number(pick(1000)));
             return "rename";
         case 17:
-            if (auto s = set())
+            if (const SetId s = set(); s != SetId::None)
                 m_d.recolourSet(s, QColor(pick(256), pick(256), pick(256)));
             return "recolour";
         case 18:
-            if (auto s = set())
+            if (const SetId s = set(); s != SetId::None)
                 m_d.setSetVisible(s, m_rng() % 2);
             return "visibility";
         case 19:
-            if (auto s = set())
+            if (const SetId s = set(); s != SetId::None)
                 m_d.deleteSet(s);
             return "delete set";
         case 20:
@@ -131,7 +131,7 @@ public:
         default: {
             m_d.undoStack()->beginMacro("several");
             for (int k = 0; k < 3; ++k)
-                if (auto s = session())
+                if (const SessionId s = session(); s != SessionId::None)
                     m_d.rotateStart(s, uniform(-5, 5));
             m_d.undoStack()->endMacro();
             return "macro";
@@ -146,11 +146,12 @@ private:
     }
     SessionId session() {
         const auto& all = m_d.sessions();
-        return all.empty() ? 0 : all[static_cast<std::size_t>(pick(int(all.size())))].id;
+        return all.empty() ? SessionId::None
+                           : all[static_cast<std::size_t>(pick(int(all.size())))].id;
     }
     SetId set() {
         const auto& all = m_d.sets();
-        return all.empty() ? 0 : all[static_cast<std::size_t>(pick(int(all.size())))].id;
+        return all.empty() ? SetId::None : all[static_cast<std::size_t>(pick(int(all.size())))].id;
     }
     geometry::SurfacePoint randomPoint() {
         const auto& mesh = *m_d.panelMesh();

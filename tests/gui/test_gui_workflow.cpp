@@ -120,7 +120,7 @@ private slots:
         // §2.4 preview (auto preview is on; the action asks for it too).
         w.actions().generatePreview->trigger();
         QVERIFY(w.waitForIdle());
-        const int sessionId = d.sessions().front().id;
+        const document::SessionId sessionId = d.sessions().front().id;
         QCOMPARE(d.preview(sessionId).state, document::PreviewState::Ready);
         const std::size_t atPf110 = d.preview(sessionId).result->nodes.size();
         QVERIFY(atPf110 > 4);
@@ -148,7 +148,7 @@ private slots:
         QCOMPARE(d.sessions().size(), std::size_t(2));
         QTest::mouseClick(&view, Qt::RightButton, {}, centre + QPoint(view.width() / 3, 0));
         QVERIFY(w.waitForIdle());
-        const int second = d.currentSession();
+        const document::SessionId second = d.currentSession();
         QCOMPARE(d.preview(second).state, document::PreviewState::Ready);
         w.actions().saveSet->trigger();
         QCOMPARE(d.sets().size(), std::size_t(2));
@@ -199,7 +199,7 @@ private slots:
         w.actions().viewTop->trigger();
         QTest::mouseClick(&w.viewport(), Qt::RightButton, {}, centreOf(w.viewport()));
         QVERIFY(w.waitForIdle());
-        const int session = d.currentSession();
+        const document::SessionId session = d.currentSession();
         QCOMPARE(d.preview(session).state, document::PreviewState::Ready);
         w.actions().saveSet->trigger();
         QCOMPARE(d.sets().size(), std::size_t(1));

@@ -87,7 +87,7 @@ private slots:
     }
 
     void previewThenSavedSets() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         ViewpointsModel model(doc.get());
         const int preview = previewSize(*doc);
@@ -96,7 +96,7 @@ private slots:
         QCOMPARE(model.columnCount(), int(ViewpointsModel::ColumnCount));
         QCOMPARE(model.data(model.index(0, ViewpointsModel::SetColumn)).toString(),
                  QStringLiteral("Preview"));
-        QCOMPARE(model.keyAt(0), std::optional<ViewpointKey>(ViewpointKey{0, 0}));
+        QCOMPARE(model.keyAt(0), std::optional<ViewpointKey>(ViewpointKey{document::SetId::None, 0}));
         QCOMPARE(model.data(model.index(0, ViewpointsModel::IColumn), Qt::EditRole).toInt(), 0);
         QCOMPARE(model.data(model.index(0, ViewpointsModel::JColumn), Qt::EditRole).toInt(), 0);
 
@@ -133,7 +133,7 @@ private slots:
         }
         QVERIFY(!model.keyAt(model.rowCount()));
         QVERIFY(!model.keyAt(-1));
-        QCOMPARE(model.rowOf({other + 100, 0}), -1);
+        QCOMPARE(model.rowOf({document::SetId{idValue(other) + 100}, 0}), -1);
         QCOMPARE(model.rowOf({first, int(doc->set(first)->nodeCount())}), -1);
 
         // Back to the first session: its preview was saved, so it shows none (issue 14: no
@@ -149,7 +149,7 @@ private slots:
     }
 
     void undoAndRedoMoveRows() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         ViewpointsModel model(doc.get());
         const int preview = previewSize(*doc);
@@ -181,7 +181,7 @@ private slots:
     }
 
     void worldCoordinatesFollowThePlacement() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         ViewpointsModel model(doc.get());
         const document::SetId set = doc->savePreview(session, QStringLiteral("placed"));
@@ -223,7 +223,7 @@ private slots:
     }
 
     void viewReportsUserSelectionOnly() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         const document::SetId set = doc->savePreview(session, QStringLiteral("picked"));
         gui::ViewpointsView view(doc.get());
@@ -260,7 +260,7 @@ private slots:
     }
 
     void treeShowsTheProject() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         ProjectTree tree(doc.get());
         QCOMPARE(tree.panelItem()->text(1), QStringLiteral("plate.stl"));
@@ -273,7 +273,7 @@ private slots:
         QCOMPARE(tree.sessionsItem()->childCount(), 1);
         QTreeWidgetItem* first = tree.sessionItem(session);
         QVERIFY(first);
-        QCOMPARE(first->text(0), QStringLiteral("Session %1 — pf 1.10, direct").arg(session));
+        QCOMPARE(first->text(0), QStringLiteral("Session %1 — pf 1.10, direct").arg(idValue(session)));
         QVERIFY(first->text(1).contains(QLocale().toString(0.0, 'f', 1)));
         QVERIFY(first->font(0).bold());
 
@@ -293,7 +293,7 @@ private slots:
         tree.setCurrentItem(tree.sessionItem(session));
         QTest::keyClick(&tree, Qt::Key_Return);
         QCOMPARE(activated.count(), 1);
-        QCOMPARE(activated.front().front().toInt(), session);
+        QCOMPARE(activated.front().front().value<document::SessionId>(), session);
         QCOMPARE(doc->currentSession(), session);
         QVERIFY(tree.sessionItem(session)->font(0).bold());
 
@@ -318,7 +318,7 @@ private slots:
         // Issue 14 item 8: a start far from the origin ("11,818 mm") shown whole whatever the
         // dock's width: the value column is as wide as its widest text and a narrow tree
         // scrolls sideways; shrinking and growing again changes nothing.
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         Eigen::Matrix4d far = Eigen::Matrix4d::Identity();
         far(0, 3) = 11818.0;
@@ -351,7 +351,7 @@ private slots:
     }
 
     void treeEditsSetsThroughTheDocument() {
-        document::SessionId session = 0;
+        document::SessionId session = document::SessionId::None;
         auto doc = makeDocument(&session);
         ProjectTree tree(doc.get());
         QSignalSpy selected(&tree, &ProjectTree::setSelected);
@@ -389,7 +389,7 @@ private slots:
         selected.clear();
         tree.setCurrentItem(tree.setItem(set));
         QCOMPARE(selected.count(), 1);
-        QCOMPARE(selected.takeFirst().front().toInt(), set);
+        QCOMPARE(selected.takeFirst().front().value<document::SetId>(), set);
         tree.setCurrentItem(tree.sessionsItem());
         QCOMPARE(selected.takeFirst().front().toInt(), 0);
         tree.selectSet(set);

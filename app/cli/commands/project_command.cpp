@@ -93,7 +93,7 @@ QJsonObject projectInfo(const document::Document& d, const QString& file) {
                 {"face", s.start->face},
                 {"position", toJson(geometry::surfacePosition(*d.panelMesh(), *s.start))}};
         sessions.append(
-            QJsonObject{{"id", s.id},
+            QJsonObject{{"id", idValue(s.id)},
                         {"start", start},
                         {"angle_deg", s.angleDeg},
                         {"pf", s.projectionFactor},
@@ -104,11 +104,11 @@ QJsonObject projectInfo(const document::Document& d, const QString& file) {
     qint64 total = 0;
     for (const document::SavedSet& s : d.sets()) {
         total += static_cast<qint64>(s.nodeCount());
-        sets.append(QJsonObject{{"id", s.id},
+        sets.append(QJsonObject{{"id", idValue(s.id)},
                                 {"name", s.name},
                                 {"colour", s.colour.name()},
                                 {"visible", s.visible},
-                                {"session", s.session},
+                                {"session", idValue(s.session)},
                                 {"criterion", s.origin.criterionId},
                                 {"pf", s.origin.projectionFactor},
                                 {"nodes", static_cast<qint64>(s.nodeCount())},
@@ -254,24 +254,24 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     for (const document::StartSession& s : d.sessions())
         ids.push_back(s.id);
     for (document::SessionId id : ids) {
-        QJsonObject result{{"id", id}};
+        QJsonObject result{{"id", idValue(id)}};
         d.requestPreview(id);
         d.waitForPreview();
         const document::Preview& preview = d.preview(id);
         if (preview.state == document::PreviewState::Ready) {
             try {
                 const document::SetId set = d.savePreview(id);
-                result.insert("set", set);
+                result.insert("set", idValue(set));
                 result.insert("nodes", static_cast<qint64>(d.set(set)->nodeCount()));
                 result.insert("elapsed_ms", d.set(set)->stats.elapsedMs);
             } catch (const InputError& e) { // e.g. every viewpoint is in a set already
                 result.insert("error", QString::fromStdString(e.what()));
-                printMessage(QString("session %1: %2").arg(id).arg(e.what()));
+                printMessage(QString("session %1: %2").arg(idValue(id)).arg(e.what()));
             }
         } else {
             result.insert("error", preview.error.isEmpty() ? QStringLiteral("no start point")
                                                            : preview.error);
-            printMessage(QString("session %1: %2").arg(id).arg(result.value("error").toString()));
+            printMessage(QString("session %1: %2").arg(idValue(id)).arg(result.value("error").toString()));
         }
         sessions.append(result);
     }

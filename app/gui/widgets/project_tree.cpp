@@ -125,12 +125,13 @@ ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
         });
         connect(document, &Document::sessionAdded, this, &ProjectTree::insertSession);
         connect(document, &Document::sessionRemoved, this,
-                [this](int id) { removeItem(sessionItem(id)); });
+                [this](document::SessionId id) { removeItem(sessionItem(id)); });
         connect(document, &Document::sessionChanged, this, &ProjectTree::updateSession);
         connect(document, &Document::currentSessionChanged, this,
                 &ProjectTree::updateCurrentSession);
         connect(document, &Document::setAdded, this, &ProjectTree::insertSet);
-        connect(document, &Document::setRemoved, this, [this](int id) { removeItem(setItem(id)); });
+        connect(document, &Document::setRemoved, this,
+                [this](document::SetId id) { removeItem(setItem(id)); });
         connect(document, &Document::setChanged, this, &ProjectTree::updateSet);
         connect(document, &Document::travelSettingsChanged, this, &ProjectTree::updateTravel);
         connect(document, &QObject::destroyed, this, &ProjectTree::rebuild);
@@ -140,24 +141,24 @@ ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
 }
 
 QTreeWidgetItem* ProjectTree::sessionItem(document::SessionId id) const {
-    return id == 0 ? nullptr : childWithId(m_sessions, id);
+    return id == document::SessionId::None ? nullptr : childWithId(m_sessions, idValue(id));
 }
 
 QTreeWidgetItem* ProjectTree::setItem(document::SetId id) const {
-    return id == 0 ? nullptr : childWithId(m_sets, id);
+    return id == document::SetId::None ? nullptr : childWithId(m_sets, idValue(id));
 }
 
 document::SetId ProjectTree::setOf(const QTreeWidgetItem* item) {
-    return kindOf(item) == Kind::Set ? item->data(0, kIdRole).toInt() : 0;
+    return document::SetId{kindOf(item) == Kind::Set ? item->data(0, kIdRole).toInt() : 0};
 }
 
 document::SessionId ProjectTree::sessionOf(const QTreeWidgetItem* item) {
-    return kindOf(item) == Kind::Session ? item->data(0, kIdRole).toInt() : 0;
+    return document::SessionId{kindOf(item) == Kind::Session ? item->data(0, kIdRole).toInt() : 0};
 }
 
 QMenu* ProjectTree::contextMenuFor(QTreeWidgetItem* item, QWidget* parent) {
     const document::SetId id = setOf(item);
-    if (id == 0 || !m_document)
+    if (id == document::SetId::None || !m_document)
         return nullptr;
     auto* menu = new QMenu(parent);
     QAction* rename = menu->addAction(tr("Rename…"));
@@ -187,7 +188,7 @@ QMenu* ProjectTree::contextMenuFor(QTreeWidgetItem* item, QWidget* parent) {
     return menu;
 }
 
-void ProjectTree::selectSet(int setId) {
+void ProjectTree::selectSet(document::SetId setId) {
     {
         const UpdateGuard guard(m_updating);
         setCurrentItem(setItem(setId));
@@ -274,7 +275,7 @@ QString ProjectTree::sessionText(const document::StartSession& session) const {
     const QString criterion =
         session.criterionId.isEmpty() ? tr("no criterion") : session.criterionId;
     return tr("Session %1 — pf %2, %3")
-        .arg(session.id)
+        .arg(idValue(session.id))
         .arg(number(session.projectionFactor, 2), criterion);
 }
 
@@ -282,7 +283,7 @@ void ProjectTree::insertSession(document::SessionId id) {
     if (!m_document || sessionItem(id) || !m_document->session(id))
         return;
     const UpdateGuard guard(m_updating);
-    auto* item = makeItem(Kind::Session, id, QString());
+    auto* item = makeItem(Kind::Session, idValue(id), QString());
     const auto index = static_cast<int>(m_document->sessionIndex(id));
     m_sessions->insertChild(std::clamp(index, 0, m_sessions->childCount()), item);
     updateSession(id);
@@ -321,7 +322,8 @@ void ProjectTree::removeItem(QTreeWidgetItem* item) {
 
 void ProjectTree::updateCurrentSession() {
     const UpdateGuard guard(m_updating);
-    const document::SessionId current = m_document ? m_document->currentSession() : 0;
+    const document::SessionId current =
+        m_document ? m_document->currentSession() : document::SessionId::None;
     for (int i = 0; i < m_sessions->childCount(); ++i) {
         QTreeWidgetItem* item = m_sessions->child(i);
         QFont font = item->font(0);
@@ -335,7 +337,7 @@ void ProjectTree::insertSet(document::SetId id) {
     if (!m_document || setItem(id) || !m_document->set(id))
         return;
     const UpdateGuard guard(m_updating);
-    auto* item = makeItem(Kind::Set, id, QString());
+    auto* item = makeItem(Kind::Set, idValue(id), QString());
     item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
     const auto index = static_cast<int>(m_document->setIndex(id));
     m_sets->insertChild(std::clamp(index, 0, m_sets->childCount()), item);
@@ -362,7 +364,7 @@ void ProjectTree::updateSet(document::SetId id) {
 
 void ProjectTree::onItemChanged(QTreeWidgetItem* item, int column) {
     const document::SetId id = setOf(item);
-    if (m_updating > 0 || column != 0 || id == 0 || !m_document)
+    if (m_updating > 0 || column != 0 || id == document::SetId::None || !m_document)
         return;
     const document::SavedSet* set = m_document->set(id);
     if (!set)
@@ -382,7 +384,7 @@ void ProjectTree::onItemChanged(QTreeWidgetItem* item, int column) {
 
 void ProjectTree::onItemActivated(QTreeWidgetItem* item) {
     const document::SessionId id = sessionOf(item);
-    if (id == 0 || !m_document || !m_document->session(id))
+    if (id == document::SessionId::None || !m_document || !m_document->session(id))
         return;
     m_document->setCurrentSession(id);
     emit sessionActivated(id);

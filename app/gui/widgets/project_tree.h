@@ -52,13 +52,13 @@ public:
 
 public slots:
     /// Makes the set's item current (null id: none) without emitting setSelected.
-    void selectSet(int setId);
+    void selectSet(document::SetId setId);
 
 signals:
     /// The current item became a set's (its id), or something else (0).
-    void setSelected(int setId);
+    void setSelected(geocover::document::SetId setId);
     /// The user activated a session (it is now the document's current session).
-    void sessionActivated(int sessionId);
+    void sessionActivated(geocover::document::SessionId sessionId);
 
 protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
@@ -85,7 +85,7 @@ private:
     QTreeWidgetItem* m_sets;
     QTreeWidgetItem* m_travel;
     int m_updating = 0;             ///< > 0 while the tree changes items itself
-    document::SetId m_selected = 0; ///< the set last reported by setSelected
+    document::SetId m_selected = document::SetId::None; ///< the set last reported by setSelected
     ColourChooser m_chooseColour;
 };
 

@@ -175,7 +175,7 @@ const planning::Node* ViewpointsModel::nodeAt(int row) const {
 ViewpointsModel::Segment ViewpointsModel::previewSegment() const {
     Segment segment;
     segment.name = tr("Preview");
-    if (!m_document || m_document->currentSession() == 0)
+    if (!m_document || m_document->currentSession() == document::SessionId::None)
         return segment;
     segment.nodes = nodesOf(m_document->preview(m_document->currentSession()).result);
     return segment;
@@ -244,7 +244,7 @@ void ViewpointsModel::refreshPreview() {
     replaceSegment(0, std::move(segment));
 }
 
-void ViewpointsModel::onSetAdded(int id) {
+void ViewpointsModel::onSetAdded(document::SetId id) {
     if (!m_document || segmentIndex(id) >= 0)
         return;
     // Every other set is cached in the document's order, so the new one goes where the
@@ -263,7 +263,7 @@ void ViewpointsModel::onSetAdded(int id) {
         endInsertRows();
 }
 
-void ViewpointsModel::onSetRemoved(int id) {
+void ViewpointsModel::onSetRemoved(document::SetId id) {
     const std::ptrdiff_t at = segmentIndex(id);
     if (at <= 0) // 0 is the preview, never a set
         return;
@@ -276,7 +276,7 @@ void ViewpointsModel::onSetRemoved(int id) {
         endRemoveRows();
 }
 
-void ViewpointsModel::onSetChanged(int id) {
+void ViewpointsModel::onSetChanged(document::SetId id) {
     const std::ptrdiff_t at = segmentIndex(id);
     if (at <= 0) {
         onSetAdded(id);

@@ -18,7 +18,7 @@ namespace geocover::gui {
 /// One viewpoint of the document: node `index` of saved set `set`, or of the current session's
 /// preview when `set` is 0.
 struct ViewpointKey {
-    document::SetId set = 0;
+    document::SetId set = document::SetId::None;
     int index = -1;
     bool operator==(const ViewpointKey&) const = default;
 };
@@ -72,7 +72,7 @@ private:
     /// The rows of one set (or of the preview, id 0), with the nodes they were built from:
     /// what the model shows is this snapshot, changed only between begin/end calls.
     struct Segment {
-        document::SetId set = 0;
+        document::SetId set = document::SetId::None;
         QString name;
         QColor colour;
         std::shared_ptr<const std::vector<planning::Node>> nodes;
@@ -90,9 +90,9 @@ private:
     QVariant reachData(const ViewpointKey& key, int role) const;
     void rebuild();
     void refreshPreview();
-    void onSetAdded(int id);
-    void onSetRemoved(int id);
-    void onSetChanged(int id);
+    void onSetAdded(document::SetId id);
+    void onSetRemoved(document::SetId id);
+    void onSetChanged(document::SetId id);
     void onPlacementChanged();
     void onReachabilityChanged();
 

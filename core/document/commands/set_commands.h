@@ -14,7 +14,7 @@ class Document;
 class AddSetCommand : public QUndoCommand {
 public:
     AddSetCommand(Document& document, SavedSet set, QUndoCommand* parent = nullptr,
-                  SessionId savedPreviewOf = 0);
+                  SessionId savedPreviewOf = SessionId::None);
     void redo() override;
     void undo() override;
 

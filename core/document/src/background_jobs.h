@@ -17,7 +17,7 @@ using PreviewResult = std::shared_ptr<const planning::InsertionResult>;
 /// task holds the cancel token node insertion polls and the outcome.
 struct PreviewJob : BackgroundTask<PreviewResult> {
     PreviewJob();
-    SessionId session = 0;
+    SessionId session = SessionId::None;
     quint64 generation = 0;
     std::shared_ptr<const geometry::PanelMesh> mesh;
     planning::StartSpec start;

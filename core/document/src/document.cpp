@@ -130,7 +130,7 @@ QJsonObject Document::toJson(const ProjectJsonOptions& options) const {
 }
 
 void Document::setCurrentSession(SessionId id) {
-    if (id != 0 && !session(id))
+    if (id != SessionId::None && !session(id))
         return;
     if (id == m_currentSession)
         return;
@@ -189,10 +189,10 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     m_defaultZone.reset();
     m_nextSessionId = 1;
     for (const StartSession& s : m_data.sessions)
-        m_nextSessionId = std::max(m_nextSessionId, s.id + 1);
+        m_nextSessionId = std::max(m_nextSessionId, idValue(s.id) + 1);
     m_nextSetId = 1;
     for (const SavedSet& s : m_data.sets)
-        m_nextSetId = std::max(m_nextSetId, s.id + 1);
+        m_nextSetId = std::max(m_nextSetId, idValue(s.id) + 1);
     for (const StartSession& s : m_data.sessions)
         m_previews[s.id] = Preview{};
     m_undo->clear();
@@ -202,10 +202,10 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     m_autosavedRevision = m_revision;
     m_spentPreviews.clear();
     markSavedPreviews();
-    m_currentSession = m_data.sessions.empty() ? 0 : m_data.sessions.front().id;
+    m_currentSession = m_data.sessions.empty() ? SessionId::None : m_data.sessions.front().id;
     if (session(m_data.currentSession))
         m_currentSession = m_data.currentSession; // reopened where it was saved
-    m_data.currentSession = 0; // view state lives in m_currentSession, not in the project data
+    m_data.currentSession = SessionId::None; // view state lives in m_currentSession, not in the project data
     emit documentReset();
     emit currentSessionChanged(m_currentSession);
     if (m_autoPreview)
@@ -311,7 +311,7 @@ void Document::applyPlanningSettings(const PlanningSettings& settings) {
 void Document::applyInsertSession(std::size_t index, const StartSession& session) {
     index = std::min(index, m_data.sessions.size());
     m_data.sessions.insert(m_data.sessions.begin() + static_cast<std::ptrdiff_t>(index), session);
-    m_nextSessionId = std::max(m_nextSessionId, session.id + 1);
+    m_nextSessionId = std::max(m_nextSessionId, idValue(session.id) + 1);
     m_previews[session.id] = Preview{};
     touched();
     emit sessionAdded(session.id);
@@ -333,7 +333,7 @@ void Document::applyRemoveSession(SessionId id) {
     if (m_currentSession == id) {
         const auto& all = m_data.sessions;
         m_currentSession =
-            all.empty() ? 0 : all[std::min(static_cast<std::size_t>(k), all.size() - 1)].id;
+            all.empty() ? SessionId::None : all[std::min(static_cast<std::size_t>(k), all.size() - 1)].id;
         emit currentSessionChanged(m_currentSession);
     }
     emit sessionRemoved(id);
@@ -353,7 +353,7 @@ void Document::applySession(const StartSession& session) {
 void Document::applyInsertSet(std::size_t index, const SavedSet& set) {
     index = std::min(index, m_data.sets.size());
     m_data.sets.insert(m_data.sets.begin() + static_cast<std::ptrdiff_t>(index), set);
-    m_nextSetId = std::max(m_nextSetId, set.id + 1);
+    m_nextSetId = std::max(m_nextSetId, idValue(set.id) + 1);
     touched();
     abandonAutoCoverage(tr("the saved sets changed"));
     emit setAdded(set.id);

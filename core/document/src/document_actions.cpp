@@ -105,14 +105,14 @@ std::vector<SavedSet> reprojectSets(const std::vector<SavedSet>& sets,
 const StartSession& Document::requireSession(SessionId id) const {
     const StartSession* s = session(id);
     if (!s)
-        fail(QString("no start session with id %1").arg(id));
+        fail(QString("no start session with id %1").arg(idValue(id)));
     return *s;
 }
 
 const SavedSet& Document::requireSet(SetId id) const {
     const SavedSet* s = set(id);
     if (!s)
-        fail(QString("no saved set with id %1").arg(id));
+        fail(QString("no saved set with id %1").arg(idValue(id)));
     return *s;
 }
 
@@ -316,9 +316,9 @@ SetId Document::savePreview(SessionId id, const QString& name) {
     if (isPreviewSaved(id))
         fail(tr("session %1: this preview is saved already; move or turn the start, or change "
                 "pf, for a new one")
-                 .arg(id));
+                 .arg(idValue(id)));
     if (p.state != PreviewState::Ready || !p.result || p.result->nodes.empty())
-        fail(QString("session %1: no up-to-date preview to save").arg(id));
+        fail(QString("session %1: no up-to-date preview to save").arg(idValue(id)));
     SavedSet set;
     set.name = name.isEmpty() ? tr("set %1").arg(m_data.sets.size() + 1) : name;
     set.session = id;
@@ -339,22 +339,22 @@ SetId Document::savePreview(SessionId id, const QString& name) {
             nodes->nodes.push_back(detail::savedNode(n));
     }
     if (nodes->nodes.empty())
-        fail(tr("session %1: every viewpoint of the preview is in a saved set already").arg(id));
+        fail(tr("session %1: every viewpoint of the preview is in a saved set already").arg(idValue(id)));
     set.nodes = std::move(nodes);
     set.stats = p.result->stats;
     set.stats.nodes = set.nodeCount();
     set.id = allocateSetId();
-    set.colour = defaultSetColour(set.id);
+    set.colour = defaultSetColour(idValue(set.id));
     const SetId newId = set.id;
     m_undo->push(new AddSetCommand(*this, std::move(set), nullptr, id));
     return newId;
 }
 
 SetId Document::addSet(SavedSet set) {
-    if (set.id == 0 || this->set(set.id))
+    if (set.id == SetId::None || this->set(set.id))
         set.id = allocateSetId();
     if (!set.colour.isValid())
-        set.colour = defaultSetColour(set.id);
+        set.colour = defaultSetColour(idValue(set.id));
     if (!set.nodes)
         set.nodes = std::make_shared<SetNodes>();
     const SetId id = set.id;

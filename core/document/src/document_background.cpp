@@ -278,7 +278,7 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
                 set.name = tr("optimised %1").arg(++n);
             else
                 set.name = a.start.point.valid() ? tr("auto %1").arg(++n) : tr("gap fill");
-            set.colour = defaultSetColour(set.id);
+            set.colour = defaultSetColour(idValue(set.id));
             set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, run.gridPf,
                           r.criterionId, r.criterionParameters};
             auto nodes = std::make_shared<SetNodes>();

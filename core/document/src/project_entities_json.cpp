@@ -115,7 +115,7 @@ QJsonObject sessionToJson(const StartSession& s, const geometry::PanelMesh* mesh
                             {"v", s.start->v},
                             {"position", vecToJson(geometry::surfacePosition(*mesh, *s.start))}};
     QJsonObject json{
-        {"id", s.id},
+        {"id", idValue(s.id)},
         {"start", start},
         {"angle_deg", s.angleDeg},
         {"pf", s.projectionFactor},
@@ -129,7 +129,7 @@ QJsonObject sessionToJson(const StartSession& s, const geometry::PanelMesh* mesh
 StartSession sessionFromJson(const JsonField& f, const geometry::PanelMesh* mesh,
                              const CriterionProvider* criteria) {
     StartSession s;
-    s.id = f["id"].integer(1);
+    s.id = SessionId{f["id"].integer(1)};
     if (auto start = f.optional(u"start"_s))
         s.start = startFromJson(*start, mesh);
     s.angleDeg = f["angle_deg"].number(-1e6, 1e6);
@@ -162,11 +162,11 @@ QJsonObject setToJson(const SavedSet& set) {
             mergeUnknown(node, data.extras[k]);
         nodes.append(node);
     }
-    QJsonObject json{{"id", set.id},
+    QJsonObject json{{"id", idValue(set.id)},
                      {"name", set.name},
                      {"colour", set.colour.name(QColor::HexRgb)},
                      {"visible", set.visible},
-                     {"session", set.session},
+                     {"session", idValue(set.session)},
                      {"origin", originToJson(set.origin)},
                      {"stats", insertionStatsToJson(set.stats)},
                      {"nodes", nodes}};
@@ -176,7 +176,7 @@ QJsonObject setToJson(const SavedSet& set) {
 
 SavedSet setFromJson(const JsonField& f) {
     SavedSet set;
-    set.id = f["id"].integer(1);
+    set.id = SetId{f["id"].integer(1)};
     set.name = f["name"].string();
     const JsonField colour = f["colour"];
     const QColor parsed = QColor::fromString(colour.string());
@@ -184,7 +184,7 @@ SavedSet setFromJson(const JsonField& f) {
         colour.fail(u"expected a colour as #rrggbb"_s);
     set.colour = QColor::fromRgb(parsed.rgb()); // opaque, as it is written back
     set.visible = f["visible"].boolean();
-    set.session = f["session"].integer(0);
+    set.session = SessionId{f["session"].integer(0)};
     set.origin = originFromJson(f["origin"]);
     set.stats = statsFromJson(f["stats"]);
 

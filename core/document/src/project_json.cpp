@@ -199,9 +199,9 @@ std::vector<Entity> readEntities(const JsonField& array, Read&& read) {
     for (qsizetype k = 0; k < array.size(); ++k) {
         const JsonField f = array.at(k);
         Entity e = read(f);
-        if (ids.contains(e.id))
-            f["id"].fail(QString("id %1 is used twice").arg(e.id));
-        ids.insert(e.id);
+        if (ids.contains(idValue(e.id)))
+            f["id"].fail(QString("id %1 is used twice").arg(idValue(e.id)));
+        ids.insert(idValue(e.id));
         entities.push_back(std::move(e));
     }
     return entities;
@@ -235,8 +235,8 @@ QJsonObject projectToJson(const ProjectData& d, const ProjectJsonOptions& option
     };
     if (d.cell)
         json.insert(u"cell"_s, detail::cellToJson(*d.cell));
-    if (d.currentSession != 0)
-        json.insert(u"current_session"_s, d.currentSession);
+    if (d.currentSession != SessionId::None)
+        json.insert(u"current_session"_s, idValue(d.currentSession));
     detail::mergeUnknown(json, d.extras);
     return json;
 }
@@ -260,7 +260,7 @@ ProjectData projectFromJson(const QJsonObject& json, const QString& source,
     // Optional (files written before it was recorded lack it); an unknown id falls back to the
     // first session rather than failing the file over view state.
     if (auto current = root.optional(u"current_session"_s)) {
-        const int id = current->integer(0);
+        const SessionId id{current->integer(0)};
         for (const StartSession& s : d.sessions)
             if (s.id == id)
                 d.currentSession = id;

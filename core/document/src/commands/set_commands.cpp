@@ -13,12 +13,12 @@ AddSetCommand::AddSetCommand(Document& document, SavedSet set, QUndoCommand* par
 
 void AddSetCommand::redo() {
     m_document.applyInsertSet(m_document.sets().size(), m_set);
-    if (m_savedPreviewOf != 0)
+    if (m_savedPreviewOf != SessionId::None)
         m_document.applyPreviewSaved(m_savedPreviewOf, true);
 }
 void AddSetCommand::undo() {
     m_document.applyRemoveSet(m_set.id);
-    if (m_savedPreviewOf != 0)
+    if (m_savedPreviewOf != SessionId::None)
         m_document.applyPreviewSaved(m_savedPreviewOf, false);
 }
 
