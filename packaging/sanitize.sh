@@ -25,7 +25,7 @@ TESTS=(
   test_samples test_footprint test_coverage test_complete_coverage test_node_insertion
   test_document_commands test_document_property test_document_file test_document_preview
   test_document_autosave test_document_kill test_project_cli test_document_zone
-  test_document_cell
+  test_document_cell test_document_background
   test_plugin_metadata test_parameter_schema test_plugin_manager test_plugin_lookup
   test_step_importer test_criteria test_coverage_planners
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
