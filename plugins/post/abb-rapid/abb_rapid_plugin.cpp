@@ -170,12 +170,13 @@ private:
     const QStringList& m_setNames;
 };
 
+// `values` are validated by the host (every key present): the defaults live in parameters() only.
 RapidOptions readOptions(const pluginapi::ParameterValues& values, const PostSettings& s) {
     RapidOptions o;
-    o.zone = values.value(QStringLiteral("zone"), o.zone).toString();
+    o.zone = values.value(QStringLiteral("zone")).toString();
     o.pulse = values.value(QStringLiteral("trigger_mode")).toString() == QLatin1String("pulse");
-    o.pulseS = values.value(QStringLiteral("pulse_s"), o.pulseS).toDouble();
-    o.toolMassKg = values.value(QStringLiteral("tool_mass_kg"), o.toolMassKg).toDouble();
+    o.pulseS = values.value(QStringLiteral("pulse_s")).toDouble();
+    o.toolMassKg = values.value(QStringLiteral("tool_mass_kg")).toDouble();
     o.signal = values.value(QStringLiteral("trigger_signal")).toString().trimmed();
     if (o.signal.isEmpty())
         o.signal = QStringLiteral("doTrigger%1").arg(s.triggerOutput);

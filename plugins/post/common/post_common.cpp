@@ -91,9 +91,9 @@ PostSettings readSettings(const pluginapi::ParameterValues& values,
                                      std::pair{"approach_speed_mm_s", s.approachSpeedMmS}})
         if (!(speed > 0.0))
             throw InputError("parameter '" + std::string(key) + "' must be above 0 mm/s");
-    s.triggerOutput = values.value(QStringLiteral("trigger_output"), 1).toInt();
+    s.triggerOutput = values.value(QStringLiteral("trigger_output")).toInt();
     s.programName = values.value(QStringLiteral("program_name")).toString().trimmed();
-    s.maxViewpoints = values.value(QStringLiteral("max_points"), 0).toInt();
+    s.maxViewpoints = values.value(QStringLiteral("max_points")).toInt();
     return s;
 }
 

@@ -163,26 +163,27 @@ private:
     const QStringList& m_setNames;
 };
 
+// `values` are validated by the host (every key present): the defaults live in parameters() only.
 GcodeOptions readOptions(const pluginapi::ParameterValues& values) {
     GcodeOptions o;
     const QString rotary = values.value(QStringLiteral("rotary")).toString();
     for (const Layout& l : kLayouts)
         if (rotary == QLatin1String(l.name))
             o.layout = l;
-    o.limits.tiltMinDeg = values.value(QStringLiteral("tilt_min_deg"), -120.0).toDouble();
-    o.limits.tiltMaxDeg = values.value(QStringLiteral("tilt_max_deg"), 120.0).toDouble();
-    o.limits.cLimitDeg = values.value(QStringLiteral("c_limit_deg"), 0.0).toDouble();
+    o.limits.tiltMinDeg = values.value(QStringLiteral("tilt_min_deg")).toDouble();
+    o.limits.tiltMaxDeg = values.value(QStringLiteral("tilt_max_deg")).toDouble();
+    o.limits.cLimitDeg = values.value(QStringLiteral("c_limit_deg")).toDouble();
     if (o.limits.tiltMinDeg > o.limits.tiltMaxDeg)
         throw InputError("parameter 'tilt_min_deg' must not exceed 'tilt_max_deg' for gcode");
     if (o.limits.cLimitDeg > 0.0 && o.limits.cLimitDeg < 180.0)
         throw InputError("parameter 'c_limit_deg' must be 0 (endless) or at least 180 for gcode: "
                          "C must reach every direction");
-    o.pivotMm = values.value(QStringLiteral("pivot_mm"), 0.0).toDouble();
-    o.triggerOn = values.value(QStringLiteral("trigger_mcode"), 64).toInt();
-    o.triggerOff = values.value(QStringLiteral("trigger_off_mcode"), 65).toInt();
+    o.pivotMm = values.value(QStringLiteral("pivot_mm")).toDouble();
+    o.triggerOn = values.value(QStringLiteral("trigger_mcode")).toInt();
+    o.triggerOff = values.value(QStringLiteral("trigger_off_mcode")).toInt();
     o.dwellFormat = values.value(QStringLiteral("dwell_format")).toString();
-    o.rapidLinks = values.value(QStringLiteral("rapid_links"), false).toBool();
-    o.programNumber = values.value(QStringLiteral("program_number"), 1000).toInt();
+    o.rapidLinks = values.value(QStringLiteral("rapid_links")).toBool();
+    o.programNumber = values.value(QStringLiteral("program_number")).toInt();
     return o;
 }
 

@@ -276,9 +276,9 @@ KukaKrlPlugin::generate(const pluginapi::PostRequest& request,
     const PostSettings settings = post::readSettings(values, path);
     const QString name = moduleName(request, settings);
     KrlOptions options;
-    options.home = values.value(QStringLiteral("home"), true).toBool();
-    options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity"), 20).toInt();
-    options.axisTargets = values.value(QStringLiteral("axis_targets"), false).toBool();
+    options.home = values.value(QStringLiteral("home")).toBool();
+    options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity")).toInt();
+    options.axisTargets = values.value(QStringLiteral("axis_targets")).toBool();
     options.joints = post::jointTargets(request, path);
     if (options.axisTargets && !options.joints)
         throw InputError("parameter 'axis_targets' = true needs the robot's joints: export with "
