@@ -407,7 +407,7 @@ private:
     void initRobotJobs();
     void dropRobotResults(bool keepMap, const QString& reason);
     void startRobotJob(std::shared_ptr<detail::RobotJob> job);
-    void deliverRobotJob(quint64 generation);
+    void deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job);
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;

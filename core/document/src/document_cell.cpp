@@ -82,7 +82,7 @@ void Document::dropRobotResults(bool keepMap, const QString& reason) {
     if (!m_robot)
         return;
     if (m_robot->job) {
-        m_robot->job->cancel = true;
+        m_robot->job->cancel();
         m_robot->job.reset();
         emit robotJobFinished(false, reason);
     }

@@ -53,54 +53,52 @@ void Document::requestRobotPlacement(double stepMm, double yawStepDeg) {
 
 void Document::startRobotJob(std::shared_ptr<detail::RobotJob> job) {
     if (m_robot->job) {
-        m_robot->job->cancel = true;
+        m_robot->job->cancel();
         m_robot->job.reset();
         emit robotJobFinished(false, tr("superseded by a new request"));
     }
     job->generation = ++m_robot->generation;
     m_robot->job = job;
     const quint64 generation = job->generation;
-    m_robot->pool->start([this, job, generation] {
-        detail::runRobotJob(*job, [this, generation](int done, int total) {
-            QMetaObject::invokeMethod(
-                this,
-                [this, generation, done, total] {
-                    if (m_robot->job && m_robot->job->generation == generation)
-                        emit robotJobProgress(done, total);
-                },
-                Qt::QueuedConnection);
+    const auto work = [this, generation](const detail::RobotJob& j) {
+        return detail::computeRobotJob(j, [this, generation](int done, int total) {
+            postToThreadOf(this, [this, generation, done, total] {
+                if (m_robot->job && m_robot->job->generation == generation)
+                    emit robotJobProgress(done, total);
+            });
         });
-        QMetaObject::invokeMethod(
-            this, [this, generation] { deliverRobotJob(generation); }, Qt::QueuedConnection);
-    });
+    };
+    runInBackground(*m_robot->pool, this, job, work,
+                    [this](const std::shared_ptr<detail::RobotJob>& j) { deliverRobotJob(j); });
 }
 
-void Document::deliverRobotJob(quint64 generation) {
-    const std::shared_ptr<detail::RobotJob> job = m_robot->job;
-    if (!job || job->generation != generation || !job->done.load(std::memory_order_acquire))
-        return;
+void Document::deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job) {
+    if (job != m_robot->job)
+        return; // superseded or cancelled: dropped
     m_robot->job.reset();
-    if (job->cancelled || !job->error.isEmpty()) {
-        emit robotJobFinished(false, job->cancelled ? tr("cancelled") : job->error);
+    const TaskOutcome<detail::RobotRun>& outcome = job->outcome();
+    if (!outcome.succeeded()) {
+        emit robotJobFinished(false, outcome.cancelled ? tr("cancelled") : outcome.error);
         return;
     }
+    const detail::RobotRun& run = *outcome.result;
     QString message;
     if (job->kind == detail::RobotJob::Kind::Place) {
         m_robot->delivering = true;
         std::optional<RobotCell> placed = m_data.cell;
-        placed->base = job->placedBase;
+        placed->base = run.placedBase;
         setCell(placed, tr("Place robot automatically"));
         m_robot->delivering = false;
-        m_robot->map = job->map;
+        m_robot->map = run.map;
         m_robot->mapCell = job->cell;
         message = tr("robot placed at x %1, y %2 mm, yaw %3°: ")
-                      .arg(job->placedBase[0], 0, 'f', 0)
-                      .arg(job->placedBase[1], 0, 'f', 0)
-                      .arg(job->placedBase[3], 0, 'f', 1);
+                      .arg(run.placedBase[0], 0, 'f', 0)
+                      .arg(run.placedBase[1], 0, 'f', 0)
+                      .arg(run.placedBase[3], 0, 'f', 1);
     }
-    m_robot->reach = job->reach;
+    m_robot->reach = run.reach;
     message +=
-        tr("%1 of %2 viewpoints reachable").arg(job->reach->reachable()).arg(job->reach->total());
+        tr("%1 of %2 viewpoints reachable").arg(run.reach->reachable()).arg(run.reach->total());
     emit reachabilityChanged();
     emit robotJobFinished(true, message);
 }
@@ -108,7 +106,7 @@ void Document::deliverRobotJob(quint64 generation) {
 void Document::cancelRobotJob() {
     if (!m_robot->job)
         return;
-    m_robot->job->cancel = true;
+    m_robot->job->cancel();
     m_robot->job.reset();
     emit robotJobFinished(false, tr("cancelled"));
 }
@@ -118,7 +116,8 @@ bool Document::waitForRobotJob(int timeoutMs) {
         return true;
     if (!m_robot->pool->waitForDone(timeoutMs))
         return false;
-    deliverRobotJob(m_robot->job->generation);
+    if (const auto job = m_robot->job; job->claim())
+        deliverRobotJob(job);
     return true;
 }
 

@@ -1,18 +1,25 @@
 #pragma once
 
+#include "document/background_task.h"
 #include "document/cell_reachability.h"
 
 #include <QThreadPool>
-#include <atomic>
 #include <functional>
 #include <memory>
 
 namespace geocover::document::detail {
 
-/// One robot job (a reachability check or a base placement search): snapshots of its inputs,
-/// a cancel flag, and its output. The worker writes the output, then sets `done`; the document
-/// thread reads it only after seeing `done`.
-struct RobotJob {
+/// What a robot job found.
+struct RobotRun {
+    std::shared_ptr<CellReachability> reach; ///< at the cell's base, or the base found
+    std::shared_ptr<BaseMap> map;            ///< Place
+    XyzAbc placedBase{};                     ///< Place
+};
+
+/// One robot job (a reachability check or a base placement search): snapshots of its inputs;
+/// the task (document/background_task.h) holds the cancel token and the outcome.
+struct RobotJob : BackgroundTask<RobotRun> {
+    RobotJob();
     enum class Kind { Reach, Place };
     Kind kind = Kind::Reach;
     quint64 generation = 0;
@@ -22,19 +29,10 @@ struct RobotJob {
     std::vector<std::shared_ptr<const SetNodes>> setNodes;
     std::vector<planning::ViewpointPose> poses; ///< world frame, set by set
     double stepMm = 200.0, yawStepDeg = 30.0;   ///< Place
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-
-    std::shared_ptr<CellReachability> reach; ///< at the cell's base, or the base found
-    std::shared_ptr<BaseMap> map;            ///< Place
-    XyzAbc placedBase{};                     ///< Place
-    QString error;
-    bool cancelled = false;
 };
 
-/// Runs the job; never throws (errors end up in job.error). `progress(done, total)` is called
-/// from worker threads.
-void runRobotJob(RobotJob& job, const std::function<void(int, int)>& progress) noexcept;
+/// Runs the job (in a worker); `progress(done, total)` is called from worker threads.
+RobotRun computeRobotJob(const RobotJob& job, const std::function<void(int, int)>& progress);
 
 /// The Document's robot state: provider, the running job, the last results.
 struct RobotJobs {
