@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GeocoverWarnings)
 include(GeocoverPlugin)
+include(GeocoverLayering)
 
 option(GEOCOVER_BUILD_TESTS "Build the test suite" ON)
 option(GEOCOVER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
@@ -45,3 +46,4 @@ endif()
 
 include(GeocoverPackaging)
 geocover_check_plugin_links()
+geocover_check_include_layering()

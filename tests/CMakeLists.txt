@@ -51,6 +51,21 @@ function(geocover_add_render_test name)
         ENVIRONMENT "${render_env};QT3D_RENDERER=opengl;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
 endfunction()
 
+# The include layering check (cmake/GeocoverLayering.cmake) on a planning header that includes
+# the document layer: refused while document is not among planning's libraries, accepted once
+# it is (so the refusal is the include's, not a broken script's).
+set(layering_args -DDIR=${PROJECT_SOURCE_DIR}/tests/data/layering/planning -DSELF=planning
+                  -DKNOWN=geometry,planning,document)
+add_test(NAME layering_refuses_an_upward_include
+         COMMAND ${CMAKE_COMMAND} ${layering_args} -DALLOWED=geometry
+                 -P ${PROJECT_SOURCE_DIR}/cmake/GeocoverLayering.cmake)
+set_tests_properties(layering_refuses_an_upward_include PROPERTIES
+    PASS_REGULAR_EXPRESSION "upward.h: #include \"document/document.h\"" LABELS build)
+add_test(NAME layering_accepts_a_linked_include
+         COMMAND ${CMAKE_COMMAND} ${layering_args} -DALLOWED=geometry,document
+                 -P ${PROJECT_SOURCE_DIR}/cmake/GeocoverLayering.cmake)
+set_tests_properties(layering_accepts_a_linked_include PROPERTIES LABELS build)
+
 file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${PROJECT_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
