@@ -65,14 +65,14 @@ std::span<const Command> commands() {
                 runProjectCommand},
         Command{"robots", "robots [--robot-file URDF]", runRobotsCommand},
         Command{"reach",
-                "reach PLAN.json|P.cppproj (--robot ID | --robot-file URDF) [--solver ID] "
+                "reach PLAN.json|P.cppproj [--robot ID | --robot-file URDF] [--solver ID] "
                 "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
                 "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] "
                 "[--place [--place-step MM] [--place-yaw-step DEG] "
                 "[--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
                 runReachCommand},
         Command{"simulate",
-                "simulate PLAN.json|PATH.json|P.cppproj (--robot ID | --robot-file URDF) "
+                "simulate PLAN.json|PATH.json|P.cppproj [--robot ID | --robot-file URDF] "
                 "[--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] "
                 "[--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
                 "[--min-manipulability F] [--mesh MESH] [--units U] [--margin MM] "

@@ -1,6 +1,7 @@
 // `geocover-cli robots` and `geocover-cli reach` end to end: a plan with viewpoints inside and
 // outside a KR 16-2's reach, the JSON the issue names, and the error paths.
 
+#include "document/document.h"
 #include "document/plan_json.h"
 #include "planning/robot_frames.h"
 
@@ -149,6 +150,44 @@ private slots:
             QCOMPARE(r.err.trimmed().count('\n'), 0);
         }
         QCOMPARE(cli({"reach", planFile}).status, 1); // neither --robot nor --robot-file
+    }
+
+    // A project saved with a robot cell (the Robot dock's): `reach` takes the cell when no robot
+    // is named, gives what the same cell spelled out as options gives, and an option given still
+    // overrides its part of the cell.
+    void reachTakesTheProjectsOwnCell() {
+        document::Document d;
+        document::SavedSet set;
+        set.name = QStringLiteral("near");
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k)
+            nodes->nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
+        set.nodes = std::move(nodes);
+        d.addSet(set);
+        document::RobotCell cell;
+        cell.robotId = QStringLiteral("kuka-kr16-2");
+        cell.base = {-200.0, 50.0, 0.0, 10.0, 0.0, 0.0};
+        cell.mount = {0.0, 0.0, 100.0, 0.0, 0.0, 0.0};
+        cell.limitMarginDeg = 2.0;
+        d.setCell(cell);
+        const QString project = m_dir.filePath("cell.cppproj");
+        d.save(project);
+
+        const Run own = cli({"reach", project});
+        QVERIFY2(own.status == 0, own.err.constData());
+        const Run spelled = cli({"reach", project, "--robot", "kuka-kr16-2", "--base",
+                                 "-200,50,0,10,0,0", "--tool", "0,0,100,0,0,0", "--limit-margin",
+                                 "2"});
+        QVERIFY2(spelled.status == 0, spelled.err.constData());
+        QCOMPARE(own.json().value("summary").toObject().value("reachable").toInt(), 3);
+        QCOMPARE(own.json().value("viewpoints"), spelled.json().value("viewpoints"));
+        QCOMPARE(own.json().value("base"), spelled.json().value("base"));
+
+        // --base moves the cell's robot 10 m away: nothing is reachable any more.
+        const Run moved = cli({"reach", project, "--base", "10000,0,0,0,0,0"});
+        QVERIFY2(moved.status == 0, moved.err.constData());
+        QCOMPARE(moved.json().value("summary").toObject().value("reachable").toInt(), 0);
+        QCOMPARE(moved.json().value("robot"), own.json().value("robot"));
     }
 };
 

@@ -14,7 +14,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 const char* const kUsage =
-    "reach PLAN.json|P.cppproj (--robot ID | --robot-file URDF) [--solver ID] "
+    "reach PLAN.json|P.cppproj [--robot ID | --robot-file URDF] [--solver ID] "
     "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
     "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--place "
     "[--place-step MM] [--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] "
@@ -88,8 +88,9 @@ int runReachCommand(CliContext& context) {
     };
     parser.addOptions(options);
     parseOrThrow(parser, context.arguments(), 2, QString::fromLatin1(kUsage));
-    RobotCellArgs cell = parseRobotCell(context, parser, "reach", QString::fromLatin1(kUsage));
     const QString input = parser.positionalArguments().at(1);
+    RobotCellArgs cell =
+        parseRobotCell(context, parser, "reach", QString::fromLatin1(kUsage), input);
     const document::Plan plan = readViewpoints(context, input);
     const robot::RobotModel& model = cell.model;
     const auto& solver = cell.solver;

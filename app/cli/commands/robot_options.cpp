@@ -4,6 +4,7 @@
 #include "commands/robot_commands.h"
 #include "document/document.h"
 #include "document/plan_json.h"
+#include "document/project_json.h"
 #include "geometry/error.h"
 #include "host/plugin_criterion_provider.h"
 #include "robot/arm_configuration.h"
@@ -15,7 +16,7 @@
 namespace geocover::cli {
 
 const char* const kRobotCellUsage =
-    "(--robot ID | --robot-file URDF) [--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] "
+    "[--robot ID | --robot-file URDF] [--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] "
     "[--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
     "[--min-manipulability F]";
 
@@ -63,27 +64,63 @@ QJsonObject frameJson(const planning::RigidTransform& t) {
                        {"c", e.c}};
 }
 
+namespace {
+
+bool isProject(const QString& path) {
+    return QFileInfo(path).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0;
+}
+
+/// The robot cell saved in the project `path` (the workstation's Robot dock), if any.
+std::optional<document::RobotCell> projectCell(CliContext& context, const QString& path) {
+    if (!isProject(path))
+        return std::nullopt;
+    const host::PluginCriterionProvider criteria(context.plugins());
+    return document::readProjectFile(path, &criteria).cell;
+}
+
+} // namespace
+
 RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& parser,
-                             const QString& command, const QString& usage) {
-    if (parser.isSet("robot") == parser.isSet("robot-file"))
+                             const QString& command, const QString& usage, const QString& input) {
+    if (parser.isSet("robot") && parser.isSet("robot-file"))
         throw UsageError(command +
-                         ": give one of --robot ID and --robot-file URDF\nusage: " + usage);
+                         ": give only one of --robot ID and --robot-file URDF\nusage: " + usage);
+    // Without either, a project's own cell; each option given still overrides its part of it.
+    std::optional<document::RobotCell> saved;
+    if (!parser.isSet("robot") && !parser.isSet("robot-file")) {
+        saved = projectCell(context, input);
+        if (!saved)
+            throw UsageError(command + ": give one of --robot ID and --robot-file URDF (or a " +
+                             "project with a robot cell)\nusage: " + usage);
+    }
     RobotCellArgs out;
-    out.model = loadRobot(parser.value("robot"), parser.value("robot-file"));
-    out.solver = makeSolver(context, out.model, parser.value("solver"), parser.values("param"),
-                            &out.solverId);
-    out.reach.base = frameOption(parser, "base");
-    out.reach.mount = frameOption(parser, "tool");
-    out.reach.allowRoll180 = !parser.isSet("no-roll");
-    out.reach.limitMarginDeg = parseNumber(parser.value("limit-margin"), "limit-margin");
-    out.reach.wristSingularDeg = parseNumber(parser.value("wrist-singular"), "wrist-singular");
-    out.reach.minManipulability =
-        parseNumber(parser.value("min-manipulability"), "min-manipulability");
+    if (saved) {
+        out.model = loadRobot(saved->robotId, saved->robotFile);
+        out.reach = saved->reachOptions();
+    } else {
+        out.model = loadRobot(parser.value("robot"), parser.value("robot-file"));
+    }
+    const QString solver =
+        parser.isSet("solver") || !saved ? parser.value("solver") : saved->solverId;
+    out.solver = makeSolver(context, out.model, solver, parser.values("param"), &out.solverId);
+    if (parser.isSet("base") || !saved)
+        out.reach.base = frameOption(parser, "base");
+    if (parser.isSet("tool") || !saved)
+        out.reach.mount = frameOption(parser, "tool");
+    if (parser.isSet("no-roll") || !saved)
+        out.reach.allowRoll180 = !parser.isSet("no-roll");
+    if (parser.isSet("limit-margin") || !saved)
+        out.reach.limitMarginDeg = parseNumber(parser.value("limit-margin"), "limit-margin");
+    if (parser.isSet("wrist-singular") || !saved)
+        out.reach.wristSingularDeg = parseNumber(parser.value("wrist-singular"), "wrist-singular");
+    if (parser.isSet("min-manipulability") || !saved)
+        out.reach.minManipulability =
+            parseNumber(parser.value("min-manipulability"), "min-manipulability");
     return out;
 }
 
 document::Plan readViewpoints(CliContext& context, const QString& path) {
-    if (QFileInfo(path).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
+    if (isProject(path)) {
         host::PluginCriterionProvider criteria(context.plugins());
         document::Document d(&criteria);
         d.load(path);

@@ -13,6 +13,7 @@
 #include <QString>
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace geocover::cli {
 
@@ -33,11 +34,12 @@ struct RobotCellArgs {
     robot::ReachOptions reach;
 };
 
-/// Reads the robot cell options; throws UsageError unless exactly one of --robot and
-/// --robot-file is given (`command` and `usage` name the command in the message), InputError for
-/// a bad value.
+/// Reads the robot cell options. Without --robot and --robot-file, the cell saved in the project
+/// `input` (a .cppproj), each option given overriding its part. Throws UsageError when both are
+/// given, or neither and `input` has no cell (`command` and `usage` name the command in the
+/// message), InputError for a bad value.
 RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& parser,
-                             const QString& command, const QString& usage);
+                             const QString& command, const QString& usage, const QString& input);
 
 /// `count` comma-separated numbers; throws InputError naming the option.
 std::array<double, 6> parseNumbers(const QString& text, const QString& option, int count = 6);

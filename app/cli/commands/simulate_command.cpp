@@ -260,8 +260,8 @@ int runSimulateCommand(CliContext& context) {
     });
     parseOrThrow(parser, context.arguments(), 2, kUsage);
     motion::CollisionOptions cellOptions;
-    RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage);
     const QString input = parser.positionalArguments().at(1);
+    RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage, input);
     const SimulationInput in =
         readInput(context, input, parser.value("mesh"), parser.value("units"));
 
