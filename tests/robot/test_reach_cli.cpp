@@ -175,9 +175,9 @@ private slots:
 
         const Run own = cli({"reach", project});
         QVERIFY2(own.status == 0, own.err.constData());
-        const Run spelled = cli({"reach", project, "--robot", "kuka-kr16-2", "--base",
-                                 "-200,50,0,10,0,0", "--tool", "0,0,100,0,0,0", "--limit-margin",
-                                 "2"});
+        const Run spelled =
+            cli({"reach", project, "--robot", "kuka-kr16-2", "--base", "-200,50,0,10,0,0", "--tool",
+                 "0,0,100,0,0,0", "--limit-margin", "2"});
         QVERIFY2(spelled.status == 0, spelled.err.constData());
         QCOMPARE(own.json().value("summary").toObject().value("reachable").toInt(), 3);
         QCOMPARE(own.json().value("viewpoints"), spelled.json().value("viewpoints"));
