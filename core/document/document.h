@@ -263,7 +263,7 @@ public:
     const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
 
     // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
-    /// The robot cell (SPEC §10); empty when no robot is chosen.
+    /// The robot cell (docs/design.md, "The robot cell"); empty when no robot is chosen.
     const std::optional<RobotCell>& cell() const { return m_data.cell; }
     /// Makes `cell` the robot cell, one undo step named `text` (default "Change robot cell");
     /// nothing when it is the cell already. Throws InputError (validateCell) before pushing.

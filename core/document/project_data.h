@@ -136,7 +136,8 @@ struct ProjectData {
     std::vector<SavedSet> sets;
     TravelSettings travel;
     ExportSettings exportSettings;
-    /// The robot cell (SPEC §10); empty: no robot chosen yet (and in files before format 1.2).
+    /// The robot cell (docs/design.md, "The robot cell"); empty: no robot chosen yet (and in files
+    /// before format 1.2).
     std::optional<RobotCell> cell;
     /// The session the user was working on when the file was saved (view state, not undone:
     /// Document::save writes it, loading makes it current again); 0: none or not recorded.

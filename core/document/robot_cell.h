@@ -10,9 +10,10 @@ namespace geocover::robot {
 struct ReachOptions;
 }
 
-/// The robot cell of a project (SPEC §10): which robot, which solver, where its base stands and
-/// how the camera is mounted, and how much freedom a viewpoint leaves the robot. Plain data,
-/// saved in the .cppproj's "cell" object (format 1.2); the Document changes it as one undo step.
+/// The robot cell of a project (docs/design.md, "The robot cell"): which robot, which solver, where
+/// its base stands and how the camera is mounted, and how much freedom a viewpoint leaves the
+/// robot. Plain data, saved in the .cppproj's "cell" object (format 1.2); the Document changes it
+/// as one undo step.
 namespace geocover::document {
 
 /// x, y, z (mm), A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C), KUKA's convention.

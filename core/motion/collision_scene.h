@@ -16,7 +16,8 @@ using geometry::Vec3;
 using robot::JointVector;
 using robot::RigidTransform;
 
-/// The camera as a box fixed in the camera frame (SPEC §3: Z = optical axis, X = image right).
+/// The camera as a box fixed in the camera frame (docs/design.md: Z = optical axis, X = image
+/// right).
 struct CameraBody {
     Vec3 size = Vec3(100, 100, 150); ///< edge lengths along the camera's X, Y, Z (mm)
     /// Where the box's centre sits in the camera frame: behind the lens by half its length.

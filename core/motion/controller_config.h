@@ -5,9 +5,9 @@
 #include <array>
 #include <optional>
 
-/// How a controller reads a Cartesian target back into joints (SPEC §10, robots.md §7): the
-/// inverse of robot::armConfiguration, so a program's S/T or confdata can be checked to give back
-/// the joint solution the sequencing chose.
+/// How a controller reads a Cartesian target back into joints (docs/design.md, "The robot cell"):
+/// the inverse of robot::armConfiguration, so a program's S/T or confdata can be checked to give
+/// back the joint solution the sequencing chose.
 namespace geocover::motion {
 
 /// KUKA E6POS {…, S, T}: of the solutions for tool0 at `tool0InBase`, the one whose status S

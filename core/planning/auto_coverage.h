@@ -42,9 +42,9 @@ struct AutoCoverageResult {
     double elapsedMs = 0.0;
 };
 
-/// Automatic coverage (SPEC §4): repeatedly starts node insertion in the largest uncovered
-/// region (at its point farthest from the region's border), trying several start directions,
-/// until the target coverage is reached, no region worth a start is left, or maxSets.
+/// Automatic coverage (docs/algorithms.md): repeatedly starts node insertion in the largest
+/// uncovered region (at its point farthest from the region's border), trying several start
+/// directions, until the target coverage is reached, no region worth a start is left, or maxSets.
 /// `existing` are viewpoints/nodes already saved. `progress` gets (sets, coverage) and returns
 /// false to cancel (throws Cancelled).
 AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCriterion& criterion,

@@ -12,7 +12,7 @@
 
 namespace geocover::pluginapi {
 
-/// An inverse-kinematics solver (kind "kinematics", SPEC §10): makes a Qt-free
+/// An inverse-kinematics solver (kind "kinematics", docs/design.md): makes a Qt-free
 /// robot::KinematicsSolver for a robot model. A plugin using this header links geocover::robot.
 class KinematicsPlugin {
 public:

@@ -23,7 +23,8 @@ struct PostFile {
 };
 
 /// The joints a robot takes at one waypoint and the configuration its controller needs to take
-/// that solution for a Cartesian target (robot::armConfiguration; SPEC §10).
+/// that solution for a Cartesian target (robot::armConfiguration; docs/design.md, "The robot
+/// cell").
 struct PostJointTarget {
     bool valid = false;                ///< false: no solution for this waypoint
     std::array<double, 6> jointsDeg{}; ///< the robot's own joint convention

@@ -17,7 +17,8 @@ enum class ReachStatus { Reachable, Singular, JointLimits, OutOfReach };
 /// "reachable", "singular", "joint_limits", "out_of_reach".
 std::string_view reachStatusName(ReachStatus status);
 
-/// The robot cell and the thresholds of SPEC §10. Frames in mm; angles in degrees.
+/// The robot cell and the thresholds of docs/design.md, "The robot cell". Frames in mm; angles in
+/// degrees.
 struct ReachOptions {
     RigidTransform base;      ///< base_link in the world
     RigidTransform mount;     ///< the camera frame in tool0 (identity: the camera frame is tool0)
@@ -56,8 +57,8 @@ public:
     ReachEvaluator(const RobotModel& model, const KinematicsSolver& solver,
                    ReachOptions options = {});
 
-    /// The viewpoint's tool frame (SPEC §3: Z = optical axis, X = image right), turned by 0° or
-    /// 180° about Z, carried to tool0 through the mount and solved; the best solution kept.
+    /// The viewpoint's tool frame (docs/design.md: Z = optical axis, X = image right), turned by 0°
+    /// or 180° about Z, carried to tool0 through the mount and solved; the best solution kept.
     ViewpointReach evaluate(const planning::ViewpointPose& viewpoint,
                             const JointVector* seed = nullptr) const;
     /// The same with base_link at `base` instead of options().base (for base placement).

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-/// Robot arms as data (SPEC §10): a chain of six revolute joints from `base_link` to `tool0`,
-/// read from URDF. Lengths are millimetres (converted from the URDF's metres on load), angles
-/// radians, in the robot's own joint convention (the URDF's).
+/// Robot arms as data (docs/design.md, "The robot cell"): a chain of six revolute joints from
+/// `base_link` to `tool0`, read from URDF. Lengths are millimetres (converted from the URDF's
+/// metres on load), angles radians, in the robot's own joint convention (the URDF's).
 namespace geocover::robot {
 
 using geometry::Vec3;

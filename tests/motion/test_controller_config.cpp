@@ -1,6 +1,6 @@
-// Configuration in programs (SPEC §10): KUKA S/T and ABB confdata computed from a joint solution
-// and decoded back with the controller's convention give back that very solution, turns of
-// A4/A6 included, on the shipped KUKA and ABB arms.
+// Configuration in programs (docs/design.md, "The robot cell"): KUKA S/T and ABB confdata computed
+// from a joint solution and decoded back with the controller's convention give back that very
+// solution, turns of A4/A6 included, on the shipped KUKA and ABB arms.
 
 #include "motion/controller_config.h"
 #include "robot/arm_configuration.h"

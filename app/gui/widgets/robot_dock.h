@@ -21,11 +21,11 @@ class Document;
 
 namespace geocover::gui {
 
-/// The Robot dock (SPEC §10, issue 15): the cell's robot (the robot library, or a URDF file),
-/// solver, base pose and camera mount (x, y, z mm, A, B, C degrees), the viewpoint's freedom and
-/// the thresholds of "reachable"; Check Reachability and Place Robot Automatically with progress
-/// and Cancel; a summary line. Every edit is one Document::setCell (one undo step); the form
-/// follows the document (undo, load).
+/// The Robot dock (docs/design.md, "The robot cell"): the cell's robot (the robot library, or a
+/// URDF file), solver, base pose and camera mount (x, y, z mm, A, B, C degrees), the viewpoint's
+/// freedom and the thresholds of "reachable"; Check Reachability and Place Robot Automatically with
+/// progress and Cancel; a summary line. Every edit is one Document::setCell (one undo step); the
+/// form follows the document (undo, load).
 class RobotDock : public QWidget {
     Q_OBJECT
 
