@@ -47,6 +47,18 @@ std::vector<planning::ViewpointPose> sphereViewpoints(const Vec3& centre, double
     return out;
 }
 
+/// The KR 16-2 with A2 and A3 held within 1° of kTightPose: moving the camera by a few
+/// centimetres leaves their limits.
+const JointVector kTightPose = degrees(10, -80, 100, 20, 50, 30);
+RobotModel tightKr16() {
+    RobotModel model = loadShipped("kuka-kr16-2");
+    for (const std::size_t i : {std::size_t(1), std::size_t(2)}) {
+        model.joints[i].limits.lower = kTightPose[i] - M_PI / 180;
+        model.joints[i].limits.upper = kTightPose[i] + M_PI / 180;
+    }
+    return model;
+}
+
 RigidTransform frame(double x, double y, double z, double a, double b, double c) {
     return planning::frameFromXyzAbc(Vec3(x, y, z), {a, b, c});
 }
@@ -156,6 +168,114 @@ private slots:
         options.allowRoll180 = false;
         const ReachEvaluator withoutRoll(model, solver, options);
         QCOMPARE(withoutRoll.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::JointLimits);
+    }
+
+    // The viewpoint's freedom (SPEC §10): a pose just out of the joint limits as planned becomes
+    // reachable with a stand-off or a tilt tolerance, and the answer says which offset it used.
+    void standoffToleranceReachesAPoseJustOutOfLimits() {
+        const RobotModel model = tightKr16();
+        const OpwSolver solver(model);
+        const RigidTransform reachable = forwardKinematics(model, kTightPose);
+        // As planned, the camera stands 60 mm nearer the surface than the arm can put it.
+        PoseOffset needed;
+        needed.standoffMm = 60.0;
+        const auto planned = viewpointFromFrame(reachable * needed.frame(0.0).inverse());
+        ReachOptions options;
+        options.limitMarginDeg = 0.0;
+        const ReachEvaluator strict(model, solver, options);
+        const ViewpointReach nominal = strict.evaluate(planned);
+        QCOMPARE(nominal.status, ReachStatus::JointLimits);
+        QVERIFY(!nominal.offset.any());
+
+        options.tolerance.standoffMm = 60.0;
+        const ReachEvaluator free(model, solver, options);
+        const ViewpointReach r = free.evaluate(planned);
+        QCOMPARE(r.status, ReachStatus::Reachable);
+        // Half the tolerance (30 mm) is not enough: the whole ring's +60 mm is the one.
+        QCOMPARE(r.offset.standoffMm, 60.0);
+        QCOMPARE(r.offset.rollDeg, 0.0);
+        QCOMPARE(r.offset.tiltDeg, 0.0);
+        QVERIFY(positionError(r.tool, reachable) < 1e-6);
+        // The camera is 60 mm farther back along the same optical axis.
+        const RigidTransform p = planning::toolFrame(planned);
+        QVERIFY(std::abs((r.tool.translation - p.translation).dot(-p.rotation.col(2)) - 60.0) <
+                1e-6);
+        QVERIFY(planning::angleBetweenDeg(r.tool.rotation.col(2), p.rotation.col(2)) < 1e-6);
+
+        // The depth band bounds the stand-off: ±20 mm cannot make up 60 mm.
+        options.depthBandMm = 20.0;
+        const ReachEvaluator banded(model, solver, options);
+        QCOMPARE(banded.evaluate(planned).status, ReachStatus::JointLimits);
+        QCOMPARE(banded.offsetRings().back().back().standoffMm, 20.0);
+    }
+
+    void tiltToleranceTurnsAboutTheSurfacePoint() {
+        const RobotModel model = tightKr16();
+        const OpwSolver solver(model);
+        const RigidTransform reachable = forwardKinematics(model, kTightPose);
+        // As planned, the axis is tilted 10° (azimuth 60°, one of the six sampled) from what the
+        // arm can do, about the surface point 300 mm ahead.
+        PoseOffset needed;
+        needed.tiltDeg = 10.0;
+        needed.tiltAzimuthDeg = 60.0;
+        const auto planned = viewpointFromFrame(reachable * needed.frame(300.0).inverse());
+        ReachOptions options;
+        options.limitMarginDeg = 0.0;
+        QCOMPARE(ReachEvaluator(model, solver, options).evaluate(planned).status,
+                 ReachStatus::JointLimits);
+        options.tolerance.tiltDeg = 10.0;
+        options.pivotMm = 300.0;
+        const ReachEvaluator free(model, solver, options);
+        const ViewpointReach r = free.evaluate(planned);
+        QCOMPARE(r.status, ReachStatus::Reachable);
+        QCOMPARE(r.offset.tiltDeg, 10.0);
+        QCOMPARE(r.offset.tiltAzimuthDeg, 60.0);
+        QCOMPARE(r.offset.standoffMm, 0.0);
+        QVERIFY(positionError(r.tool, reachable) < 1e-6);
+        const RigidTransform p = planning::toolFrame(planned);
+        QVERIFY(std::abs(planning::angleBetweenDeg(r.tool.rotation.col(2), p.rotation.col(2)) -
+                         10.0) < 1e-6);
+        // Still looking at the same surface point, from the same distance.
+        const Vec3 target = p.apply(Vec3(0, 0, 300));
+        QVERIFY((r.tool.apply(Vec3(0, 0, 300)) - target).norm() < 1e-6);
+    }
+
+    // With the freedom off, and for every viewpoint reachable as planned, the answers are the
+    // ones without it: the freedom is tried only after the planned pose and its 180° roll fail.
+    void toleranceChangesNothingThatIsReachableAsPlanned() {
+        const RobotModel model = loadShipped("kuka-kr16-2");
+        const OpwSolver solver(model);
+        const auto vps = sphereViewpoints(Vec3(900, 0, 400), 300, 400, Vec3(1, 0, -1).normalized(),
+                                          std::cos(80 * M_PI / 180));
+        ReachOptions options;
+        const auto plain = ReachEvaluator(model, solver, options).evaluateAll(vps);
+        QVERIFY(ReachEvaluator(model, solver, options).offsetRings().empty());
+        options.tolerance = {5.0, 5.0, 30.0};
+        options.pivotMm = 300.0;
+        const ReachEvaluator free(model, solver, options);
+        QCOMPARE(free.offsetRings().size(), std::size_t(2));
+        QCOMPARE(free.offsetRings()[0].size(), std::size_t(3 * 7 * 3 - 1));
+        int planned = 0, gained = 0;
+        for (std::size_t k = 0; k < vps.size(); ++k) {
+            // Unseeded, so each answer depends on its viewpoint alone.
+            const ViewpointReach a = ReachEvaluator(model, solver).evaluate(vps[k]);
+            const ViewpointReach b = free.evaluate(vps[k]);
+            QVERIFY(!a.offset.any());
+            QCOMPARE(plain[k].status, a.status);
+            if (a.reachable()) {
+                ++planned;
+                QVERIFY(!b.offset.any());
+                QCOMPARE(b.joints, a.joints);
+                QCOMPARE(b.quality.score, a.quality.score);
+            } else if (b.reachable()) {
+                ++gained;
+                QVERIFY(b.offset.any());
+            } else {
+                QCOMPARE(b.status, a.status);
+            }
+        }
+        QVERIFY(planned > 0);
+        qInfo("%d reachable as planned, %d more with the freedom", planned, gained);
     }
 
     // Viewpoints made reachable from a known base: the search finds a base reaching them.

@@ -2,6 +2,7 @@
 
 #include "planning/robot_frames.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -41,7 +42,54 @@ double factor(double deg) {
 const RigidTransform kRoll180{Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix(),
                               Vec3::Zero()};
 
+constexpr int kTiltDirections = 6; // around the cone, 60° apart
+
+/// Two rings of sampled offsets, at half and at the whole tolerance: in each every combination
+/// of roll {0, ±r}, tilt {none, t towards 0°, 60°, ..., 300°} and stand-off {0, ±s} but the
+/// planned pose itself. Empty when the tolerance is off.
+std::vector<std::vector<PoseOffset>> sampledOffsets(const ViewpointTolerance& tolerance,
+                                                    double depthBandMm) {
+    const double standoff = std::min(std::max(0.0, tolerance.standoffMm), depthBandMm);
+    const double roll = std::max(0.0, tolerance.rollDeg);
+    const double tilt = std::max(0.0, tolerance.tiltDeg);
+    std::vector<std::vector<PoseOffset>> rings;
+    if (!(roll > 0.0 || tilt > 0.0 || standoff > 0.0))
+        return rings;
+    for (const double f : {0.5, 1.0}) {
+        std::vector<double> rolls{0.0}, standoffs{0.0};
+        std::vector<std::pair<double, double>> tilts{{0.0, 0.0}};
+        if (roll > 0.0)
+            rolls.insert(rolls.end(), {-f * roll, f * roll});
+        if (standoff > 0.0)
+            standoffs.insert(standoffs.end(), {-f * standoff, f * standoff});
+        if (tilt > 0.0)
+            for (int k = 0; k < kTiltDirections; ++k)
+                tilts.emplace_back(f * tilt, 360.0 * k / kTiltDirections);
+        std::vector<PoseOffset>& ring = rings.emplace_back();
+        for (const double r : rolls)
+            for (const auto& [t, azimuth] : tilts)
+                for (const double d : standoffs)
+                    if (r != 0.0 || t != 0.0 || d != 0.0)
+                        ring.push_back({r, t, azimuth, d});
+    }
+    return rings;
+}
+
 } // namespace
+
+RigidTransform PoseOffset::frame(double pivotMm) const {
+    // Roll about the axis, step back along it, then tilt about the point `pivotMm` ahead:
+    // x ↦ Rt · (Rz · x − (0, 0, s + pivot)) + (0, 0, pivot).
+    const double azimuth = tiltAzimuthDeg * kDeg;
+    // Turning about the in-image direction perpendicular to the tilt's moves the axis towards it.
+    const Vec3 tiltAxis(-std::sin(azimuth), std::cos(azimuth), 0.0);
+    const Mat3 tilt = Eigen::AngleAxisd(tiltDeg * kDeg, tiltAxis).toRotationMatrix();
+    const Mat3 roll = Eigen::AngleAxisd(rollDeg * kDeg, Vec3::UnitZ()).toRotationMatrix();
+    RigidTransform t;
+    t.rotation = tilt * roll;
+    t.translation = tilt * Vec3(0, 0, -(standoffMm + pivotMm)) + Vec3(0, 0, pivotMm);
+    return t;
+}
 
 std::string_view reachStatusName(ReachStatus status) {
     switch (status) {
@@ -78,6 +126,7 @@ ReachEvaluator::ReachEvaluator(const RobotModel& model, const KinematicsSolver& 
         best = std::max(best, scaledDeterminant(model, jointFrames(model, q), m_sphere.radius));
     }
     m_manipulabilityScale = best > 0 ? best : 1.0;
+    m_rings = sampledOffsets(m_options.tolerance, m_options.depthBandMm);
 }
 
 SolutionQuality ReachEvaluator::quality(const JointVector& q) const {
@@ -96,15 +145,25 @@ ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint
     return evaluate(viewpoint, m_options.base, seed);
 }
 
-ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint,
-                                        const RigidTransform& base, const JointVector* seed) const {
-    const RigidTransform camera = planning::toolFrame(viewpoint);
-    const RigidTransform baseInverse = base.inverse();
-    const double margin = m_options.limitMarginDeg * kDeg;
+/// What one evaluation has found so far.
+struct ReachEvaluator::Search {
     bool anySolution = false;
     bool anyInLimits = false;
     bool found = false;
     ViewpointReach best;
+    ReachStatus status() const {
+        return found         ? ReachStatus::Reachable
+               : anyInLimits ? ReachStatus::Singular
+               : anySolution ? ReachStatus::JointLimits
+                             : ReachStatus::OutOfReach;
+    }
+};
+
+void ReachEvaluator::search(const RigidTransform& camera, const PoseOffset& offset,
+                            const RigidTransform& base, const RigidTransform& baseInverse,
+                            const JointVector* seed, Search& s) const {
+    const double margin = m_options.limitMarginDeg * kDeg;
+    ViewpointReach& best = s.best;
     thread_local std::vector<JointVector> solutions;
     const int rolls = m_options.allowRoll180 ? 2 : 1;
     for (int roll = 0; roll < rolls; ++roll) {
@@ -114,42 +173,62 @@ ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint
             continue; // no joint vector gets there: skip the solver
         solutions.clear();
         m_solver.solve(tool0, seed, solutions);
-        anySolution = anySolution || !solutions.empty();
+        s.anySolution = s.anySolution || !solutions.empty();
         for (JointVector q : solutions) {
             if (!fitToLimits(m_model, q, margin))
                 continue;
-            anyInLimits = true;
+            s.anyInLimits = true;
             // Each factor is at most 1: skip the forward kinematics and the determinant of a
             // solution that cannot beat the best one found.
             const double limit = limitMargin(m_model, q) / kDeg;
-            if (found && (factor(limit) + 2.0) / 3.0 <= best.quality.score)
+            if (s.found && (factor(limit) + 2.0) / 3.0 <= best.quality.score)
                 continue;
             const auto frames = jointFrames(m_model, q);
             const double wrist = wristAngleDeg(m_model, frames);
             if (wrist < m_options.wristSingularDeg)
                 continue;
             const double partial = factor(limit) + factor(wrist);
-            if (found && (partial + 1.0) / 3.0 <= best.quality.score)
+            if (s.found && (partial + 1.0) / 3.0 <= best.quality.score)
                 continue;
             const double manip = std::min(1.0, scaledDeterminant(m_model, frames, m_sphere.radius) /
                                                    m_manipulabilityScale);
             if (manip < m_options.minManipulability)
                 continue;
             const double score = (partial + manip) / 3.0;
-            if (!found || score > best.quality.score) {
-                found = true;
+            if (!s.found || score > best.quality.score) {
+                s.found = true;
                 best.joints = q;
                 best.rollDeg = roll == 0 ? 0.0 : 180.0;
+                best.offset = offset;
                 best.quality = {limit, wrist, manip, score};
                 best.tool = base * frames[kJointCount] * m_options.mount;
             }
         }
     }
-    best.status = found         ? ReachStatus::Reachable
-                  : anyInLimits ? ReachStatus::Singular
-                  : anySolution ? ReachStatus::JointLimits
-                                : ReachStatus::OutOfReach;
-    return best;
+}
+
+ViewpointReach ReachEvaluator::evaluate(const planning::ViewpointPose& viewpoint,
+                                        const RigidTransform& base, const JointVector* seed) const {
+    const RigidTransform camera = planning::toolFrame(viewpoint);
+    const RigidTransform baseInverse = base.inverse();
+    Search planned;
+    search(camera, PoseOffset{}, base, baseInverse, seed, planned);
+    // The fast path: reachable as planned (or no freedom to try).
+    if (planned.found || m_rings.empty()) {
+        planned.best.status = planned.status();
+        return planned.best;
+    }
+    for (const std::vector<PoseOffset>& ring : m_rings) {
+        Search offset;
+        for (const PoseOffset& o : ring)
+            search(camera * o.frame(m_options.pivotMm), o, base, baseInverse, seed, offset);
+        if (offset.found) {
+            offset.best.status = ReachStatus::Reachable;
+            return offset.best;
+        }
+    }
+    planned.best.status = planned.status();
+    return planned.best;
 }
 
 std::vector<ViewpointReach>
