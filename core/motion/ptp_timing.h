@@ -35,4 +35,20 @@ double trapezoidTime(double distance, double vmax, double amax);
 double ptpTime(const robot::JointVector& a, const robot::JointVector& b,
                const JointMotionLimits& limits);
 
+/// The shape of a rest-to-rest profile: its duration and how long it accelerates (and, as long,
+/// decelerates); rampS = timeS / 2 for a triangular one.
+struct TrapezoidProfile {
+    double timeS = 0.0;
+    double rampS = 0.0;
+};
+
+/// The profile of trapezoidTime(distance, vmax, amax).
+TrapezoidProfile trapezoidProfile(double distance, double vmax, double amax);
+/// The profile of the synchronised PTP a → b: the slowest joint's (the others follow its shape).
+TrapezoidProfile ptpProfile(const robot::JointVector& a, const robot::JointVector& b,
+                            const JointMotionLimits& limits);
+/// The fraction of the distance covered at time t of a profile: 0 at the start, 1 at the end,
+/// 1/2 at mid-time (symmetric); parabolic while accelerating, linear at full speed.
+double profileFraction(const TrapezoidProfile& profile, double t);
+
 } // namespace geocover::motion

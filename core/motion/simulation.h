@@ -1,6 +1,7 @@
 #pragma once
 
 #include "motion/ladder.h"
+#include "motion/ptp_timing.h"
 
 #include <functional>
 #include <optional>
@@ -29,6 +30,14 @@ struct SimulationSettings {
     SequenceOptions sequence;
 };
 
+/// One piece of a move as it runs: the joint-space line from the previous piece's end (or the
+/// move's start) to `q`, timed by a trapezoid (retract, PTP, a via point's two PTPs, approach).
+/// Playback interpolates these (docs/motion.md, "Playback").
+struct MoveSegment {
+    JointVector q{}; ///< at its end
+    TrapezoidProfile profile;
+};
+
 /// One leg of the program: from a viewpoint (or home) to the next (or home): retract, PTP
 /// (through a via point when the direct one collides), approach.
 struct MoveReport {
@@ -44,6 +53,12 @@ struct MoveReport {
     std::optional<double> viaLiftMm;          ///< the via point's lift, when one was needed
     bool flip = false;                        ///< the configuration changes on this move
     int samples = 0;                          ///< poses checked
+    /// The pieces in order; their times add up to timeS, the last ends at `joints`.
+    std::vector<MoveSegment> path;
+    /// Where the first contact was found: the piece of `path` and the fraction of its joint
+    /// line (the end pose's own check: the last piece at 1); −1 without a contact.
+    int contactSegment = -1;
+    double contactFraction = 0.0;
 };
 
 struct SimulationResult {

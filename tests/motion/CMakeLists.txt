@@ -1,5 +1,5 @@
 # motion tests: collision checks, timing and sequencing against analytic answers.
-foreach(name test_collision test_sequencing test_controller_config)
+foreach(name test_collision test_sequencing test_controller_config test_playback)
     geocover_add_test(${name} SOURCES ${name}.cpp motion_test_support.h
                       LIBRARIES geocover::motion geocover::robot)
     target_compile_definitions(${name} PRIVATE

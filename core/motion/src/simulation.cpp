@@ -75,18 +75,30 @@ struct Context {
             if (r.measured)
                 move.minClearanceMm = std::min(move.minClearanceMm, r.minClearanceMm);
             if (r.collision) {
-                if (!move.collision)
+                if (!move.collision) {
                     move.collision = r;
+                    move.contactSegment = static_cast<int>(move.path.size());
+                    move.contactFraction = s;
+                }
                 return;
             }
         }
     }
 
-    double linTime(const RigidTransform& a, const RigidTransform& b, const JointVector& qa,
-                   const JointVector& qb) const {
+    /// The Cartesian trapezoid of a LIN, or the joints' PTP when that is slower.
+    TrapezoidProfile linProfile(const RigidTransform& a, const RigidTransform& b,
+                                const JointVector& qa, const JointVector& qb) const {
         const double d = (b.translation - a.translation).norm();
-        return std::max(trapezoidTime(d, settings.approachSpeedMmS, settings.linearAccelMmS2),
-                        ptpTime(qa, qb, settings.limits));
+        const TrapezoidProfile linear =
+            trapezoidProfile(d, settings.approachSpeedMmS, settings.linearAccelMmS2);
+        const TrapezoidProfile joints = ptpProfile(qa, qb, settings.limits);
+        return linear.timeS >= joints.timeS ? linear : joints;
+    }
+
+    /// Appends a piece to the move and counts its time.
+    static void append(MoveReport& move, const JointVector& q, const TrapezoidProfile& profile) {
+        move.path.push_back({q, profile});
+        move.timeS += profile.timeS;
     }
 
     /// The transit pose of an end: backed off along the optical axis at a viewpoint.
@@ -109,7 +121,7 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
     if (from.viewpoint && settings.approachMm > 0)
         if (const auto q = nearestSolution(fromTransit, from.q)) {
             checkLine(from.q, *q, move);
-            move.timeS += linTime(from.camera, fromTransit, from.q, *q);
+            append(move, *q, linProfile(from.camera, fromTransit, from.q, *q));
             start = *q;
         }
     if (to.viewpoint && settings.approachMm > 0)
@@ -120,7 +132,7 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
     checkLine(start, end, direct);
     if (!direct.collision || move.collision) {
         move = direct;
-        move.timeS += ptpTime(start, end, settings.limits);
+        append(move, end, ptpProfile(start, end, settings.limits));
     } else {
         const Vec3 sum = from.normal + to.normal;
         const Vec3 up = sum.norm() > 1e-6 ? Vec3(sum.normalized()) : from.normal;
@@ -133,24 +145,25 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
                 continue;
             MoveReport tried = move;
             checkLine(start, *qv, tried);
+            append(tried, *qv, ptpProfile(start, *qv, settings.limits));
             if (!tried.collision)
                 checkLine(*qv, end, tried);
             if (tried.collision)
                 continue;
             move = tried;
-            move.timeS += ptpTime(start, *qv, settings.limits) + ptpTime(*qv, end, settings.limits);
+            append(move, end, ptpProfile(*qv, end, settings.limits));
             move.viaLiftMm = lift;
             routed = true;
             break;
         }
         if (!routed) {
             move = direct;
-            move.timeS += ptpTime(start, end, settings.limits);
+            append(move, end, ptpProfile(start, end, settings.limits));
         }
     }
     if (to.viewpoint && settings.approachMm > 0 && end != to.q) {
         checkLine(end, to.q, move);
-        move.timeS += linTime(toTransit, to.camera, end, to.q);
+        append(move, to.q, linProfile(toTransit, to.camera, end, to.q));
     }
     // The end pose itself: a viewpoint measured exactly (unless asked not to), home when near.
     const CollisionReport last = to.viewpoint && settings.measureEveryViewpoint
@@ -158,8 +171,11 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
                                      : scene.checkMeasuringNear(to.q);
     if (last.measured)
         move.minClearanceMm = std::min(move.minClearanceMm, last.minClearanceMm);
-    if (last.collision && !move.collision)
+    if (last.collision && !move.collision) {
         move.collision = last;
+        move.contactSegment = static_cast<int>(move.path.size()) - 1;
+        move.contactFraction = 1.0;
+    }
     if (move.collision && move.collision->obstacle != Obstacle::Link)
         move.minClearanceMm = std::min(move.minClearanceMm, move.collision->minClearanceMm);
     return move;
