@@ -37,6 +37,9 @@ target_sources(geocover_document PRIVATE
     src/robot_jobs.cpp
     src/document_cell.cpp
     src/document_robot_jobs.cpp
+    src/cell_simulation.cpp
+    src/simulation_job.cpp
+    src/document_simulation.cpp
     src/commands/panel_commands.cpp
     src/commands/session_commands.cpp
     src/commands/set_commands.cpp
@@ -45,4 +48,6 @@ target_sources(geocover_document PRIVATE
 # robot: the robot cell's reachability and base placement jobs (solvers come from the
 # programs through RobotProvider).
 target_link_libraries(geocover_document PUBLIC Qt6::Gui geocover::robot)
+# motion: the simulation of the travel path with the robot cell (collisions, cycle time).
+target_link_libraries(geocover_document PUBLIC geocover::motion)
 set_target_properties(geocover_document PROPERTIES AUTOMOC ON)

@@ -24,6 +24,7 @@ namespace geocover::document {
 class CriterionProvider;
 class RobotProvider;
 struct CellReachability;
+struct CellSimulation;
 struct BaseMap;
 namespace detail {
 struct PreviewJob;
@@ -31,6 +32,8 @@ struct AutoCoverageJob;
 struct CoverageJob;
 struct RobotJob;
 struct RobotJobs;
+struct SimulationJob;
+struct SimulationJobs;
 } // namespace detail
 
 /// An autosave file found on disk, to offer for recovery after a crash.
@@ -290,6 +293,21 @@ public:
     /// are unchanged (moving the base keeps it); null when none.
     std::shared_ptr<const BaseMap> baseMap() const;
 
+    // --- Simulation of the travel path (document_simulation.cpp) -----------------------------
+    /// Simulates in the background the program the cell's robot runs over the travel path
+    /// (core/motion: joint solutions, collisions, cycle time; the CLI's default settings with
+    /// the path's approach and dwell), against the placed panel. The result is simulation()
+    /// until the cell, the panel or its placement, the travel path or a set's nodes change.
+    /// Throws InputError without a cell, a provider, a panel or a travel path, or when the
+    /// robot cannot be loaded.
+    void requestSimulation();
+    void cancelSimulation();
+    /// Waits for the running simulation and delivers it (signals emitted). False on timeout.
+    bool waitForSimulation(int timeoutMs = -1);
+    bool isSimulationRunning() const;
+    /// The last simulation of the current cell and travel path; null when none.
+    std::shared_ptr<const CellSimulation> simulation() const;
+
     /// Position in sessions() / sets(), or -1.
     std::ptrdiff_t sessionIndex(SessionId id) const;
     std::ptrdiff_t setIndex(SetId id) const;
@@ -335,6 +353,11 @@ signals:
     void reachabilityChanged();
     void robotJobProgress(int done, int total);
     void robotJobFinished(bool finished, const QString& message);
+    /// simulation() was set or dropped.
+    void simulationChanged();
+    void simulationProgress(double fraction);
+    /// A simulation ended: finished (the figures), or not (cancelled, failed, superseded: why).
+    void simulationFinished(bool finished, const QString& message);
 
 private:
     // --- Direct edits: for the undo commands only (they are friends) ------------------------
@@ -408,6 +431,10 @@ private:
     void dropRobotResults(bool keepMap, const QString& reason);
     void startRobotJob(std::shared_ptr<detail::RobotJob> job);
     void deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job);
+    // simulation
+    void initSimulation();
+    void deliverSimulation(const std::shared_ptr<detail::SimulationJob>& job);
+    void dropSimulation(const QString& reason);
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;
@@ -441,6 +468,7 @@ private:
     QString m_untitledRecoveryPath;
     quint64 m_revision = 0, m_autosavedRevision = 0;
 
+    std::shared_ptr<detail::SimulationJobs> m_simulation; // stops before the rest goes
     std::shared_ptr<detail::RobotJobs> m_robot; // last: its jobs stop before the rest goes
 };
 

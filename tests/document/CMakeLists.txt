@@ -50,3 +50,9 @@ geocover_add_test(test_document_cell SOURCES test_document_cell.cpp
                   LIBRARIES geocover::document LABELS document TIMEOUT 180)
 target_compile_definitions(test_document_cell PRIVATE
     GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+
+# The simulation of the travel path with the robot cell (issue 16), OPW directly, no plugins.
+geocover_add_test(test_document_simulation SOURCES test_document_simulation.cpp
+                  LIBRARIES geocover::document LABELS document TIMEOUT 180)
+target_compile_definitions(test_document_simulation PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")

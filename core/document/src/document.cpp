@@ -54,6 +54,7 @@ Document::Document(const CriterionProvider* criteria, QObject* parent)
                              QUuid::createUuid().toString(QUuid::WithoutBraces) +
                              QStringLiteral(".cppproj.autosave");
     initRobotJobs();
+    initSimulation();
 }
 
 Document::~Document() {

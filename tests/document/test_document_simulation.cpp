@@ -1,0 +1,268 @@
+// The Document's simulation of the travel path (issue 16): the same figures as core/motion's
+// simulate() run directly on the same cell, panel and order; the cycle time is the moves plus
+// dwell and trigger at each viewpoint; a panel placed through the viewpoints is a collision at
+// each; the result is dropped when the cell, the placement, the travel path or a set's nodes
+// change (and kept when a set is only renamed); Cancel; every failure one message.
+#include "document/cell_simulation.h"
+#include "document/document.h"
+#include "document/path_json.h"
+#include "geometry/error.h"
+#include "geometry/panel_mesh.h"
+#include "robot/opw_solver.h"
+#include "robot/robot_library.h"
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+
+using namespace geocover;
+using namespace geocover::document;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Library robots from the source tree, solved by OPW directly (no plugins needed here).
+class TestRobots final : public RobotProvider {
+public:
+    QStringList robotIds() const override { return {QStringLiteral("kuka-kr16-2")}; }
+    CellRobot load(const RobotCell& cell) const override {
+        const std::vector<std::string> dirs{GEOCOVER_ROBOTS_DIR};
+        const std::string path = cell.robotFile.isEmpty()
+                                     ? robot::findRobot(cell.robotId.toStdString(), dirs)
+                                     : cell.robotFile.toStdString();
+        auto model = std::make_shared<const robot::RobotModel>(robot::loadRobotModel(path));
+        CellRobot out;
+        out.solver = std::make_shared<const robot::OpwSolver>(*model);
+        out.solverId = QStringLiteral("opw");
+        out.model = std::move(model);
+        return out;
+    }
+};
+
+/// The KR 16 with the camera 150 mm ahead of the flange (a zero mount would put the camera
+/// body, which reaches back from the lens, inside the wrist).
+RobotCell kr16Cell() {
+    RobotCell cell;
+    cell.robotId = QStringLiteral("kuka-kr16-2");
+    cell.mount[2] = 150.0;
+    return cell;
+}
+
+/// Camera frames the KR 16 reaches at mid-range joints with kr16Cell()'s mount.
+std::vector<planning::RigidTransform> reachablePoses(int count) {
+    const robot::RobotModel model = robot::loadRobotModel(
+        robot::findRobot("kuka-kr16-2", std::vector<std::string>{GEOCOVER_ROBOTS_DIR}));
+    std::vector<planning::RigidTransform> poses;
+    for (int k = 0; k < count; ++k) {
+        const double t = k / std::max(1.0, count - 1.0);
+        const robot::JointVector q{(-30.0 + 60.0 * t) * kDeg, -80.0 * kDeg, 80.0 * kDeg,
+                                   (10.0 - 20.0 * t) * kDeg,  45.0 * kDeg,  (30.0 * t) * kDeg};
+        poses.push_back(robot::forwardKinematics(model, q) * kr16Cell().mountFrame());
+    }
+    return poses;
+}
+
+SavedSet setOf(const std::vector<planning::RigidTransform>& poses, const QString& name) {
+    auto nodes = std::make_shared<SetNodes>();
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        planning::Node n;
+        n.index = {static_cast<int>(k), 0};
+        n.position = poses[k].translation + 300.0 * poses[k].rotation.col(2);
+        n.viewpoint.position = poses[k].translation;
+        n.viewpoint.axis = poses[k].rotation.col(2);
+        n.viewpoint.right = poses[k].rotation.col(0);
+        n.viewpoint.up = -poses[k].rotation.col(1);
+        n.leaf = true;
+        nodes->nodes.push_back(n);
+    }
+    SavedSet set;
+    set.name = name;
+    set.origin.criterionId = QStringLiteral("direct");
+    set.nodes = std::move(nodes);
+    set.stats.nodes = poses.size();
+    return set;
+}
+
+/// A 4 m square plate in the plane z = `z` (panel frame), centred under the robot's reach.
+std::shared_ptr<const geometry::PanelMesh> plate(double z) {
+    geometry::TriangleMesh m;
+    m.positions = {geometry::Vec3(-1000, -2000, z), geometry::Vec3(3000, -2000, z),
+                   geometry::Vec3(3000, 2000, z), geometry::Vec3(-1000, 2000, z)};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return std::make_shared<const geometry::PanelMesh>(std::move(m));
+}
+
+/// The travel path through every saved viewpoint in plan order, stored in the document.
+void planTravel(Document& d) {
+    TravelResult travel;
+    travel.planner = QStringLiteral("test");
+    travel.setNames = setNames(d.plan());
+    travel.path = planning::buildTravelPath(travelStops(d.plan()), planning::MoveSettings{});
+    TravelSettings settings = d.travelSettings();
+    settings.result = travelToJson(travel);
+    d.setTravelSettings(settings);
+}
+
+/// A document with the KR 16, a plate far below its viewpoints, `count` viewpoints and a path.
+void makeCell(Document& d, const TestRobots& robots, int count = 4) {
+    d.setRobotProvider(&robots);
+    d.importPanel(plate(-2000.0), QStringLiteral("/x/plate.stl"), QStringLiteral("mm"), {});
+    d.addSet(setOf(reachablePoses(count), QStringLiteral("near")));
+    d.setCell(kr16Cell());
+    planTravel(d);
+}
+
+bool simulate(Document& d) {
+    d.requestSimulation();
+    return d.waitForSimulation(120000) && d.simulation() != nullptr;
+}
+
+} // namespace
+
+class TestDocumentSimulation : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sameFiguresAsTheMotionCore() {
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots);
+        QSignalSpy finished(&d, &Document::simulationFinished);
+        QSignalSpy changed(&d, &Document::simulationChanged);
+        d.requestSimulation();
+        QVERIFY(d.isSimulationRunning());
+        QVERIFY(d.waitForSimulation(120000));
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        QCOMPARE(changed.count(), 1);
+        const auto sim = d.simulation();
+        QVERIFY(sim);
+        const motion::SimulationResult& r = sim->result;
+        QCOMPARE(sim->stops.size(), std::size_t(4));
+        QCOMPARE(r.moves.size(), std::size_t(5)); // home, four viewpoints, home
+        QCOMPARE(r.collisions, 0);
+        QCOMPARE(sim->unreachable(), 0);
+        double moves = 0.0;
+        for (const motion::MoveReport& m : r.moves)
+            moves += m.timeS;
+        QCOMPARE_LE(std::abs(r.cycleTimeS - (moves + 4 * sim->holdS())), 1e-9);
+        QCOMPARE(sim->holdS(), 2.0 + 0.1); // the path's dwell and the CLI's trigger
+
+        // The motion core on the same inputs gives the same program.
+        const CellRobot robot = robots.load(kr16Cell());
+        const motion::CollisionScene scene(*robot.model, d.panelMesh()->mesh(),
+                                           simulationCollisionOptions(kr16Cell()));
+        const robot::ReachEvaluator evaluator(*robot.model, *robot.solver,
+                                              kr16Cell().reachOptions());
+        std::vector<planning::ViewpointPose> poses;
+        for (const planning::TravelStop& s : sim->stops)
+            poses.push_back(s.pose);
+        const motion::SimulationResult direct =
+            motion::simulate(evaluator, *robot.solver, scene, poses, sim->settings);
+        QCOMPARE(direct.cycleTimeS, r.cycleTimeS);
+        QCOMPARE(direct.moves.size(), r.moves.size());
+        for (std::size_t k = 0; k < r.moves.size(); ++k)
+            QCOMPARE(direct.moves[k].joints, r.moves[k].joints);
+        // The KUKA home of geocover-cli simulate.
+        QCOMPARE(sim->settings.home[1], -90.0 * kDeg);
+        QCOMPARE(sim->settings.home[4], 45.0 * kDeg);
+    }
+
+    void panelThroughTheViewpointsCollides() {
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots, 2);
+        QVERIFY(simulate(d));
+        QCOMPARE(d.simulation()->result.collisions, 0);
+        // Lift the plate to the first viewpoint's height: the camera body crosses it.
+        const double z = reachablePoses(2)[0].translation.z();
+        Eigen::Matrix4d up = Eigen::Matrix4d::Identity();
+        up(2, 3) = 2000.0 + z;
+        d.setPlacement(up);
+        QVERIFY(!d.simulation());
+        QVERIFY(simulate(d));
+        QVERIFY(d.simulation()->result.collisions >= 1);
+        QVERIFY(d.simulation()->result.moves[0].collision.has_value());
+    }
+
+    void droppedWhenItsInputsChange() {
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots, 2);
+        QVERIFY(simulate(d));
+        const SetId id = d.sets().front().id;
+        d.renameSet(id, QStringLiteral("renamed")); // same nodes: kept
+        QVERIFY(d.simulation());
+        QSignalSpy changed(&d, &Document::simulationChanged);
+        RobotCell moved = kr16Cell();
+        moved.base[0] = 50.0;
+        d.setCell(moved);
+        QVERIFY(!d.simulation());
+        QCOMPARE(changed.count(), 1);
+        QVERIFY(simulate(d));
+        TravelSettings settings = d.travelSettings();
+        settings.parameters.insert(QStringLiteral("x"), 1);
+        d.setTravelSettings(settings);
+        QVERIFY(!d.simulation());
+        QVERIFY(simulate(d));
+        d.addSet(setOf(reachablePoses(1), QStringLiteral("new")));
+        QVERIFY(!d.simulation());
+        QVERIFY(simulate(d));
+        d.undoStack()->undo();
+        QVERIFY(!d.simulation());
+    }
+
+    void cancels() {
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots, 6);
+        QSignalSpy finished(&d, &Document::simulationFinished);
+        d.requestSimulation();
+        d.cancelSimulation();
+        QVERIFY(!d.isSimulationRunning());
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QCOMPARE(finished.at(0).at(1).toString(), Document::tr("cancelled"));
+        QVERIFY(d.waitForSimulation(1000));
+        QTest::qWait(50); // a late delivery of the cancelled job is dropped
+        QVERIFY(!d.simulation());
+        QCOMPARE(finished.count(), 1);
+    }
+
+    void failuresAreMessages() {
+        TestRobots robots;
+        const auto refused = [](Document& d, const char* words) {
+            try {
+                d.requestSimulation();
+            } catch (const InputError& e) {
+                const QString message = QString::fromUtf8(e.what());
+                QVERIFY2(message.contains(QLatin1String(words)), e.what());
+                QVERIFY(!message.contains('\n'));
+                QVERIFY(!d.isSimulationRunning());
+                return;
+            }
+            QFAIL("no message");
+        };
+        Document empty;
+        refused(empty, "choose a robot");
+        Document d;
+        d.setCell(kr16Cell());
+        refused(d, "no robots");
+        d.setRobotProvider(&robots);
+        refused(d, "no panel");
+        d.importPanel(plate(-2000.0), QStringLiteral("/x/plate.stl"), QStringLiteral("mm"), {});
+        refused(d, "no travel path");
+        d.addSet(setOf(reachablePoses(2), QStringLiteral("near")));
+        planTravel(d);
+        RobotCell broken = kr16Cell();
+        broken.robotId.clear();
+        broken.robotFile = QStringLiteral("/nowhere/arm.urdf");
+        d.setCell(broken);
+        refused(d, "arm.urdf");
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDocumentSimulation)
+#include "test_document_simulation.moc"
