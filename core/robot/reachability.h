@@ -30,6 +30,11 @@ struct ViewpointTolerance {
     bool operator==(const ViewpointTolerance&) const = default;
 };
 
+/// The largest tolerances accepted (the cell, the CLI, the Robot dock).
+inline constexpr double kMaxRollToleranceDeg = 90.0;
+inline constexpr double kMaxTiltToleranceDeg = 45.0;
+inline constexpr double kMaxStandoffToleranceMm = 1000.0;
+
 /// The offset from the planned pose a solution uses (all 0: the pose as planned).
 struct PoseOffset {
     double rollDeg = 0.0;        ///< about the optical axis, besides the 0°/180° choice
@@ -59,6 +64,10 @@ struct ReachOptions {
     /// never go beyond it, whatever tolerance.standoffMm says.
     double depthBandMm = std::numeric_limits<double>::infinity();
 };
+
+/// The camera's part of the options: tilts turn about the point `standoffMm` (d0) ahead, and
+/// stand-off offsets stay within ± d0 · `depthTolerance` (planning::CoverageOptions' depth band).
+void setCameraDepth(ReachOptions& options, double standoffMm, double depthTolerance);
 
 /// How good one joint solution is. score = (min(1, limitMarginDeg/45°) + min(1, wristDeg/45°)
 /// + manipulability) / 3, in [0, 1]; the best solution of a viewpoint has the highest score.

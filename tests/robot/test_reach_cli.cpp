@@ -133,6 +133,71 @@ private slots:
         QVERIFY(placed.json().value("placement").toObject().value("reachable").toInt() >= 3);
     }
 
+    // Viewpoints looking down along a line out of the KR 16-2's reach: with a tilt and a
+    // stand-off tolerance some that are not reachable as planned become reachable, and the JSON
+    // says how (the camera still looks at its node, tilted and moved back by what it reports);
+    // those reachable as planned answer exactly as without the freedom.
+    void toleranceReachesMoreAndReportsTheOffset() {
+        document::Plan plan;
+        document::ViewpointSet line;
+        line.name = "line";
+        for (int k = 0; k < 120; ++k)
+            line.nodes.push_back(nodeAt(1400 + 5 * k, 0, 0, k));
+        plan.sets = {line};
+        const QString planFile = m_dir.filePath("line.json");
+        document::writePlanFile(plan, planFile);
+        const Run plain = cli({"reach", planFile, "--robot", "kuka-kr16-2"});
+        QVERIFY2(plain.status == 0, plain.err.constData());
+        const Run free = cli({"reach", planFile, "--robot", "kuka-kr16-2", "--tilt-tol", "10",
+                              "--standoff-tol", "60"});
+        QVERIFY2(free.status == 0, free.err.constData());
+        const QJsonObject tolerance = free.json().value("tolerance").toObject();
+        QCOMPARE(tolerance.value("tilt_deg").toDouble(), 10.0);
+        QCOMPARE(tolerance.value("standoff_mm").toDouble(), 60.0);
+        QCOMPARE(tolerance.value("depth_band_mm").toDouble(), 75.0); // 300 mm · 0.25
+        const QJsonArray a = plain.json().value("viewpoints").toArray();
+        const QJsonArray b = free.json().value("viewpoints").toArray();
+        QCOMPARE(b.size(), a.size());
+        int gained = 0;
+        for (int k = 0; k < a.size(); ++k) {
+            const QJsonObject va = a[k].toObject(), vb = b[k].toObject();
+            if (va.value("reachable").toBool()) {
+                QCOMPARE(vb.value("joints_deg"), va.value("joints_deg"));
+                QCOMPARE(vb.value("offset"), va.value("offset"));
+                continue;
+            }
+            if (!vb.value("reachable").toBool())
+                continue;
+            ++gained;
+            const QJsonObject offset = vb.value("offset").toObject();
+            const double tilt = offset.value("tilt_deg").toDouble();
+            const double back = offset.value("standoff_mm").toDouble();
+            QVERIFY(tilt != 0.0 || back != 0.0);
+            QVERIFY(tilt <= 10.0 && std::abs(back) <= 60.0);
+            const QJsonObject pose = vb.value("tool_pose").toObject();
+            const QJsonArray p = pose.value("position_mm").toArray();
+            const geometry::Vec3 camera(p[0].toDouble(), p[1].toDouble(), p[2].toDouble());
+            const QJsonArray rows = pose.value("rotation").toArray();
+            const geometry::Vec3 axis(rows[0].toArray()[2].toDouble(),
+                                      rows[1].toArray()[2].toDouble(),
+                                      rows[2].toArray()[2].toDouble());
+            const geometry::Vec3 node(1400 + 5 * k, 0, 0);
+            // 300 + stand-off from its node, looking at it, the axis tilted from straight down.
+            QVERIFY((camera + (300 + back) * axis - node).norm() < 1e-6);
+            QVERIFY(std::abs(planning::angleBetweenDeg(axis, -geometry::Vec3::UnitZ()) - tilt) <
+                    1e-6);
+        }
+        QVERIFY(gained > 0);
+        const int before = plain.json().value("summary").toObject().value("reachable").toInt();
+        const QJsonObject summary = free.json().value("summary").toObject();
+        QCOMPARE(summary.value("reachable").toInt(), before + gained);
+        QCOMPARE(tolerance.value("offset_viewpoints").toInt(), gained);
+
+        const Run bad = cli({"reach", planFile, "--robot", "kuka-kr16-2", "--tilt-tol", "80"});
+        QCOMPARE(bad.status, 2);
+        QVERIFY(bad.err.contains("--tilt-tol"));
+    }
+
     void badInputIsOneLineAndStatus2() {
         const QString planFile = m_dir.filePath("plan.json");
         const QString broken = m_dir.filePath("broken.urdf");

@@ -4,6 +4,7 @@
 #include "commands/robot_commands.h"
 #include "commands/robot_options.h"
 #include "geometry/error.h"
+#include "planning/coverage.h"
 #include "robot/arm_configuration.h"
 #include "robot/base_placement.h"
 #include "robot/reachability.h"
@@ -16,7 +17,8 @@ constexpr double kDeg = M_PI / 180.0;
 const char* const kUsage =
     "reach PLAN.json|P.cppproj [--robot ID | --robot-file URDF] [--solver ID] "
     "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
-    "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--place "
+    "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] "
+    "[--tilt-tol DEG] [--standoff-tol MM] [--place "
     "[--place-step MM] [--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] "
     "[-o REACH.json]";
 
@@ -43,6 +45,11 @@ QJsonObject viewpointJson(const robot::RobotModel& model, const robot::Viewpoint
     out.insert("joints_deg", joints);
     out.insert("config", configJson(model, r.joints));
     out.insert("roll_deg", r.rollDeg);
+    // The freedom used beyond the 180° roll (all 0: the viewpoint as planned).
+    out.insert("offset", QJsonObject{{"roll_deg", r.offset.rollDeg},
+                                     {"tilt_deg", r.offset.tiltDeg},
+                                     {"tilt_azimuth_deg", r.offset.tiltAzimuthDeg},
+                                     {"standoff_mm", r.offset.standoffMm}});
     out.insert("score", r.quality.score);
     out.insert("margins", QJsonObject{{"limit_deg", r.quality.limitMarginDeg},
                                       {"wrist_deg", r.quality.wristDeg},
@@ -96,6 +103,8 @@ int runReachCommand(CliContext& context) {
     const auto& solver = cell.solver;
     const QString& solverId = cell.solverId;
     robot::ReachOptions& reach = cell.reach;
+    robot::setCameraDepth(reach, plan.camera.standoffMm,
+                          planning::CoverageOptions{}.depthTolerance);
     const std::vector<planning::ViewpointPose> poses = plan.viewpoints();
 
     QJsonObject result{{"robot", QString::fromStdString(model.name)},
@@ -118,11 +127,13 @@ int runReachCommand(CliContext& context) {
 
     QJsonArray viewpoints;
     int counts[4] = {0, 0, 0, 0};
+    int offsetCount = 0;
     std::size_t k = 0;
     for (std::size_t s = 0; s < plan.sets.size(); ++s)
         for (const planning::Node& node : plan.sets[s].nodes) {
             const robot::ViewpointReach& r = reached[k++];
             ++counts[static_cast<int>(r.status)];
+            offsetCount += r.offset.any() ? 1 : 0;
             viewpoints.append(viewpointJson(model, r, static_cast<int>(s), node.index));
         }
     result.insert("base", frameJson(reach.base));
@@ -131,6 +142,11 @@ int runReachCommand(CliContext& context) {
     result.insert("thresholds", QJsonObject{{"limit_margin_deg", reach.limitMarginDeg},
                                             {"wrist_singular_deg", reach.wristSingularDeg},
                                             {"min_manipulability", reach.minManipulability}});
+    result.insert("tolerance", QJsonObject{{"roll_deg", reach.tolerance.rollDeg},
+                                           {"tilt_deg", reach.tolerance.tiltDeg},
+                                           {"standoff_mm", reach.tolerance.standoffMm},
+                                           {"depth_band_mm", reach.depthBandMm},
+                                           {"offset_viewpoints", offsetCount}});
     result.insert("viewpoints", viewpoints);
     const QJsonObject summary{{"reachable", counts[0]},
                               {"total", static_cast<qint64>(reached.size())},

@@ -18,7 +18,7 @@ namespace geocover::cli {
 const char* const kRobotCellUsage =
     "[--robot ID | --robot-file URDF] [--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] "
     "[--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
-    "[--min-manipulability F]";
+    "[--min-manipulability F] [--roll-tol DEG] [--tilt-tol DEG] [--standoff-tol MM]";
 
 QList<QCommandLineOption> robotCellOptions() {
     return {
@@ -32,6 +32,10 @@ QList<QCommandLineOption> robotCellOptions() {
         {"limit-margin", "Joint-limit margin.", "DEG", "1"},
         {"wrist-singular", "Joints 4 and 6 closer to parallel are singular.", "DEG", "5"},
         {"min-manipulability", "Normalised manipulability below is singular.", "F", "0.02"},
+        {"roll-tol", "Tried when a viewpoint is out of reach: roll ± about the axis.", "DEG", "0"},
+        {"tilt-tol", "Tried when out of reach: the axis tilted within ±.", "DEG", "0"},
+        {"standoff-tol", "Tried when out of reach: stand-off ± (within the depth band).", "MM",
+         "0"},
     };
 }
 
@@ -116,6 +120,20 @@ RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& pars
     if (parser.isSet("min-manipulability") || !saved)
         out.reach.minManipulability =
             parseNumber(parser.value("min-manipulability"), "min-manipulability");
+    // The viewpoint's freedom beyond the 180° roll (off unless given or saved in the cell).
+    const auto tolerance = [&](const QString& option, double hi, double& value) {
+        if (!parser.isSet(option) && saved)
+            return;
+        value = parseNumber(parser.value(option), option);
+        if (!(value >= 0.0 && value <= hi))
+            throw InputError(QStringLiteral("--%1: expected a value in [0, %2], got '%3'")
+                                 .arg(option, QString::number(hi), parser.value(option))
+                                 .toStdString());
+    };
+    tolerance(QStringLiteral("roll-tol"), robot::kMaxRollToleranceDeg, out.reach.tolerance.rollDeg);
+    tolerance(QStringLiteral("tilt-tol"), robot::kMaxTiltToleranceDeg, out.reach.tolerance.tiltDeg);
+    tolerance(QStringLiteral("standoff-tol"), robot::kMaxStandoffToleranceMm,
+              out.reach.tolerance.standoffMm);
     return out;
 }
 

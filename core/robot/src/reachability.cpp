@@ -91,6 +91,11 @@ RigidTransform PoseOffset::frame(double pivotMm) const {
     return t;
 }
 
+void setCameraDepth(ReachOptions& options, double standoffMm, double depthTolerance) {
+    options.pivotMm = standoffMm;
+    options.depthBandMm = standoffMm * depthTolerance;
+}
+
 std::string_view reachStatusName(ReachStatus status) {
     switch (status) {
     case ReachStatus::Reachable:
