@@ -281,8 +281,11 @@ public:
     void requestReachability();
     /// Searches the base position in the background (robot::placeBase, x, y and yaw on the
     /// floor at the base's z) over every saved viewpoint; the best base becomes the cell's as
-    /// one undo step, its reachability and the floor map (baseMap()) are kept.
-    void requestRobotPlacement(double stepMm = 200.0, double yawStepDeg = 30.0);
+    /// one undo step, its reachability and the floor map (baseMap()) are kept. The grid step and
+    /// yaw step default to the cell's (RobotCell::placementStepMm, placementYawStepDeg), the
+    /// yaws searched are the cell's range.
+    void requestRobotPlacement(std::optional<double> stepMm = {},
+                               std::optional<double> yawStepDeg = {});
     void cancelRobotJob();
     /// Waits for the running robot job and delivers it (signals emitted). False on timeout.
     bool waitForRobotJob(int timeoutMs = -1);

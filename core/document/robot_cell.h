@@ -1,5 +1,6 @@
 #pragma once
 
+#include "planning/camera_model.h"
 #include "planning/robot_frames.h"
 
 #include <QJsonObject>
@@ -19,6 +20,10 @@ namespace geocover::document {
 /// x, y, z (mm), A, B, C (degrees) with R = Rz(A)·Ry(B)·Rx(C), KUKA's convention.
 using XyzAbc = std::array<double, 6>;
 
+/// The placement search's grid step accepted (mm).
+inline constexpr double kMinPlacementStepMm = 10.0;
+inline constexpr double kMaxPlacementStepMm = 10000.0;
+
 struct RobotCell {
     /// A robot of the robot library (file name without ".urdf"); empty when robotFile is given.
     QString robotId;
@@ -33,6 +38,18 @@ struct RobotCell {
     double limitMarginDeg = 1.0;
     double wristSingularDeg = 5.0;
     double minManipulability = 0.02;
+    /// Freedom tried when a viewpoint is not reachable as planned (robot::ViewpointTolerance):
+    /// roll ± about the optical axis, tilt ± of it, stand-off ± along it; 0 = off.
+    double rollToleranceDeg = 0.0;
+    double tiltToleranceDeg = 0.0;
+    double standoffToleranceMm = 0.0;
+    /// Place Robot Automatically (robot::PlacementOptions): the floor grid's step and the yaws
+    /// tried, from yawMinDeg to yawMaxDeg (a full turn by default) in yawStepDeg; the base's z is
+    /// the pedestal height it searches at.
+    double placementStepMm = 200.0;
+    double placementYawMinDeg = 0.0;
+    double placementYawMaxDeg = 360.0;
+    double placementYawStepDeg = 30.0;
     QJsonObject extras; ///< unknown fields of a newer file, written back
 
     bool operator==(const RobotCell&) const = default;
@@ -41,8 +58,9 @@ struct RobotCell {
     QString robotName() const;
     planning::RigidTransform baseFrame() const;
     planning::RigidTransform mountFrame() const;
-    /// Everything the reach evaluator needs but the robot and solver.
-    robot::ReachOptions reachOptions() const;
+    /// Everything the reach evaluator needs but the robot and solver; with `camera`, its d0 is
+    /// the tilt pivot and bounds the stand-off to the depth band (robot::setCameraDepth).
+    robot::ReachOptions reachOptions(const planning::CameraModel* camera = nullptr) const;
     /// Equal but for the base pose (a placement map stays valid across such a change).
     bool sameButBase(const RobotCell& other) const;
 };
@@ -52,7 +70,8 @@ planning::RigidTransform frameFromXyzAbc(const XyzAbc& v);
 XyzAbc xyzAbcFromFrame(const planning::RigidTransform& frame);
 
 /// Throws InputError naming the field (robot, base, mount, thresholds) when the cell cannot be
-/// used: no robot or both id and file, a non-finite number, a threshold out of its range.
+/// used: no robot or both id and file, a non-finite number, a threshold, tolerance or placement
+/// search value out of its range.
 void validateCell(const RobotCell& cell);
 
 } // namespace geocover::document

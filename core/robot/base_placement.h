@@ -9,7 +9,8 @@
 namespace geocover::robot {
 
 /// Where to search for the robot base on the floor. The base stays upright (only yaw turns it)
-/// at height z; x and y span [min, max] in `step` increments, yaw a full turn in `yawStepDeg`.
+/// at height z; x and y span [min, max] in `step` increments, yaw [yawMinDeg, yawMaxDeg] in
+/// `yawStepDeg` (a full turn by default; the refinement stays in the range too).
 struct PlacementOptions {
     /// Region in world mm; when xMin ≥ xMax the region is the viewpoints' bounding box grown by
     /// the robot's reach radius.
@@ -17,8 +18,9 @@ struct PlacementOptions {
     double z = 0.0;      ///< base height (mm)
     double step = 200.0; ///< grid spacing (mm)
     double yawStepDeg = 30.0;
-    int refineCandidates = 4; ///< the best grid cells refined further
-    int refineRounds = 5;     ///< halvings of the pattern-search step
+    double yawMinDeg = 0.0, yawMaxDeg = 360.0; ///< a span of 360° or more: the full turn
+    int refineCandidates = 4;                  ///< the best grid cells refined further
+    int refineRounds = 5;                      ///< halvings of the pattern-search step
     /// Polled from the search's threads; true stops it with planning::Cancelled.
     std::function<bool()> cancelled;
     /// Called now and then from the search's threads: grid candidates done, grid size.

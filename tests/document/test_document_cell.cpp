@@ -58,6 +58,13 @@ RobotCell richCell() {
     cell.limitMarginDeg = 2.5;
     cell.wristSingularDeg = 7.0;
     cell.minManipulability = 0.05;
+    cell.rollToleranceDeg = 4.0;
+    cell.tiltToleranceDeg = 6.5;
+    cell.standoffToleranceMm = 40.0;
+    cell.placementStepMm = 150.0;
+    cell.placementYawMinDeg = -45.0;
+    cell.placementYawMaxDeg = 45.0;
+    cell.placementYawStepDeg = 15.0;
     return cell;
 }
 
@@ -143,6 +150,7 @@ private slots:
     void badCellIsRefusedBeforeAnyChange_data();
     void badCellIsRefusedBeforeAnyChange();
     void olderFileOpensWithoutCell();
+    void cellWithoutTheNewerFieldsHasTheirDefaults();
     void damagedCellIsOneMessage_data();
     void damagedCellIsOneMessage();
 
@@ -151,6 +159,8 @@ private slots:
     void robotJobCancels();
     void robotJobFailuresAreMessages();
     void placementFindsABaseReachingEveryViewpoint();
+    void placementStaysInTheCellsYawRange();
+    void toleranceReachesANearerViewpointWithinTheDepthBand();
 };
 
 void TestDocumentCell::cellRoundTripsInFormat12() {
@@ -165,6 +175,10 @@ void TestDocumentCell::cellRoundTripsInFormat12() {
     QCOMPARE(json["cell"]["base"]["x"].toDouble(), -1100.5);
     QCOMPARE(json["cell"]["mount"]["c"].toDouble(), 180.0);
     QVERIFY(!json["cell"].toObject().contains("robot_file"));
+    QCOMPARE(json["cell"]["tolerance"]["tilt_deg"].toDouble(), 6.5);
+    QCOMPARE(json["cell"]["tolerance"]["standoff_mm"].toDouble(), 40.0);
+    QCOMPARE(json["cell"]["placement_search"]["yaw_min_deg"].toDouble(), -45.0);
+    QCOMPARE(json["cell"]["placement_search"]["step_mm"].toDouble(), 150.0);
 
     Document loaded;
     loaded.load(path);
@@ -207,6 +221,9 @@ void TestDocumentCell::unknownCellFieldsAreKept() {
     QJsonObject thresholds = cell["thresholds"].toObject();
     thresholds["clearance_mm"] = 20;
     cell["thresholds"] = thresholds;
+    QJsonObject tolerance = cell["tolerance"].toObject();
+    tolerance["yaw_deg"] = 3;
+    cell["tolerance"] = tolerance;
     json["cell"] = cell;
     json["version"] = QJsonObject{{"major", 1}, {"minor", 9}};
     writeJson(path, json);
@@ -217,6 +234,8 @@ void TestDocumentCell::unknownCellFieldsAreKept() {
     const QJsonObject written = readJson(out);
     QCOMPARE(written["cell"]["pedestal_mm"].toInt(), 450);
     QCOMPARE(written["cell"]["thresholds"]["clearance_mm"].toInt(), 20);
+    QCOMPARE(written["cell"]["tolerance"]["yaw_deg"].toInt(), 3);
+    QCOMPARE(written["cell"]["tolerance"]["roll_deg"].toDouble(), 0.0);
     QCOMPARE(written["cell"]["robot"].toString(), QStringLiteral("kuka-kr16-2"));
 }
 
@@ -255,6 +274,9 @@ void TestDocumentCell::badCellIsRefusedBeforeAnyChange_data() {
     QTest::newRow("mount not finite") << 3 << QString("mount: not a finite number");
     QTest::newRow("limit margin") << 4 << QString("limit margin");
     QTest::newRow("manipulability") << 5 << QString("minimum manipulability");
+    QTest::newRow("tilt tolerance") << 6 << QString("tilt tolerance");
+    QTest::newRow("placement step") << 7 << QString("placement step");
+    QTest::newRow("yaw range") << 8 << QString("placement yaw range");
 }
 
 void TestDocumentCell::badCellIsRefusedBeforeAnyChange() {
@@ -276,6 +298,16 @@ void TestDocumentCell::badCellIsRefusedBeforeAnyChange() {
         break;
     case 4:
         cell.limitMarginDeg = 120.0;
+        break;
+    case 6:
+        cell.tiltToleranceDeg = 60.0;
+        break;
+    case 7:
+        cell.placementStepMm = 5.0;
+        break;
+    case 8:
+        cell.placementYawMinDeg = 90.0;
+        cell.placementYawMaxDeg = 10.0;
         break;
     default:
         cell.minManipulability = -0.1;
@@ -306,6 +338,32 @@ void TestDocumentCell::olderFileOpensWithoutCell() {
     QVERIFY(!loaded.cell().has_value());
 }
 
+// A cell as format 1.2 first wrote it, before the tolerances and the placement search's fields.
+void TestDocumentCell::cellWithoutTheNewerFieldsHasTheirDefaults() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("first12.cppproj");
+    Document d;
+    d.setCell(richCell());
+    d.save(path);
+    QJsonObject json = readJson(path);
+    QJsonObject cell = json["cell"].toObject();
+    cell.remove("tolerance");
+    cell.remove("placement_search");
+    json["cell"] = cell;
+    writeJson(path, json);
+    Document loaded;
+    loaded.load(path);
+    RobotCell expected = richCell();
+    const RobotCell defaults;
+    expected.rollToleranceDeg = expected.tiltToleranceDeg = expected.standoffToleranceMm = 0.0;
+    expected.placementStepMm = defaults.placementStepMm;
+    expected.placementYawMinDeg = defaults.placementYawMinDeg;
+    expected.placementYawMaxDeg = defaults.placementYawMaxDeg;
+    expected.placementYawStepDeg = defaults.placementYawStepDeg;
+    QVERIFY(*loaded.cell() == expected);
+    QCOMPARE(loaded.cell()->reachOptions().tolerance, robot::ViewpointTolerance{});
+}
+
 void TestDocumentCell::damagedCellIsOneMessage_data() {
     QTest::addColumn<QString>("key");
     QTest::addColumn<QJsonValue>("value");
@@ -327,6 +385,11 @@ void TestDocumentCell::damagedCellIsOneMessage_data() {
                                                           {"min_manipulability", 2}})
                                 << "cell.thresholds.min_manipulability";
     QTest::newRow("solver") << QString("solver") << QJsonValue(7) << QString("cell.solver");
+    QTest::newRow("tolerance") << QString("tolerance") << QJsonValue(QJsonObject{{"tilt_deg", 60}})
+                               << QString("cell.tolerance.tilt_deg");
+    QTest::newRow("yaw range") << QString("placement_search")
+                               << QJsonValue(QJsonObject{{"yaw_min_deg", 90}, {"yaw_max_deg", 0}})
+                               << QString("cell.placement_search: expected yaw_min_deg");
 }
 
 void TestDocumentCell::damagedCellIsOneMessage() {
@@ -551,6 +614,88 @@ void TestDocumentCell::placementFindsABaseReachingEveryViewpoint() {
     mounted.mount[2] = 100.0;
     d.setCell(mounted);
     QVERIFY(!d.baseMap());
+}
+
+void TestDocumentCell::placementStaysInTheCellsYawRange() {
+    TestRobots robots;
+    Document d;
+    d.setRobotProvider(&robots);
+    const planning::RigidTransform trueBase =
+        frameFromXyzAbc(XyzAbc{3000.0, 0.0, 0.0, 90.0, 0.0, 0.0});
+    d.addSet(setOf(reachablePoses(12, trueBase), "far"));
+    RobotCell cell = kr16Cell();
+    cell.placementStepMm = 400.0;
+    cell.placementYawMinDeg = 80.0;
+    cell.placementYawMaxDeg = 100.0;
+    cell.placementYawStepDeg = 10.0;
+    d.setCell(cell);
+    d.requestRobotPlacement(); // the cell's step and yaws
+    QVERIFY(d.waitForRobotJob(120000));
+    const RobotCell placed = *d.cell();
+    QVERIFY2(placed.base[3] >= 80.0 - 1e-9 && placed.base[3] <= 100.0 + 1e-9,
+             qPrintable(QString::number(placed.base[3])));
+    QCOMPARE(d.reachability()->reachable(), 12);
+    QCOMPARE(d.baseMap()->step, 400.0);
+}
+
+// The camera's d0 (300 mm) gives the depth band (± 75 mm): with A2 and A3 held within 1° of a
+// pose, a viewpoint 50 mm nearer the surface than the arm holds the camera there is out of the
+// limits as planned, reachable with a 50 mm stand-off tolerance (which the answer reports), and
+// not with 100 mm on a camera whose depth band is only ± 25 mm (d0 100 mm).
+void TestDocumentCell::toleranceReachesANearerViewpointWithinTheDepthBand() {
+    const robot::JointVector q{10 * kDeg, -80 * kDeg, 100 * kDeg, 20 * kDeg, 50 * kDeg, 30 * kDeg};
+    QTemporaryDir dir;
+    const QString urdf = dir.filePath("tight.urdf");
+    {
+        QFile in(QStringLiteral(GEOCOVER_ROBOTS_DIR "/kuka-kr16-2.urdf"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(in.readAll());
+        const auto tighten = [&](const QString& lower, const QString& upper, double at) {
+            const QString old = QStringLiteral("lower=\"%1\" upper=\"%2\"").arg(lower, upper);
+            QVERIFY(text.contains(old));
+            text.replace(old, QStringLiteral("lower=\"%1\" upper=\"%2\"")
+                                  .arg(at - kDeg, 0, 'g', 17)
+                                  .arg(at + kDeg, 0, 'g', 17));
+        };
+        tighten("-2.705260340591211", "0.6108652381980153", q[1]);
+        tighten("-2.2689280275926285", "2.6878070480712677", q[2]);
+        QFile out(urdf);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text.toUtf8());
+    }
+    const robot::RobotModel model = robot::loadRobotModel(urdf.toStdString());
+    QVERIFY(std::abs(model.joints[1].limits.upper - (q[1] + kDeg)) < 1e-12);
+    planning::RigidTransform planned = robot::forwardKinematics(model, q);
+    planned.translation += 50.0 * planned.rotation.col(2);
+
+    TestRobots robots;
+    Document d;
+    d.setRobotProvider(&robots);
+    const SetId set = d.addSet(setOf({planned}, "near"));
+    RobotCell cell;
+    cell.robotFile = urdf;
+    cell.limitMarginDeg = 0.0;
+    d.setCell(cell);
+    d.requestReachability();
+    QVERIFY(d.waitForRobotJob(60000));
+    QCOMPARE(d.reachability()->find(set, 0)->status, robot::ReachStatus::JointLimits);
+
+    cell.standoffToleranceMm = 50.0;
+    d.setCell(cell);
+    d.requestReachability();
+    QVERIFY(d.waitForRobotJob(60000));
+    const robot::ViewpointReach* r = d.reachability()->find(set, 0);
+    QVERIFY(r && r->reachable());
+    QCOMPARE(r->offset.standoffMm, 50.0);
+
+    planning::CameraModel camera = d.camera();
+    camera.standoffMm = 100.0;
+    d.setCamera(camera);
+    cell.standoffToleranceMm = 100.0;
+    d.setCell(cell);
+    d.requestReachability();
+    QVERIFY(d.waitForRobotJob(60000));
+    QCOMPARE(d.reachability()->find(set, 0)->status, robot::ReachStatus::JointLimits);
 }
 
 QTEST_GUILESS_MAIN(TestDocumentCell)

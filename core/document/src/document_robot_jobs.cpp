@@ -20,6 +20,7 @@ std::shared_ptr<detail::RobotJob> makeJob(const Document& d, const RobotProvider
         throw InputError(name + ": no robots are available");
     auto job = std::make_shared<detail::RobotJob>();
     job->cell = *d.cell();
+    job->camera = d.camera();
     for (const SavedSet& s : d.sets()) {
         job->setIds.push_back(s.id);
         job->setNodes.push_back(s.nodes);
@@ -40,7 +41,9 @@ void Document::requestReachability() {
     startRobotJob(std::move(job));
 }
 
-void Document::requestRobotPlacement(double stepMm, double yawStepDeg) {
+void Document::requestRobotPlacement(std::optional<double> step, std::optional<double> yawStep) {
+    const double stepMm = step.value_or(cell() ? cell()->placementStepMm : 200.0);
+    const double yawStepDeg = yawStep.value_or(cell() ? cell()->placementYawStepDeg : 30.0);
     if (!(stepMm >= 10.0) || !(yawStepDeg >= 1.0 && yawStepDeg <= 360.0))
         throw InputError("robot placement: the step must be at least 10 mm and the yaw step "
                          "within [1, 360] degrees");

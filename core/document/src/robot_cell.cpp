@@ -1,6 +1,7 @@
 #include "document/robot_cell.h"
 
 #include "geometry/error.h"
+#include "planning/coverage.h"
 #include "robot/reachability.h"
 
 #include <QFileInfo>
@@ -20,7 +21,7 @@ planning::RigidTransform RobotCell::mountFrame() const {
     return frameFromXyzAbc(mount);
 }
 
-robot::ReachOptions RobotCell::reachOptions() const {
+robot::ReachOptions RobotCell::reachOptions(const planning::CameraModel* camera) const {
     robot::ReachOptions o;
     o.base = baseFrame();
     o.mount = mountFrame();
@@ -28,6 +29,9 @@ robot::ReachOptions RobotCell::reachOptions() const {
     o.limitMarginDeg = limitMarginDeg;
     o.wristSingularDeg = wristSingularDeg;
     o.minManipulability = minManipulability;
+    o.tolerance = {rollToleranceDeg, tiltToleranceDeg, standoffToleranceMm};
+    if (camera)
+        robot::setCameraDepth(o, camera->standoffMm, planning::CoverageOptions{}.depthTolerance);
     return o;
 }
 
@@ -71,6 +75,20 @@ void validateCell(const RobotCell& cell) {
     requireRange(cell.limitMarginDeg, 0.0, 90.0, "limit margin (degrees)");
     requireRange(cell.wristSingularDeg, 0.0, 90.0, "wrist singularity (degrees)");
     requireRange(cell.minManipulability, 0.0, 1.0, "minimum manipulability");
+    requireRange(cell.rollToleranceDeg, 0.0, robot::kMaxRollToleranceDeg,
+                 "roll tolerance (degrees)");
+    requireRange(cell.tiltToleranceDeg, 0.0, robot::kMaxTiltToleranceDeg,
+                 "tilt tolerance (degrees)");
+    requireRange(cell.standoffToleranceMm, 0.0, robot::kMaxStandoffToleranceMm,
+                 "stand-off tolerance (mm)");
+    requireRange(cell.placementStepMm, kMinPlacementStepMm, kMaxPlacementStepMm,
+                 "placement step (mm)");
+    requireRange(cell.placementYawStepDeg, 1.0, 360.0, "placement yaw step (degrees)");
+    requireRange(cell.placementYawMinDeg, -360.0, 360.0, "placement yaw from (degrees)");
+    requireRange(cell.placementYawMaxDeg, -360.0, 720.0, "placement yaw to (degrees)");
+    if (!(cell.placementYawMinDeg < cell.placementYawMaxDeg) ||
+        cell.placementYawMaxDeg - cell.placementYawMinDeg > 360.0)
+        throw InputError("robot cell: placement yaw range: expected from < to, at most a turn");
 }
 
 } // namespace geocover::document

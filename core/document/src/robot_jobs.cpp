@@ -40,12 +40,14 @@ std::shared_ptr<CellReachability> reachAt(const RobotJob& job, const RobotCell& 
 }
 
 RobotRun runPlacement(const RobotJob& job, const std::function<void(int, int)>& progress) {
-    const robot::ReachOptions options = job.cell.reachOptions();
+    const robot::ReachOptions options = job.cell.reachOptions(&job.camera);
     const robot::ReachEvaluator evaluator(*job.robot.model, *job.robot.solver, options);
     robot::PlacementOptions search;
     search.z = job.cell.base[2];
     search.step = job.stepMm;
     search.yawStepDeg = job.yawStepDeg;
+    search.yawMinDeg = job.cell.placementYawMinDeg;
+    search.yawMaxDeg = job.cell.placementYawMaxDeg;
     search.cancelled = [&job] { return job.isCancelled(); };
     search.progress = progress;
     const robot::PlacementResult placed = robot::placeBase(evaluator, job.poses, search);
@@ -62,7 +64,7 @@ RobotRun runPlacement(const RobotJob& job, const std::function<void(int, int)>& 
     run.placedBase[5] = 0.0;
     RobotCell placedCell = job.cell;
     placedCell.base = run.placedBase;
-    run.reach = reachAt(job, placedCell, placedCell.reachOptions(), {});
+    run.reach = reachAt(job, placedCell, placedCell.reachOptions(&job.camera), {});
     return run;
 }
 
@@ -75,7 +77,7 @@ RobotRun computeRobotJob(const RobotJob& job, const std::function<void(int, int)
     if (job.kind == RobotJob::Kind::Place)
         return runPlacement(job, progress);
     RobotRun run;
-    run.reach = reachAt(job, job.cell, job.cell.reachOptions(), progress);
+    run.reach = reachAt(job, job.cell, job.cell.reachOptions(&job.camera), progress);
     return run;
 }
 

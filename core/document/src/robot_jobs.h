@@ -28,7 +28,8 @@ struct RobotJob : BackgroundTask<RobotRun> {
     std::vector<SetId> setIds;
     std::vector<std::shared_ptr<const SetNodes>> setNodes;
     std::vector<planning::ViewpointPose> poses; ///< world frame, set by set
-    double stepMm = 200.0, yawStepDeg = 30.0;   ///< Place
+    planning::CameraModel camera; ///< its d0: the tilt pivot and depth band of the tolerances
+    double stepMm = 200.0, yawStepDeg = 30.0;   ///< Place (the yaw range is the cell's)
 };
 
 /// Runs the job (in a worker); `progress(done, total)` is called from worker threads.

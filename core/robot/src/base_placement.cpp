@@ -70,7 +70,20 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
     const double yawStep = std::clamp(o.yawStepDeg, 1.0, 360.0);
     const int nx = static_cast<int>(std::floor((o.xMax - o.xMin) / step)) + 1;
     const int ny = static_cast<int>(std::floor((o.yMax - o.yMin) / step)) + 1;
-    const int nyaw = std::max(1, static_cast<int>(std::round(360.0 / yawStep)));
+    const double yawSpan = o.yawMaxDeg - o.yawMinDeg;
+    const bool fullTurn = !(yawSpan < 360.0 - 1e-9);
+    const int nyaw =
+        fullTurn ? std::max(1, static_cast<int>(std::round(360.0 / yawStep)))
+                 : static_cast<int>(std::floor(std::max(0.0, yawSpan) / yawStep + 1e-9)) + 1;
+    // Of the yaws equal to `deg` up to turns, the one in [yawMin, yawMin + 360°); false when
+    // that is beyond yawMax (the refinement does not step out of the range).
+    const auto inYawRange = [&](double deg, double& out) {
+        out = deg;
+        if (fullTurn)
+            return true;
+        out = o.yawMinDeg + normalisedYaw(deg - o.yawMinDeg);
+        return out <= o.yawMaxDeg + 1e-9;
+    };
 
     PlacementResult result;
     result.map.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) *
@@ -86,7 +99,7 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
             static_cast<int>((k / static_cast<std::size_t>(nyaw)) % static_cast<std::size_t>(ny));
         const auto iw = static_cast<int>(k % static_cast<std::size_t>(nyaw));
         result.map[k] = evaluatePlacement(evaluator, viewpoints, o.xMin + ix * step,
-                                          o.yMin + iy * step, iw * yawStep, o.z);
+                                          o.yMin + iy * step, o.yawMinDeg + iw * yawStep, o.z);
         const int n = ++done;
         if (o.progress && (n % 16 == 0 || n == total))
             o.progress(n, total);
@@ -112,9 +125,11 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
                 const double moves[6][3] = {{d, 0, 0},  {-d, 0, 0}, {0, d, 0},
                                             {0, -d, 0}, {0, 0, w},  {0, 0, -w}};
                 for (const auto& m : moves) {
-                    const PlacementCandidate c =
-                        evaluatePlacement(evaluator, viewpoints, current.x + m[0], current.y + m[1],
-                                          current.yawDeg + m[2], o.z);
+                    double yaw = 0.0;
+                    if (!inYawRange(current.yawDeg + m[2], yaw))
+                        continue;
+                    const PlacementCandidate c = evaluatePlacement(
+                        evaluator, viewpoints, current.x + m[0], current.y + m[1], yaw, o.z);
                     ++counts[s];
                     if (c.betterThan(current)) {
                         current = c;
