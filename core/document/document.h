@@ -270,7 +270,9 @@ public:
     const std::optional<RobotCell>& cell() const { return m_data.cell; }
     /// Makes `cell` the robot cell, one undo step named `text` (default "Change robot cell");
     /// nothing when it is the cell already. Throws InputError (validateCell) before pushing.
-    void setCell(std::optional<RobotCell> cell, const QString& text = {});
+    /// Consecutive calls with the same `mergeKey` (≥ 0, e.g. one per form field) merge into
+    /// one undo step: a spin box held on its arrow, or typed into, is one change.
+    void setCell(std::optional<RobotCell> cell, const QString& text = {}, int mergeKey = -1);
     /// Where robots and solvers come from (null: no robot jobs); must outlive the document.
     void setRobotProvider(const RobotProvider* robots);
     const RobotProvider* robotProvider() const;

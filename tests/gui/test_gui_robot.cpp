@@ -127,6 +127,53 @@ private slots:
         QVERIFY(!cellObject().hasRobot());
     }
 
+    // Holding an arrow or typing digits into one box is one undo step (QUndoCommand::mergeWith,
+    // one merge key per box until its editing finishes); another box, or the same box after its
+    // editing finished, is a step of its own. The tolerances and the placement search's fields
+    // go to the cell.
+    void spinBoxEditsMergeIntoOneUndoStep() {
+        chooseRobot(QStringLiteral("kuka-kr16-2"));
+        const int steps = doc().undoStack()->count();
+        QDoubleSpinBox* x = child<QDoubleSpinBox>("baseX");
+        for (const double v : {10.0, 20.0, 30.0, 40.0, 1234.0}) // an arrow held, then typed
+            x->setValue(v);
+        QCOMPARE(doc().undoStack()->count(), steps + 1);
+        QCOMPARE(doc().cell()->base[0], 1234.0);
+        QDoubleSpinBox* standoff = child<QDoubleSpinBox>("standoffTolerance");
+        standoff->setValue(20.0);
+        standoff->setValue(40.0);
+        QCOMPARE(doc().undoStack()->count(), steps + 2);
+        QCOMPARE(doc().cell()->standoffToleranceMm, 40.0);
+        emit standoff->editingFinished();
+        standoff->setValue(50.0);
+        QCOMPARE(doc().undoStack()->count(), steps + 3);
+        for (const auto& [name, value] : {std::pair{"rollTolerance", 3.0},
+                                          {"tiltTolerance", 7.0},
+                                          {"placementStep", 350.0},
+                                          {"placementYawMax", 90.0},
+                                          {"placementYawMin", -90.0},
+                                          {"placementYawStep", 10.0}})
+            child<QDoubleSpinBox>(name)->setValue(value);
+        QCOMPARE(doc().undoStack()->count(), steps + 9);
+        const document::RobotCell cell = *doc().cell();
+        QCOMPARE(cell.rollToleranceDeg, 3.0);
+        QCOMPARE(cell.tiltToleranceDeg, 7.0);
+        QCOMPARE(cell.placementStepMm, 350.0);
+        QCOMPARE(cell.placementYawMinDeg, -90.0);
+        QCOMPARE(cell.placementYawMaxDeg, 90.0);
+        QCOMPARE(cell.placementYawStepDeg, 10.0);
+        for (int k = 0; k < 7; ++k)
+            doc().undoStack()->undo();
+        QCOMPARE(standoff->value(), 40.0);
+        doc().undoStack()->undo();
+        QCOMPARE(standoff->value(), 0.0);
+        QCOMPARE(x->value(), 1234.0);
+        doc().undoStack()->undo(); // the five changes of base X at once
+        QCOMPARE(x->value(), 0.0);
+        QCOMPARE(doc().cell()->base[0], 0.0);
+        QCOMPARE(doc().undoStack()->count() - doc().undoStack()->index(), 9);
+    }
+
     void checkReachabilityFillsTheTableAndTheView() {
         chooseRobot(QStringLiteral("kuka-kr16-2"));
         clickAndWait("checkReachability");

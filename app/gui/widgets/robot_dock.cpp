@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/robot_provider.h"
 #include "geometry/error.h"
+#include "robot/reachability.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -56,6 +57,13 @@ RobotDock::RobotDock(document::Document* document, QStringList solvers, QWidget*
     , m_limitMargin(new QDoubleSpinBox(this))
     , m_wristSingular(new QDoubleSpinBox(this))
     , m_minManipulability(new QDoubleSpinBox(this))
+    , m_rollTolerance(new QDoubleSpinBox(this))
+    , m_tiltTolerance(new QDoubleSpinBox(this))
+    , m_standoffTolerance(new QDoubleSpinBox(this))
+    , m_placeStep(new QDoubleSpinBox(this))
+    , m_placeYawMin(new QDoubleSpinBox(this))
+    , m_placeYawMax(new QDoubleSpinBox(this))
+    , m_placeYawStep(new QDoubleSpinBox(this))
     , m_check(new QPushButton(tr("Check Reachability"), this))
     , m_place(new QPushButton(tr("Place Robot Automatically"), this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
@@ -126,13 +134,56 @@ void RobotDock::buildForm() {
     m_minManipulability->setDecimals(3);
     m_minManipulability->setSingleStep(0.01);
     m_minManipulability->setToolTip(tr("Normalised manipulability below this is singular"));
-    for (QDoubleSpinBox* box : {m_limitMargin, m_wristSingular, m_minManipulability})
+    const auto setUp = [](QDoubleSpinBox* box, const char* name, double lo, double hi,
+                          const QString& suffix, const QString& tip) {
+        box->setObjectName(QLatin1String(name));
+        box->setRange(lo, hi);
+        box->setSuffix(suffix);
+        box->setToolTip(tip);
+    };
+    const QString deg = QStringLiteral(" °"), mm = QStringLiteral(" mm");
+    setUp(m_rollTolerance, "rollTolerance", 0.0, robot::kMaxRollToleranceDeg, deg,
+          tr("When a viewpoint is not reachable as planned: also try it turned up to this much "
+             "about the optical axis (0: off)"));
+    setUp(m_tiltTolerance, "tiltTolerance", 0.0, robot::kMaxTiltToleranceDeg, deg,
+          tr("When a viewpoint is not reachable as planned: also try the optical axis tilted up "
+             "to this much, still looking at the same surface point (0: off)"));
+    setUp(m_standoffTolerance, "standoffTolerance", 0.0, robot::kMaxStandoffToleranceMm, mm,
+          tr("When a viewpoint is not reachable as planned: also try the camera this much "
+             "nearer or farther, within the camera's depth band (0: off)"));
+    setUp(m_placeStep, "placementStep", document::kMinPlacementStepMm,
+          document::kMaxPlacementStepMm, mm,
+          tr("Grid spacing of Place Robot Automatically on the floor"));
+    setUp(m_placeYawMin, "placementYawMin", -360.0, 360.0, deg,
+          tr("Place Robot Automatically turns the base from this yaw ..."));
+    setUp(m_placeYawMax, "placementYawMax", -360.0, 720.0, deg,
+          tr("... to this yaw (a full turn: every direction)"));
+    setUp(m_placeYawStep, "placementYawStep", 1.0, 360.0, deg,
+          tr("Yaw step of Place Robot Automatically"));
+    m_placeStep->setSingleStep(50.0);
+    m_placeYawMin->setSingleStep(15.0);
+    m_placeYawMax->setSingleStep(15.0);
+    m_placeYawStep->setSingleStep(5.0);
+    for (QDoubleSpinBox* box :
+         {m_limitMargin, m_wristSingular, m_minManipulability, m_rollTolerance, m_tiltTolerance,
+          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep})
         box->setKeyboardTracking(false);
+    auto* yaws = new QHBoxLayout;
+    yaws->addWidget(m_placeYawMin);
+    yaws->addWidget(new QLabel(tr("to"), this));
+    yaws->addWidget(m_placeYawMax);
+    yaws->addWidget(new QLabel(tr("step"), this));
+    yaws->addWidget(m_placeYawStep);
     auto* freedom = new QFormLayout;
     freedom->addRow(tr("Viewpoint:"), m_roll);
+    freedom->addRow(tr("Roll tolerance ±:"), m_rollTolerance);
+    freedom->addRow(tr("Tilt tolerance ±:"), m_tiltTolerance);
+    freedom->addRow(tr("Stand-off tolerance ±:"), m_standoffTolerance);
     freedom->addRow(tr("Limit margin:"), m_limitMargin);
     freedom->addRow(tr("Wrist singularity:"), m_wristSingular);
     freedom->addRow(tr("Min. manipulability:"), m_minManipulability);
+    freedom->addRow(tr("Placement step:"), m_placeStep);
+    freedom->addRow(tr("Placement yaw:"), yaws);
 
     m_check->setObjectName(QStringLiteral("checkReachability"));
     m_place->setObjectName(QStringLiteral("placeRobot"));
@@ -159,22 +210,31 @@ void RobotDock::buildForm() {
     layout->addWidget(m_summary);
     layout->addStretch();
 
-    connect(m_robot, &QComboBox::activated, this, &RobotDock::commit);
-    connect(m_solver, &QComboBox::activated, this, &RobotDock::commit);
+    connect(m_robot, &QComboBox::activated, this, [this] { commit(); });
+    connect(m_solver, &QComboBox::activated, this, [this] { commit(); });
     connect(file, &QPushButton::clicked, this, &RobotDock::chooseFile);
     for (QDoubleSpinBox* box : m_base)
-        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
+        connectField(box);
     for (QDoubleSpinBox* box : m_mount)
-        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
-    for (QDoubleSpinBox* box : {m_limitMargin, m_wristSingular, m_minManipulability})
-        connect(box, &QDoubleSpinBox::valueChanged, this, &RobotDock::commit);
-    connect(m_roll, &QCheckBox::toggled, this, &RobotDock::commit);
+        connectField(box);
+    for (QDoubleSpinBox* box :
+         {m_limitMargin, m_wristSingular, m_minManipulability, m_rollTolerance, m_tiltTolerance,
+          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep})
+        connectField(box);
+    connect(m_roll, &QCheckBox::toggled, this, [this] { commit(); });
     connect(m_check, &QPushButton::clicked, this, &RobotDock::checkReachability);
     connect(m_place, &QPushButton::clicked, this, &RobotDock::placeRobot);
     connect(m_cancel, &QPushButton::clicked, this, [this] {
         if (m_document)
             m_document->cancelRobotJob();
     });
+}
+
+void RobotDock::connectField(QDoubleSpinBox* box) {
+    const int field = m_fields++;
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { commit(field); });
+    // The next change of this box (or any other) is an undo step of its own.
+    connect(box, &QDoubleSpinBox::editingFinished, this, [this] { ++m_editRun; });
 }
 
 void RobotDock::refreshRobots() {
@@ -221,6 +281,13 @@ void RobotDock::showCell() {
     m_limitMargin->setValue(shown.limitMarginDeg);
     m_wristSingular->setValue(shown.wristSingularDeg);
     m_minManipulability->setValue(shown.minManipulability);
+    m_rollTolerance->setValue(shown.rollToleranceDeg);
+    m_tiltTolerance->setValue(shown.tiltToleranceDeg);
+    m_standoffTolerance->setValue(shown.standoffToleranceMm);
+    m_placeStep->setValue(shown.placementStepMm);
+    m_placeYawMin->setValue(shown.placementYawMinDeg);
+    m_placeYawMax->setValue(shown.placementYawMaxDeg);
+    m_placeYawStep->setValue(shown.placementYawStepDeg);
     m_showing = false;
     updateSummary();
 }
@@ -247,14 +314,24 @@ std::optional<document::RobotCell> RobotDock::formCell() const {
     cell.limitMarginDeg = m_limitMargin->value();
     cell.wristSingularDeg = m_wristSingular->value();
     cell.minManipulability = m_minManipulability->value();
+    cell.rollToleranceDeg = m_rollTolerance->value();
+    cell.tiltToleranceDeg = m_tiltTolerance->value();
+    cell.standoffToleranceMm = m_standoffTolerance->value();
+    cell.placementStepMm = m_placeStep->value();
+    cell.placementYawMinDeg = m_placeYawMin->value();
+    cell.placementYawMaxDeg = m_placeYawMax->value();
+    cell.placementYawStepDeg = m_placeYawStep->value();
     return cell;
 }
 
-void RobotDock::commit() {
+void RobotDock::commit(int field) {
     if (m_showing || !m_document)
         return;
+    // One merge key per field and editing run: a box's changes merge until it finishes.
+    constexpr int kRuns = 1 << 16;
+    const int mergeKey = field < 0 ? -1 : (m_editRun % kRuns) * 64 + field;
     try {
-        m_document->setCell(formCell());
+        m_document->setCell(formCell(), {}, mergeKey);
     } catch (const InputError& e) {
         emit problem(QString::fromStdString(e.what()));
         showCell();

@@ -23,9 +23,11 @@ namespace geocover::gui {
 
 /// The Robot dock (docs/design.md, "The robot cell"): the cell's robot (the robot library, or a
 /// URDF file), solver, base pose and camera mount (x, y, z mm, A, B, C degrees), the viewpoint's
-/// freedom and the thresholds of "reachable"; Check Reachability and Place Robot Automatically with
-/// progress and Cancel; a summary line. Every edit is one Document::setCell (one undo step); the
-/// form follows the document (undo, load).
+/// freedom (180° roll; roll, tilt and stand-off tolerances) and the thresholds of "reachable",
+/// the placement search's step and yaws; Check Reachability and Place Robot Automatically with
+/// progress and Cancel; a summary line. Every edit is one Document::setCell (one undo step: the
+/// changes of one spin box until its editing finishes merge, so typing "1234" or holding an
+/// arrow is one step); the form follows the document (undo, load).
 class RobotDock : public QWidget {
     Q_OBJECT
 
@@ -46,8 +48,11 @@ signals:
 
 private:
     void buildForm();
-    void showCell();   ///< document → form
-    void commit();     ///< form → document (one undo step when it differs)
+    void showCell(); ///< document → form
+    /// form → document (one undo step when it differs); `field` ≥ 0: a spin box's edit, merged
+    /// with that box's previous one until its editing finishes
+    void commit(int field = -1);
+    void connectField(QDoubleSpinBox* box);
     void chooseFile(); ///< a user URDF through a file dialog
     void checkReachability();
     void placeRobot();
@@ -66,6 +71,15 @@ private:
     QDoubleSpinBox* m_limitMargin;
     QDoubleSpinBox* m_wristSingular;
     QDoubleSpinBox* m_minManipulability;
+    QDoubleSpinBox* m_rollTolerance;
+    QDoubleSpinBox* m_tiltTolerance;
+    QDoubleSpinBox* m_standoffTolerance;
+    QDoubleSpinBox* m_placeStep;
+    QDoubleSpinBox* m_placeYawMin;
+    QDoubleSpinBox* m_placeYawMax;
+    QDoubleSpinBox* m_placeYawStep;
+    int m_fields = 0;  ///< spin boxes connected so far (each its merge key)
+    int m_editRun = 0; ///< bumped when a box's editing finishes: the next edit is a new step
     QPushButton* m_check;
     QPushButton* m_place;
     QPushButton* m_cancel;

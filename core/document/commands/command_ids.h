@@ -8,6 +8,7 @@ enum class CommandId : int {
     MoveStart = 1,    ///< dragging the start point
     RotateStart,      ///< turning the start direction (wheel)
     ProjectionFactor, ///< pf steps
+    CellField = 1000, ///< robot cell edits: CellField + the caller's merge key (one per field)
 };
 
 /// The value QUndoCommand::id() returns; -1 (no merging) for every other command.

@@ -24,6 +24,12 @@ public:
     void redo() override { (m_document.*m_apply)(m_after); }
     void undo() override { (m_document.*m_apply)(m_before); }
 
+protected:
+    const Value& before() const { return m_before; }
+    const Value& after() const { return m_after; }
+    /// A merged edit's new end value (see mergeWith in the subclasses that merge).
+    void setAfter(Value after) { m_after = std::move(after); }
+
 private:
     Document& m_document;
     Apply m_apply;

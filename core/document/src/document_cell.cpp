@@ -1,5 +1,6 @@
 // The robot cell of the Document: the cell as an undo step, and which derived robot results a
 // change leaves standing. The jobs themselves are in document_robot_jobs.cpp.
+#include "document/commands/command_ids.h"
 #include "document/commands/settings_commands.h"
 #include "document/document.h"
 #include "robot_jobs.h"
@@ -10,7 +11,28 @@ namespace geocover::document {
 
 namespace {
 
-using SetCellCommand = SetValueCommand<std::optional<RobotCell>>;
+/// A cell change; with a merge id, the next change of the same id becomes part of this one
+/// (Qt undoframework), and one merged back to where it started vanishes.
+class SetCellCommand : public SetValueCommand<std::optional<RobotCell>> {
+public:
+    SetCellCommand(Document& document, Apply apply, std::optional<RobotCell> before,
+                   std::optional<RobotCell> after, const QString& text, int mergeId)
+        : SetValueCommand(document, apply, std::move(before), std::move(after), text)
+        , m_mergeId(mergeId) {}
+
+    int id() const override { return m_mergeId; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* edit = dynamic_cast<const SetCellCommand*>(other);
+        if (!edit || m_mergeId == kNoMerge || edit->m_mergeId != m_mergeId)
+            return false;
+        setAfter(edit->after());
+        setObsolete(after() == before());
+        return true;
+    }
+
+private:
+    int m_mergeId;
+};
 
 } // namespace
 
@@ -40,13 +62,14 @@ void Document::initRobotJobs() {
     });
 }
 
-void Document::setCell(std::optional<RobotCell> cell, const QString& text) {
+void Document::setCell(std::optional<RobotCell> cell, const QString& text, int mergeKey) {
     if (cell)
         validateCell(*cell);
     if (cell == m_data.cell)
         return;
+    const int merge = mergeKey < 0 ? kNoMerge : mergeId(CommandId::CellField) + mergeKey;
     m_undo->push(new SetCellCommand(*this, &Document::applyCell, m_data.cell, std::move(cell),
-                                    text.isEmpty() ? tr("Change robot cell") : text));
+                                    text.isEmpty() ? tr("Change robot cell") : text, merge));
 }
 
 void Document::applyCell(const std::optional<RobotCell>& cell) {
