@@ -21,6 +21,7 @@ add_executable(geocover_cli
     commands/reach_command.cpp
     commands/robot_options.cpp
     commands/simulate_command.cpp
+    commands/simulation_options.cpp
     commands/report_command.cpp
     coverage_output.cpp
     planning_options.cpp

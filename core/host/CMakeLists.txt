@@ -14,6 +14,7 @@ add_library(geocover_host STATIC
     src/plugin_manager.cpp
     src/program_files.cpp
     src/robot_loading.cpp
+    src/robot_program.cpp
 )
 add_library(geocover::host ALIAS geocover_host)
 target_include_directories(geocover_host PUBLIC "${PROJECT_SOURCE_DIR}/core")
@@ -22,6 +23,8 @@ target_include_directories(geocover_host PUBLIC "${PROJECT_SOURCE_DIR}/core")
 # mesh clean-up after import and the criteria the provider makes.
 target_link_libraries(geocover_host PUBLIC geocover::pluginapi geocover::document geocover::io
                                            geocover::geometry geocover::planning Qt6::Core)
+# motion: robot_program.h runs a robot cell's simulation for the programs' exports.
+target_link_libraries(geocover_host PUBLIC geocover::motion)
 target_compile_definitions(geocover_host PRIVATE
     GEOCOVER_INSTALLED_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${GEOCOVER_PLUGIN_INSTALL_DIR}"
     QT_NO_CAST_FROM_ASCII)

@@ -33,6 +33,14 @@ struct PostJointTarget {
     std::array<int, 4> abbConfdata{};  ///< ABB robtarget [cf1, cf4, cf6, cfx]
 };
 
+/// The cycle time of the program as the robot cell's simulation timed it (core/motion: PTP
+/// moves from the joints' speed and acceleration limits, LIN approach and retract, dwell and
+/// trigger at each viewpoint), for the program header.
+struct PostCycleTime {
+    double totalS = 0.0; ///< home to home
+    int moves = 0;       ///< legs between home and the viewpoints
+};
+
 /// What a post-processor turns into a program: the travel path (poses in the panel frame,
 /// millimetres), the plan's set names (indexed by TravelStop::set, for comments) and the file
 /// name the user chose, e.g. "inspect.src".
@@ -44,6 +52,8 @@ struct PostRequest {
     /// program is made for a robot whose solutions were chosen (core/motion); null or shorter:
     /// none, the program carries no configuration (as before this field existed).
     const std::vector<PostJointTarget>* joints = nullptr;
+    /// The simulated cycle time, when the program is made for a robot cell; null: unknown.
+    const PostCycleTime* cycleTime = nullptr;
 };
 
 /// A robot or machine program writer (kind "post", docs/plugins.md): KUKA KRL, ABB RAPID, G-code...

@@ -9,3 +9,14 @@ endforeach()
 geocover_add_test(test_simulate_cli SOURCES test_simulate_cli.cpp
                   LIBRARIES geocover::document geocover::planning LABELS cli)
 add_dependencies(test_simulate_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl)
+target_include_directories(test_simulate_cli PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+
+# export --robot: the programs' S/T and confdata decoded back to simulate's joints.
+geocover_add_test(test_export_robot_cli SOURCES test_export_robot_cli.cpp
+                  LIBRARIES geocover::motion geocover::robot geocover::document
+                            geocover::planning LABELS cli)
+target_include_directories(test_export_robot_cli PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_compile_definitions(test_export_robot_cli PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+add_dependencies(test_export_robot_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl
+                 geocover_travel_boustrophedon geocover_post_kuka_krl geocover_post_abb_rapid)

@@ -4,12 +4,12 @@
 
 #include "document/plan_json.h"
 #include "planning/viewpoint.h"
+#include "support/cli_runner.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -18,27 +18,10 @@ using namespace geocover;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = testing::CliRun;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.setProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"));
-    p.setArguments(args);
-    p.start();
-    Run r;
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return testing::runCli(args);
 }
 
 /// A node looking down at (x, y, 0) from `standOff` above.

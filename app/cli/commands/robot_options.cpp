@@ -20,12 +20,12 @@ const char* const kRobotCellUsage =
     "[--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
     "[--min-manipulability F] [--roll-tol DEG] [--tilt-tol DEG] [--standoff-tol MM]";
 
-QList<QCommandLineOption> robotCellOptions() {
+QList<QCommandLineOption> robotCellOptions(const QString& solverParam) {
     return {
         {"robot", "Robot id (see `robots`).", "ID"},
         {"robot-file", "A URDF file instead of --robot.", "URDF"},
         {"solver", "Kinematics solver plugin (default: opw where it applies, else kdl).", "ID"},
-        {"param", "Solver parameter (repeatable).", "KEY=VALUE"},
+        {solverParam, "Solver parameter (repeatable).", "KEY=VALUE"},
         {"base", "Robot base in the world: mm and degrees.", "X,Y,Z,A,B,C"},
         {"tool", "Camera frame in tool0: mm and degrees.", "X,Y,Z,A,B,C"},
         {"no-roll", "Do not turn the camera 180° about its axis."},
@@ -85,7 +85,8 @@ std::optional<document::RobotCell> projectCell(CliContext& context, const QStrin
 } // namespace
 
 RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& parser,
-                             const QString& command, const QString& usage, const QString& input) {
+                             const QString& command, const QString& usage, const QString& input,
+                             const QString& solverParam) {
     if (parser.isSet("robot") && parser.isSet("robot-file"))
         throw UsageError(command +
                          ": give only one of --robot ID and --robot-file URDF\nusage: " + usage);
@@ -106,7 +107,7 @@ RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& pars
     }
     const QString solver =
         parser.isSet("solver") || !saved ? parser.value("solver") : saved->solverId;
-    out.solver = makeSolver(context, out.model, solver, parser.values("param"), &out.solverId);
+    out.solver = makeSolver(context, out.model, solver, parser.values(solverParam), &out.solverId);
     if (parser.isSet("base") || !saved)
         out.reach.base = frameOption(parser, "base");
     if (parser.isSet("tool") || !saved)
@@ -135,6 +136,10 @@ RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& pars
     tolerance(QStringLiteral("standoff-tol"), robot::kMaxStandoffToleranceMm,
               out.reach.tolerance.standoffMm);
     return out;
+}
+
+bool projectHasCell(CliContext& context, const QString& input) {
+    return projectCell(context, input).has_value();
 }
 
 document::Plan readViewpoints(CliContext& context, const QString& path) {

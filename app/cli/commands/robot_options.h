@@ -20,8 +20,9 @@ namespace geocover::cli {
 class CliContext;
 
 /// --robot, --robot-file, --solver, --param, --base, --tool, --no-roll, --limit-margin,
-/// --wrist-singular, --min-manipulability.
-QList<QCommandLineOption> robotCellOptions();
+/// --wrist-singular, --min-manipulability. `solverParam` names the solver's parameter option
+/// (`export` has its own --param, the post-processor's: there it is --solver-param).
+QList<QCommandLineOption> robotCellOptions(const QString& solverParam = QStringLiteral("param"));
 
 /// The usage fragment naming those options, for the commands' usage lines.
 extern const char* const kRobotCellUsage;
@@ -39,7 +40,11 @@ struct RobotCellArgs {
 /// given, or neither and `input` has no cell (`command` and `usage` name the command in the
 /// message), InputError for a bad value.
 RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& parser,
-                             const QString& command, const QString& usage, const QString& input);
+                             const QString& command, const QString& usage, const QString& input,
+                             const QString& solverParam = QStringLiteral("param"));
+
+/// True when `input` is a project (.cppproj) that has a robot cell.
+bool projectHasCell(CliContext& context, const QString& input);
 
 /// `count` comma-separated numbers; throws InputError naming the option.
 std::array<double, 6> parseNumbers(const QString& text, const QString& option, int count = 6);

@@ -4,6 +4,7 @@
 #include "cli_support.h"
 #include "commands/robot_commands.h"
 #include "commands/robot_options.h"
+#include "commands/simulation_options.h"
 #include "document/document.h"
 #include "document/path_json.h"
 #include "document/plan_json.h"
@@ -23,12 +24,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 const QString kUsage =
-    QStringLiteral(
-        "simulate PLAN.json|PATH.json|P.cppproj %1 [--mesh MESH] [--units U] [--margin MM] "
-        "[--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] [--speed F] "
-        "[--accel DEG_S2|A1,...,A6] [--approach MM] [--dwell S] [--trigger S] [--watch MM] "
-        "[--flip-penalty S] [--near-clearance-only] [-o SIM.json]")
-        .arg(QString::fromLatin1(kRobotCellUsage));
+    QStringLiteral("simulate PLAN.json|PATH.json|P.cppproj %1 [--mesh MESH] [--units U] %2 "
+                   "[--approach MM] [--dwell S] [-o SIM.json]")
+        .arg(QString::fromLatin1(kRobotCellUsage), QString::fromLatin1(kSimulationUsage));
 
 /// One viewpoint of the program, where it came from and its pose in the world.
 struct Stop {
@@ -47,19 +45,6 @@ struct SimulationInput {
     std::optional<double> dwellS;
 };
 
-QString besideFile(const QString& input, const QString& meshFile) {
-    if (meshFile.isEmpty())
-        return {};
-    const QString beside = QFileInfo(input).absoluteDir().filePath(meshFile);
-    return QFileInfo::exists(beside) ? beside : QString();
-}
-
-geometry::TriangleMesh loadWorldPanel(CliContext& context, const QString& file,
-                                      const QString& units) {
-    LoadedPanel panel = loadPanel(context, file, units);
-    return panel.mesh->mesh();
-}
-
 SimulationInput readInput(CliContext& context, const QString& input, const QString& mesh,
                           const QString& units) {
     SimulationInput out;
@@ -72,92 +57,30 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
         for (std::size_t s = 0; s < plan.sets.size(); ++s)
             for (const planning::Node& node : plan.sets[s].nodes)
                 out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
-        if (mesh.isEmpty() && d.panelMesh()) {
-            // The project's panel, placed in the world as its viewpoints are.
-            out.panel = d.panelMesh()->mesh();
-            const Eigen::Matrix4d& m = d.placement();
-            for (geometry::Vec3& p : out.panel.positions)
-                p = m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
-            out.panelFile = input;
-            return out;
-        }
+        WorldPanel panel = worldPanel(context, "simulate", input, &d, {}, mesh, units);
+        out.panel = std::move(panel.mesh);
+        out.panelFile = panel.file;
+        return out;
+    }
+    const QJsonObject json = document::readJsonObjectFile(input);
+    if (document::isTravelJson(json)) {
+        const document::TravelResult path = document::travelFromJson(json, input);
+        for (const planning::TravelStop& stop : path.path.order)
+            out.stops.push_back({stop.set, stop.index, stop.pose});
+        out.approachMm = path.path.settings.clearanceMm;
+        out.dwellS = path.path.settings.dwellS;
+        meshFile = path.meshFile;
     } else {
-        const QJsonObject json = document::readJsonObjectFile(input);
-        if (document::isTravelJson(json)) {
-            const document::TravelResult path = document::travelFromJson(json, input);
-            for (const planning::TravelStop& stop : path.path.order)
-                out.stops.push_back({stop.set, stop.index, stop.pose});
-            out.approachMm = path.path.settings.clearanceMm;
-            out.dwellS = path.path.settings.dwellS;
-            meshFile = path.meshFile;
-        } else {
-            const document::Plan plan = document::readPlanFile(input);
-            for (std::size_t s = 0; s < plan.sets.size(); ++s)
-                for (const planning::Node& node : plan.sets[s].nodes)
-                    out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
-            meshFile = plan.meshFile;
-        }
+        const document::Plan plan = document::readPlanFile(input);
+        for (std::size_t s = 0; s < plan.sets.size(); ++s)
+            for (const planning::Node& node : plan.sets[s].nodes)
+                out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
+        meshFile = plan.meshFile;
     }
-    out.panelFile = mesh.isEmpty() ? besideFile(input, meshFile) : mesh;
-    if (out.panelFile.isEmpty())
-        throw InputError(("simulate: no panel to check the robot against: give --mesh MESH" +
-                          (meshFile.isEmpty() ? QString()
-                                              : " (the input's mesh '" + meshFile +
-                                                    "' is not beside " + input + ")"))
-                             .toStdString());
-    out.panel = loadWorldPanel(context, out.panelFile, units);
+    WorldPanel panel = worldPanel(context, "simulate", input, nullptr, meshFile, mesh, units);
+    out.panel = std::move(panel.mesh);
+    out.panelFile = panel.file;
     return out;
-}
-
-/// The home pose: --home (degrees), else one the family's robots park in.
-robot::JointVector homePose(const QCommandLineParser& parser, const robot::RobotModel& model) {
-    robot::JointVector home{};
-    if (parser.isSet("home")) {
-        const auto v = parseNumbers(parser.value("home"), "home");
-        for (std::size_t i = 0; i < robot::kJointCount; ++i)
-            home[i] = v[i] * kDeg;
-    } else if (robot::controllerFamily(model) == "kuka") {
-        home = {0, -90 * kDeg, 90 * kDeg, 0, 45 * kDeg, 0};
-    } else if (robot::controllerFamily(model) == "abb") {
-        home = {0, 0, 0, 0, 30 * kDeg, 0};
-    }
-    if (!robot::withinLimits(model, home))
-        throw InputError("--home: the pose is outside the joint limits of " + model.name);
-    return home;
-}
-
-double positiveOption(const QCommandLineParser& parser, const QString& option, bool zeroOk) {
-    const double v = parseNumber(parser.value(option), option);
-    if (v < 0 || (!zeroOk && v == 0))
-        throw InputError(("--" + option + ": expected a " + (zeroOk ? "non-negative" : "positive") +
-                          " number, got '" + parser.value(option) + "'")
-                             .toStdString());
-    return v;
-}
-
-motion::JointMotionLimits limitsOption(const QCommandLineParser& parser,
-                                       const robot::RobotModel& model) {
-    const double speed = positiveOption(parser, "speed", false);
-    if (speed > 1.0)
-        throw InputError("--speed: expected a factor in (0, 1], got '" +
-                         parser.value("speed").toStdString() + "'");
-    std::optional<std::array<double, robot::kJointCount>> accel;
-    if (parser.isSet("accel")) {
-        const QString text = parser.value("accel");
-        std::array<double, robot::kJointCount> a{};
-        if (text.contains(','))
-            a = parseNumbers(text, "accel");
-        else
-            a.fill(parseNumber(text, "accel"));
-        for (double& v : a) {
-            if (!(v > 0))
-                throw InputError("--accel: expected positive accelerations (deg/s²), got '" +
-                                 text.toStdString() + "'");
-            v *= kDeg;
-        }
-        accel = a;
-    }
-    return motion::motionLimits(model, speed, accel);
 }
 
 QJsonArray degrees(const robot::JointVector& q) {
@@ -235,67 +158,34 @@ QJsonArray movesJson(const motion::SimulationResult& r) {
 int runSimulateCommand(CliContext& context) {
     QCommandLineParser parser;
     parser.addOptions(robotCellOptions());
+    parser.addOptions(simulationOptions());
     parser.addOptions({
         {"mesh", "The panel (default: the plan's or path's mesh beside it, a project's own).",
          "MESH"},
         {"units", "Units of a unit-less mesh file.", "U", "mm"},
-        {"margin", "Clearance every shape keeps from the panel and the floor.", "MM", "10"},
-        {"floor", "World z of the floor (default: the base's z).", "Z"},
-        {"no-floor", "Do not check against the floor."},
-        {"camera-box", "Camera body edges along its X, Y, Z, behind the lens.", "X,Y,Z",
-         "100,100,150"},
-        {"home", "Start and end pose, joint degrees (default: the family's home).", "J1,...,J6"},
-        {"speed", "Fraction of the joints' speed limits.", "F", "1"},
-        {"accel", "Joint acceleration, one or six values (default: full speed in 0.5 s).",
-         "DEG_S2|A1,...,A6"},
         {"approach", "Approach and retract along the optical axis (default: the path's, 50).",
          "MM"},
         {"dwell", "Held at each viewpoint (default: the path's, 2).", "S"},
-        {"trigger", "Camera trigger at each viewpoint.", "S", "0.1"},
-        {"watch", "Clearances below this are measured exactly.", "MM", "100"},
-        {"flip-penalty", "Cost of a configuration change in the sequencing.", "S", "10000"},
-        {"near-clearance-only",
-         "Measure clearances only within the watch distance, not at every viewpoint (faster)."},
         {{"o", "output"}, "Simulation file to write.", "SIM.json"},
     });
     parseOrThrow(parser, context.arguments(), 2, kUsage);
-    motion::CollisionOptions cellOptions;
     const QString input = parser.positionalArguments().at(1);
     RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage, input);
     const SimulationInput in =
         readInput(context, input, parser.value("mesh"), parser.value("units"));
 
-    cellOptions.base = cell.reach.base;
-    cellOptions.mount = cell.reach.mount;
-    cellOptions.marginMm = positiveOption(parser, "margin", true);
-    cellOptions.watchMm = std::max(cellOptions.marginMm, positiveOption(parser, "watch", true));
-    cellOptions.withFloor = !parser.isSet("no-floor");
-    cellOptions.floorZ = parser.isSet("floor") ? parseNumber(parser.value("floor"), "floor")
-                                               : cell.reach.base.translation.z();
-    const auto box = parseNumbers(parser.value("camera-box"), "camera-box", 3);
-    if (!(box[0] > 0 && box[1] > 0 && box[2] > 0))
-        throw InputError("--camera-box: expected three positive edge lengths (mm)");
-    cellOptions.camera.size = geometry::Vec3(box[0], box[1], box[2]);
-    cellOptions.camera.center = geometry::Vec3(0, 0, -0.5 * box[2]);
-
-    motion::SimulationSettings settings;
-    settings.home = homePose(parser, cell.model);
-    settings.limits = limitsOption(parser, cell.model);
+    host::ProgramCell program = programCell(parser, cell);
+    const motion::CollisionOptions& cellOptions = program.collision;
+    motion::SimulationSettings& settings = program.settings;
     settings.approachMm = parser.isSet("approach") ? positiveOption(parser, "approach", true)
                                                    : in.approachMm.value_or(50.0);
     settings.dwellS =
         parser.isSet("dwell") ? positiveOption(parser, "dwell", true) : in.dwellS.value_or(2.0);
-    settings.triggerS = positiveOption(parser, "trigger", true);
-    settings.sequence.flipPenaltyS = positiveOption(parser, "flip-penalty", true);
-    settings.measureEveryViewpoint = !parser.isSet("near-clearance-only");
 
-    const motion::CollisionScene scene(cell.model, in.panel, cellOptions);
-    const robot::ReachEvaluator evaluator(cell.model, *cell.solver, cell.reach);
     std::vector<planning::ViewpointPose> poses;
     for (const Stop& s : in.stops)
         poses.push_back(s.pose);
-    const motion::SimulationResult r =
-        motion::simulate(evaluator, *cell.solver, scene, poses, settings);
+    const motion::SimulationResult r = host::simulateCell(program, poses, in.panel);
 
     int unreachable = 0;
     for (std::size_t k = 0; k < in.stops.size(); ++k)

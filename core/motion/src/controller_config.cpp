@@ -9,6 +9,10 @@
 namespace geocover::motion {
 namespace {
 
+/// A joint this near a sign or quadrant boundary matches either side: a program writes its
+/// targets rounded (KRL 1e-3 mm and 1e-4°), so a solution at A4 = 0 may read back as −1e-6 rad.
+constexpr double kBoundaryRad = 1e-4;
+
 /// Joint i as q + 2πk within the limits and `keep`; nullopt when none or several are.
 std::optional<double> turnedInto(const robot::JointLimits& limits, double q,
                                  const std::function<bool(double)>& keep) {
@@ -56,7 +60,9 @@ std::optional<robot::JointVector> decodeKukaStatusTurn(const robot::RobotModel& 
                                                        int status, int turn) {
     return decode(
         model, solver, tool0InBase,
-        [turn](std::size_t i, double v) { return ((turn >> i) & 1) == (v < 0 ? 1 : 0); },
+        [turn](std::size_t i, double v) {
+            return std::abs(v) < kBoundaryRad || ((turn >> i) & 1) == (v < 0 ? 1 : 0);
+        },
         [&](const robot::JointVector& q) {
             return robot::armConfiguration(model, q).kukaStatus == status;
         });
@@ -66,18 +72,21 @@ std::optional<robot::JointVector> decodeAbbConfdata(const robot::RobotModel& mod
                                                     const robot::KinematicsSolver& solver,
                                                     const robot::RigidTransform& tool0InBase,
                                                     const std::array<int, 4>& confdata) {
-    const auto quadrant = [](double rad) {
-        return static_cast<int>(std::floor(rad * 180.0 / M_PI / 90.0));
+    const auto inQuadrant = [](double rad, int cf) {
+        const auto quadrant = [](double r) {
+            return static_cast<int>(std::floor(r * 180.0 / M_PI / 90.0));
+        };
+        return quadrant(rad - kBoundaryRad) == cf || quadrant(rad + kBoundaryRad) == cf;
     };
     return decode(
         model, solver, tool0InBase,
         [&](std::size_t i, double v) {
             if (i == 0)
-                return quadrant(v) == confdata[0];
+                return inQuadrant(v, confdata[0]);
             if (i == 3)
-                return quadrant(v) == confdata[1];
+                return inQuadrant(v, confdata[1]);
             if (i == 5)
-                return quadrant(v) == confdata[2];
+                return inQuadrant(v, confdata[2]);
             return true;
         },
         [&](const robot::JointVector& q) {

@@ -64,6 +64,8 @@ struct RapidOptions {
     double toolMassKg = 1.0;
     /// The cell's joints, when the program is made for a robot whose solutions were chosen.
     const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
+    /// The robot cell's simulated cycle time, for the header; null: unknown.
+    const pluginapi::PostCycleTime* cycle = nullptr;
 };
 
 class ModuleWriter {
@@ -78,8 +80,10 @@ public:
     QByteArray module(const QString& name, const QString& proc, std::size_t begin, std::size_t end,
                       const QStringList& calls) const {
         QStringList out{QStringLiteral("MODULE %1").arg(name)};
-        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path))
-            << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
+        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
+        if (m_o.cycle)
+            out << comment(post::cycleSummary(m_o.cycle));
+        out << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
                                       "scalar first"));
         data(out, begin, end);
         out << kIndent + QStringLiteral("PROC %1()").arg(proc);
@@ -227,6 +231,7 @@ AbbRapidPlugin::generate(const pluginapi::PostRequest& request,
     const PostSettings settings = post::readSettings(values, path);
     RapidOptions options = readOptions(values, settings);
     options.joints = post::jointTargets(request, path);
+    options.cycle = request.cycleTime;
     const QString name = moduleName(request, settings);
     const QString suffix = post::fileSuffix(request.fileName);
     const QString ext = suffix.isEmpty() ? QStringLiteral("mod") : suffix;

@@ -171,4 +171,12 @@ QString pathSummary(const planning::TravelPath& path) {
         .arg(fixed(path.cycleTimeS, 1));
 }
 
+QString cycleSummary(const pluginapi::PostCycleTime* cycle) {
+    if (!cycle)
+        return {};
+    return QStringLiteral("Robot cycle %1 s, %2 moves (simulated)")
+        .arg(fixed(cycle->totalS, 2))
+        .arg(cycle->moves);
+}
+
 } // namespace geocover::plugins::post

@@ -72,5 +72,8 @@ std::vector<std::pair<std::size_t, std::size_t>> programRanges(const planning::T
 
 /// A one-line summary for a program header: viewpoints, length, cycle time, planner settings.
 QString pathSummary(const planning::TravelPath& path);
+/// "Robot cycle 37.42 s, 4 moves (simulated)" for the header of a program made for a robot
+/// cell; empty when the request carries no cycle time.
+QString cycleSummary(const pluginapi::PostCycleTime* cycle);
 
 } // namespace geocover::plugins::post

@@ -30,6 +30,8 @@ constexpr Layout kLayouts[] = {{"ac-head", RotaryLayout::AcHead, 'A'},
                                {"bc-table", RotaryLayout::BcTable, 'B'}};
 
 struct GcodeOptions {
+    /// The robot cell's simulated cycle time, for the header; null: unknown.
+    const pluginapi::PostCycleTime* cycle = nullptr;
     Layout layout = kLayouts[0];
     planning::RotaryLimits limits;
     double pivotMm = 0.0;
@@ -110,14 +112,19 @@ public:
     }
 
     QStringList header(int number, const QString& name) const {
-        return {QStringLiteral("%"), QStringLiteral("O%1 %2").arg(number).arg(comment(name)),
-                comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path)),
-                comment(QStringLiteral("rotary %1, X Y Z: %2")
-                            .arg(QString::fromLatin1(m_o.layout.name),
-                                 m_o.pivotMm > 0.0 ? QStringLiteral("pivot %1 mm behind the camera")
-                                                         .arg(post::fixed(m_o.pivotMm, 3))
-                                                   : QStringLiteral("camera, TCP control on"))),
-                QStringLiteral("G21 G90 G94 G17")};
+        QStringList lines{
+            QStringLiteral("%"), QStringLiteral("O%1 %2").arg(number).arg(comment(name)),
+            comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path))};
+        if (m_o.cycle)
+            lines << comment(post::cycleSummary(m_o.cycle));
+        return lines +
+               QStringList{comment(QStringLiteral("rotary %1, X Y Z: %2")
+                                       .arg(QString::fromLatin1(m_o.layout.name),
+                                            m_o.pivotMm > 0.0
+                                                ? QStringLiteral("pivot %1 mm behind the camera")
+                                                      .arg(post::fixed(m_o.pivotMm, 3))
+                                                : QStringLiteral("camera, TCP control on"))),
+                           QStringLiteral("G21 G90 G94 G17")};
     }
 
 private:
@@ -231,7 +238,8 @@ GcodePlugin::generate(const pluginapi::PostRequest& request,
                       const pluginapi::ParameterValues& values) const {
     const TravelPath path = post::programPath(values, request.path);
     const PostSettings settings = post::readSettings(values, path);
-    const GcodeOptions options = readOptions(values);
+    GcodeOptions options = readOptions(values);
+    options.cycle = request.cycleTime;
     const QString stem = post::fileStem(request.fileName);
     const QString suffix = post::fileSuffix(request.fileName);
     const QString ext =

@@ -80,6 +80,8 @@ struct KrlOptions {
     /// With the cell's joints: E6AXIS joint targets instead of E6POS with S and T.
     bool axisTargets = false;
     const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
+    /// The robot cell's simulated cycle time, for the header; null: unknown.
+    const pluginapi::PostCycleTime* cycle = nullptr;
 };
 
 /// "A1 …,A2 …,…,A6 …" (degrees).
@@ -170,8 +172,10 @@ private:
     }
 
     void setup(QStringList& src) const {
-        src << commentLines(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path))
-            << QStringLiteral("$BASE=WOBJ") << QStringLiteral("$TOOL=TCP")
+        src << commentLines(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
+        if (m_o.cycle)
+            src << comment(post::cycleSummary(m_o.cycle));
+        src << QStringLiteral("$BASE=WOBJ") << QStringLiteral("$TOOL=TCP")
             << QStringLiteral("BAS (#VEL_PTP,%1 )").arg(m_o.ptpVelocityPercent)
             << velocity(m_s.travelSpeedMmS);
         if (m_s.rotationSpeedDegS > 0.0)
@@ -280,6 +284,7 @@ KukaKrlPlugin::generate(const pluginapi::PostRequest& request,
     options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity")).toInt();
     options.axisTargets = values.value(QStringLiteral("axis_targets")).toBool();
     options.joints = post::jointTargets(request, path);
+    options.cycle = request.cycleTime;
     if (options.axisTargets && !options.joints)
         throw InputError("parameter 'axis_targets' = true needs the robot's joints: export with "
                          "--robot (the cell's solutions), or leave it false");

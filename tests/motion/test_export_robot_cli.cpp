@@ -1,0 +1,338 @@
+// `geocover-cli export --robot` end to end (issue 16): the program a post-processor writes for a
+// robot cell carries the solution `simulate` sequenced for the same path and settings. Each
+// viewpoint's KRL S/T and RAPID confdata, decoded with the controller's convention from the pose
+// as written (work object · target · tool⁻¹), must give back simulate's joints; the header's
+// cycle time is simulate's; an unreachable viewpoint refuses the export unless --force; a
+// --param that sets what the cell sets is refused.
+
+#include "document/plan_json.h"
+#include "motion/controller_config.h"
+#include "planning/robot_frames.h"
+#include "planning/viewpoint.h"
+#include "robot/opw_solver.h"
+#include "support/cli_runner.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMap>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+using namespace geocover;
+using testing::CliRun;
+using testing::runCli;
+
+namespace {
+
+/// A node looking down at (x, y, 0) from 300 mm above.
+planning::Node nodeAt(double x, double y, int i) {
+    planning::Node n;
+    n.index = {i, 0};
+    n.position = geometry::Vec3(x, y, 0);
+    n.viewpoint = planning::viewpointAt(n.position, geometry::Vec3::UnitZ(),
+                                        geometry::Vec3::UnitX(), geometry::Vec3::UnitY(), 300.0);
+    return n;
+}
+
+/// A 600 × 600 mm plate at z = 0 around x = 1000.
+void writePlate(const QString& path) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("solid plate\n"
+            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 -300 0\n"
+            "vertex 1300 300 0\nendloop\nendfacet\n"
+            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 300 0\n"
+            "vertex 700 300 0\nendloop\nendfacet\nendsolid plate\n");
+}
+
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QJsonObject readJson(const QString& path) {
+    return QJsonDocument::fromJson(readFile(path)).object();
+}
+
+robot::RobotModel load(const char* id) {
+    return robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/" + id + ".urdf");
+}
+
+/// Every number in `text`, in order.
+std::vector<double> numbers(const QString& text) {
+    static const QRegularExpression number(QStringLiteral("-?\\d+(\\.\\d+)?(E[+-]?\\d+)?"));
+    std::vector<double> out;
+    for (auto it = number.globalMatch(text); it.hasNext();)
+        out.push_back(it.next().captured(0).toDouble());
+    return out;
+}
+
+/// KRL "X …,Y …,Z …,A …,B …,C …" (the first six numbers).
+planning::RigidTransform krlFrame(const std::vector<double>& v) {
+    return planning::frameFromXyzAbc(geometry::Vec3(v[0], v[1], v[2]), {v[3], v[4], v[5]});
+}
+
+/// RAPID [[x,y,z],[q1,q2,q3,q4]] from numbers[at ...], quaternion scalar first.
+planning::RigidTransform rapidPose(const std::vector<double>& v, std::size_t at) {
+    planning::RigidTransform t;
+    t.translation = geometry::Vec3(v[at], v[at + 1], v[at + 2]);
+    t.rotation = Eigen::Quaterniond(v[at + 3], v[at + 4], v[at + 5], v[at + 6])
+                     .normalized()
+                     .toRotationMatrix();
+    return t;
+}
+
+/// The line of `lines` starting (after blanks) with `prefix`.
+QString lineStarting(const QStringList& lines, const QString& prefix) {
+    for (const QString& l : lines)
+        if (l.trimmed().startsWith(prefix))
+            return l.trimmed();
+    return {};
+}
+
+/// For each "viewpoint k of n" comment the name of the target moved to next, by k (1-based).
+QMap<int, QString> viewpointTargets(const QStringList& lines, const QRegularExpression& move) {
+    static const QRegularExpression comment(QStringLiteral("viewpoint (\\d+) of \\d+"));
+    QMap<int, QString> out;
+    int pending = 0;
+    for (const QString& l : lines) {
+        if (const auto c = comment.match(l); c.hasMatch()) {
+            pending = c.captured(1).toInt();
+        } else if (const auto m = move.match(l); m.hasMatch() && pending > 0) {
+            out.insert(pending, m.captured(1));
+            pending = 0;
+        }
+    }
+    return out;
+}
+
+double largestJointDifferenceDeg(const robot::JointVector& q, const QJsonArray& deg) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < robot::kJointCount; ++i)
+        d = std::max(d, std::abs(q[i] * 180.0 / M_PI - deg[static_cast<int>(i)].toDouble()));
+    return d;
+}
+
+/// "Robot cycle 37.42 s, 4 moves (simulated)" of a program header.
+std::pair<double, int> headerCycle(const QByteArray& program) {
+    static const QRegularExpression cycle(
+        QStringLiteral("Robot cycle ([0-9.]+) s, (\\d+) moves \\(simulated\\)"));
+    const auto m = cycle.match(QString::fromLatin1(program));
+    return m.hasMatch() ? std::pair{m.captured(1).toDouble(), m.captured(2).toInt()}
+                        : std::pair{-1.0, -1};
+}
+
+} // namespace
+
+class TestExportRobotCli : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    /// A plan of `nodes` beside the plate, and its travel path (plan order kept by the
+    /// boustrophedon planner or not: the tests read the path's own order).
+    QString writePath(const std::vector<planning::Node>& nodes, const QString& name) {
+        document::Plan plan;
+        document::ViewpointSet set;
+        set.name = "s";
+        set.nodes = nodes;
+        plan.sets = {set};
+        plan.meshFile = "plate.stl";
+        const QString planFile = m_dir.filePath(name + ".plan.json");
+        document::writePlanFile(plan, planFile);
+        const QString pathFile = m_dir.filePath(name + ".path.json");
+        const CliRun r = runCli({"travel", planFile, "-o", pathFile});
+        return r.status == 0 ? pathFile : QString();
+    }
+
+    /// simulate's answer for the path and cell.
+    QJsonObject simulate(const QString& path, const QStringList& cell) {
+        const QString out = m_dir.filePath("sim.json");
+        const CliRun r = runCli(QStringList{"simulate", path} + cell + QStringList{"-o", out});
+        if (r.status != 0)
+            qWarning("%s", r.err.constData());
+        return r.status == 0 ? readJson(out) : QJsonObject();
+    }
+
+    QString m_path;
+
+private slots:
+    void initTestCase() {
+        writePlate(m_dir.filePath("plate.stl"));
+        m_path = writePath(
+            {nodeAt(900, -100, 0), nodeAt(1000, 50, 1), nodeAt(1100, 150, 2), nodeAt(950, 200, 3)},
+            "four");
+        QVERIFY(!m_path.isEmpty());
+    }
+
+    void krlStatusAndTurnAreSimulatesJoints() {
+        const QStringList cell{"--robot", "kuka-kr16-2",  "--base", "100,-50,-400,20,0,0",
+                               "--tool",  "0,0,150,0,0,0"};
+        const QJsonObject sim = simulate(m_path, cell);
+        QCOMPARE(sim.value("unreachable").toInt(), 0);
+        QCOMPARE(sim.value("collisions").toInt(), 0);
+        const QString src = m_dir.filePath("insp.src");
+        const CliRun r =
+            runCli(QStringList{"export", m_path, "--post", "kuka-krl", "-o", src} + cell);
+        QVERIFY2(r.status == 0, r.err.constData());
+        QCOMPARE(r.json().value("robot").toObject().value("unreachable").toInt(), 0);
+
+        const QStringList srcLines = QString::fromLatin1(readFile(src)).split("\r\n");
+        const QStringList dat =
+            QString::fromLatin1(readFile(m_dir.filePath("insp.dat"))).split("\r\n");
+        // The cell's frames: the base turned 20° about z, so the work object is not identity.
+        const planning::RigidTransform wobj =
+            krlFrame(numbers(lineStarting(dat, "DECL FRAME WOBJ=")));
+        const planning::RigidTransform tcp =
+            krlFrame(numbers(lineStarting(dat, "DECL FRAME TCP=")));
+        QCOMPARE_LE(std::abs(tcp.translation.z() - 150.0), 1e-9);
+        QCOMPARE_LE(std::abs(wobj.translation.z() - 400.0), 1e-9);
+
+        const robot::RobotModel model = load("kuka-kr16-2");
+        const robot::OpwSolver solver(model);
+        const QJsonArray results = sim.value("viewpoint_results").toArray();
+        const QMap<int, QString> targets =
+            viewpointTargets(srcLines, QRegularExpression("^(?:PTP|LIN) (XP\\d+)$"));
+        QCOMPARE(targets.size(), 4);
+        for (auto it = targets.begin(); it != targets.end(); ++it) {
+            const QString decl = lineStarting(dat, "DECL E6POS " + it.value() + "={");
+            const QRegularExpression st(QStringLiteral(",S (\\d+),T (\\d+)\\}$"));
+            const auto m = st.match(decl);
+            QVERIFY2(m.hasMatch(), qPrintable(decl));
+            const std::vector<double> v = numbers(decl.section('=', 1));
+            const planning::RigidTransform tool0 = wobj * krlFrame(v) * tcp.inverse();
+            const auto q = motion::decodeKukaStatusTurn(model, solver, tool0, m.captured(1).toInt(),
+                                                        m.captured(2).toInt());
+            QVERIFY(q.has_value());
+            const QJsonObject expected = results[it.key() - 1].toObject();
+            // The frame is written to 1e-3 mm and 1e-4°: the joints agree far below a degree,
+            // while another configuration or turn would differ by tens of degrees or 360°.
+            QCOMPARE_LE(largestJointDifferenceDeg(*q, expected.value("joints_deg").toArray()),
+                        0.01);
+        }
+        // The header: simulate's cycle time and move count.
+        const auto [cycle, moves] = headerCycle(readFile(src));
+        QCOMPARE_LE(std::abs(cycle - sim.value("cycle_time_s").toDouble()), 0.005);
+        QCOMPARE(moves, sim.value("moves").toArray().size());
+
+        // E6AXIS joint targets (the post's own parameter) are the same joints, written out.
+        const QString axis = m_dir.filePath("joints.src");
+        QVERIFY(runCli(QStringList{"export", m_path, "--post", "kuka-krl", "--param",
+                                   "axis_targets=true", "-o", axis} +
+                       cell)
+                    .status == 0);
+        const QStringList axisDat =
+            QString::fromLatin1(readFile(m_dir.filePath("joints.dat"))).split("\r\n");
+        const QString first = lineStarting(axisDat, "DECL E6AXIS " + targets.value(1) + "={");
+        const std::vector<double> a = numbers(first.section('=', 1));
+        QCOMPARE(a.size(), std::size_t(12)); // A1 … A6 and their values
+        const QJsonArray j0 = results[0].toObject().value("joints_deg").toArray();
+        for (int i = 0; i < 6; ++i)
+            QCOMPARE_LE(std::abs(a[static_cast<std::size_t>(2 * i + 1)] - j0[i].toDouble()), 1e-3);
+    }
+
+    void rapidConfdataIsSimulatesJoints() {
+        const QStringList cell{"--robot", "abb-irb4600-60-205", "--base", "0,0,-300,0,0,0",
+                               "--tool",  "0,0,150,0,0,0"};
+        const QJsonObject sim = simulate(m_path, cell);
+        QCOMPARE(sim.value("unreachable").toInt(), 0);
+        const QString mod = m_dir.filePath("insp.mod");
+        const CliRun r =
+            runCli(QStringList{"export", m_path, "--post", "abb-rapid", "-o", mod} + cell);
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QByteArray text = readFile(mod);
+        const QStringList lines = QString::fromLatin1(text).split('\n');
+        const planning::RigidTransform tool =
+            rapidPose(numbers(lineStarting(lines, "LOCAL PERS tooldata tCamera")), 0);
+        const planning::RigidTransform wobj = rapidPose(
+            numbers(lineStarting(lines, "LOCAL PERS wobjdata wPanel").section("\"\"", 1)), 0);
+        QCOMPARE_LE(std::abs(tool.translation.z() - 150.0), 1e-9);
+        QCOMPARE_LE(std::abs(wobj.translation.z() - 300.0), 1e-9);
+
+        const robot::RobotModel model = load("abb-irb4600-60-205");
+        const robot::OpwSolver solver(model);
+        const QJsonArray results = sim.value("viewpoint_results").toArray();
+        const QMap<int, QString> targets =
+            viewpointTargets(lines, QRegularExpression("^\\s*Move[JL] (p\\d+),"));
+        QCOMPARE(targets.size(), 4);
+        for (auto it = targets.begin(); it != targets.end(); ++it) {
+            const QString decl = lineStarting(lines, "LOCAL CONST robtarget " + it.value() + " :=");
+            const std::vector<double> v = numbers(decl.section(":=", 1));
+            QCOMPARE(v.size(), std::size_t(3 + 4 + 4 + 6));
+            const std::array<int, 4> conf{static_cast<int>(v[7]), static_cast<int>(v[8]),
+                                          static_cast<int>(v[9]), static_cast<int>(v[10])};
+            const planning::RigidTransform tool0 = wobj * rapidPose(v, 0) * tool.inverse();
+            const auto q = motion::decodeAbbConfdata(model, solver, tool0, conf);
+            QVERIFY(q.has_value());
+            QCOMPARE_LE(largestJointDifferenceDeg(
+                            *q, results[it.key() - 1].toObject().value("joints_deg").toArray()),
+                        0.01);
+        }
+        const auto [cycle, moves] = headerCycle(text);
+        QCOMPARE_LE(std::abs(cycle - sim.value("cycle_time_s").toDouble()), 0.005);
+        QCOMPARE(moves, sim.value("moves").toArray().size());
+    }
+
+    void unreachableViewpointRefusesUnlessForced() {
+        // The fourth viewpoint 3 m out: beyond the KR 16's 1.6 m reach.
+        const QString path = writePath(
+            {nodeAt(900, -100, 0), nodeAt(1000, 0, 1), nodeAt(1100, 100, 2), nodeAt(3200, 0, 3)},
+            "far");
+        QVERIFY(!path.isEmpty());
+        const QStringList cell{"--robot",        "kuka-kr16-2", "--base",
+                               "0,0,-400,0,0,0", "--tool",      "0,0,150,0,0,0"};
+        const QString src = m_dir.filePath("far.src");
+        const CliRun refused =
+            runCli(QStringList{"export", path, "--post", "kuka-krl", "-o", src} + cell);
+        QCOMPARE(refused.status, 2);
+        QCOMPARE(refused.err.trimmed().count('\n'), 0);
+        QVERIFY2(refused.err.contains("1 of 4 viewpoints is not reachable"),
+                 refused.err.constData());
+        QVERIFY2(refused.err.contains("set 0 (i 3, j 0) out_of_reach"), refused.err.constData());
+        QVERIFY(refused.err.contains("--force"));
+        QVERIFY(!QFile::exists(src));
+
+        const CliRun forced =
+            runCli(QStringList{"export", path, "--post", "kuka-krl", "--force", "-o", src} + cell);
+        QVERIFY2(forced.status == 0, forced.err.constData());
+        QVERIFY(forced.err.contains("--force"));
+        QVERIFY(forced.err.contains("out_of_reach"));
+        QVERIFY(QFile::exists(src));
+        QCOMPARE(forced.json().value("robot").toObject().value("forced").toBool(), true);
+        // The unreachable viewpoint's target carries no configuration, the others do.
+        const QStringList dat =
+            QString::fromLatin1(readFile(m_dir.filePath("far.dat"))).split("\r\n");
+        int withSt = 0, without = 0;
+        for (const QString& l : dat)
+            if (l.startsWith("DECL E6POS"))
+                (l.contains(",S ") ? withSt : without) += 1;
+        QVERIFY(withSt > 0);
+        QVERIFY(without >= 1);
+    }
+
+    void aParamTheCellSetsIsOneMessage() {
+        const CliRun r = runCli({"export", m_path, "--post", "kuka-krl", "--robot", "kuka-kr16-2",
+                                 "--param", "tool_z=150", "-o", m_dir.filePath("clash.src")});
+        QCOMPARE(r.status, 2);
+        QCOMPARE(r.err.trimmed().count('\n'), 0);
+        QVERIFY2(r.err.contains("tool_z"), r.err.constData());
+        QVERIFY(!QFile::exists(m_dir.filePath("clash.src")));
+        // Robot options without a robot are a usage error.
+        const CliRun noRobot = runCli({"export", m_path, "--post", "kuka-krl", "--base",
+                                       "0,0,0,0,0,0", "-o", m_dir.filePath("nr.src")});
+        QCOMPARE(noRobot.status, 1);
+        QVERIFY(noRobot.err.contains("--base"));
+        // Without a robot the program is as before: no configuration, no robot cycle.
+        const QString plain = m_dir.filePath("plain.src");
+        QVERIFY(runCli({"export", m_path, "--post", "kuka-krl", "-o", plain}).status == 0);
+        QCOMPARE(headerCycle(readFile(plain)).second, -1);
+        QVERIFY(!readFile(m_dir.filePath("plain.dat")).contains(",S "));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestExportRobotCli)
+#include "test_export_robot_cli.moc"

@@ -1,0 +1,38 @@
+#pragma once
+
+// Runs geocover-cli (the build tree's) as a child process and captures what it says: the tests
+// that drive the command line end to end share this instead of each keeping a copy.
+#include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStringList>
+
+namespace geocover::testing {
+
+/// The exit status (−1: did not finish in time, −2: crashed) and both streams.
+struct CliRun {
+    int status = -1;
+    QByteArray out, err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+/// geocover-cli with `args`, waited for up to `timeoutMs`.
+inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
+    QProcess p;
+    p.setProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"));
+    p.setArguments(args);
+    p.start();
+    CliRun r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+} // namespace geocover::testing
