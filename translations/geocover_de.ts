@@ -29,6 +29,18 @@
         <source>GeoCover projects (*.cppproj)</source>
         <translation>GeoCover-Projekte (*.cppproj)</translation>
     </message>
+    <message>
+        <source>%1 is running: export when it is done</source>
+        <translation>%1 läuft: exportieren Sie, wenn es fertig ist</translation>
+    </message>
+    <message>
+        <source>Simulating the robot program</source>
+        <translation>Roboterprogramm wird simuliert</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -468,6 +480,14 @@
     <message>
         <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
         <translation>Export: Der Verfahrweg besucht nicht die gespeicherten Blickpunkte, wie sie jetzt sind: Planen Sie ihn neu (Verfahrweg → Weg planen)</translation>
+    </message>
+    <message>
+        <source>export: the robot cell&apos;s program has not been simulated for this travel path</source>
+        <translation>Export: Das Programm der Roboterzelle wurde für diesen Verfahrweg nicht simuliert</translation>
+    </message>
+    <message>
+        <source>export: the post-processor&apos;s %1 would override what the robot cell sets (tool = camera mount, work object = from the base, approach = the path&apos;s clearance): set them back to their defaults</source>
+        <translation>Export: %1 des Postprozessors würde überschreiben, was die Roboterzelle festlegt (Werkzeug = Kamerahalterung, Werkstück = aus der Basis, Anfahrt = Abstand des Wegs): setzen Sie sie auf ihre Standardwerte zurück</translation>
     </message>
 </context>
 <context>
@@ -1201,6 +1221,26 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Coverage: %1</source>
         <translation>Abdeckung: %1</translation>
+    </message>
+    <message>
+        <source>The robot program was not simulated: %1</source>
+        <translation>Das Roboterprogramm wurde nicht simuliert: %1</translation>
+    </message>
+    <message>
+        <source>The robot cannot run this program as it is: %1 unreachable viewpoint(s), %2 colliding move(s) (%3). Export it anyway, without the configuration of those viewpoints?</source>
+        <translation>Der Roboter kann dieses Programm so nicht ausführen: %1 unerreichbare(r) Blickpunkt(e), %2 kollidierende Bewegung(en) (%3). Trotzdem exportieren, ohne die Konfiguration dieser Blickpunkte?</translation>
+    </message>
+    <message>
+        <source>Export Program</source>
+        <translation>Programm exportieren</translation>
+    </message>
+    <message>
+        <source>Export Anyway</source>
+        <translation>Trotzdem exportieren</translation>
+    </message>
+    <message>
+        <source>Exported anyway: %1</source>
+        <translation>Trotzdem exportiert: %1</translation>
     </message>
 </context>
 <context>

@@ -29,6 +29,18 @@
         <source>GeoCover projects (*.cppproj)</source>
         <translation>Projets GeoCover (*.cppproj)</translation>
     </message>
+    <message>
+        <source>%1 is running: export when it is done</source>
+        <translation>%1 est en cours : exportez quand ce sera terminé</translation>
+    </message>
+    <message>
+        <source>Simulating the robot program</source>
+        <translation>Simulation du programme robot</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -468,6 +480,14 @@
     <message>
         <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
         <translation>export : le trajet ne visite pas les points de vue enregistrés tels qu&apos;ils sont : planifiez-le à nouveau (Trajet → Planifier le trajet)</translation>
+    </message>
+    <message>
+        <source>export: the robot cell&apos;s program has not been simulated for this travel path</source>
+        <translation>export : le programme de la cellule robot n&apos;a pas été simulé pour ce trajet</translation>
+    </message>
+    <message>
+        <source>export: the post-processor&apos;s %1 would override what the robot cell sets (tool = camera mount, work object = from the base, approach = the path&apos;s clearance): set them back to their defaults</source>
+        <translation>export : %1 du post-processeur remplacerait ce que fixe la cellule robot (outil = support de caméra, repère objet = d&apos;après la base, approche = dégagement du trajet) : remettez-les à leurs valeurs par défaut</translation>
     </message>
 </context>
 <context>
@@ -1201,6 +1221,26 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Coverage: %1</source>
         <translation>Couverture : %1</translation>
+    </message>
+    <message>
+        <source>The robot program was not simulated: %1</source>
+        <translation>Le programme robot n&apos;a pas été simulé : %1</translation>
+    </message>
+    <message>
+        <source>The robot cannot run this program as it is: %1 unreachable viewpoint(s), %2 colliding move(s) (%3). Export it anyway, without the configuration of those viewpoints?</source>
+        <translation>Le robot ne peut pas exécuter ce programme tel quel : %1 point(s) de vue inaccessible(s), %2 mouvement(s) en collision (%3). L&apos;exporter quand même, sans la configuration de ces points de vue ?</translation>
+    </message>
+    <message>
+        <source>Export Program</source>
+        <translation>Exporter le programme</translation>
+    </message>
+    <message>
+        <source>Export Anyway</source>
+        <translation>Exporter quand même</translation>
+    </message>
+    <message>
+        <source>Exported anyway: %1</source>
+        <translation>Exporté quand même : %1</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
 #include "gui/zone_editor.h"
+#include "host/plugin_coverage_planner_provider.h"
 #include "host/plugin_criterion_provider.h"
 #include "host/plugin_manager.h"
 #include "viewport/viewport.h"
@@ -91,6 +92,8 @@ MainWindow::MainWindow(QWidget* parent)
     m_plugins->discover();
     m_criteria = std::make_unique<host::PluginCriterionProvider>(*m_plugins);
     m_document = std::make_unique<document::Document>(m_criteria.get());
+    m_coveragePlanners = std::make_unique<host::PluginCoveragePlannerProvider>(*m_plugins);
+    m_document->setCoveragePlannerProvider(m_coveragePlanners.get());
     m_document->setAutoPreview(true);
 
     // The viewport with the heat map's legend under it (a widget beside, not over, the Qt 3D

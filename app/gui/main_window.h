@@ -23,6 +23,7 @@ namespace geocover::document {
 class Document;
 }
 namespace geocover::host {
+class PluginCoveragePlannerProvider;
 class PluginCriterionProvider;
 class PluginManager;
 }
@@ -133,7 +134,10 @@ private:
     void saveSet();
     void stepPf(int steps);
     void chooseCriterion(const QString& id);
-    void startAutoCoverage(document::CoveragePlanner planner = document::CoveragePlanner::Geodesic);
+    void addFurtherCoveragePlanners();
+    /// Runs the coverage planner plugin `plannerId` with `parameters` (defaults for the rest).
+    void startAutoCoverage(const QString& plannerId, const QVariantMap& parameters,
+                           const QString& title);
     void addTargetCoverageBox();
     void startCoverageEvaluation();
     /// The heat map in the viewport and its legend (nullptr hides both).
@@ -156,6 +160,7 @@ private:
     UserPrompts m_prompts = UserPrompts::dialogs();
     std::unique_ptr<host::PluginManager> m_plugins;
     std::unique_ptr<host::PluginCriterionProvider> m_criteria;
+    std::unique_ptr<host::PluginCoveragePlannerProvider> m_coveragePlanners;
     std::unique_ptr<document::Document> m_document;
     viewport::Viewport* m_viewport = nullptr;
     DocumentBinder* m_binder = nullptr;

@@ -1,6 +1,7 @@
 // MainWindow: projects and panel files, export, preferences (File and Edit menus).
 #include "gui/main_window.h"
 
+#include "document/cell_simulation.h"
 #include "document/document.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
@@ -24,6 +25,7 @@
 #include <QActionGroup>
 #include <algorithm>
 #include <QApplication>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QMenu>
 #include <QStatusBar>
@@ -33,6 +35,46 @@ namespace geocover::gui {
 namespace {
 
 const char* const kProjectFilter = QT_TRANSLATE_NOOP("MainWindow", "GeoCover projects (*.cppproj)");
+
+/// The Document's simulation of its travel path, run now when there is none (progress in the
+/// status bar, Cancel stops it). Returns why there is none after all (failed, cancelled), or
+/// empty. Throws InputError when the simulation cannot start.
+QString ensureSimulation(document::Document& document, TaskProgress& progress) {
+    if (document.simulation())
+        return {};
+    if (progress.isRunning())
+        return QCoreApplication::translate("MainWindow", "%1 is running: export when it is done")
+            .arg(progress.title());
+    QEventLoop loop;
+    bool done = false;
+    QString message;
+    const auto step = QObject::connect(&document, &document::Document::simulationProgress,
+                                       &progress, [&](double f) { progress.setProgress(f); });
+    const auto end = QObject::connect(&document, &document::Document::simulationFinished, &loop,
+                                      [&](bool, const QString& why) {
+                                          done = true;
+                                          message = why;
+                                          loop.quit();
+                                      });
+    progress.begin(QCoreApplication::translate("MainWindow", "Simulating the robot program"),
+                   [&document] { document.cancelSimulation(); });
+    try {
+        document.requestSimulation();
+        if (!done)
+            loop.exec();
+    } catch (...) {
+        progress.finish();
+        QObject::disconnect(step);
+        QObject::disconnect(end);
+        throw;
+    }
+    progress.finish();
+    QObject::disconnect(step);
+    QObject::disconnect(end);
+    if (document.simulation())
+        return {};
+    return message.isEmpty() ? QCoreApplication::translate("MainWindow", "cancelled") : message;
+}
 
 QString patterns(const QStringList& extensions) {
     QStringList list;
@@ -343,6 +385,30 @@ void MainWindow::exportProgramDialog() {
                 return; // planning failed and was reported
         }
         const document::TravelResult travel = stored();
+        // A project with a robot cell: the program the cell runs (simulated first, when it is
+        // not yet), refused when it cannot run unless the user exports anyway.
+        std::optional<host::RobotProgram> robot;
+        QString forced;
+        if (m_document->cell()) {
+            const QString why = ensureSimulation(*m_document, *m_progress);
+            if (!why.isEmpty()) {
+                fail(tr("Cannot export"), tr("The robot program was not simulated: %1").arg(why));
+                return;
+            }
+            robot = documentRobotProgram(*m_document, travel);
+            if (robot->refused()) {
+                const QString text =
+                    tr("The robot cannot run this program as it is: %1 unreachable "
+                       "viewpoint(s), %2 colliding move(s) (%3). Export it anyway, without the "
+                       "configuration of those viewpoints?")
+                        .arg(robot->unreachable.size())
+                        .arg(robot->collisions.size())
+                        .arg(host::problemList(*robot).join(QStringLiteral("; ")));
+                if (m_prompts.choose(this, tr("Export Program"), text, {tr("Export Anyway")}) != 0)
+                    return;
+                forced = tr("Exported anyway: %1").arg(host::refusalText(*robot));
+            }
+        }
         const QString postId = m_document->exportSettings().postId;
         const QString suffix = programSuffix(*m_plugins, postId);
         const QString path = m_prompts.chooseFile(
@@ -351,9 +417,12 @@ void MainWindow::exportProgramDialog() {
                    m_settings.value("lastDirectory").toString()});
         if (path.isEmpty())
             return;
-        const QStringList written = exportProgram(*m_document, *m_plugins, travel, path);
+        const QStringList written =
+            exportProgram(*m_document, *m_plugins, travel, path, robot ? &*robot : nullptr);
         m_messages->append(MessageLog::Level::Info,
                            tr("Exported %1 file(s): %2").arg(written.size()).arg(written.join(", ")));
+        if (!forced.isEmpty())
+            m_messages->append(MessageLog::Level::Warning, forced);
         statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
     } catch (const InputError& e) {
         fail(tr("Cannot export"), QString::fromStdString(e.what()));

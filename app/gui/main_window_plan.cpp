@@ -12,6 +12,7 @@
 #include "host/plugin_manager.h"
 #include "planning/cancel.h"
 #include "planning/inspection_zone.h"
+#include "pluginapi/coverage_planner_plugin.h"
 #include "pluginapi/criterion_plugin.h"
 #include "viewport/viewport.h"
 #include "widgets/about_plugins_dialog.h"
@@ -20,6 +21,7 @@
 
 #include <QActionGroup>
 #include <QApplication>
+#include <QMenu>
 #include <QMessageBox>
 #include <QDoubleSpinBox>
 #include <QStatusBar>
@@ -77,12 +79,19 @@ void MainWindow::connectPlanActions() {
     connect(a.pfDown, &QAction::triggered, this, [this] { stepPf(-1); });
     connect(a.criterionGroup, &QActionGroup::triggered, this,
             [this](QAction* action) { chooseCriterion(action->data().toString()); });
-    connect(a.autoCoverage, &QAction::triggered, this,
-            [this] { startAutoCoverage(document::CoveragePlanner::Geodesic); });
-    connect(a.fillGaps, &QAction::triggered, this,
-            [this] { startAutoCoverage(document::CoveragePlanner::GapFill); });
-    connect(a.optimiseCoverage, &QAction::triggered, this,
-            [this] { startAutoCoverage(document::CoveragePlanner::Optimise); });
+    // The three actions run the coverage planner plugins (the same ones `geocover-cli auto
+    // --planner` runs): Fill Gaps is the geodesic planner without new grids.
+    connect(a.autoCoverage, &QAction::triggered, this, [this] {
+        startAutoCoverage(QStringLiteral("geodesic"), {}, tr("Automatic coverage"));
+    });
+    connect(a.fillGaps, &QAction::triggered, this, [this] {
+        startAutoCoverage(QStringLiteral("geodesic"), {{QStringLiteral("grids"), false}},
+                          tr("Filling gaps"));
+    });
+    connect(a.optimiseCoverage, &QAction::triggered, this, [this] {
+        startAutoCoverage(QStringLiteral("optimise"), {}, tr("Optimising coverage"));
+    });
+    addFurtherCoveragePlanners();
     addTargetCoverageBox();
     connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
     connect(m_document.get(), &document::Document::coverageProgress, this,
@@ -96,10 +105,12 @@ void MainWindow::connectPlanActions() {
             syncPlanMenus();
     });
     connect(m_document.get(), &document::Document::autoCoverageProgress, this,
-            [this](int sets, double coverage) {
-                m_progress->setProgress(coverage, tr("%1 sets, %2 % of the coverable zone")
-                                                      .arg(sets)
-                                                      .arg(coverage * 100.0, 0, 'f', 1));
+            [this](double fraction, double coverage) {
+                m_progress->setProgress(
+                    fraction,
+                    coverage < 0.0
+                        ? QString()
+                        : tr("%1 % of the coverable zone").arg(coverage * 100.0, 0, 'f', 1));
             });
     connect(m_document.get(), &document::Document::autoCoverageFinished, this,
             [this](bool finished, const QString& message) {
@@ -242,11 +253,13 @@ void MainWindow::addTargetCoverageBox() {
     toolBar->addWidget(m_targetCoverage);
 }
 
-void MainWindow::startAutoCoverage(document::CoveragePlanner planner) {
+void MainWindow::startAutoCoverage(const QString& plannerId, const QVariantMap& parameters,
+                                   const QString& title) {
     if (!m_document->hasPanel() || m_progress->isRunning())
         return;
     document::AutoCoverageRequest request;
-    request.planner = planner;
+    request.plannerId = plannerId;
+    request.plannerParameters = parameters;
     if (const auto* s = m_document->session(m_document->currentSession())) {
         request.criterionId = s->criterionId;
         request.criterionParameters = s->criterionParameters;
@@ -261,13 +274,33 @@ void MainWindow::startAutoCoverage(document::CoveragePlanner planner) {
     request.targetCoverage = m_settings.value("preferences/targetCoverage", 0.995).toDouble();
     try {
         m_document->requestAutoCoverage(request);
-        const QString title = planner == document::CoveragePlanner::GapFill ? tr("Filling gaps")
-                              : planner == document::CoveragePlanner::Optimise
-                                  ? tr("Optimising coverage")
-                                  : tr("Automatic coverage");
         m_progress->begin(title, [this] { m_document->cancelAutoCoverage(); });
     } catch (const InputError& e) {
         fail(tr("Automatic coverage"), QString::fromStdString(e.what()));
+    }
+}
+
+// A coverage planner added as a plugin folder gets its own entry in the Plan menu, after the
+// built-in ones (geodesic: Automatic Coverage and Fill Gaps; optimise: Optimise Coverage).
+void MainWindow::addFurtherCoveragePlanners() {
+    QMenu* menu = nullptr;
+    for (QObject* o : m_actions.optimiseCoverage->associatedObjects())
+        if (auto* m = qobject_cast<QMenu*>(o))
+            menu = m;
+    if (!menu)
+        return;
+    for (const auto& [record, plugin] :
+         m_plugins->instancesOf<pluginapi::CoveragePlannerPlugin>()) {
+        const QString id = record->meta.id;
+        if (id == QLatin1String("geodesic") || id == QLatin1String("optimise"))
+            continue;
+        const QString name = record->meta.displayName.isEmpty() ? id : record->meta.displayName;
+        auto* action = new QAction(tr("Automatic Coverage: %1").arg(name), this);
+        action->setStatusTip(record->meta.description);
+        action->setData(id);
+        menu->insertAction(m_actions.evaluateCoverage, action);
+        connect(action, &QAction::triggered, this,
+                [this, id, name] { startAutoCoverage(id, {}, name); });
     }
 }
 

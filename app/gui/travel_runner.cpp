@@ -1,5 +1,6 @@
 #include "gui/travel_runner.h"
 
+#include "document/cell_simulation.h"
 #include "document/document.h"
 #include "document/placement.h"
 #include "geometry/error.h"
@@ -94,9 +95,25 @@ bool travelMatchesPlan(const document::Document& document, const document::Trave
     return true;
 }
 
+std::optional<host::RobotProgram> documentRobotProgram(const document::Document& document,
+                                                       const document::TravelResult& travel) {
+    if (!document.cell())
+        return std::nullopt;
+    const std::shared_ptr<const document::CellSimulation> sim = document.simulation();
+    if (!sim || sim->stops.size() != travel.path.order.size())
+        throw InputError(QCoreApplication::translate(
+                             "TravelRunner", "export: the robot cell's program has not been "
+                                             "simulated for this travel path")
+                             .toStdString());
+    // The workstation's travel path is in the world frame, as the simulation's stops are.
+    return host::programFromSimulation(*sim->robot.model, *sim->robot.solver,
+                                       sim->cell.reachOptions(), travel.path, {}, sim->result);
+}
+
 QStringList exportProgram(const document::Document& document,
                           const host::PluginManager& plugins,
-                          const document::TravelResult& travel, const QString& mainFile) {
+                          const document::TravelResult& travel, const QString& mainFile,
+                          const host::RobotProgram* robot) {
     const int off =
         static_cast<int>(document.nodesOffPanel(document::kReprojectToleranceMm, true));
     if (off > 0) {
@@ -116,12 +133,29 @@ QStringList exportProgram(const document::Document& document,
     const document::ExportSettings& settings = document.exportSettings();
     const auto& post =
         host::pluginById<pluginapi::PostPlugin>(plugins, settings.postId);
-    const pluginapi::ParameterValues values = pluginapi::validateParameters(
+    pluginapi::ParameterValues values = pluginapi::validateParameters(
         post.parameters(), settings.parameters.toVariantMap(), settings.postId);
     const QFileInfo target(mainFile);
-    const std::vector<pluginapi::PostFile> files =
-        post.generate(pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()},
-                      values);
+    if (robot) {
+        const QStringList clashes = host::clashingParameters(values, post.parameters());
+        if (!clashes.isEmpty())
+            throw InputError(QCoreApplication::translate(
+                                 "TravelRunner",
+                                 "export: the post-processor's %1 would override what the robot "
+                                 "cell sets (tool = camera mount, work object = from the base, "
+                                 "approach = the path's clearance): set them back to their "
+                                 "defaults")
+                                 .arg(clashes.join(QStringLiteral(", ")))
+                                 .toStdString());
+        const pluginapi::ParameterValues frames = host::cellFrameValues(*robot);
+        for (auto it = frames.begin(); it != frames.end(); ++it)
+            values.insert(it.key(), it.value());
+    }
+    const pluginapi::PostRequest request =
+        robot ? pluginapi::PostRequest{robot->path, travel.setNames, target.fileName(),
+                                       &robot->joints, &robot->cycleTime}
+              : pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()};
+    const std::vector<pluginapi::PostFile> files = post.generate(request, values);
     return host::writeProgramFiles(files, target.absoluteDir());
 }
 

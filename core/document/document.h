@@ -21,6 +21,7 @@ class QUndoStack;
 
 namespace geocover::document {
 
+class CoveragePlannerProvider;
 class CriterionProvider;
 class RobotProvider;
 struct CellReachability;
@@ -244,8 +245,15 @@ public:
     bool autoPreview() const { return m_autoPreview; }
 
     // --- Automatic coverage (background) -----------------------------------------------------
-    /// Starts automatic coverage; its sets are added as one macro when it finishes. A change to
-    /// the panel, camera or sets meanwhile cancels it. Throws InputError for a bad request.
+    /// Where automatic coverage gets its planners (plugins: the programs hand one in; none:
+    /// requestAutoCoverage refuses). Must outlive the document.
+    void setCoveragePlannerProvider(const CoveragePlannerProvider* planners) {
+        m_planners = planners;
+    }
+    const CoveragePlannerProvider* coveragePlanners() const { return m_planners; }
+    /// Starts automatic coverage with the request's planner; its sets are added as one macro
+    /// when it finishes. A change to the panel, camera or sets meanwhile cancels it. Throws
+    /// InputError for a bad request (unknown planner or criterion, a bad value).
     void requestAutoCoverage(const AutoCoverageRequest& request);
     void cancelAutoCoverage();
     bool waitForAutoCoverage(int timeoutMs = -1);
@@ -339,7 +347,9 @@ signals:
     void setChanged(geocover::document::SetId setId);
     void travelSettingsChanged();
     void exportSettingsChanged();
-    void autoCoverageProgress(int sets, double coverage);
+    /// Fraction of a running automatic coverage done, and the coverable coverage reached so far
+    /// (−1 while the planner does not know it).
+    void autoCoverageProgress(double fraction, double coverage);
     void autoCoverageFinished(bool finished, const QString& message);
     /// Fraction of a running coverage evaluation.
     void coverageProgress(double fraction);
@@ -442,6 +452,7 @@ private:
     void dropSimulation(const QString& reason);
 
     const CriterionProvider* m_criteria;
+    const CoveragePlannerProvider* m_planners = nullptr;
     ProjectData m_data;
     mutable std::shared_ptr<const planning::FaceMask> m_defaultZone; // derived; null: not yet
     QUndoStack* m_undo;

@@ -25,22 +25,22 @@ struct Preview {
     QString error;                                           ///< for Failed
 };
 
-/// What automatic coverage should do (docs/algorithms.md). The camera, search angle and outer side
-/// come from the document; the sets it finds are added as one undo step.
-/// Which coverage planner automatic coverage runs (docs/algorithms.md, "Complete coverage").
-enum class CoveragePlanner {
-    Geodesic, ///< grids from automatic starts, their spacing chosen, then gap filling
-    GapFill,  ///< only gap filling: single viewpoints into what the saved sets leave
-    Optimise, ///< set cover over grid and normal candidates (with a lower bound)
-};
-
+/// What automatic coverage should do (docs/algorithms.md, "Complete coverage"): which coverage
+/// planner plugin runs (through the document's CoveragePlannerProvider) with which values. The
+/// camera, search angle and outer side come from the document; the sets it finds are added as
+/// one undo step.
 struct AutoCoverageRequest {
-    CoveragePlanner planner = CoveragePlanner::Geodesic;
+    /// "geodesic": grids from automatic starts, their spacing chosen, then gap filling (its
+    /// value grids=false: only gap filling over the saved sets); "optimise": set cover over
+    /// grid and normal candidates, with a lower bound; or any other planner plugin.
+    QString plannerId = QStringLiteral("geodesic");
+    QVariantMap plannerParameters; ///< validated by the document's CoveragePlannerProvider
     QString criterionId;
     QVariantMap criterionParameters; ///< validated by the document's CriterionProvider
+    /// The camera's pf for anything the planner does not space itself (the geodesic planner
+    /// chooses its grids' own).
     double projectionFactor = 1.1;
     double targetCoverage = 0.995; ///< of the zone's coverable part
-    std::size_t maxSets = 40;
     planning::CoverageOptions coverage;
 };
 
@@ -49,8 +49,10 @@ struct AutoCoverageOutcome {
     bool finished = false; ///< false: cancelled, failed or superseded
     QString message;       ///< stop reason, or why it did not finish
     int setsAdded = 0;
+    int viewpointsAdded = 0;
     planning::CoverageResult coverage; ///< of all saved sets afterwards (when finished)
-    double lowerBound = -1.0;          ///< the optimiser's (−1: not computed)
+    double lowerBound = -1.0;          ///< the planner's certified bound (−1: not computed)
+    QVariantMap figures;               ///< the planner's own figures (CoveragePlan::figures)
 };
 
 } // namespace geocover::document

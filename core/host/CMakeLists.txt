@@ -9,6 +9,7 @@
 add_library(geocover_host STATIC
     src/metadata_check.cpp
     src/panel_import.cpp
+    src/plugin_coverage_planner_provider.cpp
     src/plugin_criterion_provider.cpp
     src/plugin_lookup.cpp
     src/plugin_manager.cpp

@@ -21,14 +21,15 @@ target_include_directories(geocover_pluginapi PUBLIC
     "${CMAKE_CURRENT_BINARY_DIR}/include")
 # The interface headers speak in core types: geometry::TriangleMesh (importer),
 # planning::StoppageCriterion (criterion), planning::TravelPath (travel, post),
-# robot::KinematicsSolver (kinematics). Those are declarations only (the headers include Eigen,
+# robot::KinematicsSolver (kinematics), document::CoverageRequest and CoveragePlan (coverage
+# planner: plain structs, the Document runs planners too). Those are declarations only (the headers include Eigen,
 # hence the link), so pluginapi links none of the core libraries: each plugin links the one whose
 # code it calls (geocover_add_plugin LIBRARIES), and a post-processor does not pull in Embree,
 # TBB, CBC or assimp through its API. InputError (geometry/error.h) is header-only.
 target_link_libraries(geocover_pluginapi PUBLIC Qt6::Core Eigen3::Eigen)
 # ... and says so for the include layering check (cmake/GeocoverLayering.cmake).
 set_target_properties(geocover_pluginapi PROPERTIES
-    GEOCOVER_HEADER_ONLY_USES "geometry;planning;robot")
+    GEOCOVER_HEADER_ONLY_USES "geometry;planning;robot;document")
 target_compile_definitions(geocover_pluginapi PRIVATE QT_NO_CAST_FROM_ASCII)
 set_target_properties(geocover_pluginapi PROPERTIES POSITION_INDEPENDENT_CODE ON)
 geocover_set_warnings(geocover_pluginapi)

@@ -1,76 +1,20 @@
 #pragma once
 
-#include "planning/coverage.h"
-#include "planning/node.h"
-#include "planning/node_insertion.h"
-#include "planning/stoppage_criterion.h"
+#include "document/coverage_plan.h"
 #include "pluginapi/parameter_schema.h"
 
 #include <QObject>
-#include <QString>
-#include <QVariantMap>
-#include <functional>
-#include <optional>
-#include <vector>
 
 /// The interface id of CoveragePlannerPlugin; bump the suffix on any incompatible change.
 #define GEOCOVER_COVERAGE_PLANNER_IID "org.geocover.CoveragePlanner/1"
 
-namespace geocover::planning {
-class CoverageModel;
-} // namespace geocover::planning
-
 namespace geocover::pluginapi {
 
-/// What a coverage planner is given. The model holds the panel, the inspection zone on the
-/// inspected side and the coverage rules (built once by the host); `insertion` the camera,
-/// search angle and outer side for any grids; `existing` the viewpoints already saved, which
-/// stay and whose coverage counts. `progress` gets the fraction done (0 to 1) and the coverable
-/// coverage reached so far (−1 when the planner does not know it yet) and returns false to
-/// cancel: the planner then throws planning::Cancelled.
-struct CoverageRequest {
-    const planning::CoverageModel& model;
-    const planning::StoppageCriterion& criterion;
-    planning::InsertionOptions insertion;
-    std::vector<planning::Node> existing;
-    double targetCoverage = 0.995; ///< of the zone's coverable part
-    std::function<bool(double fraction, double coverage)> progress;
-};
-
-/// One set of a coverage plan: a grid (its i, j kept, so the boustrophedon order applies) or
-/// single viewpoints.
-struct CoveragePlanSet {
-    QString name;
-    std::vector<planning::Node> nodes;
-    double startAngleDeg = 0.0;
-    /// false: single viewpoints placed by gap filling, saved without a criterion ("gap-fill").
-    bool grid = true;
-    /// Node insertion's counts for a grid grown by the criterion; empty otherwise.
-    std::optional<planning::InsertionStats> stats;
-};
-
-/// A planner's answer: the new sets (the existing viewpoints not repeated), the coverage of
-/// everything together, and what the planner can say about its plan.
-struct CoveragePlan {
-    std::vector<CoveragePlanSet> sets;
-    planning::CoverageResult coverage;
-    QString stopReason;
-    double elapsedMs = 0.0;
-    /// A certified lower bound on the viewpoints any plan from the planner's candidates needs;
-    /// empty when the planner computes none.
-    std::optional<double> lowerBound;
-    /// The projection factor the grids were grown at when the planner chose it.
-    std::optional<double> gridPf;
-    /// Planner-specific figures for listings and `geocover-cli auto` (snake_case keys).
-    QVariantMap figures;
-
-    std::size_t viewpoints() const {
-        std::size_t n = 0;
-        for (const CoveragePlanSet& set : sets)
-            n += set.nodes.size();
-        return n;
-    }
-};
+/// A coverage planner's request and answer (document/coverage_plan.h: the Document runs
+/// planners too, through the programs' CoveragePlannerProvider, and sits below this API).
+using CoverageRequest = document::CoverageRequest;
+using CoveragePlanSet = document::CoveragePlanSet;
+using CoveragePlan = document::CoveragePlan;
 
 /// A coverage planner (kind "coverage", docs/plugins.md): plans viewpoints until the target
 /// share of the coverable zone is seen. Declares its parameters as data; the host validates the

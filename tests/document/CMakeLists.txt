@@ -9,7 +9,8 @@ target_compile_definitions(document_test_support PRIVATE
 geocover_set_warnings(document_test_support)
 
 set(document_test_plugins)
-foreach(plugin geocover_criterion_direct geocover_criterion_indirect)
+foreach(plugin geocover_criterion_direct geocover_criterion_indirect
+               geocover_coverage_geodesic geocover_coverage_optimise)
     if(TARGET ${plugin})
         list(APPEND document_test_plugins ${plugin})
     endif()
@@ -37,7 +38,8 @@ if(TARGET geocover_cli)
                       LIBRARIES geocover::document geocover::samples LABELS document cli TIMEOUT 180)
     add_dependencies(test_project_cli geocover_cli)
     foreach(plugin geocover_criterion_direct geocover_criterion_indirect
-                   geocover_travel_boustrophedon geocover_post_kuka_krl)
+                   geocover_coverage_geodesic geocover_travel_boustrophedon
+                   geocover_post_kuka_krl)
         if(TARGET ${plugin})
             add_dependencies(test_project_cli ${plugin})
         endif()

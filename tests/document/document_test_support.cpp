@@ -57,6 +57,11 @@ TestCriteria::TestCriteria()
     m_plugins.discover();
 }
 
+TestPlanners::TestPlanners()
+    : m_plugins(QStringList{QStringLiteral(GEOCOVER_BIN_DIR "/../lib/geocover/plugins")}) {
+    m_plugins.discover();
+}
+
 Gate& TestCriteria::gate() {
     static Gate g;
     return g;

@@ -2,6 +2,7 @@
 
 #include "document/criterion_provider.h"
 #include "document/document.h"
+#include "host/plugin_coverage_planner_provider.h"
 #include "host/plugin_manager.h"
 
 #include <QByteArray>
@@ -46,6 +47,18 @@ public:
 private:
     const pluginapi::CriterionPlugin& plugin(const QString& id) const;
     host::PluginManager m_plugins;
+};
+
+/// The real coverage planner plugins (geodesic, optimise) from the build tree's plugin folder,
+/// for the Document's automatic coverage.
+class TestPlanners {
+public:
+    TestPlanners();
+    const CoveragePlannerProvider* provider() const { return &m_provider; }
+
+private:
+    host::PluginManager m_plugins;
+    host::PluginCoveragePlannerProvider m_provider{m_plugins};
 };
 
 /// A cleaned sample panel, shared (built once per name and density).

@@ -246,13 +246,15 @@ void TestDocumentBackground::coverageNeedsAPanelAndAVisibleViewpoint() {
 
 void TestDocumentBackground::automaticCoverageLeavesItsEvaluation() {
     test::TestCriteria criteria;
+    const test::TestPlanners planners;
     Document d(&criteria);
+    d.setCoveragePlannerProvider(planners.provider());
     d.importPanel(test::samplePanel("flat-plate", 0.1), QStringLiteral("/x/plate.stl"),
                   QStringLiteral("mm"), {});
     AutoCoverageRequest request;
     request.criterionId = QStringLiteral("direct");
     request.criterionParameters = {{"rmin", 0.8}, {"rmax", 1.2}};
-    request.maxSets = 4;
+    request.plannerParameters = {{"max_sets", 4}};
     d.requestAutoCoverage(request);
     QVERIFY(d.waitForAutoCoverage(300000));
     QVERIFY(d.lastAutoCoverage().finished);

@@ -68,6 +68,7 @@ private slots:
 
 private:
     test::TestCriteria m_criteria;
+    test::TestPlanners m_planners;
 };
 
 void TestDocumentPreview::previewIsTheAnalyticGridOnAFlatPlate() {
@@ -239,6 +240,7 @@ void TestDocumentPreview::placementTurnsDefaultDirection() {
 
 void TestDocumentPreview::autoCoverageIsOneUndoStep() {
     Document d(&m_criteria);
+    d.setCoveragePlannerProvider(m_planners.provider());
     plateSession(d);
     d.undoStack()->clear();
     QSignalSpy finished(&d, &Document::autoCoverageFinished);
@@ -246,7 +248,7 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
     request.criterionId = "direct";
     request.projectionFactor = 0.9;
     request.targetCoverage = 0.9;
-    request.maxSets = 8;
+    request.plannerParameters = {{"max_sets", 8}};
     d.requestAutoCoverage(request);
     QVERIFY(d.isAutoCoverageRunning());
     QVERIFY(finished.wait(120000));
@@ -269,10 +271,25 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
         bad.targetCoverage = 1.5;
         d.requestAutoCoverage(bad);
     }());
+    // The planner is a plugin: an unknown id, a bad value or no planners at all is refused.
+    QVERIFY_THROWS_EXCEPTION(InputError, [&] {
+        AutoCoverageRequest bad = request;
+        bad.plannerId = "no-such-planner";
+        d.requestAutoCoverage(bad);
+    }());
+    QVERIFY_THROWS_EXCEPTION(InputError, [&] {
+        AutoCoverageRequest bad = request;
+        bad.plannerParameters = {{"max_sets", 0}};
+        d.requestAutoCoverage(bad);
+    }());
+    d.setCoveragePlannerProvider(nullptr);
+    QVERIFY_THROWS_EXCEPTION(InputError, d.requestAutoCoverage(request));
+    QVERIFY(!d.isAutoCoverageRunning());
 }
 
 void TestDocumentPreview::gapFillAndOptimiserAsDocumentJobs() {
     Document d(&m_criteria);
+    d.setCoveragePlannerProvider(m_planners.provider());
     const SessionId s = plateSession(d);
     d.setProjectionFactor(s, 1.2); // gaps between the footprints
     d.requestPreview(s);
@@ -280,7 +297,7 @@ void TestDocumentPreview::gapFillAndOptimiserAsDocumentJobs() {
     d.savePreview(s);
     d.undoStack()->clear();
     AutoCoverageRequest request;
-    request.planner = CoveragePlanner::GapFill;
+    request.plannerParameters = {{"grids", false}}; // the geodesic planner's gap filling
     request.criterionId = "direct";
     request.targetCoverage = 0.999;
     d.requestAutoCoverage(request);
@@ -293,7 +310,8 @@ void TestDocumentPreview::gapFillAndOptimiserAsDocumentJobs() {
     QCOMPARE(d.undoStack()->count(), 1);
     d.undoStack()->undo();
     QCOMPARE(int(d.sets().size()), 1);
-    request.planner = CoveragePlanner::Optimise;
+    request.plannerId = "optimise";
+    request.plannerParameters = {};
     request.targetCoverage = 0.995;
     d.requestAutoCoverage(request);
     QVERIFY(d.waitForAutoCoverage());
@@ -306,6 +324,7 @@ void TestDocumentPreview::gapFillAndOptimiserAsDocumentJobs() {
 
 void TestDocumentPreview::autoCoverageWaitsWithoutEventLoop() {
     Document d(&m_criteria);
+    d.setCoveragePlannerProvider(m_planners.provider());
     plateSession(d);
     QSignalSpy finished(&d, &Document::autoCoverageFinished);
     AutoCoverageRequest request;
@@ -325,6 +344,7 @@ void TestDocumentPreview::autoCoverageWaitsWithoutEventLoop() {
 
 void TestDocumentPreview::autoCoverageCancelledByChange() {
     Document d(&m_criteria);
+    d.setCoveragePlannerProvider(m_planners.provider());
     plateSession(d);
     QSignalSpy finished(&d, &Document::autoCoverageFinished);
     AutoCoverageRequest request;

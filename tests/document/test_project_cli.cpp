@@ -69,7 +69,10 @@ void TestProjectCli::newInfoRunExport() {
     QVERIFY(sessions[0].toObject()["nodes"].toInt() > 10);
     QVERIFY(ran.json["sets"].toArray().size() >= 2);
     QVERIFY(ran.json["total_nodes"].toInt() >= sessions[0].toObject()["nodes"].toInt());
-    QVERIFY(ran.json["run"].toObject().contains("auto"));
+    const QJsonObject autoRun = ran.json["run"].toObject()["auto"].toObject();
+    QCOMPARE(autoRun["planner"].toString(), QString("geodesic")); // the coverage planner plugin
+    QVERIFY(autoRun.contains("viewpoints_added")); // 0 when the sessions met the target
+    QVERIFY(autoRun["coverable_coverage"].toDouble() >= 0.8);
     const document::ProjectData written = document::readProjectFile(out, nullptr);
     QCOMPARE(int(written.sets.size()), ran.json["sets"].toArray().size());
     QCOMPARE(cli({"project", "info", p}).json["total_nodes"].toInt(), 0); // input untouched

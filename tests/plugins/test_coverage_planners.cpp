@@ -9,6 +9,7 @@
 #include "host/plugin_manager.h"
 #include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
+#include "planning/gap_filling.h"
 #include "planning/optimised_coverage.h"
 #include "pluginapi/coverage_planner_plugin.h"
 #include "pluginapi/criterion_plugin.h"
@@ -51,22 +52,27 @@ class TestCoveragePlanners : public QObject {
     planning::InsertionOptions m_insertion;
     std::unique_ptr<planning::StoppageCriterion> m_criterion;
 
-    pluginapi::CoverageRequest request(const planning::CoverageModel& model) const {
+    pluginapi::CoverageRequest request(const planning::CoverageModel& model,
+                                       std::vector<planning::Node> existing = {},
+                                       double target = 0.995) const {
         return pluginapi::CoverageRequest{.model = model,
                                           .criterion = *m_criterion,
                                           .insertion = m_insertion,
-                                          .existing = {},
-                                          .targetCoverage = 0.995,
+                                          .existing = std::move(existing),
+                                          .targetCoverage = target,
                                           .progress = {}};
     }
 
     // The plugin's plan on the plate, with its defaults changed by `assignments`.
     pluginapi::CoveragePlan planBy(const char* id, const planning::CoverageModel& model,
-                                   const QStringList& assignments = {}) const {
+                                   const QStringList& assignments = {},
+                                   std::vector<planning::Node> existing = {},
+                                   double target = 0.995) const {
         const auto& plugin =
             host::pluginById<pluginapi::CoveragePlannerPlugin>(m_plugins, QString::fromLatin1(id));
-        return plugin.plan(request(model), pluginapi::parseParameterAssignments(plugin.parameters(),
-                                                                                assignments, id));
+        return plugin.plan(
+            request(model, std::move(existing), target),
+            pluginapi::parseParameterAssignments(plugin.parameters(), assignments, id));
     }
 
     std::vector<planning::Node> planNodes(const pluginapi::CoveragePlan& plan) const {
@@ -149,19 +155,50 @@ private slots:
     void geodesicWithoutFillIsTheGridsAlone() {
         const planning::CoverageModel model(*m_plate, m_insertion.camera);
         const pluginapi::CoveragePlan plan = planBy("geodesic", model, {"fill=false"});
-        // The grids as completeCoverage grows them when only they count (target 1).
+        // The paper's method: autoCover's grids at the camera's own pf, as far as they go.
         planning::AutoCoverageOptions options;
         options.insertion = m_insertion;
         options.targetCoverage = 1.0;
-        const planning::CompleteCoverageResult direct =
-            planning::completeCoverage(model, *m_criterion, {}, options);
-        QCOMPARE(plan.sets.size(), direct.grids.sets.size());
+        const planning::AutoCoverageResult direct =
+            planning::autoCover(model, *m_criterion, {}, options);
+        QVERIFY(!direct.sets.empty());
+        QCOMPARE(plan.sets.size(), direct.sets.size());
         for (std::size_t k = 0; k < plan.sets.size(); ++k) {
             QVERIFY(plan.sets[k].grid);
-            compareNodes(plan.sets[k].nodes, direct.grids.sets[k].insertion.nodes);
+            compareNodes(plan.sets[k].nodes, direct.sets[k].insertion.nodes);
         }
-        QCOMPARE(plan.coverage.coverableCoverage, direct.grids.coverage.coverableCoverage);
+        QCOMPARE(plan.coverage.coverableCoverage, direct.coverage.coverableCoverage);
+        QCOMPARE(*plan.gridPf, m_insertion.camera.projectionFactor);
         QCOMPARE(plan.figures.value(QStringLiteral("gap_fill_viewpoints")).toLongLong(), 0);
+        // grid_pf given: the grids at that spacing.
+        const pluginapi::CoveragePlan at09 =
+            planBy("geodesic", model, {"fill=false", "grid_pf=0.9"});
+        QCOMPARE(*at09.gridPf, 0.9);
+    }
+
+    void geodesicWithoutGridsFillsTheGaps() {
+        // A plan with a hole: the plate's grid at pf 1.2 leaves strips between its footprints.
+        planning::InsertionOptions sparse = m_insertion;
+        sparse.camera.projectionFactor = 1.2;
+        const planning::CoverageModel model(*m_plate, m_insertion.camera);
+        planning::AutoCoverageOptions options;
+        options.insertion = sparse;
+        options.maxSets = 1;
+        const planning::AutoCoverageResult grid =
+            planning::autoCover(model, *m_criterion, {}, options);
+        QVERIFY(!grid.sets.empty());
+        const std::vector<planning::Node> existing = grid.sets.front().insertion.nodes;
+        QVERIFY(grid.coverage.coverableCoverage < 0.99);
+        const pluginapi::CoveragePlan plan =
+            planBy("geodesic", model, {"grids=false"}, existing, 0.999);
+        QCOMPARE(plan.sets.size(), std::size_t(1));
+        QVERIFY(!plan.sets.front().grid);
+        const planning::GapFillOptions fill{.targetCoverage = 0.999};
+        const planning::GapFillResult direct = planning::fillGaps(model, existing, fill);
+        compareNodes(plan.sets.front().nodes, direct.nodes);
+        QVERIFY(plan.coverage.coverableCoverage >= 0.999);
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 planBy("geodesic", model, {"grids=false", "fill=false"}));
     }
 
     void optimiseEqualsOptimiseCoverage() {

@@ -9,6 +9,7 @@
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
+#include "host/plugin_coverage_planner_provider.h"
 #include "host/plugin_criterion_provider.h"
 #include "io/stl_writer.h"
 #include "planning_options.h"
@@ -31,8 +32,9 @@ const char* const kNewUsage =
 const char* const kInfoUsage = "project info P.cppproj";
 const char* const kRunUsage =
     "project run P.cppproj [--auto [--criterion ID] [--param KEY=VALUE]... [--pf F] "
-    "[--target-coverage F] [--max-sets N]] [--d0 MM] [--vfov DEG] [--width PX] [--height PX] "
-    "[--search-angle DEG] [--flip-side] [--units U] [-o OUT.cppproj]";
+    "[--target-coverage F] [--coverage-planner ID] [--max-sets N]] [--d0 MM] [--vfov DEG] "
+    "[--width PX] [--height PX] [--search-angle DEG] [--flip-side] [--units U] "
+    "[-o OUT.cppproj]";
 const char* const kExportUsage =
     "project export P.cppproj [--post ID] [--param KEY=VALUE]... [--planner ID] "
     "[--planner-param KEY=VALUE]... -o FILE";
@@ -209,27 +211,33 @@ int projectInfoCommand(CliContext& context, host::PluginCriterionProvider& crite
 
 QJsonObject runAuto(CliContext& context, document::Document& d, const QCommandLineParser& parser,
                     const PlanningOptions& planning, const QCommandLineOption& target,
-                    const QCommandLineOption& maxSets) {
+                    const QCommandLineOption& maxSets, const QCommandLineOption& planner) {
     document::AutoCoverageRequest request;
+    request.plannerId = parser.value(planner);
     request.criterionId = planning.criterionId(parser);
     request.criterionParameters = planning.criterionParameters(context, parser);
     request.projectionFactor = parseNumber(parser.value("pf"), "pf");
     request.targetCoverage = parseNumber(parser.value(target), "target-coverage");
-    const double sets = parseNumber(parser.value(maxSets), "max-sets");
-    if (sets < 1 || sets > 10000 || sets != std::floor(sets))
-        throw InputError("--max-sets: a whole number from 1 to 10000 expected");
-    request.maxSets = static_cast<std::size_t>(sets);
-    QObject::connect(&d, &document::Document::autoCoverageProgress, [](int n, double covered) {
-        printMessage(QString("auto: %1 sets, coverage %2%").arg(n).arg(covered * 100, 0, 'f', 1));
+    if (parser.isSet(maxSets)) // the geodesic planner's; another planner names it unknown
+        request.plannerParameters.insert("max_sets", parser.value(maxSets));
+    QObject::connect(&d, &document::Document::autoCoverageProgress, [](double, double covered) {
+        if (covered >= 0.0)
+            printMessage(QString("auto: %1% of the coverable zone").arg(covered * 100, 0, 'f', 1));
     });
     d.requestAutoCoverage(request);
     d.waitForAutoCoverage();
     const document::AutoCoverageOutcome& outcome = d.lastAutoCoverage();
     if (!outcome.finished)
         throw InputError(("automatic coverage: " + outcome.message).toStdString());
-    return QJsonObject{{"sets_added", outcome.setsAdded},
-                       {"coverage", outcome.coverage.coverage},
-                       {"stop_reason", outcome.message}};
+    QJsonObject out{{"planner", request.plannerId},
+                    {"sets_added", outcome.setsAdded},
+                    {"viewpoints_added", outcome.viewpointsAdded},
+                    {"coverage", outcome.coverage.coverage},
+                    {"coverable_coverage", outcome.coverage.coverableCoverage},
+                    {"stop_reason", outcome.message}};
+    if (outcome.lowerBound >= 0.0)
+        out.insert("lower_bound", outcome.lowerBound);
+    return out;
 }
 
 int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
@@ -239,13 +247,20 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     const QCommandLineOption autoCover("auto", "Then cover the rest automatically.");
     const QCommandLineOption target("target-coverage", "Automatic: stop at this fraction.", "F",
                                     "0.95");
-    const QCommandLineOption maxSets("max-sets", "Automatic: most sets to add.", "N", "40");
+    const QCommandLineOption maxSets("max-sets", "Automatic, geodesic: most grid sets to add.",
+                                     "N");
+    const QCommandLineOption planner("coverage-planner",
+                                     "Automatic: the coverage planner plugin (geodesic, "
+                                     "optimise, ...).",
+                                     "ID", "geodesic");
     const QCommandLineOption output(QStringList{"o", "output"}, "Write here instead.",
                                     "OUT.cppproj");
-    parser.addOptions({autoCover, target, maxSets, output});
+    parser.addOptions({autoCover, target, maxSets, planner, output});
     parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kRunUsage));
     const QString input = parser.positionalArguments().at(2);
+    const host::PluginCoveragePlannerProvider planners(context.plugins());
     document::Document d(&criteria);
+    d.setCoveragePlannerProvider(&planners);
     d.load(input);
 
     // One session after the other, as a user would: each preview sees the sets saved before it.
@@ -277,7 +292,7 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     }
     QJsonObject run{{"sessions", sessions}};
     if (parser.isSet(autoCover))
-        run.insert("auto", runAuto(context, d, parser, planning, target, maxSets));
+        run.insert("auto", runAuto(context, d, parser, planning, target, maxSets, planner));
     d.save(parser.isSet(output) ? parser.value(output) : input);
     QJsonObject out = projectInfo(d, d.filePath());
     out.insert("run", run);

@@ -1,9 +1,10 @@
 #pragma once
 
 #include "document/background_task.h"
+#include "document/coverage_planner_provider.h"
 #include "document/planning_jobs.h"
 #include "document/project_data.h"
-#include "planning/auto_coverage.h"
+#include "planning/node_insertion.h"
 
 #include <atomic>
 #include <functional>
@@ -30,26 +31,23 @@ struct PreviewJob : BackgroundTask<PreviewResult> {
 /// the outcome).
 PreviewResult computePreview(PreviewJob& job);
 
-/// What an automatic coverage run found.
-struct AutoCoverageRun {
-    planning::AutoCoverageResult result;
-    double gridPf = 1.0;      ///< the grid spacing automatic coverage chose
-    double lowerBound = -1.0; ///< the optimiser's
-};
-
-/// One automatic coverage run.
-struct AutoCoverageJob : BackgroundTask<AutoCoverageRun> {
+/// One automatic coverage run: the planner (through the provider), its validated values, and
+/// snapshots of what it plans on.
+struct AutoCoverageJob : BackgroundTask<CoveragePlan> {
     AutoCoverageJob();
+    const CoveragePlannerProvider* planners = nullptr;
     std::shared_ptr<const geometry::PanelMesh> mesh;
     std::unique_ptr<planning::StoppageCriterion> criterion;
     std::vector<planning::Node> existing;
-    planning::AutoCoverageOptions options;
-    AutoCoverageRequest request;
+    planning::InsertionOptions insertion;
+    planning::CoverageOptions coverage;
+    AutoCoverageRequest request; ///< validated
 };
 
-/// Runs automatic coverage (in a worker); `progress(sets, coverage)` is called from it.
-AutoCoverageRun computeAutoCoverage(AutoCoverageJob& job,
-                                    const std::function<void(std::size_t, double)>& progress);
+/// Runs automatic coverage (in a worker): builds the coverage model and runs the planner;
+/// `progress(fraction, coverage)` is called from it.
+CoveragePlan computeAutoCoverage(AutoCoverageJob& job,
+                                 const std::function<void(double, double)>& progress);
 
 /// One evaluation of the saved sets' coverage.
 struct CoverageJob : BackgroundTask<planning::CoverageResult> {

@@ -215,37 +215,36 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
         throw InputError("automatic coverage: there is no panel");
     if (!m_criteria)
         throw InputError("automatic coverage: no stoppage criteria are available");
+    if (!m_planners || m_planners->ids().isEmpty())
+        throw InputError("automatic coverage: no coverage planner plugin is loaded");
     if (!(request.targetCoverage > 0.0 && request.targetCoverage <= 1.0))
         throw InputError("automatic coverage: the target coverage must lie in (0, 1]");
-    if (request.maxSets < 1)
-        throw InputError("automatic coverage: at least one set must be allowed");
     AutoCoverageRequest checked = request;
     checked.criterionParameters =
         m_criteria->validate(request.criterionId, request.criterionParameters);
+    checked.plannerParameters = m_planners->validate(request.plannerId, request.plannerParameters);
     planning::CameraModel camera = m_data.camera;
-    // The mode chooses its own grid spacing (completeCoverage): pf > 1 leaves gaps by design.
     camera.projectionFactor = request.projectionFactor;
     camera.validate();
     auto job = std::make_shared<detail::AutoCoverageJob>();
+    job->planners = m_planners;
     job->criterion = m_criteria->create(checked.criterionId, checked.criterionParameters);
     job->mesh = m_data.panel.mesh;
     for (const SavedSet& s : m_data.sets)
         job->existing.insert(job->existing.end(), s.nodes->nodes.begin(), s.nodes->nodes.end());
-    job->options.insertion = insertionOptions(camera);
-    job->options.coverage = request.coverage;
+    job->insertion = insertionOptions(camera);
+    job->coverage = request.coverage;
     // The document's zone unless the request brings its own.
-    if (job->options.coverage.faceMask.empty())
-        job->options.coverage.faceMask = inspectionZone();
-    job->options.targetCoverage = request.targetCoverage;
-    job->options.maxSets = request.maxSets;
+    if (job->coverage.faceMask.empty())
+        job->coverage.faceMask = inspectionZone();
     job->request = checked;
     abandonAutoCoverage(tr("superseded by a new request"));
     m_autoJob = job;
     const auto work = [this, job](detail::AutoCoverageJob& j) {
-        return detail::computeAutoCoverage(j, [this, job](std::size_t sets, double coverage) {
-            postToThreadOf(this, [this, job, sets, coverage] {
+        return detail::computeAutoCoverage(j, [this, job](double fraction, double coverage) {
+            postToThreadOf(this, [this, job, fraction, coverage] {
                 if (job == m_autoJob)
-                    emit autoCoverageProgress(static_cast<int>(sets), coverage);
+                    emit autoCoverageProgress(fraction, coverage);
             });
         });
     };
@@ -254,46 +253,75 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
         [this](const std::shared_ptr<detail::AutoCoverageJob>& j) { deliverAutoCoverage(j); });
 }
 
+namespace {
+
+// A saved set's name for a planned set: grids grown by the criterion are numbered on from the
+// document's sets, gap filling is "gap fill", anything else keeps the planner's name.
+QString plannedSetName(const CoveragePlanSet& set, int& counter) {
+    ++counter;
+    if (!set.grid)
+        return Document::tr("gap fill");
+    if (set.stats || set.name.isEmpty())
+        return Document::tr("auto %1").arg(counter);
+    return set.name;
+}
+
+} // namespace
+
 void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job) {
     if (job != m_autoJob)
         return;
     m_autoJob.reset();
-    const TaskOutcome<detail::AutoCoverageRun>& outcome = job->outcome();
+    const TaskOutcome<CoveragePlan>& outcome = job->outcome();
     if (!outcome.succeeded()) {
-        m_autoOutcome = {false, outcome.cancelled ? tr("cancelled") : outcome.error, 0, {}};
+        m_autoOutcome = {};
+        m_autoOutcome.message = outcome.cancelled ? tr("cancelled") : outcome.error;
         emit autoCoverageFinished(false, m_autoOutcome.message);
         return;
     }
-    const detail::AutoCoverageRun& run = *outcome.result;
+    const CoveragePlan& plan = *outcome.result;
     const AutoCoverageRequest& r = job->request;
-    if (!run.result.sets.empty()) {
+    int added = 0;
+    int viewpoints = 0;
+    if (plan.viewpoints() > 0) {
         m_undo->beginMacro(tr("Automatic coverage"));
         int n = static_cast<int>(m_data.sets.size());
-        for (const planning::AutoSet& a : run.result.sets) {
-            if (a.insertion.nodes.empty())
+        for (const CoveragePlanSet& planned : plan.sets) {
+            if (planned.nodes.empty())
                 continue;
             SavedSet set;
             set.id = allocateSetId();
-            if (r.planner == CoveragePlanner::Optimise)
-                set.name = tr("optimised %1").arg(++n);
-            else
-                set.name = a.start.point.valid() ? tr("auto %1").arg(++n) : tr("gap fill");
+            set.name = plannedSetName(planned, n);
             set.colour = defaultSetColour(idValue(set.id));
-            set.origin = {a.insertion.nodes.front().position, a.start.angleDeg, run.gridPf,
-                          r.criterionId, r.criterionParameters};
+            set.origin = {planned.nodes.front().position, planned.startAngleDeg,
+                          plan.gridPf.value_or(r.projectionFactor), r.criterionId,
+                          r.criterionParameters};
             auto nodes = std::make_shared<SetNodes>();
-            for (const planning::Node& node : a.insertion.nodes)
+            for (const planning::Node& node : planned.nodes)
                 nodes->nodes.push_back(detail::savedNode(node));
             set.nodes = std::move(nodes);
-            set.stats = a.insertion.stats;
+            if (planned.stats) {
+                set.stats = *planned.stats;
+            } else {
+                set.stats.nodes = planned.nodes.size();
+                set.stats.leaves = planned.nodes.size();
+            }
+            ++added;
+            viewpoints += static_cast<int>(planned.nodes.size());
             m_undo->push(new AddSetCommand(*this, std::move(set)));
         }
         m_undo->endMacro();
     }
-    m_autoOutcome = {true, QString::fromStdString(run.result.stopReason),
-                     static_cast<int>(run.result.sets.size()), run.result.coverage, run.lowerBound};
+    m_autoOutcome = {};
+    m_autoOutcome.finished = true;
+    m_autoOutcome.message = plan.stopReason;
+    m_autoOutcome.setsAdded = added;
+    m_autoOutcome.viewpointsAdded = viewpoints;
+    m_autoOutcome.coverage = plan.coverage;
+    m_autoOutcome.lowerBound = plan.lowerBound.value_or(-1.0);
+    m_autoOutcome.figures = plan.figures;
     // The run's own evaluation is of the sets as they are now (the ones it added included).
-    setCoverage(run.result.coverage);
+    setCoverage(plan.coverage);
     emit autoCoverageFinished(true, m_autoOutcome.message);
 }
 
@@ -302,7 +330,8 @@ void Document::abandonAutoCoverage(const QString& reason) {
         return;
     m_autoJob->cancel();
     m_autoJob.reset();
-    m_autoOutcome = {false, reason, 0, {}};
+    m_autoOutcome = {};
+    m_autoOutcome.message = reason;
     emit autoCoverageFinished(false, reason);
 }
 

@@ -1,7 +1,9 @@
 #include "geodesic_plugin.h"
 
+#include "geometry/error.h"
 #include "planning/auto_coverage.h"
 #include "planning/camera_model.h"
+#include "planning/gap_filling.h"
 
 #include <algorithm>
 
@@ -18,6 +20,66 @@ pluginapi::CoveragePlanSet gridSet(const planning::AutoSet& set, std::size_t ind
     return out;
 }
 
+// Progress of a stage that reports coverage, as the fraction of the target reached.
+std::function<bool(std::size_t, double)>
+coverageProgress(const pluginapi::CoverageRequest& request) {
+    const double target = request.targetCoverage;
+    return [&request, target](std::size_t, double coverage) {
+        return !request.progress ||
+               request.progress(std::clamp(coverage / target, 0.0, 1.0), coverage);
+    };
+}
+
+// The paper's method: grids from automatic starts at one spacing, as far as they go (the
+// target would stop them early; every grid is kept, however small).
+pluginapi::CoveragePlan gridsOnly(const pluginapi::CoverageRequest& request,
+                                  planning::AutoCoverageOptions options, double pf) {
+    options.insertion.camera.projectionFactor = pf;
+    options.targetCoverage = 1.0;
+    const planning::AutoCoverageResult r = planning::autoCover(
+        request.model, request.criterion, request.existing, options, coverageProgress(request));
+    pluginapi::CoveragePlan plan;
+    std::size_t gridNodes = 0;
+    for (const planning::AutoSet& set : r.sets) {
+        plan.sets.push_back(gridSet(set, plan.sets.size() + 1));
+        gridNodes += set.insertion.nodes.size();
+    }
+    plan.coverage = r.coverage;
+    plan.stopReason = QString::fromStdString(r.stopReason);
+    plan.elapsedMs = r.elapsedMs;
+    plan.gridPf = pf;
+    plan.figures.insert(QStringLiteral("grid_pf"), pf);
+    plan.figures.insert(QStringLiteral("grid_viewpoints"), static_cast<qlonglong>(gridNodes));
+    plan.figures.insert(QStringLiteral("gap_fill_viewpoints"), 0);
+    return plan;
+}
+
+// Gap filling alone: single viewpoints into what the existing plan leaves (no pruning: the
+// saved sets are the engineer's and stay).
+pluginapi::CoveragePlan gapFillOnly(const pluginapi::CoverageRequest& request, bool fill) {
+    if (!fill)
+        throw InputError("geodesic: grids=false and fill=false leave nothing to plan");
+    planning::GapFillOptions options;
+    options.targetCoverage = request.targetCoverage;
+    planning::GapFillResult r =
+        planning::fillGaps(request.model, request.existing, options, coverageProgress(request));
+    pluginapi::CoveragePlan plan;
+    if (!r.nodes.empty()) {
+        pluginapi::CoveragePlanSet gaps;
+        gaps.name = QStringLiteral("gap fill");
+        gaps.nodes = std::move(r.nodes);
+        gaps.grid = false;
+        plan.sets.push_back(std::move(gaps));
+    }
+    plan.coverage = std::move(r.coverage);
+    plan.stopReason = QString::fromStdString(r.stopReason);
+    plan.elapsedMs = r.elapsedMs;
+    plan.figures.insert(QStringLiteral("grid_viewpoints"), 0);
+    plan.figures.insert(QStringLiteral("gap_fill_viewpoints"),
+                        static_cast<qlonglong>(plan.viewpoints()));
+    return plan;
+}
+
 } // namespace
 
 pluginapi::ParameterSchema GeodesicCoveragePlugin::parameters() const {
@@ -30,17 +92,21 @@ pluginapi::ParameterSchema GeodesicCoveragePlugin::parameters() const {
         flag("fill", true,
              QStringLiteral("Close what the grids leave with single viewpoints and prune; off: "
                             "the grids alone, as far as they go (the paper's method)")),
+        flag("grids", true,
+             QStringLiteral("Grow new grids; off: only gap filling over the saved viewpoints "
+                            "(Plan > Fill Gaps)")),
     };
 }
 
 pluginapi::CoveragePlan
 GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
                              const pluginapi::ParameterValues& values) const {
+    if (!values.value(QStringLiteral("grids")).toBool())
+        return gapFillOnly(request, values.value(QStringLiteral("fill")).toBool());
     planning::AutoCoverageOptions options;
     options.insertion = request.insertion;
     const bool fill = values.value(QStringLiteral("fill")).toBool();
-    // Without gap filling the grids go as far as they can: the target would stop them early.
-    options.targetCoverage = fill ? request.targetCoverage : 1.0;
+    options.targetCoverage = request.targetCoverage;
     options.maxSets = static_cast<std::size_t>(values.value(QStringLiteral("max_sets")).toInt());
     std::vector<double> gridPfs = planning::kCompleteCoverageGridPfs;
     if (const double pf = values.value(QStringLiteral("grid_pf")).toDouble(); pf > 0.0) {
@@ -49,13 +115,13 @@ GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
         check.validate(); // InputError for a pf the camera cannot use
         gridPfs = {pf};
     }
-    const double target = request.targetCoverage;
-    const auto progress = [&request, target](std::size_t, double coverage) {
-        return !request.progress ||
-               request.progress(std::clamp(coverage / target, 0.0, 1.0), coverage);
-    };
-    const planning::CompleteCoverageResult r = planning::completeCoverage(
-        request.model, request.criterion, request.existing, options, gridPfs, progress);
+    if (!fill)
+        return gridsOnly(request, options,
+                         gridPfs.size() == 1 ? gridPfs.front()
+                                             : request.insertion.camera.projectionFactor);
+    const planning::CompleteCoverageResult r =
+        planning::completeCoverage(request.model, request.criterion, request.existing, options,
+                                   gridPfs, coverageProgress(request));
 
     pluginapi::CoveragePlan plan;
     for (const planning::AutoSet& set : r.grids.sets)
@@ -63,21 +129,21 @@ GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     std::size_t gridNodes = 0;
     for (const pluginapi::CoveragePlanSet& set : plan.sets)
         gridNodes += set.nodes.size();
-    if (fill && !r.gapFill.empty()) {
+    if (!r.gapFill.empty()) {
         pluginapi::CoveragePlanSet gaps;
         gaps.name = QStringLiteral("gap fill");
         gaps.nodes = r.gapFill;
         gaps.grid = false;
         plan.sets.push_back(std::move(gaps));
     }
-    plan.coverage = fill ? r.coverage : r.grids.coverage;
-    plan.stopReason = QString::fromStdString(fill ? r.stopReason : r.grids.stopReason);
+    plan.coverage = r.coverage;
+    plan.stopReason = QString::fromStdString(r.stopReason);
     plan.elapsedMs = r.elapsedMs;
     plan.gridPf = r.gridPf;
     plan.figures.insert(QStringLiteral("grid_pf"), r.gridPf);
     plan.figures.insert(QStringLiteral("grid_viewpoints"), static_cast<qlonglong>(gridNodes));
     plan.figures.insert(QStringLiteral("gap_fill_viewpoints"),
-                        static_cast<qlonglong>(fill ? r.gapFill.size() : 0));
+                        static_cast<qlonglong>(r.gapFill.size()));
     return plan;
 }
 
