@@ -57,8 +57,14 @@ std::span<const Command> commands() {
                 "[--units U] [-o PATH.json]",
                 runTravelCommand},
         Command{"export",
-                "export PATH.json|PLAN.json --post ID [--param KEY=VALUE]... [--planner ID] "
-                "[--planner-param KEY=VALUE]... [--mesh MESH] [--units U] -o FILE",
+                "export PATH.json|PLAN.json|P.cppproj --post ID [--param KEY=VALUE]... [--planner "
+                "ID] [--planner-param KEY=VALUE]... [--mesh MESH] [--units U] [--robot ID | "
+                "--robot-file URDF] [--solver ID] [--solver-param KEY=VALUE]... [--base "
+                "X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] "
+                "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] [--tilt-tol "
+                "DEG] [--standoff-tol MM] [--margin MM] [--floor Z | --no-floor] [--camera-box "
+                "X,Y,Z] [--home J1,...,J6] [--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] "
+                "[--watch MM] [--flip-penalty S] [--near-clearance-only] [--force] -o FILE",
                 runExportCommand},
         Command{"project",
                 "project new|info|run|export ... (`geocover-cli project SUBCOMMAND --help`)",
@@ -67,18 +73,19 @@ std::span<const Command> commands() {
         Command{"reach",
                 "reach PLAN.json|P.cppproj [--robot ID | --robot-file URDF] [--solver ID] "
                 "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
-                "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] "
-                "[--place [--place-step MM] [--place-yaw-step DEG] "
-                "[--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
+                "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--roll-tol "
+                "DEG] [--tilt-tol DEG] [--standoff-tol MM] [--place [--place-step MM] "
+                "[--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
                 runReachCommand},
         Command{"simulate",
                 "simulate PLAN.json|PATH.json|P.cppproj [--robot ID | --robot-file URDF] "
                 "[--solver ID] [--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] "
-                "[--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
-                "[--min-manipulability F] [--mesh MESH] [--units U] [--margin MM] "
-                "[--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] [--speed F] "
-                "[--accel DEG_S2|A1,...,A6] [--approach MM] [--dwell S] [--trigger S] "
-                "[--watch MM] [--flip-penalty S] [--near-clearance-only] [-o SIM.json]",
+                "[--no-roll] [--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] "
+                "[--roll-tol DEG] [--tilt-tol DEG] [--standoff-tol MM] [--mesh MESH] [--units U] "
+                "[--margin MM] [--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] "
+                "[--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] [--watch MM] "
+                "[--flip-penalty S] [--near-clearance-only] [--approach MM] [--dwell S] [-o "
+                "SIM.json]",
                 runSimulateCommand},
         Command{"report", "report P.cppproj -o FILE [--html] [--program FILE]...",
                 runReportCommand},
