@@ -7,6 +7,7 @@
 #include "gui/panel_loader.h"
 #include "gui/parameters_dock.h"
 #include "gui/recent_files.h"
+#include "gui/playback_view.h"
 #include "gui/robot_cell_ui.h"
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
@@ -20,6 +21,7 @@
 #include "widgets/message_log.h"
 #include "widgets/project_tree.h"
 #include "widgets/robot_dock.h"
+#include "widgets/travel_dock.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
 #include "widgets/zone_tools.h"
@@ -148,6 +150,7 @@ MainWindow::~MainWindow() {
     m_document->cancelAutoCoverage();
     m_document->cancelCoverageEvaluation();
     m_document->cancelRobotJob();
+    m_document->cancelSimulation();
     delete m_loader;
     m_loader = nullptr;
     delete m_binder;
@@ -195,6 +198,7 @@ void MainWindow::createDocks() {
     tabifyDockWidget(history, robot);
     history->raise();
     connect(&m_robotCell->dock(), &RobotDock::problem, this, &MainWindow::report);
+    createTravelDock(history);
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
@@ -224,6 +228,25 @@ void MainWindow::createDocks() {
     connect(m_projectTree->model(), &QAbstractItemModel::dataChanged, this, fitLater);
     connect(m_projectTree->model(), &QAbstractItemModel::rowsInserted, this, fitLater);
     connect(m_parameters, &ParametersPanel::problem, this, &MainWindow::report);
+}
+
+void MainWindow::createTravelDock(QDockWidget* beside) {
+    m_travel = new TravelDock(m_document.get(), this);
+    QDockWidget* travel =
+        addDock(m_travel, tr("Travel"), "travelDock", Qt::RightDockWidgetArea);
+    tabifyDockWidget(beside, travel);
+    connect(m_travel, &TravelDock::problem, this, &MainWindow::report);
+    connect(m_actions.simulate, &QAction::triggered, this, [this, travel] {
+        travel->show();
+        travel->raise();
+        m_travel->simulate();
+    });
+    m_playback = new PlaybackView(*m_document, *m_travel, m_robotCell->view(), this);
+    connect(m_playback, &PlaybackView::viewpointReached, this,
+            [this](std::optional<ViewpointKey> key) {
+                m_viewport->setHighlightedViewpoint(key ? m_binder->refFor(*key)
+                                                        : std::nullopt);
+            });
 }
 
 void MainWindow::createStatusBar() {

@@ -42,6 +42,8 @@ class ParametersPanel;
 class ProjectTree;
 class RecentFiles;
 class RobotCellUi;
+class PlaybackView;
+class TravelDock;
 class TaskProgress;
 class ViewpointsView;
 class ZoneEditor;
@@ -74,6 +76,9 @@ public:
     ZoneTools& zoneTools() const { return *m_zoneTools; }
     /// The robot cell: provider, Robot dock and the cell in the viewport (robot_cell_ui.h).
     RobotCellUi& robotCell() const { return *m_robotCell; }
+    /// The Travel dock: Simulate, the cycle time and the moves, the playback timeline.
+    TravelDock& travelDock() const { return *m_travel; }
+    PlaybackView& playbackView() const { return *m_playback; }
     /// The document's coverage evaluation (heat map, status bar); empty when there is none.
     const std::optional<planning::CoverageResult>& coverage() const;
 
@@ -103,6 +108,8 @@ private:
     QDockWidget* addDock(QWidget* content, const QString& title, const char* name,
                          Qt::DockWidgetArea area);
     void createStatusBar();
+    /// The Travel dock beside `beside`, its Simulate action and the playback in the viewport.
+    void createTravelDock(QDockWidget* beside);
     void fillPluginMenus();
     void connectFileActions();
     void connectViewActions();
@@ -169,6 +176,8 @@ private:
     ZoneTools* m_zoneTools = nullptr;
     ZoneEditor* m_zoneEditor = nullptr;
     RobotCellUi* m_robotCell = nullptr;
+    TravelDock* m_travel = nullptr;
+    PlaybackView* m_playback = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/placement.h"
 #include "document/robot_provider.h"
+#include "motion/collision_scene.h"
 #include "viewport/viewport.h"
 #include "widgets/viewpoints_view.h"
 
@@ -24,7 +25,8 @@ robot::JointVector homeJoints(const robot::RobotModel& model) {
 }
 
 viewport::RobotView robotView(const robot::RobotModel& model, const robot::JointVector& q,
-                              const planning::RigidTransform& base) {
+                              const planning::RigidTransform& base,
+                              const std::string& redLink = {}) {
     const auto frames = robot::jointFrames(model, q);
     const bool anyVisual = std::any_of(model.shapes.begin(), model.shapes.end(),
                                        [](const robot::LinkShape& s) { return !s.collision; });
@@ -41,6 +43,7 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
         p.size = s.size;
         p.radius = s.radius;
         p.length = s.length;
+        p.highlighted = !redLink.empty() && s.link == redLink;
         p.type = s.type == robot::LinkShape::Type::Box ? viewport::RobotPrimitive::Type::Box
                  : s.type == robot::LinkShape::Type::Cylinder
                      ? viewport::RobotPrimitive::Type::Cylinder
@@ -50,7 +53,29 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
     return view;
 }
 
+/// The robot at a playback pose with the link at fault red, and the camera body (the box the
+/// simulation checks: motion::CameraBody in the camera frame, carried by the mount).
+viewport::RobotView playbackView(const robot::RobotModel& model,
+                                 const RobotCellView::PlaybackPose& pose,
+                                 const document::RobotCell& cell) {
+    const planning::RigidTransform base = cell.baseFrame();
+    viewport::RobotView view = robotView(model, pose.joints, base, pose.collidingLink);
+    const motion::CameraBody body;
+    viewport::RobotPrimitive camera;
+    camera.pose = base * robot::forwardKinematics(model, pose.joints) * cell.mountFrame();
+    camera.pose.translation += camera.pose.rotation * body.center;
+    camera.size = body.size;
+    camera.highlighted = pose.collidingLink == "camera";
+    view.shapes.push_back(camera);
+    return view;
+}
+
 } // namespace
+
+void RobotCellView::setPlaybackPose(std::optional<PlaybackPose> pose) {
+    m_playback = std::move(pose);
+    updateRobot();
+}
 
 RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& viewport,
                              ViewpointsView& viewpoints, QObject* parent)
@@ -66,8 +91,10 @@ RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& v
         updateMap();
         updateRobot();
     });
-    connect(viewpoints.selectionModel(), &QItemSelectionModel::selectionChanged, this,
-            &RobotCellView::updateRobot);
+    connect(viewpoints.selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        m_playback.reset(); // a viewpoint chosen in the table: its pose again
+        updateRobot();
+    });
     refresh();
 }
 
@@ -102,6 +129,13 @@ void RobotCellView::updateRobot() {
         m_viewport->setRobot(std::nullopt);
         return;
     }
+    if (m_playback) {
+        m_drawnJoints = m_playback->joints;
+        m_drawnRedLink = m_playback->collidingLink;
+        m_viewport->setRobot(playbackView(*model, *m_playback, *cell));
+        return;
+    }
+    m_drawnRedLink.clear();
     robot::JointVector q = homeJoints(*model);
     if (const std::optional<ViewpointKey> key = m_viewpoints.selectedViewpoint(); key && reach)
         if (const robot::ViewpointReach* r = reach->find(key->set, std::size_t(key->index));

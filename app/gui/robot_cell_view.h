@@ -6,6 +6,7 @@
 #include <QPointer>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace geocover::document {
 class Document;
@@ -37,6 +38,18 @@ public:
     /// The joint vector the robot is drawn at (radians); empty when no robot is drawn.
     std::optional<std::array<double, 6>> drawnJoints() const { return m_drawnJoints; }
 
+    /// Playback (the Travel dock's timeline): the robot at these joints, the link at fault red
+    /// and the camera body drawn, instead of the selected viewpoint's pose; nullopt (or a new
+    /// selection in the table) goes back to that.
+    struct PlaybackPose {
+        std::array<double, 6> joints{};
+        std::string collidingLink; ///< empty: none
+    };
+    void setPlaybackPose(std::optional<PlaybackPose> pose);
+    const std::optional<PlaybackPose>& playbackPose() const { return m_playback; }
+    /// The links drawn red (tests).
+    const std::string& drawnCollidingLink() const { return m_drawnRedLink; }
+
 private:
     void loadModel(); ///< the cell's robot, for drawing before any check
     void updateRobot();
@@ -48,6 +61,8 @@ private:
     ViewpointsView& m_viewpoints;
     std::shared_ptr<const robot::RobotModel> m_model;
     std::optional<std::array<double, 6>> m_drawnJoints;
+    std::optional<PlaybackPose> m_playback;
+    std::string m_drawnRedLink;
 };
 
 } // namespace geocover::gui

@@ -189,6 +189,9 @@ void createTravelAndHelpMenus(QMainWindow& w, WindowActions& a) {
         a.planPath = m.add(QObject::tr("&Plan Path"),
                            QObject::tr("Order the saved viewpoints and plan the moves"),
                            QKeySequence(Qt::CTRL | Qt::Key_T));
+        a.simulate = m.add(QObject::tr("&Simulate Robot"),
+                           QObject::tr("Simulate the robot's program over the travel path: "
+                                       "collisions, flips and cycle time (the Travel dock)"));
         a.plannerMenu = m.submenu(QObject::tr("Pla&nner"));
         a.plannerGroup = new QActionGroup(&w);
         a.postMenu = m.submenu(QObject::tr("P&ost-Processor"));

@@ -63,6 +63,7 @@ struct WindowActions {
     QAction* flipOuterSide = nullptr;
     // Travel
     QAction* planPath = nullptr;
+    QAction* simulate = nullptr; ///< the robot's program over the travel path (Travel dock)
     QMenu* plannerMenu = nullptr;
     QActionGroup* plannerGroup = nullptr; ///< data = planner id
     QMenu* postMenu = nullptr;

@@ -97,8 +97,9 @@ CellObject::CellObject(Qt3DCore::QEntity* parent, const Materials& materials)
 void CellObject::setRobot(std::optional<RobotView> robot) {
     TriangleBatch batch;
     if (robot) {
+        const Rgb colliding = Rgb::fromQColor(unreachableColour());
         for (const RobotPrimitive& shape : robot->shapes)
-            addPrimitive(batch, shape, kRobotColour);
+            addPrimitive(batch, shape, shape.highlighted ? colliding : kRobotColour);
         // A flat plate under the base: where the robot stands, even for a robot without shapes.
         planning::RigidTransform plate = robot->base;
         plate.translation += robot->base.rotation * Vec3(0, 0, -5.0);

@@ -19,6 +19,7 @@ struct RobotPrimitive {
     geometry::Vec3 size = geometry::Vec3::Zero(); ///< box edge lengths
     double radius = 0.0;                          ///< cylinder, sphere
     double length = 0.0;                          ///< cylinder, along its local Z
+    bool highlighted = false; ///< drawn red: the link at fault in a collision (playback)
 };
 
 /// The robot as drawn: its shapes at one joint vector, and the base frame.

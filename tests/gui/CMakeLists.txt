@@ -27,6 +27,10 @@ target_compile_definitions(test_translations PRIVATE GEOCOVER_SOURCE_DIR="${PROJ
 geocover_add_test(test_gui_robot SOURCES test_gui_robot.cpp robot_fixtures.h
     LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
 add_dependencies(test_gui_robot geocover_plugins)
+# The Travel dock: Simulate, the figures, the playback timeline posing the robot (offscreen).
+geocover_add_test(test_gui_playback SOURCES test_gui_playback.cpp robot_fixtures.h
+    LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+add_dependencies(test_gui_playback geocover_plugins)
 # The robot drawn for real under Xvfb (gui-robot-render.png in the build folder).
 geocover_add_render_test(test_gui_robot_render SOURCES test_gui_robot_render.cpp
     LIBRARIES geocover::gui LABELS gui)

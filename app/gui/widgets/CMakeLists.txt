@@ -15,7 +15,9 @@ add_library(geocover_gui_widgets STATIC
     reach_text.cpp
     robot_dock.cpp
     shortcuts_dialog.cpp
+    timeline_widget.cpp
     tolerant_spin_box.cpp
+    travel_dock.cpp
     viewpoints_model.cpp
     viewpoints_view.cpp
     zone_tools.cpp
