@@ -150,9 +150,11 @@ private slots:
             QCOMPARE_LE(std::abs(timeline().time() - dock().playback().moveEnd(k)), 1e-9);
             QCOMPARE_LE(maxDifference(*robotView().drawnJoints(), r.moves[k].joints), 1e-9);
         }
-        QCOMPARE(reached.size(), std::size_t(3)); // viewpoints 1, 2, 3 in turn
-        for (std::size_t k = 0; k < 3; ++k)
-            QVERIFY(reached[k] && *reached[k] == *m_window->playbackView().stopKey(r.moves[k].to));
+        // Heading for viewpoint 1 from t = 0 already (said before the spy); then 2 and 3.
+        QCOMPARE(reached.size(), std::size_t(2));
+        for (std::size_t k = 0; k < 2; ++k)
+            QVERIFY(reached[k] &&
+                    *reached[k] == *m_window->playbackView().stopKey(r.moves[k + 1].to));
         const auto key = m_window->playbackView().stopKey(r.moves[2].to);
         QVERIFY(key && key->set == doc().sets().front().id);
         // Mid-move the robot is between the two ends.
