@@ -17,6 +17,7 @@ add_library(geocover_gui STATIC
     recent_files.cpp
     robot_cell_ui.cpp
     robot_cell_view.cpp
+    robot_meshes.cpp
     report_exporter.cpp
     screenshot.cpp
     task_progress.cpp

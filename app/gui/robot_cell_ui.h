@@ -43,12 +43,16 @@ public:
     void setRobotsFolder(const QString& folder);
 
 private:
+    /// Says in the dock's messages which link meshes of a newly chosen robot cannot be drawn.
+    void reportMeshProblems();
+
     document::Document& m_document;
     std::unique_ptr<host::PluginRobotProvider> m_provider;
     QWidget* m_content = nullptr;
     RobotDock* m_dock = nullptr;
     RobotCellView* m_view = nullptr;
     QString m_folder;
+    QString m_meshesChecked; ///< the robot (id or file) whose meshes were last looked at
 };
 
 } // namespace geocover::gui

@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/placement.h"
 #include "document/robot_provider.h"
+#include "gui/robot_meshes.h"
 #include "motion/collision_scene.h"
 #include "viewport/viewport.h"
 #include "widgets/viewpoints_view.h"
@@ -24,6 +25,21 @@ robot::JointVector homeJoints(const robot::RobotModel& model) {
     return q;
 }
 
+viewport::RobotPrimitive::Type primitiveType(robot::LinkShape::Type type) {
+    using T = viewport::RobotPrimitive::Type;
+    switch (type) {
+    case robot::LinkShape::Type::Box:
+        return T::Box;
+    case robot::LinkShape::Type::Cylinder:
+        return T::Cylinder;
+    case robot::LinkShape::Type::Sphere:
+        return T::Sphere;
+    case robot::LinkShape::Type::Mesh:
+        return T::Mesh;
+    }
+    return T::Box;
+}
+
 viewport::RobotView robotView(const robot::RobotModel& model, const robot::JointVector& q,
                               const planning::RigidTransform& base,
                               const std::string& redLink = {}) {
@@ -33,8 +49,12 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
     viewport::RobotView view;
     view.base = base;
     for (const robot::LinkShape& s : model.shapes) {
-        // Visual shapes when the URDF has them (collision ones are coarser), meshes not yet.
-        if (s.collision == anyVisual || s.type == robot::LinkShape::Type::Mesh)
+        // Visual shapes when the URDF has them (collision ones are coarser); a mesh that cannot
+        // be read is left out (RobotCellUi says why).
+        if (s.collision == anyVisual)
+            continue;
+        std::shared_ptr<const geometry::TriangleMesh> mesh;
+        if (s.type == robot::LinkShape::Type::Mesh && !(mesh = linkMesh(s)))
             continue;
         const planning::RigidTransform link =
             s.frame < 0 ? planning::RigidTransform{} : frames[std::size_t(s.frame)];
@@ -44,10 +64,11 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
         p.radius = s.radius;
         p.length = s.length;
         p.highlighted = !redLink.empty() && s.link == redLink;
-        p.type = s.type == robot::LinkShape::Type::Box ? viewport::RobotPrimitive::Type::Box
-                 : s.type == robot::LinkShape::Type::Cylinder
-                     ? viewport::RobotPrimitive::Type::Cylinder
-                     : viewport::RobotPrimitive::Type::Sphere;
+        p.type = primitiveType(s.type);
+        if (mesh) {
+            p.mesh = std::move(mesh);
+            p.size = s.size * 1000.0; // the mesh's metres (URDF units) in mm, with its scale
+        }
         view.shapes.push_back(p);
     }
     return view;

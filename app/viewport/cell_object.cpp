@@ -65,6 +65,18 @@ void addCylinder(TriangleBatch& batch, const planning::RigidTransform& pose, dou
     }
 }
 
+/// A link's mesh (a URDF's STL), flat-shaded: one triangle of the batch per triangle of the mesh.
+void addMesh(TriangleBatch& batch, const planning::RigidTransform& pose,
+             const geometry::TriangleMesh& mesh, const Vec3& scale, const Rgb& colour) {
+    const auto corner = [&](std::size_t v) {
+        return pose.apply(mesh.positions[v].cwiseProduct(scale));
+    };
+    batch.reserve(batch.vertexCount() + 3 * mesh.triangleCount());
+    for (const geometry::Triangle& t : mesh.triangles)
+        batch.addTriangle(corner(std::size_t(t[0])), corner(std::size_t(t[1])),
+                          corner(std::size_t(t[2])), colour);
+}
+
 geometry::Aabb boundsOf(const TriangleBatch& batch) {
     geometry::Aabb box;
     const std::vector<float>& p = batch.positions();
@@ -85,6 +97,10 @@ void addPrimitive(TriangleBatch& batch, const RobotPrimitive& shape, const Rgb& 
         break;
     case RobotPrimitive::Type::Sphere:
         batch.addSphere(shape.pose.translation, shape.radius, colour);
+        break;
+    case RobotPrimitive::Type::Mesh:
+        if (shape.mesh)
+            addMesh(batch, shape.pose, *shape.mesh, shape.size, colour);
         break;
     }
 }

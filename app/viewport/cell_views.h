@@ -7,14 +7,17 @@
 #include "planning/robot_frames.h"
 
 #include <QColor>
+#include <memory>
 #include <vector>
 
 namespace geocover::viewport {
 
 /// One link shape of the robot, posed in the world.
 struct RobotPrimitive {
-    enum class Type { Box, Cylinder, Sphere };
+    enum class Type { Box, Cylinder, Sphere, Mesh };
     Type type = Type::Box;
+    /// Mesh: the triangles in the shape's frame (mm), each corner scaled by `size` first.
+    std::shared_ptr<const geometry::TriangleMesh> mesh;
     planning::RigidTransform pose;                ///< the shape's frame in the world (mm)
     geometry::Vec3 size = geometry::Vec3::Zero(); ///< box edge lengths
     double radius = 0.0;                          ///< cylinder, sphere

@@ -49,6 +49,9 @@ struct LinkShape {
     double radius = 0.0;      ///< cylinder, sphere (mm)
     double length = 0.0;      ///< cylinder, along its local Z (mm)
     std::string meshFile;     ///< Mesh: the file name as the URDF gives it
+    /// Mesh: the file to read (resolveMeshFile); its coordinates are metres like the URDF's,
+    /// times `size` (the scale).
+    std::string meshPath;
     RigidTransform origin;    ///< the shape's frame in the link frame (mm)
 };
 
@@ -67,6 +70,12 @@ struct RobotModel {
 RobotModel loadRobotModel(const std::string& path);
 /// The same for URDF text; `source` names it in messages.
 RobotModel parseRobotModel(const std::string& xml, const std::string& source);
+
+/// Where a URDF's mesh file name points, for a URDF read from `urdfPath`: a relative name is
+/// relative to the URDF's folder, "file://" is stripped, and "package://PKG/REST" (ROS) is
+/// REST in the URDF's folder, else in its parent (the usual urdf/ beside meshes/ layout). The
+/// first candidate when none exists (the caller says it is missing).
+std::string resolveMeshFile(const std::string& meshFile, const std::string& urdfPath);
 
 /// tool0 in base_link at q (mm).
 RigidTransform forwardKinematics(const RobotModel& model, const JointVector& q);

@@ -9,6 +9,8 @@
 #include "gui/robot_cell_ui.h"
 #include "gui/robot_cell_view.h"
 #include "gui_fixtures.h"
+#include "host/robot_loading.h"
+#include "io/stl_writer.h"
 #include "robot_fixtures.h"
 #include "viewport/cell_object.h"
 #include "viewport/scene.h"
@@ -19,10 +21,14 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QUndoStack>
 
 using namespace geocover;
@@ -172,6 +178,69 @@ private slots:
         QCOMPARE(x->value(), 0.0);
         QCOMPARE(doc().cell()->base[0], 0.0);
         QCOMPARE(doc().undoStack()->count() - doc().undoStack()->index(), 9);
+    }
+
+    // A URDF whose only visual is an STL mesh (a disc of 48 triangles, in metres, referenced
+    // the ROS way as package://.../meshes/disc.stl from urdf/ beside meshes/): the robot is drawn
+    // with exactly the mesh's triangles and the base plate; a missing mesh is one message.
+    void stlLinkMeshIsDrawn() {
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkpath("urdf") && QDir(dir.path()).mkpath("meshes"));
+        geometry::TriangleMesh disc;
+        disc.positions.push_back(geometry::Vec3::Zero());
+        constexpr int kTriangles = 48;
+        for (int k = 0; k < kTriangles; ++k) {
+            const double a = 2 * M_PI * k / kTriangles;
+            disc.positions.push_back(geometry::Vec3(0.1 * std::cos(a), 0.1 * std::sin(a), 0.0));
+            disc.triangles.push_back({0, 1 + k, 1 + (k + 1) % kTriangles});
+        }
+        io::writeStlBinary(disc, dir.filePath("meshes/disc.stl").toStdString());
+        QFile in;
+        for (const std::string& d : host::robotDirs(QCoreApplication::applicationDirPath()))
+            if (QFile::exists(QString::fromStdString(d + "/kuka-kr16-2.urdf")))
+                in.setFileName(QString::fromStdString(d + "/kuka-kr16-2.urdf"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QString urdf = QString::fromUtf8(in.readAll());
+        urdf.remove(QRegularExpression(QStringLiteral("<visual>.*?</visual>"),
+                                       QRegularExpression::DotMatchesEverythingOption));
+        const auto writeWithMesh = [&](const QString& file, const QString& mesh) {
+            QString text = urdf;
+            const QString link = QStringLiteral("<link name=\"link_2\">");
+            QVERIFY(text.contains(link));
+            text.replace(link, link + QStringLiteral("<visual><geometry><mesh filename=\"%1\" "
+                                                     "scale=\"2 2 2\"/></geometry></visual>")
+                                          .arg(mesh));
+            QFile out(file);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(text.toUtf8());
+        };
+        const QString withMesh = dir.filePath("urdf/disc-arm.urdf");
+        writeWithMesh(withMesh, QStringLiteral("package://disc_arm/meshes/disc.stl"));
+        const QString missing = dir.filePath("urdf/missing-arm.urdf");
+        writeWithMesh(missing, QStringLiteral("meshes/nowhere.stl"));
+
+        QSignalSpy problems(&dock(), &RobotDock::problem);
+        document::RobotCell cell;
+        cell.robotFile = withMesh;
+        doc().setCell(cell);
+        QCOMPARE(problems.count(), 0);
+        QVERIFY(cellObject().hasRobot());
+        constexpr std::size_t kPlateVertices = 6 * 2 * 3;
+        QCOMPARE(cellObject().robotVertexCount(), 3 * std::size_t(kTriangles) + kPlateVertices);
+        // The disc is 0.1 m · scale 2 = 200 mm in radius: the robot's bounds are at least that.
+        const geometry::Aabb box = cellObject().bounds();
+        QVERIFY(box.max.x() - box.min.x() >= 400.0 - 1e-6 ||
+                box.max.y() - box.min.y() >= 400.0 - 1e-6);
+
+        cell.robotFile = missing;
+        doc().setCell(cell);
+        QCOMPARE(problems.count(), 1);
+        const QString message = problems.at(0).at(0).toString();
+        QVERIFY2(message.contains("link_2") && message.contains("meshes/nowhere.stl") &&
+                     message.contains("not found") &&
+                     message.contains(QDir(dir.filePath("urdf")).filePath("meshes/nowhere.stl")),
+                 qPrintable(message));
+        QCOMPARE(cellObject().robotVertexCount(), kPlateVertices); // drawn without it
     }
 
     void checkReachabilityFillsTheTableAndTheView() {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -72,6 +73,7 @@ void addShapes(RobotModel& model, const urdf::Link& link, int frame,
             const auto& mesh = static_cast<const urdf::Mesh&>(*geometry);
             shape.type = LinkShape::Type::Mesh;
             shape.meshFile = mesh.filename;
+            shape.meshPath = resolveMeshFile(mesh.filename, model.source);
             shape.size = Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z);
             break;
         }
@@ -106,6 +108,26 @@ urdf::ModelInterfaceSharedPtr parseQuietly(const std::string& xml, std::string& 
 }
 
 } // namespace
+
+std::string resolveMeshFile(const std::string& meshFile, const std::string& urdfPath) {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(urdfPath).parent_path();
+    const std::string_view package = "package://", file = "file://";
+    std::string_view name = meshFile;
+    if (name.substr(0, file.size()) == file)
+        return std::string(name.substr(file.size()));
+    if (name.substr(0, package.size()) == package) {
+        name.remove_prefix(package.size());
+        const auto slash = name.find('/');
+        const fs::path rest(std::string(slash == name.npos ? name : name.substr(slash + 1)));
+        for (const fs::path& candidate : {folder / rest, folder.parent_path() / rest})
+            if (std::error_code ec; fs::exists(candidate, ec))
+                return candidate.string();
+        return (folder / rest).string();
+    }
+    const fs::path path(meshFile);
+    return path.is_absolute() ? meshFile : (folder / path).string();
+}
 
 RobotModel parseRobotModel(const std::string& xml, const std::string& source) {
     std::string parseError;
