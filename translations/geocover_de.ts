@@ -448,6 +448,14 @@
         <source>Write the inspection plan report (PDF or HTML)</source>
         <translation>Den Prüfplanbericht schreiben (PDF oder HTML)</translation>
     </message>
+    <message>
+        <source>&amp;Simulate Robot</source>
+        <translation>Roboter &amp;simulieren</translation>
+    </message>
+    <message>
+        <source>Simulate the robot&apos;s program over the travel path: collisions, flips and cycle time (the Travel dock)</source>
+        <translation>Das Roboterprogramm über den Verfahrweg simulieren: Kollisionen, Konfigurationswechsel und Taktzeit (Fenster Verfahrweg)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -663,6 +671,14 @@
     <message>
         <source>%1 of %2 viewpoints reachable</source>
         <translation>%1 von %2 Blickpunkten erreichbar</translation>
+    </message>
+    <message>
+        <source>what was simulated changed</source>
+        <translation>das Simulierte hat sich geändert</translation>
+    </message>
+    <message>
+        <source>cycle time %1 s, %2 collision(s), %3 flip(s)</source>
+        <translation>Taktzeit %1 s, %2 Kollision(en), %3 Konfigurationswechsel</translation>
     </message>
 </context>
 <context>
@@ -1864,6 +1880,160 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>%1 — cancelling…</source>
         <translation>%1 — wird abgebrochen…</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TimelineWidget</name>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>◀|</source>
+        <translation>◀|</translation>
+    </message>
+    <message>
+        <source>|▶</source>
+        <translation>|▶</translation>
+    </message>
+    <message>
+        <source>Play or pause the robot&apos;s program</source>
+        <translation>Das Roboterprogramm abspielen oder anhalten</translation>
+    </message>
+    <message>
+        <source>Back to the previous move&apos;s end</source>
+        <translation>Zurück zum Ende der vorigen Bewegung</translation>
+    </message>
+    <message>
+        <source>On to the next move&apos;s end</source>
+        <translation>Weiter zum Ende der nächsten Bewegung</translation>
+    </message>
+    <message>
+        <source>Time in the program; red where the robot collides</source>
+        <translation>Zeit im Programm; rot, wo der Roboter kollidiert</translation>
+    </message>
+    <message>
+        <source>Playback speed, times real time</source>
+        <translation>Wiedergabegeschwindigkeit, mal Echtzeit</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TravelDock</name>
+    <message>
+        <source>home</source>
+        <translation>Grundstellung</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3)</source>
+        <translation>%1 (%2, %3)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1 hits %2</source>
+        <translation>%1 trifft %2</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>Simulieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Simulate the robot&apos;s program over the travel path: joint solutions, collisions and cycle time</source>
+        <translation>Das Roboterprogramm über den Verfahrweg simulieren: Gelenklösungen, Kollisionen und Taktzeit</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Nach</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Clearance (mm)</source>
+        <translation>Abstand (mm)</translation>
+    </message>
+    <message>
+        <source>Contact</source>
+        <translation>Kontakt</translation>
+    </message>
+    <message>
+        <source>Via (mm)</source>
+        <translation>Zwischenpunkt (mm)</translation>
+    </message>
+    <message>
+        <source>Flip</source>
+        <translation>Wechsel</translation>
+    </message>
+    <message>
+        <source>Double-click a move to play from its start</source>
+        <translation>Doppelklick auf eine Bewegung spielt ab ihrem Anfang ab</translation>
+    </message>
+    <message>
+        <source>Cycle time (s):</source>
+        <translation>Taktzeit (s):</translation>
+    </message>
+    <message>
+        <source>Collisions:</source>
+        <translation>Kollisionen:</translation>
+    </message>
+    <message>
+        <source>Configuration flips:</source>
+        <translation>Konfigurationswechsel:</translation>
+    </message>
+    <message>
+        <source>Smallest clearance (mm):</source>
+        <translation>Kleinster Abstand (mm):</translation>
+    </message>
+    <message>
+        <source>Viewpoints passed over:</source>
+        <translation>Übergangene Blickpunkte:</translation>
+    </message>
+    <message>
+        <source>Simulation: %1</source>
+        <translation>Simulation: %1</translation>
+    </message>
+    <message>
+        <source>Simulating…</source>
+        <translation>Simuliere…</translation>
+    </message>
+    <message>
+        <source>Simulated: %1</source>
+        <translation>Simuliert: %1</translation>
+    </message>
+    <message>
+        <source>Simulation cancelled</source>
+        <translation>Simulation abgebrochen</translation>
+    </message>
+    <message>
+        <source>Not simulated: plan a travel path, choose a robot, then Simulate</source>
+        <translation>Nicht simuliert: Verfahrweg planen, Roboter wählen, dann Simulieren</translation>
+    </message>
+    <message>
+        <source>flip</source>
+        <translation>Wechsel</translation>
     </message>
 </context>
 <context>

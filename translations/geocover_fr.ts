@@ -448,6 +448,14 @@
         <source>Write the inspection plan report (PDF or HTML)</source>
         <translation>Écrire le rapport du plan d&apos;inspection (PDF ou HTML)</translation>
     </message>
+    <message>
+        <source>&amp;Simulate Robot</source>
+        <translation>&amp;Simuler le robot</translation>
+    </message>
+    <message>
+        <source>Simulate the robot&apos;s program over the travel path: collisions, flips and cycle time (the Travel dock)</source>
+        <translation>Simuler le programme du robot sur la trajectoire : collisions, changements de configuration et temps de cycle (fenêtre Trajectoire)</translation>
+    </message>
 </context>
 <context>
     <name>Screenshot</name>
@@ -663,6 +671,14 @@
     <message>
         <source>%1 of %2 viewpoints reachable</source>
         <translation>%1 points de vue sur %2 atteignables</translation>
+    </message>
+    <message>
+        <source>what was simulated changed</source>
+        <translation>ce qui a été simulé a changé</translation>
+    </message>
+    <message>
+        <source>cycle time %1 s, %2 collision(s), %3 flip(s)</source>
+        <translation>temps de cycle %1 s, %2 collision(s), %3 changement(s) de configuration</translation>
     </message>
 </context>
 <context>
@@ -1864,6 +1880,160 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>%1 — cancelling…</source>
         <translation>%1 — annulation…</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TimelineWidget</name>
+    <message>
+        <source>Play</source>
+        <translation>Lire</translation>
+    </message>
+    <message>
+        <source>◀|</source>
+        <translation>◀|</translation>
+    </message>
+    <message>
+        <source>|▶</source>
+        <translation>|▶</translation>
+    </message>
+    <message>
+        <source>Play or pause the robot&apos;s program</source>
+        <translation>Lire le programme du robot ou le mettre en pause</translation>
+    </message>
+    <message>
+        <source>Back to the previous move&apos;s end</source>
+        <translation>Retour à la fin du mouvement précédent</translation>
+    </message>
+    <message>
+        <source>On to the next move&apos;s end</source>
+        <translation>Jusqu&apos;à la fin du mouvement suivant</translation>
+    </message>
+    <message>
+        <source>Time in the program; red where the robot collides</source>
+        <translation>Temps dans le programme ; en rouge là où le robot entre en collision</translation>
+    </message>
+    <message>
+        <source>Playback speed, times real time</source>
+        <translation>Vitesse de lecture, en multiple du temps réel</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>geocover::gui::TravelDock</name>
+    <message>
+        <source>home</source>
+        <translation>position de repos</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3)</source>
+        <translation>%1 (%2, %3)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1 hits %2</source>
+        <translation>%1 touche %2</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>Simuler</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Simulate the robot&apos;s program over the travel path: joint solutions, collisions and cycle time</source>
+        <translation>Simuler le programme du robot sur la trajectoire : solutions articulaires, collisions et temps de cycle</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>De</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>Clearance (mm)</source>
+        <translation>Distance (mm)</translation>
+    </message>
+    <message>
+        <source>Contact</source>
+        <translation>Contact</translation>
+    </message>
+    <message>
+        <source>Via (mm)</source>
+        <translation>Point de passage (mm)</translation>
+    </message>
+    <message>
+        <source>Flip</source>
+        <translation>Changement</translation>
+    </message>
+    <message>
+        <source>Double-click a move to play from its start</source>
+        <translation>Double-cliquer sur un mouvement pour lire depuis son début</translation>
+    </message>
+    <message>
+        <source>Cycle time (s):</source>
+        <translation>Temps de cycle (s) :</translation>
+    </message>
+    <message>
+        <source>Collisions:</source>
+        <translation>Collisions :</translation>
+    </message>
+    <message>
+        <source>Configuration flips:</source>
+        <translation>Changements de configuration :</translation>
+    </message>
+    <message>
+        <source>Smallest clearance (mm):</source>
+        <translation>Plus petite distance (mm) :</translation>
+    </message>
+    <message>
+        <source>Viewpoints passed over:</source>
+        <translation>Points de vue sautés :</translation>
+    </message>
+    <message>
+        <source>Simulation: %1</source>
+        <translation>Simulation : %1</translation>
+    </message>
+    <message>
+        <source>Simulating…</source>
+        <translation>Simulation…</translation>
+    </message>
+    <message>
+        <source>Simulated: %1</source>
+        <translation>Simulé : %1</translation>
+    </message>
+    <message>
+        <source>Simulation cancelled</source>
+        <translation>Simulation annulée</translation>
+    </message>
+    <message>
+        <source>Not simulated: plan a travel path, choose a robot, then Simulate</source>
+        <translation>Non simulé : planifier une trajectoire, choisir un robot, puis Simuler</translation>
+    </message>
+    <message>
+        <source>flip</source>
+        <translation>changement</translation>
     </message>
 </context>
 <context>
