@@ -458,6 +458,25 @@
     </message>
 </context>
 <context>
+    <name>RobotMeshes</name>
+    <message>
+        <source>link %1: mesh &apos;%2&apos; not found (looked for %3)</source>
+        <translation>Glied %1: Netz &apos;%2&apos; nicht gefunden (gesucht: %3)</translation>
+    </message>
+    <message>
+        <source>link %1: mesh &apos;%2&apos;: only STL meshes are drawn</source>
+        <translation>Glied %1: Netz &apos;%2&apos;: nur STL-Netze werden gezeichnet</translation>
+    </message>
+    <message>
+        <source>link %1: %2</source>
+        <translation>Glied %1: %2</translation>
+    </message>
+    <message>
+        <source>Robot %1: %2</source>
+        <translation>Roboter %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>Screenshot</name>
     <message>
         <source>%1: the work did not finish in time</source>
@@ -1838,6 +1857,62 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Base map: %1 floor cells, best %2 of %3 reachable.</source>
         <translation>Sockelkarte: %1 Bodenzellen, beste %2 von %3 erreichbar.</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try it turned up to this much about the optical axis (0: off)</source>
+        <translation>Wenn ein Blickpunkt wie geplant nicht erreichbar ist: ihn auch um bis zu so viel um die optische Achse gedreht versuchen (0: aus)</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try the optical axis tilted up to this much, still looking at the same surface point (0: off)</source>
+        <translation>Wenn ein Blickpunkt wie geplant nicht erreichbar ist: die optische Achse auch um bis zu so viel geneigt versuchen, auf denselben Flächenpunkt blickend (0: aus)</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try the camera this much nearer or farther, within the camera&apos;s depth band (0: off)</source>
+        <translation>Wenn ein Blickpunkt wie geplant nicht erreichbar ist: die Kamera auch um so viel näher oder ferner versuchen, innerhalb ihres Tiefenbereichs (0: aus)</translation>
+    </message>
+    <message>
+        <source>Grid spacing of Place Robot Automatically on the floor</source>
+        <translation>Rasterabstand von „Roboter automatisch platzieren“ auf dem Boden</translation>
+    </message>
+    <message>
+        <source>Place Robot Automatically turns the base from this yaw ...</source>
+        <translation>„Roboter automatisch platzieren“ dreht den Sockel von diesem Gierwinkel …</translation>
+    </message>
+    <message>
+        <source>... to this yaw (a full turn: every direction)</source>
+        <translation>… bis zu diesem (eine volle Drehung: jede Richtung)</translation>
+    </message>
+    <message>
+        <source>Yaw step of Place Robot Automatically</source>
+        <translation>Gierwinkelschritt von „Roboter automatisch platzieren“</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Roll tolerance ±:</source>
+        <translation>Rolltoleranz ±:</translation>
+    </message>
+    <message>
+        <source>Tilt tolerance ±:</source>
+        <translation>Neigungstoleranz ±:</translation>
+    </message>
+    <message>
+        <source>Stand-off tolerance ±:</source>
+        <translation>Abstandstoleranz ±:</translation>
+    </message>
+    <message>
+        <source>Placement step:</source>
+        <translation>Platzierungsschritt:</translation>
+    </message>
+    <message>
+        <source>Placement yaw:</source>
+        <translation>Platzierungs-Gierwinkel:</translation>
     </message>
 </context>
 <context>

@@ -458,6 +458,25 @@
     </message>
 </context>
 <context>
+    <name>RobotMeshes</name>
+    <message>
+        <source>link %1: mesh &apos;%2&apos; not found (looked for %3)</source>
+        <translation>segment %1&#xa0;: maillage &apos;%2&apos; introuvable (cherché&#xa0;: %3)</translation>
+    </message>
+    <message>
+        <source>link %1: mesh &apos;%2&apos;: only STL meshes are drawn</source>
+        <translation>segment %1&#xa0;: maillage &apos;%2&apos;&#xa0;: seuls les maillages STL sont dessinés</translation>
+    </message>
+    <message>
+        <source>link %1: %2</source>
+        <translation>segment %1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Robot %1: %2</source>
+        <translation>Robot %1&#xa0;: %2</translation>
+    </message>
+</context>
+<context>
     <name>Screenshot</name>
     <message>
         <source>%1: the work did not finish in time</source>
@@ -1838,6 +1857,62 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Base map: %1 floor cells, best %2 of %3 reachable.</source>
         <translation>Carte de la base : %1 cases au sol, la meilleure atteint %2 sur %3.</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try it turned up to this much about the optical axis (0: off)</source>
+        <translation>Quand un point de vue n&apos;est pas accessible tel que prévu&#xa0;: l&apos;essayer aussi tourné jusqu&apos;à cette valeur autour de l&apos;axe optique (0&#xa0;: désactivé)</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try the optical axis tilted up to this much, still looking at the same surface point (0: off)</source>
+        <translation>Quand un point de vue n&apos;est pas accessible tel que prévu&#xa0;: essayer aussi l&apos;axe optique incliné jusqu&apos;à cette valeur, visant le même point de la surface (0&#xa0;: désactivé)</translation>
+    </message>
+    <message>
+        <source>When a viewpoint is not reachable as planned: also try the camera this much nearer or farther, within the camera&apos;s depth band (0: off)</source>
+        <translation>Quand un point de vue n&apos;est pas accessible tel que prévu&#xa0;: essayer aussi la caméra plus près ou plus loin de cette valeur, dans sa plage de profondeur (0&#xa0;: désactivé)</translation>
+    </message>
+    <message>
+        <source>Grid spacing of Place Robot Automatically on the floor</source>
+        <translation>Pas de la grille de «&#xa0;Placer le robot automatiquement&#xa0;» au sol</translation>
+    </message>
+    <message>
+        <source>Place Robot Automatically turns the base from this yaw ...</source>
+        <translation>«&#xa0;Placer le robot automatiquement&#xa0;» tourne la base de ce lacet…</translation>
+    </message>
+    <message>
+        <source>... to this yaw (a full turn: every direction)</source>
+        <translation>… jusqu&apos;à ce lacet (un tour complet&#xa0;: toutes les directions)</translation>
+    </message>
+    <message>
+        <source>Yaw step of Place Robot Automatically</source>
+        <translation>Pas de lacet de «&#xa0;Placer le robot automatiquement&#xa0;»</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>à</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>pas</translation>
+    </message>
+    <message>
+        <source>Roll tolerance ±:</source>
+        <translation>Tolérance de roulis ±&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Tilt tolerance ±:</source>
+        <translation>Tolérance d&apos;inclinaison ±&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Stand-off tolerance ±:</source>
+        <translation>Tolérance de distance ±&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Placement step:</source>
+        <translation>Pas de placement&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Placement yaw:</source>
+        <translation>Lacet de placement&#xa0;:</translation>
     </message>
 </context>
 <context>
