@@ -5,6 +5,7 @@
 // cycle time is simulate's; an unreachable viewpoint refuses the export unless --force; a
 // --param that sets what the cell sets is refused.
 
+#include "document/document.h"
 #include "document/plan_json.h"
 #include "motion/controller_config.h"
 #include "planning/robot_frames.h"
@@ -312,6 +313,44 @@ private slots:
                 (l.contains(",S ") ? withSt : without) += 1;
         QVERIFY(withSt > 0);
         QVERIFY(without >= 1);
+    }
+
+    void aProjectsOwnCellIsUsed() {
+        document::Document d;
+        document::SavedSet set;
+        set.name = QStringLiteral("near");
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k)
+            nodes->nodes.push_back(nodeAt(900 + 100 * k, 0, k));
+        set.nodes = std::move(nodes);
+        d.addSet(set);
+        document::RobotCell cell;
+        cell.robotId = QStringLiteral("kuka-kr16-2");
+        cell.base = {0.0, 0.0, -400.0, 0.0, 0.0, 0.0};
+        cell.mount = {0.0, 0.0, 150.0, 0.0, 0.0, 0.0};
+        d.setCell(cell);
+        const QString project = m_dir.filePath("cell.cppproj");
+        d.save(project);
+
+        // No --robot: the project's cell (its panel given by --mesh: the project has none).
+        const QString src = m_dir.filePath("proj.src");
+        const CliRun r = runCli({"export", project, "--post", "kuka-krl", "--mesh",
+                                 m_dir.filePath("plate.stl"), "-o", src});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject robot = r.json().value("robot").toObject();
+        QCOMPARE(robot.value("unreachable").toInt(), 0);
+        QCOMPARE(robot.value("tool").toObject().value("z").toDouble(), 150.0);
+        const auto [cycle, moves] = headerCycle(readFile(src));
+        QCOMPARE_LE(std::abs(cycle - robot.value("cycle_time_s").toDouble()), 0.005);
+        QCOMPARE(moves, 4);
+        const QByteArray dat = readFile(m_dir.filePath("proj.dat"));
+        QCOMPARE(dat.count(",S "), 9); // approach, viewpoint and retract of each viewpoint
+        // --base still overrides the cell's: 10 m away nothing is reachable, so it is refused.
+        const CliRun moved =
+            runCli({"export", project, "--post", "kuka-krl", "--mesh", m_dir.filePath("plate.stl"),
+                    "--base", "10000,0,0,0,0,0", "-o", m_dir.filePath("moved.src")});
+        QCOMPARE(moved.status, 2);
+        QVERIFY2(moved.err.contains("3 of 3 viewpoints are not reachable"), moved.err.constData());
     }
 
     void aParamTheCellSetsIsOneMessage() {
