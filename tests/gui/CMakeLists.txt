@@ -36,6 +36,11 @@ geocover_add_render_test(test_gui_robot_render SOURCES test_gui_robot_render.cpp
     LIBRARIES geocover::gui LABELS gui)
 target_include_directories(test_gui_robot_render PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
 add_dependencies(test_gui_robot_render geocover_plugins)
+# Playback drawn for real under Xvfb: the robot mid-move, the link at fault red.
+geocover_add_render_test(test_gui_playback_render SOURCES test_gui_playback_render.cpp
+    LIBRARIES geocover::gui LABELS gui)
+target_include_directories(test_gui_playback_render PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
+add_dependencies(test_gui_playback_render geocover_plugins)
 # File → Export Program with a robot cell: S/T and the cycle time, "Export Anyway" (offscreen).
 geocover_add_test(test_gui_robot_export SOURCES test_gui_robot_export.cpp
     LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
