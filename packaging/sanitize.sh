@@ -25,12 +25,13 @@ TESTS=(
   test_samples test_footprint test_coverage test_complete_coverage test_node_insertion
   test_document_commands test_document_property test_document_file test_document_preview
   test_document_autosave test_document_kill test_project_cli test_document_zone
-  test_document_cell test_document_background
+  test_document_cell test_document_background test_document_simulation
   test_plugin_metadata test_parameter_schema test_plugin_manager test_plugin_lookup
   test_step_importer test_criteria test_coverage_planners
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
   test_post_processors test_cli test_report
-  test_collision test_sequencing test_controller_config test_simulate_cli test_export_robot_cli
+  test_collision test_sequencing test_controller_config test_playback test_simulate_cli
+  test_export_robot_cli
 )
 
 # The same options as the asan test preset (CMakePresets.json); the suppressions file says why
