@@ -31,7 +31,7 @@ TESTS=(
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
   test_post_processors test_cli test_report
   test_collision test_sequencing test_controller_config test_playback test_simulate_cli
-  test_export_robot_cli
+  test_export_robot_cli test_reachability
 )
 
 # The same options as the asan test preset (CMakePresets.json); the suppressions file says why
