@@ -640,10 +640,6 @@
         <translation>Sitzung %1: Jeder Blickpunkt der Vorschau ist bereits in einem gespeicherten Satz</translation>
     </message>
     <message>
-        <source>optimised %1</source>
-        <translation>optimiert %1</translation>
-    </message>
-    <message>
         <source>gap fill</source>
         <translation>Lückenfüllung</translation>
     </message>
@@ -1194,10 +1190,6 @@ Beides lässt sich rückgängig machen.</numerusform>
         <translation>Weg planen</translation>
     </message>
     <message>
-        <source>%1 sets, %2 % of the coverable zone</source>
-        <translation>%1 Sätze, %2 % der erfassbaren Zone</translation>
-    </message>
-    <message>
         <source>Coverage planning: %1 sets added, %2 % of the coverable zone seen, %3 % of the zone (%4)</source>
         <translation>Abdeckungsplanung: %1 Sätze hinzugefügt, %2 % der erfassbaren Zone gesehen, %3 % der Zone (%4)</translation>
     </message>
@@ -1276,6 +1268,14 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Exported anyway: %1</source>
         <translation>Trotzdem exportiert: %1</translation>
+    </message>
+    <message>
+        <source>%1 % of the coverable zone</source>
+        <translation>%1 % der erfassbaren Zone</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage: %1</source>
+        <translation>Automatische Abdeckung: %1</translation>
     </message>
 </context>
 <context>

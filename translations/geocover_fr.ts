@@ -640,10 +640,6 @@
         <translation>session %1 : chaque point de vue de l&apos;aperçu est déjà dans un ensemble enregistré</translation>
     </message>
     <message>
-        <source>optimised %1</source>
-        <translation>optimisé %1</translation>
-    </message>
-    <message>
         <source>gap fill</source>
         <translation>comblement</translation>
     </message>
@@ -1194,10 +1190,6 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <translation>Planifier le trajet</translation>
     </message>
     <message>
-        <source>%1 sets, %2 % of the coverable zone</source>
-        <translation>%1 ensembles, %2 % de la zone couvrable</translation>
-    </message>
-    <message>
         <source>Coverage planning: %1 sets added, %2 % of the coverable zone seen, %3 % of the zone (%4)</source>
         <translation>Planification de couverture : %1 ensembles ajoutés, %2 % de la zone couvrable vue, %3 % de la zone (%4)</translation>
     </message>
@@ -1276,6 +1268,14 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Exported anyway: %1</source>
         <translation>Exporté quand même : %1</translation>
+    </message>
+    <message>
+        <source>%1 % of the coverable zone</source>
+        <translation>%1 % de la zone couvrable</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage: %1</source>
+        <translation>Couverture automatique : %1</translation>
     </message>
 </context>
 <context>
