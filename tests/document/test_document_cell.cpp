@@ -500,6 +500,13 @@ void TestDocumentCell::reachabilityIsDroppedWhenItsInputsChange() {
     check();
     d.undoStack()->undo(); // the added set goes again: still other viewpoints than checked
     QVERIFY(!d.reachability());
+    check();
+    // The camera's d0 is the tilt tolerance's pivot and bounds the stand-off: answers of
+    // another camera are not these.
+    planning::CameraModel camera = d.camera();
+    camera.standoffMm += 50.0;
+    d.setCamera(camera);
+    QVERIFY(!d.reachability());
 }
 
 void TestDocumentCell::robotJobCancels() {

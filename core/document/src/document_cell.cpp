@@ -44,6 +44,9 @@ void Document::initRobotJobs() {
     connect(this, &Document::setAdded, this, dropAll);
     connect(this, &Document::setRemoved, this, dropAll);
     connect(this, &Document::documentReset, this, dropAll);
+    // The camera's d0 is the tilt tolerance's pivot and bounds the stand-off (the depth band).
+    connect(this, &Document::cameraChanged, this,
+            [this] { dropRobotResults(false, tr("the camera changed")); });
     // Renaming, recolouring or hiding a set keeps its nodes (shared, immutable): keep the answers.
     connect(this, &Document::setChanged, this, [this, dropAll](auto id) {
         const SavedSet* s = set(id);
