@@ -26,16 +26,11 @@ struct ProgramCell {
     motion::SimulationSettings settings;
 };
 
-/// The settings a cell simulates with when the user gives none: the family's home pose and the
-/// model's speed limits (motion::motionLimits), the rest motion::SimulationSettings' defaults.
-motion::SimulationSettings defaultSimulationSettings(const robot::RobotModel& model);
-/// The cell with those settings, the collision options' defaults and the floor at the base's
-/// height: what the workstation exports with, and the CLI without options.
+/// The cell with motion::defaultSimulationSettings, the collision options' defaults and the
+/// floor at the base's height: what the workstation exports with, and the CLI without options.
 ProgramCell defaultProgramCell(const robot::RobotModel& model,
                                const robot::KinematicsSolver& solver,
                                const robot::ReachOptions& reach);
-/// KUKA: A2 −90°, A3 90°, A5 45°; ABB: A5 30°; otherwise every joint 0.
-robot::JointVector defaultHome(const robot::RobotModel& model);
 
 /// The viewpoints (world frame, in visiting order) simulated in the cell against the panel
 /// (world frame): motion::simulate with the scene and the evaluator the cell describes.

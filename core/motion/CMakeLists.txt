@@ -15,6 +15,7 @@ add_library(geocover_motion STATIC
     src/ladder.cpp
     src/sequencing.cpp
     src/simulation.cpp
+    src/default_settings.cpp
     src/playback.cpp
     src/controller_config.cpp
 )

@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
+#include "motion/default_settings.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -16,7 +17,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 /// The home pose: --home (degrees), else one the family's robots park in.
 robot::JointVector homePose(const QCommandLineParser& parser, const robot::RobotModel& model) {
-    robot::JointVector home = host::defaultHome(model);
+    robot::JointVector home = motion::defaultHome(model);
     if (parser.isSet("home")) {
         const auto v = parseNumbers(parser.value("home"), "home");
         for (std::size_t i = 0; i < robot::kJointCount; ++i)

@@ -24,7 +24,7 @@ QList<QCommandLineOption> simulationOptions();
 /// The usage fragment naming those options.
 extern const char* const kSimulationUsage;
 
-/// The robot cell of `cell` with the simulation options read (host::defaultSimulationSettings
+/// The robot cell of `cell` with the simulation options read (motion::defaultSimulationSettings
 /// for what is not given; approach and dwell left at their defaults, each command sets its
 /// own). `cell` must outlive the result. Throws InputError naming the option at fault.
 host::ProgramCell programCell(const QCommandLineParser& parser, const RobotCellArgs& cell);

@@ -1,8 +1,6 @@
 #include "document/cell_simulation.h"
 
-#include "robot/arm_configuration.h"
-
-#include <cmath>
+#include "motion/default_settings.h"
 
 namespace geocover::document {
 
@@ -23,17 +21,8 @@ motion::CollisionOptions simulationCollisionOptions(const RobotCell& cell) {
 
 motion::SimulationSettings simulationSettings(const robot::RobotModel& model,
                                               const planning::MoveSettings& travel) {
-    constexpr double kDeg = M_PI / 180.0;
-    motion::SimulationSettings out;
-    // The same home as geocover-cli simulate without --home, so both give the same figures.
-    const std::string family = robot::controllerFamily(model);
-    if (family == "kuka")
-        out.home = {0, -90 * kDeg, 90 * kDeg, 0, 45 * kDeg, 0};
-    else if (family == "abb")
-        out.home = {0, 0, 0, 0, 30 * kDeg, 0};
-    if (!robot::withinLimits(model, out.home))
-        out.home = {};
-    out.limits = motion::motionLimits(model);
+    // The defaults of geocover-cli simulate without options, so both give the same figures.
+    motion::SimulationSettings out = motion::defaultSimulationSettings(model);
     out.approachMm = travel.clearanceMm;
     out.dwellS = travel.dwellS;
     return out;

@@ -1,5 +1,6 @@
 #include "host/robot_program.h"
 
+#include "motion/default_settings.h"
 #include "planning/robot_frames.h"
 #include "robot/arm_configuration.h"
 
@@ -75,26 +76,10 @@ QString contactText(const motion::CollisionReport& c) {
 
 } // namespace
 
-robot::JointVector defaultHome(const robot::RobotModel& model) {
-    const std::string family = robot::controllerFamily(model);
-    if (family == "kuka")
-        return {0, -90 * kDeg, 90 * kDeg, 0, 45 * kDeg, 0};
-    if (family == "abb")
-        return {0, 0, 0, 0, 30 * kDeg, 0};
-    return {};
-}
-
-motion::SimulationSettings defaultSimulationSettings(const robot::RobotModel& model) {
-    motion::SimulationSettings s;
-    s.home = defaultHome(model);
-    s.limits = motion::motionLimits(model);
-    return s;
-}
-
 ProgramCell defaultProgramCell(const robot::RobotModel& model,
                                const robot::KinematicsSolver& solver,
                                const robot::ReachOptions& reach) {
-    ProgramCell cell{model, solver, reach, {}, defaultSimulationSettings(model)};
+    ProgramCell cell{model, solver, reach, {}, motion::defaultSimulationSettings(model)};
     cell.collision.floorZ = reach.base.translation.z();
     return cell;
 }
