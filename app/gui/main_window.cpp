@@ -196,9 +196,9 @@ void MainWindow::createDocks() {
     QDockWidget* robot = addDock(m_robotCell->dockContent(), tr("Robot"), "robotDock",
                                  Qt::RightDockWidgetArea);
     tabifyDockWidget(history, robot);
-    history->raise();
     connect(&m_robotCell->dock(), &RobotDock::problem, this, &MainWindow::report);
     createTravelDock(history);
+    history->raise(); // the tab in front at first, whatever was tabified beside it last
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);

@@ -3,9 +3,10 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QHBoxLayout>
+#include <QVBoxLayout>
 #include <QLabel>
 #include <QPainter>
-#include <QPushButton>
+#include <QToolButton>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QTimer>
@@ -65,9 +66,9 @@ void MarkedSlider::paintEvent(QPaintEvent* event) {
 
 TimelineWidget::TimelineWidget(QWidget* parent)
     : QWidget(parent)
-    , m_play(new QPushButton(tr("Play"), this))
-    , m_back(new QPushButton(tr("◀|"), this))
-    , m_forward(new QPushButton(tr("|▶"), this))
+    , m_play(new QToolButton(this))
+    , m_back(new QToolButton(this))
+    , m_forward(new QToolButton(this))
     , m_slider(new MarkedSlider(this))
     , m_speed(new QComboBox(this))
     , m_label(new QLabel(this))
@@ -85,24 +86,33 @@ TimelineWidget::TimelineWidget(QWidget* parent)
     m_speed->setToolTip(tr("Playback speed, times real time"));
     for (const double s : kSpeeds)
         m_speed->addItem(tr("×%1").arg(s));
+    // Tool buttons, not push buttons: three push buttons' minimum widths made the dock too wide
+    // for the viewport beside it.
+    m_play->setText(tr("Play"));
+    m_back->setText(tr("◀|"));
+    m_forward->setText(tr("|▶"));
     m_label->setObjectName(QStringLiteral("playbackTime"));
     m_label->setMinimumWidth(
         m_label->fontMetrics().horizontalAdvance(QStringLiteral("00:00.0 / 00:00.0")));
     m_timer->setInterval(kFrameMs);
     m_timer->setTimerType(Qt::PreciseTimer);
 
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
+    // The slider on a row of its own, so it keeps a usable length in a narrow dock.
+    auto* rows = new QVBoxLayout(this);
+    rows->setContentsMargins(0, 0, 0, 0);
+    rows->addWidget(m_slider);
+    auto* row = new QHBoxLayout;
     row->addWidget(m_back);
     row->addWidget(m_play);
     row->addWidget(m_forward);
-    row->addWidget(m_slider, 1);
+    row->addStretch(1);
     row->addWidget(m_label);
     row->addWidget(m_speed);
+    rows->addLayout(row);
 
-    connect(m_play, &QPushButton::toggled, this, [this](bool on) { on ? play() : pause(); });
-    connect(m_back, &QPushButton::clicked, this, &TimelineWidget::stepBack);
-    connect(m_forward, &QPushButton::clicked, this, &TimelineWidget::stepForward);
+    connect(m_play, &QToolButton::toggled, this, [this](bool on) { on ? play() : pause(); });
+    connect(m_back, &QToolButton::clicked, this, &TimelineWidget::stepBack);
+    connect(m_forward, &QToolButton::clicked, this, &TimelineWidget::stepForward);
     connect(m_slider, &QSlider::sliderMoved, this,
             [this](int v) { setTime(double(v) / kTicksPerSecond); });
     connect(m_slider, &QSlider::actionTriggered, this, [this](int action) {

@@ -7,7 +7,7 @@
 
 class QComboBox;
 class QLabel;
-class QPushButton;
+class QToolButton;
 class QTimer;
 
 namespace geocover::gui {
@@ -68,9 +68,9 @@ private:
     void updateLabel();
     void updateEnabled();
 
-    QPushButton* m_play;
-    QPushButton* m_back;
-    QPushButton* m_forward;
+    QToolButton* m_play;
+    QToolButton* m_back;
+    QToolButton* m_forward;
     MarkedSlider* m_slider;
     QComboBox* m_speed;
     QLabel* m_label;
