@@ -15,6 +15,12 @@ if(TARGET geocover::samples AND TARGET geocover_geometry_testkit)
                                                  geocover_paper_baseline
                                                  geocover_geometry_testkit benchmark::benchmark)
     geocover_set_warnings(bench_geodesic)
+
+    # The walk alone against a plain half-edge walk of the same algorithm (issue #18).
+    add_executable(bench_walk bench_walk.cpp halfedge_baseline.cpp)
+    target_link_libraries(bench_walk PRIVATE geocover::geometry geocover_geometry_testkit
+                                             benchmark::benchmark)
+    geocover_set_warnings(bench_walk)
 endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/coverage.cmake)

@@ -1,0 +1,164 @@
+// The geodesic walk alone (no path recorded) on a welded cylinder of 10 mm cells at 20k and 2M
+// triangles, in the generator's row order and shuffled (the order of a scanner's STL), against
+// a plain half-edge walk of the same algorithm (halfedge_baseline.h). Issue #18's targets: the
+// rate at 2M within 1.5 × of the rate at 20k, and ≥ 6 × the baseline.
+//
+//   bench_walk --benchmark_counters_tabular=true
+//
+// Counters: faces/s (face visits per second), faces/trace, mesh_tris.
+
+#include "geometry/geodesic_trace.h"
+#include "geometry/panel_mesh.h"
+#include "geometry/surface_point.h"
+#include "halfedge_baseline.h"
+#include "test_meshes.h"
+
+#include <algorithm>
+#include <benchmark/benchmark.h>
+#include <memory>
+#include <numbers>
+#include <numeric>
+#include <random>
+#include <vector>
+
+using namespace geocover;
+using geometry::PanelMesh;
+using geometry::TriangleMesh;
+using geometry::Vec3;
+
+namespace {
+
+constexpr std::size_t kTraces = 2000;
+
+struct Trace {
+    std::int32_t face;
+    double u, v;
+    Vec3 direction; // in the start face's plane
+    double length;
+};
+
+struct Workload {
+    std::unique_ptr<PanelMesh> mesh;
+    std::unique_ptr<bench::HalfedgeWalkBaseline> baseline;
+    std::vector<Trace> traces;
+};
+
+// Faces in random order, vertices renumbered by first use: what an STL reader makes of a
+// scanner's triangle soup, where neighbours in the file are rarely neighbours on the surface.
+TriangleMesh shuffled(const TriangleMesh& in) {
+    std::vector<std::size_t> order(in.triangleCount());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), std::mt19937_64(7));
+    TriangleMesh out;
+    std::vector<std::int32_t> renamed(in.vertexCount(), -1);
+    for (const std::size_t f : order) {
+        geometry::Triangle t = in.triangles[f];
+        for (std::int32_t& v : t) {
+            if (renamed[v] < 0) {
+                renamed[v] = static_cast<std::int32_t>(out.positions.size());
+                out.positions.push_back(in.positions[v]);
+            }
+            v = renamed[v];
+        }
+        out.triangles.push_back(t);
+    }
+    return out;
+}
+
+// A closed ring of `cells` × `cells` quads 10 mm on a side, its seam welded by the clean-up.
+Workload makeWorkload(int cells, bool shuffle) {
+    const double size = 10.0 * cells;
+    TriangleMesh m = testing::cylinderSheet(size / (2 * std::numbers::pi), 2 * std::numbers::pi,
+                                            size, cells, cells);
+    m = testing::makePanel(std::move(m))->mesh();
+    Workload w;
+    w.mesh = std::make_unique<PanelMesh>(shuffle ? shuffled(m) : std::move(m));
+    w.baseline = std::make_unique<bench::HalfedgeWalkBaseline>(w.mesh->mesh());
+    std::mt19937_64 rng(42);
+    std::uniform_int_distribution<std::int32_t> face(
+        0, static_cast<std::int32_t>(w.mesh->faceCount()) - 1);
+    std::uniform_real_distribution<double> uni(0.0, 1.0), len(200.0, 800.0);
+    while (w.traces.size() < kTraces) {
+        Trace t{face(rng), uni(rng), uni(rng), testing::randomUnit(rng), len(rng)};
+        if (t.u + t.v > 1.0) {
+            t.u = 1.0 - t.u;
+            t.v = 1.0 - t.v;
+        }
+        const Vec3& n = w.mesh->faceNormal(t.face);
+        t.direction = (t.direction - t.direction.dot(n) * n).normalized();
+        w.traces.push_back(t);
+    }
+    return w;
+}
+
+Workload& workload(int cells, bool shuffle) {
+    static int key = 0;
+    static Workload current;
+    if (key != cells * 2 + shuffle) {
+        current = Workload{};
+        current = makeWorkload(cells, shuffle);
+        key = cells * 2 + shuffle;
+    }
+    return current;
+}
+
+void report(benchmark::State& state, std::size_t traces, std::size_t faces, std::size_t tris) {
+    using benchmark::Counter;
+    state.counters["faces/s"] = Counter(static_cast<double>(faces), Counter::kIsRate);
+    state.counters["faces/trace"] =
+        Counter(static_cast<double>(faces) / static_cast<double>(traces));
+    state.counters["mesh_tris"] = Counter(static_cast<double>(tris));
+}
+
+void BM_Walk(benchmark::State& state) {
+    Workload& w = workload(static_cast<int>(state.range(0)), state.range(1) != 0);
+    geometry::TraceOptions options;
+    options.recordPolyline = false;
+    std::size_t i = 0, faces = 0;
+    for (auto _ : state) {
+        const Trace& t = w.traces[i++ % kTraces];
+        const geometry::SurfacePoint start{t.face, t.u, t.v};
+        const geometry::TraceResult r =
+            geometry::traceGeodesic(*w.mesh, start, t.direction, t.length, options);
+        faces += r.facesCrossed;
+        benchmark::DoNotOptimize(r.end.data());
+    }
+    report(state, i, faces, w.mesh->faceCount());
+}
+
+void BM_HalfedgeBaseline(benchmark::State& state) {
+    Workload& w = workload(static_cast<int>(state.range(0)), state.range(1) != 0);
+    std::size_t i = 0, faces = 0;
+    for (auto _ : state) {
+        const Trace& t = w.traces[i++ % kTraces];
+        const auto r = w.baseline->walk(t.face, t.u, t.v, t.direction, t.length);
+        faces += r.faces;
+        benchmark::DoNotOptimize(r.end.data());
+    }
+    report(state, i, faces, w.mesh->faceCount());
+}
+
+void registerAll() {
+    for (const std::int64_t shuffle : {0, 1})
+        for (const std::int64_t cells : {100, 1000}) {
+            for (auto* bm : {&BM_Walk, &BM_HalfedgeBaseline})
+                benchmark::RegisterBenchmark(
+                    bm == &BM_Walk ? "walk/cylinder" : "halfedge-baseline/cylinder", *bm)
+                    ->Args({cells, shuffle})
+                    ->ArgNames({"cells", "shuffled"})
+                    ->MinTime(0.5)
+                    ->Unit(benchmark::kMicrosecond);
+        }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    registerAll();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
