@@ -10,6 +10,7 @@ add_library(geocover_geometry STATIC
     src/surface_point.cpp
     src/geodesic_trace.cpp
     src/detail/geodesic_vertex.cpp
+    src/detail/walk_layout.cpp
 )
 add_library(geocover::geometry ALIAS geocover_geometry)
 target_include_directories(geocover_geometry PUBLIC "${PROJECT_SOURCE_DIR}/core")

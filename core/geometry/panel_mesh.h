@@ -10,6 +10,18 @@
 namespace geocover::geometry {
 
 class RayCaster;
+namespace detail {
+class WalkLayout;
+}
+
+/// The order of the copy of the mesh data a geodesic step reads (built once, with the panel):
+/// faces along a space-filling curve over the surface (the default; fast on large meshes) or
+/// as given. Every result is the same either way, bit for bit; the choice only moves memory
+/// traffic, and exists for the tests and benchmarks that show that.
+enum class WalkOrder { Locality, Input };
+/// The order new panels use unless told (process-wide; Locality unless changed).
+WalkOrder defaultWalkOrder();
+void setDefaultWalkOrder(WalkOrder order);
 
 /// An immutable, cleaned panel mesh with everything derived from it computed once: face normals
 /// and areas, connectivity, fold angles of edges, and (built on first use) the ray index.
@@ -17,7 +29,7 @@ class RayCaster;
 class PanelMesh {
 public:
     /// Takes a mesh that has been through cleanupMesh().
-    explicit PanelMesh(TriangleMesh mesh);
+    explicit PanelMesh(TriangleMesh mesh, WalkOrder walkOrder = defaultWalkOrder());
     ~PanelMesh();
     PanelMesh(const PanelMesh&) = delete;
     PanelMesh& operator=(const PanelMesh&) = delete;
@@ -44,6 +56,8 @@ public:
 
     /// The Embree ray index, built on first call (thread-safe).
     const RayCaster& rayCaster() const;
+    /// The walk's packed copy of faces, twins, normals and positions (geodesic tracing only).
+    const detail::WalkLayout& walkLayout() const { return *m_walkLayout; }
 
 private:
     TriangleMesh m_mesh;
@@ -54,6 +68,7 @@ private:
     Aabb m_bounds;
     double m_area = 0.0;
     double m_meanEdgeLength = 0.0;
+    std::unique_ptr<const detail::WalkLayout> m_walkLayout;
     mutable std::once_flag m_rayOnce;
     mutable std::unique_ptr<RayCaster> m_rayCaster;
 };

@@ -4,6 +4,7 @@
 #include "geometry/geodesic_trace.h"
 
 #include "detail/geodesic_walk.h"
+#include "detail/walk_layout.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 
@@ -71,6 +72,7 @@ Continuation startOnEdge(const PanelMesh& mesh, std::int32_t h, double s, const 
 namespace {
 
 using detail::Continuation;
+using detail::WalkLayout;
 using detail::WalkState;
 
 // An exit this close to a corner (as a fraction of the edge) passes through the vertex.
@@ -89,15 +91,16 @@ struct FaceExit {
 
 // Straight across the current face: each barycentric changes linearly along the direction
 // (its gradient is n × E_k / 2A, E_k the edge opposite corner k), so the exit is the first
-// that reaches zero: an exact 2-D line/edge intersection in the face's own frame.
-FaceExit walkFace(const PanelMesh& mesh, const WalkState& s, double remaining) {
-    const Triangle& tri = mesh.triangle(s.face);
-    const Vec3& p0 = mesh.position(tri[0]);
-    const Vec3& p1 = mesh.position(tri[1]);
-    const Vec3& p2 = mesh.position(tri[2]);
+// that reaches zero: an exact 2-D line/edge intersection in the face's own frame. s.face is a
+// walk-order face (WalkLayout).
+FaceExit walkFace(const WalkLayout& layout, const WalkState& s, double remaining) {
+    const detail::WalkFace& face = layout.face(s.face);
+    const Vec3& p0 = layout.position(face.corner[0]);
+    const Vec3& p1 = layout.position(face.corner[1]);
+    const Vec3& p2 = layout.position(face.corner[2]);
     const std::array<Vec3, 3> edges{p2 - p1, p0 - p2, p1 - p0};
     // Rates scaled by 2A (the division is deferred to the one exit that wins).
-    const Vec3 w = s.dir.cross(mesh.faceNormal(s.face));
+    const Vec3 w = s.dir.cross(face.normal);
     const std::array<double, 3> rate{edges[0].dot(w), edges[1].dot(w), edges[2].dot(w)};
     FaceExit ex;
     // Smallest b_k / -rate_k, compared by cross-multiplication (both sides positive).
@@ -113,7 +116,7 @@ FaceExit walkFace(const PanelMesh& mesh, const WalkState& s, double remaining) {
     }
     // Twice the area from the edges already in hand (the area array would be one more cache
     // line per step on a large mesh).
-    const double twiceArea = mesh.faceNormal(s.face).dot(edges[2].cross(-edges[1]));
+    const double twiceArea = face.normal.dot(edges[2].cross(-edges[1]));
     const double tBest = ex.edge >= 0 ? bestB * twiceArea / bestRate : 0.0;
     if (ex.edge < 0 || !std::isfinite(tBest))
         return ex; // no way out: the direction has no component in this face's plane
@@ -146,16 +149,28 @@ FaceExit walkFace(const PanelMesh& mesh, const WalkState& s, double remaining) {
     return ex;
 }
 
-// Across half-edge h (crossable) at parameter s01 of edge vector e: the next face unfolded
-// about the shared edge, the direction rotated about it (its angle with the edge is kept).
-void crossEdge(const PanelMesh& mesh, WalkState& s, std::int32_t h, const Vec3& e, double s01) {
-    const std::int32_t twin = mesh.topology().twin(h);
+// detail::isCrossable on the walk layout (walk-order half-edge h): the same test on the same
+// normals.
+bool isCrossable(const WalkLayout& layout, std::int32_t h, double cosFoldLimit) {
+    const std::int32_t twin = layout.twin(h);
+    if (twin < 0)
+        return false;
+    const Vec3& ng = layout.face(MeshTopology::face(twin)).normal;
+    return ng.squaredNorm() > 0.5 &&
+           layout.face(MeshTopology::face(h)).normal.dot(ng) >= cosFoldLimit;
+}
+
+// Across walk-order half-edge h (crossable) at parameter s01 of edge vector e: the next face
+// unfolded about the shared edge, the direction rotated about it (its angle with the edge is
+// kept).
+void crossEdge(const WalkLayout& layout, WalkState& s, std::int32_t h, const Vec3& e, double s01) {
+    const std::int32_t twin = layout.twin(h);
     const std::int32_t g = MeshTopology::face(twin);
     // Components along the edge and across it (< 0: leaving s.face), both scaled by |e|; the
     // common factor goes with the normalisation.
     const double along = s.dir.dot(e);
-    const double across = s.dir.dot(mesh.faceNormal(s.face).cross(e));
-    const Vec3 dir = along * e + across * mesh.faceNormal(g).cross(e);
+    const double across = s.dir.dot(layout.face(s.face).normal.cross(e));
+    const Vec3 dir = along * e + across * layout.face(g).normal.cross(e);
     s.dir = dir / dir.norm();
     s.face = g;
     const int jg = twin % 3;
@@ -242,6 +257,8 @@ public:
 
     double cosFoldLimit() const { return m_cosFoldLimit; }
 
+    /// Walks from s (a user-order face): each step on the walk layout, the rare vertex and
+    /// boundary events, and everything recorded, in the user's numbering.
     void run(WalkState s);
     void stopAtBoundary(const SurfacePoint& where, const Vec3& position, std::int32_t face,
                         std::int32_t halfedge, const Vec3& dir, bool recordExit);
@@ -258,9 +275,11 @@ public:
     }
 
 private:
-    void finishOnSurface(const WalkState& s, const std::array<double, 3>& b, bool capped);
+    void finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
+                         bool capped);
 
     const PanelMesh& m_mesh;
+    const WalkLayout& m_layout = m_mesh.walkLayout();
     const TraceOptions& m_options;
     double m_length;
     double m_remaining;
@@ -270,65 +289,70 @@ private:
 };
 
 void Walker::run(WalkState s) {
+    s.face = m_layout.walkFace(s.face);
     std::size_t steps = 0;
     for (;;) {
+        const std::int32_t userFace = m_layout.userFace(s.face);
         if (steps++ >= m_maxSteps) {
-            finishOnSurface(s, s.b, true);
+            finishOnSurface(userFace, s, s.b, true);
             return;
         }
         ++m_result.facesCrossed;
-        const FaceExit ex = walkFace(m_mesh, s, m_remaining);
+        const FaceExit ex = walkFace(m_layout, s, m_remaining);
         switch (ex.kind) {
         case FaceExit::Kind::Inside:
             m_remaining = 0.0;
-            finishOnSurface(s, ex.b, false);
+            finishOnSurface(userFace, s, ex.b, false);
             return;
         case FaceExit::Kind::Stuck: {
-            const SurfacePoint here = classifySurfacePoint(m_mesh, s.face, s.b[1], s.b[2]);
-            stopAtBoundary(here, facePoint(m_mesh, s.face, s.b), s.face, -1, s.dir, true);
+            const SurfacePoint here = classifySurfacePoint(m_mesh, userFace, s.b[1], s.b[2]);
+            stopAtBoundary(here, facePoint(m_mesh, userFace, s.b), userFace, -1, s.dir, true);
             return;
         }
         case FaceExit::Kind::Edge: {
             m_remaining -= ex.t;
-            const std::int32_t h = 3 * s.face + (ex.edge + 1) % 3;
-            const Triangle& tri = m_mesh.triangle(s.face);
-            const Vec3& a = m_mesh.position(tri[(ex.edge + 1) % 3]);
-            const Vec3 p = a + ex.s * (m_mesh.position(tri[(ex.edge + 2) % 3]) - a);
-            if (!detail::isCrossable(m_mesh, h, m_cosFoldLimit)) {
-                stopAtBoundary(edgePoint(s.face, ex.edge, ex.s), p, s.face, h, s.dir, true);
+            const int k = (ex.edge + 1) % 3;
+            const std::int32_t h = 3 * s.face + k;
+            const Vec3& a = m_layout.corner(s.face, k);
+            const Vec3 p = a + ex.s * (m_layout.corner(s.face, (ex.edge + 2) % 3) - a);
+            if (!isCrossable(m_layout, h, m_cosFoldLimit)) {
+                stopAtBoundary(edgePoint(userFace, ex.edge, ex.s), p, userFace, 3 * userFace + k,
+                               s.dir, true);
                 return;
             }
-            crossEdge(m_mesh, s, h, ex.edgeVector, ex.s);
-            record(p, s.face);
+            crossEdge(m_layout, s, h, ex.edgeVector, ex.s);
+            record(p, m_layout.userFace(s.face));
             break;
         }
         case FaceExit::Kind::Corner: {
             m_remaining -= ex.t;
-            const Vec3& p = m_mesh.position(m_mesh.triangle(s.face)[ex.corner]);
+            const Vec3& p = m_layout.corner(s.face, ex.corner);
             const Continuation c =
-                detail::passThroughVertex(m_mesh, s.face, ex.corner, s.dir, m_cosFoldLimit);
+                detail::passThroughVertex(m_mesh, userFace, ex.corner, s.dir, m_cosFoldLimit);
             if (!c.onSurface) {
-                stopAtBoundary(cornerPoint(m_mesh, s.face, ex.corner), p, s.face,
+                stopAtBoundary(cornerPoint(m_mesh, userFace, ex.corner), p, userFace,
                                c.blockingHalfedge, s.dir, true);
                 return;
             }
             s = c.state;
             record(p, s.face);
+            s.face = m_layout.walkFace(s.face);
             break;
         }
         }
     }
 }
 
-void Walker::finishOnSurface(const WalkState& s, const std::array<double, 3>& b, bool capped) {
+void Walker::finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
+                             bool capped) {
     m_result.status = TraceStatus::Completed;
     m_result.onSurface = true;
     m_result.stepLimitReached = capped;
-    m_result.endPoint = classifySurfacePoint(m_mesh, s.face, b[1], b[2]);
+    m_result.endPoint = classifySurfacePoint(m_mesh, face, b[1], b[2]);
     m_result.end = surfacePosition(m_mesh, m_result.endPoint);
     m_result.endDirection = s.dir;
     m_result.surfaceLength = capped ? m_length - m_remaining : m_length;
-    record(m_result.end, s.face);
+    record(m_result.end, face);
 }
 
 void Walker::stopAtBoundary(const SurfacePoint& where, const Vec3& position, std::int32_t face,

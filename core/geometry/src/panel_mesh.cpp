@@ -1,14 +1,29 @@
 #include "geometry/panel_mesh.h"
 
+#include "detail/walk_layout.h"
 #include "geometry/ray_caster.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
 namespace geocover::geometry {
+namespace {
 
-PanelMesh::PanelMesh(TriangleMesh mesh)
+std::atomic<WalkOrder> g_defaultWalkOrder{WalkOrder::Locality};
+
+} // namespace
+
+WalkOrder defaultWalkOrder() {
+    return g_defaultWalkOrder.load(std::memory_order_relaxed);
+}
+
+void setDefaultWalkOrder(WalkOrder order) {
+    g_defaultWalkOrder.store(order, std::memory_order_relaxed);
+}
+
+PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     : m_mesh(std::move(mesh))
     , m_topology(m_mesh.triangles, m_mesh.positions.size())
     , m_bounds(boundingBox(m_mesh)) {
@@ -33,9 +48,12 @@ PanelMesh::PanelMesh(TriangleMesh mesh)
         const std::int32_t twin = m_topology.twin(h);
         if (twin < h)
             continue; // boundary, non-manifold, or the other half already done
-        const double c = m_faceNormal[MeshTopology::face(h)].dot(m_faceNormal[MeshTopology::face(twin)]);
+        const double c =
+            m_faceNormal[MeshTopology::face(h)].dot(m_faceNormal[MeshTopology::face(twin)]);
         m_fold[m_topology.edge(h)] = std::acos(std::clamp(c, -1.0, 1.0));
     }
+    m_walkLayout = std::make_unique<const detail::WalkLayout>(m_mesh, m_topology, m_faceNormal,
+                                                              walkOrder == WalkOrder::Locality);
 }
 
 PanelMesh::~PanelMesh() = default;
