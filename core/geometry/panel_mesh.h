@@ -56,8 +56,9 @@ public:
 
     /// The Embree ray index, built on first call (thread-safe).
     const RayCaster& rayCaster() const;
-    /// The walk's packed copy of faces, twins, normals and positions (geodesic tracing only).
-    const detail::WalkLayout& walkLayout() const { return *m_walkLayout; }
+    /// The walk's packed copy of faces, twins, normals and positions (geodesic tracing only),
+    /// built on first call (thread-safe), so that opening a panel does not pay for it.
+    const detail::WalkLayout& walkLayout() const;
 
 private:
     TriangleMesh m_mesh;
@@ -68,7 +69,9 @@ private:
     Aabb m_bounds;
     double m_area = 0.0;
     double m_meanEdgeLength = 0.0;
-    std::unique_ptr<const detail::WalkLayout> m_walkLayout;
+    WalkOrder m_walkOrder;
+    mutable std::once_flag m_walkOnce;
+    mutable std::unique_ptr<const detail::WalkLayout> m_walkLayout;
     mutable std::once_flag m_rayOnce;
     mutable std::unique_ptr<RayCaster> m_rayCaster;
 };

@@ -74,6 +74,7 @@ Workload makeWorkload(int cells, bool shuffle) {
     Workload w;
     w.mesh = std::make_unique<PanelMesh>(shuffle ? shuffled(m) : std::move(m));
     w.baseline = std::make_unique<bench::HalfedgeWalkBaseline>(w.mesh->mesh());
+    w.mesh->walkLayout(); // built on the first trace otherwise, inside the timing
     std::mt19937_64 rng(42);
     std::uniform_int_distribution<std::int32_t> face(
         0, static_cast<std::int32_t>(w.mesh->faceCount()) - 1);

@@ -28,9 +28,13 @@ geocover_add_test(test_geodesic_fuzz
     LIBRARIES ${GEOCOVER_GEODESIC_TEST_LIBRARIES}
     LABELS geometry
     TIMEOUT 120)
+geocover_add_test(test_walk_order
+    SOURCES test_walk_order.cpp
+    LIBRARIES ${GEOCOVER_GEODESIC_TEST_LIBRARIES}
+    LABELS geometry)
 if(TARGET geocover::samples)
     foreach(test test_surface_point test_geodesic_trace test_geodesic_curved
-                 test_geodesic_fuzz)
+                 test_geodesic_fuzz test_walk_order)
         target_compile_definitions(${test} PRIVATE GEOCOVER_HAVE_SAMPLES=1)
     endforeach()
 endif()

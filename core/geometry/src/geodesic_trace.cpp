@@ -95,9 +95,14 @@ struct FaceExit {
 // walk-order face (WalkLayout).
 FaceExit walkFace(const WalkLayout& layout, const WalkState& s, double remaining) {
     const detail::WalkFace& face = layout.face(s.face);
-    const Vec3& p0 = layout.position(face.corner[0]);
-    const Vec3& p1 = layout.position(face.corner[1]);
-    const Vec3& p2 = layout.position(face.corner[2]);
+    const Vec3& p0 = face.corner[0];
+    const Vec3& p1 = face.corner[1];
+    const Vec3& p2 = face.corner[2];
+    // The faces beyond the edges the walk may leave by (not the one it came in by), loading
+    // while this one's exit is worked out.
+    for (int k = 0; k < 3; ++k)
+        if (!((s.onEdgeMask >> k) & 1u))
+            layout.prefetchAhead(s.face, (k + 1) % 3);
     const std::array<Vec3, 3> edges{p2 - p1, p0 - p2, p1 - p0};
     // Rates scaled by 2A (the division is deferred to the one exit that wins).
     const Vec3 w = s.dir.cross(face.normal);

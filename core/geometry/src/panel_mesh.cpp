@@ -26,7 +26,8 @@ void setDefaultWalkOrder(WalkOrder order) {
 PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     : m_mesh(std::move(mesh))
     , m_topology(m_mesh.triangles, m_mesh.positions.size())
-    , m_bounds(boundingBox(m_mesh)) {
+    , m_bounds(boundingBox(m_mesh))
+    , m_walkOrder(walkOrder) {
     const std::size_t faces = m_mesh.triangles.size();
     m_faceNormal.resize(faces);
     m_faceArea.resize(faces);
@@ -69,6 +70,14 @@ std::size_t PanelMesh::sharpEdgeCount(double angle) const {
 const RayCaster& PanelMesh::rayCaster() const {
     std::call_once(m_rayOnce, [this] { m_rayCaster = std::make_unique<RayCaster>(m_mesh); });
     return *m_rayCaster;
+}
+
+const detail::WalkLayout& PanelMesh::walkLayout() const {
+    std::call_once(m_walkOnce, [this] {
+        m_walkLayout = std::make_unique<const detail::WalkLayout>(
+            m_mesh, m_topology, m_faceNormal, m_walkOrder == WalkOrder::Locality);
+    });
+    return *m_walkLayout;
 }
 
 } // namespace geocover::geometry

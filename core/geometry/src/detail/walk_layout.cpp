@@ -1,6 +1,7 @@
 #include "walk_layout.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 namespace geocover::geometry::detail {
@@ -56,24 +57,41 @@ WalkLayout::WalkLayout(const TriangleMesh& mesh, const MeshTopology& topology,
     for (std::size_t i = 0; i < faces; ++i)
         m_walkFaceOf[order[i]] = static_cast<std::int32_t>(i);
 
-    std::vector<std::int32_t> walkVertexOf(mesh.vertexCount(), -1);
-    m_positions.reserve(mesh.vertexCount());
     m_faces.resize(faces);
     for (std::size_t i = 0; i < faces; ++i) {
         const std::int32_t f = order[i];
         WalkFace& wf = m_faces[i];
         for (int k = 0; k < 3; ++k) {
-            std::int32_t& v = walkVertexOf[mesh.triangles[f][k]];
-            if (v < 0) {
-                v = static_cast<std::int32_t>(m_positions.size());
-                m_positions.push_back(mesh.positions[mesh.triangles[f][k]]);
-            }
-            wf.corner[k] = v;
+            wf.corner[k] = mesh.positions[mesh.triangles[f][k]];
             const std::int32_t twin = topology.twin(3 * f + k);
             wf.twin[k] = twin < 0 ? twin : 3 * m_walkFaceOf[twin / 3] + twin % 3;
         }
         wf.normal = faceNormals[f];
         wf.userFace = f;
+    }
+    for (std::size_t i = 0; i < faces; ++i)
+        for (int k = 0; k < 3; ++k)
+            m_faces[i].ahead[2 * k] = m_faces[i].ahead[2 * k + 1] = 0;
+    for (std::size_t i = 0; i < faces; ++i)
+        setAheadHints(i);
+}
+
+void WalkLayout::setAheadHints(std::size_t i) {
+    WalkFace& wf = m_faces[i];
+    for (int k = 0; k < 3; ++k) {
+        const std::int32_t t = wf.twin[k];
+        if (t < 0)
+            continue;
+        const WalkFace& across = m_faces[t / 3];
+        const std::array<std::int32_t, 2> beyond{across.twin[(t + 1) % 3],
+                                                 across.twin[(t + 2) % 3]};
+        for (int j = 0; j < 2; ++j) {
+            if (beyond[j] < 0)
+                continue;
+            const std::int64_t offset = std::int64_t{beyond[j] / 3} - static_cast<std::int64_t>(i);
+            if (offset >= INT16_MIN && offset <= INT16_MAX)
+                wf.ahead[2 * k + j] = static_cast<std::int16_t>(offset);
+        }
     }
 }
 

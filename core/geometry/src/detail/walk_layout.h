@@ -5,6 +5,7 @@
 
 #include "geometry/mesh.h"
 #include "geometry/mesh_topology.h"
+#include "huge_page_allocator.h"
 
 #include <array>
 #include <cstdint>
@@ -12,21 +13,41 @@
 
 namespace geocover::geometry::detail {
 
-/// One face as the walk reads it: a crossing touches this one 64-byte line and the three corner
-/// positions, where the user-ordered arrays cost a line each for the triangle, the twins and the
-/// normal, scattered over the mesh. Corners keep the user's triangle order, so barycentrics and
-/// half-edge numbers within the face (3·f + k) mean the same in both numberings.
-struct alignas(64) WalkFace {
-    std::array<std::int32_t, 3> corner; ///< walk-order vertex numbers
+/// A hint to load the cache line at p. On x86 an asm statement: GCC 12 takes a function that
+/// only prefetches for one without side effects and deletes its calls (__builtin_prefetch and
+/// _mm_prefetch both vanished from the walk).
+inline void prefetchLine(const void* p) {
+#if defined(__x86_64__) || defined(__i386__)
+    asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#else
+    __builtin_prefetch(p);
+#endif
+}
+
+/// One face as the walk reads it, in one aligned pair of cache lines (which the hardware fetches
+/// together): a crossing reads nothing else but the next face's pair. The user-ordered arrays
+/// cost a line each for the triangle, the twins, the normal and each corner, scattered over the
+/// mesh, and the corners only after the triangle had arrived. Corners keep the user's triangle
+/// order, so barycentrics and half-edge numbers within the face (3·f + k) mean the same in both
+/// numberings. The positions are the mesh's doubles, copied, so results are bit for bit the same.
+struct alignas(128) WalkFace {
+    std::array<Vec3, 3> corner; ///< positions of the triangle's corners
+    Vec3 normal;                ///< the face's unit normal (zero when degenerate), as PanelMesh's
     /// Walk-order twin half-edges, or MeshTopology::kBoundary / kNonManifold.
     std::array<std::int32_t, 3> twin;
-    Vec3 normal;           ///< the face's unit normal (zero when degenerate), as PanelMesh's
+    /// Prefetch hints two faces ahead: for half-edge k, the faces across the other two edges of
+    /// the face across k (entries 2k, 2k + 1), as offsets from this face's walk number; 0 where
+    /// there is none or the offset does not fit (rare in Morton order: a hint, not a link).
+    std::array<std::int16_t, 6> ahead;
     std::int32_t userFace; ///< this face's number in the user's mesh
 };
+static_assert(sizeof(WalkFace) == 128);
 
-/// Faces ordered along a Morton curve over their centroids (or as given), vertices by first use
-/// in that order: faces near each other on the surface are near each other in memory, so a walk
-/// over a large mesh finds most of its next face already in cache.
+/// Faces ordered along a Morton curve over their centroids (or as given): faces near each other
+/// on the surface are near each other in memory, so a walk over a large mesh often finds its
+/// next face already in cache, and prefetchAhead() starts loading the faces a walk may reach in
+/// one and two steps while it works out the current one (a step is shorter than a load from
+/// memory, so one step ahead still waits).
 class WalkLayout {
 public:
     WalkLayout() = default;
@@ -34,19 +55,32 @@ public:
                const std::vector<Vec3>& faceNormals, bool localityOrder);
 
     const WalkFace& face(std::int32_t walkFace) const { return m_faces[walkFace]; }
-    const Vec3& position(std::int32_t walkVertex) const { return m_positions[walkVertex]; }
-    const Vec3& corner(std::int32_t walkFace, int k) const {
-        return m_positions[m_faces[walkFace].corner[k]];
-    }
+    const Vec3& corner(std::int32_t walkFace, int k) const { return m_faces[walkFace].corner[k]; }
     std::int32_t twin(std::int32_t walkHalfedge) const {
         return m_faces[walkHalfedge / 3].twin[walkHalfedge % 3];
     }
     std::int32_t userFace(std::int32_t walkFace) const { return m_faces[walkFace].userFace; }
     std::int32_t walkFace(std::int32_t userFace) const { return m_walkFaceOf[userFace]; }
+    /// Starts loading the faces a walk leaving walkFace through its half-edge k may enter next
+    /// and the step after.
+    void prefetchAhead(std::int32_t walkFace, int k) const {
+        const WalkFace& face = m_faces[walkFace];
+        if (face.twin[k] >= 0)
+            prefetchFace(face.twin[k] / 3);
+        for (int i = 2 * k; i < 2 * k + 2; ++i)
+            if (face.ahead[i] != 0)
+                prefetchFace(walkFace + face.ahead[i]);
+    }
 
 private:
-    std::vector<WalkFace> m_faces;
-    std::vector<Vec3> m_positions;
+    void setAheadHints(std::size_t walkFace);
+    void prefetchFace(std::int32_t walkFace) const {
+        const char* line = reinterpret_cast<const char*>(m_faces.data() + walkFace);
+        prefetchLine(line);
+        prefetchLine(line + 64);
+    }
+
+    std::vector<WalkFace, HugePageAllocator<WalkFace>> m_faces;
     std::vector<std::int32_t> m_walkFaceOf;
 };
 

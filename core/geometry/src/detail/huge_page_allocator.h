@@ -1,0 +1,50 @@
+#pragma once
+
+// An allocator for large arrays read at random (the walk layout): on Linux it asks for
+// transparent huge pages, so a walk over a 2M-triangle mesh needs a few dozen TLB entries where
+// 4 KiB pages needed one per face visited (a page walk each on top of the cache miss).
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+namespace geocover::geometry::detail {
+
+template <class T> struct HugePageAllocator {
+    using value_type = T;
+
+    HugePageAllocator() = default;
+    template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
+
+    T* allocate(std::size_t n) {
+        constexpr std::size_t kHugePage = std::size_t{2} << 20;
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < kHugePage) // small meshes: plain pages, no 2 MiB of slack
+            return static_cast<T*>(::operator new (bytes, std::align_val_t{alignof(T)}));
+        const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+        void* p = std::aligned_alloc(kHugePage, rounded);
+        if (!p)
+            throw std::bad_alloc();
+#ifdef __linux__
+        madvise(p, rounded, MADV_HUGEPAGE); // a hint: without it the pages are just small
+#endif
+        return static_cast<T*>(p);
+    }
+
+    void deallocate(T* p, std::size_t n) {
+        if (n * sizeof(T) < (std::size_t{2} << 20))
+            ::operator delete (p, std::align_val_t{alignof(T)});
+        else
+            std::free(p);
+    }
+
+    template <class U> bool operator==(const HugePageAllocator<U>&) const {
+        return true;
+    }
+};
+
+} // namespace geocover::geometry::detail
