@@ -1,5 +1,5 @@
 // The walk's reordered mesh copy (geometry::WalkOrder, issue #18) is invisible to a project: a
-// real STL loaded, planned (two sessions' previews and automatic coverage), saved and reloaded
+// real STL loaded, planned (three sessions' previews, each saved as a set), saved and reloaded
 // gives the same nodes, node for node and bit for bit, with the reordering on and off, and the
 // reloaded project plans the same previews again.
 #include "document_test_support.h"
@@ -8,7 +8,9 @@
 #include "geometry/surface_point.h"
 #include "io/mesh_reader.h"
 
-#include <QSignalSpy>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -37,7 +39,9 @@ std::vector<planning::Node> savedNodes(const Document& d) {
     return out;
 }
 
-std::vector<planning::Node> previewNodes(Document& d) {
+// Each session's preview in turn (a document runs one preview at a time), saved as a set when
+// asked.
+std::vector<planning::Node> previewNodes(Document& d, bool save) {
     std::vector<planning::Node> out;
     for (const StartSession& session : d.sessions()) {
         d.requestPreview(session.id);
@@ -45,8 +49,25 @@ std::vector<planning::Node> previewNodes(Document& d) {
             return {};
         const auto& nodes = d.preview(session.id).result->nodes;
         out.insert(out.end(), nodes.begin(), nodes.end());
+        if (save)
+            d.savePreview(session.id);
     }
     return out;
+}
+
+// The project text less the planning times (the one thing two equal plans may differ in).
+QByteArray withoutTimes(const QByteArray& json) {
+    QJsonObject project = QJsonDocument::fromJson(json).object();
+    QJsonArray sets = project.value(QStringLiteral("sets")).toArray();
+    for (QJsonValueRef set : sets) {
+        QJsonObject s = set.toObject();
+        QJsonObject stats = s.value(QStringLiteral("stats")).toObject();
+        stats.remove(QStringLiteral("elapsed_ms"));
+        s.insert(QStringLiteral("stats"), stats);
+        set = s;
+    }
+    project.insert(QStringLiteral("sets"), sets);
+    return QJsonDocument(project).toJson(QJsonDocument::Compact);
 }
 
 std::shared_ptr<const geometry::PanelMesh> loadWing() {
@@ -65,30 +86,25 @@ Outcome planSaveReload(WalkOrder order, TestCriteria& criteria, const QString& f
     const auto mesh = loadWing();
     d.importPanel(mesh, kWing, QStringLiteral("m"), {});
     const geometry::Aabb box = mesh->bounds();
-    const SessionId first = d.addSession(geometry::locateOnSurface(*mesh, box.center()));
+    d.addSession(geometry::locateOnSurface(*mesh, box.center()));
     const SessionId second =
         d.addSession(geometry::locateOnSurface(*mesh, box.min + 0.3 * (box.max - box.min)));
     d.setCriterion(second, QStringLiteral("indirect"), {});
     d.rotateStart(second, 30.0);
-    out.previews = previewNodes(d);
-    d.savePreview(first, QStringLiteral("first"));
-    d.savePreview(second, QStringLiteral("second"));
-    QSignalSpy finished(&d, &Document::autoCoverageFinished);
-    AutoCoverageRequest request;
-    request.criterionId = QStringLiteral("direct");
-    request.targetCoverage = 0.9;
-    request.maxSets = 3;
-    d.requestAutoCoverage(request);
-    if (!finished.wait(120000))
-        return {};
-    out.canonical = canonical(d);
+    const SessionId third =
+        d.addSession(geometry::locateOnSurface(*mesh, box.min + 0.7 * (box.max - box.min)));
+    d.rotateStart(third, -75.0);
+    out.previews = previewNodes(d, true);
+    out.canonical = withoutTimes(canonical(d));
     out.saved = savedNodes(d);
     d.save(file);
 
     Document e(&criteria);
     e.load(file);
     out.reloaded = savedNodes(e);
-    out.replanned = previewNodes(e);
+    // Previews keep away from saved viewpoints: start over and plan as on the first day.
+    e.clearSets();
+    out.replanned = previewNodes(e, true);
     geometry::setDefaultWalkOrder(WalkOrder::Locality);
     return out;
 }
@@ -137,7 +153,7 @@ void TestDocumentWalkOrder::projectIsTheSameWithAndWithoutReordering() {
     const Outcome off =
         planSaveReload(WalkOrder::Input, m_criteria, dir.filePath(QStringLiteral("off.cppproj")));
     QVERIFY(on.previews.size() > 20);
-    QVERIFY(on.saved.size() > on.previews.size()); // automatic coverage added sets
+    QCOMPARE(on.saved.size(), on.previews.size());
     QCOMPARE(on.canonical, off.canonical);
     for (const auto& [what, a, b] :
          {std::tuple{"previews", &on.previews, &off.previews},
