@@ -13,7 +13,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
 build="${1:-$GEOCOVER_ROOT/build/release}"
 repetitions="${GEOCOVER_BENCH_REPETITIONS:-3}"
-programs=(bench_planning bench_geodesic bench_coverage bench_travel bench_load bench_step)
+programs=(bench_planning bench_geodesic bench_walk bench_coverage bench_travel bench_load bench_step)
 
 geocover_install_packages
 if [ ! -f "$build/build.ninja" ]; then

@@ -139,6 +139,20 @@ void BM_HalfedgeBaseline(benchmark::State& state) {
     report(state, i, faces, w.mesh->faceCount());
 }
 
+// What the first trace pays once a panel: PanelMesh alone, then with its walk layout.
+void BM_PanelMeshBuild(benchmark::State& state) {
+    const auto cells = static_cast<int>(state.range(0));
+    const bool withLayout = state.range(1) != 0;
+    const TriangleMesh mesh = workload(cells, true).mesh->mesh();
+    for (auto _ : state) {
+        const PanelMesh panel(mesh);
+        if (withLayout)
+            panel.walkLayout();
+        benchmark::DoNotOptimize(&panel);
+    }
+    state.counters["mesh_tris"] = benchmark::Counter(static_cast<double>(mesh.triangleCount()));
+}
+
 void registerAll() {
     for (const std::int64_t shuffle : {0, 1})
         for (const std::int64_t cells : {100, 1000}) {
@@ -150,6 +164,12 @@ void registerAll() {
                     ->MinTime(0.5)
                     ->Unit(benchmark::kMicrosecond);
         }
+    benchmark::RegisterBenchmark("build/panel-mesh", BM_PanelMeshBuild)
+        ->Args({1000, 0})
+        ->Args({1000, 1})
+        ->ArgNames({"cells", "walk_layout"})
+        ->Iterations(2)
+        ->Unit(benchmark::kMillisecond);
 }
 
 } // namespace
