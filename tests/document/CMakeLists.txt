@@ -15,7 +15,7 @@ foreach(plugin geocover_criterion_direct geocover_criterion_indirect)
     endif()
 endforeach()
 
-foreach(name commands property file preview autosave integrity zone walk_order)
+foreach(name commands property file preview autosave integrity zone)
     geocover_add_test(test_document_${name} SOURCES test_document_${name}.cpp
                       LIBRARIES document_test_support LABELS document TIMEOUT 120)
     if(document_test_plugins)
@@ -23,8 +23,12 @@ foreach(name commands property file preview autosave integrity zone walk_order)
     endif()
 endforeach()
 
-# The walk-order test reads a real STL through the importer.
-target_link_libraries(test_document_walk_order PRIVATE geocover::io)
+# The walk's reordered mesh copy is invisible to a project; reads a real STL through the importer.
+geocover_add_test(test_document_walk_order SOURCES test_document_walk_order.cpp
+                  LIBRARIES document_test_support geocover::io LABELS document TIMEOUT 120)
+if(document_test_plugins)
+    add_dependencies(test_document_walk_order ${document_test_plugins})
+endif()
 
 # The kill test's child: saves a large project in a loop until killed.
 add_executable(document_save_loop save_loop_main.cpp)

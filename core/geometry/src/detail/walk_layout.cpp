@@ -58,6 +58,7 @@ WalkLayout::WalkLayout(const TriangleMesh& mesh, const MeshTopology& topology,
         m_walkFaceOf[order[i]] = static_cast<std::int32_t>(i);
 
     m_faces.resize(faces);
+    m_prefetch = faces * sizeof(WalkFace) > (std::size_t{8} << 20);
     for (std::size_t i = 0; i < faces; ++i) {
         const std::int32_t f = order[i];
         WalkFace& wf = m_faces[i];

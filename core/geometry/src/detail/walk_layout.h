@@ -64,6 +64,8 @@ public:
     /// Starts loading the faces a walk leaving walkFace through its half-edge k may enter next
     /// and the step after.
     void prefetchAhead(std::int32_t walkFace, int k) const {
+        if (!m_prefetch)
+            return;
         const WalkFace& face = m_faces[walkFace];
         if (face.twin[k] >= 0)
             prefetchFace(face.twin[k] / 3);
@@ -82,6 +84,9 @@ private:
 
     std::vector<WalkFace, HugePageAllocator<WalkFace>> m_faces;
     std::vector<std::int32_t> m_walkFaceOf;
+    /// Only where the records outgrow the caches: on a small mesh they are all there and the
+    /// prefetches only cost instructions (~10 % of a step at 10k faces).
+    bool m_prefetch = false;
 };
 
 } // namespace geocover::geometry::detail
