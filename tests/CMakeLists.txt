@@ -1,5 +1,8 @@
 # geocover_add_test(<name> SOURCES ... [LIBRARIES ...] [LABELS ...] [TIMEOUT s])
 # One Qt Test executable registered with ctest, run offscreen with a private runtime dir.
+# Sanitizer builds run several times slower than release ones: their preset scales every
+# test's time limit (a limit catches a hang, not a slow machine).
+set(GEOCOVER_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor applied to every test's TIMEOUT")
 function(geocover_add_test name)
     cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
@@ -14,6 +17,7 @@ function(geocover_add_test name)
     if(NOT T_TIMEOUT)
         set(T_TIMEOUT 300)
     endif()
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GEOCOVER_TEST_TIMEOUT_SCALE}")
     set_tests_properties(${name} PROPERTIES
         TIMEOUT ${T_TIMEOUT}
         LABELS "${T_LABELS}"
@@ -47,6 +51,21 @@ function(geocover_add_render_test name)
         ENVIRONMENT "${render_env};QT3D_RENDERER=opengl;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime")
 endfunction()
 
+# The include layering check (cmake/GeocoverLayering.cmake) on a planning header that includes
+# the document layer: refused while document is not among planning's libraries, accepted once
+# it is (so the refusal is the include's, not a broken script's).
+set(layering_args -DDIR=${PROJECT_SOURCE_DIR}/tests/data/layering/planning -DSELF=planning
+                  -DKNOWN=geometry,planning,document)
+add_test(NAME layering_refuses_an_upward_include
+         COMMAND ${CMAKE_COMMAND} ${layering_args} -DALLOWED=geometry
+                 -P ${PROJECT_SOURCE_DIR}/cmake/GeocoverLayering.cmake)
+set_tests_properties(layering_refuses_an_upward_include PROPERTIES
+    PASS_REGULAR_EXPRESSION "upward.h: #include \"document/document.h\"" LABELS build)
+add_test(NAME layering_accepts_a_linked_include
+         COMMAND ${CMAKE_COMMAND} ${layering_args} -DALLOWED=geometry,document
+                 -P ${PROJECT_SOURCE_DIR}/cmake/GeocoverLayering.cmake)
+set_tests_properties(layering_accepts_a_linked_include PROPERTIES LABELS build)
+
 file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${PROJECT_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
@@ -55,6 +74,7 @@ add_subdirectory(io)
 add_subdirectory(samples)
 add_subdirectory(planning)
 add_subdirectory(robot)
+add_subdirectory(motion)
 add_subdirectory(document)
 add_subdirectory(pluginapi)
 add_subdirectory(host)

@@ -7,6 +7,7 @@
 #include "gui/panel_loader.h"
 #include "gui/parameters_dock.h"
 #include "gui/recent_files.h"
+#include "gui/robot_cell_ui.h"
 #include "gui/task_progress.h"
 #include "gui/viewport_shortcuts.h"
 #include "gui/zone_editor.h"
@@ -17,6 +18,7 @@
 #include "widgets/heatmap_legend.h"
 #include "widgets/message_log.h"
 #include "widgets/project_tree.h"
+#include "widgets/robot_dock.h"
 #include "widgets/viewpoints_model.h"
 #include "widgets/viewpoints_view.h"
 #include "widgets/zone_tools.h"
@@ -66,7 +68,7 @@ void MainWindow::createZoneEditor(QDockWidget* history) {
         m_zoneEditor->setActive(editing);
     });
     connect(m_zoneEditor, &ZoneEditor::restoreColours, this,
-            [this] { showHeatmap(m_coverage ? &*m_coverage : nullptr); });
+            [this] { showHeatmap(coverage() ? &*coverage() : nullptr); });
     connect(m_zoneEditor, &ZoneEditor::failed, this,
             [this](const QString& message) { report(tr("Inspection zone: %1").arg(message)); });
 }
@@ -133,14 +135,16 @@ MainWindow::MainWindow(QWidget* parent)
                            tr("No 3-D view: %1").arg(m_viewport->renderingUnavailableReason()));
 }
 
+const std::optional<planning::CoverageResult>& MainWindow::coverage() const {
+    return m_document->coverage();
+}
+
 MainWindow::~MainWindow() {
     // Stop background work before the document and the plugins it uses go away.
     m_document->cancelAllPreviews();
     m_document->cancelAutoCoverage();
-    if (m_coverageCancel)
-        *m_coverageCancel = true;
-    if (m_coverageWatcher)
-        m_coverageWatcher->waitForFinished();
+    m_document->cancelCoverageEvaluation();
+    m_document->cancelRobotJob();
     delete m_loader;
     m_loader = nullptr;
     delete m_binder;
@@ -182,6 +186,12 @@ void MainWindow::createDocks() {
     QDockWidget* history =
         addDock(m_history, tr("History"), "historyDock", Qt::RightDockWidgetArea);
     createZoneEditor(history);
+    m_robotCell = new RobotCellUi(*m_document, *m_plugins, *m_viewport, *m_viewpoints, this);
+    QDockWidget* robot = addDock(m_robotCell->dockContent(), tr("Robot"), "robotDock",
+                                 Qt::RightDockWidgetArea);
+    tabifyDockWidget(history, robot);
+    history->raise();
+    connect(&m_robotCell->dock(), &RobotDock::problem, this, &MainWindow::report);
     m_messages = new MessageLog(this);
     QDockWidget* messages =
         addDock(m_messages, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
@@ -271,25 +281,16 @@ void MainWindow::connectDocument() {
     connect(d, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(d, &Document::autosaveFailed, this, &MainWindow::report);
     connect(d, &Document::previewFailed, this,
-            [this](int, const QString& message) { report(tr("Preview: %1").arg(message)); });
+            [this](document::SessionId, const QString& message) { report(tr("Preview: %1").arg(message)); });
     connectAll(d, this, [this] { updateStatus(); }, &Document::previewStateChanged,
                &Document::setAdded, &Document::setRemoved, &Document::setChanged,
                &Document::documentReset, &Document::panelChanged,
                &Document::currentSessionChanged);
-    // A coverage evaluation is of the sets (and which are shown), mesh, camera, side and zone it
-    // was computed on: any change to those drops it rather than showing a stale heat map.
-    connectAll(
-        d, this,
-        [this] {
-            if (!m_coverage || m_document->isAutoCoverageRunning())
-                return;
-            m_coverage.reset();
-            showHeatmap(nullptr);
-            updateStatus();
-        },
-        &Document::documentReset, &Document::panelChanged, &Document::setAdded,
-        &Document::setRemoved, &Document::setChanged, &Document::cameraChanged,
-        &Document::outerSideChanged, &Document::zoneChanged);
+    // The Document drops its coverage evaluation when what it was computed on changes.
+    connect(d, &Document::coverageChanged, this, [this] {
+        showHeatmap(coverage() ? &*coverage() : nullptr);
+        updateStatus();
+    });
     connectAll(d, this, [this] { syncPlanMenus(); }, &Document::documentReset,
                &Document::sessionChanged, &Document::currentSessionChanged,
                &Document::outerSideChanged, &Document::travelSettingsChanged,
@@ -321,9 +322,10 @@ void MainWindow::updateStatus() {
                               .arg(previewNodes)
                               .arg(saved)
                               .arg(d.sets().size()));
+    const auto& coverage = d.coverage();
     m_coverageLabel->setText(
-        m_coverage ? tr("Coverage %1 %").arg(QLocale().toString(m_coverage->coverage * 100.0, 'f', 1))
-                   : tr("Coverage —"));
+        coverage ? tr("Coverage %1 %").arg(QLocale().toString(coverage->coverage * 100.0, 'f', 1))
+                 : tr("Coverage —"));
     m_unitsLabel->setText(tr("Units: mm"));
     if (d.hasPanel() && d.panel().units != QLatin1String("mm"))
         m_unitsLabel->setText(tr("Units: mm (imported from %1)").arg(d.panel().units));
@@ -371,7 +373,7 @@ bool MainWindow::waitForIdle(int timeoutMs) {
     if (!m_loader->waitForFinished(left()))
         return false;
     while (m_document->isPreviewRunning() || m_document->isAutoCoverageRunning() ||
-           m_coverageWatcher) {
+           m_document->isCoverageEvaluationRunning()) {
         if (timeoutMs >= 0 && timer.elapsed() > timeoutMs)
             return false;
         m_document->waitForPreview(50);

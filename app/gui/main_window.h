@@ -5,12 +5,11 @@
 #include "gui/window_actions.h"
 #include "geometry/surface_point.h"
 #include "document/planning_jobs.h"
+#include "document/project_data.h"
 #include "planning/coverage.h"
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QSettings>
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -41,6 +40,7 @@ class PanelLoader;
 class ParametersPanel;
 class ProjectTree;
 class RecentFiles;
+class RobotCellUi;
 class TaskProgress;
 class ViewpointsView;
 class ZoneEditor;
@@ -71,8 +71,10 @@ public:
     MessageLog& messages() const { return *m_messages; }
     TaskProgress& taskProgress() const { return *m_progress; }
     ZoneTools& zoneTools() const { return *m_zoneTools; }
-    /// The last coverage evaluation (heat map, status bar); empty before one.
-    const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
+    /// The robot cell: provider, Robot dock and the cell in the viewport (robot_cell_ui.h).
+    RobotCellUi& robotCell() const { return *m_robotCell; }
+    /// The document's coverage evaluation (heat map, status bar); empty when there is none.
+    const std::optional<planning::CoverageResult>& coverage() const;
 
     /// Replaces the dialogs that ask for files and confirmations.
     void setPrompts(UserPrompts prompts) { m_prompts = std::move(prompts); }
@@ -124,7 +126,7 @@ private:
     void connectReportExport(); ///< File → Export Report (report_exporter.h)
     void showPreferences();
     // plan and travel (main_window_plan.cpp)
-    int ensureSession();
+    document::SessionId ensureSession();
     void pickStart(const geometry::SurfacePoint& point);
     void rotateStart(double deltaDeg);
     void generatePreview();
@@ -140,7 +142,7 @@ private:
     void flyToRegion(const geometry::Vec3& centroid, int seedFace);
     /// The Inspection Zone dock and its editor (Plan → Edit Inspection Zone).
     void createZoneEditor(QDockWidget* history);
-    void coverageFinished();
+    void coverageFinished(bool finished, const QString& message);
     void planPath();
     void syncPlanMenus();
     void updateStatus();
@@ -161,6 +163,7 @@ private:
     CoverageRegionsView* m_regions = nullptr;
     ZoneTools* m_zoneTools = nullptr;
     ZoneEditor* m_zoneEditor = nullptr;
+    RobotCellUi* m_robotCell = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;
@@ -175,14 +178,6 @@ private:
     QLabel* m_coverageLabel = nullptr;
     QLabel* m_unitsLabel = nullptr;
     QDoubleSpinBox* m_targetCoverage = nullptr; ///< Plan toolbar, beside Automatic Coverage
-    std::optional<planning::CoverageResult> m_coverage;
-    /// A background coverage evaluation: its result, or why there is none.
-    struct CoverageRun {
-        std::optional<planning::CoverageResult> result;
-        QString error; ///< empty with a result, or when cancelled
-    };
-    QFutureWatcher<CoverageRun>* m_coverageWatcher = nullptr;
-    std::shared_ptr<std::atomic_bool> m_coverageCancel;
     std::optional<GuiOptions> m_pendingStart; ///< applied when the running load has finished
 };
 

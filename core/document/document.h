@@ -22,9 +22,15 @@ class QUndoStack;
 namespace geocover::document {
 
 class CriterionProvider;
+class RobotProvider;
+struct CellReachability;
+struct BaseMap;
 namespace detail {
 struct PreviewJob;
 struct AutoCoverageJob;
+struct CoverageJob;
+struct RobotJob;
+struct RobotJobs;
 } // namespace detail
 
 /// An autosave file found on disk, to offer for recovery after a crash.
@@ -60,8 +66,8 @@ struct ImportReport {
 /// * Reading: the state as it is now, plus previews.
 /// * User actions: every user-visible change, each pushed onto undoStack() as a command (the
 ///   GUI and the CLI call these). They validate their input and throw InputError before pushing.
-/// * Direct edits (`apply...`): the primitives the undo commands use. They change the state and
-///   emit the change signals but record nothing; do not call them from views.
+/// * Direct edits (`apply...`, private): the primitives the undo commands use, which are the
+///   Document's friends. They change the state and emit the change signals but record nothing.
 ///
 /// Change signals are fine-grained and carry stable ids, so views keep one view object per
 /// session or set. Background work (previews, automatic coverage, autosave) never blocks the
@@ -108,7 +114,7 @@ public:
     const CriterionProvider* criteria() const { return m_criteria; }
     QUndoStack* undoStack() const { return m_undo; }
 
-    /// The session the user is working on (view state: not saved, not undone); 0 when none.
+    /// The session the user is working on (view state: not saved, not undone); None when none.
     SessionId currentSession() const { return m_currentSession; }
     void setCurrentSession(SessionId id);
 
@@ -243,7 +249,106 @@ public:
     bool isAutoCoverageRunning() const { return m_autoJob != nullptr; }
     const AutoCoverageOutcome& lastAutoCoverage() const { return m_autoOutcome; }
 
-    // --- Direct edits (for the undo commands) --------------------------------------------------
+    // --- Coverage evaluation (background) ----------------------------------------------------
+    /// Evaluates the coverage of the visible saved sets: the inspection zone on the inspected
+    /// side, with the document's camera. Supersedes a running evaluation. The result stays (and
+    /// a finished automatic coverage run leaves its own) until the panel, the camera, the side,
+    /// the zone or the sets (which are shown included) change: then it is dropped, and a running
+    /// evaluation stops. Throws InputError without a panel or a visible saved viewpoint.
+    void requestCoverageEvaluation();
+    void cancelCoverageEvaluation();
+    bool waitForCoverageEvaluation(int timeoutMs = -1);
+    bool isCoverageEvaluationRunning() const { return m_coverageJob != nullptr; }
+    /// The coverage of the sets as they are now; empty when not evaluated since the last change.
+    const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
+
+    // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
+    /// The robot cell (docs/design.md, "The robot cell"); empty when no robot is chosen.
+    const std::optional<RobotCell>& cell() const { return m_data.cell; }
+    /// Makes `cell` the robot cell, one undo step named `text` (default "Change robot cell");
+    /// nothing when it is the cell already. Throws InputError (validateCell) before pushing.
+    void setCell(std::optional<RobotCell> cell, const QString& text = {});
+    /// Where robots and solvers come from (null: no robot jobs); must outlive the document.
+    void setRobotProvider(const RobotProvider* robots);
+    const RobotProvider* robotProvider() const;
+    /// Checks in the background which saved viewpoints (world frame, every set) the cell's
+    /// robot reaches; the result is reachability() until the cell, the panel placement or a
+    /// set's nodes change. Throws InputError without a cell, a provider or viewpoints, or when
+    /// the robot cannot be loaded.
+    void requestReachability();
+    /// Searches the base position in the background (robot::placeBase, x, y and yaw on the
+    /// floor at the base's z) over every saved viewpoint; the best base becomes the cell's as
+    /// one undo step, its reachability and the floor map (baseMap()) are kept.
+    void requestRobotPlacement(double stepMm = 200.0, double yawStepDeg = 30.0);
+    void cancelRobotJob();
+    /// Waits for the running robot job and delivers it (signals emitted). False on timeout.
+    bool waitForRobotJob(int timeoutMs = -1);
+    bool isRobotJobRunning() const;
+    /// The last reachability check of the current cell and sets; null when none.
+    std::shared_ptr<const CellReachability> reachability() const;
+    /// The last placement search's floor map, while robot, mount, thresholds and viewpoints
+    /// are unchanged (moving the base keeps it); null when none.
+    std::shared_ptr<const BaseMap> baseMap() const;
+
+    /// Position in sessions() / sets(), or -1.
+    std::ptrdiff_t sessionIndex(SessionId id) const;
+    std::ptrdiff_t setIndex(SetId id) const;
+
+signals:
+    void panelChanged();
+    void placementChanged();
+    void outerSideChanged();
+    void cameraChanged();
+    void planningSettingsChanged();
+    /// inspectionZone() may have changed: the zone was edited, or the panel, inspected side or
+    /// sharp angle it is derived from changed.
+    void zoneChanged();
+    void sessionAdded(geocover::document::SessionId sessionId);
+    void sessionRemoved(geocover::document::SessionId sessionId);
+    void sessionChanged(geocover::document::SessionId sessionId);
+    void currentSessionChanged(geocover::document::SessionId sessionId);
+    /// preview(sessionId).state changed (also when only the result became stale).
+    void previewStateChanged(geocover::document::SessionId sessionId);
+    void previewReady(geocover::document::SessionId sessionId);
+    void previewFailed(geocover::document::SessionId sessionId, const QString& message);
+    void setAdded(geocover::document::SetId setId);
+    void setRemoved(geocover::document::SetId setId);
+    void setChanged(geocover::document::SetId setId);
+    void travelSettingsChanged();
+    void exportSettingsChanged();
+    void autoCoverageProgress(int sets, double coverage);
+    void autoCoverageFinished(bool finished, const QString& message);
+    /// Fraction of a running coverage evaluation.
+    void coverageProgress(double fraction);
+    /// A coverage evaluation ended: finished, or not (cancelled, failed or superseded: why).
+    void coverageEvaluationFinished(bool finished, const QString& message);
+    /// coverage() was set or dropped.
+    void coverageChanged();
+    /// Everything changed (load, clear): views rebuild from scratch.
+    void documentReset();
+    void modifiedChanged(bool modified);
+    void filePathChanged(const QString& path);
+    void autosaved(const QString& path);
+    void autosaveFailed(const QString& message);
+    void cellChanged();
+    /// reachability() or baseMap() changed (computed, or dropped as stale).
+    void reachabilityChanged();
+    void robotJobProgress(int done, int total);
+    void robotJobFinished(bool finished, const QString& message);
+
+private:
+    // --- Direct edits: for the undo commands only (they are friends) ------------------------
+    friend class ImportPanelCommand;
+    friend class SetPlacementCommand;
+    friend class SetOuterSideCommand;
+    friend class AddSessionCommand;
+    friend class RemoveSessionCommand;
+    friend class SessionEditCommand;
+    friend class AddSetCommand;
+    friend class RemoveSetCommand;
+    friend class EditSetCommand;
+    // The settings commands (SetValueCommand) get a pointer to their apply member from the
+    // Document's own user actions.
     /// Replaces the panel and, before any signal, the sessions with these ids (their start
     /// points moved onto the new mesh), so no view sees a start point on the wrong mesh.
     void applyPanel(const PanelData& panel, const std::vector<StartSession>& sessions);
@@ -265,44 +370,10 @@ public:
     void applySet(const SavedSet& set); ///< replaces the set with its id
     void applyTravelSettings(const TravelSettings& settings);
     void applyExportSettings(const ExportSettings& settings);
-    SessionId allocateSessionId() { return m_nextSessionId++; }
-    SetId allocateSetId() { return m_nextSetId++; }
-    /// Position in sessions() / sets(), or -1.
-    std::ptrdiff_t sessionIndex(SessionId id) const;
-    std::ptrdiff_t setIndex(SetId id) const;
+    void applyCell(const std::optional<RobotCell>& cell);
+    SessionId allocateSessionId() { return SessionId{m_nextSessionId++}; }
+    SetId allocateSetId() { return SetId{m_nextSetId++}; }
 
-signals:
-    void panelChanged();
-    void placementChanged();
-    void outerSideChanged();
-    void cameraChanged();
-    void planningSettingsChanged();
-    /// inspectionZone() may have changed: the zone was edited, or the panel, inspected side or
-    /// sharp angle it is derived from changed.
-    void zoneChanged();
-    void sessionAdded(int sessionId);
-    void sessionRemoved(int sessionId);
-    void sessionChanged(int sessionId);
-    void currentSessionChanged(int sessionId);
-    /// preview(sessionId).state changed (also when only the result became stale).
-    void previewStateChanged(int sessionId);
-    void previewReady(int sessionId);
-    void previewFailed(int sessionId, const QString& message);
-    void setAdded(int setId);
-    void setRemoved(int setId);
-    void setChanged(int setId);
-    void travelSettingsChanged();
-    void exportSettingsChanged();
-    void autoCoverageProgress(int sets, double coverage);
-    void autoCoverageFinished(bool finished, const QString& message);
-    /// Everything changed (load, clear): views rebuild from scratch.
-    void documentReset();
-    void modifiedChanged(bool modified);
-    void filePathChanged(const QString& path);
-    void autosaved(const QString& path);
-    void autosaveFailed(const QString& message);
-
-private:
     const StartSession& requireSession(SessionId id) const;
     const SavedSet& requireSet(SetId id) const;
     void pushSessionEdit(const StartSession& after, int mergeId, const QString& text);
@@ -325,17 +396,27 @@ private:
     // automatic coverage
     void deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job);
     void abandonAutoCoverage(const QString& reason);
+    // coverage evaluation
+    void deliverCoverage(const std::shared_ptr<detail::CoverageJob>& job);
+    void abandonCoverageEvaluation(const QString& reason);
+    void setCoverage(std::optional<planning::CoverageResult> coverage);
+    void dropCoverage(); ///< what it was computed on changed
     // autosave
     void autosaveTick();
+    // robot cell
+    void initRobotJobs();
+    void dropRobotResults(bool keepMap, const QString& reason);
+    void startRobotJob(std::shared_ptr<detail::RobotJob> job);
+    void deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job);
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;
     mutable std::shared_ptr<const planning::FaceMask> m_defaultZone; // derived; null: not yet
     QUndoStack* m_undo;
     QString m_filePath;
-    SessionId m_currentSession = 0;
-    SessionId m_nextSessionId = 1;
-    SetId m_nextSetId = 1;
+    SessionId m_currentSession = SessionId::None;
+    int m_nextSessionId = 1; // the next ids' values
+    int m_nextSetId = 1;
 
     std::map<SessionId, Preview> m_previews;
     std::map<SessionId, quint64> m_previewGeneration;
@@ -350,11 +431,17 @@ private:
     std::shared_ptr<detail::AutoCoverageJob> m_autoJob;
     AutoCoverageOutcome m_autoOutcome;
     QThreadPool* m_autoPool;
+
+    std::shared_ptr<detail::CoverageJob> m_coverageJob;
+    std::optional<planning::CoverageResult> m_coverage;
+    QThreadPool* m_coveragePool;
     QThreadPool* m_savePool;
 
     QTimer* m_autosaveTimer;
     QString m_untitledRecoveryPath;
     quint64 m_revision = 0, m_autosavedRevision = 0;
+
+    std::shared_ptr<detail::RobotJobs> m_robot; // last: its jobs stop before the rest goes
 };
 
 } // namespace geocover::document

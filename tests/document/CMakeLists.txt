@@ -15,7 +15,7 @@ foreach(plugin geocover_criterion_direct geocover_criterion_indirect)
     endif()
 endforeach()
 
-foreach(name commands property file preview autosave integrity zone)
+foreach(name commands property file preview autosave integrity zone background)
     geocover_add_test(test_document_${name} SOURCES test_document_${name}.cpp
                       LIBRARIES document_test_support LABELS document TIMEOUT 120)
     if(document_test_plugins)
@@ -50,3 +50,10 @@ if(TARGET geocover_cli)
         endif()
     endforeach()
 endif()
+
+# The robot cell: its undo step and .cppproj field, and the reachability and placement jobs
+# (the library robots solved by OPW directly, no plugins).
+geocover_add_test(test_document_cell SOURCES test_document_cell.cpp
+                  LIBRARIES geocover::document LABELS document TIMEOUT 180)
+target_compile_definitions(test_document_cell PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")

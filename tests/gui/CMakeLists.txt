@@ -21,3 +21,14 @@ add_dependencies(test_gui_screenshot geocover geocover_cli geocover_plugins)
 geocover_add_test(test_translations SOURCES test_translations.cpp
     LIBRARIES geocover::gui LABELS gui)
 target_compile_definitions(test_translations PRIVATE GEOCOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The Robot dock: the cell edited as undo steps, reachability in the table and the viewport,
+# base placement and its map (the kinematics plugins are among geocover_plugins).
+geocover_add_test(test_gui_robot SOURCES test_gui_robot.cpp robot_fixtures.h
+    LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+add_dependencies(test_gui_robot geocover_plugins)
+# The robot drawn for real under Xvfb (gui-robot-render.png in the build folder).
+geocover_add_render_test(test_gui_robot_render SOURCES test_gui_robot_render.cpp
+    LIBRARIES geocover::gui LABELS gui)
+target_include_directories(test_gui_robot_render PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
+add_dependencies(test_gui_robot_render geocover_plugins)

@@ -18,7 +18,7 @@ namespace geocover::gui {
 /// One viewpoint of the document: node `index` of saved set `set`, or of the current session's
 /// preview when `set` is 0.
 struct ViewpointKey {
-    document::SetId set = 0;
+    document::SetId set = document::SetId::None;
     int index = -1;
     bool operator==(const ViewpointKey&) const = default;
 };
@@ -46,6 +46,7 @@ public:
         NxColumn,
         NyColumn,
         NzColumn,
+        ReachColumn, ///< the robot cell's answer (empty before a reachability check)
         ColumnCount
     };
 
@@ -71,7 +72,7 @@ private:
     /// The rows of one set (or of the preview, id 0), with the nodes they were built from:
     /// what the model shows is this snapshot, changed only between begin/end calls.
     struct Segment {
-        document::SetId set = 0;
+        document::SetId set = document::SetId::None;
         QString name;
         QColor colour;
         std::shared_ptr<const std::vector<planning::Node>> nodes;
@@ -85,12 +86,15 @@ private:
     /// Replaces segment `at`: rows removed and inserted, or dataChanged when the count stays.
     void replaceSegment(std::size_t at, Segment segment);
 
+    /// The Reach column: status text, status number, tooltip, colour.
+    QVariant reachData(const ViewpointKey& key, int role) const;
     void rebuild();
     void refreshPreview();
-    void onSetAdded(int id);
-    void onSetRemoved(int id);
-    void onSetChanged(int id);
+    void onSetAdded(document::SetId id);
+    void onSetRemoved(document::SetId id);
+    void onSetChanged(document::SetId id);
     void onPlacementChanged();
+    void onReachabilityChanged();
 
     QPointer<document::Document> m_document;
     std::vector<Segment> m_segments; ///< [0] is the preview (possibly empty), then the sets

@@ -27,33 +27,47 @@ Document::Document(const CriterionProvider* criteria, QObject* parent)
     , m_previewTimer(new QTimer(this))
     , m_previewPool(new QThreadPool(this))
     , m_autoPool(new QThreadPool(this))
+    , m_coveragePool(new QThreadPool(this))
     , m_savePool(new QThreadPool(this))
     , m_autosaveTimer(new QTimer(this)) {
     // One preview thread per spare core: a newer request cancels the older one for the same
     // session, so more threads would only help several sessions at once.
     m_previewPool->setMaxThreadCount(std::max(1, QThread::idealThreadCount() - 1));
     m_autoPool->setMaxThreadCount(1);
+    m_coveragePool->setMaxThreadCount(1);
     m_savePool->setMaxThreadCount(1);
     m_previewTimer->setSingleShot(true);
     m_previewTimer->setInterval(0);
     connect(m_previewTimer, &QTimer::timeout, this, &Document::flushPreviewRequests);
     connect(m_autosaveTimer, &QTimer::timeout, this, &Document::autosaveTick);
+    // A coverage evaluation is of the sets (and which are shown), the mesh, camera, side and
+    // zone it was computed on: a change to any of them drops it rather than keep a stale one.
+    for (const auto signal : {&Document::documentReset, &Document::panelChanged,
+                              &Document::cameraChanged, &Document::outerSideChanged,
+                              &Document::zoneChanged})
+        connect(this, signal, this, &Document::dropCoverage);
+    for (const auto signal : {&Document::setAdded, &Document::setRemoved, &Document::setChanged})
+        connect(this, signal, this, &Document::dropCoverage);
     connect(m_undo, &QUndoStack::cleanChanged, this,
             [this](bool clean) { emit modifiedChanged(!clean); });
     m_untitledRecoveryPath = untitledRecoveryDir() + QStringLiteral("/untitled-") +
                              QUuid::createUuid().toString(QUuid::WithoutBraces) +
                              QStringLiteral(".cppproj.autosave");
+    initRobotJobs();
 }
 
 Document::~Document() {
     // Workers hold snapshots only, but they post their results to this object: stop them and
     // wait, so nothing runs or arrives once the members are gone.
     for (auto& [id, job] : m_previewJobs)
-        job->cancel = true;
+        job->cancel();
     if (m_autoJob)
-        m_autoJob->cancel = true;
+        m_autoJob->cancel();
+    if (m_coverageJob)
+        m_coverageJob->cancel();
     m_previewPool->waitForDone();
     m_autoPool->waitForDone();
+    m_coveragePool->waitForDone();
     m_savePool->waitForDone();
     m_undo->clear(); // commands refer to this document
 }
@@ -116,7 +130,7 @@ QJsonObject Document::toJson(const ProjectJsonOptions& options) const {
 }
 
 void Document::setCurrentSession(SessionId id) {
-    if (id != 0 && !session(id))
+    if (id != SessionId::None && !session(id))
         return;
     if (id == m_currentSession)
         return;
@@ -175,10 +189,10 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     m_defaultZone.reset();
     m_nextSessionId = 1;
     for (const StartSession& s : m_data.sessions)
-        m_nextSessionId = std::max(m_nextSessionId, s.id + 1);
+        m_nextSessionId = std::max(m_nextSessionId, idValue(s.id) + 1);
     m_nextSetId = 1;
     for (const SavedSet& s : m_data.sets)
-        m_nextSetId = std::max(m_nextSetId, s.id + 1);
+        m_nextSetId = std::max(m_nextSetId, idValue(s.id) + 1);
     for (const StartSession& s : m_data.sessions)
         m_previews[s.id] = Preview{};
     m_undo->clear();
@@ -188,10 +202,10 @@ void Document::replaceAll(ProjectData data, const QString& filePath) {
     m_autosavedRevision = m_revision;
     m_spentPreviews.clear();
     markSavedPreviews();
-    m_currentSession = m_data.sessions.empty() ? 0 : m_data.sessions.front().id;
+    m_currentSession = m_data.sessions.empty() ? SessionId::None : m_data.sessions.front().id;
     if (session(m_data.currentSession))
         m_currentSession = m_data.currentSession; // reopened where it was saved
-    m_data.currentSession = 0; // view state lives in m_currentSession, not in the project data
+    m_data.currentSession = SessionId::None; // view state lives in m_currentSession, not in the project data
     emit documentReset();
     emit currentSessionChanged(m_currentSession);
     if (m_autoPreview)
@@ -297,7 +311,7 @@ void Document::applyPlanningSettings(const PlanningSettings& settings) {
 void Document::applyInsertSession(std::size_t index, const StartSession& session) {
     index = std::min(index, m_data.sessions.size());
     m_data.sessions.insert(m_data.sessions.begin() + static_cast<std::ptrdiff_t>(index), session);
-    m_nextSessionId = std::max(m_nextSessionId, session.id + 1);
+    m_nextSessionId = std::max(m_nextSessionId, idValue(session.id) + 1);
     m_previews[session.id] = Preview{};
     touched();
     emit sessionAdded(session.id);
@@ -319,7 +333,7 @@ void Document::applyRemoveSession(SessionId id) {
     if (m_currentSession == id) {
         const auto& all = m_data.sessions;
         m_currentSession =
-            all.empty() ? 0 : all[std::min(static_cast<std::size_t>(k), all.size() - 1)].id;
+            all.empty() ? SessionId::None : all[std::min(static_cast<std::size_t>(k), all.size() - 1)].id;
         emit currentSessionChanged(m_currentSession);
     }
     emit sessionRemoved(id);
@@ -339,7 +353,7 @@ void Document::applySession(const StartSession& session) {
 void Document::applyInsertSet(std::size_t index, const SavedSet& set) {
     index = std::min(index, m_data.sets.size());
     m_data.sets.insert(m_data.sets.begin() + static_cast<std::ptrdiff_t>(index), set);
-    m_nextSetId = std::max(m_nextSetId, set.id + 1);
+    m_nextSetId = std::max(m_nextSetId, idValue(set.id) + 1);
     touched();
     abandonAutoCoverage(tr("the saved sets changed"));
     emit setAdded(set.id);
@@ -367,7 +381,7 @@ void Document::applyPreviewSaved(SessionId id, bool saved) {
         return;
     if (saved) {
         if (const auto it = m_previewJobs.find(id); it != m_previewJobs.end()) {
-            it->second->cancel = true;
+            it->second->cancel();
             m_previewJobs.erase(it);
         }
         m_previewRequests.erase(id);

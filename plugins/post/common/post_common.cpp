@@ -91,9 +91,9 @@ PostSettings readSettings(const pluginapi::ParameterValues& values,
                                      std::pair{"approach_speed_mm_s", s.approachSpeedMmS}})
         if (!(speed > 0.0))
             throw InputError("parameter '" + std::string(key) + "' must be above 0 mm/s");
-    s.triggerOutput = values.value(QStringLiteral("trigger_output"), 1).toInt();
+    s.triggerOutput = values.value(QStringLiteral("trigger_output")).toInt();
     s.programName = values.value(QStringLiteral("program_name")).toString().trimmed();
-    s.maxViewpoints = values.value(QStringLiteral("max_points"), 0).toInt();
+    s.maxViewpoints = values.value(QStringLiteral("max_points")).toInt();
     return s;
 }
 
@@ -101,6 +101,18 @@ planning::TravelPath programPath(const pluginapi::ParameterValues& values,
                                  const planning::TravelPath& path) {
     const double clearance = valueOf(values, "clearance_mm", -1.0);
     return clearance < 0.0 ? path : planning::withClearance(path, clearance);
+}
+
+const std::vector<pluginapi::PostJointTarget>*
+jointTargets(const pluginapi::PostRequest& request, const planning::TravelPath& programPath) {
+    if (!request.joints || request.joints->size() != request.path.waypoints.size() ||
+        programPath.waypoints.size() != request.path.waypoints.size())
+        return nullptr;
+    for (std::size_t k = 0; k < programPath.waypoints.size(); ++k)
+        if ((programPath.waypoints[k].pose.position - request.path.waypoints[k].pose.position)
+                .norm() > 1e-9)
+            return nullptr; // re-cleared: the joints were solved for other points
+    return request.joints;
 }
 
 QString fixed(double value, int decimals) {
