@@ -16,11 +16,17 @@
 namespace geocover::gui {
 namespace {
 
-/// Builds everything the planning needs from the mesh now (topology, ray caster), so the first
-/// click on the panel does not stall the GUI thread on a big mesh.
+/// Builds everything the planning needs from the panel now, on the loader's worker (ray caster,
+/// and on a large panel the geodesic walk's layout), so neither the first click on the panel
+/// nor the first preview stalls on a big mesh: each is built once, here.
+void prepareForPlanning(const geometry::PanelMesh& panel) {
+    panel.rayCaster();
+    panel.prepareWalkLayout();
+}
+
 std::shared_ptr<const geometry::PanelMesh> finishPanel(geometry::TriangleMesh mesh) {
     auto panel = std::make_shared<const geometry::PanelMesh>(std::move(mesh));
-    panel->rayCaster();
+    prepareForPlanning(*panel);
     return panel;
 }
 
@@ -111,7 +117,7 @@ void PanelLoader::loadProject(const QString& path) {
         outcome.path = path;
         outcome.project = document::readProjectFile(path, criteria);
         if (outcome.project->panel.mesh) {
-            outcome.project->panel.mesh->rayCaster();
+            prepareForPlanning(*outcome.project->panel.mesh);
             outcome.triangles = outcome.project->panel.mesh->faceCount();
         }
         return outcome;

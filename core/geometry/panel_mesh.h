@@ -3,6 +3,7 @@
 #include "geometry/mesh.h"
 #include "geometry/mesh_topology.h"
 
+#include <cstddef>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -22,6 +23,15 @@ enum class WalkOrder { Locality, Input };
 /// The order new panels use unless told (process-wide; Locality unless changed).
 WalkOrder defaultWalkOrder();
 void setDefaultWalkOrder(WalkOrder order);
+/// Panels of at least this many faces get the walk's packed copy (process-wide, read when a
+/// panel is made; kWalkLayoutMinFaces unless changed, by the tests that check both sides).
+/// Below it the walk reads the panel's own arrays, which then fit the caches: a second copy
+/// would only crowd them, and cost its build.
+std::size_t walkLayoutMinFaces();
+void setWalkLayoutMinFaces(std::size_t faces);
+/// 64k faces: about 4 MB of user-ordered arrays a step reads (the L2 holds 0.5 MB, the L3 a few
+/// MB); bench_walk's walk at 20k faces is slower with the layout, at 2M 3-7 times faster.
+inline constexpr std::size_t kWalkLayoutMinFaces = std::size_t{1} << 16;
 
 /// An immutable, cleaned panel mesh with everything derived from it computed once: face normals
 /// and areas, connectivity, fold angles of edges, and (built on first use) the ray index.
@@ -57,8 +67,12 @@ public:
     /// The Embree ray index, built on first call (thread-safe).
     const RayCaster& rayCaster() const;
     /// The walk's packed copy of faces, twins, normals and positions (geodesic tracing only),
-    /// built on first call (thread-safe), so that opening a panel does not pay for it.
-    const detail::WalkLayout& walkLayout() const;
+    /// built on first call (thread-safe, once), so that opening a panel does not pay for it;
+    /// null on a panel below walkLayoutMinFaces().
+    const detail::WalkLayout* walkLayout() const;
+    /// Builds the walk layout now if the panel has one (e.g. on a worker right after loading,
+    /// so the first trace finds it ready); a trace that comes first waits for the one build.
+    void prepareWalkLayout() const { walkLayout(); }
 
 private:
     TriangleMesh m_mesh;
@@ -70,6 +84,7 @@ private:
     double m_area = 0.0;
     double m_meanEdgeLength = 0.0;
     WalkOrder m_walkOrder;
+    bool m_hasWalkLayout = false;
     mutable std::once_flag m_walkOnce;
     mutable std::unique_ptr<const detail::WalkLayout> m_walkLayout;
     mutable std::once_flag m_rayOnce;

@@ -75,7 +75,7 @@ Workload& workload(const std::string& sample, double targetTriangles) {
         // consistent orientation), so cleanupMesh is skipped to keep set-up short.
         current.mesh = std::make_unique<PanelMesh>(
             samples::makeSample(sample, {0.0, targetTriangles / nominal}));
-        current.mesh->walkLayout(); // built on the first trace otherwise, inside the timing
+        current.mesh->prepareWalkLayout(); // built on the first trace otherwise, inside the timing
         addStarts(current, 4096);
         key = wanted;
     }
@@ -131,7 +131,7 @@ void BM_TraceEqualTriangleSize(benchmark::State& state) {
     if (!w.mesh) {
         w.mesh = std::make_unique<PanelMesh>(
             testing::flatGrid(cells, cells, 10.0 * cells, 10.0 * cells));
-        w.mesh->walkLayout();
+        w.mesh->prepareWalkLayout();
         addStarts(w, 4096);
     }
     std::size_t i = 0, faces = 0;

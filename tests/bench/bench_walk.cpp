@@ -74,7 +74,7 @@ Workload makeWorkload(int cells, bool shuffle) {
     Workload w;
     w.mesh = std::make_unique<PanelMesh>(shuffle ? shuffled(m) : std::move(m));
     w.baseline = std::make_unique<bench::HalfedgeWalkBaseline>(w.mesh->mesh());
-    w.mesh->walkLayout(); // built on the first trace otherwise, inside the timing
+    w.mesh->prepareWalkLayout(); // built on the first trace otherwise, inside the timing
     std::mt19937_64 rng(42);
     std::uniform_int_distribution<std::int32_t> face(
         0, static_cast<std::int32_t>(w.mesh->faceCount()) - 1);
@@ -139,16 +139,27 @@ void BM_HalfedgeBaseline(benchmark::State& state) {
     report(state, i, faces, w.mesh->faceCount());
 }
 
-// What the first trace pays once a panel: PanelMesh alone, then with its walk layout.
+// What opening a panel pays (PanelMesh alone), and what building its walk layout adds (on the
+// loader's worker, or the first trace): timed apart.
 void BM_PanelMeshBuild(benchmark::State& state) {
-    const auto cells = static_cast<int>(state.range(0));
-    const bool withLayout = state.range(1) != 0;
-    const TriangleMesh mesh = workload(cells, true).mesh->mesh();
+    const TriangleMesh mesh = workload(static_cast<int>(state.range(0)), true).mesh->mesh();
     for (auto _ : state) {
         const PanelMesh panel(mesh);
-        if (withLayout)
-            panel.walkLayout();
         benchmark::DoNotOptimize(&panel);
+    }
+    state.counters["mesh_tris"] = benchmark::Counter(static_cast<double>(mesh.triangleCount()));
+}
+
+void BM_WalkLayoutBuild(benchmark::State& state) {
+    const TriangleMesh mesh = workload(static_cast<int>(state.range(0)), true).mesh->mesh();
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto panel = std::make_unique<const PanelMesh>(mesh);
+        state.ResumeTiming();
+        panel->prepareWalkLayout();
+        state.PauseTiming();
+        panel.reset();
+        state.ResumeTiming();
     }
     state.counters["mesh_tris"] = benchmark::Counter(static_cast<double>(mesh.triangleCount()));
 }
@@ -165,10 +176,14 @@ void registerAll() {
                     ->Unit(benchmark::kMicrosecond);
         }
     benchmark::RegisterBenchmark("build/panel-mesh", BM_PanelMeshBuild)
-        ->Args({1000, 0})
-        ->Args({1000, 1})
-        ->ArgNames({"cells", "walk_layout"})
+        ->Arg(1000)
+        ->ArgName("cells")
         ->Iterations(2)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("build/walk-layout", BM_WalkLayoutBuild)
+        ->Arg(1000)
+        ->ArgName("cells")
+        ->Iterations(3)
         ->Unit(benchmark::kMillisecond);
 }
 

@@ -1,6 +1,9 @@
-// The geodesic walk reads a reordered copy of the mesh (WalkOrder::Locality, issue #18): every
-// trace must come out the same, bit for bit and in the user's numbering, as with the mesh's own
-// order, on every mesh of the corpus (curved, closed, folded, apexes, slivers, non-manifold).
+// The geodesic walk reads a reordered copy of the mesh (WalkOrder::Locality, issue #18) on panels
+// from walkLayoutMinFaces() up, and the panel's own arrays below: every trace must come out the
+// same, bit for bit and in the user's numbering, from the reordered copy, from a copy in the
+// mesh's own order and from the arrays themselves, on every mesh of the corpus (curved, closed,
+// folded, apexes, slivers, non-manifold). The corpus is small, so the threshold is moved to put
+// each mesh on both sides of it.
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
@@ -120,6 +123,7 @@ private slots:
     void tracesAreIdenticalInEitherOrder_data();
     void tracesAreIdenticalInEitherOrder();
     void defaultOrderIsLocality();
+    void layoutOnlyFromTheThresholdUp();
 };
 
 void TestWalkOrder::tracesAreIdenticalInEitherOrder_data() {
@@ -132,15 +136,27 @@ void TestWalkOrder::tracesAreIdenticalInEitherOrder_data() {
 void TestWalkOrder::tracesAreIdenticalInEitherOrder() {
     QFETCH(int, index);
     const TriangleMesh mesh = corpus()[std::size_t(index)].mesh();
+    setWalkLayoutMinFaces(0); // every panel above the threshold: the layout
     const PanelMesh reordered(mesh, WalkOrder::Locality);
     const PanelMesh given(mesh, WalkOrder::Input);
+    setWalkLayoutMinFaces(mesh.triangleCount() + 1); // below it: the user's arrays
+    const PanelMesh direct(mesh, WalkOrder::Locality);
+    setWalkLayoutMinFaces(kWalkLayoutMinFaces);
+    QVERIFY(reordered.walkLayout() && given.walkLayout() && !direct.walkLayout());
     std::size_t faces = 0;
     for (const Request& r : requests(given, 400)) {
         const TraceResult a = traceGeodesic(reordered, r.start, r.direction, r.length, r.options);
         const TraceResult b = traceGeodesic(given, r.start, r.direction, r.length, r.options);
+        const TraceResult c = traceGeodesic(direct, r.start, r.direction, r.length, r.options);
         const QString diff = difference(a, b);
-        QVERIFY2(diff.isEmpty(),
-                 qPrintable(QString("face %1: %2 differs").arg(r.start.face).arg(diff)));
+        QVERIFY2(
+            diff.isEmpty(),
+            qPrintable(
+                QString("face %1: %2 differs between the orders").arg(r.start.face).arg(diff)));
+        const QString diffDirect = difference(a, c);
+        QVERIFY2(diffDirect.isEmpty(), qPrintable(QString("face %1: %2 differs without the layout")
+                                                      .arg(r.start.face)
+                                                      .arg(diffDirect)));
         faces += a.facesCrossed;
     }
     QVERIFY(faces > 400); // the traces walked, not only started
@@ -151,6 +167,22 @@ void TestWalkOrder::defaultOrderIsLocality() {
     setDefaultWalkOrder(WalkOrder::Input);
     QCOMPARE(defaultWalkOrder(), WalkOrder::Input);
     setDefaultWalkOrder(WalkOrder::Locality);
+}
+
+// The threshold is read when a panel is made: at it the panel has the layout, one face short of
+// it none (and the default puts the corpus's small meshes below it).
+void TestWalkOrder::layoutOnlyFromTheThresholdUp() {
+    const TriangleMesh mesh = testing::makePanel(testing::flatGrid(30, 20, 1000, 600))->mesh();
+    QCOMPARE(walkLayoutMinFaces(), kWalkLayoutMinFaces);
+    QVERIFY(!PanelMesh(mesh).walkLayout());
+    setWalkLayoutMinFaces(mesh.triangleCount());
+    const PanelMesh at(mesh);
+    setWalkLayoutMinFaces(mesh.triangleCount() + 1);
+    const PanelMesh below(mesh);
+    setWalkLayoutMinFaces(kWalkLayoutMinFaces);
+    QVERIFY(at.walkLayout());
+    QVERIFY(at.walkLayout() == at.walkLayout()); // built once
+    QVERIFY(!below.walkLayout());
 }
 
 QTEST_APPLESS_MAIN(TestWalkOrder)

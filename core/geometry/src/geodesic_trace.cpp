@@ -75,6 +75,27 @@ using detail::Continuation;
 using detail::WalkLayout;
 using detail::WalkState;
 
+// The walk's view of the user's own arrays, for panels below walkLayoutMinFaces(): the same
+// reads as before the layout existed (their working set fits the caches, where a second copy
+// of the faces would only crowd them). Its interface is WalkLayout's; face numbers are the
+// user's in both directions.
+class UserArrays {
+public:
+    explicit UserArrays(const PanelMesh& mesh)
+        : m_mesh(mesh) {}
+    const Vec3& corner(std::int32_t f, int k) const {
+        return m_mesh.position(m_mesh.triangle(f)[k]);
+    }
+    const Vec3& normal(std::int32_t f) const { return m_mesh.faceNormal(f); }
+    std::int32_t twin(std::int32_t h) const { return m_mesh.topology().twin(h); }
+    std::int32_t userFace(std::int32_t f) const { return f; }
+    std::int32_t walkFace(std::int32_t f) const { return f; }
+    void prefetchAhead(std::int32_t, int) const {}
+
+private:
+    const PanelMesh& m_mesh;
+};
+
 // An exit this close to a corner (as a fraction of the edge) passes through the vertex.
 constexpr double kCornerTolerance = 1e-9;
 
@@ -91,21 +112,21 @@ struct FaceExit {
 
 // Straight across the current face: each barycentric changes linearly along the direction
 // (its gradient is n × E_k / 2A, E_k the edge opposite corner k), so the exit is the first
-// that reaches zero: an exact 2-D line/edge intersection in the face's own frame. s.face is a
-// walk-order face (WalkLayout).
-FaceExit walkFace(const WalkLayout& layout, const WalkState& s, double remaining) {
-    const detail::WalkFace& face = layout.face(s.face);
-    const Vec3& p0 = face.corner[0];
-    const Vec3& p1 = face.corner[1];
-    const Vec3& p2 = face.corner[2];
+// that reaches zero: an exact 2-D line/edge intersection in the face's own frame. s.face is
+// numbered as the view numbers faces (WalkLayout or UserArrays).
+template <class View> FaceExit walkFace(const View& view, const WalkState& s, double remaining) {
+    const Vec3& p0 = view.corner(s.face, 0);
+    const Vec3& p1 = view.corner(s.face, 1);
+    const Vec3& p2 = view.corner(s.face, 2);
+    const Vec3& normal = view.normal(s.face);
     // The faces beyond the edges the walk may leave by (not the one it came in by), loading
     // while this one's exit is worked out.
     for (int k = 0; k < 3; ++k)
         if (!((s.onEdgeMask >> k) & 1u))
-            layout.prefetchAhead(s.face, (k + 1) % 3);
+            view.prefetchAhead(s.face, (k + 1) % 3);
     const std::array<Vec3, 3> edges{p2 - p1, p0 - p2, p1 - p0};
     // Rates scaled by 2A (the division is deferred to the one exit that wins).
-    const Vec3 w = s.dir.cross(face.normal);
+    const Vec3 w = s.dir.cross(normal);
     const std::array<double, 3> rate{edges[0].dot(w), edges[1].dot(w), edges[2].dot(w)};
     FaceExit ex;
     // Smallest b_k / -rate_k, compared by cross-multiplication (both sides positive).
@@ -121,7 +142,7 @@ FaceExit walkFace(const WalkLayout& layout, const WalkState& s, double remaining
     }
     // Twice the area from the edges already in hand (the area array would be one more cache
     // line per step on a large mesh).
-    const double twiceArea = face.normal.dot(edges[2].cross(-edges[1]));
+    const double twiceArea = normal.dot(edges[2].cross(-edges[1]));
     const double tBest = ex.edge >= 0 ? bestB * twiceArea / bestRate : 0.0;
     if (ex.edge < 0 || !std::isfinite(tBest))
         return ex; // no way out: the direction has no component in this face's plane
@@ -154,28 +175,27 @@ FaceExit walkFace(const WalkLayout& layout, const WalkState& s, double remaining
     return ex;
 }
 
-// detail::isCrossable on the walk layout (walk-order half-edge h): the same test on the same
-// normals.
-bool isCrossable(const WalkLayout& layout, std::int32_t h, double cosFoldLimit) {
-    const std::int32_t twin = layout.twin(h);
+// detail::isCrossable on the view (its half-edge h): the same test on the same normals.
+template <class View> bool isCrossable(const View& view, std::int32_t h, double cosFoldLimit) {
+    const std::int32_t twin = view.twin(h);
     if (twin < 0)
         return false;
-    const Vec3& ng = layout.face(MeshTopology::face(twin)).normal;
-    return ng.squaredNorm() > 0.5 &&
-           layout.face(MeshTopology::face(h)).normal.dot(ng) >= cosFoldLimit;
+    const Vec3& ng = view.normal(MeshTopology::face(twin));
+    return ng.squaredNorm() > 0.5 && view.normal(MeshTopology::face(h)).dot(ng) >= cosFoldLimit;
 }
 
-// Across walk-order half-edge h (crossable) at parameter s01 of edge vector e: the next face
+// Across the view's half-edge h (crossable) at parameter s01 of edge vector e: the next face
 // unfolded about the shared edge, the direction rotated about it (its angle with the edge is
 // kept).
-void crossEdge(const WalkLayout& layout, WalkState& s, std::int32_t h, const Vec3& e, double s01) {
-    const std::int32_t twin = layout.twin(h);
+template <class View>
+void crossEdge(const View& view, WalkState& s, std::int32_t h, const Vec3& e, double s01) {
+    const std::int32_t twin = view.twin(h);
     const std::int32_t g = MeshTopology::face(twin);
     // Components along the edge and across it (< 0: leaving s.face), both scaled by |e|; the
     // common factor goes with the normalisation.
     const double along = s.dir.dot(e);
-    const double across = s.dir.dot(layout.face(s.face).normal.cross(e));
-    const Vec3 dir = along * e + across * layout.face(g).normal.cross(e);
+    const double across = s.dir.dot(view.normal(s.face).cross(e));
+    const Vec3 dir = along * e + across * view.normal(g).cross(e);
     s.dir = dir / dir.norm();
     s.face = g;
     const int jg = twin % 3;
@@ -262,9 +282,15 @@ public:
 
     double cosFoldLimit() const { return m_cosFoldLimit; }
 
-    /// Walks from s (a user-order face): each step on the walk layout, the rare vertex and
-    /// boundary events, and everything recorded, in the user's numbering.
-    void run(WalkState s);
+    /// Walks from s (a user-order face): each step on the panel's walk layout when it has one
+    /// (large panels), on its own arrays otherwise; the rare vertex and boundary events, and
+    /// everything recorded, in the user's numbering.
+    void run(const WalkState& s) {
+        if (const WalkLayout* layout = m_mesh.walkLayout())
+            run(*layout, s);
+        else
+            run(UserArrays(m_mesh), s);
+    }
     void stopAtBoundary(const SurfacePoint& where, const Vec3& position, std::int32_t face,
                         std::int32_t halfedge, const Vec3& dir, bool recordExit);
     void record(const Vec3& p, std::int32_t face) {
@@ -280,11 +306,11 @@ public:
     }
 
 private:
+    template <class View> void run(const View& layout, WalkState s);
     void finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
                          bool capped);
 
     const PanelMesh& m_mesh;
-    const WalkLayout& m_layout = m_mesh.walkLayout();
     const TraceOptions& m_options;
     double m_length;
     double m_remaining;
@@ -293,17 +319,17 @@ private:
     TraceResult& m_result;
 };
 
-void Walker::run(WalkState s) {
-    s.face = m_layout.walkFace(s.face);
+template <class View> void Walker::run(const View& view, WalkState s) {
+    s.face = view.walkFace(s.face);
     std::size_t steps = 0;
     for (;;) {
-        const std::int32_t userFace = m_layout.userFace(s.face);
+        const std::int32_t userFace = view.userFace(s.face);
         if (steps++ >= m_maxSteps) {
             finishOnSurface(userFace, s, s.b, true);
             return;
         }
         ++m_result.facesCrossed;
-        const FaceExit ex = walkFace(m_layout, s, m_remaining);
+        const FaceExit ex = walkFace(view, s, m_remaining);
         switch (ex.kind) {
         case FaceExit::Kind::Inside:
             m_remaining = 0.0;
@@ -318,20 +344,20 @@ void Walker::run(WalkState s) {
             m_remaining -= ex.t;
             const int k = (ex.edge + 1) % 3;
             const std::int32_t h = 3 * s.face + k;
-            const Vec3& a = m_layout.corner(s.face, k);
-            const Vec3 p = a + ex.s * (m_layout.corner(s.face, (ex.edge + 2) % 3) - a);
-            if (!isCrossable(m_layout, h, m_cosFoldLimit)) {
+            const Vec3& a = view.corner(s.face, k);
+            const Vec3 p = a + ex.s * (view.corner(s.face, (ex.edge + 2) % 3) - a);
+            if (!isCrossable(view, h, m_cosFoldLimit)) {
                 stopAtBoundary(edgePoint(userFace, ex.edge, ex.s), p, userFace, 3 * userFace + k,
                                s.dir, true);
                 return;
             }
-            crossEdge(m_layout, s, h, ex.edgeVector, ex.s);
-            record(p, m_layout.userFace(s.face));
+            crossEdge(view, s, h, ex.edgeVector, ex.s);
+            record(p, view.userFace(s.face));
             break;
         }
         case FaceExit::Kind::Corner: {
             m_remaining -= ex.t;
-            const Vec3& p = m_layout.corner(s.face, ex.corner);
+            const Vec3& p = view.corner(s.face, ex.corner);
             const Continuation c =
                 detail::passThroughVertex(m_mesh, userFace, ex.corner, s.dir, m_cosFoldLimit);
             if (!c.onSurface) {
@@ -341,7 +367,7 @@ void Walker::run(WalkState s) {
             }
             s = c.state;
             record(p, s.face);
-            s.face = m_layout.walkFace(s.face);
+            s.face = view.walkFace(s.face);
             break;
         }
         }

@@ -12,6 +12,7 @@ namespace geocover::geometry {
 namespace {
 
 std::atomic<WalkOrder> g_defaultWalkOrder{WalkOrder::Locality};
+std::atomic<std::size_t> g_walkLayoutMinFaces{kWalkLayoutMinFaces};
 
 } // namespace
 
@@ -23,11 +24,20 @@ void setDefaultWalkOrder(WalkOrder order) {
     g_defaultWalkOrder.store(order, std::memory_order_relaxed);
 }
 
+std::size_t walkLayoutMinFaces() {
+    return g_walkLayoutMinFaces.load(std::memory_order_relaxed);
+}
+
+void setWalkLayoutMinFaces(std::size_t faces) {
+    g_walkLayoutMinFaces.store(faces, std::memory_order_relaxed);
+}
+
 PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     : m_mesh(std::move(mesh))
     , m_topology(m_mesh.triangles, m_mesh.positions.size())
     , m_bounds(boundingBox(m_mesh))
-    , m_walkOrder(walkOrder) {
+    , m_walkOrder(walkOrder)
+    , m_hasWalkLayout(m_mesh.triangles.size() >= walkLayoutMinFaces()) {
     const std::size_t faces = m_mesh.triangles.size();
     m_faceNormal.resize(faces);
     m_faceArea.resize(faces);
@@ -53,8 +63,6 @@ PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
             m_faceNormal[MeshTopology::face(h)].dot(m_faceNormal[MeshTopology::face(twin)]);
         m_fold[m_topology.edge(h)] = std::acos(std::clamp(c, -1.0, 1.0));
     }
-    m_walkLayout = std::make_unique<const detail::WalkLayout>(m_mesh, m_topology, m_faceNormal,
-                                                              walkOrder == WalkOrder::Locality);
 }
 
 PanelMesh::~PanelMesh() = default;
@@ -72,12 +80,14 @@ const RayCaster& PanelMesh::rayCaster() const {
     return *m_rayCaster;
 }
 
-const detail::WalkLayout& PanelMesh::walkLayout() const {
+const detail::WalkLayout* PanelMesh::walkLayout() const {
+    if (!m_hasWalkLayout)
+        return nullptr;
     std::call_once(m_walkOnce, [this] {
         m_walkLayout = std::make_unique<const detail::WalkLayout>(
             m_mesh, m_topology, m_faceNormal, m_walkOrder == WalkOrder::Locality);
     });
-    return *m_walkLayout;
+    return m_walkLayout.get();
 }
 
 } // namespace geocover::geometry

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <utility>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -40,6 +41,15 @@ template <class T> struct HugePageAllocator {
             ::operator delete (p, std::align_val_t{alignof(T)});
         else
             std::free(p);
+    }
+
+    /// Default-initialises (no zeroing of records the builder writes whole: one pass over
+    /// 256 MB fewer at 2M faces).
+    template <class U> void construct(U* p) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args> void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
 
     template <class U> bool operator==(const HugePageAllocator<U>&) const {

@@ -1,8 +1,10 @@
 #include "walk_layout.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 
 namespace geocover::geometry::detail {
 namespace {
@@ -17,9 +19,29 @@ std::uint64_t spreadBits(std::uint64_t x) {
     return x;
 }
 
+// Sorts the keys by their upper half (30-bit Morton codes) with three stable counting passes of
+// 11 bits: linear where std::sort was n log n (~0.3 s of the build at 2M faces). Stable, and the
+// lower halves (face numbers) start in order, so ties keep the input order as a full sort did.
+void radixSortByCode(std::vector<std::uint64_t>& keys) {
+    constexpr int kBits = 11;
+    constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+    std::vector<std::uint64_t> sorted(keys.size());
+    for (int shift = 32; shift < 62; shift += kBits) {
+        std::array<std::size_t, kBuckets> start{};
+        for (const std::uint64_t key : keys)
+            ++start[(key >> shift) & (kBuckets - 1)];
+        std::size_t sum = 0;
+        for (std::size_t& s : start)
+            sum += std::exchange(s, sum);
+        for (const std::uint64_t key : keys)
+            sorted[start[(key >> shift) & (kBuckets - 1)]++] = key;
+        keys.swap(sorted);
+    }
+}
+
 // Faces sorted by the Morton code of their centroid on a 1024³ grid over the bounding box,
-// ties in input order: one 64-bit key a face (code above, face number below), so one plain
-// sort does it. 1024 cells a side leave a few faces a cell on a million-triangle surface.
+// ties in input order: one 64-bit key a face (code above, face number below). 1024 cells a
+// side leave a few faces a cell on a million-triangle surface.
 std::vector<std::int32_t> mortonOrder(const TriangleMesh& mesh) {
     const Aabb box = boundingBox(mesh);
     const Vec3 scale = (1023.0 / box.size().cwiseMax(1e-300).array()).matrix();
@@ -34,7 +56,7 @@ std::vector<std::int32_t> mortonOrder(const TriangleMesh& mesh) {
         const std::uint64_t code = axis(0) | (axis(1) << 1) | (axis(2) << 2);
         keys[f] = (code << 32) | f;
     }
-    std::sort(keys.begin(), keys.end());
+    radixSortByCode(keys);
     std::vector<std::int32_t> order(keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i)
         order[i] = static_cast<std::int32_t>(keys[i] & 0xffffffffu);
@@ -57,9 +79,17 @@ WalkLayout::WalkLayout(const TriangleMesh& mesh, const MeshTopology& topology,
     for (std::size_t i = 0; i < faces; ++i)
         m_walkFaceOf[order[i]] = static_cast<std::int32_t>(i);
 
-    m_faces.resize(faces);
+    m_faces.resize(faces); // left uninitialised by the allocator: every field is written below
     m_prefetch = faces * sizeof(WalkFace) > (std::size_t{8} << 20);
+    // Filled in walk order (the records written in sequence), reading the user's arrays at the
+    // faces a few places ahead early: the reads are scattered, each a miss on a large mesh.
+    constexpr std::size_t kLookAhead = 8;
     for (std::size_t i = 0; i < faces; ++i) {
+        if (i + kLookAhead < faces) {
+            const std::int32_t next = order[i + kLookAhead];
+            prefetchLine(&mesh.triangles[next]);
+            prefetchLine(&faceNormals[next]);
+        }
         const std::int32_t f = order[i];
         WalkFace& wf = m_faces[i];
         for (int k = 0; k < 3; ++k) {
@@ -68,11 +98,9 @@ WalkLayout::WalkLayout(const TriangleMesh& mesh, const MeshTopology& topology,
             wf.twin[k] = twin < 0 ? twin : 3 * m_walkFaceOf[twin / 3] + twin % 3;
         }
         wf.normal = faceNormals[f];
+        wf.ahead.fill(0);
         wf.userFace = f;
     }
-    for (std::size_t i = 0; i < faces; ++i)
-        for (int k = 0; k < 3; ++k)
-            m_faces[i].ahead[2 * k] = m_faces[i].ahead[2 * k + 1] = 0;
     for (std::size_t i = 0; i < faces; ++i)
         setAheadHints(i);
 }

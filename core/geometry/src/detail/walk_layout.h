@@ -56,6 +56,7 @@ public:
 
     const WalkFace& face(std::int32_t walkFace) const { return m_faces[walkFace]; }
     const Vec3& corner(std::int32_t walkFace, int k) const { return m_faces[walkFace].corner[k]; }
+    const Vec3& normal(std::int32_t walkFace) const { return m_faces[walkFace].normal; }
     std::int32_t twin(std::int32_t walkHalfedge) const {
         return m_faces[walkHalfedge / 3].twin[walkHalfedge % 3];
     }
