@@ -2,6 +2,7 @@
 
 #include "geometry/mesh.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -26,6 +27,14 @@ struct ClosestPoint : FacePoint {
     double distance = 0.0; ///< from the query point
 };
 
+/// A segment for RayCaster::occluded on many: origin + t·direction, t in (tMin, tMax).
+struct Segment {
+    Vec3 origin = Vec3::Zero();
+    Vec3 direction = Vec3::Zero();
+    double tMax = 1.0;
+    double tMin = 0.0;
+};
+
 /// Ray and closest-point queries on a mesh through Embree 3. Embree works in single precision,
 /// so hits are refined in double against the hit triangle before they are returned.
 class RayCaster {
@@ -41,8 +50,11 @@ public:
                                     double tMax = std::numeric_limits<double>::infinity(),
                                     double tMin = 0.0) const;
     /// True when anything lies on the segment origin + t·direction, t in (tMin, tMax).
-    bool occluded(const Vec3& origin, const Vec3& direction, double tMax,
-                  double tMin = 0.0) const;
+    bool occluded(const Vec3& origin, const Vec3& direction, double tMax, double tMin = 0.0) const;
+    /// occluded() of each segment (blocked[i] = 1 when blocked, else 0), traced as packets of
+    /// 16 rays: faster when neighbouring segments are alike (many from nearby points to one
+    /// camera), and the same answers as one by one.
+    void occluded(const Segment* segments, std::size_t count, std::uint8_t* blocked) const;
     /// The point of the mesh closest to p (always found for a non-empty mesh).
     ClosestPoint closestPoint(const Vec3& p) const;
 

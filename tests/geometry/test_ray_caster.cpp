@@ -5,9 +5,9 @@
 #include "geometry/ray_caster.h"
 
 #include <QTest>
-
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace geocover::geometry;
 
@@ -54,11 +54,11 @@ private slots:
     void missesAndRangeLimits() {
         const TriangleMesh mesh = plate(4, 100.0, 0.0);
         const RayCaster caster(mesh);
-        QVERIFY(!caster.intersect({50, 50, 10}, {0, 0, 1}).has_value());  // pointing away
-        QVERIFY(!caster.intersect({150, 50, 10}, {0, 0, -1}).has_value()); // beside the plate
+        QVERIFY(!caster.intersect({50, 50, 10}, {0, 0, 1}).has_value());       // pointing away
+        QVERIFY(!caster.intersect({150, 50, 10}, {0, 0, -1}).has_value());     // beside the plate
         QVERIFY(!caster.intersect({50, 50, 10}, {0, 0, -1}, 5.0).has_value()); // too short
         QVERIFY(caster.intersect({50, 50, 10}, {0, 0, -2}, 5.1).has_value());  // t in units of dir
-        QVERIFY(!caster.intersect({50, 50, 10}, {0, 0, 0}).has_value());   // no direction
+        QVERIFY(!caster.intersect({50, 50, 10}, {0, 0, 0}).has_value());       // no direction
         QVERIFY(caster.occluded({50, 50, 10}, {0, 0, -1}, 20.0));
         QVERIFY(!caster.occluded({50, 50, 10}, {0, 0, -1}, 9.0));
     }
@@ -104,6 +104,56 @@ private slots:
                 QVERIFY(caster.intersect({10.0 * i + 5.0, 10.0 * j, 50}, {0, 0, -1}).has_value());
                 QVERIFY(caster.occluded({10.0 * i, 10.0 * j + 5.0, 50}, {0, 0, -1}, 100.0));
             }
+    }
+
+    // The packet query answers as the one-ray query does, segment for segment: rays from points
+    // of a bumpy roof to one camera (coherent, as coverage casts them), at random, through grid
+    // vertices and edges, ending just short of or just past the surface, and degenerate ones.
+    void occludedManyMatchesOneByOne() {
+        TriangleMesh mesh = plate(24, 100.0, 0.0);
+        for (Vec3& p : mesh.positions)
+            p.z() = -std::abs(p.x() - 50.0) * 0.5 + 3.0 * std::sin(p.y() * 0.2);
+        const RayCaster caster(mesh);
+        std::mt19937 rng(16);
+        std::uniform_real_distribution<double> coord(-20.0, 120.0), uni(0.0, 1.0);
+        const Vec3 camera(40.0, 60.0, 80.0);
+        std::vector<Segment> segments;
+        for (int i = 0; i < 1500; ++i) {
+            const Vec3 p(coord(rng), coord(rng), 40.0 * uni(rng) - 30.0);
+            switch (i % 5) {
+            case 0: // to the camera, as coverage asks
+            case 1:
+                segments.push_back({p, camera - p, 1.0, 1e-3 * uni(rng)});
+                break;
+            case 2: // anywhere
+                segments.push_back({p, Vec3(coord(rng), coord(rng), coord(rng)) - p, uni(rng)});
+                break;
+            case 3: { // straight down onto a grid vertex or edge, ending near the surface
+                const Vec3 q(100.0 / 24 * std::floor(coord(rng) / 4), 100.0 / 24 * 7, 50.0);
+                const double surface = -std::abs(q.x() - 50.0) * 0.5 + 3.0 * std::sin(q.y() * 0.2);
+                const double depth = 50.0 - surface + (uni(rng) - 0.5) * 2.0;
+                segments.push_back({q, Vec3(0, 0, -depth), 1.0});
+                break;
+            }
+            default: // degenerate: no direction, a NaN, beyond Embree's range
+                if (i % 15 == 4)
+                    segments.push_back({p, Vec3::Zero(), 1.0});
+                else if (i % 15 == 9)
+                    segments.push_back({p, Vec3(0, 0, std::nan("")), 1.0});
+                else
+                    segments.push_back({Vec3(1e30, 0, 0), Vec3(0, 0, -1), 1.0});
+            }
+        }
+        std::vector<std::uint8_t> blocked(segments.size(), 7);
+        caster.occluded(segments.data(), segments.size(), blocked.data());
+        std::size_t hits = 0;
+        for (std::size_t i = 0; i < segments.size(); ++i) {
+            const Segment& s = segments[i];
+            const bool one = caster.occluded(s.origin, s.direction, s.tMax, s.tMin);
+            QVERIFY2(blocked[i] == (one ? 1 : 0), qPrintable(QString("segment %1").arg(i)));
+            hits += one;
+        }
+        QVERIFY(hits > 100 && hits < segments.size() - 100); // both answers well represented
     }
 
     void panelMeshBuildsCasterOnce() {

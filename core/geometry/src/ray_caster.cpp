@@ -2,12 +2,10 @@
 
 #include "geometry/error.h"
 
-#include <embree3/rtcore.h>
-
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
+#include <embree3/rtcore.h>
 
 namespace geocover::geometry {
 namespace {
@@ -103,14 +101,15 @@ struct RayCaster::Impl {
     }
 };
 
-RayCaster::RayCaster(const TriangleMesh& mesh) : m_impl(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const TriangleMesh& mesh)
+    : m_impl(std::make_unique<Impl>()) {
     m_impl->mesh = &mesh;
     m_impl->origin = boundingBox(mesh).center();
     RTCDevice device = sharedDevice();
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        mesh.positions.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
     if (!vertices) {
         rtcReleaseGeometry(geometry);
         throw std::runtime_error("Embree could not allocate the ray index");
@@ -202,6 +201,43 @@ bool RayCaster::occluded(const Vec3& origin, const Vec3& direction, double tMax,
     rtcInitIntersectContext(&context);
     rtcOccluded1(m_impl->scene, &context, &ray);
     return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+void RayCaster::occluded(const Segment* segments, std::size_t count, std::uint8_t* blocked) const {
+    constexpr std::size_t kLanes = 16;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t begin = 0; begin < count; begin += kLanes) {
+        const std::size_t lanes = std::min(kLanes, count - begin);
+        alignas(64) int valid[kLanes] = {};
+        RTCRay16 rays{};
+        for (std::size_t k = 0; k < lanes; ++k) {
+            // Each lane's ray made exactly as occluded() makes its one.
+            const Segment& seg = segments[begin + k];
+            const double len = seg.direction.norm();
+            if (!(len > 0.0) || !seg.origin.allFinite() || !seg.direction.allFinite())
+                continue;
+            const Vec3 dir = seg.direction / len;
+            const Vec3 o = seg.origin - m_impl->origin;
+            if (!embreeCanTrace(o, seg.tMin, seg.tMax))
+                continue;
+            valid[k] = -1;
+            rays.org_x[k] = static_cast<float>(o.x());
+            rays.org_y[k] = static_cast<float>(o.y());
+            rays.org_z[k] = static_cast<float>(o.z());
+            rays.dir_x[k] = static_cast<float>(dir.x());
+            rays.dir_y[k] = static_cast<float>(dir.y());
+            rays.dir_z[k] = static_cast<float>(dir.z());
+            rays.tnear[k] = static_cast<float>(std::max(0.0, seg.tMin * len));
+            rays.tfar[k] = static_cast<float>(seg.tMax * len);
+            rays.mask[k] = 0xFFFFFFFFu;
+        }
+        rtcOccluded16(valid, m_impl->scene, &context, &rays);
+        for (std::size_t k = 0; k < lanes; ++k)
+            blocked[begin + k] =
+                valid[k] && rays.tfar[k] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+    }
 }
 
 namespace {

@@ -13,11 +13,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <set>
-#include <tuple>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <set>
 #include <string>
+#include <tuple>
 
 namespace geocover::planning {
 namespace detail {
@@ -59,7 +59,7 @@ struct CoverageModelData {
     double cosMax = 0.5;
     double side = 1.0; ///< −1 when the inspected side is opposite to the face normals
     const geometry::RayCaster* rays = nullptr; ///< null: no occlusion tests
-    double offsetMm = 0.0; ///< occlusion rays start this far from the surface
+    double offsetMm = 0.0;                     ///< occlusion rays start this far from the surface
     double zoneArea = 0.0;
     mutable std::vector<std::uint8_t> probe; ///< ProbeState per sample, settled lazily
 
@@ -148,13 +148,38 @@ void gatherCandidates(const CoverageModelData& d, const Frustum& f,
     });
 }
 
+// For each entry, in order, whether its ray to the camera is free (d.free, traced in packets:
+// the rays of one frustum start close together and meet at the camera, the coherent case).
+template <class OnFree>
+void forEachUnoccluded(const CoverageModelData& d, const Frustum& f, const std::uint32_t* entries,
+                       std::size_t count, OnFree&& onFree) {
+    if (!d.rays) {
+        for (std::size_t k = 0; k < count; ++k)
+            onFree(entries[k]);
+        return;
+    }
+    constexpr std::size_t kChunk = 256;
+    std::array<geometry::Segment, kChunk> segments;
+    std::array<std::uint8_t, kChunk> blocked;
+    for (std::size_t begin = 0; begin < count; begin += kChunk) {
+        const std::size_t n = std::min(kChunk, count - begin);
+        for (std::size_t k = 0; k < n; ++k) {
+            const Vec3& point = d.samples.point[entries[begin + k]];
+            const Vec3 toCamera = f.pose.position - point;
+            segments[k] = {point, toCamera, 1.0, d.offsetMm / toCamera.norm()};
+        }
+        d.rays->occluded(segments.data(), n, blocked.data());
+        for (std::size_t k = 0; k < n; ++k)
+            if (!blocked[k])
+                onFree(entries[begin + k]);
+    }
+}
+
 void countUnoccluded(const CoverageModelData& d, const Frustum& f, const std::uint32_t* entries,
                      std::size_t count, std::vector<std::uint32_t>& views) {
-    for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t i = entries[k];
-        if (d.free(d.samples.point[i], f.pose.position - d.samples.point[i]))
-            std::atomic_ref<std::uint32_t>(views[i]).fetch_add(1, std::memory_order_relaxed);
-    }
+    forEachUnoccluded(d, f, entries, count, [&](std::uint32_t i) {
+        std::atomic_ref<std::uint32_t>(views[i]).fetch_add(1, std::memory_order_relaxed);
+    });
 }
 
 void countViewpoint(const CoverageModelData& d, const Frustum& f,
@@ -165,10 +190,10 @@ void countViewpoint(const CoverageModelData& d, const Frustum& f,
         countUnoccluded(d, f, candidates.data(), candidates.size(), views);
         return;
     }
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, candidates.size(), 2048), [&](const auto& r) {
-            countUnoccluded(d, f, candidates.data() + r.begin(), r.size(), views);
-        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 2048),
+                      [&](const auto& r) {
+                          countUnoccluded(d, f, candidates.data() + r.begin(), r.size(), views);
+                      });
 }
 
 // A tangent basis (u, v) of n, fixed by n alone so the probe set is deterministic.
@@ -249,8 +274,8 @@ CoverageModel::CoverageModel(const geometry::PanelMesh& mesh, const CameraModel&
             ? options.sampleSpacingMm
             : std::min(camera.footprintWidthMm(), camera.footprintHeightMm()) / 8.0;
     // Cells about half the narrow side of the far footprint: a frustum box spans a few cells.
-    const double cell = camera.standoffMm * (1.0 + options.depthTolerance) *
-                        std::min(d.fov.tanH, d.fov.tanV);
+    const double cell =
+        camera.standoffMm * (1.0 + options.depthTolerance) * std::min(d.fov.tanH, d.fov.tanV);
     d.samples = detail::buildCoverageSamples(mesh, spacing, cell, options.faceMask);
     // Built here, not lazily inside a task: a task waiting on another's one-time build can be
     // handed that very build's work by the scheduler and deadlock.
@@ -266,18 +291,36 @@ CoverageModel::CoverageModel(const geometry::PanelMesh& mesh, const CameraModel&
 
 CoverageModel::~CoverageModel() = default;
 
-const geometry::PanelMesh& CoverageModel::mesh() const { return *m_data->mesh; }
-const CameraModel& CoverageModel::camera() const { return m_data->camera; }
-const CoverageOptions& CoverageModel::options() const { return m_data->options; }
-std::size_t CoverageModel::sampleCount() const { return m_data->samples.size(); }
-const Vec3& CoverageModel::samplePoint(std::uint32_t i) const { return m_data->samples.point[i]; }
-std::int32_t CoverageModel::sampleFace(std::uint32_t i) const { return m_data->samples.face[i]; }
-Vec3 CoverageModel::sampleNormal(std::uint32_t i) const { return m_data->normal(i); }
-double CoverageModel::sampleWeight(std::uint32_t i) const { return m_data->weight(i); }
-double CoverageModel::zoneAreaMm2() const { return m_data->zoneArea; }
+const geometry::PanelMesh& CoverageModel::mesh() const {
+    return *m_data->mesh;
+}
+const CameraModel& CoverageModel::camera() const {
+    return m_data->camera;
+}
+const CoverageOptions& CoverageModel::options() const {
+    return m_data->options;
+}
+std::size_t CoverageModel::sampleCount() const {
+    return m_data->samples.size();
+}
+const Vec3& CoverageModel::samplePoint(std::uint32_t i) const {
+    return m_data->samples.point[i];
+}
+std::int32_t CoverageModel::sampleFace(std::uint32_t i) const {
+    return m_data->samples.face[i];
+}
+Vec3 CoverageModel::sampleNormal(std::uint32_t i) const {
+    return m_data->normal(i);
+}
+double CoverageModel::sampleWeight(std::uint32_t i) const {
+    return m_data->weight(i);
+}
+double CoverageModel::zoneAreaMm2() const {
+    return m_data->zoneArea;
+}
 
 std::vector<double> CoverageModel::maskedWeights(const std::vector<std::uint8_t>& mask,
-                                                double& total) const {
+                                                 double& total) const {
     std::vector<double> weight(m_data->samples.size(), 0.0);
     total = 0.0;
     for (std::uint32_t i = 0; i < mask.size() && i < weight.size(); ++i)
@@ -296,9 +339,10 @@ std::vector<std::uint32_t> CoverageModel::thinnedSamples(const std::vector<std::
         if (!mask[i])
             continue;
         const Vec3& p = m_data->samples.point[i];
-        if (taken.emplace(static_cast<std::int64_t>(std::floor(p.x() / spacing)),
-                          static_cast<std::int64_t>(std::floor(p.y() / spacing)),
-                          static_cast<std::int64_t>(std::floor(p.z() / spacing)))
+        if (taken
+                .emplace(static_cast<std::int64_t>(std::floor(p.x() / spacing)),
+                         static_cast<std::int64_t>(std::floor(p.y() / spacing)),
+                         static_cast<std::int64_t>(std::floor(p.z() / spacing)))
                 .second)
             out.push_back(i);
     }
@@ -312,13 +356,13 @@ void CoverageModel::visibleSamples(const ViewpointPose& pose, std::vector<std::u
     std::vector<std::uint32_t> candidates;
     gatherCandidates(d, f, only, candidates);
     out.clear();
-    for (const std::uint32_t i : candidates)
-        if (d.free(d.samples.point[i], f.pose.position - d.samples.point[i]))
-            out.push_back(i);
+    forEachUnoccluded(d, f, candidates.data(), candidates.size(),
+                      [&](std::uint32_t i) { out.push_back(i); });
 }
 
-std::vector<std::uint32_t> CoverageModel::viewCounts(
-    const std::vector<ViewpointPose>& poses, const std::function<bool(double)>& keepGoing) const {
+std::vector<std::uint32_t>
+CoverageModel::viewCounts(const std::vector<ViewpointPose>& poses,
+                          const std::function<bool(double)>& keepGoing) const {
     const CoverageModelData& d = *m_data;
     std::vector<Frustum> frusta;
     frusta.reserve(poses.size());
