@@ -1,7 +1,8 @@
 // The walk's reordered mesh copy (geometry::WalkOrder, issue #18) is invisible to a project: a
 // real STL loaded, planned (three sessions' previews, each saved as a set), saved and reloaded
 // gives the same nodes, node for node and bit for bit, with the reordering on and off, and the
-// reloaded project plans the same previews again.
+// reloaded project plans the same previews again. The wing is small, under walkLayoutMinFaces(),
+// so "on" lowers the threshold to give it the reordered layout and "off" walks its own arrays.
 #include "document_test_support.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
@@ -13,6 +14,7 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
+#include <limits>
 
 using namespace geocover;
 using namespace geocover::document;
@@ -30,6 +32,7 @@ struct Outcome {
     std::vector<planning::Node> reloaded;  // the same after save and load
     std::vector<planning::Node> previews;  // both sessions' previews as planned
     std::vector<planning::Node> replanned; // both previews planned again after the reload
+    bool hadLayout = false;                // the imported and the reloaded panel had the layout
 };
 
 std::vector<planning::Node> savedNodes(const Document& d) {
@@ -78,12 +81,14 @@ std::shared_ptr<const geometry::PanelMesh> loadWing() {
     return std::make_shared<const geometry::PanelMesh>(std::move(mesh));
 }
 
-// Every panel made while it runs (the import, the reload) takes `order`.
-Outcome planSaveReload(WalkOrder order, TestCriteria& criteria, const QString& file) {
-    geometry::setDefaultWalkOrder(order);
+// Every panel made while it runs (the import, the reload) is reordered or not.
+Outcome planSaveReload(bool reordered, TestCriteria& criteria, const QString& file) {
+    geometry::setDefaultWalkOrder(reordered ? WalkOrder::Locality : WalkOrder::Input);
+    geometry::setWalkLayoutMinFaces(reordered ? 0 : std::numeric_limits<std::size_t>::max());
     Outcome out;
     Document d(&criteria);
     const auto mesh = loadWing();
+    out.hadLayout = mesh->walkLayout() != nullptr;
     d.importPanel(mesh, kWing, QStringLiteral("m"), {});
     const geometry::Aabb box = mesh->bounds();
     d.addSession(geometry::locateOnSurface(*mesh, box.center()));
@@ -105,7 +110,9 @@ Outcome planSaveReload(WalkOrder order, TestCriteria& criteria, const QString& f
     // Previews keep away from saved viewpoints: start over and plan as on the first day.
     e.clearSets();
     out.replanned = previewNodes(e, true);
+    out.hadLayout = out.hadLayout && e.panelMesh()->walkLayout() != nullptr;
     geometry::setDefaultWalkOrder(WalkOrder::Locality);
+    geometry::setWalkLayoutMinFaces(geometry::kWalkLayoutMinFaces);
     return out;
 }
 
@@ -148,10 +155,11 @@ void TestDocumentWalkOrder::projectIsTheSameWithAndWithoutReordering() {
     QVERIFY2(QFile::exists(kWing), qPrintable(kWing));
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const Outcome on =
-        planSaveReload(WalkOrder::Locality, m_criteria, dir.filePath(QStringLiteral("on.cppproj")));
+    const Outcome on = planSaveReload(true, m_criteria, dir.filePath(QStringLiteral("on.cppproj")));
     const Outcome off =
-        planSaveReload(WalkOrder::Input, m_criteria, dir.filePath(QStringLiteral("off.cppproj")));
+        planSaveReload(false, m_criteria, dir.filePath(QStringLiteral("off.cppproj")));
+    QVERIFY(on.hadLayout);
+    QVERIFY(!off.hadLayout);
     QVERIFY(on.previews.size() > 20);
     QCOMPARE(on.saved.size(), on.previews.size());
     QCOMPARE(on.canonical, off.canonical);
