@@ -24,6 +24,7 @@ namespace geocover::document {
 class CriterionProvider;
 class RobotProvider;
 struct CellReachability;
+struct CellSimulation;
 struct BaseMap;
 namespace detail {
 struct PreviewJob;
@@ -31,6 +32,8 @@ struct AutoCoverageJob;
 struct CoverageJob;
 struct RobotJob;
 struct RobotJobs;
+struct SimulationJob;
+struct SimulationJobs;
 } // namespace detail
 
 /// An autosave file found on disk, to offer for recovery after a crash.
@@ -278,8 +281,11 @@ public:
     void requestReachability();
     /// Searches the base position in the background (robot::placeBase, x, y and yaw on the
     /// floor at the base's z) over every saved viewpoint; the best base becomes the cell's as
-    /// one undo step, its reachability and the floor map (baseMap()) are kept.
-    void requestRobotPlacement(double stepMm = 200.0, double yawStepDeg = 30.0);
+    /// one undo step, its reachability and the floor map (baseMap()) are kept. The grid step and
+    /// yaw step default to the cell's (RobotCell::placementStepMm, placementYawStepDeg), the
+    /// yaws searched are the cell's range.
+    void requestRobotPlacement(std::optional<double> stepMm = {},
+                               std::optional<double> yawStepDeg = {});
     void cancelRobotJob();
     /// Waits for the running robot job and delivers it (signals emitted). False on timeout.
     bool waitForRobotJob(int timeoutMs = -1);
@@ -289,6 +295,21 @@ public:
     /// The last placement search's floor map, while robot, mount, thresholds and viewpoints
     /// are unchanged (moving the base keeps it); null when none.
     std::shared_ptr<const BaseMap> baseMap() const;
+
+    // --- Simulation of the travel path (document_simulation.cpp) -----------------------------
+    /// Simulates in the background the program the cell's robot runs over the travel path
+    /// (core/motion: joint solutions, collisions, cycle time; the CLI's default settings with
+    /// the path's approach and dwell), against the placed panel. The result is simulation()
+    /// until the cell, the panel or its placement, the travel path or a set's nodes change.
+    /// Throws InputError without a cell, a provider, a panel or a travel path, or when the
+    /// robot cannot be loaded.
+    void requestSimulation();
+    void cancelSimulation();
+    /// Waits for the running simulation and delivers it (signals emitted). False on timeout.
+    bool waitForSimulation(int timeoutMs = -1);
+    bool isSimulationRunning() const;
+    /// The last simulation of the current cell and travel path; null when none.
+    std::shared_ptr<const CellSimulation> simulation() const;
 
     /// Position in sessions() / sets(), or -1.
     std::ptrdiff_t sessionIndex(SessionId id) const;
@@ -335,6 +356,11 @@ signals:
     void reachabilityChanged();
     void robotJobProgress(int done, int total);
     void robotJobFinished(bool finished, const QString& message);
+    /// simulation() was set or dropped.
+    void simulationChanged();
+    void simulationProgress(double fraction);
+    /// A simulation ended: finished (the figures), or not (cancelled, failed, superseded: why).
+    void simulationFinished(bool finished, const QString& message);
 
 private:
     // --- Direct edits: for the undo commands only (they are friends) ------------------------
@@ -408,6 +434,10 @@ private:
     void dropRobotResults(bool keepMap, const QString& reason);
     void startRobotJob(std::shared_ptr<detail::RobotJob> job);
     void deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job);
+    // simulation
+    void initSimulation();
+    void deliverSimulation(const std::shared_ptr<detail::SimulationJob>& job);
+    void dropSimulation(const QString& reason);
 
     const CriterionProvider* m_criteria;
     ProjectData m_data;
@@ -441,6 +471,7 @@ private:
     QString m_untitledRecoveryPath;
     quint64 m_revision = 0, m_autosavedRevision = 0;
 
+    std::shared_ptr<detail::SimulationJobs> m_simulation; // stops before the rest goes
     std::shared_ptr<detail::RobotJobs> m_robot; // last: its jobs stop before the rest goes
 };
 
