@@ -23,6 +23,7 @@ namespace geocover::document {
 class Document;
 }
 namespace geocover::host {
+class PluginCoveragePlannerProvider;
 class PluginCriterionProvider;
 class PluginManager;
 }
@@ -41,6 +42,8 @@ class ParametersPanel;
 class ProjectTree;
 class RecentFiles;
 class RobotCellUi;
+class PlaybackView;
+class TravelDock;
 class TaskProgress;
 class ViewpointsView;
 class ZoneEditor;
@@ -73,6 +76,9 @@ public:
     ZoneTools& zoneTools() const { return *m_zoneTools; }
     /// The robot cell: provider, Robot dock and the cell in the viewport (robot_cell_ui.h).
     RobotCellUi& robotCell() const { return *m_robotCell; }
+    /// The Travel dock: Simulate, the cycle time and the moves, the playback timeline.
+    TravelDock& travelDock() const { return *m_travel; }
+    PlaybackView& playbackView() const { return *m_playback; }
     /// The document's coverage evaluation (heat map, status bar); empty when there is none.
     const std::optional<planning::CoverageResult>& coverage() const;
 
@@ -102,6 +108,8 @@ private:
     QDockWidget* addDock(QWidget* content, const QString& title, const char* name,
                          Qt::DockWidgetArea area);
     void createStatusBar();
+    /// The Travel dock beside `beside`, its Simulate action and the playback in the viewport.
+    void createTravelDock(QDockWidget* beside);
     void fillPluginMenus();
     void connectFileActions();
     void connectViewActions();
@@ -133,7 +141,10 @@ private:
     void saveSet();
     void stepPf(int steps);
     void chooseCriterion(const QString& id);
-    void startAutoCoverage(document::CoveragePlanner planner = document::CoveragePlanner::Geodesic);
+    void addFurtherCoveragePlanners();
+    /// Runs the coverage planner plugin `plannerId` with `parameters` (defaults for the rest).
+    void startAutoCoverage(const QString& plannerId, const QVariantMap& parameters,
+                           const QString& title);
     void addTargetCoverageBox();
     void startCoverageEvaluation();
     /// The heat map in the viewport and its legend (nullptr hides both).
@@ -156,6 +167,7 @@ private:
     UserPrompts m_prompts = UserPrompts::dialogs();
     std::unique_ptr<host::PluginManager> m_plugins;
     std::unique_ptr<host::PluginCriterionProvider> m_criteria;
+    std::unique_ptr<host::PluginCoveragePlannerProvider> m_coveragePlanners;
     std::unique_ptr<document::Document> m_document;
     viewport::Viewport* m_viewport = nullptr;
     DocumentBinder* m_binder = nullptr;
@@ -164,6 +176,8 @@ private:
     ZoneTools* m_zoneTools = nullptr;
     ZoneEditor* m_zoneEditor = nullptr;
     RobotCellUi* m_robotCell = nullptr;
+    TravelDock* m_travel = nullptr;
+    PlaybackView* m_playback = nullptr;
     PanelLoader* m_loader = nullptr;
     WindowActions m_actions;
     ParametersPanel* m_parameters = nullptr;

@@ -4,6 +4,8 @@
 #include "document/document.h"
 #include "document/placement.h"
 #include "document/robot_provider.h"
+#include "gui/robot_meshes.h"
+#include "motion/collision_scene.h"
 #include "viewport/viewport.h"
 #include "widgets/viewpoints_view.h"
 
@@ -23,16 +25,36 @@ robot::JointVector homeJoints(const robot::RobotModel& model) {
     return q;
 }
 
+viewport::RobotPrimitive::Type primitiveType(robot::LinkShape::Type type) {
+    using T = viewport::RobotPrimitive::Type;
+    switch (type) {
+    case robot::LinkShape::Type::Box:
+        return T::Box;
+    case robot::LinkShape::Type::Cylinder:
+        return T::Cylinder;
+    case robot::LinkShape::Type::Sphere:
+        return T::Sphere;
+    case robot::LinkShape::Type::Mesh:
+        return T::Mesh;
+    }
+    return T::Box;
+}
+
 viewport::RobotView robotView(const robot::RobotModel& model, const robot::JointVector& q,
-                              const planning::RigidTransform& base) {
+                              const planning::RigidTransform& base,
+                              const std::string& redLink = {}) {
     const auto frames = robot::jointFrames(model, q);
     const bool anyVisual = std::any_of(model.shapes.begin(), model.shapes.end(),
                                        [](const robot::LinkShape& s) { return !s.collision; });
     viewport::RobotView view;
     view.base = base;
     for (const robot::LinkShape& s : model.shapes) {
-        // Visual shapes when the URDF has them (collision ones are coarser), meshes not yet.
-        if (s.collision == anyVisual || s.type == robot::LinkShape::Type::Mesh)
+        // Visual shapes when the URDF has them (collision ones are coarser); a mesh that cannot
+        // be read is left out (RobotCellUi says why).
+        if (s.collision == anyVisual)
+            continue;
+        std::shared_ptr<const geometry::TriangleMesh> mesh;
+        if (s.type == robot::LinkShape::Type::Mesh && !(mesh = linkMesh(s)))
             continue;
         const planning::RigidTransform link =
             s.frame < 0 ? planning::RigidTransform{} : frames[std::size_t(s.frame)];
@@ -41,16 +63,40 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
         p.size = s.size;
         p.radius = s.radius;
         p.length = s.length;
-        p.type = s.type == robot::LinkShape::Type::Box ? viewport::RobotPrimitive::Type::Box
-                 : s.type == robot::LinkShape::Type::Cylinder
-                     ? viewport::RobotPrimitive::Type::Cylinder
-                     : viewport::RobotPrimitive::Type::Sphere;
+        p.highlighted = !redLink.empty() && s.link == redLink;
+        p.type = primitiveType(s.type);
+        if (mesh) {
+            p.mesh = std::move(mesh);
+            p.size = s.size * 1000.0; // the mesh's metres (URDF units) in mm, with its scale
+        }
         view.shapes.push_back(p);
     }
     return view;
 }
 
+/// The robot at a playback pose with the link at fault red, and the camera body (the box the
+/// simulation checks: motion::CameraBody in the camera frame, carried by the mount).
+viewport::RobotView playbackView(const robot::RobotModel& model,
+                                 const RobotCellView::PlaybackPose& pose,
+                                 const document::RobotCell& cell) {
+    const planning::RigidTransform base = cell.baseFrame();
+    viewport::RobotView view = robotView(model, pose.joints, base, pose.collidingLink);
+    const motion::CameraBody body;
+    viewport::RobotPrimitive camera;
+    camera.pose = base * robot::forwardKinematics(model, pose.joints) * cell.mountFrame();
+    camera.pose.translation += camera.pose.rotation * body.center;
+    camera.size = body.size;
+    camera.highlighted = pose.collidingLink == "camera";
+    view.shapes.push_back(camera);
+    return view;
+}
+
 } // namespace
+
+void RobotCellView::setPlaybackPose(std::optional<PlaybackPose> pose) {
+    m_playback = std::move(pose);
+    updateRobot();
+}
 
 RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& viewport,
                              ViewpointsView& viewpoints, QObject* parent)
@@ -66,8 +112,10 @@ RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& v
         updateMap();
         updateRobot();
     });
-    connect(viewpoints.selectionModel(), &QItemSelectionModel::selectionChanged, this,
-            &RobotCellView::updateRobot);
+    connect(viewpoints.selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        m_playback.reset(); // a viewpoint chosen in the table: its pose again
+        updateRobot();
+    });
     refresh();
 }
 
@@ -102,6 +150,13 @@ void RobotCellView::updateRobot() {
         m_viewport->setRobot(std::nullopt);
         return;
     }
+    if (m_playback) {
+        m_drawnJoints = m_playback->joints;
+        m_drawnRedLink = m_playback->collidingLink;
+        m_viewport->setRobot(playbackView(*model, *m_playback, *cell));
+        return;
+    }
+    m_drawnRedLink.clear();
     robot::JointVector q = homeJoints(*model);
     if (const std::optional<ViewpointKey> key = m_viewpoints.selectedViewpoint(); key && reach)
         if (const robot::ViewpointReach* r = reach->find(key->set, std::size_t(key->index));

@@ -65,6 +65,18 @@ void addCylinder(TriangleBatch& batch, const planning::RigidTransform& pose, dou
     }
 }
 
+/// A link's mesh (a URDF's STL), flat-shaded: one triangle of the batch per triangle of the mesh.
+void addMesh(TriangleBatch& batch, const planning::RigidTransform& pose,
+             const geometry::TriangleMesh& mesh, const Vec3& scale, const Rgb& colour) {
+    const auto corner = [&](std::size_t v) {
+        return pose.apply(mesh.positions[v].cwiseProduct(scale));
+    };
+    batch.reserve(batch.vertexCount() + 3 * mesh.triangleCount());
+    for (const geometry::Triangle& t : mesh.triangles)
+        batch.addTriangle(corner(std::size_t(t[0])), corner(std::size_t(t[1])),
+                          corner(std::size_t(t[2])), colour);
+}
+
 geometry::Aabb boundsOf(const TriangleBatch& batch) {
     geometry::Aabb box;
     const std::vector<float>& p = batch.positions();
@@ -86,6 +98,10 @@ void addPrimitive(TriangleBatch& batch, const RobotPrimitive& shape, const Rgb& 
     case RobotPrimitive::Type::Sphere:
         batch.addSphere(shape.pose.translation, shape.radius, colour);
         break;
+    case RobotPrimitive::Type::Mesh:
+        if (shape.mesh)
+            addMesh(batch, shape.pose, *shape.mesh, shape.size, colour);
+        break;
     }
 }
 
@@ -97,8 +113,9 @@ CellObject::CellObject(Qt3DCore::QEntity* parent, const Materials& materials)
 void CellObject::setRobot(std::optional<RobotView> robot) {
     TriangleBatch batch;
     if (robot) {
+        const Rgb colliding = Rgb::fromQColor(unreachableColour());
         for (const RobotPrimitive& shape : robot->shapes)
-            addPrimitive(batch, shape, kRobotColour);
+            addPrimitive(batch, shape, shape.highlighted ? colliding : kRobotColour);
         // A flat plate under the base: where the robot stands, even for a robot without shapes.
         planning::RigidTransform plate = robot->base;
         plate.translation += robot->base.rotation * Vec3(0, 0, -5.0);
