@@ -24,6 +24,13 @@ foreach(name commands property file preview autosave integrity zone background)
     endif()
 endforeach()
 
+# The walk's reordered mesh copy is invisible to a project; reads a real STL through the importer.
+geocover_add_test(test_document_walk_order SOURCES test_document_walk_order.cpp
+                  LIBRARIES document_test_support geocover::io LABELS document TIMEOUT 120)
+if(document_test_plugins)
+    add_dependencies(test_document_walk_order ${document_test_plugins})
+endif()
+
 # The kill test's child: saves a large project in a loop until killed.
 add_executable(document_save_loop save_loop_main.cpp)
 target_link_libraries(document_save_loop PRIVATE document_test_support)

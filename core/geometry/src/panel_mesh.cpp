@@ -1,17 +1,43 @@
 #include "geometry/panel_mesh.h"
 
+#include "detail/walk_layout.h"
 #include "geometry/ray_caster.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
 namespace geocover::geometry {
+namespace {
 
-PanelMesh::PanelMesh(TriangleMesh mesh)
+std::atomic<WalkOrder> g_defaultWalkOrder{WalkOrder::Locality};
+std::atomic<std::size_t> g_walkLayoutMinFaces{kWalkLayoutMinFaces};
+
+} // namespace
+
+WalkOrder defaultWalkOrder() {
+    return g_defaultWalkOrder.load(std::memory_order_relaxed);
+}
+
+void setDefaultWalkOrder(WalkOrder order) {
+    g_defaultWalkOrder.store(order, std::memory_order_relaxed);
+}
+
+std::size_t walkLayoutMinFaces() {
+    return g_walkLayoutMinFaces.load(std::memory_order_relaxed);
+}
+
+void setWalkLayoutMinFaces(std::size_t faces) {
+    g_walkLayoutMinFaces.store(faces, std::memory_order_relaxed);
+}
+
+PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     : m_mesh(std::move(mesh))
     , m_topology(m_mesh.triangles, m_mesh.positions.size())
-    , m_bounds(boundingBox(m_mesh)) {
+    , m_bounds(boundingBox(m_mesh))
+    , m_walkOrder(walkOrder)
+    , m_hasWalkLayout(m_mesh.triangles.size() >= walkLayoutMinFaces()) {
     const std::size_t faces = m_mesh.triangles.size();
     m_faceNormal.resize(faces);
     m_faceArea.resize(faces);
@@ -33,7 +59,8 @@ PanelMesh::PanelMesh(TriangleMesh mesh)
         const std::int32_t twin = m_topology.twin(h);
         if (twin < h)
             continue; // boundary, non-manifold, or the other half already done
-        const double c = m_faceNormal[MeshTopology::face(h)].dot(m_faceNormal[MeshTopology::face(twin)]);
+        const double c =
+            m_faceNormal[MeshTopology::face(h)].dot(m_faceNormal[MeshTopology::face(twin)]);
         m_fold[m_topology.edge(h)] = std::acos(std::clamp(c, -1.0, 1.0));
     }
 }
@@ -51,6 +78,16 @@ std::size_t PanelMesh::sharpEdgeCount(double angle) const {
 const RayCaster& PanelMesh::rayCaster() const {
     std::call_once(m_rayOnce, [this] { m_rayCaster = std::make_unique<RayCaster>(m_mesh); });
     return *m_rayCaster;
+}
+
+const detail::WalkLayout* PanelMesh::walkLayout() const {
+    if (!m_hasWalkLayout)
+        return nullptr;
+    std::call_once(m_walkOnce, [this] {
+        m_walkLayout = std::make_unique<const detail::WalkLayout>(
+            m_mesh, m_topology, m_faceNormal, m_walkOrder == WalkOrder::Locality);
+    });
+    return m_walkLayout.get();
 }
 
 } // namespace geocover::geometry
