@@ -101,12 +101,14 @@ std::vector<ReportImage> plots(const ReportData& r) {
 } // namespace
 
 ReportSource snapshotOf(const document::Document& document) {
-    ReportSource source{document.data(),
-                        document.filePath(),
-                        document.plan(document::PlanFrame::Panel),
-                        document.plan(document::PlanFrame::World),
-                        document.hasPanel() ? document.inspectionZone() : planning::FaceMask{},
-                        document.hasCustomZone()};
+    ReportSource source;
+    source.data = document.data();
+    source.projectPath = document.filePath();
+    source.panelPlan = document.plan(document::PlanFrame::Panel);
+    source.worldPlan = document.plan(document::PlanFrame::World);
+    if (document.hasPanel())
+        source.zone = document.inspectionZone();
+    source.customZone = document.hasCustomZone();
     source.reach = document.reachability(); // immutable, shared with the worker
     return source;
 }
