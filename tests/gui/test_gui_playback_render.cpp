@@ -11,8 +11,8 @@
 #include "gui/robot_cell_view.h"
 #include "gui_fixtures.h"
 #include "pixel_colours.h"
+#include "render_test_main.h"
 #include "robot_fixtures.h"
-#include "viewport/gl_probe.h"
 #include "viewport/viewport.h"
 #include "widgets/timeline_widget.h"
 #include "widgets/travel_dock.h"
@@ -28,10 +28,6 @@ using namespace geocover::gui;
 using namespace geocover::viewport::test;
 
 namespace {
-
-bool isRobotOrange(const Colour& c) {
-    return c.r > 0.45 && c.r > 1.6 * c.g && c.g > c.b + 0.08;
-}
 
 bool isLinkRed(const Colour& c) {
     return c.r > 0.35 && c.g < 0.45 * c.r && c.b < 0.45 * c.r;
@@ -131,18 +127,7 @@ private slots:
 };
 
 int main(int argc, char** argv) {
-    if (qEnvironmentVariableIsSet("GEOCOVER_NO_XVFB")) {
-        std::puts("xvfb-run is not installed: rendering test skipped");
-        return 77;
-    }
-    QApplication app(argc, argv);
-    if (!viewport::glSupport().available) {
-        std::printf("no OpenGL here (%s): rendering test skipped\n",
-                    qPrintable(viewport::glSupport().reason));
-        return 77;
-    }
-    TestGuiPlaybackRender test;
-    return QTest::qExec(&test, argc, argv);
+    return geocover::viewport::test::renderTestMain<TestGuiPlaybackRender>(argc, argv);
 }
 
 #include "test_gui_playback_render.moc"

@@ -7,9 +7,9 @@
 #include "gui/robot_cell_ui.h"
 #include "gui_fixtures.h"
 #include "pixel_colours.h"
+#include "render_test_main.h"
 #include "robot_fixtures.h"
 #include "viewport/cell_object.h"
-#include "viewport/gl_probe.h"
 #include "viewport/scene.h"
 #include "viewport/viewport.h"
 #include "widgets/viewpoints_view.h"
@@ -23,14 +23,6 @@
 using namespace geocover;
 using namespace geocover::gui;
 using namespace geocover::viewport::test;
-
-namespace {
-
-bool isRobotOrange(const Colour& c) {
-    return c.r > 0.45 && c.r > 1.6 * c.g && c.g > c.b + 0.08;
-}
-
-} // namespace
 
 class TestGuiRobotRender : public QObject {
     Q_OBJECT
@@ -80,18 +72,7 @@ private slots:
 };
 
 int main(int argc, char** argv) {
-    if (qEnvironmentVariableIsSet("GEOCOVER_NO_XVFB")) {
-        std::puts("xvfb-run is not installed: rendering test skipped");
-        return 77;
-    }
-    QApplication app(argc, argv);
-    if (!viewport::glSupport().available) {
-        std::printf("no OpenGL here (%s): rendering test skipped\n",
-                    qPrintable(viewport::glSupport().reason));
-        return 77;
-    }
-    TestGuiRobotRender test;
-    return QTest::qExec(&test, argc, argv);
+    return geocover::viewport::test::renderTestMain<TestGuiRobotRender>(argc, argv);
 }
 
 #include "test_gui_robot_render.moc"

@@ -50,6 +50,10 @@ inline bool isOrange(const Colour& c) {
 inline bool isShadedOrange(const Colour& c) {
     return c.r > 0.45 && c.r > 1.5 * c.g && c.g > c.b + 0.08;
 }
+/// The robot's orange links under Qt 3D's shading (dark flanks included).
+inline bool isRobotOrange(const Colour& c) {
+    return c.r > 0.45 && c.r > 1.6 * c.g && c.g > c.b + 0.08;
+}
 inline bool isMagenta(const Colour& c) {
     return c.r > 0.75 && c.b > 0.6 && c.g < 0.45;
 }
@@ -67,7 +71,7 @@ inline std::size_t count(const QImage& image, const std::function<bool(const Col
 
 /// Whether a pixel within `radius` of p passes the test.
 inline bool near(const QImage& image, QPointF p, int radius,
-          const std::function<bool(const Colour&)>& test) {
+                 const std::function<bool(const Colour&)>& test) {
     for (int dy = -radius; dy <= radius; ++dy)
         for (int dx = -radius; dx <= radius; ++dx)
             if (test(at(image, int(p.x()) + dx, int(p.y()) + dy)))

@@ -6,8 +6,8 @@
 
 #include "pixel_colours.h"
 #include "planning/coverage.h"
+#include "render_test_main.h"
 #include "viewport/background_object.h"
-#include "viewport/gl_probe.h"
 #include "viewport/grid_object.h"
 #include "viewport/scene.h"
 #include "viewport/view_camera.h"
@@ -337,18 +337,7 @@ private slots:
 };
 
 int main(int argc, char** argv) {
-    if (qEnvironmentVariableIsSet("GEOCOVER_NO_XVFB")) {
-        std::puts("xvfb-run is not installed: rendering test skipped");
-        return 77;
-    }
-    QApplication app(argc, argv);
-    if (!glSupport().available) {
-        std::printf("no OpenGL here (%s): rendering test skipped\n",
-                    qPrintable(glSupport().reason));
-        return 77;
-    }
-    TestViewportRender test;
-    return QTest::qExec(&test, argc, argv);
+    return geocover::viewport::test::renderTestMain<TestViewportRender>(argc, argv);
 }
 
 #include "test_viewport_render.moc"

@@ -86,8 +86,8 @@ ProjectTree::ProjectTree(document::Document* document, QWidget* parent)
     , m_sessions(makeItem(Kind::Group, 0, tr("Sessions")))
     , m_sets(makeItem(Kind::Group, 0, tr("Saved sets")))
     , m_travel(makeItem(Kind::Group, 0, tr("Travel plan")))
-    , m_chooseColour([](QWidget* parent, const QColor& current) {
-        return QColorDialog::getColor(current, parent, ProjectTree::tr("Set Colour"));
+    , m_chooseColour([](QWidget* dialogParent, const QColor& current) {
+        return QColorDialog::getColor(current, dialogParent, ProjectTree::tr("Set Colour"));
     }) {
     setColumnCount(2);
     setHeaderHidden(true);
