@@ -4,6 +4,7 @@
 #include "motion/ptp_timing.h"
 #include "robot/reachability.h"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,14 @@ ViewpointRungs viewpointRungs(const robot::ReachEvaluator& evaluator,
 
 /// The configuration bits of a joint vector (Rung::config).
 int configurationBits(const robot::RobotModel& model, const JointVector& q);
+
+/// The IK solution for tool0 at `tool0` (robot base frame) nearest `seed` within the limits,
+/// each joint turned by whole turns towards the seed: the same configuration, no unwinding. The
+/// simulation solves its approach, retract and via points by it, and a program's points next to
+/// a chosen solution; nullopt when no solution is within the limits.
+std::optional<JointVector> nearestSolution(const robot::RobotModel& model,
+                                           const robot::KinematicsSolver& solver,
+                                           const RigidTransform& tool0, const JointVector& seed);
 
 struct SequenceOptions {
     /// Added to a move's cost for each change of configuration: large, so that a flip-free

@@ -2,9 +2,16 @@
 
 // Constructed robots and panels with known answers for the motion tests.
 #include "geometry/mesh.h"
+#include "motion/simulation.h"
+#include "planning/viewpoint.h"
+#include "robot/opw_solver.h"
+#include "robot/reachability.h"
 #include "robot/robot_model.h"
 
+#include <cmath>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace geocover::motion::testing {
 
@@ -52,5 +59,71 @@ inline geometry::TriangleMesh planeTriangle(int axis, double offset) {
     m.triangles.push_back({0, 1, 2});
     return m;
 }
+
+/// A camera at `at` looking straight down (−z), its right along +y.
+inline planning::ViewpointPose lookingDown(const Vec3& at) {
+    planning::ViewpointPose v;
+    v.position = at;
+    v.axis = Vec3(0, 0, -1);
+    v.right = Vec3(0, 1, 0);
+    v.up = Vec3(-1, 0, 0);
+    return v;
+}
+
+/// A wall in the plane y = 0 over x 700..1300, z 0..800 (two triangles).
+inline geometry::TriangleMesh fin() {
+    geometry::TriangleMesh m;
+    m.positions = {Vec3(700, 0, 0), Vec3(1300, 0, 0), Vec3(1300, 0, 800), Vec3(700, 0, 800)};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+}
+
+/// Two viewpoints 600 mm up either side of fin(), 300 mm off it: the direct move between them
+/// hits the fin.
+inline std::vector<planning::ViewpointPose> acrossTheFin() {
+    return {lookingDown(Vec3(1000, -300, 600)), lookingDown(Vec3(1000, 300, 600))};
+}
+
+/// A KR 16-2 at the origin with the camera 150 mm out along tool0's z and the floor 50 mm below
+/// the base; not copyable (the solver and the evaluator point into it).
+struct Kr16Cell {
+    robot::RobotModel model =
+        robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/kuka-kr16-2.urdf");
+    robot::OpwSolver solver{model};
+    robot::ReachOptions reach = mounted();
+    robot::ReachEvaluator evaluator{model, solver, reach};
+    CollisionOptions collision = collisionOptions(reach);
+
+    Kr16Cell() = default;
+    Kr16Cell(const Kr16Cell&) = delete;
+    Kr16Cell& operator=(const Kr16Cell&) = delete;
+
+    /// Home A2 −90°, A3 90°, A5 45° and the model's speed limits; the rest the defaults.
+    SimulationSettings settings() const {
+        SimulationSettings s;
+        s.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
+        s.limits = motionLimits(model);
+        return s;
+    }
+
+    SimulationResult simulate(const CollisionScene& scene,
+                              std::span<const planning::ViewpointPose> viewpoints,
+                              const SimulationSettings& settings) const {
+        return motion::simulate(evaluator, solver, scene, viewpoints, settings);
+    }
+
+private:
+    static robot::ReachOptions mounted() {
+        robot::ReachOptions r;
+        r.mount.translation = Vec3(0, 0, 150);
+        return r;
+    }
+    static CollisionOptions collisionOptions(const robot::ReachOptions& reach) {
+        CollisionOptions c;
+        c.mount = reach.mount;
+        c.floorZ = -50.0;
+        return c;
+    }
+};
 
 } // namespace geocover::motion::testing

@@ -12,6 +12,7 @@
 #include "planning/viewpoint.h"
 #include "robot/opw_solver.h"
 #include "support/cli_runner.h"
+#include "support/plate_plan.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -25,39 +26,11 @@
 
 using namespace geocover;
 using testing::CliRun;
+using testing::readFile;
+using testing::readJson;
 using testing::runCli;
 
 namespace {
-
-/// A node looking down at (x, y, 0) from 300 mm above.
-planning::Node nodeAt(double x, double y, int i) {
-    planning::Node n;
-    n.index = {i, 0};
-    n.position = geometry::Vec3(x, y, 0);
-    n.viewpoint = planning::viewpointAt(n.position, geometry::Vec3::UnitZ(),
-                                        geometry::Vec3::UnitX(), geometry::Vec3::UnitY(), 300.0);
-    return n;
-}
-
-/// A 600 × 600 mm plate at z = 0 around x = 1000.
-void writePlate(const QString& path) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("solid plate\n"
-            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 -300 0\n"
-            "vertex 1300 300 0\nendloop\nendfacet\n"
-            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 300 0\n"
-            "vertex 700 300 0\nendloop\nendfacet\nendsolid plate\n");
-}
-
-QByteArray readFile(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-QJsonObject readJson(const QString& path) {
-    return QJsonDocument::fromJson(readFile(path)).object();
-}
 
 robot::RobotModel load(const char* id) {
     return robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/" + id + ".urdf");
@@ -137,14 +110,8 @@ class TestExportRobotCli : public QObject {
     /// A plan of `nodes` beside the plate, and its travel path (plan order kept by the
     /// boustrophedon planner or not: the tests read the path's own order).
     QString writePath(const std::vector<planning::Node>& nodes, const QString& name) {
-        document::Plan plan;
-        document::ViewpointSet set;
-        set.name = "s";
-        set.nodes = nodes;
-        plan.sets = {set};
-        plan.meshFile = "plate.stl";
         const QString planFile = m_dir.filePath(name + ".plan.json");
-        document::writePlanFile(plan, planFile);
+        testing::writePlatePlan(nodes, planFile);
         const QString pathFile = m_dir.filePath(name + ".path.json");
         const CliRun r = runCli({"travel", planFile, "-o", pathFile});
         return r.status == 0 ? pathFile : QString();
@@ -163,10 +130,10 @@ class TestExportRobotCli : public QObject {
 
 private slots:
     void initTestCase() {
-        writePlate(m_dir.filePath("plate.stl"));
-        m_path = writePath(
-            {nodeAt(900, -100, 0), nodeAt(1000, 50, 1), nodeAt(1100, 150, 2), nodeAt(950, 200, 3)},
-            "four");
+        QVERIFY(testing::writePlate(m_dir.filePath("plate.stl")));
+        m_path = writePath({testing::plateNode(900, -100, 0), testing::plateNode(1000, 50, 1),
+                            testing::plateNode(1100, 150, 2), testing::plateNode(950, 200, 3)},
+                           "four");
         QVERIFY(!m_path.isEmpty());
     }
 
@@ -280,9 +247,10 @@ private slots:
 
     void unreachableViewpointRefusesUnlessForced() {
         // The fourth viewpoint 3 m out: beyond the KR 16's 1.6 m reach.
-        const QString path = writePath(
-            {nodeAt(900, -100, 0), nodeAt(1000, 0, 1), nodeAt(1100, 100, 2), nodeAt(3200, 0, 3)},
-            "far");
+        const QString path =
+            writePath({testing::plateNode(900, -100, 0), testing::plateNode(1000, 0, 1),
+                       testing::plateNode(1100, 100, 2), testing::plateNode(3200, 0, 3)},
+                      "far");
         QVERIFY(!path.isEmpty());
         const QStringList cell{"--robot",        "kuka-kr16-2", "--base",
                                "0,0,-400,0,0,0", "--tool",      "0,0,150,0,0,0"};
@@ -321,7 +289,7 @@ private slots:
         set.name = QStringLiteral("near");
         auto nodes = std::make_shared<document::SetNodes>();
         for (int k = 0; k < 3; ++k)
-            nodes->nodes.push_back(nodeAt(900 + 100 * k, 0, k));
+            nodes->nodes.push_back(testing::plateNode(900 + 100 * k, 0, k));
         set.nodes = std::move(nodes);
         d.addSet(set);
         document::RobotCell cell;

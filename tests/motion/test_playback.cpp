@@ -5,7 +5,6 @@
 
 #include "motion/playback.h"
 #include "motion_test_support.h"
-#include "robot/opw_solver.h"
 
 #include <QTest>
 
@@ -39,22 +38,6 @@ SimulationResult twoMoves(const JointVector& from, const JointVector& to,
     back.path = {{from, ptpProfile(to, from, limits)}};
     r.moves = {there, back};
     return r;
-}
-
-planning::ViewpointPose lookingDown(const Vec3& at) {
-    planning::ViewpointPose v;
-    v.position = at;
-    v.axis = Vec3(0, 0, -1);
-    v.right = Vec3(0, 1, 0);
-    v.up = Vec3(-1, 0, 0);
-    return v;
-}
-
-geometry::TriangleMesh fin() {
-    geometry::TriangleMesh m;
-    m.positions = {Vec3(700, 0, 0), Vec3(1300, 0, 0), Vec3(1300, 0, 800), Vec3(700, 0, 800)};
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    return m;
 }
 
 } // namespace
@@ -104,23 +87,12 @@ private slots:
     }
 
     void programOverAFinPlaysToEveryMovesEnd() {
-        const robot::RobotModel model =
-            robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/kuka-kr16-2.urdf");
-        const robot::OpwSolver solver(model);
-        robot::ReachOptions reach;
-        reach.mount.translation = Vec3(0, 0, 150);
-        const robot::ReachEvaluator evaluator(model, solver, reach);
-        CollisionOptions cell;
-        cell.mount = reach.mount;
-        cell.floorZ = -50.0;
-        const CollisionScene scene(model, fin(), cell);
-        const std::vector<planning::ViewpointPose> viewpoints{lookingDown(Vec3(1000, -300, 600)),
-                                                              lookingDown(Vec3(1000, 300, 600))};
-        SimulationSettings settings;
-        settings.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
-        settings.limits = motionLimits(model);
+        const Kr16Cell kr16;
+        const CollisionScene scene(kr16.model, fin(), kr16.collision);
+        const std::vector<planning::ViewpointPose> viewpoints = acrossTheFin();
+        SimulationSettings settings = kr16.settings();
         const double hold = settings.dwellS + settings.triggerS;
-        const SimulationResult r = simulate(evaluator, solver, scene, viewpoints, settings);
+        const SimulationResult r = kr16.simulate(scene, viewpoints, settings);
         QCOMPARE(r.moves.size(), std::size_t(3));
         const PlaybackTimeline timeline(r, settings.home, hold);
         QCOMPARE_LE(std::abs(timeline.duration() - r.cycleTimeS), 1e-9);
@@ -140,7 +112,7 @@ private slots:
         // Without via points the fin is hit part-way through the PTP (piece 1, after the
         // retract): playback marks the move colliding from that moment, with the link.
         settings.viaLiftsMm.clear();
-        const SimulationResult blocked = simulate(evaluator, solver, scene, viewpoints, settings);
+        const SimulationResult blocked = kr16.simulate(scene, viewpoints, settings);
         const MoveReport& hit = blocked.moves[1];
         QVERIFY(hit.collision.has_value());
         QCOMPARE(hit.contactSegment, 1);

@@ -4,7 +4,6 @@
 
 #include "motion/simulation.h"
 #include "motion_test_support.h"
-#include "robot/opw_solver.h"
 
 #include <QTest>
 
@@ -26,23 +25,6 @@ ViewpointRungs layer(std::vector<Rung> rungs) {
     v.rungs = std::move(rungs);
     v.status = robot::ReachStatus::Reachable;
     return v;
-}
-
-planning::ViewpointPose lookingDown(const Vec3& at) {
-    planning::ViewpointPose v;
-    v.position = at;
-    v.axis = Vec3(0, 0, -1);
-    v.right = Vec3(0, 1, 0);
-    v.up = Vec3(-1, 0, 0);
-    return v;
-}
-
-/// A wall in the plane y = 0 over x 700..1300, z 0..800 (two triangles).
-geometry::TriangleMesh fin() {
-    geometry::TriangleMesh m;
-    m.positions = {Vec3(700, 0, 0), Vec3(1300, 0, 0), Vec3(1300, 0, 800), Vec3(700, 0, 800)};
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    return m;
 }
 
 } // namespace
@@ -107,22 +89,11 @@ private slots:
     }
 
     void moveOverAFinNeedsAViaPoint() {
-        const robot::RobotModel model =
-            robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/kuka-kr16-2.urdf");
-        const robot::OpwSolver solver(model);
-        robot::ReachOptions reach;
-        reach.mount.translation = Vec3(0, 0, 150);
-        const robot::ReachEvaluator evaluator(model, solver, reach);
-        CollisionOptions cell;
-        cell.mount = reach.mount;
-        cell.floorZ = -50.0;
-        const CollisionScene scene(model, fin(), cell);
-        const std::vector<planning::ViewpointPose> viewpoints{lookingDown(Vec3(1000, -300, 600)),
-                                                              lookingDown(Vec3(1000, 300, 600))};
-        SimulationSettings settings;
-        settings.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
-        settings.limits = motionLimits(model);
-        const SimulationResult r = simulate(evaluator, solver, scene, viewpoints, settings);
+        const Kr16Cell kr16;
+        const CollisionScene scene(kr16.model, fin(), kr16.collision);
+        const std::vector<planning::ViewpointPose> viewpoints = acrossTheFin();
+        SimulationSettings settings = kr16.settings();
+        const SimulationResult r = kr16.simulate(scene, viewpoints, settings);
         QVERIFY(r.chosen(0) && r.chosen(1));
         QCOMPARE(r.moves.size(), std::size_t(3));
         QCOMPARE(r.moves[1].from, 0);
@@ -130,10 +101,10 @@ private slots:
         QVERIFY2(r.moves[1].viaLiftMm.has_value(), "the direct move over the fin must collide");
         QVERIFY(!r.moves[1].collision);
         QCOMPARE(r.collisions, 0);
-        QVERIFY(r.minClearanceMm >= cell.marginMm);
+        QVERIFY(r.minClearanceMm >= kr16.collision.marginMm);
         // Without via points the same move is reported with the link that hits the fin.
         settings.viaLiftsMm.clear();
-        const SimulationResult blocked = simulate(evaluator, solver, scene, viewpoints, settings);
+        const SimulationResult blocked = kr16.simulate(scene, viewpoints, settings);
         QVERIFY(blocked.moves[1].collision.has_value());
         QCOMPARE(blocked.moves[1].collision->obstacle, Obstacle::Panel);
         QCOMPARE(blocked.collisions, 1);
@@ -146,30 +117,22 @@ private slots:
     }
 
     void viewpointPushedIntoThePanelIsCaught() {
-        const robot::RobotModel model =
-            robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/kuka-kr16-2.urdf");
-        const robot::OpwSolver solver(model);
-        robot::ReachOptions reach;
-        reach.mount.translation = Vec3(0, 0, 150);
-        const robot::ReachEvaluator evaluator(model, solver, reach);
-        CollisionOptions cell;
-        cell.mount = reach.mount;
-        cell.floorZ = -50.0;
+        const Kr16Cell kr16;
         // A plate at z = 595 under the camera (x 800..1200, y −200..200): the camera 5 mm
         // above it is within the 10 mm margin.
         geometry::TriangleMesh plate;
         plate.positions = {Vec3(800, -200, 595), Vec3(1200, -200, 595), Vec3(1200, 200, 595),
                            Vec3(800, 200, 595)};
         plate.triangles = {{0, 1, 2}, {0, 2, 3}};
-        const CollisionScene scene(model, plate, cell);
+        const CollisionScene scene(kr16.model, plate, kr16.collision);
         const planning::ViewpointPose v = lookingDown(Vec3(1000, 0, 600));
-        const ViewpointRungs rungs = viewpointRungs(evaluator, solver, v, &scene);
+        const ViewpointRungs rungs = viewpointRungs(kr16.evaluator, kr16.solver, v, &scene);
         QVERIFY(rungs.rungs.empty());
         QVERIFY(rungs.colliding > 0);
         QCOMPARE(rungs.status, robot::ReachStatus::Reachable);
         // Lifted to 200 mm it is free, with every turn variant of each solution.
         const ViewpointRungs free =
-            viewpointRungs(evaluator, solver, lookingDown(Vec3(1000, 0, 795)), &scene);
+            viewpointRungs(kr16.evaluator, kr16.solver, lookingDown(Vec3(1000, 0, 795)), &scene);
         QVERIFY(!free.rungs.empty());
         for (const Rung& r : free.rungs)
             QVERIFY(!scene.check(r.q, false).collision);

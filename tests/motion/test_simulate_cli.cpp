@@ -5,6 +5,7 @@
 #include "document/plan_json.h"
 #include "planning/viewpoint.h"
 #include "support/cli_runner.h"
+#include "support/plate_plan.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -19,37 +20,11 @@ using namespace geocover;
 namespace {
 
 using Run = testing::CliRun;
+using testing::plateNode;
+using testing::readJson;
 
 Run cli(const QStringList& args) {
     return testing::runCli(args);
-}
-
-/// A node looking down at (x, y, 0) from `standOff` above.
-planning::Node nodeAt(double x, double y, int i, double standOff = 300.0) {
-    planning::Node n;
-    n.index = {i, 0};
-    n.position = geometry::Vec3(x, y, 0);
-    n.viewpoint = planning::viewpointAt(n.position, geometry::Vec3::UnitZ(),
-                                        geometry::Vec3::UnitX(), geometry::Vec3::UnitY(), standOff);
-    return n;
-}
-
-/// A 600 × 600 mm plate at z = 0 around x = 1000.
-void writePlate(const QString& path) {
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("solid plate\n"
-            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 -300 0\n"
-            "vertex 1300 300 0\nendloop\nendfacet\n"
-            "facet normal 0 0 1\nouter loop\nvertex 700 -300 0\nvertex 1300 300 0\n"
-            "vertex 700 300 0\nendloop\nendfacet\nendsolid plate\n");
-}
-
-QJsonObject readJson(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
 }
 
 } // namespace
@@ -60,23 +35,17 @@ class TestSimulateCli : public QObject {
     QTemporaryDir m_dir;
 
     QString writePlan(const std::vector<planning::Node>& nodes, const QString& name) {
-        document::Plan plan;
-        document::ViewpointSet set;
-        set.name = "s";
-        set.nodes = nodes;
-        plan.sets = {set};
-        plan.meshFile = "plate.stl";
         const QString file = m_dir.filePath(name);
-        document::writePlanFile(plan, file);
+        testing::writePlatePlan(nodes, file);
         return file;
     }
 
 private slots:
-    void initTestCase() { writePlate(m_dir.filePath("plate.stl")); }
+    void initTestCase() { QVERIFY(testing::writePlate(m_dir.filePath("plate.stl"))); }
 
     void simulateWritesTheIssuesJson() {
-        const QString plan =
-            writePlan({nodeAt(900, -100, 0), nodeAt(1000, 0, 1), nodeAt(1100, 100, 2)}, "p.json");
+        const QString plan = writePlan(
+            {plateNode(900, -100, 0), plateNode(1000, 0, 1), plateNode(1100, 100, 2)}, "p.json");
         const QString out = m_dir.filePath("sim.json");
         const Run r = cli({"simulate", plan, "--robot", "kuka-kr16-2", "--base", "0,0,-400,0,0,0",
                            "--tool", "0,0,150,0,0,0", "-o", out});
@@ -118,7 +87,8 @@ private slots:
     void viewpointIntoThePlateIsCaught() {
         // The middle camera 5 mm above the plate: inside the 10 mm margin.
         const QString plan = writePlan(
-            {nodeAt(900, -100, 0), nodeAt(1000, 0, 1, 5.0), nodeAt(1100, 100, 2)}, "near.json");
+            {plateNode(900, -100, 0), plateNode(1000, 0, 1, 5.0), plateNode(1100, 100, 2)},
+            "near.json");
         const Run r = cli({"simulate", plan, "--robot", "kuka-kr16-2", "--base", "0,0,-400,0,0,0",
                            "--tool", "0,0,150,0,0,0"});
         QVERIFY2(r.status == 0, r.err.constData());
@@ -131,10 +101,10 @@ private slots:
     }
 
     void badInputIsOneLineAndStatus2() {
-        const QString plan = writePlan({nodeAt(1000, 0, 0)}, "one.json");
+        const QString plan = writePlan({plateNode(1000, 0, 0)}, "one.json");
         document::Plan bare;
         bare.sets = {document::ViewpointSet{}};
-        bare.sets[0].nodes = {nodeAt(1000, 0, 0)};
+        bare.sets[0].nodes = {plateNode(1000, 0, 0)};
         const QString noMesh = m_dir.filePath("nomesh.json");
         document::writePlanFile(bare, noMesh);
         for (const QStringList& args :

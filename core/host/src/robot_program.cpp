@@ -42,31 +42,6 @@ pluginapi::PostJointTarget jointTarget(const robot::RobotModel& model,
     return t;
 }
 
-/// The IK solution for tool0 at `tool0` nearest `seed` within the limits, each joint turned by
-/// whole turns towards the seed: the rule the simulation solves its LIN ends by (approach and
-/// retract next to a chosen solution: the same configuration, no unwinding).
-std::optional<robot::JointVector> nearestSolution(const robot::RobotModel& model,
-                                                  const robot::KinematicsSolver& solver,
-                                                  const planning::RigidTransform& tool0,
-                                                  const robot::JointVector& seed) {
-    std::vector<robot::JointVector> solutions;
-    solver.solve(tool0, &seed, solutions);
-    std::optional<robot::JointVector> best;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (robot::JointVector q : solutions) {
-        double d = 0.0;
-        for (std::size_t i = 0; i < robot::kJointCount; ++i) {
-            q[i] = seed[i] + robot::wrapAngle(q[i] - seed[i]);
-            d = std::max(d, std::abs(q[i] - seed[i]));
-        }
-        if (robot::withinLimits(model, q) && d < bestDistance) {
-            bestDistance = d;
-            best = q;
-        }
-    }
-    return best;
-}
-
 QString contactText(const motion::CollisionReport& c) {
     QString with = QString::fromLatin1(motion::obstacleName(c.obstacle));
     if (c.obstacle == motion::Obstacle::Link)
@@ -160,7 +135,7 @@ RobotProgram programFromSimulation(const robot::RobotModel& model,
         }
         const planning::RigidTransform tool0 =
             out.workObject * planning::toolFrame(waypoint.pose) * mountInverse;
-        if (const auto q = nearestSolution(model, solver, tool0, rung->q))
+        if (const auto q = motion::nearestSolution(model, solver, tool0, rung->q))
             out.joints[w] = jointTarget(model, *q);
     }
     return out;

@@ -4,6 +4,7 @@
 #include "robot/arm_configuration.h"
 
 #include <cmath>
+#include <limits>
 
 namespace geocover::motion {
 namespace {
@@ -83,6 +84,27 @@ ViewpointRungs viewpointRungs(const robot::ReachEvaluator& evaluator,
                  : anySolution ? robot::ReachStatus::JointLimits
                                : robot::ReachStatus::OutOfReach;
     return out;
+}
+
+std::optional<JointVector> nearestSolution(const robot::RobotModel& model,
+                                           const robot::KinematicsSolver& solver,
+                                           const RigidTransform& tool0, const JointVector& seed) {
+    std::vector<JointVector> solutions;
+    solver.solve(tool0, &seed, solutions);
+    std::optional<JointVector> best;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (JointVector q : solutions) {
+        double d = 0.0;
+        for (std::size_t i = 0; i < robot::kJointCount; ++i) {
+            q[i] = seed[i] + robot::wrapAngle(q[i] - seed[i]);
+            d = std::max(d, std::abs(q[i] - seed[i]));
+        }
+        if (robot::withinLimits(model, q) && d < bestDistance) {
+            bestDistance = d;
+            best = q;
+        }
+    }
+    return best;
 }
 
 } // namespace geocover::motion

@@ -33,29 +33,11 @@ struct Context {
     RigidTransform baseInverse;
     RigidTransform mountInverse;
 
-    /// The IK solution for the camera at `camera` nearest `seed` (each joint turned by whole
-    /// turns towards the seed within the limits); nullopt when none is within the limits.
+    /// The IK solution for the camera at `camera` (world) nearest `seed`.
     std::optional<JointVector> nearestSolution(const RigidTransform& camera,
                                                const JointVector& seed) const {
-        std::vector<JointVector> solutions;
-        solver.solve(baseInverse * (camera * mountInverse), &seed, solutions);
-        const robot::RobotModel& model = evaluator.model();
-        std::optional<JointVector> best;
-        double bestDistance = kInf;
-        for (JointVector q : solutions) {
-            for (std::size_t i = 0; i < robot::kJointCount; ++i)
-                q[i] = seed[i] + robot::wrapAngle(q[i] - seed[i]);
-            if (!robot::withinLimits(model, q))
-                continue;
-            double d = 0.0;
-            for (std::size_t i = 0; i < robot::kJointCount; ++i)
-                d = std::max(d, std::abs(q[i] - seed[i]));
-            if (d < bestDistance) {
-                bestDistance = d;
-                best = q;
-            }
-        }
-        return best;
+        return motion::nearestSolution(evaluator.model(), solver,
+                                       baseInverse * (camera * mountInverse), seed);
     }
 
     /// Checks the joint line a → b at steps no point moves more than `step` along; the first
