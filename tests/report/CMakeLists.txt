@@ -10,6 +10,12 @@ add_dependencies(test_report geocover_cli geocover_criterion_indirect)
 # A project with a robot cell: the report checks its reachability through the solvers.
 add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 
+# The heat-map page's colours in the shares of a constructed plate's analytic overlap.
+geocover_add_test(test_report_heatmap SOURCES test_report_heatmap.cpp
+                  LIBRARIES geocover::document geocover::planning Qt6::Gui TIMEOUT 300)
+target_compile_definitions(test_report_heatmap PRIVATE GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
+add_dependencies(test_report_heatmap geocover_cli)
+
 # File → Export Report in the main window: the save dialog's path, background work with
 # progress, the written file, one clear message when there is nothing to report.
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
