@@ -4,6 +4,7 @@
 #include "planning/node.h"
 #include "planning/node_insertion.h"
 #include "planning/stoppage_criterion.h"
+#include "planning/viewpoint_filter.h"
 
 #include <QString>
 #include <QVariantMap>
@@ -22,7 +23,10 @@ namespace geocover::document {
 /// search angle and outer side for any grids; `existing` the viewpoints already saved, which
 /// stay and whose coverage counts. `progress` gets the fraction done (0 to 1) and the coverable
 /// coverage reached so far (−1 when the planner does not know it yet) and returns false to
-/// cancel: the planner then throws planning::Cancelled.
+/// cancel: the planner then throws planning::Cancelled. `admissible`, when set, restricts the
+/// viewpoints the planner may place (e.g. to those the robot cell reaches, built by the Document
+/// or the CLI): the planner computes the admissible zone once (planning::admissibleZone), aims at
+/// `targetCoverage` of it, and reports CoveragePlan::admissible.
 ///
 /// These are the coverage planner plugins' request and answer (pluginapi names them too); they
 /// live here because the Document runs planners through CoveragePlannerProvider and sits below
@@ -34,7 +38,16 @@ struct CoverageRequest {
     std::vector<planning::Node> existing;
     double targetCoverage = 0.995; ///< of the zone's coverable part
     std::function<bool(double fraction, double coverage)> progress;
+    /// Panel-frame poses it rejects are never placed; empty: any viewpoint (the plan is then bit
+    /// for bit the unrestricted one). Called from worker threads: thread-safe.
+    planning::ViewpointFilter admissible;
 };
+
+/// The geodesic planner's id and the parameters the programs set by name (the plugin declares
+/// them, plugins/coverage/geodesic): grids=false is gap filling alone over the saved sets.
+inline constexpr char kGeodesicPlannerId[] = "geodesic";
+inline constexpr char kGeodesicGridsParameter[] = "grids";
+inline constexpr char kGeodesicFillParameter[] = "fill";
 
 /// One set of a coverage plan: a grid (its i, j kept, so the boustrophedon order applies) or
 /// single viewpoints.
@@ -62,6 +75,9 @@ struct CoveragePlan {
     std::optional<double> gridPf;
     /// Planner-specific figures for listings and `geocover-cli auto` (snake_case keys).
     QVariantMap figures;
+    /// With CoverageRequest::admissible: the coverable zone, its admissible part and what the
+    /// plan covers of it (the unreachable area is what no admissible candidate sees).
+    std::optional<planning::AdmissibleCoverage> admissible;
 
     std::size_t viewpoints() const {
         std::size_t n = 0;

@@ -15,6 +15,7 @@ add_library(geocover_planning STATIC
     src/coverage_model.cpp
     src/inspection_zone.cpp
     src/gap_filling.cpp
+    src/viewpoint_filter.cpp
     src/set_cover.cpp
     src/set_cover_exact.cpp
     src/optimised_coverage.cpp

@@ -2,6 +2,7 @@
 
 #include "planning/coverage.h"
 #include "planning/node_insertion.h"
+#include "planning/viewpoint_filter.h"
 
 #include <functional>
 #include <string>
@@ -26,6 +27,12 @@ struct AutoCoverageOptions {
     /// nodes, which single viewpoints place better. completeCoverage raises it (gap filling
     /// follows there); 1 keeps every grid.
     std::size_t minGridNodes = 1;
+    /// Only viewpoints it admits are kept (empty: any): a grid's inadmissible nodes are dropped
+    /// (the others keep their i, j; the holes are left to gap filling), the start direction
+    /// giving the most admissible nodes wins, and a start with no admissible probe pose is not
+    /// tried. completeCoverage hands it and `zone` on to gap filling (GapFillOptions).
+    ViewpointFilter admissible;
+    const AdmissibleZone* zone = nullptr;
 };
 
 /// One set chosen by the automatic mode.
@@ -55,6 +62,11 @@ AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCrit
 AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion& criterion,
                              const std::vector<Node>& existing, const AutoCoverageOptions& options,
                              const std::function<bool(std::size_t, double)>& progress = {});
+
+/// Drops the nodes of a grid where keep[k] is 0: the others keep their i, j and are re-linked
+/// to their nearest kept ancestor (a node whose parent went loses its drawn geodesic).
+/// Returns how many were dropped.
+std::size_t dropNodes(std::vector<Node>& nodes, const std::vector<std::uint8_t>& keep);
 
 /// The geodesic coverage planner's complete plan: grids by autoCover, then gap filling.
 struct CompleteCoverageResult {

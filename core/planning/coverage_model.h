@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planning/coverage.h"
+#include "planning/viewpoint_filter.h"
 
 #include <cstdint>
 #include <functional>
@@ -67,10 +68,13 @@ public:
     /// Whether a probe pose sees sample i (computed once per sample, then cached).
     bool probeCoverable(std::uint32_t i) const;
     /// The first probe pose (normal first, then by tilt and azimuth) that sees sample i, rolled
-    /// so that its image right is as close as possible to `right`; nothing when none does.
-    std::optional<ViewpointPose> probePose(std::uint32_t i, const Vec3& right) const;
+    /// so that its image right is as close as possible to `right`; nothing when none does. With
+    /// `admissible`, the first such pose it admits.
+    std::optional<ViewpointPose> probePose(std::uint32_t i, const Vec3& right,
+                                           const ViewpointFilter& admissible = {}) const;
     /// The same for any surface point p with normal n on the inspected side.
-    std::optional<ViewpointPose> poseAt(const Vec3& p, const Vec3& n, const Vec3& right) const;
+    std::optional<ViewpointPose> poseAt(const Vec3& p, const Vec3& n, const Vec3& right,
+                                        const ViewpointFilter& admissible = {}) const;
     /// Settles probeCoverable for every sample with a zero view count (in parallel).
     void classifyUncovered(const std::vector<std::uint32_t>& views) const;
 

@@ -2,6 +2,7 @@
 
 #include "planning/coverage.h"
 #include "planning/node.h"
+#include "planning/viewpoint_filter.h"
 
 #include <functional>
 #include <string>
@@ -22,6 +23,11 @@ struct GapFillOptions {
     std::vector<double> rollsDeg = {0.0, 90.0};
     /// Rounds of candidate generation (each round seeds the samples still uncovered).
     int maxRounds = 12;
+    /// Only viewpoints it admits are placed (empty: any); with `zone`, only the samples some
+    /// admissible candidate sees are seeded (AdmissibleZone::seen; must outlive the call), so
+    /// the rounds do not search the unreachable part.
+    ViewpointFilter admissible;
+    const AdmissibleZone* zone = nullptr;
 };
 
 struct GapFillResult {

@@ -4,6 +4,7 @@
 #include "planning/node.h"
 #include "planning/node_insertion.h"
 #include "planning/stoppage_criterion.h"
+#include "planning/viewpoint_filter.h"
 
 #include <functional>
 #include <string>
@@ -39,6 +40,11 @@ struct OptimiseOptions {
     /// bound on every row stands (samples grouped in spatial cells, relaxByGroups, only when
     /// that fails).
     std::size_t maxBoundElements = 1500;
+    /// Only candidates it admits are used (empty: any), the geodesic seed's included; with
+    /// `zone` (must outlive the call), only the samples some admissible candidate sees are rows
+    /// of the problem, so the bound is that of the restricted plan.
+    ViewpointFilter admissible;
+    const AdmissibleZone* zone = nullptr;
 };
 
 /// One set of the optimised plan: the chosen nodes of one candidate grid (keeping its i, j, so

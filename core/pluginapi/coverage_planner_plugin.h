@@ -6,7 +6,9 @@
 #include <QObject>
 
 /// The interface id of CoveragePlannerPlugin; bump the suffix on any incompatible change.
-#define GEOCOVER_COVERAGE_PLANNER_IID "org.geocover.CoveragePlanner/1"
+/// /2: CoverageRequest::admissible and CoveragePlan::admissible (a /1 plugin would read a
+/// request of another layout and ignore the restriction).
+#define GEOCOVER_COVERAGE_PLANNER_IID "org.geocover.CoveragePlanner/2"
 
 namespace geocover::pluginapi {
 

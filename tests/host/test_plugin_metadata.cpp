@@ -98,7 +98,7 @@ private slots:
                  QStringLiteral("org.geocover.KinematicsSolver/1"));
         QCOMPARE(pluginKindName(PluginKind::Coverage), QStringLiteral("coverage"));
         QCOMPARE(pluginKindIid(PluginKind::Coverage),
-                 QStringLiteral("org.geocover.CoveragePlanner/1"));
+                 QStringLiteral("org.geocover.CoveragePlanner/2"));
         for (PluginKind kind : kAllPluginKinds) {
             QCOMPARE(pluginKindFromName(pluginKindName(kind)), std::optional<PluginKind>(kind));
             QCOMPARE(pluginKindFromIid(pluginKindIid(kind)), std::optional<PluginKind>(kind));
@@ -125,7 +125,7 @@ private slots:
             << "unknown interface 'org.example.Brush/1' (known: org.geocover.Importer/1, "
                "org.geocover.StoppageCriterion/1, org.geocover.TravelPlanner/1, "
                "org.geocover.PostProcessor/1, org.geocover.KinematicsSolver/1, "
-               "org.geocover.CoveragePlanner/1)";
+               "org.geocover.CoveragePlanner/2)";
         QTest::newRow("other interface version")
             << bytes(loaderObject(validMeta(), QStringLiteral("org.geocover.Importer/2")))
             << "interface org.geocover.Importer/2 is not supported, this GeoCover speaks "

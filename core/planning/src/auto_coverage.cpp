@@ -93,6 +93,20 @@ std::vector<Vec3> positionsOf(const std::vector<Node>& existing, const std::vect
     return points;
 }
 
+// The grid without the nodes the filter does not admit (their grid neighbours stay).
+void keepAdmissible(InsertionResult& grid, const ViewpointFilter& admissible) {
+    if (!admissible)
+        return;
+    std::vector<std::uint8_t> keep(grid.nodes.size(), 0);
+    for (std::size_t k = 0; k < grid.nodes.size(); ++k)
+        keep[k] = admissible(grid.nodes[k].viewpoint);
+    if (dropNodes(grid.nodes, keep) == 0)
+        return;
+    grid.stats.nodes = grid.nodes.size();
+    grid.stats.leaves = static_cast<std::size_t>(
+        std::count_if(grid.nodes.begin(), grid.nodes.end(), [](const Node& n) { return n.leaf; }));
+}
+
 // Node insertion from `point` with each candidate angle; the largest grid wins.
 std::optional<AutoSet> bestSetAt(const geometry::PanelMesh& mesh, const geometry::SurfacePoint& point,
                                  const StoppageCriterion& criterion, const SavedNodeIndex& saved,
@@ -103,13 +117,45 @@ std::optional<AutoSet> bestSetAt(const geometry::PanelMesh& mesh, const geometry
         start.point = point;
         start.angleDeg = angle;
         AutoSet set{start, insertNodes(mesh, start, criterion, saved, options.insertion), 0.0};
+        keepAdmissible(set.insertion, options.admissible);
         if (!best || set.insertion.nodes.size() > best->insertion.nodes.size())
             best = std::move(set);
     }
     return best;
 }
 
+// Whether some admissible probe pose looks at the start point (on the inspected side).
+bool admissibleStart(const CoverageModel& model, std::int32_t face,
+                     const geometry::SurfacePoint& point, const ViewpointFilter& admissible) {
+    const double side = model.options().flipOuterSide ? -1.0 : 1.0;
+    return model
+        .poseAt(geometry::surfacePosition(model.mesh(), point),
+                side * model.mesh().faceNormal(face), Vec3::UnitX(), admissible)
+        .has_value();
+}
+
 } // namespace
+
+std::size_t dropNodes(std::vector<Node>& nodes, const std::vector<std::uint8_t>& keep) {
+    std::vector<std::int32_t> newIndex(nodes.size(), -1);
+    std::vector<Node> kept;
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (keep[n]) {
+            newIndex[n] = static_cast<std::int32_t>(kept.size());
+            kept.push_back(nodes[n]);
+        }
+    for (Node& n : kept) {
+        std::int32_t p = n.parent;
+        while (p >= 0 && newIndex[static_cast<std::size_t>(p)] < 0)
+            p = nodes[static_cast<std::size_t>(p)].parent;
+        if (p != n.parent)
+            n.geodesic.clear(); // the path drawn from the parent no longer applies
+        n.parent = p >= 0 ? newIndex[static_cast<std::size_t>(p)] : -1;
+    }
+    const std::size_t dropped = nodes.size() - kept.size();
+    nodes = std::move(kept);
+    return dropped;
+}
 
 AutoCoverageResult autoCover(const geometry::PanelMesh& mesh, const StoppageCriterion& criterion,
                              const std::vector<Node>& existing, const AutoCoverageOptions& options,
@@ -157,6 +203,8 @@ AutoCoverageResult autoCover(const CoverageModel& model, const StoppageCriterion
             const geometry::SurfacePoint point = geometry::classifySurfacePoint(mesh, face, 1.0 / 3, 1.0 / 3);
             if (saved.anyWithin(geometry::surfacePosition(mesh, point), pv))
                 continue;
+            if (options.admissible && !admissibleStart(model, face, point, options.admissible))
+                continue; // the robot cannot look here: left to gap filling's candidates
             chosen = bestSetAt(mesh, point, criterion, saved, options);
             if (chosen && chosen->insertion.nodes.size() < options.minGridNodes)
                 chosen.reset(); // too small a grid: the region is left to gap filling
@@ -230,23 +278,11 @@ std::size_t pruneAdded(const CoverageModel& model, const std::vector<Node>& exis
     std::size_t dropped = 0, k = 0;
     for (AutoSet& s : r.grids.sets) {
         std::vector<Node>& nodes = s.insertion.nodes;
-        std::vector<std::int32_t> newIndex(nodes.size(), -1);
-        std::vector<Node> kept;
-        for (std::size_t n = 0; n < nodes.size(); ++n, ++k)
-            if (keep[k]) {
-                newIndex[n] = static_cast<std::int32_t>(kept.size());
-                kept.push_back(nodes[n]);
-            }
-        for (Node& n : kept) {
-            std::int32_t p = n.parent;
-            while (p >= 0 && newIndex[static_cast<std::size_t>(p)] < 0)
-                p = nodes[static_cast<std::size_t>(p)].parent;
-            if (p != n.parent)
-                n.geodesic.clear(); // the path drawn from the parent no longer applies
-            n.parent = p >= 0 ? newIndex[static_cast<std::size_t>(p)] : -1;
-        }
-        dropped += nodes.size() - kept.size();
-        nodes = std::move(kept);
+        const std::vector<std::uint8_t> keepHere(keep.begin() + static_cast<std::ptrdiff_t>(k),
+                                                 keep.begin() +
+                                                     static_cast<std::ptrdiff_t>(k + nodes.size()));
+        k += nodes.size();
+        dropped += dropNodes(nodes, keepHere);
         s.insertion.stats.nodes = nodes.size();
     }
     std::erase_if(r.grids.sets, [](const AutoSet& s) { return s.insertion.nodes.empty(); });
@@ -313,6 +349,8 @@ CompleteCoverageResult completeCoverage(const CoverageModel& model,
             all.insert(all.end(), s.insertion.nodes.begin(), s.insertion.nodes.end());
         GapFillOptions fill;
         fill.targetCoverage = options.targetCoverage;
+        fill.admissible = options.admissible;
+        fill.zone = options.zone;
         const std::size_t sets = r.grids.sets.size();
         GapFillResult filled = fillGaps(model, all, fill, [&](std::size_t, double covered) {
             return !progress || progress(sets, covered);

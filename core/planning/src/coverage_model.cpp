@@ -391,17 +391,31 @@ bool CoverageModel::probeCoverable(std::uint32_t i) const {
     return settleProbe(*m_data, i) == detail::kCoverable;
 }
 
-std::optional<ViewpointPose> CoverageModel::probePose(std::uint32_t i, const Vec3& right) const {
-    return poseAt(m_data->samples.point[i], m_data->normal(i), right);
+std::optional<ViewpointPose> CoverageModel::probePose(std::uint32_t i, const Vec3& right,
+                                                      const ViewpointFilter& admissible) const {
+    return poseAt(m_data->samples.point[i], m_data->normal(i), right, admissible);
 }
 
-std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
-                                                   const Vec3& right) const {
+std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n, const Vec3& right,
+                                                   const ViewpointFilter& admissible) const {
     const CoverageModelData& d = *m_data;
-    const int k = firstFreeProbe(d, p, n);
-    if (k < 0)
-        return std::nullopt;
-    return aimedPose(p, probeDirection(n, k), d.camera.standoffMm, right);
+    if (!admissible) {
+        const int k = firstFreeProbe(d, p, n);
+        if (k < 0)
+            return std::nullopt;
+        return aimedPose(p, probeDirection(n, k), d.camera.standoffMm, right);
+    }
+    Vec3 u, v;
+    tangentBasis(n, u, v);
+    for (const detail::ProbeDirection& pr : detail::kProbes) {
+        const Vec3 dir = pr.n * n + pr.u * u + pr.v * v;
+        if (!d.free(p, d.camera.standoffMm * dir))
+            continue;
+        const ViewpointPose pose = aimedPose(p, dir, d.camera.standoffMm, right);
+        if (admissible(pose))
+            return pose;
+    }
+    return std::nullopt;
 }
 
 void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) const {

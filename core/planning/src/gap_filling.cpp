@@ -18,15 +18,18 @@
 namespace geocover::planning {
 namespace {
 
-// The samples that still need a view: uncovered and coverable.
+// The samples that still need a view: uncovered and coverable (and, with a zone, seen by an
+// admissible candidate).
 std::vector<std::uint8_t> neededSamples(const CoverageModel& model,
-                                        const std::vector<std::uint32_t>& views) {
+                                        const std::vector<std::uint32_t>& views,
+                                        const AdmissibleZone* zone) {
     std::vector<std::uint8_t> need(views.size(), 0);
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(views.size()),
                                                         1024),
                       [&](const auto& r) {
                           for (std::uint32_t i = r.begin(); i != r.end(); ++i)
-                              need[i] = views[i] == 0 && model.probeCoverable(i);
+                              need[i] = views[i] == 0 && (!zone || zone->seen[i]) &&
+                                        model.probeCoverable(i);
                       });
     return need;
 }
@@ -61,6 +64,17 @@ struct Candidate {
     Vec3 point = Vec3::Zero();
 };
 
+// The candidate at `pose` rolled by each roll of the options that the filter admits (the pose
+// itself passed it already).
+void addRolled(const ViewpointPose& pose, std::int32_t face, const Vec3& point,
+               const GapFillOptions& options, std::vector<Candidate>& out) {
+    for (const double roll : options.rollsDeg) {
+        const ViewpointPose p = rolled(pose, roll);
+        if (roll == 0.0 || !options.admissible || options.admissible(p))
+            out.push_back({p, face, point});
+    }
+}
+
 // Candidates at the seeds: the first free probe direction, each roll.
 std::vector<Candidate> makeCandidates(const CoverageModel& model,
                                       const std::vector<std::uint32_t>& seeds,
@@ -70,11 +84,10 @@ std::vector<Candidate> makeCandidates(const CoverageModel& model,
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size(), 16), [&](const auto& r) {
         for (std::size_t k = r.begin(); k != r.end(); ++k) {
             const std::uint32_t i = seeds[k];
-            const auto pose = model.probePose(i, referenceRight(orientation, model.samplePoint(i)));
-            if (!pose)
-                continue;
-            for (const double roll : options.rollsDeg)
-                perSeed[k].push_back({rolled(*pose, roll), model.sampleFace(i), model.samplePoint(i)});
+            const auto pose = model.probePose(i, referenceRight(orientation, model.samplePoint(i)),
+                                              options.admissible);
+            if (pose)
+                addRolled(*pose, model.sampleFace(i), model.samplePoint(i), options, perSeed[k]);
         }
     });
     std::vector<Candidate> all;
@@ -100,11 +113,9 @@ std::vector<Candidate> regionCandidates(const CoverageModel& model, const Covera
         if (at.face < 0 || (!zone.empty() && !zone[static_cast<std::size_t>(at.face)]))
             continue;
         const auto pose = model.poseAt(at.point, side * model.mesh().faceNormal(at.face),
-                                       referenceRight(orientation, at.point));
-        if (!pose)
-            continue;
-        for (const double roll : options.rollsDeg)
-            out.push_back({rolled(*pose, roll), at.face, at.point});
+                                       referenceRight(orientation, at.point), options.admissible);
+        if (pose)
+            addRolled(*pose, at.face, at.point, options, out);
     }
     return out;
 }
@@ -212,7 +223,7 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
             result.stopReason = "no more progress within the rounds allowed";
             break;
         }
-        const std::vector<std::uint8_t> need = neededSamples(model, views);
+        const std::vector<std::uint8_t> need = neededSamples(model, views, options.zone);
         // Coarse seeds first; later rounds seed every sample still uncovered more densely.
         const double roundSpacing = spacing / std::pow(2.0, round / 2);
         std::vector<Candidate> candidates =

@@ -115,6 +115,8 @@ void addGridCandidates(const CoverageModel& model, const StoppageCriterion& crit
                 const int g = static_cast<int>(grids.size());
                 grids.push_back({pf, angle, static_cast<int>(s)});
                 for (Node& n : grid.nodes) {
+                    if (options.admissible && !options.admissible(n.viewpoint))
+                        continue;
                     n.active = false;
                     out.push_back({n.viewpoint, g, std::move(n)});
                 }
@@ -124,12 +126,13 @@ void addGridCandidates(const CoverageModel& model, const StoppageCriterion& crit
 
 // Singles looking along the normal (or the first free probe) at the given samples.
 void addSingles(const CoverageModel& model, const std::vector<std::uint32_t>& at,
-                const std::vector<double>& rollsDeg, std::vector<Candidate>& out) {
+                const std::vector<double>& rollsDeg, const ViewpointFilter& admissible,
+                std::vector<Candidate>& out) {
     std::vector<std::vector<Candidate>> per(at.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, at.size(), 16), [&](const auto& r) {
         for (std::size_t k = r.begin(); k != r.end(); ++k) {
             const std::uint32_t i = at[k];
-            const auto pose = model.probePose(i, Vec3::UnitX());
+            const auto pose = model.probePose(i, Vec3::UnitX(), admissible);
             if (!pose)
                 continue;
             for (const double roll : rollsDeg) {
@@ -137,6 +140,8 @@ void addSingles(const CoverageModel& model, const std::vector<std::uint32_t>& at
                 const Eigen::AngleAxisd turn(roll * std::numbers::pi / 180.0, p.axis);
                 p.right = turn * p.right;
                 p.up = turn * p.up;
+                if (roll != 0.0 && admissible && !admissible(p))
+                    continue;
                 per[k].push_back(
                     {p, -1, viewpointNode(model.mesh(), model.sampleFace(i), model.samplePoint(i), p)});
             }
@@ -266,7 +271,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     const CoverageResult before = model.summarize(views);
     std::vector<std::uint8_t> need(model.sampleCount(), 0), usable(model.sampleCount(), 0);
     for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
-        usable[i] = views[i] > 0 || model.probeCoverable(i);
+        usable[i] =
+            views[i] > 0 || (model.probeCoverable(i) && (!options.zone || options.zone->seen[i]));
         need[i] = views[i] == 0 && usable[i];
     }
 
@@ -278,6 +284,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         AutoCoverageOptions geodesic;
         geodesic.insertion = options.insertion;
         geodesic.targetCoverage = options.targetCoverage;
+        geodesic.admissible = options.admissible;
+        geodesic.zone = options.zone;
         const CompleteCoverageResult seed = completeCoverage(model, criterion, existing, geodesic);
         for (const AutoSet& set : seed.grids.sets) {
             const int g = static_cast<int>(grids.size());
@@ -299,7 +307,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     const double narrow =
         std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm());
     addSingles(model, model.thinnedSamples(need, options.normalSpacingFraction * narrow),
-               options.normalRollsDeg, candidates);
+               options.normalRollsDeg, options.admissible, candidates);
     std::vector<std::vector<std::uint32_t>> sets;
     computeSets(model, candidates, 0, need, sets);
     checkProgress(progress, 0.4);
@@ -313,7 +321,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         if (seeds.empty())
             break;
         const std::size_t from = candidates.size();
-        addSingles(model, seeds, {0.0}, candidates);
+        addSingles(model, seeds, {0.0}, options.admissible, candidates);
         computeSets(model, candidates, from, need, sets);
     }
     checkProgress(progress, 0.5);

@@ -20,7 +20,7 @@ constexpr KindInfo kKinds[] = {
     {PluginKind::Travel, "travel", "org.geocover.TravelPlanner/1"},
     {PluginKind::Post, "post", "org.geocover.PostProcessor/1"},
     {PluginKind::Kinematics, "kinematics", "org.geocover.KinematicsSolver/1"},
-    {PluginKind::Coverage, "coverage", "org.geocover.CoveragePlanner/1"},
+    {PluginKind::Coverage, "coverage", "org.geocover.CoveragePlanner/2"},
 };
 
 const KindInfo& info(PluginKind kind) {

@@ -6,6 +6,7 @@
 #include "planning/gap_filling.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace geocover::plugins {
 namespace {
@@ -30,10 +31,41 @@ coverageProgress(const pluginapi::CoverageRequest& request) {
     };
 }
 
+// With the request's filter, the admissible zone (computed once) that every stage is told
+// about, and the target as a share of it.
+struct Restriction {
+    std::optional<planning::AdmissibleZone> zone;
+    double target = 1.0;
+
+    Restriction(const pluginapi::CoverageRequest& request)
+        : target(request.targetCoverage) {
+        if (!request.admissible)
+            return;
+        zone = planning::admissibleZone(request.model, request.admissible, 0.25, [&request] {
+            return !request.progress || request.progress(0.0, -1.0);
+        });
+        target = zone->restrictedTarget(request.targetCoverage);
+    }
+    const planning::AdmissibleZone* zonePtr() const { return zone ? &*zone : nullptr; }
+    // The plan's figures against the zone (existing viewpoints and the plan's together).
+    void report(const pluginapi::CoverageRequest& request, pluginapi::CoveragePlan& plan) const {
+        if (!zone)
+            return;
+        std::vector<planning::ViewpointPose> poses;
+        for (const planning::Node& n : request.existing)
+            poses.push_back(n.viewpoint);
+        for (const pluginapi::CoveragePlanSet& set : plan.sets)
+            for (const planning::Node& n : set.nodes)
+                poses.push_back(n.viewpoint);
+        plan.admissible = planning::admissibleCoverage(request.model, *zone, poses);
+    }
+};
+
 // The paper's method: grids from automatic starts at one spacing, as far as they go (the
 // target would stop them early; every grid is kept, however small).
 pluginapi::CoveragePlan gridsOnly(const pluginapi::CoverageRequest& request,
-                                  planning::AutoCoverageOptions options, double pf) {
+                                  planning::AutoCoverageOptions options, double pf,
+                                  const Restriction& restriction) {
     options.insertion.camera.projectionFactor = pf;
     options.targetCoverage = 1.0;
     const planning::AutoCoverageResult r = planning::autoCover(
@@ -48,6 +80,7 @@ pluginapi::CoveragePlan gridsOnly(const pluginapi::CoverageRequest& request,
     plan.stopReason = QString::fromStdString(r.stopReason);
     plan.elapsedMs = r.elapsedMs;
     plan.gridPf = pf;
+    restriction.report(request, plan);
     plan.figures.insert(QStringLiteral("grid_pf"), pf);
     plan.figures.insert(QStringLiteral("grid_viewpoints"), static_cast<qlonglong>(gridNodes));
     plan.figures.insert(QStringLiteral("gap_fill_viewpoints"), 0);
@@ -59,8 +92,11 @@ pluginapi::CoveragePlan gridsOnly(const pluginapi::CoverageRequest& request,
 pluginapi::CoveragePlan gapFillOnly(const pluginapi::CoverageRequest& request, bool fill) {
     if (!fill)
         throw InputError("geodesic: grids=false and fill=false leave nothing to plan");
+    const Restriction restriction(request);
     planning::GapFillOptions options;
-    options.targetCoverage = request.targetCoverage;
+    options.targetCoverage = restriction.target;
+    options.admissible = request.admissible;
+    options.zone = restriction.zonePtr();
     planning::GapFillResult r =
         planning::fillGaps(request.model, request.existing, options, coverageProgress(request));
     pluginapi::CoveragePlan plan;
@@ -77,6 +113,7 @@ pluginapi::CoveragePlan gapFillOnly(const pluginapi::CoverageRequest& request, b
     plan.figures.insert(QStringLiteral("grid_viewpoints"), 0);
     plan.figures.insert(QStringLiteral("gap_fill_viewpoints"),
                         static_cast<qlonglong>(plan.viewpoints()));
+    restriction.report(request, plan);
     return plan;
 }
 
@@ -89,10 +126,10 @@ pluginapi::ParameterSchema GeodesicCoveragePlugin::parameters() const {
                QStringLiteral("Projection factor of the grids; 0: the one of 1.0, 0.95 and 0.9 "
                               "that needs fewest viewpoints")),
         whole("max_sets", 40, 1, 10000, QStringLiteral("Most grid sets to add")),
-        flag("fill", true,
+        flag(document::kGeodesicFillParameter, true,
              QStringLiteral("Close what the grids leave with single viewpoints and prune; off: "
                             "the grids alone, as far as they go (the paper's method)")),
-        flag("grids", true,
+        flag(document::kGeodesicGridsParameter, true,
              QStringLiteral("Grow new grids; off: only gap filling over the saved viewpoints "
                             "(Plan > Fill Gaps)")),
     };
@@ -101,12 +138,15 @@ pluginapi::ParameterSchema GeodesicCoveragePlugin::parameters() const {
 pluginapi::CoveragePlan
 GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
                              const pluginapi::ParameterValues& values) const {
-    if (!values.value(QStringLiteral("grids")).toBool())
-        return gapFillOnly(request, values.value(QStringLiteral("fill")).toBool());
+    const bool fill = values.value(QLatin1String(document::kGeodesicFillParameter)).toBool();
+    if (!values.value(QLatin1String(document::kGeodesicGridsParameter)).toBool())
+        return gapFillOnly(request, fill);
     planning::AutoCoverageOptions options;
     options.insertion = request.insertion;
-    const bool fill = values.value(QStringLiteral("fill")).toBool();
-    options.targetCoverage = request.targetCoverage;
+    const Restriction restriction(request);
+    options.targetCoverage = restriction.target;
+    options.admissible = request.admissible;
+    options.zone = restriction.zonePtr();
     options.maxSets = static_cast<std::size_t>(values.value(QStringLiteral("max_sets")).toInt());
     std::vector<double> gridPfs = planning::kCompleteCoverageGridPfs;
     if (const double pf = values.value(QStringLiteral("grid_pf")).toDouble(); pf > 0.0) {
@@ -118,7 +158,8 @@ GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     if (!fill)
         return gridsOnly(request, options,
                          gridPfs.size() == 1 ? gridPfs.front()
-                                             : request.insertion.camera.projectionFactor);
+                                             : request.insertion.camera.projectionFactor,
+                         restriction);
     const planning::CompleteCoverageResult r =
         planning::completeCoverage(request.model, request.criterion, request.existing, options,
                                    gridPfs, coverageProgress(request));
@@ -144,6 +185,7 @@ GeodesicCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     plan.figures.insert(QStringLiteral("grid_viewpoints"), static_cast<qlonglong>(gridNodes));
     plan.figures.insert(QStringLiteral("gap_fill_viewpoints"),
                         static_cast<qlonglong>(r.gapFill.size()));
+    restriction.report(request, plan);
     return plan;
 }
 

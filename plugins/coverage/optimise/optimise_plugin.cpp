@@ -2,6 +2,8 @@
 
 #include "planning/optimised_coverage.h"
 
+#include <optional>
+
 namespace geocover::plugins {
 
 pluginapi::ParameterSchema OptimiseCoveragePlugin::parameters() const {
@@ -33,6 +35,15 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     const auto progress = [&request](double fraction) {
         return !request.progress || request.progress(fraction, -1.0);
     };
+    // With a filter: the admissible zone once; the target is a share of it.
+    std::optional<planning::AdmissibleZone> zone;
+    if (request.admissible) {
+        zone = planning::admissibleZone(request.model, request.admissible, 0.25,
+                                        [&progress] { return progress(0.0); });
+        options.targetCoverage = zone->restrictedTarget(request.targetCoverage);
+        options.admissible = request.admissible;
+        options.zone = &*zone;
+    }
     const planning::OptimiseResult r = planning::optimiseCoverage(
         request.model, request.criterion, request.existing, options, progress);
 
@@ -56,6 +67,15 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     plan.figures.insert(QStringLiteral("greedy_viewpoints"),
                         static_cast<qlonglong>(r.greedyViewpoints));
     plan.figures.insert(QStringLiteral("optimal"), r.optimal);
+    if (zone) {
+        std::vector<planning::ViewpointPose> poses;
+        for (const planning::Node& n : request.existing)
+            poses.push_back(n.viewpoint);
+        for (const pluginapi::CoveragePlanSet& set : plan.sets)
+            for (const planning::Node& n : set.nodes)
+                poses.push_back(n.viewpoint);
+        plan.admissible = planning::admissibleCoverage(request.model, *zone, poses);
+    }
     return plan;
 }
 
