@@ -152,8 +152,7 @@ QStringList exportProgram(const document::Document& document,
             values.insert(it.key(), it.value());
     }
     const pluginapi::PostRequest request =
-        robot ? pluginapi::PostRequest{robot->path, travel.setNames, target.fileName(),
-                                       &robot->joints, &robot->cycleTime}
+        robot ? robot->request(travel.setNames, target.fileName())
               : pluginapi::PostRequest{travel.path, travel.setNames, target.fileName()};
     const std::vector<pluginapi::PostFile> files = post.generate(request, values);
     return host::writeProgramFiles(files, target.absoluteDir());

@@ -55,6 +55,9 @@ struct RobotProgram {
     /// One a waypoint of `path`: the chosen joints at a viewpoint, the nearest solution in the
     /// same configuration at its approach, retract and lift points; invalid without one.
     std::vector<pluginapi::PostJointTarget> joints;
+    /// The simulated moves, home to home (pluginapi::PostMove): what the KRL and RAPID
+    /// programs write, so the file is the program the simulation timed and checked.
+    std::vector<pluginapi::PostMove> moves;
     pluginapi::PostCycleTime cycleTime;
     planning::RigidTransform workObject; ///< the path's frame in the robot base
     planning::RigidTransform tool;       ///< the camera frame in tool0 (the mount)
@@ -63,6 +66,11 @@ struct RobotProgram {
     bool cancelled = false;
 
     bool refused() const { return !unreachable.empty() || !collisions.empty(); }
+
+    /// The post-processor's request for this program: its path, joints, moves and cycle time.
+    pluginapi::PostRequest request(const QStringList& setNames, const QString& fileName) const {
+        return {path, setNames, fileName, &joints, &cycleTime, &moves};
+    }
 };
 
 /// Simulates the stops of `path` (poses in its own frame; `pathToWorld` places them in the

@@ -34,9 +34,18 @@ struct SimulationSettings {
 /// move's start) to `q`, timed by a trapezoid (retract, PTP, a via point's two PTPs, approach).
 /// Playback interpolates these (docs/motion.md, "Playback").
 struct MoveSegment {
+    /// What the piece is, so a program can write it as the simulation ran it: a LIN along the
+    /// optical axis (retract, approach) or a PTP (to the next transit pose or home, or to a via
+    /// point).
+    enum class Kind { Retract, Ptp, Via, Approach };
+
     JointVector q{}; ///< at its end
     TrapezoidProfile profile;
+    Kind kind = Kind::Ptp;
 };
+
+/// "retract", "ptp", "via", "approach" (the simulation JSON's segment kinds).
+const char* segmentKindName(MoveSegment::Kind kind);
 
 /// One leg of the program: from a viewpoint (or home) to the next (or home): retract, PTP
 /// (through a via point when the direct one collides), approach.

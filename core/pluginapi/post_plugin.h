@@ -1,5 +1,6 @@
 #pragma once
 
+#include "planning/robot_frames.h"
 #include "planning/travel_path.h"
 #include "pluginapi/parameter_schema.h"
 
@@ -8,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 #include <array>
+#include <optional>
 #include <vector>
 
 /// The interface id of PostPlugin; bump the suffix on any incompatible change.
@@ -41,6 +43,29 @@ struct PostCycleTime {
     int moves = 0;       ///< legs between home and the viewpoints
 };
 
+/// One motion of a program made for a robot cell, as the cell's simulation timed and checked it
+/// (core/motion, docs/motion.md "Programs for a robot"): the program starts with a PTP home,
+/// then for each viewpoint the LIN retract from the one before, a PTP (through a via point when
+/// the direct one collided) to the approach start, the LIN approach to the viewpoint; last the
+/// retract and the PTP home.
+struct PostMove {
+    enum class Motion { Ptp, Lin };
+    /// What the target is: home, a retract end, a via point, an approach start, a viewpoint.
+    enum class Point { Home, Retract, Via, ApproachStart, Viewpoint };
+
+    Motion motion = Motion::Ptp;
+    Point point = Point::Home;
+    /// The viewpoint (index into path.order) the move heads for, or leaves for a retract;
+    /// −1 for home.
+    int stop = -1;
+    /// The camera TCP at the target in the work object's frame (the path's frame), millimetres:
+    /// the forward kinematics of `joints`.
+    planning::RigidTransform pose;
+    PostJointTarget joints;          ///< always valid
+    double timeS = 0.0;              ///< the simulated motion time of this move
+    std::optional<double> viaLiftMm; ///< a via point's lift over the panel
+};
+
 /// What a post-processor turns into a program: the travel path (poses in the panel frame,
 /// millimetres), the plan's set names (indexed by TravelStop::set, for comments) and the file
 /// name the user chose, e.g. "inspect.src".
@@ -54,6 +79,11 @@ struct PostRequest {
     const std::vector<PostJointTarget>* joints = nullptr;
     /// The simulated cycle time, when the program is made for a robot cell; null: unknown.
     const PostCycleTime* cycleTime = nullptr;
+    /// The moves the robot cell's simulation timed and checked, home to home; when given (and
+    /// the path is not re-cleared), a robot post-processor writes these instead of the path's
+    /// waypoints, so the program is the one simulated. Null: none (G-code ignores them).
+    /// Viewpoints the simulation passed over (out of reach) are not among them.
+    const std::vector<PostMove>* moves = nullptr;
 };
 
 /// A robot or machine program writer (kind "post", docs/plugins.md): KUKA KRL, ABB RAPID, G-code...

@@ -20,3 +20,13 @@ target_compile_definitions(test_export_robot_cli PRIVATE
     GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 add_dependencies(test_export_robot_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl
                  geocover_travel_boustrophedon geocover_post_kuka_krl geocover_post_abb_rapid)
+
+# The programs are the simulated moves: KRL and RAPID read back move by move against simulate.
+geocover_add_test(test_program_moves_cli SOURCES test_program_moves_cli.cpp program_text.h
+                  LIBRARIES geocover::motion geocover::robot geocover::document
+                            geocover::planning LABELS cli)
+target_include_directories(test_program_moves_cli PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_compile_definitions(test_program_moves_cli PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+add_dependencies(test_program_moves_cli geocover_cli geocover_kinematics_opw
+                 geocover_travel_boustrophedon geocover_post_kuka_krl geocover_post_abb_rapid)

@@ -10,6 +10,7 @@
 #include "motion/controller_config.h"
 #include "planning/robot_frames.h"
 #include "planning/viewpoint.h"
+#include "program_text.h"
 #include "robot/opw_solver.h"
 #include "support/cli_runner.h"
 #include "support/plate_plan.h"
@@ -29,75 +30,12 @@ using testing::CliRun;
 using testing::readFile;
 using testing::readJson;
 using testing::runCli;
+using namespace testing::program;
 
 namespace {
 
 robot::RobotModel load(const char* id) {
     return robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/" + id + ".urdf");
-}
-
-/// Every number in `text`, in order.
-std::vector<double> numbers(const QString& text) {
-    static const QRegularExpression number(QStringLiteral("-?\\d+(\\.\\d+)?(E[+-]?\\d+)?"));
-    std::vector<double> out;
-    for (auto it = number.globalMatch(text); it.hasNext();)
-        out.push_back(it.next().captured(0).toDouble());
-    return out;
-}
-
-/// KRL "X …,Y …,Z …,A …,B …,C …" (the first six numbers).
-planning::RigidTransform krlFrame(const std::vector<double>& v) {
-    return planning::frameFromXyzAbc(geometry::Vec3(v[0], v[1], v[2]), {v[3], v[4], v[5]});
-}
-
-/// RAPID [[x,y,z],[q1,q2,q3,q4]] from numbers[at ...], quaternion scalar first.
-planning::RigidTransform rapidPose(const std::vector<double>& v, std::size_t at) {
-    planning::RigidTransform t;
-    t.translation = geometry::Vec3(v[at], v[at + 1], v[at + 2]);
-    t.rotation = Eigen::Quaterniond(v[at + 3], v[at + 4], v[at + 5], v[at + 6])
-                     .normalized()
-                     .toRotationMatrix();
-    return t;
-}
-
-/// The line of `lines` starting (after blanks) with `prefix`.
-QString lineStarting(const QStringList& lines, const QString& prefix) {
-    for (const QString& l : lines)
-        if (l.trimmed().startsWith(prefix))
-            return l.trimmed();
-    return {};
-}
-
-/// For each "viewpoint k of n" comment the name of the target moved to next, by k (1-based).
-QMap<int, QString> viewpointTargets(const QStringList& lines, const QRegularExpression& move) {
-    static const QRegularExpression comment(QStringLiteral("viewpoint (\\d+) of \\d+"));
-    QMap<int, QString> out;
-    int pending = 0;
-    for (const QString& l : lines) {
-        if (const auto c = comment.match(l); c.hasMatch()) {
-            pending = c.captured(1).toInt();
-        } else if (const auto m = move.match(l); m.hasMatch() && pending > 0) {
-            out.insert(pending, m.captured(1));
-            pending = 0;
-        }
-    }
-    return out;
-}
-
-double largestJointDifferenceDeg(const robot::JointVector& q, const QJsonArray& deg) {
-    double d = 0.0;
-    for (std::size_t i = 0; i < robot::kJointCount; ++i)
-        d = std::max(d, std::abs(q[i] * 180.0 / M_PI - deg[static_cast<int>(i)].toDouble()));
-    return d;
-}
-
-/// "Robot cycle 37.42 s, 4 moves (simulated)" of a program header.
-std::pair<double, int> headerCycle(const QByteArray& program) {
-    static const QRegularExpression cycle(
-        QStringLiteral("Robot cycle ([0-9.]+) s, (\\d+) moves \\(simulated\\)"));
-    const auto m = cycle.match(QString::fromLatin1(program));
-    return m.hasMatch() ? std::pair{m.captured(1).toDouble(), m.captured(2).toInt()}
-                        : std::pair{-1.0, -1};
 }
 
 } // namespace
@@ -272,15 +210,21 @@ private slots:
         QVERIFY(forced.err.contains("out_of_reach"));
         QVERIFY(QFile::exists(src));
         QCOMPARE(forced.json().value("robot").toObject().value("forced").toBool(), true);
-        // The unreachable viewpoint's target carries no configuration, the others do.
+        // The program is the simulated one: the unreachable viewpoint is passed over (named in
+        // the header), every target carries its configuration.
         const QStringList dat =
             QString::fromLatin1(readFile(m_dir.filePath("far.dat"))).split("\r\n");
         int withSt = 0, without = 0;
         for (const QString& l : dat)
             if (l.startsWith("DECL E6POS"))
                 (l.contains(",S ") ? withSt : without) += 1;
-        QVERIFY(withSt > 0);
-        QVERIFY(without >= 1);
+        QCOMPARE(withSt, 3 * 3); // approach start, viewpoint and retract of the three
+        QCOMPARE(without, 0);
+        const QByteArray srcText = readFile(src);
+        QVERIFY2(QString::fromLatin1(srcText).contains(
+                     QRegularExpression("passed over: no usable solution \\(s \\(i 3, j 0\\)")),
+                 srcText.constData());
+        QCOMPARE(srcText.count("; viewpoint "), 3 + 1);
     }
 
     void aProjectsOwnCellIsUsed() {

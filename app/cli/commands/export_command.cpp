@@ -174,8 +174,7 @@ int runExportCommand(CliContext& context) {
     }
 
     const pluginapi::PostRequest request =
-        program ? pluginapi::PostRequest{program->path, in.travel.setNames, target.fileName(),
-                                         &program->joints, &program->cycleTime}
+        program ? program->request(in.travel.setNames, target.fileName())
                 : pluginapi::PostRequest{in.travel.path, in.travel.setNames, target.fileName()};
     const std::vector<pluginapi::PostFile> files = plugin->generate(request, values);
     const QStringList written = host::writeProgramFiles(files, target.absoluteDir());

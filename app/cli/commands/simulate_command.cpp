@@ -137,6 +137,16 @@ QJsonArray viewpointsJson(const robot::RobotModel& model, const std::vector<Stop
     return out;
 }
 
+/// The pieces of a move as the program runs them (retract, PTP or via and PTP, approach).
+QJsonArray segmentsJson(const motion::MoveReport& m) {
+    QJsonArray out;
+    for (const motion::MoveSegment& s : m.path)
+        out.append(QJsonObject{{"kind", QString::fromLatin1(motion::segmentKindName(s.kind))},
+                               {"joints_deg", degrees(s.q)},
+                               {"time_s", s.profile.timeS}});
+    return out;
+}
+
 QJsonArray movesJson(const motion::SimulationResult& r) {
     QJsonArray out;
     for (const motion::MoveReport& m : r.moves)
@@ -149,7 +159,8 @@ QJsonArray movesJson(const motion::SimulationResult& r) {
                         {"collision", collisionJson(m.collision)},
                         {"via_lift_mm", m.viaLiftMm ? QJsonValue(*m.viaLiftMm) : QJsonValue()},
                         {"flip", m.flip},
-                        {"samples", m.samples}});
+                        {"samples", m.samples},
+                        {"segments", segmentsJson(m)}});
     return out;
 }
 

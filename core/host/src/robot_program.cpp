@@ -42,6 +42,61 @@ pluginapi::PostJointTarget jointTarget(const robot::RobotModel& model,
     return t;
 }
 
+using PostMove = pluginapi::PostMove;
+using Segment = motion::MoveSegment;
+
+/// What the target of segment `s` of `move` is (its last one ends at the leg's end).
+PostMove::Point pointOf(const motion::MoveReport& move, std::size_t s) {
+    if (s + 1 == move.path.size())
+        return move.to >= 0 ? PostMove::Point::Viewpoint : PostMove::Point::Home;
+    switch (move.path[s].kind) {
+    case Segment::Kind::Retract:
+        return PostMove::Point::Retract;
+    case Segment::Kind::Via:
+        return PostMove::Point::Via;
+    case Segment::Kind::Ptp:
+    case Segment::Kind::Approach:
+        break;
+    }
+    return PostMove::Point::ApproachStart;
+}
+
+/// The simulation's moves as a program runs them: PTP home, then every piece of every leg, each
+/// with its joints and the camera pose they give in the work object's frame.
+std::vector<PostMove> programMoves(const robot::RobotModel& model,
+                                   const motion::SimulationResult& sim,
+                                   const planning::RigidTransform& workObject,
+                                   const planning::RigidTransform& mount) {
+    const planning::RigidTransform inWorkObject = workObject.inverse();
+    const auto moveTo = [&](const robot::JointVector& q) {
+        PostMove m;
+        m.joints = jointTarget(model, q);
+        m.pose = inWorkObject * robot::forwardKinematics(model, q) * mount;
+        return m;
+    };
+    std::vector<PostMove> out;
+    if (sim.moves.empty())
+        return out;
+    // Home is where the first leg starts: the joints its first piece leaves from.
+    const motion::MoveReport& last = sim.moves.back();
+    out.push_back(moveTo(last.path.empty() ? last.joints : last.path.back().q));
+    for (const motion::MoveReport& leg : sim.moves)
+        for (std::size_t s = 0; s < leg.path.size(); ++s) {
+            const Segment& piece = leg.path[s];
+            PostMove m = moveTo(piece.q);
+            const bool axial =
+                piece.kind == Segment::Kind::Retract || piece.kind == Segment::Kind::Approach;
+            m.motion = axial ? PostMove::Motion::Lin : PostMove::Motion::Ptp;
+            m.point = pointOf(leg, s);
+            m.stop = piece.kind == Segment::Kind::Retract ? leg.from : leg.to;
+            m.timeS = piece.profile.timeS;
+            if (piece.kind == Segment::Kind::Via)
+                m.viaLiftMm = leg.viaLiftMm;
+            out.push_back(m);
+        }
+    return out;
+}
+
 QString contactText(const motion::CollisionReport& c) {
     QString with = QString::fromLatin1(motion::obstacleName(c.obstacle));
     if (c.obstacle == motion::Obstacle::Link)
@@ -116,6 +171,8 @@ RobotProgram programFromSimulation(const robot::RobotModel& model,
     for (const motion::MoveReport& m : sim.moves)
         if (m.collision)
             out.collisions.push_back({m.to >= 0 ? m.to : m.from, contactText(*m.collision)});
+
+    out.moves = programMoves(model, sim, out.workObject, reach.mount);
 
     // Each waypoint in its viewpoint's roll, solved next to the chosen joints.
     const planning::RigidTransform mountInverse = reach.mount.inverse();

@@ -78,8 +78,9 @@ struct Context {
     }
 
     /// Appends a piece to the move and counts its time.
-    static void append(MoveReport& move, const JointVector& q, const TrapezoidProfile& profile) {
-        move.path.push_back({q, profile});
+    static void append(MoveReport& move, const JointVector& q, const TrapezoidProfile& profile,
+                       MoveSegment::Kind kind = MoveSegment::Kind::Ptp) {
+        move.path.push_back({q, profile, kind});
         move.timeS += profile.timeS;
     }
 
@@ -103,7 +104,8 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
     if (from.viewpoint && settings.approachMm > 0)
         if (const auto q = nearestSolution(fromTransit, from.q)) {
             checkLine(from.q, *q, move);
-            append(move, *q, linProfile(from.camera, fromTransit, from.q, *q));
+            append(move, *q, linProfile(from.camera, fromTransit, from.q, *q),
+                   MoveSegment::Kind::Retract);
             start = *q;
         }
     if (to.viewpoint && settings.approachMm > 0)
@@ -127,7 +129,7 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
                 continue;
             MoveReport tried = move;
             checkLine(start, *qv, tried);
-            append(tried, *qv, ptpProfile(start, *qv, settings.limits));
+            append(tried, *qv, ptpProfile(start, *qv, settings.limits), MoveSegment::Kind::Via);
             if (!tried.collision)
                 checkLine(*qv, end, tried);
             if (tried.collision)
@@ -145,7 +147,8 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
     }
     if (to.viewpoint && settings.approachMm > 0 && end != to.q) {
         checkLine(end, to.q, move);
-        append(move, to.q, linProfile(toTransit, to.camera, end, to.q));
+        append(move, to.q, linProfile(toTransit, to.camera, end, to.q),
+               MoveSegment::Kind::Approach);
     }
     // The end pose itself: a viewpoint measured exactly (unless asked not to), home when near.
     const CollisionReport last = to.viewpoint && settings.measureEveryViewpoint
@@ -164,6 +167,20 @@ MoveReport Context::leg(const LegEnd& from, const LegEnd& to) const {
 }
 
 } // namespace
+
+const char* segmentKindName(MoveSegment::Kind kind) {
+    switch (kind) {
+    case MoveSegment::Kind::Retract:
+        return "retract";
+    case MoveSegment::Kind::Via:
+        return "via";
+    case MoveSegment::Kind::Approach:
+        return "approach";
+    case MoveSegment::Kind::Ptp:
+        break;
+    }
+    return "ptp";
+}
 
 const Rung* SimulationResult::chosen(std::size_t k) const {
     if (k >= sequence.choice.size() || sequence.choice[k] < 0)

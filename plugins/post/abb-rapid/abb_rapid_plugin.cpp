@@ -66,7 +66,20 @@ struct RapidOptions {
     const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
     /// The robot cell's simulated cycle time, for the header; null: unknown.
     const pluginapi::PostCycleTime* cycle = nullptr;
+    /// The cell's simulated moves: written instead of the path's waypoints when given.
+    const std::vector<pluginapi::PostMove>* moves = nullptr;
 };
+
+QString confdataText(const std::array<int, 4>& c) {
+    return QStringLiteral("[%1,%2,%3,%4]").arg(c[0]).arg(c[1]).arg(c[2]).arg(c[3]);
+}
+
+QString jointsText(const std::array<double, 6>& deg) {
+    QStringList parts;
+    for (const double d : deg)
+        parts << post::fixed(d, 4);
+    return QLatin1Char('[') + parts.join(QLatin1Char(',')) + QLatin1Char(']');
+}
 
 class ModuleWriter {
 public:
@@ -98,8 +111,91 @@ public:
         return (out.join(QLatin1Char('\n')) + QLatin1Char('\n')).toLatin1();
     }
 
+    /// A module of the cell's simulated moves `indices` (into m_o.moves), the procedures `calls`
+    /// after the start home: MoveJ and MoveL as the simulation ran them, robtargets with the
+    /// chosen confdata (ConfJ and ConfL on, so the controller keeps to it), home a MoveAbsJ.
+    QByteArray cellModule(const QString& name, const QString& proc,
+                          const std::vector<std::size_t>& indices, const QStringList& calls) const {
+        using Point = pluginapi::PostMove::Point;
+        const std::vector<pluginapi::PostMove>& moves = *m_o.moves;
+        QStringList out{QStringLiteral("MODULE %1").arg(name)};
+        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
+        if (m_o.cycle)
+            out << comment(post::cycleSummary(m_o.cycle));
+        out << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
+                                      "scalar first"));
+        if (proc == QLatin1String("main"))
+            for (const int stop : post::passedOver(m_path, moves))
+                out << comment(QStringLiteral("viewpoint %1 of %2 passed over: no usable "
+                                              "solution (%3)")
+                                   .arg(stop + 1)
+                                   .arg(m_path.order.size())
+                                   .arg(post::viewpointLabel(m_path.order[stop], m_setNames)));
+        frames(out);
+        QStringList body;
+        const QString in = kIndent + kIndent;
+        bool called = calls.isEmpty();
+        const auto writeCalls = [&] {
+            for (const QString& call : calls)
+                body << in + call + QLatin1Char(';');
+            called = true;
+        };
+        int number = 0;
+        for (const std::size_t k : indices) {
+            if (!called && k != 0)
+                writeCalls();
+            const pluginapi::PostMove& move = moves[k];
+            const QString target = QString::number(++number);
+            if (move.point == Point::Home) {
+                out << kIndent + QStringLiteral("LOCAL CONST jointtarget j%1 := [%2,"
+                                                "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
+                                     .arg(target, jointsText(move.joints.jointsDeg));
+                body << comment(QStringLiteral("home"), 2)
+                     << in + QStringLiteral("MoveAbsJ j%1, vTravel, fine, tCamera \\WObj:=wPanel;")
+                                 .arg(target);
+                continue;
+            }
+            out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,%4,"
+                                            "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
+                                 .arg(target, pos(move.pose.translation),
+                                      orient(move.pose.rotation),
+                                      confdataText(move.joints.abbConfdata));
+            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
+            const bool stop = move.point == Point::Viewpoint || move.point == Point::ApproachStart;
+            if (move.point == Point::Viewpoint)
+                body << comment(QStringLiteral("viewpoint %1 of %2: %3")
+                                    .arg(move.stop + 1)
+                                    .arg(m_path.order.size())
+                                    .arg(post::viewpointLabel(m_path.order[move.stop], m_setNames)),
+                                2);
+            else if (move.point == Point::Via)
+                body << comment(QStringLiteral("via point %1 mm over the panel")
+                                    .arg(post::fixed(move.viaLiftMm.value_or(0.0), 0)),
+                                2);
+            body << in + QStringLiteral("%1 p%2, %3, %4, tCamera \\WObj:=wPanel;")
+                             .arg(lin ? QStringLiteral("MoveL") : QStringLiteral("MoveJ"), target,
+                                  lin ? QStringLiteral("vApproach") : QStringLiteral("vTravel"),
+                                  stop ? QStringLiteral("fine") : m_o.zone);
+            if (move.point == Point::Viewpoint) {
+                QStringList held;
+                dwell(held);
+                body << held;
+            }
+        }
+        if (!called)
+            writeCalls();
+        out << kIndent + QStringLiteral("PROC %1()").arg(proc);
+        out << in + QStringLiteral("ConfJ \\On;") << in + QStringLiteral("ConfL \\On;");
+        if (m_s.triggerOutput > 0 && !m_o.pulse)
+            out << in + QStringLiteral("SetDO %1, 0;").arg(m_o.signal);
+        out << body;
+        out << kIndent + QStringLiteral("ENDPROC") << QStringLiteral("ENDMODULE");
+        return (out.join(QLatin1Char('\n')) + QLatin1Char('\n')).toLatin1();
+    }
+
 private:
-    void data(QStringList& out, std::size_t begin, std::size_t end) const {
+    /// The tool, the work object and the speeds.
+    void frames(QStringList& out) const {
         const post::XyzAbc& t = m_s.tool;
         const QString ori =
             post::fixed(m_s.rotationSpeedDegS > 0.0 ? m_s.rotationSpeedDegS : 500.0, 1);
@@ -113,6 +209,10 @@ private:
                              .arg(post::fixed(m_s.travelSpeedMmS, 1), ori)
             << kIndent + QStringLiteral("LOCAL CONST speeddata vApproach := [%1,%2,5000,1000];")
                              .arg(post::fixed(m_s.approachSpeedMmS, 1), ori);
+    }
+
+    void data(QStringList& out, std::size_t begin, std::size_t end) const {
+        frames(out);
         for (std::size_t k = begin; k < end; ++k) {
             const Waypoint& w = m_path.waypoints[k];
             out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,%4,"
@@ -127,8 +227,7 @@ private:
     QString confdata(std::size_t k) const {
         if (!m_o.joints || k >= m_o.joints->size() || !(*m_o.joints)[k].valid)
             return QStringLiteral("[0,0,0,0]");
-        const std::array<int, 4>& c = (*m_o.joints)[k].abbConfdata;
-        return QStringLiteral("[%1,%2,%3,%4]").arg(c[0]).arg(c[1]).arg(c[2]).arg(c[3]);
+        return confdataText((*m_o.joints)[k].abbConfdata);
     }
 
     void moves(QStringList& out, std::size_t begin, std::size_t end) const {
@@ -232,14 +331,33 @@ AbbRapidPlugin::generate(const pluginapi::PostRequest& request,
     RapidOptions options = readOptions(values, settings);
     options.joints = post::jointTargets(request, path);
     options.cycle = request.cycleTime;
+    options.moves = post::cellMoves(request, path);
     const QString name = moduleName(request, settings);
     const QString suffix = post::fileSuffix(request.fileName);
     const QString ext = suffix.isEmpty() ? QStringLiteral("mod") : suffix;
     const QString stem = post::fileStem(request.fileName);
 
     const ModuleWriter writer(path, settings, options, request.setNames);
-    const auto ranges = post::programRanges(path, settings);
     std::vector<pluginapi::PostFile> files;
+    if (options.moves) {
+        const post::MoveModules parts =
+            post::moveModules(*options.moves, settings.maxViewpoints, true);
+        const int count = static_cast<int>(parts.subprograms.size());
+        QStringList modules, procs;
+        for (int r = 0; r < count; ++r) {
+            modules << post::subprogramName(name, r + 1, count, kMaxName - 4);
+            procs << QStringLiteral("run_") + modules.back();
+        }
+        files.push_back({stem + QLatin1Char('.') + ext,
+                         writer.cellModule(name, QStringLiteral("main"), parts.main, procs)});
+        for (int r = 0; r < count; ++r)
+            files.push_back(
+                {post::subprogramName(stem, r + 1, count, 255) + QLatin1Char('.') + ext,
+                 writer.cellModule(modules[r], procs[r],
+                                   parts.subprograms[static_cast<std::size_t>(r)], {})});
+        return files;
+    }
+    const auto ranges = post::programRanges(path, settings);
     if (ranges.size() == 1) {
         files.push_back(
             {stem + QLatin1Char('.') + ext,

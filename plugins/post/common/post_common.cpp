@@ -115,6 +115,61 @@ jointTargets(const pluginapi::PostRequest& request, const planning::TravelPath& 
     return request.joints;
 }
 
+const std::vector<pluginapi::PostMove>* cellMoves(const pluginapi::PostRequest& request,
+                                                  const planning::TravelPath& programPath) {
+    if (!request.moves || request.moves->empty() || !jointTargets(request, programPath))
+        return nullptr;
+    return request.moves;
+}
+
+MoveModules moveModules(const std::vector<pluginapi::PostMove>& moves, int maxViewpoints,
+                        bool home) {
+    using Point = pluginapi::PostMove::Point;
+    MoveModules out;
+    const std::size_t n = moves.size();
+    const bool homeFirst = n > 0 && moves.front().point == Point::Home;
+    const bool homeLast = n > 1 && moves.back().point == Point::Home;
+    const std::size_t begin = homeFirst ? 1 : 0, end = homeLast ? n - 1 : n;
+    int viewpoints = 0;
+    for (std::size_t k = begin; k < end; ++k)
+        viewpoints += moves[k].point == Point::Viewpoint ? 1 : 0;
+    const bool split = maxViewpoints > 0 && viewpoints > maxViewpoints;
+    if (home && homeFirst)
+        out.main.push_back(0);
+    if (!split)
+        for (std::size_t k = begin; k < end; ++k)
+            out.main.push_back(k);
+    else {
+        int inRange = 0;
+        for (std::size_t k = begin; k < end; ++k) {
+            const bool afterViewpoint = k > begin && moves[k - 1].point == Point::Viewpoint;
+            if (out.subprograms.empty() || (afterViewpoint && inRange == maxViewpoints)) {
+                out.subprograms.emplace_back();
+                inRange = 0;
+            }
+            out.subprograms.back().push_back(k);
+            inRange += moves[k].point == Point::Viewpoint ? 1 : 0;
+        }
+    }
+    if (home && homeLast)
+        out.main.push_back(n - 1);
+    return out;
+}
+
+std::vector<int> passedOver(const planning::TravelPath& path,
+                            const std::vector<pluginapi::PostMove>& moves) {
+    std::vector<bool> reached(path.order.size(), false);
+    for (const pluginapi::PostMove& m : moves)
+        if (m.point == pluginapi::PostMove::Point::Viewpoint && m.stop >= 0 &&
+            static_cast<std::size_t>(m.stop) < reached.size())
+            reached[static_cast<std::size_t>(m.stop)] = true;
+    std::vector<int> out;
+    for (std::size_t k = 0; k < reached.size(); ++k)
+        if (!reached[k])
+            out.push_back(static_cast<int>(k));
+    return out;
+}
+
 QString fixed(double value, int decimals) {
     QString s = QString::number(value, 'f', decimals);
     bool allZero = true;

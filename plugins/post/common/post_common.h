@@ -54,6 +54,28 @@ planning::TravelPath programPath(const pluginapi::ParameterValues& values,
 const std::vector<pluginapi::PostJointTarget>*
 jointTargets(const pluginapi::PostRequest& request, const planning::TravelPath& programPath);
 
+/// The request's simulated moves when they belong to `programPath` (as jointTargets: the path
+/// not re-cleared); null otherwise, and the program writes the path's waypoints.
+const std::vector<pluginapi::PostMove>* cellMoves(const pluginapi::PostRequest& request,
+                                                  const planning::TravelPath& programPath);
+
+/// The modules of a program of simulated moves: `main` the indices into the moves it runs
+/// itself, `calls` after its first one (the start home) the sub-programs, each a run of moves;
+/// with one module, `main` is every move and there are no sub-programs. A sub-program holds at
+/// most maxViewpoints viewpoints (0: never split) and ends after a viewpoint (the last one after
+/// the final retract). Without `home` the home moves are left out.
+struct MoveModules {
+    std::vector<std::size_t> main;
+    std::vector<std::vector<std::size_t>> subprograms;
+};
+MoveModules moveModules(const std::vector<pluginapi::PostMove>& moves, int maxViewpoints,
+                        bool home);
+
+/// The viewpoints of path.order that no move reaches ("the simulation passed them over"), in
+/// order: a program of simulated moves names them in its header.
+std::vector<int> passedOver(const planning::TravelPath& path,
+                            const std::vector<pluginapi::PostMove>& moves);
+
 /// Fixed-point text that never reads "-0.000".
 QString fixed(double value, int decimals);
 /// "set 2 (i -1, j 3)", with the plan's set name when known; printable ASCII only.

@@ -82,6 +82,8 @@ struct KrlOptions {
     const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
     /// The robot cell's simulated cycle time, for the header; null: unknown.
     const pluginapi::PostCycleTime* cycle = nullptr;
+    /// The cell's simulated moves: written instead of the path's waypoints when given.
+    const std::vector<pluginapi::PostMove>* moves = nullptr;
 };
 
 /// "A1 …,A2 …,…,A6 …" (degrees).
@@ -153,6 +155,85 @@ public:
                              .arg(k - begin + 1)
                              .arg(frameText(w.pose.position, e));
         }
+        m.dat << QStringLiteral("ENDDAT");
+        return m;
+    }
+
+    /// A module of the cell's simulated moves `indices` (into m_o.moves), the sub-programs
+    /// `calls` after the start home: PTP and LIN as the simulation ran them, each target with
+    /// its joints (E6POS with S and T, or E6AXIS; home always E6AXIS).
+    Module cellModule(const QString& name, bool isMain, const std::vector<std::size_t>& indices,
+                      const QStringList& calls) const {
+        using Point = pluginapi::PostMove::Point;
+        const std::vector<pluginapi::PostMove>& moves = *m_o.moves;
+        Module m;
+        m.name = name;
+        m.src << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
+              << QStringLiteral("DEF %1( )").arg(name);
+        if (isMain)
+            initFold(m.src);
+        setup(m.src);
+        if (isMain)
+            for (const int stop : post::passedOver(m_path, moves))
+                m.src << comment(QStringLiteral("viewpoint %1 of %2 passed over: no usable "
+                                                "solution (%3)")
+                                     .arg(stop + 1)
+                                     .arg(m_path.order.size())
+                                     .arg(post::viewpointLabel(m_path.order[stop], m_setNames)));
+        m.dat << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
+              << QStringLiteral("DEFDAT %1").arg(name)
+              << comment(QStringLiteral("GeoCover poses: X Y Z mm in $BASE, A B C ZYX Euler deg"))
+              << QStringLiteral("DECL FRAME WOBJ={%1}")
+                     .arg(frameText(m_s.workObject.origin, m_s.workObject.angles))
+              << QStringLiteral("DECL FRAME TCP={%1}")
+                     .arg(frameText(m_s.tool.origin, m_s.tool.angles));
+        bool called = calls.isEmpty();
+        const auto writeCalls = [&] {
+            for (const QString& call : calls)
+                m.src << QStringLiteral("%1( )").arg(call);
+            called = true;
+        };
+        double speed = m_s.travelSpeedMmS;
+        int number = 0;
+        for (const std::size_t k : indices) {
+            if (!called && k != 0)
+                writeCalls();
+            const pluginapi::PostMove& move = moves[k];
+            const QString target = QStringLiteral("XP%1").arg(++number);
+            if (move.point == Point::Home || m_o.axisTargets) {
+                m.dat << QStringLiteral("DECL E6AXIS %1={%2}")
+                             .arg(target, axisText(move.joints.jointsDeg));
+            } else {
+                const planning::EulerZyx e = planning::eulerZyxFromRotation(move.pose.rotation);
+                m.dat << QStringLiteral("DECL E6POS %1={%2,S %3,T %4}")
+                             .arg(target, frameText(move.pose.translation, e))
+                             .arg(move.joints.kukaStatus)
+                             .arg(move.joints.kukaTurn);
+            }
+            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
+            if (lin && speed != m_s.approachSpeedMmS) {
+                m.src << velocity(m_s.approachSpeedMmS);
+                speed = m_s.approachSpeedMmS;
+            }
+            if (move.point == Point::Viewpoint)
+                m.src << comment(
+                    QStringLiteral("viewpoint %1 of %2: %3")
+                        .arg(move.stop + 1)
+                        .arg(m_path.order.size())
+                        .arg(post::viewpointLabel(m_path.order[move.stop], m_setNames)));
+            else if (move.point == Point::Via)
+                m.src << comment(QStringLiteral("via point %1 mm over the panel")
+                                     .arg(post::fixed(move.viaLiftMm.value_or(0.0), 0)));
+            else if (move.point == Point::Home)
+                m.src << comment(QStringLiteral("home"));
+            m.src << QStringLiteral("%1 %2").arg(
+                lin ? QStringLiteral("LIN") : QStringLiteral("PTP"), target);
+            if (move.point == Point::Viewpoint)
+                dwell(m.src);
+        }
+        if (!called)
+            writeCalls();
+        m.src << QStringLiteral("END");
         m.dat << QStringLiteral("ENDDAT");
         return m;
     }
@@ -285,13 +366,28 @@ KukaKrlPlugin::generate(const pluginapi::PostRequest& request,
     options.axisTargets = values.value(QStringLiteral("axis_targets")).toBool();
     options.joints = post::jointTargets(request, path);
     options.cycle = request.cycleTime;
+    options.moves = post::cellMoves(request, path);
     if (options.axisTargets && !options.joints)
         throw InputError("parameter 'axis_targets' = true needs the robot's joints: export with "
                          "--robot (the cell's solutions), or leave it false");
 
     const ProgramWriter writer(path, settings, options, request.setNames);
-    const auto ranges = post::programRanges(path, settings);
     std::vector<pluginapi::PostFile> files;
+    if (options.moves) {
+        const post::MoveModules modules =
+            post::moveModules(*options.moves, settings.maxViewpoints, options.home);
+        const int count = static_cast<int>(modules.subprograms.size());
+        QStringList calls;
+        for (int r = 0; r < count; ++r)
+            calls << post::subprogramName(name, r + 1, count, kMaxName);
+        addModule(files, writer.cellModule(name, true, modules.main, calls));
+        for (int r = 0; r < count; ++r)
+            addModule(files,
+                      writer.cellModule(calls[r], false,
+                                        modules.subprograms[static_cast<std::size_t>(r)], {}));
+        return files;
+    }
+    const auto ranges = post::programRanges(path, settings);
     if (ranges.size() == 1) {
         addModule(files, writer.module(name, true, ranges[0].first, ranges[0].second, {}));
         return files;
