@@ -29,7 +29,8 @@ TESTS=(
   test_plugin_metadata test_parameter_schema test_plugin_manager test_plugin_lookup
   test_step_importer test_criteria test_coverage_planners
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
-  test_post_processors test_cli test_report test_report_heatmap
+  test_post_processors test_cli test_report test_report_heatmap test_report_programs
+  test_document_exports
   test_collision test_sequencing test_controller_config test_playback test_simulate_cli
   test_export_robot_cli test_reachability
 )

@@ -1,6 +1,7 @@
 #include "report/report_data.h"
 
 #include "document/document.h"
+#include "document/file_hash.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "report/panel_render.h"
@@ -98,6 +99,18 @@ std::vector<ReportImage> plots(const ReportData& r) {
     };
 }
 
+std::vector<RecordedProgram> checkedPrograms(const std::vector<document::ExportedProgram>& list) {
+    std::vector<RecordedProgram> checked;
+    for (const document::ExportedProgram& p : list) {
+        const document::SourceStatus status = document::sourceStatus(p.path, p.sha256);
+        checked.push_back(
+            {p, status == document::SourceStatus::Unchanged ? QStringLiteral("unchanged")
+                : status == document::SourceStatus::Missing ? QStringLiteral("missing")
+                                                            : QStringLiteral("changed")});
+    }
+    return checked;
+}
+
 } // namespace
 
 ReportSource snapshotOf(const document::Document& document) {
@@ -152,6 +165,7 @@ ReportData buildReport(ReportSource source, ReportContext context, const ReportP
             r.travel.reset(); // reported as "no travel plan" rather than failing the report
         }
     }
+    r.recordedPrograms = checkedPrograms(source.data.exportedPrograms);
     step(progress, 0.75);
 
     const double side = source.data.outerSideFlipped ? -1.0 : 1.0;

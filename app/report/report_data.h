@@ -41,9 +41,16 @@ struct PluginEntry {
     QString id, kind, version, state;
 };
 
-/// An exported program file, listed with its SHA-256 (the project does not record exports).
+/// A program file named by the caller (`report --program`), listed with its SHA-256 now.
 struct ProgramFile {
     QString path, sha256;
+};
+
+/// A program file the project recorded when it was exported, and whether the file on disk
+/// still has the recorded SHA-256.
+struct RecordedProgram {
+    document::ExportedProgram record;
+    QString onDisk; ///< "unchanged", "changed" or "missing"
 };
 
 /// "Generated <UTC date and time> on <host>.": ReportContext::generated for a report made now.
@@ -79,7 +86,8 @@ struct ReportData {
     std::size_t zoneFaces = 0;
     double idealViewpoints = 0.0; ///< zone area over one footprint at pf 1 (the paper's)
     Distribution incidenceDeg, standoffMm;
-    std::optional<document::TravelResult> travel; ///< the project's last travel plan
+    std::optional<document::TravelResult> travel;  ///< the project's last travel plan
+    std::vector<RecordedProgram> recordedPrograms; ///< the project's exports, checked on disk
     std::vector<ReportImage> views;
     std::vector<ReportImage> plots;
 };

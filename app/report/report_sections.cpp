@@ -307,13 +307,23 @@ QString travelSection(const ReportData& r) {
                        {"Links lifted over the safe plane", count(r.travel->path.liftedLinks)}});
     else
         html += paragraph(QStringLiteral("No travel path planned in the project."));
+    std::vector<QStringList> recorded;
+    for (const RecordedProgram& p : r.recordedPrograms)
+        recorded.push_back({QFileInfo(p.record.path).fileName(), p.record.postId,
+                            p.record.robot.isEmpty() ? QStringLiteral("–") : p.record.robot,
+                            p.record.timeUtc, "#" + p.record.sha256, p.onDisk});
+    html +=
+        recorded.empty()
+            ? paragraph(QStringLiteral("The project records no exported programs."))
+            : paragraph(QStringLiteral("Exported programs recorded in the project; on disk: "
+                                       "whether the file still has that SHA-256.")) +
+                  table({"Program file", "Post", "Robot", "Exported (UTC)", "SHA-256", "On disk"},
+                        recorded, QStringLiteral("small"));
     std::vector<QStringList> programs;
     for (const ProgramFile& p : r.context.programs)
         programs.push_back({p.path, "#" + p.sha256});
-    html += programs.empty()
-                ? paragraph(QStringLiteral("Exported programs: none given (the project does not "
-                                           "record exports)."))
-                : table({"Exported program file", "SHA-256"}, programs);
+    if (!programs.empty())
+        html += table({"Program file named for this report", "SHA-256"}, programs);
     return html;
 }
 

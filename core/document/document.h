@@ -108,6 +108,8 @@ public:
     const SavedSet* set(SetId id) const;
     const TravelSettings& travelSettings() const { return m_data.travel; }
     const ExportSettings& exportSettings() const { return m_data.exportSettings; }
+    /// Program files exported from the project (recordExportedPrograms), oldest first.
+    const std::vector<ExportedProgram>& exportedPrograms() const { return m_data.exportedPrograms; }
     /// The session's camera: the document's camera with the session's pf.
     planning::CameraModel sessionCamera(SessionId id) const;
     /// The saved sets as a plan (travel planning, coverage, export), in world coordinates
@@ -226,6 +228,14 @@ public:
     /// `text` names the undo step (default "Change travel settings").
     void setTravelSettings(const TravelSettings& settings, const QString& text = {});
     void setExportSettings(const ExportSettings& settings);
+    /// Records program files just written, with their SHA-256 read now, the post-processor, the
+    /// cell's robot (empty: none) and the time; a record of the same path is replaced. Not
+    /// undoable: the files exist whatever the history does, and an undo must not make the
+    /// report forget a program handed on. Marks the project modified (the next save keeps it).
+    /// Throws InputError, recording nothing, when a file cannot be read.
+    void recordExportedPrograms(const QStringList& files, const QString& postId,
+                                const QString& robot,
+                                const QDateTime& when = QDateTime::currentDateTimeUtc());
 
     // --- Previews (background) --------------------------------------------------------------
     const Preview& preview(SessionId id) const;
@@ -347,6 +357,7 @@ signals:
     void setChanged(geocover::document::SetId setId);
     void travelSettingsChanged();
     void exportSettingsChanged();
+    void exportedProgramsChanged();
     /// Fraction of a running automatic coverage done, and the coverable coverage reached so far
     /// (−1 while the planner does not know it).
     void autoCoverageProgress(double fraction, double coverage);
@@ -419,8 +430,8 @@ private:
     void setFilePath(const QString& path);
     void touched();
     const planning::FaceMask& defaultZone() const; ///< with a panel; cached in m_defaultZone
-    ProjectData withCurrentSession() const; ///< what save and autosave write
-    void markSavedPreviews();               ///< after a load: sessions whose set is saved
+    ProjectData withCurrentSession() const;        ///< what save and autosave write
+    void markSavedPreviews();                      ///< after a load: sessions whose set is saved
     ImportReport pushImport(PanelData panel, const Eigen::Matrix4d& placement, bool flipped,
                             SetsOnImport sets, double toleranceMm, const QString& text);
     // previews

@@ -125,6 +125,17 @@ struct ExportSettings {
     bool operator==(const ExportSettings&) const = default;
 };
 
+/// A program file written by File → Export Program or `geocover-cli export --record`, as it was
+/// then: the report lists it and says whether the file on disk still has this SHA-256.
+struct ExportedProgram {
+    QString path;    ///< absolute
+    QString postId;  ///< the post-processor that wrote it
+    QString robot;   ///< the robot cell's robot; empty: exported without a cell
+    QString timeUtc; ///< ISO 8601, UTC ("2026-12-17T05:40:00Z")
+    QString sha256;  ///< lowercase hex
+    bool operator==(const ExportedProgram&) const = default;
+};
+
 /// Everything in a project.
 struct ProjectData {
     PanelData panel;
@@ -136,6 +147,9 @@ struct ProjectData {
     std::vector<SavedSet> sets;
     TravelSettings travel;
     ExportSettings exportSettings;
+    /// Program files exported from this project, oldest first, one record a path (optional in
+    /// the file: older projects have none).
+    std::vector<ExportedProgram> exportedPrograms;
     /// The robot cell (docs/design.md, "The robot cell"); empty: no robot chosen yet (and in files
     /// before format 1.2).
     std::optional<RobotCell> cell;

@@ -16,7 +16,7 @@ foreach(plugin geocover_criterion_direct geocover_criterion_indirect
     endif()
 endforeach()
 
-foreach(name commands property file preview autosave integrity zone background)
+foreach(name commands property file preview autosave integrity zone background exports)
     geocover_add_test(test_document_${name} SOURCES test_document_${name}.cpp
                       LIBRARIES document_test_support LABELS document TIMEOUT 120)
     if(document_test_plugins)

@@ -6,7 +6,7 @@ geocover_add_test(test_report SOURCES test_report.cpp
                   LIBRARIES geocover::document geocover::planning Qt6::Gui TIMEOUT 600)
 target_compile_definitions(test_report PRIVATE
     GEOCOVER_PDFTOTEXT="${GEOCOVER_PDFTOTEXT}" GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
-add_dependencies(test_report geocover_cli geocover_criterion_indirect)
+add_dependencies(test_report geocover_cli geocover_criterion_indirect geocover_travel_tsp)
 # A project with a robot cell: the report checks its reachability through the solvers.
 add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 
@@ -15,6 +15,12 @@ geocover_add_test(test_report_heatmap SOURCES test_report_heatmap.cpp
                   LIBRARIES geocover::document geocover::planning Qt6::Gui TIMEOUT 300)
 target_compile_definitions(test_report_heatmap PRIVATE GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
 add_dependencies(test_report_heatmap geocover_cli)
+
+# export --record writes the programs into the project; the report checks them on disk.
+geocover_add_test(test_report_programs SOURCES test_report_programs.cpp LIBRARIES Qt6::Core
+                  TIMEOUT 300)
+add_dependencies(test_report_programs geocover_cli geocover_criterion_indirect
+                 geocover_travel_boustrophedon geocover_post_kuka_krl)
 
 # File → Export Report in the main window: the save dialog's path, background work with
 # progress, the written file, one clear message when there is nothing to report.

@@ -32,7 +32,7 @@ QString usageText() {
     cell.replace(QLatin1String("--param"), QLatin1String("--solver-param"));
     return QStringLiteral("export PATH.json|PLAN.json|P.cppproj --post ID [--param KEY=VALUE]... "
                           "[--planner ID] [--planner-param KEY=VALUE]... [--mesh MESH] [--units U] "
-                          "%1 %2 [--force] -o FILE")
+                          "%1 %2 [--force] [--record] -o FILE")
         .arg(cell, QString::fromLatin1(kSimulationUsage));
 }
 
@@ -113,6 +113,8 @@ int runExportCommand(CliContext& context) {
          "MESH"},
         {"units", "Units of a unit-less mesh file.", "U", QStringLiteral("mm")},
         {"force", "With a robot: export even when viewpoints are unreachable or moves collide."},
+        {"record", "With a project: record the files written (post, robot, time, SHA-256) in it "
+                   "and save it."},
         {{"o", "output"}, "Main program file to write.", "FILE"},
     });
     parser.addOptions(robotCellOptions(kSolverParam));
@@ -123,6 +125,9 @@ int runExportCommand(CliContext& context) {
         throw UsageError("export: --post and -o are required\nusage: " + usage);
 
     const QString input = parser.positionalArguments().at(1);
+    if (parser.isSet("record") && !isProject(input))
+        throw UsageError(
+            "export: --record needs a project (P.cppproj) to record the files in\nusage: " + usage);
     const bool withRobot = parser.isSet("robot") || parser.isSet("robot-file") ||
                            (isProject(input) && projectHasCell(context, input));
     if (!withRobot && !robotOnlyOptionsSet(parser).isEmpty())
@@ -178,6 +183,11 @@ int runExportCommand(CliContext& context) {
                 : pluginapi::PostRequest{in.travel.path, in.travel.setNames, target.fileName()};
     const std::vector<pluginapi::PostFile> files = plugin->generate(request, values);
     const QStringList written = host::writeProgramFiles(files, target.absoluteDir());
+    if (parser.isSet("record")) { // only when asked: the user's project is not rewritten unasked
+        in.project->recordExportedPrograms(
+            written, id, cell ? QString::fromStdString(cell->model.name) : QString());
+        in.project->save(); // atomic, as every project save
+    }
 
     QJsonObject out{{"post", id},
                     {"planner", in.travel.planner},
@@ -188,6 +198,8 @@ int runExportCommand(CliContext& context) {
                     {"cycle_time_s", in.travel.path.cycleTimeS}};
     if (program)
         out.insert("robot", robotJson(*cell, *program, forced));
+    if (parser.isSet("record"))
+        out.insert("recorded_in", in.project->filePath());
     printJson(out);
     return kExitOk;
 }

@@ -7,11 +7,13 @@
 #include "document/commands/settings_commands.h"
 #include "document/criterion_provider.h"
 #include "document/document.h"
+#include "document/file_hash.h"
 #include "document/placement.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
 
+#include <QFileInfo>
 #include <QUndoStack>
 #include <algorithm>
 #include <cmath>
@@ -135,9 +137,8 @@ ImportReport Document::reimportPanel(std::shared_ptr<const geometry::PanelMesh> 
                       toleranceMm, tr("Re-import panel"));
 }
 
-ImportReport Document::pushImport(PanelData panel, const Eigen::Matrix4d& placement,
-                                  bool flipped, SetsOnImport sets, double toleranceMm,
-                                  const QString& text) {
+ImportReport Document::pushImport(PanelData panel, const Eigen::Matrix4d& placement, bool flipped,
+                                  SetsOnImport sets, double toleranceMm, const QString& text) {
     if (!(toleranceMm >= 0.0))
         fail(QStringLiteral("import: the re-projection tolerance must not be negative"));
     // Start points are kept where they were in space, on the closest point of the new mesh.
@@ -283,8 +284,8 @@ void Document::setStartAngle(SessionId id, double angleDeg) {
 void Document::stepProjectionFactor(SessionId id, int steps) {
     using namespace planning::camera_limits;
     const double pf = requireSession(id).projectionFactor + kProjectionFactorStep * steps;
-    setProjectionFactor(id, std::clamp(tidyProjectionFactor(pf), kMinProjectionFactor,
-                                       kMaxProjectionFactor));
+    setProjectionFactor(
+        id, std::clamp(tidyProjectionFactor(pf), kMinProjectionFactor, kMaxProjectionFactor));
 }
 
 void Document::setProjectionFactor(SessionId id, double pf) {
@@ -339,7 +340,8 @@ SetId Document::savePreview(SessionId id, const QString& name) {
             nodes->nodes.push_back(detail::savedNode(n));
     }
     if (nodes->nodes.empty())
-        fail(tr("session %1: every viewpoint of the preview is in a saved set already").arg(idValue(id)));
+        fail(tr("session %1: every viewpoint of the preview is in a saved set already")
+                 .arg(idValue(id)));
     set.nodes = std::move(nodes);
     set.stats = p.result->stats;
     set.stats.nodes = set.nodeCount();
@@ -418,6 +420,25 @@ void Document::setExportSettings(const ExportSettings& settings) {
         m_undo->push(new SetExportSettingsCommand(*this, &Document::applyExportSettings,
                                                   m_data.exportSettings, settings,
                                                   tr("Change export settings")));
+}
+
+void Document::recordExportedPrograms(const QStringList& files, const QString& postId,
+                                      const QString& robot, const QDateTime& when) {
+    // Every hash first: a file that cannot be read changes nothing.
+    std::vector<ExportedProgram> records;
+    for (const QString& file : files)
+        records.push_back({QFileInfo(file).absoluteFilePath(), postId, robot,
+                           when.toUTC().toString(Qt::ISODate), sha256OfFile(file)});
+    if (records.empty())
+        return;
+    std::vector<ExportedProgram>& programs = m_data.exportedPrograms;
+    for (ExportedProgram& record : records) {
+        std::erase_if(programs, [&](const ExportedProgram& p) { return p.path == record.path; });
+        programs.push_back(std::move(record));
+    }
+    touched();
+    m_undo->resetClean(); // modified, and no undo or redo makes it look saved again
+    emit exportedProgramsChanged();
 }
 
 } // namespace geocover::document

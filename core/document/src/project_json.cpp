@@ -1,12 +1,12 @@
 #include "document/project_json.h"
 
+#include "cell_json.h"
 #include "document/criterion_provider.h"
 #include "document/mesh_codec.h"
 #include "document/placement.h"
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
-#include "cell_json.h"
 #include "json_extras.h"
 #include "node_json.h"
 #include "project_json_parts.h"
@@ -147,12 +147,38 @@ void panelFromJson(const JsonField& f, ProjectData& d) {
     if (auto zone = f.optional(u"zone"_s))
         d.panel.zone = zoneFromJson(*zone, d.panel.mesh->faceCount());
 
-    QJsonObject extras = detail::unknownFields(
-        f.object(),
-        {"source"_L1, "units"_L1, "placement"_L1, "outer_side"_L1, "mesh"_L1, "zone"_L1});
+    QJsonObject extras = detail::unknownFields(f.object(), {"source"_L1, "units"_L1, "placement"_L1,
+                                                            "outer_side"_L1, "mesh"_L1, "zone"_L1});
     detail::addNestedUnknown(extras, u"source"_s,
                              detail::unknownFields(source.object(), {"path"_L1, "sha256"_L1}));
     detail::addNestedUnknown(d.extras, u"panel"_s, extras);
+}
+
+QJsonArray programsToJson(const std::vector<ExportedProgram>& programs) {
+    QJsonArray array;
+    for (const ExportedProgram& p : programs)
+        array.append(QJsonObject{{"path", p.path},
+                                 {"post", p.postId},
+                                 {"robot", p.robot},
+                                 {"time", p.timeUtc},
+                                 {"sha256", p.sha256}});
+    return array;
+}
+
+std::vector<ExportedProgram> programsFromJson(const JsonField& array) {
+    static const QRegularExpression hex(u"^[0-9a-f]{64}$"_s);
+    std::vector<ExportedProgram> programs;
+    for (qsizetype k = 0; k < array.size(); ++k) {
+        const JsonField f = array.at(k);
+        ExportedProgram p{f["path"].string(), f["post"].string(), f["robot"].string(),
+                          f["time"].string(), f["sha256"].string()};
+        if (p.path.isEmpty())
+            f["path"].fail(u"expected the program file's path"_s);
+        if (!hex.match(p.sha256).hasMatch())
+            f["sha256"].fail(u"expected 64 lowercase hex digits"_s);
+        programs.push_back(std::move(p));
+    }
+    return programs;
 }
 
 void settingsFromJson(const JsonField& root, ProjectData& d) {
@@ -171,8 +197,11 @@ void settingsFromJson(const JsonField& root, ProjectData& d) {
     const JsonField post = root["export"];
     d.exportSettings.postId = post["post"].string();
     d.exportSettings.parameters = post["parameters"].object();
-    detail::addNestedUnknown(d.extras, u"export"_s,
-                             detail::unknownFields(post.object(), {"post"_L1, "parameters"_L1}));
+    if (auto programs = post.optional(u"programs"_s)) // added within 1.2
+        d.exportedPrograms = programsFromJson(*programs);
+    detail::addNestedUnknown(
+        d.extras, u"export"_s,
+        detail::unknownFields(post.object(), {"post"_L1, "parameters"_L1, "programs"_L1}));
 }
 
 void checkVersion(const JsonField& root) {
@@ -233,6 +262,11 @@ QJsonObject projectToJson(const ProjectData& d, const ProjectJsonOptions& option
         {"export", QJsonObject{{"post", d.exportSettings.postId},
                                {"parameters", d.exportSettings.parameters}}},
     };
+    if (!d.exportedPrograms.empty()) {
+        QJsonObject post = json.value(u"export"_s).toObject();
+        post.insert(u"programs"_s, programsToJson(d.exportedPrograms));
+        json.insert(u"export"_s, post);
+    }
     if (d.cell)
         json.insert(u"cell"_s, detail::cellToJson(*d.cell));
     if (d.currentSession != SessionId::None)
@@ -269,10 +303,10 @@ ProjectData projectFromJson(const QJsonObject& json, const QString& source,
         autosaveOf->clear();
     if (auto autosave = root.optional(u"autosave"_s); autosave && autosaveOf)
         *autosaveOf = (*autosave)["project"].string();
-    const QJsonObject rootExtras = detail::unknownFields(
-        json, {"format"_L1, "version"_L1, "panel"_L1, "camera"_L1, "planning"_L1,
-               "sessions"_L1, "sets"_L1, "travel"_L1, "export"_L1, "autosave"_L1,
-               "current_session"_L1, "cell"_L1});
+    const QJsonObject rootExtras =
+        detail::unknownFields(json, {"format"_L1, "version"_L1, "panel"_L1, "camera"_L1,
+                                     "planning"_L1, "sessions"_L1, "sets"_L1, "travel"_L1,
+                                     "export"_L1, "autosave"_L1, "current_session"_L1, "cell"_L1});
     detail::mergeUnknown(d.extras, rootExtras);
     return d;
 }
