@@ -17,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
+#include <array>
 #include <cmath>
 
 namespace {
@@ -251,6 +252,54 @@ private slots:
         }());
         QVERIFY(plain.contains("The project has no robot cell."));
         QVERIFY(!plain.contains("<th>Reach</th>"));
+    }
+
+    // The travel rows: the project's travel plan (the one `geocover-cli travel` makes of its
+    // viewpoints) appears with the path length, cycle time and moves of that path's JSON, and
+    // the length is the waypoints' polyline, summed here independently.
+    void travelRowsAreThePathsFigures() {
+        const Run travel =
+            cli({"travel", path("plan.json"), "--planner", "tsp", "-o", path("path.json")});
+        QVERIFY2(travel.status == 0, travel.err.constData());
+        QFile file(path("path.json"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+        const double length = json.value("length_mm").toDouble();
+        const double cycle = json.value("cycle_time_s").toDouble();
+        const int moves = json.value("moves").toInt();
+        double polyline = 0.0;
+        const QJsonArray waypoints = json.value("waypoints").toArray();
+        for (qsizetype k = 1; k < waypoints.size(); ++k) {
+            const auto at = [&](qsizetype i) {
+                const QJsonArray p = waypoints.at(i).toObject().value("position").toArray();
+                return std::array<double, 3>{p.at(0).toDouble(), p.at(1).toDouble(),
+                                             p.at(2).toDouble()};
+            };
+            const auto a = at(k - 1), b = at(k);
+            polyline += std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+        }
+        QVERIFY2(std::abs(polyline - length) < 1e-6 * length,
+                 qPrintable(QString("length %1, polyline %2").arg(length).arg(polyline)));
+        QVERIFY(length > 0 && cycle > 0 && moves > 0);
+
+        geocover::document::Document project;
+        project.load(path("plate.cppproj"));
+        geocover::document::TravelSettings settings = project.travelSettings();
+        settings.result = json;
+        project.setTravelSettings(settings);
+        project.save(path("travel.cppproj"));
+        const Run pdf = cli({"report", path("travel.cppproj"), "-o", path("travel.pdf")});
+        QVERIFY2(pdf.status == 0, pdf.err.constData());
+        const QString text = pdfText(path("travel.pdf"));
+        for (const QString& row :
+             QStringList{"Path length \\(mm\\)\\s+" + QRegularExpression::escape(mm(length)),
+                         "Cycle time \\(s\\)\\s+" +
+                             QRegularExpression::escape(QString::number(cycle, 'f', 1)),
+                         "Moves\\s+" + QString::number(moves) + "\\b", "Travel planner\\s+tsp\\b"})
+            QVERIFY2(text.contains(QRegularExpression(row)), qPrintable(row));
+        QVERIFY(!text.contains("No travel path planned"));
+        // Without a travel plan the report says so.
+        QVERIFY(pdfText(path("report.pdf")).contains("No travel path planned in the project."));
     }
 
     void projectWithoutViewpointsIsOneMessage() {
