@@ -20,6 +20,7 @@ add_executable(geocover_cli
     commands/robots_command.cpp
     commands/reach_command.cpp
     commands/robot_options.cpp
+    commands/reachable_options.cpp
     commands/simulate_command.cpp
     commands/simulation_options.cpp
     commands/report_command.cpp

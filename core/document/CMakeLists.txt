@@ -38,6 +38,7 @@ target_sources(geocover_document PRIVATE
     src/document_cell.cpp
     src/document_robot_jobs.cpp
     src/cell_simulation.cpp
+    src/reachable_viewpoints.cpp
     src/simulation_job.cpp
     src/document_simulation.cpp
     src/commands/panel_commands.cpp

@@ -2,10 +2,12 @@
 
 #include "planning/coverage.h"
 #include "planning/node_insertion.h"
+#include "planning/viewpoint_filter.h"
 
 #include <QString>
 #include <QVariantMap>
 #include <memory>
+#include <optional>
 
 namespace geocover::document {
 
@@ -42,6 +44,10 @@ struct AutoCoverageRequest {
     double projectionFactor = 1.1;
     double targetCoverage = 0.995; ///< of the zone's coverable part
     planning::CoverageOptions coverage;
+    /// Only viewpoints the project's robot cell reaches (IK with the cell's tolerances, and
+    /// collision-free there): CoverageRequest::admissible built from the cell (needs a cell
+    /// and a robot provider). The target is then a share of what reachable viewpoints see.
+    bool reachableOnly = false;
 };
 
 /// The outcome of the last automatic coverage run.
@@ -53,6 +59,9 @@ struct AutoCoverageOutcome {
     planning::CoverageResult coverage; ///< of all saved sets afterwards (when finished)
     double lowerBound = -1.0;          ///< the planner's certified bound (−1: not computed)
     QVariantMap figures;               ///< the planner's own figures (CoveragePlan::figures)
+    bool reachableOnly = false;        ///< the run kept to the cell's reachable viewpoints
+    /// With reachableOnly: the coverable zone, its reachable part and what the plan covers.
+    std::optional<planning::AdmissibleCoverage> reachable;
 };
 
 } // namespace geocover::document

@@ -23,6 +23,13 @@ using ViewpointFilter = std::function<bool(const ViewpointPose&)>;
 /// the filter cannot cover it (short of a pose the probes do not try).
 struct AdmissibleZone {
     std::vector<std::uint8_t> seen; ///< per sample: an admissible candidate sees it
+    /// The candidates that saw something: gap filling and the optimiser offer them too, so
+    /// what the zone counts as reachable is what they can place.
+    struct Candidate {
+        ViewpointPose pose;
+        std::uint32_t sample = 0; ///< the sample it looks at
+    };
+    std::vector<Candidate> candidates;
     double coverableAreaMm2 = 0.0;
     double admissibleAreaMm2 = 0.0; ///< of the coverable zone, seen by an admissible candidate
     std::size_t probesTried = 0;    ///< filter calls
@@ -45,15 +52,18 @@ struct AdmissibleCoverage {
     double coverableAreaMm2 = 0.0;
     /// Of the coverable zone: seen by an admissible candidate or by the plan.
     double admissibleAreaMm2 = 0.0;
-    double coveredAreaMm2 = 0.0; ///< of the coverable zone, by the plan (existing included)
+    double coveredAreaMm2 = 0.0;     ///< of the coverable zone, by the plan (existing included)
+    double zoneAreaMm2 = 0.0;        ///< the admissible zone (AdmissibleZone::admissibleAreaMm2)
+    double zoneCoveredAreaMm2 = 0.0; ///< of it, covered by the plan
     std::size_t probesTried = 0, probesAdmitted = 0;
     double zoneMs = 0.0; ///< computing the admissible zone
 
     /// The coverable zone no admissible candidate sees.
     double unreachableAreaMm2() const { return coverableAreaMm2 - admissibleAreaMm2; }
-    /// Covered / admissible (1 when nothing is admissible).
+    /// Of the admissible zone, the covered share (1 when it is empty): what the planners'
+    /// target counts under a filter.
     double admissibleCoverage() const {
-        return admissibleAreaMm2 > 0.0 ? coveredAreaMm2 / admissibleAreaMm2 : 1.0;
+        return zoneAreaMm2 > 0.0 ? zoneCoveredAreaMm2 / zoneAreaMm2 : 1.0;
     }
 };
 

@@ -10,6 +10,7 @@ add_library(geocover_robot STATIC
     src/opw_solver.cpp
     src/kdl_solver.cpp
     src/reachability.cpp
+    src/reachability_filter.cpp
     src/base_placement.cpp
     src/robot_library.cpp
     src/arm_configuration.cpp

@@ -1,5 +1,6 @@
 #include "cli_support.h"
 #include "commands/commands.h"
+#include "commands/reachable_options.h"
 #include "coverage_output.h"
 #include "document/plan_json.h"
 #include "geometry/error.h"
@@ -9,7 +10,6 @@
 #include "pluginapi/coverage_planner_plugin.h"
 
 #include <QFileInfo>
-
 #include <algorithm>
 #include <cmath>
 
@@ -59,12 +59,14 @@ int runAutoCommand(CliContext& context) {
                                     "no gap filling; the paper's method).");
     const QCommandLineOption output(QStringList{"o", "output"}, "Plan file to write.", "PLAN.json");
     parser.addOptions({planner, plannerParam, target, maxSets, gridPf, noFill, output});
-    parseOrThrow(parser, context.arguments(), 2,
-                 QStringLiteral("auto MESH [--planner geodesic|optimise] "
-                                "[--planner-param KEY=VALUE]... [--criterion ID] "
-                                "[--param KEY=VALUE]... [--pf F] [--grid-pf F] "
-                                "[--target-coverage F] [--max-sets N] [--no-fill] "
-                                "[--zone outer|all|FILE] [-o PLAN.json]"));
+    parser.addOptions(reachableOptions());
+    const QString usage = QStringLiteral("auto MESH [--planner geodesic|optimise] "
+                                         "[--planner-param KEY=VALUE]... [--criterion ID] "
+                                         "[--param KEY=VALUE]... [--pf F] [--grid-pf F] "
+                                         "[--target-coverage F] [--max-sets N] [--no-fill] "
+                                         "[--zone outer|all|FILE] [-o PLAN.json] ") +
+                          QLatin1String(kReachableUsage);
+    parseOrThrow(parser, context.arguments(), 2, usage);
     const QString plannerId = parser.value(planner);
     const auto& plannerPlugin =
         host::pluginById<pluginapi::CoveragePlannerPlugin>(context.plugins(), plannerId);
@@ -87,6 +89,9 @@ int runAutoCommand(CliContext& context) {
     coverageOptions.faceMask = coverage.zone(parser, *panel.mesh, insertion.flipOuterSide,
                                              insertion.searchAngleDeg);
     const planning::CoverageModel model(*panel.mesh, insertion.camera, coverageOptions);
+    // The cell's world is the mesh's frame: the viewpoints are checked as they are planned.
+    const std::unique_ptr<ReachableCell> reachable = parseReachable(
+        context, parser, QStringLiteral("auto"), usage, meshPath, panel.mesh->mesh());
 
     pluginapi::CoverageRequest request{.model = model,
                                        .criterion = *criterion,
@@ -100,6 +105,8 @@ int runAutoCommand(CliContext& context) {
                                                                 .arg(covered * 100, 0, 'f', 1));
                                            return true;
                                        }};
+    if (reachable)
+        request.admissible = reachable->viewpoints->filter();
     const pluginapi::CoveragePlan result = plannerPlugin.plan(request, plannerValues);
 
     document::Plan plan;
@@ -122,11 +129,19 @@ int runAutoCommand(CliContext& context) {
     const planning::CoverageResult& final = result.coverage;
     const QJsonObject extra = QJsonObject::fromVariantMap(result.figures);
     const planning::CameraModel grids = insertion.camera;
-    if (final.coverableCoverage < targetCoverage)
+    if (result.admissible) {
+        const planning::AdmissibleCoverage& r = *result.admissible;
+        printMessage(
+            QString("auto: reachable viewpoints only: %1% of the coverable zone is out "
+                    "of the robot's reach; %2% of the reachable part covered")
+                .arg(100.0 * r.unreachableAreaMm2() / std::max(r.coverableAreaMm2, 1e-9), 0, 'f', 1)
+                .arg(r.admissibleCoverage() * 100, 0, 'f', 2));
+    } else if (final.coverableCoverage < targetCoverage) {
         printMessage(QString("auto: the target %1% of the coverable zone was not reached (%2%): %3")
                          .arg(targetCoverage * 100, 0, 'f', 1)
                          .arg(final.coverableCoverage * 100, 0, 'f', 2)
                          .arg(QString::fromStdString(stopReason)));
+    }
 
     QJsonObject out = document::planToJson(plan);
     out.insert("planner", plannerId);
@@ -136,6 +151,9 @@ int runAutoCommand(CliContext& context) {
     out.insert("ideal", idealViewpoints(final, grids));
     for (auto it = extra.begin(); it != extra.end(); ++it)
         out.insert(it.key(), it.value());
+    if (result.admissible)
+        out.insert("reachability", reachabilityJson(*result.admissible, reachable->robot,
+                                                    reachable->viewpoints->checksCollisions()));
     QJsonObject stats = out.value("stats").toObject();
     stats.insert("elapsed_ms", elapsed);
     out.insert("stats", stats);

@@ -2,6 +2,7 @@
 // target does not need.
 #include "cli_support.h"
 #include "commands/commands.h"
+#include "commands/reachable_options.h"
 #include "coverage_output.h"
 #include "document/plan_json.h"
 #include "geometry/error.h"
@@ -9,6 +10,7 @@
 #include "planning/gap_filling.h"
 
 #include <cmath>
+#include <optional>
 
 namespace geocover::cli {
 namespace {
@@ -74,11 +76,14 @@ int runFillCommand(CliContext& context) {
                                            "5000");
     const QCommandLineOption name("name", "Name of the added set.", "NAME", "gap fill");
     parser.addOptions({maxViewpoints, name});
-    parseOrThrow(parser, context.arguments(), 3,
-                 QStringLiteral("fill MESH PLAN.json [--target-coverage F] [--max-viewpoints N] "
-                                "[--name NAME] [--zone outer|all|FILE] [--flip-side] "
-                                "[--sharp-angle DEG] [--max-incidence DEG] [--depth-tolerance F] "
-                                "[--no-occlusion] [--units U] [-o PLAN.json]"));
+    parser.addOptions(reachableOptions());
+    const QString usage =
+        QStringLiteral("fill MESH PLAN.json [--target-coverage F] [--max-viewpoints N] "
+                       "[--name NAME] [--zone outer|all|FILE] [--flip-side] "
+                       "[--sharp-angle DEG] [--max-incidence DEG] [--depth-tolerance F] "
+                       "[--no-occlusion] [--units U] [-o PLAN.json] ") +
+        QLatin1String(kReachableUsage);
+    parseOrThrow(parser, context.arguments(), 3, usage);
     planning::GapFillOptions fill;
     fill.targetCoverage = common.targetCoverage(parser);
     const double most = parseNumber(parser.value(maxViewpoints), "max-viewpoints");
@@ -90,7 +95,19 @@ int runFillCommand(CliContext& context) {
         loadPanel(context, parser.positionalArguments().at(1), parser.value(common.units));
     const planning::CoverageModel model(*panel.mesh, plan.camera,
                                         common.options(parser, plan, *panel.mesh));
-    const planning::GapFillResult result = planning::fillGaps(model, allNodes(plan), fill);
+    // With --reachable: the zone reachable viewpoints see, once; the target is a share of it.
+    const std::unique_ptr<ReachableCell> reachable =
+        parseReachable(context, parser, QStringLiteral("fill"), usage,
+                       parser.positionalArguments().at(2), panel.mesh->mesh());
+    std::optional<planning::AdmissibleZone> zone;
+    if (reachable) {
+        zone = planning::admissibleZone(model, reachable->viewpoints->filter());
+        fill.targetCoverage = zone->restrictedTarget(fill.targetCoverage);
+        fill.admissible = reachable->viewpoints->filter();
+        fill.zone = &*zone;
+    }
+    const std::vector<planning::Node> existing = allNodes(plan);
+    const planning::GapFillResult result = planning::fillGaps(model, existing, fill);
     if (!result.nodes.empty()) {
         document::ViewpointSet set =
             planSet(parser.value(name), result.nodes, 0.0, QStringLiteral("gap-fill"));
@@ -106,6 +123,17 @@ int runFillCommand(CliContext& context) {
         {"stop_reason", QString::fromStdString(result.stopReason)},
         {"elapsed_ms", result.elapsedMs},
     };
+    if (zone) {
+        std::vector<planning::ViewpointPose> poses;
+        for (const planning::Node& n : existing)
+            poses.push_back(n.viewpoint);
+        for (const planning::Node& n : result.nodes)
+            poses.push_back(n.viewpoint);
+        summary.insert("reachability",
+                       reachabilityJson(planning::admissibleCoverage(model, *zone, poses),
+                                        reachable->robot,
+                                        reachable->viewpoints->checksCollisions()));
+    }
     writeOrPrint(parser, common.output, plan, summary);
     return kExitOk;
 }

@@ -1,6 +1,7 @@
 // `geocover-cli project new|info|run`: .cppproj projects through the same Document the GUI uses.
 #include "cli_support.h"
 #include "commands/commands.h"
+#include "commands/reachable_options.h"
 #include "document/document.h"
 #include "document/file_hash.h"
 #include "document/placement.h"
@@ -11,10 +12,12 @@
 #include "geometry/surface_point.h"
 #include "host/plugin_coverage_planner_provider.h"
 #include "host/plugin_criterion_provider.h"
+#include "host/robot_loading.h"
 #include "io/stl_writer.h"
 #include "planning_options.h"
 #include "samples/samples.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QTemporaryDir>
@@ -32,7 +35,8 @@ const char* const kNewUsage =
 const char* const kInfoUsage = "project info P.cppproj";
 const char* const kRunUsage =
     "project run P.cppproj [--auto [--criterion ID] [--param KEY=VALUE]... [--pf F] "
-    "[--target-coverage F] [--coverage-planner ID] [--max-sets N]] [--d0 MM] [--vfov DEG] "
+    "[--target-coverage F] [--coverage-planner ID] [--max-sets N] [--reachable]] [--d0 MM] "
+    "[--vfov DEG] "
     "[--width PX] [--height PX] [--search-angle DEG] [--flip-side] [--units U] "
     "[-o OUT.cppproj]";
 const char* const kExportUsage =
@@ -211,7 +215,8 @@ int projectInfoCommand(CliContext& context, host::PluginCriterionProvider& crite
 
 QJsonObject runAuto(CliContext& context, document::Document& d, const QCommandLineParser& parser,
                     const PlanningOptions& planning, const QCommandLineOption& target,
-                    const QCommandLineOption& maxSets, const QCommandLineOption& planner) {
+                    const QCommandLineOption& maxSets, const QCommandLineOption& planner,
+                    const QCommandLineOption& reachable) {
     document::AutoCoverageRequest request;
     request.plannerId = parser.value(planner);
     request.criterionId = planning.criterionId(parser);
@@ -220,6 +225,7 @@ QJsonObject runAuto(CliContext& context, document::Document& d, const QCommandLi
     request.targetCoverage = parseNumber(parser.value(target), "target-coverage");
     if (parser.isSet(maxSets)) // the geodesic planner's; another planner names it unknown
         request.plannerParameters.insert("max_sets", parser.value(maxSets));
+    request.reachableOnly = parser.isSet(reachable); // the project's own cell
     QObject::connect(&d, &document::Document::autoCoverageProgress, [](double, double covered) {
         if (covered >= 0.0)
             printMessage(QString("auto: %1% of the coverable zone").arg(covered * 100, 0, 'f', 1));
@@ -237,6 +243,9 @@ QJsonObject runAuto(CliContext& context, document::Document& d, const QCommandLi
                     {"stop_reason", outcome.message}};
     if (outcome.lowerBound >= 0.0)
         out.insert("lower_bound", outcome.lowerBound);
+    if (outcome.reachable)
+        out.insert("reachability",
+                   reachabilityJson(*outcome.reachable, d.cell()->robotName(), d.hasPanel()));
     return out;
 }
 
@@ -255,12 +264,18 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
                                      "ID", "geodesic");
     const QCommandLineOption output(QStringList{"o", "output"}, "Write here instead.",
                                     "OUT.cppproj");
-    parser.addOptions({autoCover, target, maxSets, planner, output});
+    const QCommandLineOption reachable("reachable",
+                                       "Automatic: only viewpoints the project's robot cell "
+                                       "reaches, collision-free.");
+    parser.addOptions({autoCover, target, maxSets, planner, reachable, output});
     parseOrThrow(parser, context.arguments(), 3, QString::fromLatin1(kRunUsage));
     const QString input = parser.positionalArguments().at(2);
     const host::PluginCoveragePlannerProvider planners(context.plugins());
+    const host::PluginRobotProvider robots(context.plugins(),
+                                           host::robotDirs(QCoreApplication::applicationDirPath()));
     document::Document d(&criteria);
     d.setCoveragePlannerProvider(&planners);
+    d.setRobotProvider(&robots); // --reachable: the project's cell
     d.load(input);
 
     // One session after the other, as a user would: each preview sees the sets saved before it.
@@ -292,7 +307,8 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     }
     QJsonObject run{{"sessions", sessions}};
     if (parser.isSet(autoCover))
-        run.insert("auto", runAuto(context, d, parser, planning, target, maxSets, planner));
+        run.insert("auto",
+                   runAuto(context, d, parser, planning, target, maxSets, planner, reachable));
     d.save(parser.isSet(output) ? parser.value(output) : input);
     QJsonObject out = projectInfo(d, d.filePath());
     out.insert("run", run);

@@ -1,5 +1,7 @@
 #include "background_jobs.h"
 
+#include "document/reachable_viewpoints.h"
+#include "geometry/panel_mesh.h"
 #include "planning/coverage_model.h"
 #include "planning/saved_node_index.h"
 
@@ -28,17 +30,30 @@ CoveragePlan computeAutoCoverage(AutoCoverageJob& job,
     const auto keepGoing = job.token().keepGoing();
     const planning::CoverageModel model(*job.mesh, job.insertion.camera, coverage,
                                         [&](double) { return keepGoing(); });
+    // The cell's filter lives as long as the planner runs (the scene holds the placed panel).
+    std::unique_ptr<ReachableViewpoints> reachable;
+    if (job.reach) {
+        geometry::TriangleMesh world = job.mesh->mesh();
+        for (geometry::Vec3& p : world.positions)
+            p = job.reach->placement.apply(p);
+        reachable = std::make_unique<ReachableViewpoints>(
+            *job.reach->robot.model, *job.reach->robot.solver, job.reach->options,
+            job.reach->placement, &world, job.reach->collision);
+    }
     const CoverageRequest request{.model = model,
                                   .criterion = *job.criterion,
                                   .insertion = job.insertion,
                                   .existing = job.existing,
                                   .targetCoverage = job.request.targetCoverage,
-                                  .progress = [&](double fraction, double covered) {
-                                      if (!keepGoing())
-                                          return false;
-                                      progress(fraction, covered);
-                                      return true;
-                                  }};
+                                  .progress =
+                                      [&](double fraction, double covered) {
+                                          if (!keepGoing())
+                                              return false;
+                                          progress(fraction, covered);
+                                          return true;
+                                      },
+                                  .admissible = reachable ? reachable->filter()
+                                                          : planning::ViewpointFilter{}};
     return job.planners->plan(job.request.plannerId, job.request.plannerParameters, request);
 }
 

@@ -4,7 +4,10 @@
 #include "document/coverage_planner_provider.h"
 #include "document/planning_jobs.h"
 #include "document/project_data.h"
+#include "document/robot_provider.h"
+#include "motion/collision_scene.h"
 #include "planning/node_insertion.h"
+#include "robot/reachability.h"
 
 #include <atomic>
 #include <functional>
@@ -42,6 +45,15 @@ struct AutoCoverageJob : BackgroundTask<CoveragePlan> {
     planning::InsertionOptions insertion;
     planning::CoverageOptions coverage;
     AutoCoverageRequest request; ///< validated
+    /// With request.reachableOnly: the cell's robot and what the filter is built from (the
+    /// collision scene is built in the worker).
+    struct Reach {
+        CellRobot robot;
+        robot::ReachOptions options;
+        robot::RigidTransform placement; ///< panel to world
+        motion::CollisionOptions collision;
+    };
+    std::optional<Reach> reach;
 };
 
 /// Runs automatic coverage (in a worker): builds the coverage model and runs the planner;

@@ -2,6 +2,7 @@
 // inputs, run in the document's thread pools, poll an atomic cancel flag, and post their result
 // back to the document's thread, where a generation check drops superseded results.
 #include "background_jobs.h"
+#include "document/cell_simulation.h"
 #include "document/commands/set_commands.h"
 #include "document/criterion_provider.h"
 #include "document/document.h"
@@ -210,6 +211,28 @@ void Document::flushPreviewRequests() {
 
 // --- Automatic coverage ------------------------------------------------------------------------
 
+namespace {
+
+// What the reachable-only filter is built from: the cell's robot (loaded here, so a broken
+// URDF is the request's one message), its reach options with the camera's depth, the panel
+// placement, and the collision options the simulation uses.
+detail::AutoCoverageJob::Reach reachInputs(const Document& d, const RobotProvider* provider) {
+    if (!d.cell())
+        throw InputError("automatic coverage: only reachable viewpoints asks for a robot cell: "
+                         "choose a robot first");
+    if (!provider)
+        throw InputError("automatic coverage: no robots are available");
+    detail::AutoCoverageJob::Reach reach;
+    reach.robot = provider->load(*d.cell()); // InputError in one line
+    reach.options = d.cell()->reachOptions(&d.camera());
+    reach.placement.rotation = d.placement().topLeftCorner<3, 3>();
+    reach.placement.translation = d.placement().topRightCorner<3, 1>();
+    reach.collision = simulationCollisionOptions(*d.cell());
+    return reach;
+}
+
+} // namespace
+
 void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
     if (!hasPanel())
         throw InputError("automatic coverage: there is no panel");
@@ -238,6 +261,8 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
     if (job->coverage.faceMask.empty())
         job->coverage.faceMask = inspectionZone();
     job->request = checked;
+    if (request.reachableOnly)
+        job->reach = reachInputs(*this, robotProvider());
     abandonAutoCoverage(tr("superseded by a new request"));
     m_autoJob = job;
     const auto work = [this, job](detail::AutoCoverageJob& j) {
@@ -320,6 +345,8 @@ void Document::deliverAutoCoverage(std::shared_ptr<detail::AutoCoverageJob> job)
     m_autoOutcome.coverage = plan.coverage;
     m_autoOutcome.lowerBound = plan.lowerBound.value_or(-1.0);
     m_autoOutcome.figures = plan.figures;
+    m_autoOutcome.reachableOnly = r.reachableOnly;
+    m_autoOutcome.reachable = plan.admissible;
     // The run's own evaluation is of the sets as they are now (the ones it added included).
     setCoverage(plan.coverage);
     emit autoCoverageFinished(true, m_autoOutcome.message);

@@ -237,7 +237,8 @@ namespace {
 // viewpoints the target does not need, smallest own contribution first (pruneCover), and
 // re-links each kept grid node to its nearest kept ancestor. Returns how many were dropped.
 std::size_t pruneAdded(const CoverageModel& model, const std::vector<Node>& existing,
-                       double targetCoverage, CompleteCoverageResult& r) {
+                       double targetCoverage, const AdmissibleZone* zone,
+                       CompleteCoverageResult& r) {
     std::vector<ViewpointPose> fixed;
     for (const Node& n : existing)
         fixed.push_back(n.viewpoint);
@@ -250,10 +251,11 @@ std::size_t pruneAdded(const CoverageModel& model, const std::vector<Node>& exis
     if (added.empty())
         return 0;
     const std::vector<std::uint32_t> before = model.viewCounts(fixed);
-    // What the existing viewpoints see counts from the start; the rest must come from `added`.
+    // What the existing viewpoints see counts from the start; the rest must come from `added`
+    // (with a zone, only within it: the target is a share of the zone).
     std::vector<std::uint8_t> open(before.size(), 0);
     for (std::size_t i = 0; i < before.size(); ++i)
-        open[i] = before[i] == 0;
+        open[i] = before[i] == 0 && (!zone || zone->seen[i]);
     SetCoverProblem problem;
     double openWeight = 0.0;
     problem.weight = model.maskedWeights(open, openWeight);
@@ -272,6 +274,14 @@ std::size_t pruneAdded(const CoverageModel& model, const std::vector<Node>& exis
     for (std::uint32_t k = 0; k < added.size(); ++k)
         all.chosen.push_back(k);
     all.coveredWeight = coveredWeight(problem, all.chosen);
+    if (zone) { // the zone's share, or all the plan sees of the zone when less
+        double fixedInZone = 0.0;
+        for (std::uint32_t i = 0; i < before.size(); ++i)
+            if (before[i] > 0 && zone->seen[i])
+                fixedInZone += model.sampleWeight(i);
+        problem.target = std::clamp(targetCoverage * full.coverableAreaMm2 - fixedInZone, 0.0,
+                                    all.coveredWeight);
+    }
     std::vector<std::uint8_t> keep(added.size(), 0);
     for (const std::uint32_t k : pruneCover(problem, all).chosen)
         keep[k] = 1;
@@ -358,11 +368,17 @@ CompleteCoverageResult completeCoverage(const CoverageModel& model,
         r.gapFill = std::move(filled.nodes);
         r.coverage = std::move(filled.coverage);
         r.stopReason = filled.stopReason;
-        r.pruned = pruneAdded(model, existing, options.targetCoverage, r);
+        r.pruned = pruneAdded(model, existing, options.targetCoverage, options.zone, r);
         const bool reached = r.coverage.coverableCoverage >= options.targetCoverage;
         const bool bestReached = best && best->coverage.coverableCoverage >= options.targetCoverage;
-        if (!best || (reached && !bestReached) ||
-            (reached == bestReached && r.viewpoints() < best->viewpoints()))
+        // Under a filter the target may be out of reach for every pf: then the most coverage
+        // wins, not the fewest viewpoints (without a filter the choice is as it always was).
+        const bool moreCoverage = best && options.admissible && !reached && !bestReached &&
+                                  r.coverage.coveredAreaMm2 > best->coverage.coveredAreaMm2;
+        const bool lessCoverage = best && options.admissible && !reached && !bestReached &&
+                                  r.coverage.coveredAreaMm2 < best->coverage.coveredAreaMm2;
+        if (!best || (reached && !bestReached) || moreCoverage ||
+            (reached == bestReached && !lessCoverage && r.viewpoints() < best->viewpoints()))
             best = std::move(r);
     }
     best->elapsedMs =

@@ -34,6 +34,16 @@ std::vector<std::uint8_t> neededSamples(const CoverageModel& model,
     return need;
 }
 
+// The area of the zone's samples some view sees.
+double zoneCovered(const CoverageModel& model, const std::vector<std::uint32_t>& views,
+                   const AdmissibleZone& zone) {
+    double area = 0.0;
+    for (std::uint32_t i = 0; i < views.size(); ++i)
+        if (views[i] > 0 && zone.seen[i])
+            area += model.sampleWeight(i);
+    return area;
+}
+
 // The image right of the nearest existing node (the grid's orientation), or global X.
 Vec3 referenceRight(const std::vector<Node>& nodes, const Vec3& p) {
     double best = std::numeric_limits<double>::infinity();
@@ -211,7 +221,12 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
     for (int round = 0;; ++round) {
         if (progress && !progress(picked.size(), coverage.coverableCoverage))
             throw Cancelled();
-        if (coverage.coverableCoverage >= options.targetCoverage) {
+        // With a zone the target counts what is covered of the zone only (the area the plan
+        // sees beyond it is a bonus, not progress towards 99.5 % of what the robot can see).
+        const double covered =
+            options.zone ? zoneCovered(model, views, *options.zone) : coverage.coveredAreaMm2;
+        if (options.zone ? covered >= options.targetCoverage * coverage.coverableAreaMm2
+                         : coverage.coverableCoverage >= options.targetCoverage) {
             result.stopReason = "target coverage reached";
             break;
         }
@@ -231,6 +246,10 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
         const std::vector<Candidate> seeded =
             makeCandidates(model, model.thinnedSamples(need, roundSpacing), orientation, options);
         candidates.insert(candidates.end(), seeded.begin(), seeded.end());
+        if (options.zone) // what the zone counts as reachable, each pose that saw it
+            for (const AdmissibleZone::Candidate& z : options.zone->candidates)
+                candidates.push_back(
+                    {z.pose, model.sampleFace(z.sample), model.samplePoint(z.sample)});
         SetCoverProblem problem;
         double needed = 0.0;
         problem.weight = model.maskedWeights(need, needed);
@@ -241,8 +260,7 @@ GapFillResult fillGaps(const CoverageModel& model, const std::vector<Node>& exis
                                   model.visibleSamples(candidates[c].pose, problem.sets[c], &need);
                           });
         // What the target still asks of this round, in area.
-        const double stillMissing =
-            options.targetCoverage * coverage.coverableAreaMm2 - coverage.coveredAreaMm2;
+        const double stillMissing = options.targetCoverage * coverage.coverableAreaMm2 - covered;
         problem.target = std::min(needed, std::max(0.0, stillMissing));
         SetCoverSolution solution = lazyGreedyCover(problem);
         solution.chosen.resize(std::min(solution.chosen.size(),

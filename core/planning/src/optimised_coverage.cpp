@@ -308,6 +308,11 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm());
     addSingles(model, model.thinnedSamples(need, options.normalSpacingFraction * narrow),
                options.normalRollsDeg, options.admissible, candidates);
+    if (options.zone) // the poses the admissible zone was found with
+        for (const AdmissibleZone::Candidate& z : options.zone->candidates)
+            candidates.push_back({z.pose, -1,
+                                  viewpointNode(model.mesh(), model.sampleFace(z.sample),
+                                                model.samplePoint(z.sample), z.pose)});
     std::vector<std::vector<std::uint32_t>> sets;
     computeSets(model, candidates, 0, need, sets);
     checkProgress(progress, 0.4);
@@ -330,8 +335,15 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     double needed = 0.0;
     problem.weight = model.maskedWeights(need, needed);
     problem.sets = std::move(sets);
+    double alreadyCovered = before.coveredAreaMm2;
+    if (options.zone) { // the target is a share of the zone: count what is covered of it
+        alreadyCovered = 0.0;
+        for (std::uint32_t i = 0; i < model.sampleCount(); ++i)
+            if (views[i] > 0 && options.zone->seen[i])
+                alreadyCovered += model.sampleWeight(i);
+    }
     problem.target = std::clamp(
-        options.targetCoverage * before.coverableAreaMm2 - before.coveredAreaMm2, 0.0, needed);
+        options.targetCoverage * before.coverableAreaMm2 - alreadyCovered, 0.0, needed);
     std::vector<std::uint32_t> atomOf;
     const SetCoverProblem merged = mergeIdenticalElements(problem, &atomOf);
 

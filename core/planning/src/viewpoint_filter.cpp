@@ -8,6 +8,7 @@
 #include <chrono>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <optional>
 
 namespace geocover::planning {
 namespace {
@@ -65,6 +66,7 @@ AdmissibleZone admissibleZone(const CoverageModel& model, const ViewpointFilter&
     zone.seen.assign(model.sampleCount(), 0);
     std::vector<std::uint8_t> open = coverable;
     std::vector<std::vector<std::uint32_t>> seenBy(kBatch);
+    std::vector<std::optional<ViewpointPose>> poses(kBatch);
     for (std::size_t from = 0; from < seeds.size(); from += kBatch) {
         if (keepGoing && !keepGoing())
             throw Cancelled();
@@ -72,16 +74,19 @@ AdmissibleZone admissibleZone(const CoverageModel& model, const ViewpointFilter&
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4), [&](const auto& r) {
             for (std::size_t k = r.begin(); k != r.end(); ++k) {
                 seenBy[k].clear();
-                const std::uint32_t i = seeds[from + k];
-                if (const auto pose = model.probePose(i, Vec3::UnitX(), counted))
-                    model.visibleSamples(*pose, seenBy[k], &open);
+                poses[k] = model.probePose(seeds[from + k], Vec3::UnitX(), counted);
+                if (poses[k])
+                    model.visibleSamples(*poses[k], seenBy[k], &open);
             }
         });
-        for (std::size_t k = 0; k < count; ++k)
+        for (std::size_t k = 0; k < count; ++k) {
+            if (!seenBy[k].empty())
+                zone.candidates.push_back({*poses[k], seeds[from + k]});
             for (const std::uint32_t i : seenBy[k]) {
                 zone.seen[i] = 1;
                 open[i] = 0;
             }
+        }
     }
     zone.admissibleAreaMm2 = areaOf(model, zone.seen);
     zone.probesTried = tried.load();
@@ -108,6 +113,11 @@ AdmissibleCoverage admissibleCoverage(const CoverageModel& model, const Admissib
             out.admissibleAreaMm2 += w;
         if (covered)
             out.coveredAreaMm2 += w;
+        if (zone.seen[i]) {
+            out.zoneAreaMm2 += w;
+            if (covered)
+                out.zoneCoveredAreaMm2 += w;
+        }
     }
     return out;
 }
