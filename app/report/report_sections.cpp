@@ -307,18 +307,22 @@ QString travelSection(const ReportData& r) {
                        {"Links lifted over the safe plane", count(r.travel->path.liftedLinks)}});
     else
         html += paragraph(QStringLiteral("No travel path planned in the project."));
-    std::vector<QStringList> recorded;
-    for (const RecordedProgram& p : r.recordedPrograms)
-        recorded.push_back({QFileInfo(p.record.path).fileName(), p.record.postId,
+    // Two tables: the hash beside four more columns would squeeze them unreadably narrow.
+    std::vector<QStringList> recorded, hashes;
+    for (const RecordedProgram& p : r.recordedPrograms) {
+        const QString file = QFileInfo(p.record.path).fileName();
+        recorded.push_back({file, p.record.postId,
                             p.record.robot.isEmpty() ? QStringLiteral("–") : p.record.robot,
-                            p.record.timeUtc, "#" + p.record.sha256, p.onDisk});
+                            p.record.timeUtc, p.onDisk});
+        hashes.push_back({file, "#" + p.record.sha256});
+    }
     html +=
         recorded.empty()
             ? paragraph(QStringLiteral("The project records no exported programs."))
             : paragraph(QStringLiteral("Exported programs recorded in the project; on disk: "
-                                       "whether the file still has that SHA-256.")) +
-                  table({"Program file", "Post", "Robot", "Exported (UTC)", "SHA-256", "On disk"},
-                        recorded, QStringLiteral("small"));
+                                       "whether the file still has the recorded SHA-256.")) +
+                  table({"Program file", "Post", "Robot", "Exported (UTC)", "On disk"}, recorded) +
+                  table({"Program file", "Recorded SHA-256"}, hashes);
     std::vector<QStringList> programs;
     for (const ProgramFile& p : r.context.programs)
         programs.push_back({p.path, "#" + p.sha256});

@@ -53,18 +53,23 @@ class TestReportPrograms : public QObject {
     QTemporaryDir m_dir;
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
-    // The report's row of a recorded program file: name, post, robot, time, hash, on disk.
+    // The report's rows of a recorded program file: name, post, robot, time, on disk; and its
+    // recorded hash (returned).
     QString programRow(const QString& file, const QString& onDisk) {
         const Run r = cli({"report", path("plate.cppproj"), "--html", "-o", path("r.html")});
         if (r.status != 0)
             return QString::fromUtf8(r.err);
         const QString html = QString::fromUtf8(readAll(path("r.html")));
-        const QRegularExpression row("<tr><td>" + QRegularExpression::escape(file) +
-                                     "</td><td>kuka-krl</td><td>–</td><td>[0-9T:Z-]+</td>"
-                                     "<td class=\"code\">([0-9a-f]{64})</td><td>" +
+        const QString name = QRegularExpression::escape(file);
+        const QRegularExpression row("<tr><td>" + name +
+                                     "</td><td>kuka-krl</td><td>–</td><td>[0-9T:Z-]+</td><td>" +
                                      onDisk + "</td></tr>");
-        const QRegularExpressionMatch m = row.match(html);
-        return m.hasMatch() ? m.captured(1) : QStringLiteral("no row: ") + row.pattern();
+        const QRegularExpression hash("<tr><td>" + name +
+                                      "</td><td class=\"code\">([0-9a-f]{64})</td></tr>");
+        const QRegularExpressionMatch m = hash.match(html);
+        if (!row.match(html).hasMatch() || !m.hasMatch())
+            return QStringLiteral("no row: ") + row.pattern();
+        return m.captured(1);
     }
 
 private slots:
