@@ -419,6 +419,9 @@ void MainWindow::exportProgramDialog() {
             return;
         const QStringList written =
             exportProgram(*m_document, *m_plugins, travel, path, robot ? &*robot : nullptr);
+        // The project keeps what was handed on (the report checks the files against it).
+        m_document->recordExportedPrograms(
+            written, postId, m_document->cell() ? m_document->cell()->robotName() : QString());
         m_messages->append(MessageLog::Level::Info,
                            tr("Exported %1 file(s): %2").arg(written.size()).arg(written.join(", ")));
         if (!forced.isEmpty())
