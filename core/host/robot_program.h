@@ -75,8 +75,8 @@ struct RobotProgram {
 
 /// Simulates the stops of `path` (poses in its own frame; `pathToWorld` places them in the
 /// world) in the cell against `panel` (world frame), and gives each waypoint its joints. The
-/// approach distance is the path's clearance (its approach and retract points are there); the
-/// dwell is the cell's settings'.
+/// approach distance is the path's clearance (its approach and retract points are there) and
+/// the dwell the path's: the one dwell of the program, as the workstation's simulation has it.
 RobotProgram robotProgram(const ProgramCell& cell, const planning::TravelPath& path,
                           const planning::RigidTransform& pathToWorld,
                           const geometry::TriangleMesh& panel,
@@ -101,7 +101,8 @@ QStringList problemList(const RobotProgram& program, int listed = 3);
 
 /// The post-processor's wobj_* and tool_* values for the program (mm, degrees, ZYX Euler).
 pluginapi::ParameterValues cellFrameValues(const RobotProgram& program);
-/// The values the cell sets that `assignments` (KEY=VALUE) also give; empty when none clash.
+/// The values the cell sets (tool_*, wobj_*, clearance_mm, dwell_s) that `assignments`
+/// (KEY=VALUE) also give; empty when none clash.
 QStringList clashingParameters(const QStringList& assignments);
 /// The same for stored values (the workstation's export settings) differing from `schema`'s
 /// defaults.

@@ -3,6 +3,7 @@
 // dwell and trigger at each viewpoint; a panel placed through the viewpoints is a collision at
 // each; the result is dropped when the cell, the placement, the travel path or a set's nodes
 // change (and kept when a set is only renamed); Cancel; every failure one message.
+#include "../support/library_robots.h"
 #include "document/cell_simulation.h"
 #include "document/document.h"
 #include "document/path_json.h"
@@ -23,23 +24,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// Library robots from the source tree, solved by OPW directly (no plugins needed here).
-class TestRobots final : public RobotProvider {
-public:
-    QStringList robotIds() const override { return {QStringLiteral("kuka-kr16-2")}; }
-    CellRobot load(const RobotCell& cell) const override {
-        const std::vector<std::string> dirs{GEOCOVER_ROBOTS_DIR};
-        const std::string path = cell.robotFile.isEmpty()
-                                     ? robot::findRobot(cell.robotId.toStdString(), dirs)
-                                     : cell.robotFile.toStdString();
-        auto model = std::make_shared<const robot::RobotModel>(robot::loadRobotModel(path));
-        CellRobot out;
-        out.solver = std::make_shared<const robot::OpwSolver>(*model);
-        out.solverId = QStringLiteral("opw");
-        out.model = std::move(model);
-        return out;
-    }
-};
+using TestRobots = testing::LibraryRobots;
 
 /// The KR 16 with the camera 150 mm ahead of the flange (a zero mount would put the camera
 /// body, which reaches back from the lens, inside the wrist).

@@ -8,8 +8,12 @@ endforeach()
 
 geocover_add_test(test_simulate_cli SOURCES test_simulate_cli.cpp
                   LIBRARIES geocover::document geocover::planning LABELS cli)
-add_dependencies(test_simulate_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl)
+add_dependencies(test_simulate_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl
+                 geocover_post_kuka_krl)
 target_include_directories(test_simulate_cli PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+# The Document's simulation of a project against simulate's (support/library_robots.h).
+target_compile_definitions(test_simulate_cli PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 
 # export --robot: the programs' S/T and confdata decoded back to simulate's joints.
 geocover_add_test(test_export_robot_cli SOURCES test_export_robot_cli.cpp

@@ -2,9 +2,14 @@
 // the issue names (cycle time, collisions, flips, clearances, moves), a viewpoint pushed into the
 // plate caught, a travel path's settings taken, and the error paths.
 
+#include "document/cell_simulation.h"
+#include "document/document.h"
+#include "document/path_json.h"
 #include "document/plan_json.h"
+#include "geometry/panel_mesh.h"
 #include "planning/viewpoint.h"
 #include "support/cli_runner.h"
+#include "support/library_robots.h"
 #include "support/plate_plan.h"
 
 #include <QFile>
@@ -98,6 +103,71 @@ private slots:
         QCOMPARE(middle.value("reason").toString(), QString("collision"));
         QVERIFY(middle.value("colliding_solutions").toInt() > 0);
         QCOMPARE(json.value("moves").toArray().size(), 3); // home → 0 → 2 → home
+    }
+
+    void projectSimulatesAsTheWorkstationDoes() {
+        // One dwell: the travel path's (3.5 s here, not the default 2 s) in the Document's
+        // simulation, in `simulate P.cppproj` and in the exported program's header.
+        testing::LibraryRobots robots;
+        document::Document d;
+        d.setRobotProvider(&robots);
+        const QString plate = m_dir.filePath("plate.stl");
+        d.importPanel(std::make_shared<const geometry::PanelMesh>(testing::plateMesh()), plate,
+                      "mm", {});
+        document::SavedSet set;
+        set.name = "s";
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k)
+            nodes->nodes.push_back(plateNode(900 + 100 * k, 50 * k, k));
+        set.nodes = std::move(nodes);
+        d.addSet(set);
+        document::RobotCell cell;
+        cell.robotId = "kuka-kr16-2";
+        cell.base = {0.0, 0.0, -400.0, 0.0, 0.0, 0.0};
+        cell.mount = {0.0, 0.0, 150.0, 0.0, 0.0, 0.0};
+        d.setCell(cell);
+        planning::MoveSettings moves;
+        moves.dwellS = 3.5;
+        moves.clearanceMm = 40.0;
+        document::TravelResult travel;
+        travel.planner = "test";
+        travel.setNames = document::setNames(d.plan());
+        travel.path = planning::buildTravelPath(document::travelStops(d.plan()), moves);
+        document::TravelSettings settings = d.travelSettings();
+        settings.result = document::travelToJson(travel);
+        d.setTravelSettings(settings);
+        d.requestSimulation();
+        QVERIFY(d.waitForSimulation(120000) && d.simulation());
+        const double documentCycle = d.simulation()->result.cycleTimeS;
+        QCOMPARE(d.simulation()->settings.dwellS, 3.5);
+        const QString project = m_dir.filePath("dwell.cppproj");
+        d.save(project);
+
+        const QString out = m_dir.filePath("dwell.sim.json");
+        const Run r = cli({"simulate", project, "--robot", "kuka-kr16-2", "--base",
+                           "0,0,-400,0,0,0", "--tool", "0,0,150,0,0,0", "-o", out});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject json = readJson(out);
+        QCOMPARE(json.value("settings").toObject().value("dwell_s").toDouble(), 3.5);
+        QCOMPARE(json.value("settings").toObject().value("approach_mm").toDouble(), 40.0);
+        QCOMPARE_LE(std::abs(json.value("cycle_time_s").toDouble() - documentCycle), 1e-9);
+
+        // export --robot holds the same dwell: the header's cycle, WAIT SEC 3.5; a post dwell_s
+        // that would differ from the simulated one is refused.
+        const QString src = m_dir.filePath("dwell.src");
+        const Run e = cli({"export", project, "--post", "kuka-krl", "-o", src});
+        QVERIFY2(e.status == 0, e.err.constData());
+        const double exported = e.json().value("robot").toObject().value("cycle_time_s").toDouble();
+        QVERIFY2(std::abs(exported - documentCycle) <= 1e-9,
+                 qPrintable(QString("%1 vs %2: %3")
+                                .arg(exported)
+                                .arg(documentCycle)
+                                .arg(QString::fromUtf8(e.out))));
+        QCOMPARE(testing::readFile(src).count("WAIT SEC 3.500"), 3);
+        const Run clash = cli({"export", project, "--post", "kuka-krl", "--param", "dwell_s=1",
+                               "-o", m_dir.filePath("clash.src")});
+        QCOMPARE(clash.status, 2);
+        QVERIFY2(clash.err.contains("dwell_s"), clash.err.constData());
     }
 
     void badInputIsOneLineAndStatus2() {

@@ -37,6 +37,15 @@ inline bool writePlate(const QString& path) {
     return true;
 }
 
+/// The same plate as a mesh (what importing plate.stl gives).
+inline geometry::TriangleMesh plateMesh() {
+    geometry::TriangleMesh m;
+    m.positions = {geometry::Vec3(700, -300, 0), geometry::Vec3(1300, -300, 0),
+                   geometry::Vec3(1300, 300, 0), geometry::Vec3(700, 300, 0)};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+}
+
 /// A plan of one set "s" of `nodes` over plate.stl (beside `file`), written to `file`.
 inline void writePlatePlan(const std::vector<planning::Node>& nodes, const QString& file) {
     document::Plan plan;

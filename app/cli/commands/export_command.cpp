@@ -61,7 +61,11 @@ ExportInput readInput(CliContext& context, const QCommandLineParser& parser, con
         in.criteria = std::make_unique<host::PluginCriterionProvider>(context.plugins());
         in.project = std::make_unique<document::Document>(in.criteria.get());
         in.project->load(input);
-        plan(in.project->plan(document::PlanFrame::World));
+        // Its own travel path when it has one (what `simulate` and the workstation run).
+        if (const QJsonObject& path = in.project->travelSettings().result; !path.isEmpty())
+            in.travel = document::travelFromJson(path, input);
+        else
+            plan(in.project->plan(document::PlanFrame::World));
         return in;
     }
     const QJsonObject json = document::readJsonObjectFile(input);
@@ -152,13 +156,11 @@ int runExportCommand(CliContext& context) {
             throw InputError(("export: --param " + clashes.join(", ") +
                               " would override what the robot cell sets (the tool is the camera "
                               "mount --tool, the work object follows from --base, the approach "
-                              "is the path's clearance): drop them or export without a robot")
+                              "and the dwell are the path's): drop them or export without a robot")
                                  .toStdString());
         cell = parseRobotCell(context, parser, "export", usage, input, kSolverParam);
-        host::ProgramCell programCell = cli::programCell(parser, *cell);
-        // The dwell the program holds, so that the cycle time is the program's.
-        const double dwell = values.value(QStringLiteral("dwell_s"), -1.0).toDouble();
-        programCell.settings.dwellS = dwell >= 0.0 ? dwell : in.travel.path.settings.dwellS;
+        // Approach and dwell are the path's (host::robotProgram), as in the workstation.
+        const host::ProgramCell programCell = cli::programCell(parser, *cell);
         const WorldPanel panel = worldPanel(context, "export", input, in.project.get(), in.meshFile,
                                             parser.value("mesh"), parser.value("units"));
         // Plans, paths and a project's world-frame plan are all in the world frame.

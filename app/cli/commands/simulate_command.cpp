@@ -53,10 +53,21 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
         host::PluginCriterionProvider criteria(context.plugins());
         document::Document d(&criteria);
         d.load(input);
-        const document::Plan plan = d.plan(document::PlanFrame::World);
-        for (std::size_t s = 0; s < plan.sets.size(); ++s)
-            for (const planning::Node& node : plan.sets[s].nodes)
-                out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
+        if (!d.travelSettings().result.isEmpty()) {
+            // The project's travel path (world frame), its order, approach and dwell: what the
+            // workstation simulates, so both give the same cycle time.
+            const document::TravelResult travel =
+                document::travelFromJson(d.travelSettings().result, input);
+            for (const planning::TravelStop& stop : travel.path.order)
+                out.stops.push_back({stop.set, stop.index, stop.pose});
+            out.approachMm = travel.path.settings.clearanceMm;
+            out.dwellS = travel.path.settings.dwellS;
+        } else {
+            const document::Plan plan = d.plan(document::PlanFrame::World);
+            for (std::size_t s = 0; s < plan.sets.size(); ++s)
+                for (const planning::Node& node : plan.sets[s].nodes)
+                    out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
+        }
         WorldPanel panel = worldPanel(context, "simulate", input, &d, {}, mesh, units);
         out.panel = std::move(panel.mesh);
         out.panelFile = panel.file;

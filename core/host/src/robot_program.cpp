@@ -130,7 +130,10 @@ RobotProgram robotProgram(const ProgramCell& cell, const planning::TravelPath& p
                           const planning::RigidTransform& pathToWorld,
                           const geometry::TriangleMesh& panel, const motion::Progress& progress) {
     ProgramCell simulated = cell;
+    // The path's approach (its approach and retract points are there) and dwell: the one
+    // dwell the program holds, the workstation's simulation times and the CLI's (docs/motion.md).
     simulated.settings.approachMm = path.settings.clearanceMm;
+    simulated.settings.dwellS = path.settings.dwellS;
     std::vector<planning::ViewpointPose> viewpoints;
     viewpoints.reserve(path.order.size());
     for (const planning::TravelStop& stop : path.order)
@@ -250,11 +253,12 @@ pluginapi::ParameterValues cellFrameValues(const RobotProgram& program) {
 
 namespace {
 
-/// The post-processor values a robot cell decides: its frames, and the approach distance (a
-/// re-cleared path would leave the chosen joints behind).
+/// The post-processor values a robot cell decides: its frames, the approach distance (a
+/// re-cleared path would leave the chosen joints behind) and the dwell (the path's, which the
+/// simulation times).
 bool setByCell(const QString& key) {
     return key.startsWith(QLatin1String("wobj_")) || key.startsWith(QLatin1String("tool_")) ||
-           key == QLatin1String("clearance_mm");
+           key == QLatin1String("clearance_mm") || key == QLatin1String("dwell_s");
 }
 
 } // namespace
