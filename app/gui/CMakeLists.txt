@@ -13,6 +13,7 @@ add_library(geocover_gui STATIC
     main_window_plan.cpp
     panel_loader.cpp
     parameters_dock.cpp
+    live_camera.cpp
     playback_view.cpp
     recent_files.cpp
     robot_cell_ui.cpp

@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/placement.h"
 #include "document/robot_provider.h"
+#include "gui/live_camera.h"
 #include "gui/robot_meshes.h"
 #include "motion/collision_scene.h"
 #include "viewport/viewport.h"
@@ -74,6 +75,12 @@ viewport::RobotView robotView(const robot::RobotModel& model, const robot::Joint
     return view;
 }
 
+/// The camera frame in the world with the robot at joints q.
+planning::RigidTransform cameraInWorld(const robot::RobotModel& model, const robot::JointVector& q,
+                                       const document::RobotCell& cell) {
+    return cell.baseFrame() * robot::forwardKinematics(model, q) * cell.mountFrame();
+}
+
 /// The robot at a playback pose with the link at fault red, and the camera body (the box the
 /// simulation checks: motion::CameraBody in the camera frame, carried by the mount).
 viewport::RobotView playbackView(const robot::RobotModel& model,
@@ -83,7 +90,7 @@ viewport::RobotView playbackView(const robot::RobotModel& model,
     viewport::RobotView view = robotView(model, pose.joints, base, pose.collidingLink);
     const motion::CameraBody body;
     viewport::RobotPrimitive camera;
-    camera.pose = base * robot::forwardKinematics(model, pose.joints) * cell.mountFrame();
+    camera.pose = cameraInWorld(model, pose.joints, cell);
     camera.pose.translation += camera.pose.rotation * body.center;
     camera.size = body.size;
     camera.highlighted = pose.collidingLink == "camera";
@@ -148,14 +155,17 @@ void RobotCellView::updateRobot() {
     if (!cell || !model) {
         m_drawnJoints.reset();
         m_viewport->setRobot(std::nullopt);
+        updateLiveCamera(std::nullopt);
         return;
     }
     if (m_playback) {
         m_drawnJoints = m_playback->joints;
         m_drawnRedLink = m_playback->collidingLink;
         m_viewport->setRobot(playbackView(*model, *m_playback, *cell));
+        updateLiveCamera(cameraInWorld(*model, m_playback->joints, *cell));
         return;
     }
+    updateLiveCamera(std::nullopt);
     m_drawnRedLink.clear();
     robot::JointVector q = homeJoints(*model);
     if (const std::optional<ViewpointKey> key = m_viewpoints.selectedViewpoint(); key && reach)
@@ -164,6 +174,17 @@ void RobotCellView::updateRobot() {
             q = r->joints;
     m_drawnJoints = q;
     m_viewport->setRobot(robotView(*model, q, cell->baseFrame()));
+}
+
+void RobotCellView::updateLiveCamera(const std::optional<planning::RigidTransform>& camera) {
+    const auto& mesh = m_document.panelMesh();
+    if (!camera || !mesh) {
+        m_liveCamera.reset();
+        m_viewport->setLiveCamera(std::nullopt, {}, false);
+        return;
+    }
+    m_liveCamera = liveCameraView(*camera, *mesh, m_document.placement(), m_document.camera());
+    m_viewport->setLiveCamera(m_liveCamera, m_document.camera(), !m_drawnRedLink.empty());
 }
 
 void RobotCellView::updateMarkers() {

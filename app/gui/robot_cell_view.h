@@ -1,5 +1,7 @@
 #pragma once
 
+#include "planning/robot_frames.h"
+#include "viewport/view_types.h"
 #include "widgets/viewpoints_model.h"
 
 #include <QObject>
@@ -49,12 +51,16 @@ public:
     const std::optional<PlaybackPose>& playbackPose() const { return m_playback; }
     /// The links drawn red (tests).
     const std::string& drawnCollidingLink() const { return m_drawnRedLink; }
+    /// The camera drawn where the robot carries it during playback (frustum and footprint in
+    /// the world); nullopt outside playback.
+    const std::optional<viewport::ViewpointView>& drawnLiveCamera() const { return m_liveCamera; }
 
 private:
     void loadModel(); ///< the cell's robot, for drawing before any check
     void updateRobot();
     void updateMarkers();
     void updateMap();
+    void updateLiveCamera(const std::optional<planning::RigidTransform>& camera);
 
     document::Document& m_document;
     QPointer<viewport::Viewport> m_viewport;
@@ -63,6 +69,7 @@ private:
     std::optional<std::array<double, 6>> m_drawnJoints;
     std::optional<PlaybackPose> m_playback;
     std::string m_drawnRedLink;
+    std::optional<viewport::ViewpointView> m_liveCamera;
 };
 
 } // namespace geocover::gui

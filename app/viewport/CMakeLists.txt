@@ -17,6 +17,7 @@ add_library(geocover_viewport STATIC
     start_frame_object.cpp
     travel_object.cpp
     highlight_object.cpp
+    live_camera_object.cpp
     cell_object.cpp
     scene.cpp
     frame_graph.cpp

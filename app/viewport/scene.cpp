@@ -6,6 +6,7 @@
 #include "viewport/cell_object.h"
 #include "viewport/grid_object.h"
 #include "viewport/highlight_object.h"
+#include "viewport/live_camera_object.h"
 #include "viewport/materials.h"
 #include "viewport/panel_object.h"
 #include "viewport/set_object.h"
@@ -43,10 +44,12 @@ Scene::Scene()
     m_startFrame = std::make_unique<StartFrameObject>(m_root, *m_materials);
     m_highlightObject = std::make_unique<HighlightObject>(m_root, *m_materials);
     m_cell = std::make_unique<CellObject>(m_root, *m_materials);
+    m_liveCamera = std::make_unique<LiveCameraObject>(m_root, *m_materials);
 }
 
 Scene::~Scene() {
     // View objects first (they delete their entities), then the root with what is left.
+    m_liveCamera.reset();
     m_cell.reset();
     m_highlightObject.reset();
     m_saved.clear();
@@ -198,6 +201,11 @@ geometry::Aabb Scene::bounds() const {
 
 void Scene::setRobot(std::optional<RobotView> robot) {
     m_cell->setRobot(std::move(robot));
+}
+
+void Scene::setLiveCamera(const std::optional<ViewpointView>& view,
+                          const planning::CameraModel& camera, bool colliding) {
+    m_liveCamera->show(view, camera, colliding);
 }
 
 void Scene::setReachMarkers(std::vector<ReachMarker> markers, double radiusMm) {

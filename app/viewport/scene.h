@@ -28,6 +28,7 @@ class BackgroundObject;
 class CellObject;
 class GridObject;
 class HighlightObject;
+class LiveCameraObject;
 class Materials;
 class PanelObject;
 class SetObject;
@@ -77,6 +78,9 @@ public:
     void setRobot(std::optional<RobotView> robot);
     void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
     void setBaseMap(std::optional<BaseMapView> map);
+    /// The camera the robot carries during playback (live_camera_object.h); nullopt hides it.
+    void setLiveCamera(const std::optional<ViewpointView>& view,
+                       const planning::CameraModel& camera, bool colliding);
     const std::optional<ViewpointRef>& highlight() const { return m_highlight; }
 
     /// Where the camera is: the floor grid is hidden when seen from below.
@@ -107,6 +111,7 @@ public:
     const TravelObject& travelObject() const { return *m_travel; }
     const HighlightObject& highlightObject() const { return *m_highlightObject; }
     const CellObject& cellObject() const { return *m_cell; }
+    const LiveCameraObject& liveCameraObject() const { return *m_liveCamera; }
 
 private:
     void applyToggles(SetObject& set) const;
@@ -128,6 +133,7 @@ private:
     std::unique_ptr<TravelObject> m_travel;
     std::unique_ptr<HighlightObject> m_highlightObject;
     std::unique_ptr<CellObject> m_cell;
+    std::unique_ptr<LiveCameraObject> m_liveCamera;
     std::optional<ViewpointRef> m_highlight;
     SceneToggles m_toggles;
     bool m_eyeBelowFloor = false;

@@ -275,6 +275,11 @@ void Viewport::setRobot(std::optional<RobotView> robot) {
     syncCamera(); // the clipping planes take the robot in
 }
 
+void Viewport::setLiveCamera(const std::optional<ViewpointView>& view,
+                             const planning::CameraModel& camera, bool colliding) {
+    d->scene.setLiveCamera(view, camera, colliding);
+}
+
 void Viewport::setReachMarkers(std::vector<ReachMarker> markers, double radiusMm) {
     d->scene.setReachMarkers(std::move(markers), radiusMm);
 }
@@ -392,8 +397,8 @@ std::vector<std::int32_t> Viewport::visibleFacesIn(const QRect& widgetRect) cons
         const Vec3 toCentroid = centroid - eye;
         const double distance = toCentroid.norm();
         const auto hit = panel->rayCaster().intersect(eye, toCentroid / distance);
-        if (hit && (hit->face == static_cast<std::int32_t>(f) ||
-                    hit->distance >= distance * (1.0 - 1e-4)))
+        if (hit &&
+            (hit->face == static_cast<std::int32_t>(f) || hit->distance >= distance * (1.0 - 1e-4)))
             faces.push_back(static_cast<std::int32_t>(f));
     }
     return faces;

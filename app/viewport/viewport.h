@@ -70,6 +70,10 @@ public:
     void setRobot(std::optional<RobotView> robot);
     void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
     void setBaseMap(std::optional<BaseMapView> map);
+    /// The camera the robot carries during playback: frustum and footprint in world
+    /// coordinates; nullopt hides it.
+    void setLiveCamera(const std::optional<ViewpointView>& view,
+                       const planning::CameraModel& camera, bool colliding);
     /// The viewpoint drawn highlighted (selection sync with the Viewpoints table).
     void setHighlightedViewpoint(std::optional<ViewpointRef> ref);
     std::optional<ViewpointRef> highlightedViewpoint() const;
@@ -84,10 +88,10 @@ public:
     void setXray(bool on);
 
     /// Standard views (Z up), each fitted to the panel afterwards.
-    void viewFront(); ///< looking along +Y
-    void viewTop();   ///< looking down −Z, +Y up on screen
-    void viewSide();  ///< looking along −X (from the right)
-    void viewIso();   ///< from (+X, −Y, +Z)
+    void viewFront();  ///< looking along +Y
+    void viewTop();    ///< looking down −Z, +Y up on screen
+    void viewSide();   ///< looking along −X (from the right)
+    void viewIso();    ///< from (+X, −Y, +Z)
     void fitToPanel(); ///< frames the panel, the cameras and the travel path
     /// Puts the camera at `eye` looking at `target` (scripts, saved views).
     void lookAt(const geometry::Vec3& eye, const geometry::Vec3& target, const geometry::Vec3& up);

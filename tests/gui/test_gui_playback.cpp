@@ -2,7 +2,8 @@
 // reaches, Plan Path, then Travel → Simulate Robot; the dock's cycle time, collisions, flips,
 // clearance and move table are the Document's simulation; the timeline steps the robot drawn
 // in the viewport to each move's end joints (and between them mid-move); Play advances it; a
-// panel placed through a viewpoint marks the slider red and draws the link at fault red.
+// panel placed through a viewpoint marks the slider red and draws the link at fault red; the
+// camera's frustum and footprint follow the robot through the moves.
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
@@ -13,6 +14,7 @@
 #include "gui_fixtures.h"
 #include "robot_fixtures.h"
 #include "viewport/cell_object.h"
+#include "viewport/live_camera_object.h"
 #include "viewport/scene.h"
 #include "viewport/viewport.h"
 #include "widgets/timeline_widget.h"
@@ -203,6 +205,59 @@ private slots:
         timeline().setTime(*dock().playback().contactTime(hit) + 1e-3);
         QCOMPARE(robotView().drawnCollidingLink(), r.moves[hit].collision->link);
         QVERIFY(!dock().movesTable().item(static_cast<int>(hit), 4)->text().isEmpty());
+        // The camera carried into the plate is drawn in the contact colour.
+        const viewport::LiveCameraObject& camera = m_window->viewport().scene().liveCameraObject();
+        QVERIFY(camera.isShown() && camera.isColliding());
+    }
+
+    void cameraFrustumAndFootprintFollowTheRobot() {
+        // The plate's centre on the first camera's optical axis at the stand-off: there the
+        // footprint's centre is the plate's centre.
+        const planning::RigidTransform first = cameraPoses(5)[0];
+        const double d0 = doc().camera().standoffMm;
+        const geometry::Vec3 target = first.translation + d0 * first.rotation.col(2);
+        setUpCell(translation(target - doc().panelMesh()->bounds().center()));
+        simulate();
+        const viewport::Scene& scene = m_window->viewport().scene();
+        const motion::SimulationResult& r = doc().simulation()->result;
+
+        // The end of the move to the first camera (the travel order may visit it later).
+        std::size_t k = 0;
+        while (k < r.moves.size() && m_window->playbackView().stopKey(r.moves[k].to) !=
+                                         ViewpointKey{doc().sets().front().id, 0})
+            ++k;
+        QVERIFY(k + 1 < r.moves.size());
+        timeline().setTime(dock().playback().moveEnd(k));
+        const auto& live = robotView().drawnLiveCamera();
+        QVERIFY(live && scene.liveCameraObject().isShown());
+        QVERIFY(r.collisions > 0 || !scene.liveCameraObject().isColliding());
+        QCOMPARE_LE((live->pose.position - first.translation).norm(), 1e-3);
+        QCOMPARE_LE((live->pose.axis - first.rotation.col(2)).norm(), 1e-6);
+        QCOMPARE_LE((live->pose.right - first.rotation.col(0)).norm(), 1e-6);
+        QCOMPARE_LE((live->node - target).norm(), 1e-3);
+        QCOMPARE(live->footprint.size(), live->footprintOnSurface.size());
+        QVERIFY(!live->footprint.empty());
+        // The footprint lies on the plate's plane (placed with the panel), around the centre.
+        const double plateZ = target.z();
+        for (std::size_t p = 0; p < live->footprint.size(); ++p)
+            if (live->footprintOnSurface[p])
+                QCOMPARE_LE(std::abs(live->footprint[p].z() - plateZ), 1e-3);
+
+        // Mid-move it is neither at the move's start nor at its end, and still drawn.
+        const geometry::Vec3 atFirst = live->pose.position;
+        timeline().setTime(dock().playback().moveEnd(k + 1));
+        const geometry::Vec3 atSecond = robotView().drawnLiveCamera()->pose.position;
+        const double mid =
+            0.5 * (dock().playback().moveStart(k + 1) + dock().playback().moveEnd(k + 1));
+        timeline().setTime(mid);
+        const geometry::Vec3 between = robotView().drawnLiveCamera()->pose.position;
+        QVERIFY((between - atFirst).norm() > 1.0 && (between - atSecond).norm() > 1.0);
+        QVERIFY(scene.liveCameraObject().isShown());
+
+        // No playback (the simulation dropped when the panel moves): nothing drawn.
+        doc().setPlacement(translation(geometry::Vec3(0, 0, -2500)));
+        QVERIFY(!robotView().drawnLiveCamera());
+        QVERIFY(!scene.liveCameraObject().isShown());
     }
 };
 
