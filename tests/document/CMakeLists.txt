@@ -65,3 +65,12 @@ geocover_add_test(test_document_simulation SOURCES test_document_simulation.cpp
                   LIBRARIES geocover::document LABELS document TIMEOUT 180)
 target_compile_definitions(test_document_simulation PRIVATE
     GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+
+# Automatic coverage kept to the robot cell's reach, through the coverage planner plugins.
+geocover_add_test(test_document_reachable SOURCES test_document_reachable.cpp
+                  LIBRARIES document_test_support LABELS document TIMEOUT 300)
+target_compile_definitions(test_document_reachable PRIVATE
+    GEOCOVER_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+if(document_test_plugins)
+    add_dependencies(test_document_reachable ${document_test_plugins})
+endif()
