@@ -163,11 +163,7 @@ public:
             const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
             const bool stop = move.point == Point::Viewpoint || move.point == Point::ApproachStart;
             if (move.point == Point::Viewpoint)
-                body << comment(QStringLiteral("viewpoint %1 of %2: %3")
-                                    .arg(move.stop + 1)
-                                    .arg(m_path.order.size())
-                                    .arg(post::viewpointLabel(m_path.order[move.stop], m_setNames)),
-                                2);
+                body << comment(post::viewpointTitle(m_path, move.stop, m_setNames), 2);
             else if (move.point == Point::Via)
                 body << comment(QStringLiteral("via point %1 mm over the panel")
                                     .arg(post::fixed(move.viaLiftMm.value_or(0.0), 0)),
@@ -240,11 +236,7 @@ private:
                 (before == WaypointKind::Viewpoint && w.kind == WaypointKind::Retract);
             const bool stop = w.kind == WaypointKind::Viewpoint || w.kind == WaypointKind::Approach;
             if (w.kind == WaypointKind::Viewpoint)
-                out << comment(QStringLiteral("viewpoint %1 of %2: %3")
-                                   .arg(w.stop + 1)
-                                   .arg(m_path.order.size())
-                                   .arg(post::viewpointLabel(m_path.order[w.stop], m_setNames)),
-                               2);
+                out << comment(post::viewpointTitle(m_path, w.stop, m_setNames), 2);
             out << body + QStringLiteral("%1 p%2, %3, %4, tCamera \\WObj:=wPanel;")
                               .arg(k == 0 ? QStringLiteral("MoveJ") : QStringLiteral("MoveL"))
                               .arg(k - begin + 1)

@@ -199,6 +199,13 @@ QString viewpointLabel(const planning::TravelStop& stop, const QStringList& setN
         QStringLiteral("%1 (i %2, j %3)").arg(set).arg(stop.index.i).arg(stop.index.j));
 }
 
+QString viewpointTitle(const planning::TravelPath& path, int stop, const QStringList& setNames) {
+    return QStringLiteral("viewpoint %1 of %2: %3")
+        .arg(stop + 1)
+        .arg(path.order.size())
+        .arg(viewpointLabel(path.order[static_cast<std::size_t>(stop)], setNames));
+}
+
 QString fileStem(const QString& fileName) {
     return QFileInfo(fileName).completeBaseName();
 }

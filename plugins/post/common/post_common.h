@@ -80,6 +80,8 @@ std::vector<int> passedOver(const planning::TravelPath& path,
 QString fixed(double value, int decimals);
 /// "set 2 (i -1, j 3)", with the plan's set name when known; printable ASCII only.
 QString viewpointLabel(const planning::TravelStop& stop, const QStringList& setNames);
+/// "viewpoint 3 of 40: upper skin (i 2, j 1)", the comment before a viewpoint's move.
+QString viewpointTitle(const planning::TravelPath& path, int stop, const QStringList& setNames);
 /// Keeps printable ASCII, replaces anything else (and the characters in `banned`) with '_'.
 QString asciiOnly(const QString& text, const QString& banned = {});
 /// The file name without its last extension, and that extension (lower case, no dot).

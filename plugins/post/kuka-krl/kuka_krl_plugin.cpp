@@ -128,13 +128,7 @@ public:
             m.src << QStringLiteral("PTP XHOME");
         m.src << QStringLiteral("END");
 
-        m.dat << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
-              << QStringLiteral("DEFDAT %1").arg(name)
-              << comment(QStringLiteral("GeoCover poses: X Y Z mm in $BASE, A B C ZYX Euler deg"))
-              << QStringLiteral("DECL FRAME WOBJ={%1}")
-                     .arg(frameText(m_s.workObject.origin, m_s.workObject.angles))
-              << QStringLiteral("DECL FRAME TCP={%1}")
-                     .arg(frameText(m_s.tool.origin, m_s.tool.angles));
+        datHeader(m);
         for (std::size_t k = begin; k < end; ++k) {
             const Waypoint& w = m_path.waypoints[k];
             const planning::EulerZyx e =
@@ -180,13 +174,7 @@ public:
                                      .arg(stop + 1)
                                      .arg(m_path.order.size())
                                      .arg(post::viewpointLabel(m_path.order[stop], m_setNames)));
-        m.dat << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
-              << QStringLiteral("DEFDAT %1").arg(name)
-              << comment(QStringLiteral("GeoCover poses: X Y Z mm in $BASE, A B C ZYX Euler deg"))
-              << QStringLiteral("DECL FRAME WOBJ={%1}")
-                     .arg(frameText(m_s.workObject.origin, m_s.workObject.angles))
-              << QStringLiteral("DECL FRAME TCP={%1}")
-                     .arg(frameText(m_s.tool.origin, m_s.tool.angles));
+        datHeader(m);
         bool called = calls.isEmpty();
         const auto writeCalls = [&] {
             for (const QString& call : calls)
@@ -216,11 +204,7 @@ public:
                 speed = m_s.approachSpeedMmS;
             }
             if (move.point == Point::Viewpoint)
-                m.src << comment(
-                    QStringLiteral("viewpoint %1 of %2: %3")
-                        .arg(move.stop + 1)
-                        .arg(m_path.order.size())
-                        .arg(post::viewpointLabel(m_path.order[move.stop], m_setNames)));
+                m.src << comment(post::viewpointTitle(m_path, move.stop, m_setNames));
             else if (move.point == Point::Via)
                 m.src << comment(QStringLiteral("via point %1 mm over the panel")
                                      .arg(post::fixed(move.viaLiftMm.value_or(0.0), 0)));
@@ -239,6 +223,17 @@ public:
     }
 
 private:
+    /// The .dat's opening: access, DEFDAT and the frames.
+    void datHeader(Module& m) const {
+        m.dat << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
+              << QStringLiteral("DEFDAT %1").arg(m.name)
+              << comment(QStringLiteral("GeoCover poses: X Y Z mm in $BASE, A B C ZYX Euler deg"))
+              << QStringLiteral("DECL FRAME WOBJ={%1}")
+                     .arg(frameText(m_s.workObject.origin, m_s.workObject.angles))
+              << QStringLiteral("DECL FRAME TCP={%1}")
+                     .arg(frameText(m_s.tool.origin, m_s.tool.angles));
+    }
+
     const pluginapi::PostJointTarget* jointTarget(std::size_t k) const {
         if (!m_o.joints || k >= m_o.joints->size() || !(*m_o.joints)[k].valid)
             return nullptr;
@@ -280,10 +275,7 @@ private:
                 speed = wanted;
             }
             if (w.kind == WaypointKind::Viewpoint)
-                m.src << comment(QStringLiteral("viewpoint %1 of %2: %3")
-                                     .arg(w.stop + 1)
-                                     .arg(m_path.order.size())
-                                     .arg(post::viewpointLabel(m_path.order[w.stop], m_setNames)));
+                m.src << comment(post::viewpointTitle(m_path, w.stop, m_setNames));
             else if (w.kind == WaypointKind::Lift && before != WaypointKind::Lift)
                 m.src << comment(QStringLiteral("link over the safe plane"));
             // The very first motion of the program must be a PTP (block coincidence).
