@@ -456,6 +456,14 @@
         <source>Simulate the robot&apos;s program over the travel path: collisions, flips and cycle time (the Travel dock)</source>
         <translation>Das Roboterprogramm über den Verfahrweg simulieren: Kollisionen, Konfigurationswechsel und Taktzeit (Fenster Verfahrweg)</translation>
     </message>
+    <message>
+        <source>Only &amp;Reachable Viewpoints</source>
+        <translation>Nur e&amp;rreichbare Blickpunkte</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage, Fill Gaps and Optimise Coverage place only viewpoints the robot cell reaches, collision-free (needs a robot in the Robot dock)</source>
+        <translation>Automatische Abdeckung, Lücken füllen und Abdeckung optimieren setzen nur Blickpunkte, die die Roboterzelle kollisionsfrei erreicht (braucht einen Roboter im Roboter-Dock)</translation>
+    </message>
 </context>
 <context>
     <name>RobotMeshes</name>
@@ -1276,6 +1284,14 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Automatic Coverage: %1</source>
         <translation>Automatische Abdeckung: %1</translation>
+    </message>
+    <message>
+        <source>Reachable viewpoints only: %1 % of the coverable zone is out of the robot&apos;s reach; %2 % of the reachable part seen</source>
+        <translation>Nur erreichbare Blickpunkte: %1 % der abdeckbaren Zone liegen außer Reichweite des Roboters; %2 % des erreichbaren Teils gesehen</translation>
+    </message>
+    <message>
+        <source>%1, reachable viewpoints only</source>
+        <translation>%1, nur erreichbare Blickpunkte</translation>
     </message>
 </context>
 <context>

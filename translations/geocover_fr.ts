@@ -456,6 +456,14 @@
         <source>Simulate the robot&apos;s program over the travel path: collisions, flips and cycle time (the Travel dock)</source>
         <translation>Simuler le programme du robot sur la trajectoire : collisions, changements de configuration et temps de cycle (fenêtre Trajectoire)</translation>
     </message>
+    <message>
+        <source>Only &amp;Reachable Viewpoints</source>
+        <translation>Uniquement les points de vue a&amp;tteignables</translation>
+    </message>
+    <message>
+        <source>Automatic Coverage, Fill Gaps and Optimise Coverage place only viewpoints the robot cell reaches, collision-free (needs a robot in the Robot dock)</source>
+        <translation>Couverture automatique, Combler les lacunes et Optimiser la couverture ne placent que des points de vue que la cellule robot atteint sans collision (il faut un robot dans le dock Robot)</translation>
+    </message>
 </context>
 <context>
     <name>RobotMeshes</name>
@@ -1276,6 +1284,14 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Automatic Coverage: %1</source>
         <translation>Couverture automatique : %1</translation>
+    </message>
+    <message>
+        <source>Reachable viewpoints only: %1 % of the coverable zone is out of the robot&apos;s reach; %2 % of the reachable part seen</source>
+        <translation>Points de vue atteignables uniquement : %1 % de la zone couvrable est hors de portée du robot ; %2 % de la partie atteignable vue</translation>
+    </message>
+    <message>
+        <source>%1, reachable viewpoints only</source>
+        <translation>%1, points de vue atteignables uniquement</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 // MainWindow: the semi-automatic workflow of paper §2 (Plan menu), travel and help.
 #include "gui/main_window.h"
 
+#include "document/coverage_plan.h"
 #include "document/document.h"
 #include "document/path_json.h"
 #include "geometry/error.h"
@@ -48,6 +49,15 @@ QList<QPair<QString, QString>> mouseControls() {
     };
 }
 
+// What keeping to the robot's reach cost, for the Messages dock.
+QString reachableSummary(const planning::AdmissibleCoverage& r) {
+    const double coverable = std::max(r.coverableAreaMm2, 1e-9);
+    return MainWindow::tr("Reachable viewpoints only: %1 % of the coverable zone is out of the "
+                          "robot's reach; %2 % of the reachable part seen")
+        .arg(100.0 * r.unreachableAreaMm2() / coverable, 0, 'f', 1)
+        .arg(100.0 * r.admissibleCoverage(), 0, 'f', 2);
+}
+
 } // namespace
 
 void MainWindow::connectPlanActions() {
@@ -82,15 +92,20 @@ void MainWindow::connectPlanActions() {
     // The three actions run the coverage planner plugins (the same ones `geocover-cli auto
     // --planner` runs): Fill Gaps is the geodesic planner without new grids.
     connect(a.autoCoverage, &QAction::triggered, this, [this] {
-        startAutoCoverage(QStringLiteral("geodesic"), {}, tr("Automatic coverage"));
+        startAutoCoverage(QLatin1String(document::kGeodesicPlannerId), {},
+                          tr("Automatic coverage"));
     });
     connect(a.fillGaps, &QAction::triggered, this, [this] {
-        startAutoCoverage(QStringLiteral("geodesic"), {{QStringLiteral("grids"), false}},
+        startAutoCoverage(QLatin1String(document::kGeodesicPlannerId),
+                          {{QLatin1String(document::kGeodesicGridsParameter), false}},
                           tr("Filling gaps"));
     });
     connect(a.optimiseCoverage, &QAction::triggered, this, [this] {
         startAutoCoverage(QStringLiteral("optimise"), {}, tr("Optimising coverage"));
     });
+    // Only Reachable Viewpoints needs a cell; a cell's change may enable or disable it.
+    connect(m_document.get(), &document::Document::cellChanged, this,
+            [this] { syncPlanMenus(); });
     addFurtherCoveragePlanners();
     addTargetCoverageBox();
     connect(a.evaluateCoverage, &QAction::triggered, this, &MainWindow::startCoverageEvaluation);
@@ -125,6 +140,9 @@ void MainWindow::connectPlanActions() {
                                    .arg(outcome.coverage.coverage * 100.0, 0, 'f', 2)
                                    .arg(message)
                              : tr("Coverage planning stopped: %1").arg(message));
+                if (finished && outcome.reachable)
+                    m_messages->append(MessageLog::Level::Info,
+                                       reachableSummary(*outcome.reachable));
                 if (finished && outcome.lowerBound > 0)
                     m_messages->append(MessageLog::Level::Info,
                                        tr("Optimiser: no plan from its candidates needs fewer "
@@ -272,9 +290,13 @@ void MainWindow::startAutoCoverage(const QString& plannerId, const QVariantMap& 
         request.projectionFactor = m_document->camera().projectionFactor;
     }
     request.targetCoverage = m_settings.value("preferences/targetCoverage", 0.995).toDouble();
+    request.reachableOnly =
+        m_actions.reachableOnly->isEnabled() && m_actions.reachableOnly->isChecked();
     try {
         m_document->requestAutoCoverage(request);
-        m_progress->begin(title, [this] { m_document->cancelAutoCoverage(); });
+        m_progress->begin(request.reachableOnly ? tr("%1, reachable viewpoints only").arg(title)
+                                                : title,
+                          [this] { m_document->cancelAutoCoverage(); });
     } catch (const InputError& e) {
         fail(tr("Automatic coverage"), QString::fromStdString(e.what()));
     }
@@ -364,6 +386,7 @@ void MainWindow::syncPlanMenus() {
     for (QAction* action : m_actions.postGroup->actions())
         action->setChecked(action->data().toString() == m_document->exportSettings().postId);
     m_actions.flipOuterSide->setChecked(m_document->outerSideFlipped());
+    m_actions.reachableOnly->setEnabled(m_document->cell().has_value());
 }
 
 void MainWindow::applyStartOptions(const GuiOptions& options) {

@@ -171,6 +171,12 @@ void createPlanMenu(QMainWindow& w, WindowActions& a) {
                                QObject::tr("Choose the fewest viewpoints from grid and normal "
                                            "candidates (set cover), with a lower bound"),
                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    a.reachableOnly = m.toggle(QObject::tr("Only &Reachable Viewpoints"),
+                               QObject::tr("Automatic Coverage, Fill Gaps and Optimise Coverage "
+                                           "place only viewpoints the robot cell reaches, "
+                                           "collision-free (needs a robot in the Robot dock)"),
+                               {}, false);
+    a.reachableOnly->setObjectName(QStringLiteral("reachableOnly"));
     a.evaluateCoverage = m.add(QObject::tr("&Evaluate Coverage"),
                                QObject::tr("Compute the coverage of the saved sets (heat map)"),
                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));

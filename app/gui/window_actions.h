@@ -58,6 +58,7 @@ struct WindowActions {
     QAction* autoCoverage = nullptr;
     QAction* fillGaps = nullptr;
     QAction* optimiseCoverage = nullptr;
+    QAction* reachableOnly = nullptr; ///< checkable: the three above keep to the robot's reach
     QAction* evaluateCoverage = nullptr;
     QAction* editZone = nullptr;
     QAction* flipOuterSide = nullptr;
