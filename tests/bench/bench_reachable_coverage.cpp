@@ -84,6 +84,19 @@ void BM_FilterIkAndCollision(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterIkAndCollision);
 
+/// The same with the camera 200 mm out from the flange (its body clear of the wrist).
+void BM_FilterIkAndCollisionMounted(benchmark::State& state) {
+    const Cell& c = cell();
+    robot::ReachOptions reach = c.reach;
+    reach.mount.translation = geometry::Vec3(0, 0, 200);
+    motion::CollisionOptions collision = collisionOptions(c);
+    collision.mount = reach.mount;
+    const document::ReachableViewpoints filter(c.model, c.solver, reach, {}, &c.mesh->mesh(),
+                                               collision);
+    runFilter(state, filter.filter());
+}
+BENCHMARK(BM_FilterIkAndCollisionMounted);
+
 /// The unreachable area: the admissible zone of the plate (probe candidates, what they see).
 void BM_AdmissibleZone(benchmark::State& state) {
     const Cell& c = cell();
