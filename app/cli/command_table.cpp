@@ -30,7 +30,11 @@ std::span<const Command> commands() {
                 "auto MESH [--planner geodesic|optimise] [--planner-param KEY=VALUE]... "
                 "[--criterion ID] [--param KEY=VALUE]... [--pf F] [--grid-pf F] "
                 "[--target-coverage F] [--max-sets N] [--no-fill] "
-                "[--zone outer|all|FILE] [-o PLAN.json] [--d0 MM] [--vfov DEG] [--width PX] "
+                "[--zone outer|all|FILE] [-o PLAN.json] [--reachable] "
+                "[--robot ID | --robot-file URDF] [--solver ID] [--solver-param KEY=VALUE]... "
+                "[--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] "
+                "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] "
+                "[--tilt-tol DEG] [--standoff-tol MM] [--d0 MM] [--vfov DEG] [--width PX] "
                 "[--height PX] [--search-angle DEG] [--flip-side] [--units U] "
                 "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion]",
                 runAutoCommand},
@@ -43,7 +47,10 @@ std::span<const Command> commands() {
                 "fill MESH PLAN.json [--target-coverage F] [--max-viewpoints N] [--name NAME] "
                 "[--zone outer|all|FILE] [--flip-side] [--sharp-angle DEG] "
                 "[--max-incidence DEG] [--depth-tolerance F] [--no-occlusion] [--units U] "
-                "[-o PLAN.json]",
+                "[-o PLAN.json] [--reachable] [--robot ID | --robot-file URDF] [--solver ID] "
+                "[--solver-param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] "
+                "[--no-roll] [--limit-margin DEG] [--wrist-singular DEG] "
+                "[--min-manipulability F] [--roll-tol DEG] [--tilt-tol DEG] [--standoff-tol MM]",
                 runFillCommand},
         Command{"prune",
                 "prune MESH PLAN.json [--target-coverage F] [--zone outer|all|FILE] "

@@ -11,9 +11,10 @@ const QString kSolverParam = QStringLiteral("solver-param");
 } // namespace
 
 const char* const kReachableUsage =
-    "[--reachable --robot ID|--robot-file URDF [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] "
-    "[--solver ID] [--solver-param KEY=VALUE]... [--roll-tol DEG] [--tilt-tol DEG] "
-    "[--standoff-tol MM] ...]";
+    "[--reachable] [--robot ID | --robot-file URDF] [--solver ID] [--solver-param KEY=VALUE]... "
+    "[--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] "
+    "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] [--tilt-tol DEG] "
+    "[--standoff-tol MM]";
 
 QList<QCommandLineOption> reachableOptions() {
     QList<QCommandLineOption> options{
