@@ -63,16 +63,17 @@ std::span<const Command> commands() {
                 "travel PLAN.json [--planner ID] [--param KEY=VALUE]... [--mesh MESH] "
                 "[--units U] [-o PATH.json]",
                 runTravelCommand},
-        Command{"export",
-                "export PATH.json|PLAN.json|P.cppproj --post ID [--param KEY=VALUE]... [--planner "
-                "ID] [--planner-param KEY=VALUE]... [--mesh MESH] [--units U] [--robot ID | "
-                "--robot-file URDF] [--solver ID] [--solver-param KEY=VALUE]... [--base "
-                "X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] "
-                "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] [--tilt-tol "
-                "DEG] [--standoff-tol MM] [--margin MM] [--floor Z | --no-floor] [--camera-box "
-                "X,Y,Z] [--home J1,...,J6] [--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] "
-                "[--watch MM] [--flip-penalty S] [--near-clearance-only] [--force] -o FILE",
-                runExportCommand},
+        Command{
+            "export",
+            "export PATH.json|PLAN.json|P.cppproj --post ID [--param KEY=VALUE]... [--planner "
+            "ID] [--planner-param KEY=VALUE]... [--mesh MESH] [--units U] [--robot ID | "
+            "--robot-file URDF] [--solver ID] [--solver-param KEY=VALUE]... [--base "
+            "X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] [--limit-margin DEG] "
+            "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] [--tilt-tol "
+            "DEG] [--standoff-tol MM] [--margin MM] [--floor Z | --no-floor] [--camera-box "
+            "X,Y,Z] [--home J1,...,J6] [--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] "
+            "[--watch MM] [--flip-penalty S] [--near-clearance-only] [--force] [--record] -o FILE",
+            runExportCommand},
         Command{"project",
                 "project new|info|run|export ... (`geocover-cli project SUBCOMMAND --help`)",
                 runProjectCommand},
