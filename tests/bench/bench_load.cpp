@@ -1,16 +1,21 @@
-// Loading large binary STL files (target: a 5-million-triangle file loads with bounded memory):
-// reading, clean-up, PanelMesh (connectivity, normals, fold angles) and the Embree ray index, at
-// ~1M and ~5M triangles, one phase at a time and all together.
+// Loading large binary STL files (issue #18: a 5-million-triangle file opens in <= 3 s CPU and
+// <= 200 bytes a triangle at the peak): reading, clean-up (weld, duplicates, orientation),
+// PanelMesh (MeshTopology, then normals, areas and fold angles), the Embree ray index and the
+// geodesic walk's layout, at ~1M and ~5M triangles, one phase at a time and all together.
 //
 //   bench_load --benchmark_counters_tabular=true
 //
 // The files are the `cylinder-cutouts` sample written as binary STL into GEOCOVER_BENCH_DATA_DIR
 // on first use (50 MB and 250 MB), then reused. Times are process CPU time (Embree builds on
 // several threads). BM_Load reports the peak resident memory the load adds, in bytes per
-// triangle: the high-water mark is reset (/proc/self/clear_refs) and freed memory given back
-// (malloc_trim) before each run, so earlier benchmarks and file generation do not count.
+// triangle: the kernel's high-water mark of the resident set (VmHWM, what getrusage's maxrss
+// reports) is reset (/proc/self/clear_refs) and freed memory given back (malloc_trim) before
+// each run, so earlier benchmarks and file generation do not count. The peak is taken up to the
+// ray index (what the target is about); the walk layout, built after it on the GUI's worker or
+// on the first trace, adds its own 132 bytes a face and is reported apart (walk_B_per_tri).
 
 #include "geometry/mesh_cleanup.h"
+#include "geometry/mesh_topology.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/ray_caster.h"
 #include "io/mesh_reader.h"
@@ -18,6 +23,7 @@
 #include "samples/samples.h"
 
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -134,6 +140,31 @@ void BM_PanelMesh(benchmark::State& state) {
     state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
 }
 
+// MeshTopology's constructor alone: the part of PanelMesh that builds connectivity (the rest
+// of BM_PanelMesh is normals, areas and fold angles).
+void BM_Topology(benchmark::State& state) {
+    const Stage& s = stage(state.range(0));
+    for (auto _ : state) {
+        const geometry::MeshTopology topology(s.clean.triangles, s.clean.positions.size());
+        benchmark::DoNotOptimize(&topology);
+    }
+    state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
+}
+
+// The walk layout (Morton order, packed records) of a panel already made.
+void BM_WalkLayout(benchmark::State& state) {
+    const Stage& s = stage(state.range(0));
+    std::unique_ptr<geometry::PanelMesh> panel;
+    for (auto _ : state) {
+        state.PauseTiming();
+        panel.reset();
+        panel = std::make_unique<geometry::PanelMesh>(geometry::TriangleMesh(s.clean));
+        state.ResumeTiming();
+        panel->prepareWalkLayout();
+    }
+    state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
+}
+
 void BM_RayIndex(benchmark::State& state) {
     const Stage& s = stage(state.range(0));
     for (auto _ : state) {
@@ -148,8 +179,10 @@ void BM_RayIndex(benchmark::State& state) {
 void BM_Load(benchmark::State& state) {
     const std::filesystem::path file = stlFile(state.range(0));
     currentStage().reset(); // the one-phase benchmarks' meshes would blur the baseline
-    double phase[4] = {0, 0, 0, 0};
-    double peakKb = 0.0, residentKb = 0.0;
+    constexpr int kPhases = 5;
+    double phase[kPhases] = {0, 0, 0, 0, 0};
+    double wall = 0.0;
+    double peakKb = 0.0, residentKb = 0.0, walkKb = 0.0;
     std::size_t triangles = 0;
     std::unique_ptr<geometry::PanelMesh> panel;
     for (auto _ : state) {
@@ -161,6 +194,7 @@ void BM_Load(benchmark::State& state) {
             state.SkipWithError("cannot reset the peak resident size (/proc/self/clear_refs)");
             break;
         }
+        const auto wallStart = std::chrono::steady_clock::now();
         double t = cpuSeconds();
         auto lap = [&](int k) {
             const double now = cpuSeconds();
@@ -176,14 +210,21 @@ void BM_Load(benchmark::State& state) {
         lap(2);
         benchmark::DoNotOptimize(&panel->rayCaster());
         lap(3);
-        peakKb = std::max(peakKb, static_cast<double>(statusKb("VmHWM:") - *base));
+        wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        const long peak = statusKb("VmHWM:");
+        peakKb = std::max(peakKb, static_cast<double>(peak - *base));
         residentKb = static_cast<double>(statusKb("VmRSS:") - *base);
+        panel->prepareWalkLayout(); // what a traceable panel adds after the target's figure
+        lap(4);
+        walkKb = std::max(walkKb, static_cast<double>(statusKb("VmHWM:") - peak));
     }
     const auto runs =
         static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
-    const char* names[4] = {"read_s", "cleanup_s", "panel_s", "rayindex_s"};
-    for (int k = 0; k < 4; ++k)
+    const char* names[kPhases] = {"read_s", "cleanup_s", "panel_s", "rayindex_s", "walk_s"};
+    for (int k = 0; k < kPhases; ++k)
         state.counters[names[k]] = phase[k] / runs;
+    state.counters["open_wall_s"] = wall / runs; // read to ray index, wall-clock
+    state.counters["walk_B_per_tri"] = walkKb * 1024.0 / std::max<double>(triangles, 1.0);
     const double n = static_cast<double>(std::max<std::size_t>(triangles, 1));
     state.counters["triangles"] = static_cast<double>(triangles);
     state.counters["peak_MB"] = peakKb / 1024.0;
@@ -198,7 +239,9 @@ bool registerAll() {
             {"BM_ReadStl", BM_ReadStl},
             {"BM_Cleanup", BM_Cleanup},
             {"BM_PanelMesh", BM_PanelMesh},
+            {"BM_Topology", BM_Topology},
             {"BM_RayIndex", BM_RayIndex},
+            {"BM_WalkLayout", BM_WalkLayout},
             {"BM_Load", BM_Load}};
         for (const auto& [name, function] : phases)
             benchmark::RegisterBenchmark(name, function)
