@@ -2,6 +2,7 @@
 # Plain C++20 with Eigen and Embree: no Qt here, so planning code and tests stay light.
 add_library(geocover_geometry STATIC
     src/mesh.cpp
+    src/large_buffer.cpp
     src/mesh_cleanup.cpp
     src/vertex_weld.cpp
     src/mesh_topology.cpp

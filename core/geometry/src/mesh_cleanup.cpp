@@ -3,6 +3,7 @@
 #include "detail/edge_groups.h"
 #include "detail/vertex_weld.h"
 #include "geometry/error.h"
+#include "geometry/large_buffer.h"
 
 #include <Eigen/Geometry>
 
@@ -73,7 +74,8 @@ std::size_t dropDuplicates(const std::vector<Triangle>& triangles, std::size_t v
 // vertices, compacting in place.
 void removeBadTriangles(TriangleMesh& mesh, CleanupReport& report) {
     std::vector<Triangle>& triangles = mesh.triangles;
-    std::vector<std::uint8_t> keep(triangles.size(), 1);
+    std::vector<std::uint8_t> keep;
+    assignLarge(keep, triangles.size(), std::uint8_t{1});
     for (std::size_t f = 0; f < triangles.size(); ++f)
         if (isDegenerate(mesh, triangles[f])) {
             keep[f] = 0;
@@ -88,9 +90,10 @@ void removeBadTriangles(TriangleMesh& mesh, CleanupReport& report) {
 }
 
 void removeUnreferencedVertices(TriangleMesh& mesh, CleanupReport& report) {
-    std::vector<std::int32_t> newIndex(mesh.positions.size(), -1);
+    std::vector<std::int32_t> newIndex;
+    assignLarge(newIndex, mesh.positions.size(), -1);
     std::vector<Vec3> positions;
-    positions.reserve(mesh.positions.size());
+    reserveLarge(positions, mesh.positions.size());
     for (Triangle& t : mesh.triangles)
         for (std::int32_t& v : t) {
             if (newIndex[v] < 0) {
@@ -116,7 +119,8 @@ constexpr std::int32_t kSharedEdge = -2; // more than two faces on the edge
 // run), or kOpenEdge / kSharedEdge. MeshTopology calls an edge whose two halves run the same
 // way non-manifold, which is exactly what orientation has to see through.
 std::vector<std::int32_t> edgePartners(const TriangleMesh& mesh) {
-    std::vector<std::int32_t> partner(3 * mesh.triangles.size(), kOpenEdge);
+    std::vector<std::int32_t> partner;
+    assignLarge(partner, 3 * mesh.triangles.size(), kOpenEdge);
     detail::forEachEdge(mesh.triangles, mesh.positions.size(),
                         [&](std::span<const std::int32_t> halves) {
                             if (halves.size() == 2) {
@@ -171,7 +175,8 @@ ComponentWalk walkComponent(const TriangleMesh& mesh, const std::vector<std::int
 void orientComponents(TriangleMesh& mesh, CleanupReport& report) {
     const std::vector<std::int32_t> partner = edgePartners(mesh);
     const std::size_t faceCount = mesh.triangles.size();
-    std::vector<std::int8_t> flip(faceCount, -1);
+    std::vector<std::int8_t> flip;
+    assignLarge(flip, faceCount, std::int8_t{-1});
     std::vector<std::int32_t> component;
     for (std::size_t seed = 0; seed < faceCount; ++seed) {
         if (flip[seed] >= 0)

@@ -1,6 +1,7 @@
 #include "geometry/mesh_topology.h"
 
 #include "detail/edge_groups.h"
+#include "geometry/large_buffer.h"
 
 #include <algorithm>
 #include <numeric>
@@ -10,7 +11,10 @@ namespace {
 
 struct UnionFind {
     std::vector<std::int32_t> parent;
-    explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    explicit UnionFind(std::size_t n) {
+        resizeLarge(parent, n);
+        std::iota(parent.begin(), parent.end(), 0);
+    }
     std::int32_t find(std::int32_t x) {
         while (parent[x] != x) {
             parent[x] = parent[parent[x]];
@@ -29,9 +33,9 @@ MeshTopology::MeshTopology(const std::vector<Triangle>& triangles, std::size_t v
     auto from = [&](std::int32_t h) { return triangles[h / 3][h % 3]; };
     auto to = [&](std::int32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
 
-    m_twin.assign(halfedgeCount, kBoundary);
-    m_edgeOfHalfedge.assign(halfedgeCount, -1);
-    m_boundaryVertex.assign(vertexCount, 0);
+    assignLarge(m_twin, halfedgeCount, kBoundary);
+    assignLarge(m_edgeOfHalfedge, halfedgeCount, -1);
+    assignLarge(m_boundaryVertex, vertexCount, std::uint8_t{0});
     UnionFind components(faceCount);
     std::int32_t edgeIndex = 0;
     detail::forEachEdge(triangles, vertexCount, [&](std::span<const std::int32_t> halves) {
@@ -60,20 +64,23 @@ MeshTopology::MeshTopology(const std::vector<Triangle>& triangles, std::size_t v
     m_edgeCount = static_cast<std::size_t>(edgeIndex);
 
     // Vertex -> faces in compressed rows.
-    m_vertexFaceStart.assign(vertexCount + 1, 0);
+    assignLarge(m_vertexFaceStart, vertexCount + 1, 0);
     for (const Triangle& t : triangles)
         for (std::int32_t v : t)
             ++m_vertexFaceStart[v + 1];
     std::partial_sum(m_vertexFaceStart.begin(), m_vertexFaceStart.end(), m_vertexFaceStart.begin());
-    m_vertexFaces.resize(halfedgeCount);
-    std::vector<std::int32_t> fill(m_vertexFaceStart.begin(), m_vertexFaceStart.end() - 1);
+    resizeLarge(m_vertexFaces, halfedgeCount);
+    std::vector<std::int32_t> fill;
+    reserveLarge(fill, vertexCount);
+    fill.assign(m_vertexFaceStart.begin(), m_vertexFaceStart.end() - 1);
     for (std::size_t f = 0; f < faceCount; ++f)
         for (std::int32_t v : triangles[f])
             m_vertexFaces[fill[v]++] = static_cast<std::int32_t>(f);
 
     // Components, numbered densely in order of first appearance.
-    m_component.assign(faceCount, -1);
-    std::vector<std::int32_t> idOfRoot(faceCount, -1);
+    assignLarge(m_component, faceCount, -1);
+    std::vector<std::int32_t> idOfRoot;
+    assignLarge(idOfRoot, faceCount, -1);
     for (std::size_t f = 0; f < faceCount; ++f) {
         const std::int32_t root = components.find(static_cast<std::int32_t>(f));
         if (idOfRoot[root] < 0)

@@ -1,6 +1,7 @@
 #include "geometry/panel_mesh.h"
 
 #include "detail/walk_layout.h"
+#include "geometry/large_buffer.h"
 #include "geometry/ray_caster.h"
 
 #include <algorithm>
@@ -39,8 +40,8 @@ PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     , m_walkOrder(walkOrder)
     , m_hasWalkLayout(m_mesh.triangles.size() >= walkLayoutMinFaces()) {
     const std::size_t faces = m_mesh.triangles.size();
-    m_faceNormal.resize(faces);
-    m_faceArea.resize(faces);
+    resizeLarge(m_faceNormal, faces);
+    resizeLarge(m_faceArea, faces);
     double edgeLengthSum = 0.0;
     for (std::size_t f = 0; f < faces; ++f) {
         const Vec3 n = faceAreaVector(m_mesh, f);
@@ -54,7 +55,7 @@ PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
     }
     m_meanEdgeLength = faces > 0 ? edgeLengthSum / (3.0 * static_cast<double>(faces)) : 0.0;
 
-    m_fold.assign(m_topology.edgeCount(), std::numbers::pi);
+    assignLarge(m_fold, m_topology.edgeCount(), std::numbers::pi);
     for (std::int32_t h = 0; h < static_cast<std::int32_t>(3 * faces); ++h) {
         const std::int32_t twin = m_topology.twin(h);
         if (twin < h)

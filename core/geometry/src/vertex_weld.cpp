@@ -1,5 +1,7 @@
 #include "detail/vertex_weld.h"
 
+#include "geometry/large_buffer.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -113,7 +115,8 @@ struct Keyed {
 void radixSort(std::vector<Keyed>& items, int keyBits) {
     constexpr int kDigit = 11;
     constexpr std::uint64_t kMask = (1u << kDigit) - 1;
-    std::vector<Keyed> buffer(items.size());
+    std::vector<Keyed> buffer;
+    resizeLarge(buffer, items.size());
     std::vector<std::size_t> start(std::size_t{1} << kDigit);
     for (int shift = 0; shift < keyBits; shift += kDigit) {
         std::fill(start.begin(), start.end(), 0);
@@ -137,7 +140,8 @@ struct Crowded {
 // forward with the sweep; a pair of cells found marks the vertices of both.
 Crowded crowdedVertices(const std::vector<Vec3>& positions, const CellGrid& grid) {
     const std::size_t n = positions.size();
-    std::vector<Keyed> sorted(n);
+    std::vector<Keyed> sorted;
+    resizeLarge(sorted, n);
     for (std::size_t i = 0; i < n; ++i)
         sorted[i] = {grid.key(grid.locate(positions[i]).cell), static_cast<std::int32_t>(i)};
     radixSort(sorted, grid.keyBits());
@@ -155,7 +159,8 @@ Crowded crowdedVertices(const std::vector<Vec3>& positions, const CellGrid& grid
             ++end;
         return end;
     };
-    Crowded crowded{std::vector<std::uint8_t>(n, 0), 0};
+    Crowded crowded;
+    assignLarge(crowded.vertex, n, std::uint8_t{0});
     auto mark = [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
             crowded.vertex[static_cast<std::size_t>(sorted[i].vertex)] = 1;
@@ -277,7 +282,8 @@ std::vector<std::int32_t> weldMap(const std::vector<Vec3>& positions, const Aabb
         return std::vector<std::int32_t>(positions.size(), 0);
     const CellGrid grid(box, tolerance);
     const Crowded crowded = crowdedVertices(positions, grid);
-    std::vector<std::int32_t> target(positions.size());
+    std::vector<std::int32_t> target;
+    resizeLarge(target, positions.size());
     std::iota(target.begin(), target.end(), 0);
     if (crowded.cells == 0)
         return target;

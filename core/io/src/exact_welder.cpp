@@ -1,6 +1,7 @@
 #include "exact_welder.h"
 
 #include "file_access.h"
+#include "geometry/large_buffer.h"
 
 #include <limits>
 
@@ -20,8 +21,9 @@ ExactWelder::ExactWelder(std::vector<geometry::Vec3>& positions, std::size_t exp
                          std::string_view name)
     : m_positions(positions)
     , m_name(name)
-    , m_slots(tableSizeFor(expectedVertices))
-    , m_mask(m_slots.size() - 1) {}
+    , m_mask(tableSizeFor(expectedVertices) - 1) {
+    geometry::assignLarge(m_slots, m_mask + 1, Slot{});
+}
 
 std::int32_t ExactWelder::insert(std::size_t slot, std::uint32_t tag, const geometry::Vec3& p) {
     const std::size_t vertex = m_positions.size();
@@ -35,7 +37,8 @@ std::int32_t ExactWelder::insert(std::size_t slot, std::uint32_t tag, const geom
 }
 
 void ExactWelder::grow() {
-    std::vector<Slot> old(m_slots.size() * 2);
+    std::vector<Slot> old;
+    geometry::assignLarge(old, m_slots.size() * 2, Slot{});
     old.swap(m_slots);
     m_mask = m_slots.size() - 1;
     for (const Slot& s : old) {

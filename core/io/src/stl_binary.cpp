@@ -1,5 +1,6 @@
 #include "exact_welder.h"
 #include "file_access.h"
+#include "geometry/large_buffer.h"
 #include "stl_parts.h"
 
 #include <bit>
@@ -68,10 +69,10 @@ geometry::TriangleMesh readBinaryStl(ByteSource& source, std::string_view name,
     const std::size_t count = checkedCount(loadU32(header + 80), source.size(), name, warnings);
 
     geometry::TriangleMesh mesh;
-    mesh.triangles.reserve(count);
+    geometry::reserveLarge(mesh.triangles, count);
     // A closed mesh has about half as many vertices as triangles, an open one a little more.
     const std::size_t expectedVertices = count / 2 + count / 16 + 16;
-    mesh.positions.reserve(expectedVertices);
+    geometry::reserveLarge(mesh.positions, expectedVertices);
     ExactWelder welder(mesh.positions, expectedVertices, name);
     NormalCheck normals;
     std::vector<char> block(std::min(count, kBlockTriangles) * kRecordBytes);

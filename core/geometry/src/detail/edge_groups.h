@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/large_buffer.h"
 #include "geometry/mesh.h"
 
 #include <algorithm>
@@ -20,13 +21,15 @@ struct Buckets {
     std::vector<std::int32_t> order;
 
     template <class KeyOf>
-    Buckets(std::size_t count, std::size_t keyCount, KeyOf keyOf)
-        : start(keyCount + 1, 0)
-        , order(count) {
+    Buckets(std::size_t count, std::size_t keyCount, KeyOf keyOf) {
+        assignLarge(start, keyCount + 1, 0);
+        resizeLarge(order, count);
         for (std::size_t i = 0; i < count; ++i)
             ++start[static_cast<std::size_t>(keyOf(i)) + 1];
         std::partial_sum(start.begin(), start.end(), start.begin());
-        std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+        std::vector<std::int32_t> fill;
+        reserveLarge(fill, keyCount);
+        fill.assign(start.begin(), start.end() - 1);
         for (std::size_t i = 0; i < count; ++i)
             order[fill[static_cast<std::size_t>(keyOf(i))]++] = static_cast<std::int32_t>(i);
     }
