@@ -15,6 +15,7 @@ add_library(geocover_geometry STATIC
 )
 add_library(geocover::geometry ALIAS geocover_geometry)
 target_include_directories(geocover_geometry PUBLIC "${PROJECT_SOURCE_DIR}/core")
-target_link_libraries(geocover_geometry PUBLIC Eigen3::Eigen PRIVATE embree)
+find_package(Threads REQUIRED)
+target_link_libraries(geocover_geometry PUBLIC Eigen3::Eigen PRIVATE embree Threads::Threads)
 set_target_properties(geocover_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 geocover_set_warnings(geocover_geometry)

@@ -33,13 +33,22 @@ void setWalkLayoutMinFaces(std::size_t faces);
 /// MB); bench_walk's walk at 20k faces is slower with the layout, at 2M 3-7 times faster.
 inline constexpr std::size_t kWalkLayoutMinFaces = std::size_t{1} << 16;
 
+/// When PanelMesh builds its Embree ray index: on the first rayCaster() call (what a panel that
+/// is only traced or measured wants), or while the panel itself is made (what opening a panel
+/// for planning wants: the index is built beside the topology, on a second thread, and before
+/// the per-face arrays exist, so Embree's build buffers never add to all of the panel).
+enum class RayIndexBuild { OnFirstUse, WithPanel };
+
 /// An immutable, cleaned panel mesh with everything derived from it computed once: face normals
 /// and areas, connectivity, fold angles of edges, and (built on first use) the ray index.
 /// Shared between threads read-only.
 class PanelMesh {
 public:
     /// Takes a mesh that has been through cleanupMesh().
-    explicit PanelMesh(TriangleMesh mesh, WalkOrder walkOrder = defaultWalkOrder());
+    explicit PanelMesh(TriangleMesh mesh, WalkOrder walkOrder = defaultWalkOrder(),
+                       RayIndexBuild rayIndex = RayIndexBuild::OnFirstUse);
+    PanelMesh(TriangleMesh mesh, RayIndexBuild rayIndex)
+        : PanelMesh(std::move(mesh), defaultWalkOrder(), rayIndex) {}
     ~PanelMesh();
     PanelMesh(const PanelMesh&) = delete;
     PanelMesh& operator=(const PanelMesh&) = delete;
@@ -75,6 +84,9 @@ public:
     void prepareWalkLayout() const { walkLayout(); }
 
 private:
+    void computeFaceQuantities();
+    void computeFoldAngles();
+
     TriangleMesh m_mesh;
     MeshTopology m_topology;
     std::vector<Vec3> m_faceNormal;

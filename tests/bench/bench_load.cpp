@@ -174,8 +174,10 @@ void BM_RayIndex(benchmark::State& state) {
     state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
 }
 
-// What opening a panel costs, as `geocover-cli` and the GUI do it: read, clean up, PanelMesh,
-// ray index. Counters: CPU seconds per phase, and the memory at the peak and once loaded.
+// What opening a panel costs, as `geocover-cli` and the GUI do it: read, clean up, PanelMesh
+// with its ray index (RayIndexBuild::WithPanel: Embree beside the topology), then the walk
+// layout. Counters: CPU seconds per phase (rayindex_s is what rayCaster() still takes after the
+// panel: nothing), the wall time, and the memory at the peak and once loaded.
 void BM_Load(benchmark::State& state) {
     const std::filesystem::path file = stlFile(state.range(0));
     currentStage().reset(); // the one-phase benchmarks' meshes would blur the baseline
@@ -206,7 +208,8 @@ void BM_Load(benchmark::State& state) {
         geometry::cleanupMesh(read.mesh);
         lap(1);
         triangles = read.mesh.triangleCount();
-        panel = std::make_unique<geometry::PanelMesh>(std::move(read.mesh));
+        panel = std::make_unique<geometry::PanelMesh>(std::move(read.mesh),
+                                                      geometry::RayIndexBuild::WithPanel);
         lap(2);
         benchmark::DoNotOptimize(&panel->rayCaster());
         lap(3);

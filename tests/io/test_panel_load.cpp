@@ -186,13 +186,13 @@ std::string traceDigest(const PanelMesh& panel) {
     return d.hex();
 }
 
-Digests digestsOf(TriangleMesh mesh, bool clean) {
+Digests digestsOf(TriangleMesh mesh, bool clean, RayIndexBuild rayIndex) {
     CleanupReport report;
     if (clean)
         report = cleanupMesh(mesh);
     Digests out;
     out.mesh = meshDigest(mesh, report);
-    const PanelMesh panel(std::move(mesh));
+    const PanelMesh panel(std::move(mesh), rayIndex);
     out.topology = topologyDigest(panel);
     out.derived = derivedDigest(panel);
     out.rays = rayDigest(panel);
@@ -222,6 +222,12 @@ std::vector<Case> corpus(const QTemporaryDir& dir) {
     const QString tmp = dir.path() + "/";
     std::vector<Case> c = {
         {"flat grid", [] { return flatGrid(30, 20, 1000, 600); }},
+        // Large enough (from 20k faces) for PanelMesh's two threads.
+        {"flat grid 60k", [] { return flatGrid(200, 150, 2000, 1500); }},
+        {"cylinder-cutouts 50k",
+         [] {
+             return samples::makeSample("cylinder-cutouts", {0.0, 5.0});
+         }},
         {"closed cylinder", [] { return cylinderSheet(160, 6.283185307179586, 1000, 60, 40); }},
         {"closed sphere", [] { return icosphere(1000, 3); }},
         {"thin slab", [] { return slab(1000, 600, 5, 30, 20); }},
@@ -260,6 +266,12 @@ std::vector<Case> corpus(const QTemporaryDir& dir) {
 // Printed by this test built against a185040 (GEOCOVER_PRINT_DIGESTS=1).
 const std::map<std::string, Digests>& expectedDigests() {
     static const std::map<std::string, Digests> expected = {
+        {"flat grid 60k",
+         {"3b923c166f6f11b2", "6b3814424eee9829", "c27eeee1688f7f3b", "df969fcb5e3f5bd0",
+          "792fd39287dca6e2"}},
+        {"cylinder-cutouts 50k",
+         {"5143713cb08615ee", "db4f0de3f6367002", "11bffe5d719d356f", "3e13b22dfa08f982",
+          "6bc88c05318fd3a7"}},
         {"flat grid",
          {"8adea5f1ed5871b8", "c69b22d4e87adbe9", "9c7d57dda5a0eb4e", "648bf4791d1014a5",
           "fe78ef12529617b7"}},
@@ -354,20 +366,35 @@ class TestPanelLoad : public QObject {
     Q_OBJECT
 private slots:
     void sameAnswersAsBefore();
+    void sameAnswersWithTheRayIndexBuiltWithThePanel();
+
+private:
+    void compareWithBefore(RayIndexBuild rayIndex);
 };
 
 void TestPanelLoad::sameAnswersAsBefore() {
+    compareWithBefore(RayIndexBuild::OnFirstUse);
+}
+
+// The open path of the GUI and the CLI: Embree on a second thread beside the topology, then the
+// per-face quantities; the same answers.
+void TestPanelLoad::sameAnswersWithTheRayIndexBuiltWithThePanel() {
+    compareWithBefore(RayIndexBuild::WithPanel);
+}
+
+void TestPanelLoad::compareWithBefore(RayIndexBuild rayIndex) {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const bool print = std::getenv("GEOCOVER_PRINT_DIGESTS") != nullptr;
     const std::vector<Case> cases = corpus(dir);
     QVERIFY(cases.size() > 20);
     for (const Case& c : cases) {
-        const Digests got = digestsOf(c.mesh(), c.clean);
+        const Digests got = digestsOf(c.mesh(), c.clean, rayIndex);
         if (print) {
-            std::printf("        {\"%s\", {\"%s\", \"%s\", \"%s\", \"%s\", \"%s\"}},\n",
-                        c.name.c_str(), got.mesh.c_str(), got.topology.c_str(), got.derived.c_str(),
-                        got.rays.c_str(), got.traces.c_str());
+            if (rayIndex == RayIndexBuild::OnFirstUse)
+                std::printf("        {\"%s\", {\"%s\", \"%s\", \"%s\", \"%s\", \"%s\"}},\n",
+                            c.name.c_str(), got.mesh.c_str(), got.topology.c_str(),
+                            got.derived.c_str(), got.rays.c_str(), got.traces.c_str());
             continue;
         }
         const auto it = expectedDigests().find(c.name);

@@ -1,5 +1,6 @@
 #include "geometry/panel_mesh.h"
 
+#include "detail/run_both.h"
 #include "detail/walk_layout.h"
 #include "geometry/large_buffer.h"
 #include "geometry/ray_caster.h"
@@ -14,6 +15,10 @@ namespace {
 
 std::atomic<WalkOrder> g_defaultWalkOrder{WalkOrder::Locality};
 std::atomic<std::size_t> g_walkLayoutMinFaces{kWalkLayoutMinFaces};
+
+// Below this many faces a panel is made in well under a millisecond: a second thread would
+// cost more than it saves.
+constexpr std::size_t kParallelMinFaces = 20000;
 
 } // namespace
 
@@ -33,12 +38,27 @@ void setWalkLayoutMinFaces(std::size_t faces) {
     g_walkLayoutMinFaces.store(faces, std::memory_order_relaxed);
 }
 
-PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
+PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder, RayIndexBuild rayIndex)
     : m_mesh(std::move(mesh))
-    , m_topology(m_mesh.triangles, m_mesh.positions.size())
     , m_bounds(boundingBox(m_mesh))
     , m_walkOrder(walkOrder)
     , m_hasWalkLayout(m_mesh.triangles.size() >= walkLayoutMinFaces()) {
+    // The topology and the per-face quantities (or the ray index) only read the mesh: each
+    // pair is independent, and each piece is the same code, in the same order, as alone.
+    const bool parallel = m_mesh.triangles.size() >= kParallelMinFaces;
+    auto buildTopology = [this] {
+        m_topology = MeshTopology(m_mesh.triangles, m_mesh.positions.size());
+    };
+    if (rayIndex == RayIndexBuild::WithPanel) {
+        detail::runBoth(parallel, [this] { rayCaster(); }, buildTopology);
+        computeFaceQuantities();
+    } else {
+        detail::runBoth(parallel, [this] { computeFaceQuantities(); }, buildTopology);
+    }
+    computeFoldAngles();
+}
+
+void PanelMesh::computeFaceQuantities() {
     const std::size_t faces = m_mesh.triangles.size();
     resizeLarge(m_faceNormal, faces);
     resizeLarge(m_faceArea, faces);
@@ -54,6 +74,10 @@ PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder)
             edgeLengthSum += (m_mesh.positions[t[(k + 1) % 3]] - m_mesh.positions[t[k]]).norm();
     }
     m_meanEdgeLength = faces > 0 ? edgeLengthSum / (3.0 * static_cast<double>(faces)) : 0.0;
+}
+
+void PanelMesh::computeFoldAngles() {
+    const std::size_t faces = m_mesh.triangles.size();
 
     assignLarge(m_fold, m_topology.edgeCount(), std::numbers::pi);
     for (std::int32_t h = 0; h < static_cast<std::int32_t>(3 * faces); ++h) {
