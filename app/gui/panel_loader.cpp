@@ -25,7 +25,9 @@ void prepareForPlanning(const geometry::PanelMesh& panel) {
 }
 
 std::shared_ptr<const geometry::PanelMesh> finishPanel(geometry::TriangleMesh mesh) {
-    auto panel = std::make_shared<const geometry::PanelMesh>(std::move(mesh));
+    // The ray index beside the topology: faster to open, and a lower peak on a large panel.
+    auto panel = std::make_shared<const geometry::PanelMesh>(std::move(mesh),
+                                                             geometry::RayIndexBuild::WithPanel);
     prepareForPlanning(*panel);
     return panel;
 }
