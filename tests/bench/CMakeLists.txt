@@ -10,16 +10,23 @@ if(TARGET geocover::samples AND TARGET geocover_geometry_testkit)
     target_include_directories(geocover_paper_baseline PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
     geocover_set_warnings(geocover_paper_baseline)
 
+    # The panels and random starts bench_geodesic and bench_walk share.
+    add_library(geocover_bench_workloads STATIC bench_workloads.cpp)
+    target_link_libraries(geocover_bench_workloads PUBLIC geocover::geometry)
+    target_include_directories(geocover_bench_workloads PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+    geocover_set_warnings(geocover_bench_workloads)
+
     add_executable(bench_geodesic bench_geodesic.cpp)
     target_link_libraries(bench_geodesic PRIVATE geocover::geometry geocover::samples
                                                  geocover_paper_baseline
-                                                 geocover_geometry_testkit benchmark::benchmark)
+                                                 geocover_geometry_testkit geocover_bench_workloads
+                                                 benchmark::benchmark)
     geocover_set_warnings(bench_geodesic)
 
     # The walk alone against a plain half-edge walk of the same algorithm (issue #18).
     add_executable(bench_walk bench_walk.cpp halfedge_baseline.cpp)
     target_link_libraries(bench_walk PRIVATE geocover::geometry geocover_geometry_testkit
-                                             benchmark::benchmark)
+                                             geocover_bench_workloads benchmark::benchmark)
     geocover_set_warnings(bench_walk)
 endif()
 

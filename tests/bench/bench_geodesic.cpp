@@ -9,6 +9,7 @@
 
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
+#include "bench_workloads.h"
 #include "geometry/surface_point.h"
 #include "paper_baseline.h"
 #include "samples/samples.h"
@@ -43,22 +44,14 @@ void addStarts(Workload& w, std::size_t count) {
     const PanelMesh& mesh = *w.mesh;
     const geometry::Aabb box = mesh.bounds();
     std::mt19937_64 rng(42);
-    std::uniform_int_distribution<std::int32_t> face(
-        0, static_cast<std::int32_t>(mesh.faceCount()) - 1);
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
     while (w.starts.size() < count) {
-        const std::int32_t f = face(rng);
-        const geometry::Triangle& t = mesh.triangle(f);
+        const bench::FacePoint p = bench::randomFacePoint(mesh, rng);
+        const geometry::Triangle& t = mesh.triangle(p.face);
         const Vec3 c = (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
         const Vec3 rel = (c - box.min).cwiseQuotient(box.size().cwiseMax(1e-9));
         if (std::abs(rel.x() - 0.5) > 0.25 || std::abs(rel.y() - 0.5) > 0.25)
             continue;
-        double u = uni(rng), v = uni(rng);
-        if (u + v > 1) {
-            u = 1 - u;
-            v = 1 - v;
-        }
-        w.starts.push_back(geometry::classifySurfacePoint(mesh, f, u, v));
+        w.starts.push_back(geometry::classifySurfacePoint(mesh, p.face, p.u, p.v));
         w.directions.push_back(testing::randomUnit(rng));
     }
 }
@@ -73,9 +66,8 @@ Workload& workload(const std::string& sample, double targetTriangles) {
         const double nominal = static_cast<double>(samples::makeSample(sample).triangleCount());
         // The samples are clean by construction (shared vertices, no degenerate triangles,
         // consistent orientation), so cleanupMesh is skipped to keep set-up short.
-        current.mesh = std::make_unique<PanelMesh>(
-            samples::makeSample(sample, {0.0, targetTriangles / nominal}));
-        current.mesh->prepareWalkLayout(); // built on the first trace otherwise, inside the timing
+        current.mesh =
+            bench::tracePanel(samples::makeSample(sample, {0.0, targetTriangles / nominal}));
         addStarts(current, 4096);
         key = wanted;
     }
@@ -129,9 +121,7 @@ void BM_TraceEqualTriangleSize(benchmark::State& state) {
     const int cells = static_cast<int>(state.range(0));
     Workload& w = grids[cells];
     if (!w.mesh) {
-        w.mesh = std::make_unique<PanelMesh>(
-            testing::flatGrid(cells, cells, 10.0 * cells, 10.0 * cells));
-        w.mesh->prepareWalkLayout();
+        w.mesh = bench::tracePanel(testing::flatGrid(cells, cells, 10.0 * cells, 10.0 * cells));
         addStarts(w, 4096);
     }
     std::size_t i = 0, faces = 0;

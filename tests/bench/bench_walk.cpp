@@ -1,7 +1,9 @@
 // The geodesic walk alone (no path recorded) on a welded cylinder of 10 mm cells at 20k and 2M
 // triangles, in the generator's row order and shuffled (the order of a scanner's STL), against
 // a plain half-edge walk of the same algorithm (halfedge_baseline.h). Issue #18's targets: the
-// rate at 2M within 1.5 × of the rate at 20k, and ≥ 6 × the baseline.
+// rate at 2M within 1.5 × of the rate at 20k, and ≥ 6 × the baseline. walk/crossover runs the
+// walk with and without the walk layout at sizes between (40k to 630k triangles), to place the
+// layout's threshold (kWalkLayoutMinFaces, docs/performance.md).
 //
 //   bench_walk --benchmark_counters_tabular=true
 //
@@ -9,6 +11,7 @@
 
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
+#include "bench_workloads.h"
 #include "geometry/surface_point.h"
 #include "halfedge_baseline.h"
 #include "test_meshes.h"
@@ -17,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <memory>
 #include <numbers>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -65,26 +69,26 @@ TriangleMesh shuffled(const TriangleMesh& in) {
     return out;
 }
 
-// A closed ring of `cells` × `cells` quads 10 mm on a side, its seam welded by the clean-up.
-Workload makeWorkload(int cells, bool shuffle) {
+// A closed ring of `cells` × `cells` quads 10 mm on a side, its seam welded by the clean-up;
+// layout 1: with the walk layout whatever its size, 0: on the panel's own arrays, -1: as the
+// threshold (walkLayoutMinFaces) decides.
+Workload makeWorkload(int cells, bool shuffle, int layout) {
     const double size = 10.0 * cells;
     TriangleMesh m = testing::cylinderSheet(size / (2 * std::numbers::pi), 2 * std::numbers::pi,
                                             size, cells, cells);
     m = testing::makePanel(std::move(m))->mesh();
     Workload w;
-    w.mesh = std::make_unique<PanelMesh>(shuffle ? shuffled(m) : std::move(m));
+    const std::size_t threshold = geometry::walkLayoutMinFaces();
+    if (layout >= 0)
+        geometry::setWalkLayoutMinFaces(layout ? 0 : std::numeric_limits<std::size_t>::max());
+    w.mesh = bench::tracePanel(shuffle ? shuffled(m) : std::move(m));
+    geometry::setWalkLayoutMinFaces(threshold);
     w.baseline = std::make_unique<bench::HalfedgeWalkBaseline>(w.mesh->mesh());
-    w.mesh->prepareWalkLayout(); // built on the first trace otherwise, inside the timing
     std::mt19937_64 rng(42);
-    std::uniform_int_distribution<std::int32_t> face(
-        0, static_cast<std::int32_t>(w.mesh->faceCount()) - 1);
-    std::uniform_real_distribution<double> uni(0.0, 1.0), len(200.0, 800.0);
+    std::uniform_real_distribution<double> len(200.0, 800.0);
     while (w.traces.size() < kTraces) {
-        Trace t{face(rng), uni(rng), uni(rng), testing::randomUnit(rng), len(rng)};
-        if (t.u + t.v > 1.0) {
-            t.u = 1.0 - t.u;
-            t.v = 1.0 - t.v;
-        }
+        const bench::FacePoint p = bench::randomFacePoint(*w.mesh, rng);
+        Trace t{p.face, p.u, p.v, testing::randomUnit(rng), len(rng)};
         const Vec3& n = w.mesh->faceNormal(t.face);
         t.direction = (t.direction - t.direction.dot(n) * n).normalized();
         w.traces.push_back(t);
@@ -92,13 +96,14 @@ Workload makeWorkload(int cells, bool shuffle) {
     return w;
 }
 
-Workload& workload(int cells, bool shuffle) {
+Workload& workload(int cells, bool shuffle, int layout = -1) {
     static int key = 0;
     static Workload current;
-    if (key != cells * 2 + shuffle) {
+    const int wanted = cells * 8 + shuffle * 4 + layout + 1;
+    if (key != wanted) {
         current = Workload{};
-        current = makeWorkload(cells, shuffle);
-        key = cells * 2 + shuffle;
+        current = makeWorkload(cells, shuffle, layout);
+        key = wanted;
     }
     return current;
 }
@@ -112,7 +117,8 @@ void report(benchmark::State& state, std::size_t traces, std::size_t faces, std:
 }
 
 void BM_Walk(benchmark::State& state) {
-    Workload& w = workload(static_cast<int>(state.range(0)), state.range(1) != 0);
+    const auto layout = static_cast<int>(state.range(2));
+    Workload& w = workload(static_cast<int>(state.range(0)), state.range(1) != 0, layout);
     geometry::TraceOptions options;
     options.recordPolyline = false;
     std::size_t i = 0, faces = 0;
@@ -125,6 +131,7 @@ void BM_Walk(benchmark::State& state) {
         benchmark::DoNotOptimize(r.end.data());
     }
     report(state, i, faces, w.mesh->faceCount());
+    state.counters["layout"] = benchmark::Counter(w.mesh->walkLayout() ? 1.0 : 0.0);
 }
 
 void BM_HalfedgeBaseline(benchmark::State& state) {
@@ -170,11 +177,20 @@ void registerAll() {
             for (auto* bm : {&BM_Walk, &BM_HalfedgeBaseline})
                 benchmark::RegisterBenchmark(
                     bm == &BM_Walk ? "walk/cylinder" : "halfedge-baseline/cylinder", *bm)
-                    ->Args({cells, shuffle})
-                    ->ArgNames({"cells", "shuffled"})
+                    ->Args({cells, shuffle, -1})
+                    ->ArgNames({"cells", "shuffled", "layout"})
                     ->MinTime(0.5)
                     ->Unit(benchmark::kMicrosecond);
         }
+    // 40k to 630k triangles (2·cells²), both orders, with and without the layout.
+    for (const std::int64_t shuffle : {0, 1})
+        for (const std::int64_t cells : {141, 200, 283, 400, 562})
+            for (const std::int64_t layout : {0, 1})
+                benchmark::RegisterBenchmark("walk-crossover/cylinder", BM_Walk)
+                    ->Args({cells, shuffle, layout})
+                    ->ArgNames({"cells", "shuffled", "layout"})
+                    ->MinTime(0.5)
+                    ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("build/panel-mesh", BM_PanelMeshBuild)
         ->Arg(1000)
         ->ArgName("cells")
