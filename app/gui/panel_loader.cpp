@@ -12,16 +12,16 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QThread>
 
 namespace geocover::gui {
 namespace {
 
-/// Builds everything the planning needs from the panel now, on the loader's worker (ray caster,
-/// and on a large panel the geodesic walk's layout), so neither the first click on the panel
-/// nor the first preview stalls on a big mesh: each is built once, here.
+/// Builds the ray index now, on the loader's worker, so the first click on the panel does not
+/// stall on a big mesh (a panel made WithPanel has it already; a project's is built here). The
+/// walk layout follows after delivery (prepareWalkLayoutLater).
 void prepareForPlanning(const geometry::PanelMesh& panel) {
     panel.rayCaster();
-    panel.prepareWalkLayout();
 }
 
 std::shared_ptr<const geometry::PanelMesh> finishPanel(geometry::TriangleMesh mesh) {
@@ -46,12 +46,56 @@ PanelLoader::PanelLoader(const host::PluginManager& plugins,
                          const document::CriterionProvider* criteria, QObject* parent)
     : QObject(parent)
     , m_plugins(plugins)
-    , m_criteria(criteria) {}
+    , m_criteria(criteria)
+    , m_layoutDropped(std::make_shared<std::atomic<bool>>(false)) {
+    m_layoutPool.setMaxThreadCount(1);
+}
 
 PanelLoader::~PanelLoader() {
     // A load still running (or cancelled but not yet ended) may use the plugin manager, which
     // the window destroys after this: wait for it.
     m_pool.waitForDone();
+    dropWalkLayoutJob();
+    m_layoutPool.waitForDone(); // a build that has begun cannot stop: it ends first
+}
+
+void PanelLoader::dropWalkLayoutJob() {
+    m_layoutDropped->store(true);
+    m_layoutPool.clear();
+}
+
+void PanelLoader::prepareWalkLayoutLater(const std::shared_ptr<const geometry::PanelMesh>& panel) {
+    dropWalkLayoutJob();
+    if (!panel)
+        return;
+    auto dropped = std::make_shared<std::atomic<bool>>(false);
+    m_layoutDropped = dropped;
+    // Weak: a panel the user has replaced meanwhile is not kept alive to be laid out.
+    std::weak_ptr<const geometry::PanelMesh> weak = panel;
+    m_layoutPool.start([this, weak, dropped] {
+        const std::shared_ptr<const geometry::PanelMesh> mesh = weak.lock();
+        if (!mesh || dropped->load())
+            return;
+        QThread::currentThread()->setPriority(QThread::LowestPriority);
+        mesh->prepareWalkLayout();
+        QThread::currentThread()->setPriority(QThread::NormalPriority);
+        document::postToThreadOf(this, [this, dropped] {
+            if (!dropped->load())
+                emit walkLayoutReady();
+        });
+    });
+}
+
+bool PanelLoader::waitForWalkLayout(int timeoutMs) {
+    QElapsedTimer timer;
+    timer.start();
+    while (!m_layoutPool.waitForDone(0)) {
+        if (timeoutMs >= 0 && timer.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    QCoreApplication::processEvents(); // the walkLayoutReady posted at the job's end
+    return true;
 }
 
 void PanelLoader::loadMesh(const QString& path, const QString& units) {
@@ -129,6 +173,7 @@ void PanelLoader::loadProject(const QString& path) {
 void PanelLoader::start(const QString& path, const QString& what,
                         std::function<LoadOutcome(const document::CancelToken&)> work) {
     cancel();
+    dropWalkLayoutJob(); // the last panel's layout is not wanted once another is on its way
     auto task = std::make_shared<LoadTask>(what);
     m_task = task;
     m_running = true;
@@ -143,9 +188,15 @@ void PanelLoader::deliver(const std::shared_ptr<LoadTask>& task, const QString& 
     m_task.reset();
     m_running = false;
     document::TaskOutcome<LoadOutcome>& outcome = task->outcome();
-    if (outcome.succeeded())
-        emit finished(*outcome.result);
-    else if (outcome.cancelled)
+    if (outcome.succeeded()) {
+        // Queued first: a receiver of finished() may start the next load, which drops it.
+        const LoadOutcome& result = *outcome.result;
+        if (result.mesh)
+            prepareWalkLayoutLater(result.mesh);
+        else if (result.project && result.project->panel.mesh)
+            prepareWalkLayoutLater(result.project->panel.mesh);
+        emit finished(result);
+    } else if (outcome.cancelled)
         emit finished(outcomeOf(LoadOutcome::Kind::Cancelled, path));
     else
         emit finished(outcomeOf(LoadOutcome::Kind::Failed, path, outcome.error));

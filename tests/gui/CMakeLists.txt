@@ -45,3 +45,7 @@ add_dependencies(test_gui_playback_render geocover_plugins)
 geocover_add_test(test_gui_robot_export SOURCES test_gui_robot_export.cpp
     LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
 add_dependencies(test_gui_robot_export geocover_plugins)
+
+# PanelLoader: the walk layout after the panel, as a background job the next load drops.
+geocover_add_test(test_gui_panel_loader SOURCES test_gui_panel_loader.cpp
+    LIBRARIES geocover::gui LABELS gui)
