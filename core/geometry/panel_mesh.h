@@ -30,7 +30,9 @@ void setDefaultWalkOrder(WalkOrder order);
 std::size_t walkLayoutMinFaces();
 void setWalkLayoutMinFaces(std::size_t faces);
 /// 64k faces: about 4 MB of user-ordered arrays a step reads (the L2 holds 0.5 MB, the L3 a few
-/// MB); bench_walk's walk at 20k faces is slower with the layout, at 2M 3-7 times faster.
+/// MB). bench_walk's walk-crossover (docs/performance.md): in a mesh's own row order the layout
+/// loses at 40k faces and wins from 80k; in a shuffled (scanner's) order it wins from 40k. At
+/// 2M it is about 1.2-2 times faster in row order and 3-7 times in the shuffled order only.
 inline constexpr std::size_t kWalkLayoutMinFaces = std::size_t{1} << 16;
 
 /// When PanelMesh builds its Embree ray index: on the first rayCaster() call (what a panel that
