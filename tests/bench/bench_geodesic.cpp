@@ -7,9 +7,9 @@
 // Counters: traces/s and faces/s (faces crossed per second, the cost measure that should not
 // depend on the mesh size), faces/trace.
 
+#include "bench_workloads.h"
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
-#include "bench_workloads.h"
 #include "geometry/surface_point.h"
 #include "paper_baseline.h"
 #include "samples/samples.h"

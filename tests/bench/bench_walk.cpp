@@ -9,18 +9,18 @@
 //
 // Counters: faces/s (face visits per second), faces/trace, mesh_tris.
 
+#include "bench_workloads.h"
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
-#include "bench_workloads.h"
 #include "geometry/surface_point.h"
 #include "halfedge_baseline.h"
 #include "test_meshes.h"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <limits>
 #include <memory>
 #include <numbers>
-#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>

@@ -6,7 +6,6 @@
 #include "geometry/large_buffer.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <span>

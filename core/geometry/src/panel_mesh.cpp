@@ -49,11 +49,13 @@ PanelMesh::PanelMesh(TriangleMesh mesh, WalkOrder walkOrder, RayIndexBuild rayIn
     auto buildTopology = [this] {
         m_topology = MeshTopology(m_mesh.triangles, m_mesh.positions.size());
     };
+    auto buildRayIndex = [this] { rayCaster(); };
+    auto buildFaceQuantities = [this] { computeFaceQuantities(); };
     if (rayIndex == RayIndexBuild::WithPanel) {
-        detail::runBoth(parallel, [this] { rayCaster(); }, buildTopology);
+        detail::runBoth(parallel, buildRayIndex, buildTopology);
         computeFaceQuantities();
     } else {
-        detail::runBoth(parallel, [this] { computeFaceQuantities(); }, buildTopology);
+        detail::runBoth(parallel, buildFaceQuantities, buildTopology);
     }
     computeFoldAngles();
 }

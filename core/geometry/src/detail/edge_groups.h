@@ -20,8 +20,7 @@ struct Buckets {
     std::vector<std::int32_t> start;
     std::vector<std::int32_t> order;
 
-    template <class KeyOf>
-    Buckets(std::size_t count, std::size_t keyCount, KeyOf keyOf) {
+    template <class KeyOf> Buckets(std::size_t count, std::size_t keyCount, KeyOf keyOf) {
         assignLarge(start, keyCount + 1, 0);
         resizeLarge(order, count);
         for (std::size_t i = 0; i < count; ++i)
