@@ -182,7 +182,7 @@ std::optional<double> loadValue(const BenchResults& r, int millions, const QStri
 TargetRow loadRow(const BenchResults& r, int millions) {
     TargetRow row;
     row.what = QStringLiteral("Opening a %1M-triangle binary STL: read, clean-up, PanelMesh with "
-                              "topology, Embree scene (`bench_load`)")
+                              "topology and Embree scene (`bench_load`)")
                    .arg(millions);
     const auto cpu = loadValue(r, millions, "cpu_time");
     const auto peak = loadValue(r, millions, "peak_B_per_tri");
@@ -194,13 +194,18 @@ TargetRow loadRow(const BenchResults& r, int millions) {
         return formatNumber(loadValue(r, millions, field).value_or(NAN), 2);
     };
     row.measured =
-        QStringLiteral("%1 CPU (read %2, clean-up %3, PanelMesh %4, ray index %5 s); "
-                       "peak %6 MB = **%7 bytes/triangle**, %8 once loaded")
+        QStringLiteral("%1 CPU (read %2, clean-up %3, PanelMesh with its ray index %4, after it "
+                       "%5 s); peak %6 MB = **%7 bytes/triangle**, %8 once loaded")
             .arg(formatMs(*cpu), seconds("read_s"), seconds("cleanup_s"), seconds("panel_s"),
                  seconds("rayindex_s"),
                  formatNumber(loadValue(r, millions, "peak_MB").value_or(NAN)), formatNumber(*peak),
                  formatNumber(loadValue(r, millions, "resident_B_per_tri").value_or(NAN)));
     row.target = QStringLiteral("bounded memory (bytes per triangle)");
+    if (millions == 5) { // issue #18
+        row.target = QStringLiteral("≤ 3 s CPU, ≤ 200 bytes/triangle");
+        row.status = status(*cpu <= 3000.0 && *peak <= 200.0);
+        return row;
+    }
     const auto small = loadValue(r, 1, "peak_B_per_tri");
     if (millions > 1 && small) {
         // Bounded: the peak grows with the triangle count, not faster.
