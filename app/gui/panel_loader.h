@@ -45,7 +45,8 @@ struct LoadOutcome {
 /// A large panel's geodesic walk layout is built after the panel is delivered, as a background
 /// job of low priority (one at a time, on a thread of its own): the panel is shown that much
 /// sooner, and a trace that comes first builds the layout itself (once: PanelMesh waits for one
-/// build). The next load, cancel() or the loader's end drop a job that has not yet begun.
+/// build). The next load or the loader's end drop a job that has not yet begun (cancelling a
+/// load leaves the panel on show, and so its job, alone).
 class PanelLoader : public QObject {
     Q_OBJECT
 public:
