@@ -70,7 +70,8 @@ void PanelLoader::prepareWalkLayoutLater(const std::shared_ptr<const geometry::P
         return;
     auto dropped = std::make_shared<std::atomic<bool>>(false);
     m_layoutDropped = dropped;
-    // Weak: a panel the user has replaced meanwhile is not kept alive to be laid out.
+    // Weak: a panel the user has replaced meanwhile is not kept alive to be laid out (nor is
+    // its end told: walkLayoutReady() is for a panel somebody holds).
     std::weak_ptr<const geometry::PanelMesh> weak = panel;
     m_layoutPool.start([this, weak, dropped] {
         const std::shared_ptr<const geometry::PanelMesh> mesh = weak.lock();

@@ -46,9 +46,12 @@ void TestGuiPanelLoader::nextLoadDropsTheLayoutJob() {
     gui::PanelLoader loader(plugins, nullptr);
     QSignalSpy ready(&loader, &gui::PanelLoader::walkLayoutReady);
     int panels = 0;
+    // Held as the Document holds its panel: the job only lays out a panel somebody still holds.
+    std::vector<std::shared_ptr<const geometry::PanelMesh>> held;
     connect(&loader, &gui::PanelLoader::finished, this, [&](const gui::LoadOutcome& outcome) {
         if (outcome.kind != gui::LoadOutcome::Kind::Panel)
             return;
+        held.push_back(outcome.mesh);
         if (++panels == 1) // the first panel replaced at once: its layout is not wanted
             loader.loadSample(QStringLiteral("hemisphere"));
     });
@@ -56,6 +59,7 @@ void TestGuiPanelLoader::nextLoadDropsTheLayoutJob() {
     QTRY_COMPARE_WITH_TIMEOUT(panels, 2, 60000);
     QVERIFY(loader.waitForWalkLayout(60000));
     QCOMPARE(ready.count(), 1); // the second panel's only
+    QVERIFY(held.back()->walkLayout() != nullptr);
 }
 
 QTEST_MAIN(TestGuiPanelLoader)
