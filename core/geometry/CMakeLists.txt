@@ -2,6 +2,7 @@
 # Plain C++20 with Eigen and Embree: no Qt here, so planning code and tests stay light.
 add_library(geocover_geometry STATIC
     src/mesh.cpp
+    src/large_buffer.cpp
     src/mesh_cleanup.cpp
     src/vertex_weld.cpp
     src/mesh_topology.cpp
@@ -14,6 +15,7 @@ add_library(geocover_geometry STATIC
 )
 add_library(geocover::geometry ALIAS geocover_geometry)
 target_include_directories(geocover_geometry PUBLIC "${PROJECT_SOURCE_DIR}/core")
-target_link_libraries(geocover_geometry PUBLIC Eigen3::Eigen PRIVATE embree)
+find_package(Threads REQUIRED)
+target_link_libraries(geocover_geometry PUBLIC Eigen3::Eigen PRIVATE embree Threads::Threads)
 set_target_properties(geocover_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 geocover_set_warnings(geocover_geometry)

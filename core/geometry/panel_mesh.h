@@ -30,8 +30,16 @@ void setDefaultWalkOrder(WalkOrder order);
 std::size_t walkLayoutMinFaces();
 void setWalkLayoutMinFaces(std::size_t faces);
 /// 64k faces: about 4 MB of user-ordered arrays a step reads (the L2 holds 0.5 MB, the L3 a few
-/// MB); bench_walk's walk at 20k faces is slower with the layout, at 2M 3-7 times faster.
+/// MB). bench_walk's walk-crossover (docs/performance.md): in a mesh's own row order the layout
+/// loses at 40k faces and wins from 80k; in a shuffled (scanner's) order it wins from 40k. At
+/// 2M it is about 1.2-2 times faster in row order and 3-7 times in the shuffled order only.
 inline constexpr std::size_t kWalkLayoutMinFaces = std::size_t{1} << 16;
+
+/// When PanelMesh builds its Embree ray index: on the first rayCaster() call (what a panel that
+/// is only traced or measured wants), or while the panel itself is made (what opening a panel
+/// for planning wants: the index is built beside the topology, on a second thread, and before
+/// the per-face arrays exist, so Embree's build buffers never add to all of the panel).
+enum class RayIndexBuild { OnFirstUse, WithPanel };
 
 /// An immutable, cleaned panel mesh with everything derived from it computed once: face normals
 /// and areas, connectivity, fold angles of edges, and (built on first use) the ray index.
@@ -39,7 +47,10 @@ inline constexpr std::size_t kWalkLayoutMinFaces = std::size_t{1} << 16;
 class PanelMesh {
 public:
     /// Takes a mesh that has been through cleanupMesh().
-    explicit PanelMesh(TriangleMesh mesh, WalkOrder walkOrder = defaultWalkOrder());
+    explicit PanelMesh(TriangleMesh mesh, WalkOrder walkOrder = defaultWalkOrder(),
+                       RayIndexBuild rayIndex = RayIndexBuild::OnFirstUse);
+    PanelMesh(TriangleMesh mesh, RayIndexBuild rayIndex)
+        : PanelMesh(std::move(mesh), defaultWalkOrder(), rayIndex) {}
     ~PanelMesh();
     PanelMesh(const PanelMesh&) = delete;
     PanelMesh& operator=(const PanelMesh&) = delete;
@@ -75,6 +86,9 @@ public:
     void prepareWalkLayout() const { walkLayout(); }
 
 private:
+    void computeFaceQuantities();
+    void computeFoldAngles();
+
     TriangleMesh m_mesh;
     MeshTopology m_topology;
     std::vector<Vec3> m_faceNormal;
