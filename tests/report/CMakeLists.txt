@@ -14,11 +14,13 @@ add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 geocover_add_test(test_report_heatmap SOURCES test_report_heatmap.cpp
                   LIBRARIES geocover::document geocover::planning Qt6::Gui TIMEOUT 300)
 target_compile_definitions(test_report_heatmap PRIVATE GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
+target_include_directories(test_report_heatmap PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_report_heatmap geocover_cli)
 
 # export --record writes the programs into the project; the report checks them on disk.
 geocover_add_test(test_report_programs SOURCES test_report_programs.cpp LIBRARIES Qt6::Core
                   TIMEOUT 300)
+target_include_directories(test_report_programs PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_report_programs geocover_cli geocover_criterion_indirect
                  geocover_travel_boustrophedon geocover_post_kuka_krl)
 

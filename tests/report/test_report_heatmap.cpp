@@ -15,6 +15,7 @@
 #include "document/document.h"
 #include "document/plan_json.h"
 #include "planning/coverage.h"
+#include "support/cli_runner.h"
 
 #include <QDir>
 #include <QFile>
@@ -33,28 +34,14 @@ using planning::HeatClass;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-};
+using Run = geocover::testing::CliRun;
 
 Run run(const QString& program, const QStringList& args) {
-    QProcess p;
-    p.start(program, args);
-    Run r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return geocover::testing::runProgram(program, args, 300000);
 }
 
 Run cli(const QStringList& args) {
-    return run(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"), args);
+    return geocover::testing::runCli(args, 300000);
 }
 
 // Along x the plate is kLength cells of a tenth of the footprint's extent across x; the four

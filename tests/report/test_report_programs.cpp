@@ -3,6 +3,8 @@
 // --record the project file is left as it was; the report lists each recorded file and says
 // whether the file on disk still has that SHA-256 (unchanged, changed, missing).
 
+#include "support/cli_runner.h"
+
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
@@ -16,24 +18,10 @@
 
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-};
+using Run = geocover::testing::CliRun;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"), args);
-    Run r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return geocover::testing::runCli(args, 300000);
 }
 
 QByteArray readAll(const QString& path) {

@@ -23,5 +23,6 @@ target_compile_definitions(test_reachable_plan PRIVATE
 
 geocover_add_test(test_reachable_cli SOURCES test_reachable_cli.cpp
                   LIBRARIES geocover::document LABELS cli TIMEOUT 600)
+target_include_directories(test_reachable_cli PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_reachable_cli geocover_cli geocover_kinematics_opw geocover_kinematics_kdl
                  geocover_coverage_geodesic geocover_criterion_direct)

@@ -4,6 +4,7 @@
 // unreachable area; without the option there is no `reachability` object.
 
 #include "document/document.h"
+#include "support/cli_runner.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -15,27 +16,10 @@ using namespace geocover;
 
 namespace {
 
-struct Run {
-    int status = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = geocover::testing::CliRun;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.setProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"));
-    p.setArguments(args);
-    p.start();
-    Run r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return geocover::testing::runCli(args, 300000);
 }
 
 const QStringList kCell{"--robot", "kuka-kr16-2", "--base", "-1400,0,0,0,0,0"};

@@ -17,10 +17,10 @@ struct CliRun {
     QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
 };
 
-/// geocover-cli with `args`, waited for up to `timeoutMs`.
-inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
+/// `program` with `args`, waited for up to `timeoutMs`.
+inline CliRun runProgram(const QString& program, const QStringList& args, int timeoutMs = 120000) {
     QProcess p;
-    p.setProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"));
+    p.setProgram(program);
     p.setArguments(args);
     p.start();
     CliRun r;
@@ -33,6 +33,11 @@ inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
     return r;
+}
+
+/// geocover-cli with `args`, waited for up to `timeoutMs`.
+inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
+    return runProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"), args, timeoutMs);
 }
 
 } // namespace geocover::testing
