@@ -17,11 +17,13 @@ FUZZERS=(fuzz_stl fuzz_assimp fuzz_project fuzz_plugin_metadata)
 # Everything headless: geometry, io, samples, planning, document (with the kill test and the
 # project CLI), plugin API, plugins (STEP importer through OCCT, criteria), travel, post and the
 # CLI. Left out: the viewport and GUI tests (Qt 3D/OpenGL is not what this run is about, and
-# software GL under ASan is slow), the npm G-code reader (network) and the benchmarks.
+# software GL under ASan is slow), the npm G-code reader (network) and the benchmarks; and
+# test_panel_load, whose fingerprints of ray hits at exact ties (rays aimed at vertices) are the
+# release build's floating point: the ASan build's -O1 code breaks some ties the other way.
 TESTS=(
   test_mesh_core test_ray_caster test_surface_point test_geodesic_trace test_geodesic_curved
   test_geodesic_fuzz test_walk_order test_document_walk_order
-  test_io_stl_reader test_io_mesh_reader test_io_stl_writer test_panel_load
+  test_io_stl_reader test_io_mesh_reader test_io_stl_writer
   test_samples test_footprint test_coverage test_complete_coverage test_node_insertion
   test_document_commands test_document_property test_document_file test_document_preview
   test_document_autosave test_document_kill test_project_cli test_document_zone
@@ -58,7 +60,10 @@ build_seconds=$(seconds_since "$start")
 echo "== running ${#TESTS[@]} tests and the fuzz corpus replays under ASan+UBSan"
 test_start=$(date +%s)
 regex="^($(IFS='|'; echo "${TESTS[*]}")|fuzz_.*_corpus)\$"
-(cd "$GEOCOVER_ROOT" && ctest --preset asan --timeout 900 -R "$regex" "$@")
+# A failing test runs once more: LeakSanitizer's tracer now and then dies at a child's exit
+# ("Tracer caught signal 11", seen in test_report's geocover-cli report) without any finding; a
+# real finding fails both runs.
+(cd "$GEOCOVER_ROOT" && ctest --preset asan --timeout 900 --repeat until-pass:2 -R "$regex" "$@")
 test_seconds=$(seconds_since "$test_start")
 
 fuzz_start=$(date +%s)
