@@ -60,10 +60,7 @@ build_seconds=$(seconds_since "$start")
 echo "== running ${#TESTS[@]} tests and the fuzz corpus replays under ASan+UBSan"
 test_start=$(date +%s)
 regex="^($(IFS='|'; echo "${TESTS[*]}")|fuzz_.*_corpus)\$"
-# A failing test runs once more: LeakSanitizer's tracer now and then dies at a child's exit
-# ("Tracer caught signal 11", seen in test_report's geocover-cli report) without any finding; a
-# real finding fails both runs.
-(cd "$GEOCOVER_ROOT" && ctest --preset asan --timeout 900 --repeat until-pass:2 -R "$regex" "$@")
+(cd "$GEOCOVER_ROOT" && ctest --preset asan --timeout 900 -R "$regex" "$@")
 test_seconds=$(seconds_since "$test_start")
 
 fuzz_start=$(date +%s)

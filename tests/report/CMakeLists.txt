@@ -9,6 +9,12 @@ target_compile_definitions(test_report PRIVATE
 add_dependencies(test_report geocover_cli geocover_criterion_indirect geocover_travel_tsp)
 # A project with a robot cell: the report checks its reachability through the solvers.
 add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
+# Under ASan (packaging/sanitize.sh) LeakSanitizer's tracer dies at the exit of this project's
+# geocover-cli report ("Tracer caught signal 11", before any finding; seen since 2026-12-17, to
+# be found): leaks are not checked here, the rest of ASan and UBSan is. test_report_heatmap and
+# test_report_programs run the same command with the leak check. Ignored by the release run.
+set_property(TEST test_report APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:check_initialization_order=1:strict_init_order=1")
 
 # The heat-map page's colours in the shares of a constructed plate's analytic overlap.
 geocover_add_test(test_report_heatmap SOURCES test_report_heatmap.cpp
