@@ -5,15 +5,6 @@
 
 namespace geocover::gui {
 
-planning::ViewpointPose poseOfCameraFrame(const planning::RigidTransform& frame) {
-    planning::ViewpointPose pose;
-    pose.position = frame.translation;
-    pose.axis = frame.rotation.col(2);
-    pose.right = frame.rotation.col(0);
-    pose.up = -frame.rotation.col(1);
-    return pose;
-}
-
 viewport::ViewpointView liveCameraView(const planning::RigidTransform& cameraInWorld,
                                        const geometry::PanelMesh& mesh,
                                        const Eigen::Matrix4d& placement,
@@ -21,11 +12,12 @@ viewport::ViewpointView liveCameraView(const planning::RigidTransform& cameraInW
     planning::RigidTransform toWorld;
     toWorld.rotation = placement.topLeftCorner<3, 3>();
     toWorld.translation = placement.topRightCorner<3, 1>();
-    const planning::ViewpointPose inPanel = poseOfCameraFrame(toWorld.inverse() * cameraInWorld);
+    const planning::ViewpointPose inPanel =
+        planning::viewpointPoseOfToolFrame(toWorld.inverse() * cameraInWorld);
     const planning::Footprint footprint = planning::computeFootprint(mesh, inPanel, camera);
 
     viewport::ViewpointView view;
-    view.pose = poseOfCameraFrame(cameraInWorld);
+    view.pose = planning::viewpointPoseOfToolFrame(cameraInWorld);
     view.node = document::placePoint(placement, footprint.centre);
     view.footprint.reserve(footprint.outline.size());
     for (const geometry::Vec3& p : footprint.outline)

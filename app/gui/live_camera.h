@@ -12,10 +12,6 @@ class PanelMesh;
 
 namespace geocover::gui {
 
-/// The viewpoint pose of a camera frame (the robot tool frame of docs/design.md: Z the optical
-/// axis, X image right, Y = Z × X, so image up is −Y): the inverse of planning::toolFrame.
-planning::ViewpointPose poseOfCameraFrame(const planning::RigidTransform& frame);
-
 /// The camera the robot carries, as the viewport draws it during playback: its pose in the
 /// world and its footprint on the panel (traced in the panel's own frame, where the mesh is,
 /// then placed back in the world by `placement`). The node is where the optical axis meets the

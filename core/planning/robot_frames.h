@@ -39,6 +39,9 @@ struct Quaternion {
 Mat3 toolRotation(const ViewpointPose& pose);
 /// The tool frame as a transform: rotation from toolRotation(), origin at the camera.
 RigidTransform toolFrame(const ViewpointPose& pose);
+/// The viewpoint pose of a tool frame, the inverse of toolFrame(): the optical axis its Z, image
+/// right its X, image up −Y (Y = Z × X points down the image).
+ViewpointPose viewpointPoseOfToolFrame(const RigidTransform& frame);
 
 Mat3 rotationFromEulerZyx(const EulerZyx& angles);
 /// B in [−90°, 90°], A and C in (−180°, 180°]; at B = ±90° (gimbal lock) C is 0.

@@ -15,15 +15,6 @@ using namespace geocover::robot::testing;
 
 namespace {
 
-planning::ViewpointPose viewpointFromFrame(const RigidTransform& camera) {
-    planning::ViewpointPose v;
-    v.position = camera.translation;
-    v.axis = camera.rotation.col(2);
-    v.right = camera.rotation.col(0);
-    v.up = -camera.rotation.col(1);
-    return v;
-}
-
 /// Cameras on a sphere looking at its centre, the directions d (from the camera to the centre)
 /// on a Fibonacci lattice, kept where d·keep ≥ minDot.
 std::vector<planning::ViewpointPose> sphereViewpoints(const Vec3& centre, double radius, int n,
@@ -121,10 +112,12 @@ private slots:
         const ReachEvaluator eval(model, solver);
         // A5 = 0 and the elbow-down solutions beyond the A2/A3 limits: only singular ones remain.
         const RigidTransform tool0 = forwardKinematics(model, degrees(0, -120, -95, 0, 0, 0));
-        QCOMPARE(eval.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::Singular);
+        QCOMPARE(eval.evaluate(planning::viewpointPoseOfToolFrame(tool0)).status,
+                 ReachStatus::Singular);
         // The same arm with A5 at 30°: reachable.
         const RigidTransform ok = forwardKinematics(model, degrees(0, -120, -95, 0, 30, 0));
-        QCOMPARE(eval.evaluate(viewpointFromFrame(ok)).status, ReachStatus::Reachable);
+        QCOMPARE(eval.evaluate(planning::viewpointPoseOfToolFrame(ok)).status,
+                 ReachStatus::Reachable);
     }
 
     void shoulderSingularPoseIsSingular() {
@@ -134,7 +127,7 @@ private slots:
         // The wrist centre on A1's axis (tool0 pointing up, 158 mm above the wrist centre).
         RigidTransform tool0;
         tool0.translation = Vec3(0, 0, 1500 + 158);
-        const ViewpointReach r = eval.evaluate(viewpointFromFrame(tool0));
+        const ViewpointReach r = eval.evaluate(planning::viewpointPoseOfToolFrame(tool0));
         QCOMPARE(r.status, ReachStatus::Singular);
     }
 
@@ -144,7 +137,8 @@ private slots:
         const ReachEvaluator eval(model, solver);
         // A2 = 50° is beyond its +35° limit and every other solution is too.
         const RigidTransform tool0 = forwardKinematics(model, degrees(0, 50, 0, 0, 60, 0));
-        QCOMPARE(eval.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::JointLimits);
+        QCOMPARE(eval.evaluate(planning::viewpointPoseOfToolFrame(tool0)).status,
+                 ReachStatus::JointLimits);
     }
 
     void rollChoiceMatters() {
@@ -162,12 +156,13 @@ private slots:
         const RigidTransform tool0 = forwardKinematics(model, degrees(10, -80, 100, 0, 40, 175));
         ReachOptions options;
         const ReachEvaluator withRoll(model, solver, options);
-        const ViewpointReach r = withRoll.evaluate(viewpointFromFrame(tool0));
+        const ViewpointReach r = withRoll.evaluate(planning::viewpointPoseOfToolFrame(tool0));
         QCOMPARE(r.status, ReachStatus::Reachable);
         QCOMPARE(r.rollDeg, 180.0);
         options.allowRoll180 = false;
         const ReachEvaluator withoutRoll(model, solver, options);
-        QCOMPARE(withoutRoll.evaluate(viewpointFromFrame(tool0)).status, ReachStatus::JointLimits);
+        QCOMPARE(withoutRoll.evaluate(planning::viewpointPoseOfToolFrame(tool0)).status,
+                 ReachStatus::JointLimits);
     }
 
     // The viewpoint's freedom (SPEC §10): a pose just out of the joint limits as planned becomes
@@ -179,7 +174,8 @@ private slots:
         // As planned, the camera stands 60 mm nearer the surface than the arm can put it.
         PoseOffset needed;
         needed.standoffMm = 60.0;
-        const auto planned = viewpointFromFrame(reachable * needed.frame(0.0).inverse());
+        const auto planned =
+            planning::viewpointPoseOfToolFrame(reachable * needed.frame(0.0).inverse());
         ReachOptions options;
         options.limitMarginDeg = 0.0;
         const ReachEvaluator strict(model, solver, options);
@@ -218,7 +214,8 @@ private slots:
         PoseOffset needed;
         needed.tiltDeg = 10.0;
         needed.tiltAzimuthDeg = 60.0;
-        const auto planned = viewpointFromFrame(reachable * needed.frame(300.0).inverse());
+        const auto planned =
+            planning::viewpointPoseOfToolFrame(reachable * needed.frame(300.0).inverse());
         ReachOptions options;
         options.limitMarginDeg = 0.0;
         QCOMPARE(ReachEvaluator(model, solver, options).evaluate(planned).status,
@@ -293,7 +290,7 @@ private slots:
             JointVector q = nominal;
             for (double& v : q)
                 v += std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
-            const auto v = viewpointFromFrame(known * forwardKinematics(model, q));
+            const auto v = planning::viewpointPoseOfToolFrame(known * forwardKinematics(model, q));
             if (knownEval.evaluate(v).reachable())
                 vps.push_back(v);
         }

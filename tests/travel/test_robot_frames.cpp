@@ -63,6 +63,22 @@ private slots:
         QVERIFY(std::abs(q.w) < 1e-12 && std::abs(q.x - 1.0) < 1e-12);
     }
 
+    void viewpointPoseOfToolFrameInvertsToolFrame() {
+        // An oblique viewpoint with a right-handed (t, b, n): the round trip gives it back.
+        const Vec3 n = Vec3(0.3, -0.2, 1.0).normalized();
+        const Vec3 t = (Vec3::UnitX() - n.x() * n).normalized();
+        const ViewpointPose planned = viewpointAt(Vec3(10, -20, 5), n, t, n.cross(t), 250.0);
+        const ViewpointPose back = viewpointPoseOfToolFrame(toolFrame(planned));
+        QVERIFY((back.position - planned.position).norm() < 1e-12);
+        QVERIFY((back.axis - planned.axis).norm() < 1e-12);
+        QVERIFY((back.right - planned.right).norm() < 1e-12);
+        QVERIFY((back.up - planned.up).norm() < 1e-12);
+        // Image up is −Y of the tool frame, not +Y: looking down, up is the world's +Y.
+        const ViewpointPose down = viewpointPoseOfToolFrame(toolFrame(
+            viewpointAt(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), Vec3::UnitY(), 100.0)));
+        QVERIFY((down.up - Vec3::UnitY()).norm() < 1e-15);
+    }
+
     void eulerZyxMatchesTheDefinition() {
         const EulerZyx e{30.0, -20.0, 75.0};
         const Mat3 expected = rz(30.0) * ry(-20.0) * rx(75.0);

@@ -97,6 +97,15 @@ RigidTransform toolFrame(const ViewpointPose& pose) {
     return RigidTransform{toolRotation(pose), pose.position};
 }
 
+ViewpointPose viewpointPoseOfToolFrame(const RigidTransform& frame) {
+    ViewpointPose pose;
+    pose.position = frame.translation;
+    pose.axis = frame.rotation.col(2);
+    pose.right = frame.rotation.col(0);
+    pose.up = -frame.rotation.col(1);
+    return pose;
+}
+
 Mat3 rotationFromEulerZyx(const EulerZyx& e) {
     return rotZ(e.a * kDeg) * rotY(e.b * kDeg) * rotX(e.c * kDeg);
 }
