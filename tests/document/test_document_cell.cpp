@@ -4,10 +4,10 @@
 // jobs: reachability of the saved viewpoints against poses made by forward kinematics (so the
 // answers are known), the result dropped when what it was computed on changes, Cancel, every
 // failure one message, and a base placement that finds a base reaching every viewpoint.
+#include "../support/library_robots.h"
 #include "document/cell_reachability.h"
 #include "document/document.h"
 #include "geometry/error.h"
-#include "robot/opw_solver.h"
 #include "robot/robot_library.h"
 
 #include <QFile>
@@ -25,23 +25,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// Library robots from the source tree, solved by OPW directly (no plugins needed here).
-class TestRobots final : public RobotProvider {
-public:
-    QStringList robotIds() const override { return {QStringLiteral("kuka-kr16-2")}; }
-    CellRobot load(const RobotCell& cell) const override {
-        const std::vector<std::string> dirs{GEOCOVER_ROBOTS_DIR};
-        const std::string path = cell.robotFile.isEmpty()
-                                     ? robot::findRobot(cell.robotId.toStdString(), dirs)
-                                     : cell.robotFile.toStdString();
-        auto model = std::make_shared<const robot::RobotModel>(robot::loadRobotModel(path));
-        CellRobot out;
-        out.solver = std::make_shared<const robot::OpwSolver>(*model);
-        out.solverId = QStringLiteral("opw");
-        out.model = std::move(model);
-        return out;
-    }
-};
+using TestRobots = testing::LibraryRobots;
 
 RobotCell kr16Cell() {
     RobotCell cell;

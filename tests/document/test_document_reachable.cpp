@@ -4,15 +4,13 @@
 // run adds is reachable at the cell (the same evaluator `reach` uses), the run reports the
 // unreachable area, and without the option the outcome carries no reachability figures.
 
+#include "../support/library_robots.h"
 #include "document/document.h"
 #include "document/placement.h"
-#include "document/robot_provider.h"
 #include "document_test_support.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
-#include "robot/opw_solver.h"
 #include "robot/reachability.h"
-#include "robot/robot_library.h"
 
 #include <QTest>
 #include <QUndoStack>
@@ -22,21 +20,7 @@ using namespace geocover::document;
 
 namespace {
 
-/// The library's KR 16-2, solved by OPW directly.
-class Robots final : public RobotProvider {
-public:
-    QStringList robotIds() const override { return {QStringLiteral("kuka-kr16-2")}; }
-    CellRobot load(const RobotCell& cell) const override {
-        const std::vector<std::string> dirs{GEOCOVER_ROBOTS_DIR};
-        auto model = std::make_shared<const robot::RobotModel>(
-            robot::loadRobotModel(robot::findRobot(cell.robotId.toStdString(), dirs)));
-        CellRobot out;
-        out.solver = std::make_shared<const robot::OpwSolver>(*model);
-        out.solverId = QStringLiteral("opw");
-        out.model = std::move(model);
-        return out;
-    }
-};
+using Robots = testing::LibraryRobots;
 
 RobotCell farCell() {
     RobotCell cell;
