@@ -114,6 +114,12 @@ RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& v
     using document::Document;
     connect(&document, &Document::cellChanged, this, &RobotCellView::refresh);
     connect(&document, &Document::documentReset, this, &RobotCellView::refresh);
+    // The dots are placed from the panel's frame, the rest is drawn through the placement.
+    connect(&document, &Document::placementChanged, this, [this] {
+        updatePlacement();
+        updateMarkers();
+        updateRobot();
+    });
     connect(&document, &Document::reachabilityChanged, this, [this] {
         updateMarkers();
         updateMap();
@@ -128,6 +134,7 @@ RobotCellView::RobotCellView(document::Document& document, viewport::Viewport& v
 
 void RobotCellView::refresh() {
     loadModel();
+    updatePlacement();
     updateMarkers();
     updateMap();
     updateRobot();
@@ -144,6 +151,11 @@ void RobotCellView::loadModel() {
     } catch (const std::exception&) {
         // The dock says what is wrong when the user checks; the view just draws no robot.
     }
+}
+
+void RobotCellView::updatePlacement() {
+    if (m_viewport)
+        m_viewport->setPanelPlacement(m_document.placement());
 }
 
 void RobotCellView::updateRobot() {

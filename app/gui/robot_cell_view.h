@@ -57,6 +57,8 @@ public:
 
 private:
     void loadModel(); ///< the cell's robot, for drawing before any check
+    /// The viewport draws the cell (given in the world) beside the panel through the placement.
+    void updatePlacement();
     void updateRobot();
     void updateMarkers();
     void updateMap();

@@ -13,7 +13,9 @@
 #include "viewport/start_frame_object.h"
 #include "viewport/travel_object.h"
 
+#include <QMatrix4x4>
 #include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QLayer>
 #include <algorithm>
@@ -27,6 +29,20 @@ void addBox(geometry::Aabb& box, const geometry::Aabb& other) {
         box.add(other.min);
         box.add(other.max);
     }
+}
+
+/// The box round `box`'s eight corners moved by `m`.
+geometry::Aabb transformedBox(const geometry::Aabb& box, const Eigen::Matrix4d& m) {
+    geometry::Aabb out;
+    if (box.empty())
+        return out;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p((corner & 1) ? box.max.x() : box.min.x(),
+                     (corner & 2) ? box.max.y() : box.min.y(),
+                     (corner & 4) ? box.max.z() : box.min.z());
+        out.add(m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>());
+    }
+    return out;
 }
 
 } // namespace
@@ -43,8 +59,11 @@ Scene::Scene()
     m_travel = std::make_unique<TravelObject>(m_root, *m_materials);
     m_startFrame = std::make_unique<StartFrameObject>(m_root, *m_materials);
     m_highlightObject = std::make_unique<HighlightObject>(m_root, *m_materials);
-    m_cell = std::make_unique<CellObject>(m_root, *m_materials);
-    m_liveCamera = std::make_unique<LiveCameraObject>(m_root, *m_materials);
+    m_worldFrame = new Qt3DCore::QEntity(m_root);
+    m_worldTransform = new Qt3DCore::QTransform(m_worldFrame);
+    m_worldFrame->addComponent(m_worldTransform);
+    m_cell = std::make_unique<CellObject>(m_worldFrame, *m_materials);
+    m_liveCamera = std::make_unique<LiveCameraObject>(m_worldFrame, *m_materials);
 }
 
 Scene::~Scene() {
@@ -195,8 +214,18 @@ geometry::Aabb Scene::bounds() const {
         addBox(box, m_panel->mesh()->bounds());
     addBox(box, m_grid->bounds());
     addBox(box, m_axes->bounds());
-    addBox(box, m_cell->bounds());
+    addBox(box, transformedBox(m_cell->bounds(), m_worldToScene));
     return box;
+}
+
+void Scene::setPanelPlacement(const Eigen::Matrix4d& panelInWorld) {
+    m_worldToScene = panelInWorld.inverse();
+    // Qt 3D's matrices are float: exact for the rotations and the mm offsets of a cell.
+    QMatrix4x4 m;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            m(r, c) = float(m_worldToScene(r, c));
+    m_worldTransform->setMatrix(m);
 }
 
 void Scene::setRobot(std::optional<RobotView> robot) {

@@ -15,7 +15,8 @@
 
 namespace Qt3DCore {
 class QEntity;
-}
+class QTransform;
+} // namespace Qt3DCore
 namespace Qt3DRender {
 class QCamera;
 class QLayer;
@@ -78,6 +79,13 @@ public:
     void setRobot(std::optional<RobotView> robot);
     void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
     void setBaseMap(std::optional<BaseMapView> map);
+    /// The panel's placement in the world (document/placement.h). The scene is drawn in the
+    /// panel's frame (where the mesh, the sets, the path and picking are); the cell's parts —
+    /// robot, reach dots, base map, live camera — are given in the world and drawn through the
+    /// placement's inverse, so a placed panel and the robot stand as they do in the cell.
+    void setPanelPlacement(const Eigen::Matrix4d& panelInWorld);
+    /// World coordinates to the scene's (the placement's inverse).
+    const Eigen::Matrix4d& worldToScene() const { return m_worldToScene; }
     /// The camera the robot carries during playback (live_camera_object.h); nullopt hides it.
     void setLiveCamera(const std::optional<ViewpointView>& view,
                        const planning::CameraModel& camera, bool colliding);
@@ -120,6 +128,10 @@ private:
     void refreshHighlight();
 
     QPointer<Qt3DCore::QEntity> m_root;
+    /// Parent of the world-side parts (robot cell, live camera), moved by worldToScene().
+    Qt3DCore::QEntity* m_worldFrame = nullptr;
+    Qt3DCore::QTransform* m_worldTransform = nullptr;
+    Eigen::Matrix4d m_worldToScene = Eigen::Matrix4d::Identity();
     Qt3DRender::QCamera* m_camera = nullptr;
     Qt3DRender::QLayer* m_backgroundLayer = nullptr;
     std::unique_ptr<Materials> m_materials;

@@ -275,6 +275,11 @@ void Viewport::setRobot(std::optional<RobotView> robot) {
     syncCamera(); // the clipping planes take the robot in
 }
 
+void Viewport::setPanelPlacement(const Eigen::Matrix4d& panelInWorld) {
+    d->scene.setPanelPlacement(panelInWorld);
+    syncCamera(); // the robot's box in the scene moved
+}
+
 void Viewport::setLiveCamera(const std::optional<ViewpointView>& view,
                              const planning::CameraModel& camera, bool colliding) {
     d->scene.setLiveCamera(view, camera, colliding);

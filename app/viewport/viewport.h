@@ -70,6 +70,9 @@ public:
     void setRobot(std::optional<RobotView> robot);
     void setReachMarkers(std::vector<ReachMarker> markers, double radiusMm);
     void setBaseMap(std::optional<BaseMapView> map);
+    /// The panel's placement in the world: the cell's parts, given in the world, are drawn
+    /// through its inverse beside the panel (Scene::setPanelPlacement).
+    void setPanelPlacement(const Eigen::Matrix4d& panelInWorld);
     /// The camera the robot carries during playback: frustum and footprint in world
     /// coordinates; nullopt hides it.
     void setLiveCamera(const std::optional<ViewpointView>& view,

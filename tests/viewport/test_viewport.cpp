@@ -14,11 +14,14 @@
 #include "viewport/viewport.h"
 #include "viewport_fixtures.h"
 
+#include <Eigen/Geometry>
 #include <QApplication>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +52,10 @@ void sendMouse(QWidget* widget, QEvent::Type type, QPoint at, Qt::MouseButton bu
     QMouseEvent event(type, QPointF(at), QPointF(widget->mapToGlobal(at)), button, buttons,
                       modifiers);
     QApplication::sendEvent(widget, &event);
+}
+
+bool inBox(const geometry::Aabb& box, const Vec3& p) {
+    return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
 }
 
 } // namespace
@@ -229,6 +236,41 @@ private slots:
         QCOMPARE(view.scene().travelObject().lineVertexCount(), 2 * (path.size() - 1));
         view.setTravelPath({});
         QCOMPARE(view.scene().travelObject().lineVertexCount(), std::size_t(0));
+    }
+
+    void cellIsDrawnThroughThePanelPlacement() {
+        // A robot link given in the world, 2 m up; the panel placed turned 90° about Z and moved:
+        // the scene (the panel's frame) draws the link where the placement's inverse puts it.
+        Viewport view;
+        prepare(view, m_plate);
+        RobotView robot;
+        RobotPrimitive link;
+        link.size = Vec3(100, 100, 100);
+        link.pose.translation = Vec3(0, 0, 2000);
+        robot.shapes.push_back(link);
+        view.setRobot(robot);
+        const Scene& scene = view.scene();
+        QVERIFY(inBox(scene.bounds(), Vec3(0, 0, 2000)));
+
+        Eigen::Matrix4d placement = Eigen::Matrix4d::Identity();
+        placement.topLeftCorner<3, 3>() =
+            Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix();
+        placement.topRightCorner<3, 1>() = Vec3(500, 0, 1000);
+        view.setPanelPlacement(placement);
+        QVERIFY((scene.worldToScene() * placement - Eigen::Matrix4d::Identity()).norm() < 1e-12);
+        // World (0, 0, 2000) is (0, 500, 1000) in the panel's frame.
+        const Vec3 drawn(0, 500, 1000);
+        QVERIFY(inBox(scene.bounds(), drawn));
+        QVERIFY(!inBox(scene.bounds(), Vec3(0, 0, 2000)));
+        // The Qt 3D transform over the cell's entities is that same matrix.
+        bool found = false;
+        for (const auto* t : scene.root()->findChildren<Qt3DCore::QTransform*>()) {
+            const QVector3D p = t->matrix().map(QVector3D(0, 0, 2000));
+            found = found || (Vec3(p.x(), p.y(), p.z()) - drawn).norm() < 1e-3;
+        }
+        QVERIFY(found);
+        view.setPanelPlacement(Eigen::Matrix4d::Identity());
+        QVERIFY(inBox(scene.bounds(), Vec3(0, 0, 2000)));
     }
 
     void pickCentreOfThePlateFromTheTop() {
