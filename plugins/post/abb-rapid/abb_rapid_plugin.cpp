@@ -92,12 +92,7 @@ public:
 
     QByteArray module(const QString& name, const QString& proc, std::size_t begin, std::size_t end,
                       const QStringList& calls) const {
-        QStringList out{QStringLiteral("MODULE %1").arg(name)};
-        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
-        if (m_o.cycle)
-            out << comment(post::cycleSummary(m_o.cycle));
-        out << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
-                                      "scalar first"));
+        QStringList out = moduleHead(name);
         data(out, begin, end);
         out << kIndent + QStringLiteral("PROC %1()").arg(proc);
         const QString body = kIndent + kIndent;
@@ -118,12 +113,7 @@ public:
                           const std::vector<std::size_t>& indices, const QStringList& calls) const {
         using Point = pluginapi::PostMove::Point;
         const std::vector<pluginapi::PostMove>& moves = *m_o.moves;
-        QStringList out{QStringLiteral("MODULE %1").arg(name)};
-        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
-        if (m_o.cycle)
-            out << comment(post::cycleSummary(m_o.cycle));
-        out << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
-                                      "scalar first"));
+        QStringList out = moduleHead(name);
         if (proc == QLatin1String("main"))
             for (const int stop : post::passedOver(m_path, moves))
                 out << comment(QStringLiteral("viewpoint %1 of %2 passed over: no usable "
@@ -190,6 +180,18 @@ public:
     }
 
 private:
+    /// The module's opening, the same for a waypoint and a simulated-move module: MODULE, the
+    /// path's summary, the cycle time when known and how poses are given.
+    QStringList moduleHead(const QString& name) const {
+        QStringList out{QStringLiteral("MODULE %1").arg(name)};
+        out << comment(QStringLiteral("GeoCover inspection: ") + post::pathSummary(m_path));
+        if (m_o.cycle)
+            out << comment(post::cycleSummary(m_o.cycle));
+        out << comment(QStringLiteral("Poses in wPanel; orientations as quaternions q1..q4, "
+                                      "scalar first"));
+        return out;
+    }
+
     /// The tool, the work object and the speeds.
     void frames(QStringList& out) const {
         const post::XyzAbc& t = m_s.tool;

@@ -112,13 +112,7 @@ public:
 
     Module module(const QString& name, bool isMain, std::size_t begin, std::size_t end,
                   const QStringList& calls) const {
-        Module m;
-        m.name = name;
-        m.src << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
-              << QStringLiteral("DEF %1( )").arg(name);
-        if (isMain)
-            initFold(m.src);
-        setup(m.src);
+        Module m = moduleHead(name, isMain);
         if (isMain && m_o.home)
             m.src << QStringLiteral("PTP XHOME");
         for (const QString& call : calls)
@@ -160,13 +154,7 @@ public:
                       const QStringList& calls) const {
         using Point = pluginapi::PostMove::Point;
         const std::vector<pluginapi::PostMove>& moves = *m_o.moves;
-        Module m;
-        m.name = name;
-        m.src << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
-              << QStringLiteral("DEF %1( )").arg(name);
-        if (isMain)
-            initFold(m.src);
-        setup(m.src);
+        Module m = moduleHead(name, isMain);
         if (isMain)
             for (const int stop : post::passedOver(m_path, moves))
                 m.src << comment(QStringLiteral("viewpoint %1 of %2 passed over: no usable "
@@ -223,6 +211,19 @@ public:
     }
 
 private:
+    /// The .src's opening, the same for a waypoint and a simulated-move module: access, DEF,
+    /// the main program's init fold, then the frames, speeds and trigger reset.
+    Module moduleHead(const QString& name, bool isMain) const {
+        Module m;
+        m.name = name;
+        m.src << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
+              << QStringLiteral("DEF %1( )").arg(name);
+        if (isMain)
+            initFold(m.src);
+        setup(m.src);
+        return m;
+    }
+
     /// The .dat's opening: access, DEFDAT and the frames.
     void datHeader(Module& m) const {
         m.dat << QStringLiteral("&ACCESS RVP") << QStringLiteral("&REL 1")
