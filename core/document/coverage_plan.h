@@ -85,6 +85,18 @@ struct CoveragePlan {
             n += set.nodes.size();
         return n;
     }
+    /// The poses the plan's coverage counts: the `existing` viewpoints it was planned over,
+    /// then every set's nodes in order.
+    std::vector<planning::ViewpointPose> poses(const std::vector<planning::Node>& existing) const {
+        std::vector<planning::ViewpointPose> out;
+        out.reserve(existing.size() + viewpoints());
+        for (const planning::Node& n : existing)
+            out.push_back(n.viewpoint);
+        for (const CoveragePlanSet& set : sets)
+            for (const planning::Node& n : set.nodes)
+                out.push_back(n.viewpoint);
+        return out;
+    }
 };
 
 } // namespace geocover::document

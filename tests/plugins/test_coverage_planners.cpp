@@ -60,7 +60,8 @@ class TestCoveragePlanners : public QObject {
                                           .insertion = m_insertion,
                                           .existing = std::move(existing),
                                           .targetCoverage = target,
-                                          .progress = {}};
+                                          .progress = {},
+                                          .admissible = {}};
     }
 
     // The plugin's plan on the plate, with its defaults changed by `assignments`.
@@ -193,7 +194,8 @@ private slots:
             planBy("geodesic", model, {"grids=false"}, existing, 0.999);
         QCOMPARE(plan.sets.size(), std::size_t(1));
         QVERIFY(!plan.sets.front().grid);
-        const planning::GapFillOptions fill{.targetCoverage = 0.999};
+        planning::GapFillOptions fill;
+        fill.targetCoverage = 0.999;
         const planning::GapFillResult direct = planning::fillGaps(model, existing, fill);
         compareNodes(plan.sets.front().nodes, direct.nodes);
         QVERIFY(plan.coverage.coverableCoverage >= 0.999);

@@ -44,16 +44,16 @@ int runAutoCommand(CliContext& context) {
                                      "filling) or optimise (set cover over candidates, with a "
                                      "lower bound); `geocover-cli plugins` lists them.",
                                      "ID", "geodesic");
-    const QCommandLineOption plannerParam("planner-param",
-                                          "Coverage planner parameter KEY=VALUE (repeatable).",
-                                          "KEY=VALUE");
+    const QCommandLineOption plannerParam(
+        "planner-param", "Coverage planner parameter KEY=VALUE (repeatable).", "KEY=VALUE");
     const QCommandLineOption target("target-coverage", "Fraction of the coverable zone to see.",
                                     "F", "0.995");
-    const QCommandLineOption maxSets("max-sets", "geodesic: most grid sets to add (max_sets).",
-                                     "N", "40");
+    const QCommandLineOption maxSets("max-sets", "geodesic: most grid sets to add (max_sets).", "N",
+                                     "40");
     const QCommandLineOption gridPf("grid-pf",
                                     "geodesic: pf of the grids (grid_pf; default: the best of "
-                                    "1.0, 0.95 and 0.9).", "F");
+                                    "1.0, 0.95 and 0.9).",
+                                    "F");
     const QCommandLineOption noFill("no-fill",
                                     "geodesic: the grids alone, as far as they go (fill=false; "
                                     "no gap filling; the paper's method).");
@@ -86,27 +86,28 @@ int runAutoCommand(CliContext& context) {
     const LoadedPanel panel = loadPanel(context, meshPath, planning.units(parser));
     planning::CoverageOptions coverageOptions = coverage.options(parser);
     coverageOptions.flipOuterSide = insertion.flipOuterSide;
-    coverageOptions.faceMask = coverage.zone(parser, *panel.mesh, insertion.flipOuterSide,
-                                             insertion.searchAngleDeg);
+    coverageOptions.faceMask =
+        coverage.zone(parser, *panel.mesh, insertion.flipOuterSide, insertion.searchAngleDeg);
     const planning::CoverageModel model(*panel.mesh, insertion.camera, coverageOptions);
     // The cell's world is the mesh's frame: the viewpoints are checked as they are planned.
     const std::unique_ptr<ReachableCell> reachable = parseReachable(
         context, parser, QStringLiteral("auto"), usage, meshPath, panel.mesh->mesh());
 
-    pluginapi::CoverageRequest request{.model = model,
-                                       .criterion = *criterion,
-                                       .insertion = insertion,
-                                       .existing = {},
-                                       .targetCoverage = targetCoverage,
-                                       .progress = [](double, double covered) {
-                                           if (covered >= 0.0)
-                                               printMessage(QString("auto: %1% of the coverable "
-                                                                    "zone")
-                                                                .arg(covered * 100, 0, 'f', 1));
-                                           return true;
-                                       }};
-    if (reachable)
-        request.admissible = reachable->viewpoints->filter();
+    pluginapi::CoverageRequest request{
+        .model = model,
+        .criterion = *criterion,
+        .insertion = insertion,
+        .existing = {},
+        .targetCoverage = targetCoverage,
+        .progress =
+            [](double, double covered) {
+                if (covered >= 0.0)
+                    printMessage(QString("auto: %1% of the coverable "
+                                         "zone")
+                                     .arg(covered * 100, 0, 'f', 1));
+                return true;
+            },
+        .admissible = reachable ? reachable->viewpoints->filter() : planning::ViewpointFilter{}};
     const pluginapi::CoveragePlan result = plannerPlugin.plan(request, plannerValues);
 
     document::Plan plan;

@@ -51,13 +51,8 @@ struct Restriction {
     void report(const pluginapi::CoverageRequest& request, pluginapi::CoveragePlan& plan) const {
         if (!zone)
             return;
-        std::vector<planning::ViewpointPose> poses;
-        for (const planning::Node& n : request.existing)
-            poses.push_back(n.viewpoint);
-        for (const pluginapi::CoveragePlanSet& set : plan.sets)
-            for (const planning::Node& n : set.nodes)
-                poses.push_back(n.viewpoint);
-        plan.admissible = planning::admissibleCoverage(request.model, *zone, poses);
+        plan.admissible =
+            planning::admissibleCoverage(request.model, *zone, plan.poses(request.existing));
     }
 };
 

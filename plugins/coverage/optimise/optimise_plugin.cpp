@@ -67,15 +67,9 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     plan.figures.insert(QStringLiteral("greedy_viewpoints"),
                         static_cast<qlonglong>(r.greedyViewpoints));
     plan.figures.insert(QStringLiteral("optimal"), r.optimal);
-    if (zone) {
-        std::vector<planning::ViewpointPose> poses;
-        for (const planning::Node& n : request.existing)
-            poses.push_back(n.viewpoint);
-        for (const pluginapi::CoveragePlanSet& set : plan.sets)
-            for (const planning::Node& n : set.nodes)
-                poses.push_back(n.viewpoint);
-        plan.admissible = planning::admissibleCoverage(request.model, *zone, poses);
-    }
+    if (zone)
+        plan.admissible =
+            planning::admissibleCoverage(request.model, *zone, plan.poses(request.existing));
     return plan;
 }
 
