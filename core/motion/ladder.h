@@ -19,6 +19,11 @@ struct Rung {
     double rollDeg = 0.0; ///< 0 or 180 about the optical axis
     int config = 0;       ///< shoulder back (1) | elbow down (2) | wrist flipped (4)
     double score = 0.0;   ///< robot::SolutionQuality::score
+    /// The viewpoint tolerance used (robot::ReachOptions::tolerance; all 0: the pose as planned).
+    robot::PoseOffset offset;
+    /// How much of the tolerance the offset uses: |roll|/δroll + tilt/δtilt + |stand-off|/δs
+    /// (0 as planned, 0.5 for one freedom at half its tolerance); SequenceOptions weighs it.
+    double deviation = 0.0;
 };
 
 /// Every rung of one viewpoint, and why there is none.
@@ -30,11 +35,32 @@ struct ViewpointRungs {
 
 /// All solutions of the viewpoint (both rolls when the options allow it), each joint also turned
 /// by ±360° where its range allows (a different turn, the same pose), kept when usable; `scene`
-/// may be null (no collision check). `solver` must be the evaluator's.
+/// may be null (no collision check). `solver` must be the evaluator's. When the planned pose
+/// gives no rung (none usable, or all colliding) and the evaluator's tolerance allows, its
+/// offset rings are tried as reach tries them (robot::ReachEvaluator::offsetRings: half, then
+/// the whole tolerance): the rungs of the first ring that has any, at most
+/// kMaxToleranceSolutions solutions (the least deviation first, then the best score).
 ViewpointRungs viewpointRungs(const robot::ReachEvaluator& evaluator,
                               const robot::KinematicsSolver& solver,
                               const planning::ViewpointPose& viewpoint,
                               const CollisionScene* scene);
+
+/// The most solutions a viewpoint keeps from its offset ring (before whole-turn variants): the
+/// sequencer's work grows with the square of a layer's rungs.
+inline constexpr std::size_t kMaxToleranceSolutions = 16;
+
+/// The camera frame (world) a rung reaches: the viewpoint's tool frame, offset by the rung's
+/// tolerance (tilts about the point `pivotMm` ahead, robot::ReachOptions::pivotMm) and turned by
+/// its roll.
+RigidTransform rungCamera(const planning::ViewpointPose& viewpoint, const Rung& rung,
+                          double pivotMm);
+
+/// `pose` (a waypoint of the viewpoint's stop: the viewpoint itself, its approach or retract)
+/// carried along with the viewpoint when its rung uses an offset: the rigid motion taking the
+/// planned camera frame to the offset one, applied to the pose (the roll is not included).
+planning::ViewpointPose offsetWaypoint(const planning::ViewpointPose& pose,
+                                       const planning::ViewpointPose& viewpoint,
+                                       const robot::PoseOffset& offset, double pivotMm);
 
 /// The configuration bits of a joint vector (Rung::config).
 int configurationBits(const robot::RobotModel& model, const JointVector& q);
@@ -54,6 +80,9 @@ struct SequenceOptions {
     /// Added per viewpoint as (1 − score) · this: of two paths about as fast, the one through
     /// better solutions (limit margin, wrist angle, manipulability) wins (seconds).
     double qualityWeightS = 0.5;
+    /// Added per viewpoint as Rung::deviation · this: of the tolerance's poses, the sequencer
+    /// prefers those nearer the plan (seconds).
+    double deviationWeightS = 1.0;
 };
 
 /// The chosen rung of every viewpoint.
@@ -66,7 +95,7 @@ struct Sequence {
 /// The shortest path home → one rung per viewpoint (in order; viewpoints without rungs are
 /// passed over) → home, the cost of a step its synchronised PTP time, plus the flip penalty when
 /// the configuration changes (not counted for the moves from and to home), plus the rung's
-/// quality term. Dynamic programming
+/// quality and deviation terms. Dynamic programming
 /// over the ladder: O(Σ kᵢ·kᵢ₊₁).
 Sequence sequenceLadder(std::span<const ViewpointRungs> ladder, const JointVector& home,
                         const JointMotionLimits& limits, const SequenceOptions& options = {});

@@ -53,7 +53,12 @@ struct MoveReport {
     int from = -1; ///< viewpoint index, −1 for home
     int to = -1;
     JointVector joints{}; ///< at the end
-    double timeS = 0.0;   ///< motion only (dwell and trigger are counted per viewpoint)
+    /// The camera frame reached at the end (world): the viewpoint as planned, turned by the
+    /// rung's roll and offset by its tolerance (rungCamera); at home its forward kinematics.
+    RigidTransform camera;
+    /// The deviation from the planned viewpoint the end uses (Rung::offset; 0 at home).
+    robot::PoseOffset offset;
+    double timeS = 0.0; ///< motion only (dwell and trigger are counted per viewpoint)
     /// Exact at its end when that is a viewpoint (SimulationSettings::measureEveryViewpoint), and
     /// wherever a sample came within the scene's watch distance (farther samples are only known
     /// to keep at least that far); infinity when nothing was measured.

@@ -4,6 +4,7 @@
 
 #include "motion/simulation.h"
 #include "motion_test_support.h"
+#include "planning/robot_frames.h"
 
 #include <QTest>
 
@@ -18,6 +19,16 @@ Rung rung(double q1, int config) {
     r.q[0] = q1;
     r.config = config;
     return r;
+}
+
+/// The viewpoint pose of a camera frame (Z the optical axis, X image right, Y down the image).
+planning::ViewpointPose poseOfCamera(const RigidTransform& camera) {
+    planning::ViewpointPose v;
+    v.position = camera.translation;
+    v.axis = camera.rotation.col(2);
+    v.right = camera.rotation.col(0);
+    v.up = -camera.rotation.col(1);
+    return v;
 }
 
 ViewpointRungs layer(std::vector<Rung> rungs) {
@@ -114,6 +125,92 @@ private slots:
             moves += m.timeS;
         QCOMPARE_LE(std::abs(r.cycleTimeS - (moves + 2 * (settings.dwellS + settings.triggerS))),
                     1e-9);
+    }
+
+    // A viewpoint reachable only with the roll tolerance (A6 held within 1° of 30°, the plan
+    // turned 10° about the optical axis from what the arm can do, A2 and A3 held near their
+    // pose so no other arm configuration gets there): without the tolerance it has no rung and
+    // the simulation passes it over; with ±20° the ladder offers the half ring's +10° (as reach
+    // does), the simulation visits it, and its move reports the pose reached and the deviation.
+    void rollToleranceReachesAViewpointOnlyWithinIt() {
+        robot::RobotModel model =
+            robot::loadRobotModel(std::string(GEOCOVER_ROBOTS_DIR) + "/kuka-kr16-2.urdf");
+        const double deg = M_PI / 180.0;
+        const JointVector pose{10 * deg, -80 * deg, 100 * deg, 20 * deg, 50 * deg, 30 * deg};
+        for (const std::size_t i : {std::size_t(1), std::size_t(2), std::size_t(5)}) {
+            const double half = (i == 5 ? 1.0 : 5.0) * deg;
+            model.joints[i].limits.lower = pose[i] - half;
+            model.joints[i].limits.upper = pose[i] + half;
+        }
+        const robot::OpwSolver solver(model);
+        robot::ReachOptions reach;
+        reach.mount.translation = Vec3(0, 0, 150);
+        reach.limitMarginDeg = 0.0;
+        const RigidTransform reached = robot::forwardKinematics(model, pose) * reach.mount;
+        robot::PoseOffset turn;
+        turn.rollDeg = -10.0;
+        const std::vector<planning::ViewpointPose> viewpoints{
+            poseOfCamera(reached * turn.frame(0.0))};
+        CollisionOptions collision;
+        collision.mount = reach.mount;
+        collision.floorZ = -50.0;
+        const CollisionScene scene(model, planeTriangle(0, 5000.0), collision);
+        SimulationSettings settings;
+        settings.home = {0, -M_PI / 2, M_PI / 2, 0, M_PI / 4, 0};
+        settings.limits = motionLimits(model);
+
+        const robot::ReachEvaluator strict(model, solver, reach);
+        const ViewpointRungs none = viewpointRungs(strict, solver, viewpoints[0], &scene);
+        QVERIFY(none.rungs.empty());
+        QCOMPARE(none.status, robot::ReachStatus::JointLimits);
+        const SimulationResult skipped = simulate(strict, solver, scene, viewpoints, settings);
+        QVERIFY(!skipped.chosen(0));
+        QCOMPARE(skipped.moves.size(), std::size_t(1)); // home → home
+
+        reach.tolerance.rollDeg = 20.0;
+        const robot::ReachEvaluator free(model, solver, reach);
+        QVERIFY(free.evaluate(viewpoints[0]).reachable());
+        QCOMPARE(free.evaluate(viewpoints[0]).offset.rollDeg, 10.0);
+        const ViewpointRungs rungs = viewpointRungs(free, solver, viewpoints[0], &scene);
+        QCOMPARE(rungs.status, robot::ReachStatus::Reachable);
+        QVERIFY(!rungs.rungs.empty());
+        for (const Rung& r : rungs.rungs) {
+            QCOMPARE(r.offset.rollDeg, 10.0);
+            QCOMPARE(r.offset.tiltDeg, 0.0);
+            QCOMPARE(r.offset.standoffMm, 0.0);
+            QCOMPARE(r.deviation, 0.5);
+            QVERIFY(std::abs(r.q[5] - pose[5]) < 1e-6);
+        }
+        const SimulationResult r = simulate(free, solver, scene, viewpoints, settings);
+        QVERIFY(r.chosen(0));
+        QCOMPARE(r.moves.size(), std::size_t(2));
+        const MoveReport& in = r.moves[0];
+        QCOMPARE(in.to, 0);
+        QCOMPARE(in.offset.rollDeg, 10.0);
+        QVERIFY(!r.moves[1].offset.any());
+        // The pose reached is the arm's, not the plan's: same place and axis, turned 10°.
+        const RigidTransform at = robot::forwardKinematics(model, in.joints) * reach.mount;
+        QVERIFY((in.camera.translation - reached.translation).norm() < 1e-6);
+        QVERIFY((at.translation - reached.translation).norm() < 1e-6);
+        QVERIFY(planning::rotationAngleDeg(in.camera.rotation, reached.rotation) < 1e-6);
+        QVERIFY(std::abs(planning::angleBetweenDeg(in.camera.rotation.col(0),
+                                                   viewpoints[0].right) -
+                         10.0) < 1e-6);
+        // The approach ends the move along the reached pose's axis, from 50 mm back.
+        QVERIFY(in.path.size() >= 2);
+        QCOMPARE(in.path.back().kind, MoveSegment::Kind::Approach);
+        const RigidTransform transit =
+            robot::forwardKinematics(model, in.path[in.path.size() - 2].q) * reach.mount;
+        QVERIFY((transit.translation -
+                 (reached.translation - settings.approachMm * reached.rotation.col(2)))
+                    .norm() < 1e-6);
+        QVERIFY(!in.collision);
+        // Deviation costs: of two otherwise equal rungs, the one nearer the plan wins.
+        Rung planned = rung(0.0, 0), offset = rung(0.0, 0);
+        offset.deviation = 0.5;
+        offset.offset.rollDeg = 10.0;
+        const std::vector<ViewpointRungs> ladder{layer({offset, planned})};
+        QCOMPARE(sequenceLadder(ladder, JointVector{}, settings.limits).choice[0], 1);
     }
 
     void viewpointPushedIntoThePanelIsCaught() {

@@ -16,6 +16,7 @@
 #include "host/plugin_lookup.h"
 #include "host/program_files.h"
 #include "host/robot_program.h"
+#include "planning/coverage.h"
 #include "pluginapi/post_plugin.h"
 
 #include <QDir>
@@ -46,12 +47,15 @@ struct ExportInput {
     QString meshFile; ///< the input's own mesh (beside it), for the robot's collision checks
     std::unique_ptr<document::Document> project;
     std::unique_ptr<host::PluginCriterionProvider> criteria;
+    /// The camera's stand-off d0 of a plan or project, for the viewpoint tolerances (as `reach`).
+    std::optional<double> standoffMm;
 };
 
 ExportInput readInput(CliContext& context, const QCommandLineParser& parser, const QString& input) {
     ExportInput in;
     const auto plan = [&](const document::Plan& p) {
         in.meshFile = p.meshFile;
+        in.standoffMm = p.camera.standoffMm;
         in.travel =
             planTravel(context, p, input, parser.value("planner"), parser.values("planner-param"),
                        parser.value("mesh"), parser.value("units"));
@@ -61,6 +65,7 @@ ExportInput readInput(CliContext& context, const QCommandLineParser& parser, con
         in.criteria = std::make_unique<host::PluginCriterionProvider>(context.plugins());
         in.project = std::make_unique<document::Document>(in.criteria.get());
         in.project->load(input);
+        in.standoffMm = in.project->camera().standoffMm;
         // Its own travel path when it has one (what `simulate` and the workstation run).
         if (const QJsonObject& path = in.project->travelSettings().result; !path.isEmpty())
             in.travel = document::travelFromJson(path, input);
@@ -159,6 +164,9 @@ int runExportCommand(CliContext& context) {
                               "and the dwell are the path's): drop them or export without a robot")
                                  .toStdString());
         cell = parseRobotCell(context, parser, "export", usage, input, kSolverParam);
+        if (in.standoffMm) // tolerances as `reach` and `simulate` apply them
+            robot::setCameraDepth(cell->reach, *in.standoffMm,
+                                  planning::CoverageOptions{}.depthTolerance);
         // Approach and dwell are the path's (host::robotProgram), as in the workstation.
         const host::ProgramCell programCell = cli::programCell(parser, *cell);
         const WorldPanel panel = worldPanel(context, "export", input, in.project.get(), in.meshFile,

@@ -12,6 +12,7 @@
 #include "geometry/panel_mesh.h"
 #include "host/plugin_criterion_provider.h"
 #include "motion/simulation.h"
+#include "planning/coverage.h"
 #include "robot/arm_configuration.h"
 
 #include <QDir>
@@ -43,6 +44,9 @@ struct SimulationInput {
     QString panelFile;
     std::optional<double> approachMm;
     std::optional<double> dwellS;
+    /// The camera's stand-off d0 of a plan or project: tilt tolerances turn about the point it
+    /// looks at and stand-off ones stay in its depth band, as `reach` has them.
+    std::optional<double> standoffMm;
 };
 
 SimulationInput readInput(CliContext& context, const QString& input, const QString& mesh,
@@ -53,6 +57,7 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
         host::PluginCriterionProvider criteria(context.plugins());
         document::Document d(&criteria);
         d.load(input);
+        out.standoffMm = d.camera().standoffMm;
         if (!d.travelSettings().result.isEmpty()) {
             // The project's travel path (world frame), its order, approach and dwell: what the
             // workstation simulates, so both give the same cycle time.
@@ -87,6 +92,7 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
             for (const planning::Node& node : plan.sets[s].nodes)
                 out.stops.push_back({static_cast<int>(s), node.index, node.viewpoint});
         meshFile = plan.meshFile;
+        out.standoffMm = plan.camera.standoffMm;
     }
     WorldPanel panel = worldPanel(context, "simulate", input, nullptr, meshFile, mesh, units);
     out.panel = std::move(panel.mesh);
@@ -122,6 +128,22 @@ QJsonValue endJson(int index) {
     return index < 0 ? QJsonValue(QStringLiteral("home")) : QJsonValue(index);
 }
 
+/// The viewpoint tolerance a solution uses (all 0: the viewpoint as planned), as `reach` writes it.
+QJsonObject offsetJson(const robot::PoseOffset& o) {
+    return QJsonObject{{"roll_deg", o.rollDeg},
+                       {"tilt_deg", o.tiltDeg},
+                       {"tilt_azimuth_deg", o.tiltAzimuthDeg},
+                       {"standoff_mm", o.standoffMm}};
+}
+
+/// A camera frame in the world: position (mm) and rotation matrix rows, as `reach`'s tool_pose.
+QJsonObject poseJson(const planning::RigidTransform& t) {
+    QJsonArray rows;
+    for (int k = 0; k < 3; ++k)
+        rows.append(QJsonArray{t.rotation(k, 0), t.rotation(k, 1), t.rotation(k, 2)});
+    return QJsonObject{{"position_mm", toJson(t.translation)}, {"rotation", rows}};
+}
+
 QJsonArray viewpointsJson(const robot::RobotModel& model, const std::vector<Stop>& stops,
                           const motion::SimulationResult& r) {
     QJsonArray out;
@@ -141,8 +163,10 @@ QJsonArray viewpointsJson(const robot::RobotModel& model, const std::vector<Stop
                       {"colliding_solutions", rungs.colliding}};
         v.insert("joints_deg", chosen ? QJsonValue(degrees(chosen->q)) : QJsonValue());
         v.insert("config", chosen ? QJsonValue(configJson(model, chosen->q)) : QJsonValue());
-        if (chosen)
+        if (chosen) {
             v.insert("roll_deg", chosen->rollDeg);
+            v.insert("offset", offsetJson(chosen->offset));
+        }
         out.append(v);
     }
     return out;
@@ -161,17 +185,19 @@ QJsonArray segmentsJson(const motion::MoveReport& m) {
 QJsonArray movesJson(const motion::SimulationResult& r) {
     QJsonArray out;
     for (const motion::MoveReport& m : r.moves)
-        out.append(
-            QJsonObject{{"from", endJson(m.from)},
-                        {"to", endJson(m.to)},
-                        {"joints_deg", degrees(m.joints)},
-                        {"time_s", m.timeS},
-                        {"min_clearance_mm", clearanceJson(m.minClearanceMm)},
-                        {"collision", collisionJson(m.collision)},
-                        {"via_lift_mm", m.viaLiftMm ? QJsonValue(*m.viaLiftMm) : QJsonValue()},
-                        {"flip", m.flip},
-                        {"samples", m.samples},
-                        {"segments", segmentsJson(m)}});
+        out.append(QJsonObject{
+            {"from", endJson(m.from)},
+            {"to", endJson(m.to)},
+            {"joints_deg", degrees(m.joints)},
+            {"time_s", m.timeS},
+            {"min_clearance_mm", clearanceJson(m.minClearanceMm)},
+            {"collision", collisionJson(m.collision)},
+            {"via_lift_mm", m.viaLiftMm ? QJsonValue(*m.viaLiftMm) : QJsonValue()},
+            {"flip", m.flip},
+            {"samples", m.samples},
+            {"segments", segmentsJson(m)},
+            {"reached_pose", poseJson(m.camera)},
+            {"deviation", m.to >= 0 ? QJsonValue(offsetJson(m.offset)) : QJsonValue()}});
     return out;
 }
 
@@ -195,6 +221,9 @@ int runSimulateCommand(CliContext& context) {
     RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage, input);
     const SimulationInput in =
         readInput(context, input, parser.value("mesh"), parser.value("units"));
+    if (in.standoffMm) // tolerances as `reach` applies them to the same plan
+        robot::setCameraDepth(cell.reach, *in.standoffMm,
+                              planning::CoverageOptions{}.depthTolerance);
 
     host::ProgramCell program = programCell(parser, cell);
     const motion::CollisionOptions& cellOptions = program.collision;

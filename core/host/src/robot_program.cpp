@@ -187,6 +187,9 @@ RobotProgram programFromSimulation(const robot::RobotModel& model,
             waypoint.stop >= 0 && stop < sim.ladder.size() ? sim.chosen(stop) : nullptr;
         if (!rung)
             continue;
+        // A viewpoint reached within its tolerance: its waypoints move with the pose reached.
+        waypoint.pose = motion::offsetWaypoint(waypoint.pose, path.order[stop].pose, rung->offset,
+                                               reach.pivotMm);
         if (rung->rollDeg != 0.0)
             waypoint.pose = rolled(waypoint.pose);
         if (waypoint.kind == planning::WaypointKind::Viewpoint) {

@@ -27,7 +27,8 @@ Sequence sequenceLadder(std::span<const ViewpointRungs> ladder, const JointVecto
         for (std::size_t k = 0; k < rungs.size(); ++k)
             for (std::size_t p = 0; p < previous.size(); ++p) {
                 double c = previousCost[p] + ptpTime(previous[p], rungs[k].q, limits) +
-                           options.qualityWeightS * (1.0 - rungs[k].score);
+                           options.qualityWeightS * (1.0 - rungs[k].score) +
+                           options.deviationWeightS * rungs[k].deviation;
                 if (!fromHome && previousConfig[p] != rungs[k].config)
                     c += options.flipPenaltyS;
                 if (c < cost[k]) {

@@ -12,9 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-const RigidTransform kRoll180{Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix(),
-                              Vec3::Zero()};
-
 /// What a leg needs of each end: its joints, its camera frame and its panel normal.
 struct LegEnd {
     JointVector q{};
@@ -258,10 +255,12 @@ SimulationResult simulate(const robot::ReachEvaluator& evaluator,
     index.push_back(-1);
     for (std::size_t k = 0; k < n; ++k)
         if (const Rung* r = result.chosen(k)) {
-            RigidTransform camera = planning::toolFrame(viewpoints[k]);
-            if (r->rollDeg != 0.0)
-                camera = camera * kRoll180;
-            ends.push_back({r->q, camera, true, -viewpoints[k].axis.normalized()});
+            // The pose the rung reaches, tolerance included: approach and retract follow it.
+            const RigidTransform camera =
+                rungCamera(viewpoints[k], *r, evaluator.options().pivotMm);
+            const Vec3 normal = r->offset.any() ? Vec3(-camera.rotation.col(2))
+                                                : Vec3(-viewpoints[k].axis.normalized());
+            ends.push_back({r->q, camera, true, normal});
             index.push_back(static_cast<int>(k));
         }
     ends.push_back(ends.front());
@@ -274,6 +273,10 @@ SimulationResult simulate(const robot::ReachEvaluator& evaluator,
             result.moves[k] = context.leg(ends[k], ends[k + 1]);
             result.moves[k].from = index[k];
             result.moves[k].to = index[k + 1];
+            result.moves[k].camera = ends[k + 1].camera;
+            if (index[k + 1] >= 0)
+                result.moves[k].offset =
+                    result.chosen(static_cast<std::size_t>(index[k + 1]))->offset;
         });
         if (!report(static_cast<double>(n + std::min(legs, b + kBlock))))
             return result;
