@@ -98,9 +98,25 @@ public:
                 zyxRotation(parts["A"], parts["B"], parts["C"])};
     }
 
+    /// An E6AXIS "A1 …,A2 …,…,A6 …" (degrees, each axis once, in order).
+    std::array<double, 6> axes(const QString& body, const QString& file, int line) {
+        const QStringList parts = body.split(QLatin1Char(','));
+        std::array<double, 6> out{};
+        if (parts.size() != 6)
+            fail(file, line, QStringLiteral("an E6AXIS needs A1 to A6"));
+        for (int i = 0; i < 6; ++i) {
+            const QStringList kv = parts[i].trimmed().split(QLatin1Char(' '));
+            bool ok = false;
+            out[i] = kv.size() == 2 ? kv[1].toDouble(&ok) : 0.0;
+            if (!ok || kv[0] != QStringLiteral("A%1").arg(i + 1))
+                fail(file, line, QStringLiteral("bad E6AXIS component '%1'").arg(parts[i]));
+        }
+        return out;
+    }
+
     void readDat(const QByteArray& text, const QString& file) {
         static const QRegularExpression decl(
-            QStringLiteral("^DECL (FRAME|E6POS) ([A-Za-z0-9_]+)=\\{([^}]*)\\}$"));
+            QStringLiteral("^DECL (FRAME|E6POS|E6AXIS) ([A-Za-z0-9_]+)=\\{([^}]*)\\}$"));
         const QStringList ls = lines(text, file);
         int k = 0;
         while (k < ls.size() && ls[k].startsWith(QLatin1Char('&')))
@@ -116,10 +132,14 @@ public:
             if (!m.hasMatch())
                 fail(file, k + 1, QStringLiteral("not a declaration: %1").arg(ls[k]));
             name(m.captured(2), file, k + 1);
-            if (m_points.contains(m.captured(2)) || m_frames.contains(m.captured(2)))
+            if (m_points.contains(m.captured(2)) || m_frames.contains(m.captured(2)) ||
+                m_axes.contains(m.captured(2)))
                 fail(file, k + 1, QStringLiteral("declared twice"));
-            (m.captured(1) == QLatin1String("FRAME") ? m_frames : m_points)
-                .insert(m.captured(2), aggregate(m.captured(3), file, k + 1));
+            if (m.captured(1) == QLatin1String("E6AXIS"))
+                m_axes.insert(m.captured(2), axes(m.captured(3), file, k + 1));
+            else
+                (m.captured(1) == QLatin1String("FRAME") ? m_frames : m_points)
+                    .insert(m.captured(2), aggregate(m.captured(3), file, k + 1));
         }
     }
 
@@ -192,15 +212,20 @@ private:
         } else if ((m = motion.match(s)).hasMatch()) {
             if (m.captured(2) == QLatin1String("XHOME"))
                 return; // the controller's home position ($config.dat)
-            if (!m_points.contains(m.captured(2)))
+            const bool axis = m_axes.contains(m.captured(2));
+            if (!m_points.contains(m.captured(2)) && !axis)
                 fail(file, line, m.captured(2) + QStringLiteral(" is not declared in the .dat"));
             if (m_speed <= 0.0)
                 fail(file, line, QStringLiteral("motion before $VEL.CP is set"));
             Step step;
             step.motion = m.captured(1);
-            step.position = m_points[m.captured(2)].origin;
-            step.rotation = m_points[m.captured(2)].rotation;
-            step.opticalAxis = step.rotation.col(2);
+            if (axis) {
+                step.jointsDeg = m_axes[m.captured(2)];
+            } else {
+                step.position = m_points[m.captured(2)].origin;
+                step.rotation = m_points[m.captured(2)].rotation;
+                step.opticalAxis = step.rotation.col(2);
+            }
             step.speedMmS = m_speed;
             add(step, line);
         } else if ((m = call.match(s)).hasMatch()) {
@@ -222,6 +247,7 @@ private:
     Program& m_program;
     QMap<QString, Frame6> m_points;
     QMap<QString, Frame6> m_frames;
+    QMap<QString, std::array<double, 6>> m_axes;
     double m_speed = 0.0;
 };
 

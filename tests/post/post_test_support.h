@@ -68,8 +68,8 @@ inline pluginapi::PostPlugin* postPlugin(const host::PluginManager& plugins, con
     return nullptr;
 }
 
-inline std::vector<pluginapi::PostFile> generate(const host::PluginManager& plugins,
-                                                 const char* id, const planning::TravelPath& path,
+inline std::vector<pluginapi::PostFile> generate(const host::PluginManager& plugins, const char* id,
+                                                 const planning::TravelPath& path,
                                                  const QStringList& params, const QString& file,
                                                  const QStringList& setNames = {}) {
     pluginapi::PostPlugin* post = postPlugin(plugins, id);
@@ -109,6 +109,81 @@ inline std::vector<Step> flatten(const Program& main, const std::vector<Program>
     return out;
 }
 
+/// After the viewpoint move steps[k]: trigger (when on), dwell, trigger off, before the next
+/// move.
+inline void checkHoldAfter(const std::vector<Step>& steps, std::size_t k, double dwellS,
+                           bool trigger, bool pulse) {
+    std::vector<Step::Kind> expected;
+    if (trigger)
+        expected.push_back(pulse ? Step::Kind::Pulse : Step::Kind::TriggerOn);
+    expected.push_back(Step::Kind::Wait);
+    if (trigger && !pulse)
+        expected.push_back(Step::Kind::TriggerOff);
+    for (std::size_t e = 0; e < expected.size(); ++e) {
+        QVERIFY2(
+            k + 1 + e < steps.size() && steps[k + 1 + e].kind == expected[e],
+            qPrintable(
+                QString("viewpoint at line %1: trigger/dwell out of order").arg(steps[k].line)));
+    }
+    const Step& wait = steps[k + (trigger ? 2 : 1)];
+    QVERIFY(std::abs(wait.seconds - dwellS) < 1e-9);
+}
+
+/// The position (0.01 mm) and tool frame (0.01°) of a move step against a pose.
+inline void checkPose(const Step& s, const Vec& position, const Rot& frame, std::size_t w) {
+    const double dp = (s.position - position).norm();
+    QVERIFY2(dp <= kMmTolerance,
+             qPrintable(QString("move %1 (line %2) is %3 mm off").arg(w).arg(s.line).arg(dp)));
+    const double da = angleBetween(s.rotation, frame);
+    QVERIFY2(
+        da <= kDegTolerance,
+        qPrintable(QString("move %1 (line %2) is turned %3 deg off").arg(w).arg(s.line).arg(da)));
+}
+
+/// Every move of a robot cell's program against the cell's moves: the motion (`ptp`, `lin`
+/// and `axis` name it in the program's language), a joint target's axes to 1e-4° (home always,
+/// and every move with `axisTargets`), else the pose to 0.01 mm and 0.01°; after each viewpoint
+/// the trigger and dwell.
+inline void checkAgainstMoves(const std::vector<Step>& steps,
+                              const std::vector<pluginapi::PostMove>& moves, bool axisTargets,
+                              const QString& ptp, const QString& lin, const QString& axis,
+                              double dwellS, bool trigger) {
+    using Point = pluginapi::PostMove::Point;
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        const Step& s = steps[k];
+        if (s.kind != Step::Kind::Move)
+            continue;
+        QVERIFY2(w < moves.size(), "more moves than the cell's");
+        const pluginapi::PostMove& m = moves[w];
+        const bool joints = m.point == Point::Home || axisTargets;
+        const bool isLin = m.motion == pluginapi::PostMove::Motion::Lin;
+        const QString motion =
+            joints && m.point == Point::Home && !axis.isEmpty() ? axis : (isLin ? lin : ptp);
+        QVERIFY2(s.motion == motion, qPrintable(QString("move %1 (line %2) is %3, not %4")
+                                                    .arg(w)
+                                                    .arg(s.line)
+                                                    .arg(s.motion, motion)));
+        QCOMPARE(s.jointsDeg.has_value(), joints);
+        if (joints) {
+            for (std::size_t i = 0; i < 6; ++i)
+                QVERIFY2(std::abs((*s.jointsDeg)[i] - m.joints.jointsDeg[i]) <= 1e-4,
+                         qPrintable(QString("move %1 (line %2): axis %3 is %4, not %5")
+                                        .arg(w)
+                                        .arg(s.line)
+                                        .arg(i + 1)
+                                        .arg((*s.jointsDeg)[i])
+                                        .arg(m.joints.jointsDeg[i])));
+        } else {
+            checkPose(s, m.pose.translation, m.pose.rotation, w);
+        }
+        if (m.point == Point::Viewpoint)
+            checkHoldAfter(steps, k, dwellS, trigger, false);
+        ++w;
+    }
+    QCOMPARE(w, moves.size());
+}
+
 /// Every move against the path's waypoints (position to 0.01 mm, orientation to 0.01°: the
 /// whole tool frame when the program carries it, the optical axis otherwise), and after each
 /// viewpoint: trigger (when on), dwell, trigger off, before the next move.
@@ -121,32 +196,24 @@ inline void checkAgainstPath(const std::vector<Step>& steps, const planning::Tra
             continue;
         QVERIFY2(w < path.waypoints.size(), "more moves than waypoints");
         const planning::Waypoint& wp = path.waypoints[w];
-        const double dp = (s.position - wp.pose.position).norm();
-        QVERIFY2(dp <= kMmTolerance,
-                 qPrintable(QString("move %1 (line %2) is %3 mm off").arg(w).arg(s.line).arg(dp)));
-        const double da =
-            fullFrame ? angleBetween(s.rotation, expectedToolFrame(wp.pose.axis, wp.pose.right))
-                      : std::atan2(s.opticalAxis.cross(wp.pose.axis).norm(),
-                                   s.opticalAxis.dot(wp.pose.axis)) *
-                            180.0 / std::numbers::pi;
-        QVERIFY2(da <= kDegTolerance,
-                 qPrintable(
-                     QString("move %1 (line %2) is turned %3 deg off").arg(w).arg(s.line).arg(da)));
+        if (fullFrame) {
+            checkPose(s, wp.pose.position, expectedToolFrame(wp.pose.axis, wp.pose.right), w);
+        } else {
+            const double dp = (s.position - wp.pose.position).norm();
+            QVERIFY2(
+                dp <= kMmTolerance,
+                qPrintable(QString("move %1 (line %2) is %3 mm off").arg(w).arg(s.line).arg(dp)));
+            const double da = std::atan2(s.opticalAxis.cross(wp.pose.axis).norm(),
+                                         s.opticalAxis.dot(wp.pose.axis)) *
+                              180.0 / std::numbers::pi;
+            QVERIFY2(da <= kDegTolerance, qPrintable(QString("move %1 (line %2) is turned %3 "
+                                                             "deg off")
+                                                         .arg(w)
+                                                         .arg(s.line)
+                                                         .arg(da)));
+        }
         if (wp.kind == planning::WaypointKind::Viewpoint) {
-            std::vector<Step::Kind> expected;
-            if (trigger)
-                expected.push_back(pulse ? Step::Kind::Pulse : Step::Kind::TriggerOn);
-            expected.push_back(Step::Kind::Wait);
-            if (trigger && !pulse)
-                expected.push_back(Step::Kind::TriggerOff);
-            for (std::size_t e = 0; e < expected.size(); ++e) {
-                QVERIFY2(
-                    k + 1 + e < steps.size() && steps[k + 1 + e].kind == expected[e],
-                    qPrintable(
-                        QString("viewpoint at line %1: trigger/dwell out of order").arg(s.line)));
-            }
-            const Step& wait = steps[k + (trigger ? 2 : 1)];
-            QVERIFY(std::abs(wait.seconds - dwellS) < 1e-9);
+            checkHoldAfter(steps, k, dwellS, trigger, pulse);
             // The pose at the trigger is the viewpoint of the plan.
             QVERIFY((s.position - path.order[wp.stop].pose.position).norm() <= kMmTolerance);
         }

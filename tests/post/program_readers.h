@@ -11,6 +11,8 @@
 #include <QMap>
 #include <QString>
 #include <QStringList>
+#include <array>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -28,7 +30,7 @@ public:
 struct Step {
     enum class Kind { Move, TriggerOn, TriggerOff, Pulse, Wait, Call };
     Kind kind = Kind::Move;
-    QString motion;                 ///< PTP / LIN / MoveJ / MoveL / G0 / G1
+    QString motion;                 ///< PTP / LIN / MoveJ / MoveL / MoveAbsJ / G0 / G1
     Vec position = Vec::Zero();     ///< camera position, panel frame (mm)
     Rot rotation = Rot::Identity(); ///< tool frame, panel frame (KRL, RAPID)
     Vec opticalAxis = Vec::UnitZ(); ///< panel frame; the only orientation G-code carries
@@ -37,6 +39,9 @@ struct Step {
     int output = 0;            ///< trigger output number (KRL, G-code)
     QString target;            ///< Call: the called routine; RAPID trigger: the signal
     double rotary[2] = {0, 0}; ///< G-code: tilt and C as written
+    /// A move to a joint target (KRL E6AXIS, RAPID MoveAbsJ): its axes in degrees; the step then
+    /// has no pose of its own (position and rotation stay zero and identity).
+    std::optional<std::array<double, 6>> jointsDeg;
     int line = 0;
 };
 

@@ -3,6 +3,7 @@
 #include "program_readers.h"
 
 #include <QRegularExpression>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -174,8 +175,8 @@ private:
 
     void declaration(const QString& s, int line) {
         static const QRegularExpression decl(QStringLiteral(
-            "^LOCAL (PERS|CONST) (tooldata|wobjdata|speeddata|robtarget) ([A-Za-z][A-Za-z0-9_]*) "
-            ":= (.*)$"));
+            "^LOCAL (PERS|CONST) (tooldata|wobjdata|speeddata|robtarget|jointtarget) "
+            "([A-Za-z][A-Za-z0-9_]*) := (.*)$"));
         const auto m = decl.match(s);
         if (!m.hasMatch())
             fail(line, QStringLiteral("not a declaration: %1").arg(s));
@@ -183,7 +184,15 @@ private:
         try {
             const Value v = ValueParser(m.captured(4)).parse();
             const QString type = m.captured(2);
-            if (type == QLatin1String("robtarget")) {
+            if (type == QLatin1String("jointtarget")) {
+                // [[robax 1..6],[extax 1..6]], degrees
+                if (v.at(0).items.size() != 6 || v.at(1).items.size() != 6)
+                    fail(line, QStringLiteral("jointtarget needs robax[6] and extax[6]"));
+                std::array<double, 6> q{};
+                for (std::size_t i = 0; i < q.size(); ++i)
+                    q[i] = v.at(0).at(i).num();
+                m_joints.insert(m.captured(3), q);
+            } else if (type == QLatin1String("robtarget")) {
                 m_targets.insert(m.captured(3), {v.at(0).vec3(), quaternion(v.at(1))});
                 if (v.at(2).items.size() != 4 || v.at(3).items.size() != 6)
                     fail(line, QStringLiteral("robtarget needs confdata[4] and extax[6]"));
@@ -209,8 +218,8 @@ private:
 
     void statement(const QString& s, int line) {
         static const QRegularExpression move(QStringLiteral(
-            "^(MoveJ|MoveL) ([A-Za-z0-9_]+), ([A-Za-z0-9_]+), (fine|z[0-9]+), ([A-Za-z0-9_]+) "
-            "\\\\WObj:=([A-Za-z0-9_]+)$"));
+            "^(MoveJ|MoveL|MoveAbsJ) ([A-Za-z0-9_]+), ([A-Za-z0-9_]+), (fine|z[0-9]+), "
+            "([A-Za-z0-9_]+) \\\\WObj:=([A-Za-z0-9_]+)$"));
         static const QRegularExpression setDo(
             QStringLiteral("^SetDO ([A-Za-z][A-Za-z0-9_]*), ([01])$"));
         static const QRegularExpression pulse(
@@ -220,16 +229,23 @@ private:
         QRegularExpressionMatch m;
         Step step;
         step.line = line;
-        if (s == QLatin1String("ConfJ \\Off") || s == QLatin1String("ConfL \\Off")) {
+        static const QRegularExpression conf(QStringLiteral("^Conf[JL] \\\\(On|Off)$"));
+        if (conf.match(s).hasMatch()) {
             return;
         } else if ((m = move.match(s)).hasMatch()) {
-            if (!m_targets.contains(m.captured(2)) || !m_speeds.contains(m.captured(3)) ||
-                !m_tools.contains(m.captured(5)) || !m_wobjs.contains(m.captured(6)))
+            const bool absJ = m.captured(1) == QLatin1String("MoveAbsJ");
+            if (!(absJ ? m_joints.contains(m.captured(2)) : m_targets.contains(m.captured(2))) ||
+                !m_speeds.contains(m.captured(3)) || !m_tools.contains(m.captured(5)) ||
+                !m_wobjs.contains(m.captured(6)))
                 fail(line, QStringLiteral("undeclared data in: %1").arg(s));
             step.motion = m.captured(1);
-            step.position = m_targets[m.captured(2)].position;
-            step.rotation = m_targets[m.captured(2)].rotation;
-            step.opticalAxis = step.rotation.col(2);
+            if (absJ) {
+                step.jointsDeg = m_joints[m.captured(2)];
+            } else {
+                step.position = m_targets[m.captured(2)].position;
+                step.rotation = m_targets[m.captured(2)].rotation;
+                step.opticalAxis = step.rotation.col(2);
+            }
             step.speedMmS = m_speeds[m.captured(3)];
             step.target = m.captured(4); // the zone
         } else if ((m = setDo.match(s)).hasMatch()) {
@@ -255,6 +271,7 @@ private:
     Program& m_p;
     QString m_file;
     QMap<QString, Target> m_targets;
+    QMap<QString, std::array<double, 6>> m_joints;
     QMap<QString, double> m_speeds;
     QStringList m_tools;
     QStringList m_wobjs;

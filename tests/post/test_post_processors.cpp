@@ -126,7 +126,100 @@ class TestPostProcessors : public QObject {
         return post->generate(request, values);
     }
 
+    /// A robot cell's moves over `path` as host::programFromSimulation hands them over: home,
+    /// then per viewpoint the LIN retract from the one before, the PTP to the approach start
+    /// (through a via point 200 mm up before the third), the LIN approach; the retract and
+    /// home. Poses are the path's waypoints (the via point lifted from the approach start),
+    /// joints distinct per move.
+    static std::vector<pluginapi::PostMove> cellMoves(const planning::TravelPath& path) {
+        using pluginapi::PostMove;
+        std::vector<PostMove> out;
+        const auto add = [&](PostMove::Motion motion, PostMove::Point point, int stop,
+                             const planning::Waypoint* w, const Vec& lift = Vec::Zero()) {
+            PostMove m;
+            m.motion = motion;
+            m.point = point;
+            m.stop = stop;
+            if (w) {
+                m.pose.translation = w->pose.position + lift;
+                m.pose.rotation = expectedToolFrame(w->pose.axis, w->pose.right);
+            }
+            const double n = static_cast<double>(out.size());
+            m.joints.valid = true;
+            m.joints.jointsDeg = {0.5 * n, -90 + n, 90 - n, 0.25 * n, 45, -1.5 * n};
+            m.joints.kukaStatus = static_cast<int>(out.size()) % 8;
+            m.joints.kukaTurn = (5 * static_cast<int>(out.size())) % 64;
+            m.joints.abbConfdata = {static_cast<int>(out.size()) % 3 - 1, 0, 1, 2};
+            if (lift.norm() > 0)
+                m.viaLiftMm = lift.norm();
+            out.push_back(m);
+        };
+        add(PostMove::Motion::Ptp, PostMove::Point::Home, -1, nullptr);
+        const planning::Waypoint* last = nullptr;
+        for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+            const planning::Waypoint& w = path.waypoints[k];
+            if (w.kind == planning::WaypointKind::Retract) {
+                last = &w;
+            } else if (w.kind == planning::WaypointKind::Approach) {
+                if (last)
+                    add(PostMove::Motion::Lin, PostMove::Point::Retract, last->stop, last);
+                if (w.stop == 2)
+                    add(PostMove::Motion::Ptp, PostMove::Point::Via, w.stop, &w, Vec(0, 0, 200.0));
+                add(PostMove::Motion::Ptp, PostMove::Point::ApproachStart, w.stop, &w);
+            } else if (w.kind == planning::WaypointKind::Viewpoint) {
+                add(PostMove::Motion::Lin, PostMove::Point::Viewpoint, w.stop, &w);
+            }
+        }
+        add(PostMove::Motion::Lin, PostMove::Point::Retract,
+            static_cast<int>(path.order.size()) - 1, last);
+        add(PostMove::Motion::Ptp, PostMove::Point::Home, -1, nullptr);
+        out.back().joints.jointsDeg = out.front().joints.jointsDeg;
+        return out;
+    }
+
+    std::vector<pluginapi::PostFile> runWithMoves(const char* id, const QStringList& params,
+                                                  const QString& file,
+                                                  const std::vector<pluginapi::PostMove>& moves) {
+        const auto joints = jointTargets(m_large);
+        pluginapi::PostPlugin* post = postPlugin(m_plugins, id);
+        const auto values = pluginapi::parseParameterAssignments(post->parameters(), params,
+                                                                 QString::fromLatin1(id));
+        pluginapi::PostRequest request{m_large, m_sets, file};
+        request.joints = &joints;
+        request.moves = &moves;
+        return post->generate(request, values);
+    }
+
 private slots:
+    // Issue 16: a robot cell's program (the simulated moves: E6AXIS / MoveAbsJ home, E6POS with
+    // S and T or E6AXIS throughout, robtargets with ConfJ \On) read back by the tests' readers:
+    // every move's motion, pose or axes and every viewpoint's trigger and dwell; split into
+    // sub-programs too.
+    void robotProgramsReadBack() {
+        const std::vector<pluginapi::PostMove> moves = cellMoves(m_large);
+        const double dwell = m_large.settings.dwellS;
+        try {
+            for (const QStringList& split : {QStringList{}, QStringList{"max_points=7"}}) {
+                const auto krl = runWithMoves("kuka-krl", kWobj + kTool + split, "cell.src", moves);
+                QCOMPARE(krl.size() > 2, !split.isEmpty()); // sub-programs
+                checkAgainstMoves(krlSteps(readKrlFiles(krl)), moves, false, "PTP", "LIN", {},
+                                  dwell, true);
+                const auto axis = runWithMoves(
+                    "kuka-krl", kWobj + kTool + split + QStringList{"axis_targets=true"},
+                    "cell.src", moves);
+                checkAgainstMoves(krlSteps(readKrlFiles(axis)), moves, true, "PTP", "LIN", {},
+                                  dwell, true);
+                const auto rapid =
+                    runWithMoves("abb-rapid", kWobj + kTool + split, "cell.mod", moves);
+                QVERIFY(QString::fromLatin1(rapid[0].content).contains("ConfJ \\On;"));
+                checkAgainstMoves(rapidSteps(rapid), moves, false, "MoveJ", "MoveL", "MoveAbsJ",
+                                  dwell, true);
+            }
+        } catch (const ReadError& e) {
+            QFAIL(e.what());
+        }
+    }
+
     // Issue 16: with the cell's joints the KRL E6POS carry S and T (or become E6AXIS), the RAPID
     // robtargets carry confdata, the poses still match the path, and G-code is unchanged.
     void programsCarryTheChosenConfiguration() {
