@@ -41,6 +41,7 @@ class TestProjectCli : public QObject {
 
 private slots:
     void newInfoRunExport();
+    void autoRunDefaultsToTheCompleteTarget();
     void badInputIsOneClearLine();
 };
 
@@ -85,6 +86,20 @@ void TestProjectCli::newInfoRunExport() {
         QVERIFY(QFile::exists(dir.filePath("inspect.dat")));
         QCOMPARE(exported.json["viewpoints"].toInt(), ran.json["total_nodes"].toInt());
     }
+}
+
+void TestProjectCli::autoRunDefaultsToTheCompleteTarget() {
+    // `project run --auto` without --target-coverage means what `auto`, `fill` and the GUI mean:
+    // 99.5 % of the coverable zone (it stopped at 95 % once).
+    QTemporaryDir dir;
+    const QString p = dir.filePath("p.cppproj");
+    Run made = cli({"project", "new", "--sample", "flat-plate", "-o", p});
+    QVERIFY2(made.status == 0, qPrintable(made.err));
+    Run ran = cli({"project", "run", p, "--auto", "-o", dir.filePath("out.cppproj")});
+    QVERIFY2(ran.status == 0, qPrintable(ran.err));
+    const QJsonObject autoRun = ran.json["run"].toObject()["auto"].toObject();
+    QVERIFY2(autoRun["coverable_coverage"].toDouble() >= 0.995,
+             qPrintable(QString::number(autoRun["coverable_coverage"].toDouble())));
 }
 
 void TestProjectCli::badInputIsOneClearLine() {

@@ -254,8 +254,8 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     PlanningOptions planning;
     planning.addTo(parser);
     const QCommandLineOption autoCover("auto", "Then cover the rest automatically.");
-    const QCommandLineOption target("target-coverage", "Automatic: stop at this fraction.", "F",
-                                    "0.95");
+    const QCommandLineOption target(
+        "target-coverage", "Automatic: fraction of the coverable zone to see.", "F", "0.995");
     const QCommandLineOption maxSets("max-sets", "Automatic, geodesic: most grid sets to add.",
                                      "N");
     const QCommandLineOption planner("coverage-planner",
