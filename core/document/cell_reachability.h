@@ -38,6 +38,7 @@ struct BaseMap {
     struct Cell {
         double x = 0.0, y = 0.0; ///< cell centre, world mm
         double yawDeg = 0.0;     ///< the best yaw there
+        double z = 0.0;          ///< the best base height there (mm; the searched z when fixed)
         double fraction = 0.0;   ///< reachable viewpoints / all, in [0, 1]
         double meanScore = 0.0;
     };
@@ -49,7 +50,7 @@ struct BaseMap {
     int evaluated = 0; ///< candidates evaluated in all
 };
 
-/// The grid candidates of a search reduced to one cell per (x, y): the best yaw.
+/// The grid candidates of a search reduced to one cell per (x, y): the best yaw and height.
 BaseMap baseMapFromPlacement(const robot::PlacementResult& placed, double step, double z,
                              int viewpoints);
 

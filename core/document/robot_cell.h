@@ -23,6 +23,8 @@ using XyzAbc = std::array<double, 6>;
 /// The placement search's grid step accepted (mm).
 inline constexpr double kMinPlacementStepMm = 10.0;
 inline constexpr double kMaxPlacementStepMm = 10000.0;
+/// The base heights the placement search accepts (mm, either sign) and their largest step.
+inline constexpr double kMaxPlacementHeightMm = 10000.0;
 
 struct RobotCell {
     /// A robot of the robot library (file name without ".urdf"); empty when robotFile is given.
@@ -45,11 +47,16 @@ struct RobotCell {
     double standoffToleranceMm = 0.0;
     /// Place Robot Automatically (robot::PlacementOptions): the floor grid's step and the yaws
     /// tried, from yawMinDeg to yawMaxDeg (a full turn by default) in yawStepDeg; the base's z is
-    /// the pedestal height it searches at.
+    /// the pedestal height it searches at, unless placementZStepMm > 0: then the base heights
+    /// from placementZMinMm to placementZMaxMm in that step are searched too.
     double placementStepMm = 200.0;
     double placementYawMinDeg = 0.0;
     double placementYawMaxDeg = 360.0;
     double placementYawStepDeg = 30.0;
+    double placementZMinMm = 0.0;
+    double placementZMaxMm = 0.0;
+    double placementZStepMm = 0.0; ///< 0: the base's own z only
+    bool searchesHeight() const { return placementZStepMm > 0.0; }
     QJsonObject extras; ///< unknown fields of a newer file, written back
 
     bool operator==(const RobotCell&) const = default;

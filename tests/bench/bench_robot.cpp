@@ -143,6 +143,35 @@ void BM_BasePlacement(benchmark::State& state) {
 }
 BENCHMARK(BM_BasePlacement)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_BasePlacementHeights(benchmark::State& state) {
+    const RobotModel model = load("kuka-kr16-2");
+    const OpwSolver solver(model);
+    const ReachEvaluator eval(model, solver);
+    // The same 500 viewpoints 600 mm higher; a 7 × 7 × 10 grid (x, y, yaw) at three pedestal
+    // heights (0, 400, 800 mm), then refinement in all four.
+    auto vps = sphereViewpoints(Vec3(1150, 0, 500), 250, 500);
+    for (planning::ViewpointPose& v : vps)
+        v.position.z() += 600.0;
+    PlacementOptions options;
+    options.xMin = -400;
+    options.xMax = 1400;
+    options.yMin = -900;
+    options.yMax = 900;
+    options.step = 300;
+    options.yawStepDeg = 36;
+    options.zMin = 0;
+    options.zMax = 800;
+    options.zStep = 400;
+    PlacementResult result;
+    for (auto _ : state)
+        result = placeBase(eval, vps, options);
+    state.counters["candidates"] = result.evaluated;
+    state.counters["grid"] = static_cast<double>(result.map.size());
+    state.counters["reachable"] = result.best.reachable;
+    state.counters["z"] = result.best.z;
+}
+BENCHMARK(BM_BasePlacementHeights)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 } // namespace
 
 BENCHMARK_MAIN();

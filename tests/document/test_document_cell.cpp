@@ -49,6 +49,9 @@ RobotCell richCell() {
     cell.placementYawMinDeg = -45.0;
     cell.placementYawMaxDeg = 45.0;
     cell.placementYawStepDeg = 15.0;
+    cell.placementZMinMm = -200.0;
+    cell.placementZMaxMm = 900.0;
+    cell.placementZStepMm = 300.0;
     return cell;
 }
 
@@ -144,6 +147,7 @@ private slots:
     void robotJobFailuresAreMessages();
     void placementFindsABaseReachingEveryViewpoint();
     void placementStaysInTheCellsYawRange();
+    void placementSearchesTheCellsHeights();
     void toleranceReachesANearerViewpointWithinTheDepthBand();
 };
 
@@ -261,6 +265,7 @@ void TestDocumentCell::badCellIsRefusedBeforeAnyChange_data() {
     QTest::newRow("tilt tolerance") << 6 << QString("tilt tolerance");
     QTest::newRow("placement step") << 7 << QString("placement step");
     QTest::newRow("yaw range") << 8 << QString("placement yaw range");
+    QTest::newRow("height range") << 9 << QString("placement height range");
 }
 
 void TestDocumentCell::badCellIsRefusedBeforeAnyChange() {
@@ -292,6 +297,11 @@ void TestDocumentCell::badCellIsRefusedBeforeAnyChange() {
     case 8:
         cell.placementYawMinDeg = 90.0;
         cell.placementYawMaxDeg = 10.0;
+        break;
+    case 9:
+        cell.placementZMinMm = 500.0;
+        cell.placementZMaxMm = 100.0;
+        cell.placementZStepMm = 100.0;
         break;
     default:
         cell.minManipulability = -0.1;
@@ -344,6 +354,10 @@ void TestDocumentCell::cellWithoutTheNewerFieldsHasTheirDefaults() {
     expected.placementYawMinDeg = defaults.placementYawMinDeg;
     expected.placementYawMaxDeg = defaults.placementYawMaxDeg;
     expected.placementYawStepDeg = defaults.placementYawStepDeg;
+    expected.placementZMinMm = defaults.placementZMinMm;
+    expected.placementZMaxMm = defaults.placementZMaxMm;
+    expected.placementZStepMm = defaults.placementZStepMm;
+    QVERIFY(!expected.searchesHeight());
     QVERIFY(*loaded.cell() == expected);
     QCOMPARE(loaded.cell()->reachOptions().tolerance, robot::ViewpointTolerance{});
 }
@@ -374,6 +388,13 @@ void TestDocumentCell::damagedCellIsOneMessage_data() {
     QTest::newRow("yaw range") << QString("placement_search")
                                << QJsonValue(QJsonObject{{"yaw_min_deg", 90}, {"yaw_max_deg", 0}})
                                << QString("cell.placement_search: expected yaw_min_deg");
+    QTest::newRow("height range") << QString("placement_search")
+                                  << QJsonValue(QJsonObject{
+                                         {"z_min_mm", 900}, {"z_max_mm", 0}, {"z_step_mm", 100}})
+                                  << QString("cell.placement_search: expected z_min_mm");
+    QTest::newRow("height step") << QString("placement_search")
+                                 << QJsonValue(QJsonObject{{"z_step_mm", -5}})
+                                 << QString("cell.placement_search.z_step_mm");
 }
 
 void TestDocumentCell::damagedCellIsOneMessage() {
@@ -627,6 +648,43 @@ void TestDocumentCell::placementStaysInTheCellsYawRange() {
              qPrintable(QString::number(placed.base[3])));
     QCOMPARE(d.reachability()->reachable(), 12);
     QCOMPARE(d.baseMap()->step, 400.0);
+}
+
+// Poses the robot takes from a 2400 mm pedestal: the cell's height range (0 to 2400 mm in
+// 400 mm steps) finds a base that reaches them all, its z within the range, and the map's cells
+// carry their best height.
+void TestDocumentCell::placementSearchesTheCellsHeights() {
+    TestRobots robots;
+    Document d;
+    d.setRobotProvider(&robots);
+    const planning::RigidTransform trueBase =
+        frameFromXyzAbc(XyzAbc{3000.0, 0.0, 2400.0, 90.0, 0.0, 0.0});
+    d.addSet(setOf(reachablePoses(12, trueBase), "high"));
+    RobotCell cell = kr16Cell();
+    cell.placementStepMm = 400.0;
+    cell.placementYawMinDeg = 80.0;
+    cell.placementYawMaxDeg = 100.0;
+    cell.placementYawStepDeg = 10.0;
+    d.setCell(cell);
+    d.requestRobotPlacement();
+    QVERIFY(d.waitForRobotJob(120000));
+    QCOMPARE(d.reachability()->reachable(), 0); // at the floor: none
+    cell.placementZMinMm = 0.0;
+    cell.placementZMaxMm = 2400.0;
+    cell.placementZStepMm = 400.0;
+    d.setCell(cell);
+    d.requestRobotPlacement();
+    QVERIFY(d.waitForRobotJob(120000));
+    const RobotCell placed = *d.cell();
+    QVERIFY2(placed.base[2] > 0.0 && placed.base[2] <= 2400.0,
+             qPrintable(QString::number(placed.base[2])));
+    QCOMPARE(d.reachability()->reachable(), 12);
+    bool raised = false;
+    for (const BaseMap::Cell& c : d.baseMap()->cells) {
+        QVERIFY(c.z >= 0.0 && c.z <= 2400.0);
+        raised = raised || (c.fraction == 1.0 && c.z > 0.0);
+    }
+    QVERIFY(raised);
 }
 
 // The camera's d0 (300 mm) gives the depth band (± 75 mm): with A2 and A3 held within 1° of a

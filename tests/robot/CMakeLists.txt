@@ -1,5 +1,5 @@
 # robot tests: models, kinematics against KDL and the published reference poses, reachability.
-foreach(name test_robot_kinematics test_reachability test_arm_configuration)
+foreach(name test_robot_kinematics test_reachability test_arm_configuration test_base_placement)
     geocover_add_test(${name} SOURCES ${name}.cpp robot_test_support.h
                       LIBRARIES geocover::robot geocover::planning)
     target_compile_definitions(${name} PRIVATE

@@ -19,7 +19,8 @@ const char* const kUsage =
     "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
     "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] "
     "[--tilt-tol DEG] [--standoff-tol MM] [--place "
-    "[--place-step MM] [--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] "
+    "[--place-step MM] [--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX] "
+    "[--place-z MIN:MAX:STEP]] "
     "[-o REACH.json]";
 
 QJsonObject viewpointJson(const robot::RobotModel& model, const robot::ViewpointReach& r, int set,
@@ -77,6 +78,16 @@ robot::PlacementOptions placementOptions(const QCommandLineParser& parser, doubl
         if (!(o.xMin < o.xMax) || !(o.yMin < o.yMax))
             throw InputError("--place-region: expected XMIN < XMAX and YMIN < YMAX");
     }
+    if (parser.isSet("place-z")) {
+        const QStringList parts = parser.value("place-z").split(QLatin1Char(':'));
+        if (parts.size() != 3)
+            throw InputError("--place-z: expected MIN:MAX:STEP (mm), e.g. 0:1200:200");
+        o.zMin = parseNumber(parts[0], "place-z");
+        o.zMax = parseNumber(parts[1], "place-z");
+        o.zStep = parseNumber(parts[2], "place-z");
+        if (!(o.zStep > 0.0) || !(o.zMin <= o.zMax))
+            throw InputError("--place-z: expected MIN <= MAX and a STEP > 0 (mm)");
+    }
     return o;
 }
 
@@ -86,11 +97,13 @@ int runReachCommand(CliContext& context) {
     QCommandLineParser parser;
     parser.addOptions(robotCellOptions());
     const QList<QCommandLineOption> options{
-        {"place", "Search the base position (x, y, yaw) first."},
+        {"place", "Search the base position (x, y, yaw; z with --place-z) first."},
         {"place-step", "Grid spacing of the search.", "MM"},
         {"place-yaw-step", "Yaw step of the search.", "DEG"},
         {"place-region", "Search region (default: the viewpoints ± the reach).",
          "XMIN,XMAX,YMIN,YMAX"},
+        {"place-z", "Also search the base height (a pedestal): from MIN to MAX in STEP (mm).",
+         "MIN:MAX:STEP"},
         {{"o", "output"}, "Reach file to write.", "REACH.json"},
     };
     parser.addOptions(options);
@@ -118,6 +131,7 @@ int runReachCommand(CliContext& context) {
         result.insert("placement", QJsonObject{{"x", placed.best.x},
                                                {"y", placed.best.y},
                                                {"yaw_deg", placed.best.yawDeg},
+                                               {"z", placed.best.z},
                                                {"reachable", placed.best.reachable},
                                                {"mean_score", placed.best.meanScore},
                                                {"candidates", placed.evaluated}});

@@ -51,7 +51,10 @@ QJsonObject cellToJson(const RobotCell& cell) {
                      {"placement_search", QJsonObject{{"step_mm", cell.placementStepMm},
                                                       {"yaw_min_deg", cell.placementYawMinDeg},
                                                       {"yaw_max_deg", cell.placementYawMaxDeg},
-                                                      {"yaw_step_deg", cell.placementYawStepDeg}}}};
+                                                      {"yaw_step_deg", cell.placementYawStepDeg},
+                                                      {"z_min_mm", cell.placementZMinMm},
+                                                      {"z_max_mm", cell.placementZMaxMm},
+                                                      {"z_step_mm", cell.placementZStepMm}}}};
     if (cell.robotFile.isEmpty())
         json.insert(u"robot"_s, cell.robotId);
     else
@@ -114,9 +117,20 @@ RobotCell cellFromJson(const JsonField& f) {
         const double span = cell.placementYawMaxDeg - cell.placementYawMinDeg;
         if (!(span > 0.0 && span <= 360.0))
             search->fail(u"expected yaw_min_deg < yaw_max_deg, at most a turn apart"_s);
-        addNestedUnknown(cell.extras, u"placement_search"_s,
-                         unknownFields(search->object(), {"step_mm"_L1, "yaw_min_deg"_L1,
-                                                          "yaw_max_deg"_L1, "yaw_step_deg"_L1}));
+        // The height range came later still: without it the base's own z only.
+        cell.placementZMinMm = optionalNumber(*search, u"z_min_mm"_s, -kMaxPlacementHeightMm,
+                                              kMaxPlacementHeightMm, d.placementZMinMm);
+        cell.placementZMaxMm = optionalNumber(*search, u"z_max_mm"_s, -kMaxPlacementHeightMm,
+                                              kMaxPlacementHeightMm, d.placementZMaxMm);
+        cell.placementZStepMm =
+            optionalNumber(*search, u"z_step_mm"_s, 0.0, kMaxPlacementHeightMm, d.placementZStepMm);
+        if (cell.searchesHeight() && !(cell.placementZMinMm <= cell.placementZMaxMm))
+            search->fail(u"expected z_min_mm <= z_max_mm"_s);
+        addNestedUnknown(
+            cell.extras, u"placement_search"_s,
+            unknownFields(search->object(),
+                          {"step_mm"_L1, "yaw_min_deg"_L1, "yaw_max_deg"_L1, "yaw_step_deg"_L1,
+                           "z_min_mm"_L1, "z_max_mm"_L1, "z_step_mm"_L1}));
     }
     return cell;
 }

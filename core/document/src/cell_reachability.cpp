@@ -29,7 +29,7 @@ BaseMap baseMapFromPlacement(const robot::PlacementResult& placed, double step, 
     }
     map.cells.reserve(best.size());
     for (const auto& [xy, c] : best)
-        map.cells.push_back({c.x, c.y, c.yawDeg,
+        map.cells.push_back({c.x, c.y, c.yawDeg, c.z,
                              viewpoints > 0 ? static_cast<double>(c.reachable) / viewpoints : 0.0,
                              c.meanScore});
     return map;

@@ -94,10 +94,16 @@ void Document::deliverRobotJob(const std::shared_ptr<detail::RobotJob>& job) {
         m_robot->delivering = false;
         m_robot->map = run.map;
         m_robot->mapCell = job->cell;
-        message = tr("robot placed at x %1, y %2 mm, yaw %3°: ")
-                      .arg(run.placedBase[0], 0, 'f', 0)
-                      .arg(run.placedBase[1], 0, 'f', 0)
-                      .arg(run.placedBase[3], 0, 'f', 1);
+        message = job->cell.searchesHeight()
+                      ? tr("robot placed at x %1, y %2, height %3 mm, yaw %4°: ")
+                            .arg(run.placedBase[0], 0, 'f', 0)
+                            .arg(run.placedBase[1], 0, 'f', 0)
+                            .arg(run.placedBase[2], 0, 'f', 0)
+                            .arg(run.placedBase[3], 0, 'f', 1)
+                      : tr("robot placed at x %1, y %2 mm, yaw %3°: ")
+                            .arg(run.placedBase[0], 0, 'f', 0)
+                            .arg(run.placedBase[1], 0, 'f', 0)
+                            .arg(run.placedBase[3], 0, 'f', 1);
     }
     m_robot->reach = run.reach;
     message +=

@@ -89,6 +89,13 @@ void validateCell(const RobotCell& cell) {
     if (!(cell.placementYawMinDeg < cell.placementYawMaxDeg) ||
         cell.placementYawMaxDeg - cell.placementYawMinDeg > 360.0)
         throw InputError("robot cell: placement yaw range: expected from < to, at most a turn");
+    requireRange(cell.placementZStepMm, 0.0, kMaxPlacementHeightMm, "placement height step (mm)");
+    requireRange(cell.placementZMinMm, -kMaxPlacementHeightMm, kMaxPlacementHeightMm,
+                 "placement height from (mm)");
+    requireRange(cell.placementZMaxMm, -kMaxPlacementHeightMm, kMaxPlacementHeightMm,
+                 "placement height to (mm)");
+    if (cell.searchesHeight() && !(cell.placementZMinMm <= cell.placementZMaxMm))
+        throw InputError("robot cell: placement height range: expected from <= to");
 }
 
 } // namespace geocover::document

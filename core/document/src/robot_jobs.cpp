@@ -48,16 +48,22 @@ RobotRun runPlacement(const RobotJob& job, const std::function<void(int, int)>& 
     search.yawStepDeg = job.yawStepDeg;
     search.yawMinDeg = job.cell.placementYawMinDeg;
     search.yawMaxDeg = job.cell.placementYawMaxDeg;
+    if (job.cell.searchesHeight()) {
+        search.zMin = job.cell.placementZMinMm;
+        search.zMax = job.cell.placementZMaxMm;
+        search.zStep = job.cell.placementZStepMm;
+    }
     search.cancelled = [&job] { return job.isCancelled(); };
     search.progress = progress;
     const robot::PlacementResult placed = robot::placeBase(evaluator, job.poses, search);
     RobotRun run;
     run.map = std::make_shared<BaseMap>(
         baseMapFromPlacement(placed, search.step, search.z, static_cast<int>(job.poses.size())));
-    // The base stays upright (placeBase turns yaw only): keep x, y, A; z as it was.
+    // The base stays upright (placeBase turns yaw only): x, y, A, and z when searched.
     run.placedBase = job.cell.base;
     run.placedBase[0] = placed.best.x;
     run.placedBase[1] = placed.best.y;
+    run.placedBase[2] = placed.best.z;
     run.placedBase[3] =
         placed.best.yawDeg > 180.0 ? placed.best.yawDeg - 360.0 : placed.best.yawDeg;
     run.placedBase[4] = 0.0;

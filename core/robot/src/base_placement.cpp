@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
 #include <tbb/parallel_for.h>
 
 namespace geocover::robot {
@@ -35,7 +36,7 @@ PlacementCandidate evaluatePlacement(const ReachEvaluator& evaluator,
                                      std::span<const planning::ViewpointPose> viewpoints, double x,
                                      double y, double yawDeg, double z) {
     const RigidTransform base = uprightBase(x, y, z, yawDeg);
-    PlacementCandidate c{x, y, normalisedYaw(yawDeg), 0, 0.0};
+    PlacementCandidate c{x, y, normalisedYaw(yawDeg), 0, 0.0, z};
     double sum = 0.0;
     for (const planning::ViewpointPose& v : viewpoints) {
         const ViewpointReach r = evaluator.evaluate(v, base, nullptr);
@@ -67,6 +68,12 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
         o.yMax = hi.y() + reach;
     }
     const double step = std::max(o.step, 1.0);
+    const bool searchZ = o.zStep > 0.0;
+    if (searchZ && !(o.zMin <= o.zMax))
+        throw std::invalid_argument("placement: the base height range needs zMin <= zMax");
+    const int nz =
+        searchZ ? static_cast<int>(std::floor((o.zMax - o.zMin) / o.zStep + 1e-9)) + 1 : 1;
+    const auto zAt = [&](int iz) { return searchZ ? o.zMin + iz * o.zStep : o.z; };
     const double yawStep = std::clamp(o.yawStepDeg, 1.0, 360.0);
     const int nx = static_cast<int>(std::floor((o.xMax - o.xMin) / step)) + 1;
     const int ny = static_cast<int>(std::floor((o.yMax - o.yMin) / step)) + 1;
@@ -87,19 +94,22 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
 
     PlacementResult result;
     result.map.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) *
-                      static_cast<std::size_t>(nyaw));
+                      static_cast<std::size_t>(nyaw) * static_cast<std::size_t>(nz));
     const auto stop = [&o] { return o.cancelled && o.cancelled(); };
     const int total = static_cast<int>(result.map.size());
     std::atomic<int> done{0};
     tbb::parallel_for(std::size_t{0}, result.map.size(), [&](std::size_t k) {
         if (stop())
             return;
-        const auto ix = static_cast<int>(k / static_cast<std::size_t>(ny * nyaw));
+        // k = ((ix · ny + iy) · nyaw + iw) · nz + iz
+        const auto iz = static_cast<int>(k % static_cast<std::size_t>(nz));
+        const std::size_t xyw = k / static_cast<std::size_t>(nz);
+        const auto ix = static_cast<int>(xyw / static_cast<std::size_t>(ny * nyaw));
         const auto iy =
-            static_cast<int>((k / static_cast<std::size_t>(nyaw)) % static_cast<std::size_t>(ny));
-        const auto iw = static_cast<int>(k % static_cast<std::size_t>(nyaw));
+            static_cast<int>((xyw / static_cast<std::size_t>(nyaw)) % static_cast<std::size_t>(ny));
+        const auto iw = static_cast<int>(xyw % static_cast<std::size_t>(nyaw));
         result.map[k] = evaluatePlacement(evaluator, viewpoints, o.xMin + ix * step,
-                                          o.yMin + iy * step, o.yawMinDeg + iw * yawStep, o.z);
+                                          o.yMin + iy * step, o.yawMinDeg + iw * yawStep, zAt(iz));
         const int n = ++done;
         if (o.progress && (n % 16 == 0 || n == total))
             o.progress(n, total);
@@ -118,18 +128,22 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
     std::vector<int> counts(keep, 0);
     tbb::parallel_for(std::size_t{0}, keep, [&](std::size_t s) {
         PlacementCandidate current = starts[s];
-        double d = step / 2.0, w = yawStep / 2.0;
-        for (int round = 0; round < o.refineRounds && !stop(); ++round, d /= 2.0, w /= 2.0) {
+        double d = step / 2.0, w = yawStep / 2.0, h = searchZ ? o.zStep / 2.0 : 0.0;
+        for (int round = 0; round < o.refineRounds && !stop();
+             ++round, d /= 2.0, w /= 2.0, h /= 2.0) {
             for (bool moved = true; moved;) {
                 moved = false;
-                const double moves[6][3] = {{d, 0, 0},  {-d, 0, 0}, {0, d, 0},
-                                            {0, -d, 0}, {0, 0, w},  {0, 0, -w}};
+                const double moves[8][4] = {{d, 0, 0, 0},  {-d, 0, 0, 0}, {0, d, 0, 0},
+                                            {0, -d, 0, 0}, {0, 0, w, 0},  {0, 0, -w, 0},
+                                            {0, 0, 0, h},  {0, 0, 0, -h}};
                 for (const auto& m : moves) {
                     double yaw = 0.0;
-                    if (!inYawRange(current.yawDeg + m[2], yaw))
+                    const double z = current.z + m[3];
+                    if ((m[3] != 0.0 && (!searchZ || z < o.zMin || z > o.zMax)) ||
+                        !inYawRange(current.yawDeg + m[2], yaw))
                         continue;
                     const PlacementCandidate c = evaluatePlacement(
-                        evaluator, viewpoints, current.x + m[0], current.y + m[1], yaw, o.z);
+                        evaluator, viewpoints, current.x + m[0], current.y + m[1], yaw, z);
                     ++counts[s];
                     if (c.betterThan(current)) {
                         current = c;
@@ -148,7 +162,7 @@ PlacementResult placeBase(const ReachEvaluator& evaluator,
             result.best = starts[s];
         result.evaluated += counts[s];
     }
-    result.base = uprightBase(result.best.x, result.best.y, o.z, result.best.yawDeg);
+    result.base = uprightBase(result.best.x, result.best.y, result.best.z, result.best.yawDeg);
     return result;
 }
 
