@@ -34,8 +34,8 @@ TESTS=(
   test_post_processors test_cli test_report test_report_heatmap test_report_programs
   test_document_exports
   test_collision test_sequencing test_controller_config test_playback test_simulate_cli
-  test_export_robot_cli test_program_moves_cli test_reachability test_base_placement test_reachable_coverage
-  test_reachable_plan test_document_reachable
+  test_export_robot_cli test_program_moves_cli test_reachability test_reachable_coverage
+  test_reachable_plan test_document_reachable test_base_placement
 )
 
 # The same options as the asan test preset (CMakePresets.json); the suppressions file says why

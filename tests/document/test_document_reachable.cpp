@@ -12,6 +12,7 @@
 #include "geometry/panel_mesh.h"
 #include "robot/reachability.h"
 
+#include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
 
@@ -109,6 +110,40 @@ private slots:
         QVERIFY(!outcome.reachable);
         QVERIFY(outcome.coverage.coverableCoverage >= 0.995);
         QVERIFY(unreachable(d, m_robots) > 0); // the whole plate: the far end is out of reach
+    }
+
+    // A cell change while a reachable-only run goes on stops it (its filter is of the old cell):
+    // the run says why, adds nothing, and what it would have delivered is dropped; a run
+    // without the option goes on.
+    void cellChangeStopsAReachableRun() {
+        Document d(&m_criteria);
+        d.setCoveragePlannerProvider(m_planners.provider());
+        d.setRobotProvider(&m_robots);
+        d.importPanel(test::samplePanel("flat-plate", 0.25), "/p/plate.stl", "mm", {});
+        d.setCell(farCell());
+        QSignalSpy finished(&d, &Document::autoCoverageFinished);
+        const int steps = d.undoStack()->count();
+        d.requestAutoCoverage(request(true));
+        QVERIFY(d.isAutoCoverageRunning());
+        RobotCell moved = farCell();
+        moved.base[1] = 500.0;
+        d.setCell(moved);
+        QVERIFY(!d.isAutoCoverageRunning());
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QCOMPARE(finished.at(0).at(1).toString(), QStringLiteral("the robot cell changed"));
+        QVERIFY(d.waitForAutoCoverage(300000));
+        QCoreApplication::processEvents(); // a late delivery of the old run, if any, arrives
+        QVERIFY(d.sets().empty());
+        QCOMPARE(d.undoStack()->count(), steps + 1); // the cell change only
+        QVERIFY(!d.lastAutoCoverage().finished);
+
+        d.requestAutoCoverage(request(false));
+        d.setCell(farCell());
+        QVERIFY(d.isAutoCoverageRunning());
+        QVERIFY(d.waitForAutoCoverage(300000));
+        QVERIFY(d.lastAutoCoverage().finished);
+        QVERIFY(!d.sets().empty());
     }
 
 private:

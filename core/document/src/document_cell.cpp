@@ -1,5 +1,6 @@
 // The robot cell of the Document: the cell as an undo step, and which derived robot results a
 // change leaves standing. The jobs themselves are in document_robot_jobs.cpp.
+#include "background_jobs.h"
 #include "document/commands/command_ids.h"
 #include "document/commands/settings_commands.h"
 #include "document/document.h"
@@ -84,6 +85,10 @@ void Document::applyCell(const std::optional<RobotCell>& cell) {
         const bool keepMap = cell && m_robot->map && m_robot->mapCell.sameButBase(*cell);
         dropRobotResults(keepMap, tr("the robot cell changed"));
     }
+    // A reachable-only automatic coverage run built its filter from the cell it started with
+    // (even a base moved by Place Robot Automatically): its viewpoints would be the old cell's.
+    if (m_autoJob && m_autoJob->reach)
+        abandonAutoCoverage(tr("the robot cell changed"));
     emit cellChanged();
 }
 
