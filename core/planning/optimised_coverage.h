@@ -29,9 +29,16 @@ struct OptimiseOptions {
     /// Seed with the geodesic planner's plan (completeCoverage): its viewpoints join the
     /// candidates and it is the incumbent, so the optimiser never does worse than it.
     bool seedWithGeodesic = true;
-    bool exact = true;              ///< run CBC on the candidates after the heuristics
+    bool exact = true; ///< run CBC on the candidates after the heuristics
     double exactTimeLimitS = 10.0;
-    double boundTimeLimitS = 10.0;  ///< each lower bound (Lagrangian wall, LP CPU seconds)
+    double boundTimeLimitS = 10.0; ///< each lower bound (Lagrangian wall, LP CPU seconds)
+    /// Wall seconds the whole run may take, the geodesic seed included (0: no budget). The
+    /// stages up to the plan always run; CBC and the lower bound's dual get what they leave
+    /// (each within its own limit above), the dual at least `minBoundS`, and the dual stops
+    /// earlier once it has converged (any of its values is a valid bound, so a budget makes the
+    /// bound weaker, never wrong).
+    double timeBudgetS = 5.0;
+    double minBoundS = 0.5;
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
     /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
     std::size_t maxExactCandidates = 3000;
@@ -58,25 +65,30 @@ struct OptimisedSet {
 
 struct OptimiseResult {
     std::vector<OptimisedSet> sets;
-    CoverageResult coverage;        ///< of the existing and the chosen viewpoints together
+    CoverageResult coverage; ///< of the existing and the chosen viewpoints together
     std::size_t candidates = 0;
-    std::size_t elements = 0;       ///< sample groups after merging identical ones
-    std::size_t viewpoints = 0;     ///< chosen (existing ones not counted)
+    std::size_t elements = 0;         ///< sample groups after merging identical ones
+    std::size_t viewpoints = 0;       ///< chosen (existing ones not counted)
     std::size_t greedyViewpoints = 0; ///< lazy greedy before pruning and local search
     std::size_t seedViewpoints = 0;   ///< the geodesic plan it started from (0: not seeded)
     /// A certified lower bound (the partial-cover LP or its Lagrangian dual): no plan from these
     /// candidates needs fewer viewpoints (−1: not solved).
     double lowerBound = -1.0;
-    std::size_t boundElements = 0;  ///< rows of the LP the bound came from
+    std::size_t boundElements = 0; ///< rows of the LP the bound came from
     /// How the bound was computed: "LP" (CLP on every merged row), "Lagrangian" (the dual of
     /// that LP by subgradient steps, on every merged row), "grouped LP" (relaxByGroups).
     std::string boundMethod;
-    bool optimal = false;           ///< CBC proved the choice optimal for these candidates
+    bool optimal = false; ///< CBC proved the choice optimal for these candidates
     std::string stopReason;
     double elapsedMs = 0.0;
     /// Where the time went: candidates and their visible samples, greedy + pruning + local
     /// search, the exact solver, the LP bound.
     double candidatesMs = 0.0, heuristicsMs = 0.0, exactMs = 0.0, boundMs = 0.0;
+    /// The same finer: candidatesMs is the geodesic seed, the candidate grids, the singles
+    /// (probe poses), the visible samples of every candidate and the merge of identical rows;
+    /// heuristicsMs is lazy greedy, pruning and the 2-for-1 local search.
+    double seedMs = 0.0, gridsMs = 0.0, singlesMs = 0.0, visibilityMs = 0.0, mergeMs = 0.0;
+    double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
 };
 
 /// The optimising coverage planner (paper §7's "alternative method using optimization"):

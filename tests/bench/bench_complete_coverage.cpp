@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -200,6 +201,55 @@ BENCHMARK(BM_CompleteCoverageReference)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+// The case: plan, gap fill and optimisation (optimiseCoverage from nothing: the geodesic
+// seed, candidates, set cover, the bound) on a ~5 m² panel — the hemisphere scaled to 5 m² —
+// with coverage sampled at about 1M points, with the optimiser's defaults (its time budget).
+// Counters: the viewpoints, the bound and the seconds of each phase.
+void BM_Optimise5m2(benchmark::State& state) {
+    geometry::TriangleMesh m = samples::makeSample("hemisphere");
+    geometry::cleanupMesh(m);
+    double area = 0.0;
+    for (const auto& t : m.triangles)
+        area += 0.5 * (m.positions[t[1]] - m.positions[t[0]])
+                          .cross(m.positions[t[2]] - m.positions[t[0]])
+                          .norm();
+    const double scale = std::sqrt(5.0e6 / area);
+    for (geometry::Vec3& p : m.positions)
+        p *= scale;
+    const geometry::PanelMesh mesh(std::move(m));
+    OptimiseOptions options;
+    options.insertion.camera.projectionFactor = 0.9;
+    CoverageOptions coverage;
+    coverage.sampleSpacingMm = static_cast<double>(state.range(0)) / 10.0; // 0: the default
+    const CoverageModel model(mesh, options.insertion.camera, coverage);
+    const NeighbourSpacing criterion;
+    OptimiseResult r;
+    for (auto _ : state)
+        r = optimiseCoverage(model, criterion, {}, options);
+    const CameraModel& c = options.insertion.camera;
+    const double ideal = r.coverage.areaMm2 / (c.footprintWidthMm() * c.footprintHeightMm());
+    state.counters["area_m2"] = r.coverage.areaMm2 / 1e6;
+    state.counters["samples"] = static_cast<double>(model.sampleCount());
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
+    state.counters["seed"] = static_cast<double>(r.seedViewpoints);
+    state.counters["x_ideal"] = static_cast<double>(r.viewpoints) / ideal;
+    state.counters["x_bound"] = static_cast<double>(r.viewpoints) / r.lowerBound;
+    state.counters["coverable"] = r.coverage.coverableCoverage;
+    state.counters["candidates"] = static_cast<double>(r.candidates);
+    state.counters["rows"] = static_cast<double>(r.elements);
+    state.counters["seed_s"] = r.seedMs / 1000;
+    state.counters["grids_s"] = r.gridsMs / 1000;
+    state.counters["singles_s"] = r.singlesMs / 1000;
+    state.counters["vis_s"] = r.visibilityMs / 1000;
+    state.counters["merge_s"] = r.mergeMs / 1000;
+    state.counters["greedy_s"] = r.greedyMs / 1000;
+    state.counters["prune_s"] = r.pruneMs / 1000;
+    state.counters["swap_s"] = r.localSearchMs / 1000;
+    state.counters["exact_s"] = r.exactMs / 1000;
+    state.counters["bound_s"] = r.boundMs / 1000;
+}
+BENCHMARK(BM_Optimise5m2)->Arg(0)->Arg(22)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // The optimiser on each reference panel, with its certified
 // lower bound and where the time goes (candidates = seed plan, grids, singles and their

@@ -209,13 +209,15 @@ private slots:
         // their iteration counts and proofs, not on the clock: the same answer however slow the
         // machine (the sanitizer build is several times slower).
         const pluginapi::CoveragePlan plan =
-            planBy("optimise", model, {"bound_time_limit=600", "exact_time_limit=600"});
+            planBy("optimise", model,
+                   {"bound_time_limit=600", "exact_time_limit=600", "time_budget=0"});
 
         planning::OptimiseOptions options;
         options.insertion = m_insertion;
         options.targetCoverage = 0.995;
         options.boundTimeLimitS = 600.0;
         options.exactTimeLimitS = 600.0;
+        options.timeBudgetS = 0.0;
         const planning::OptimiseResult direct =
             planning::optimiseCoverage(model, *m_criterion, {}, options);
         QCOMPARE(plan.viewpoints(), direct.viewpoints);

@@ -9,7 +9,6 @@
 #include "planning/set_cover.h"
 
 #include <Eigen/Geometry>
-
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -24,8 +23,8 @@ namespace {
 
 struct Candidate {
     ViewpointPose pose;
-    int grid = -1;                ///< index into the grids, −1 for a single viewpoint
-    Node node;                    ///< the viewpoint's node (grid node or single)
+    int grid = -1; ///< index into the grids, −1 for a single viewpoint
+    Node node;     ///< the viewpoint's node (grid node or single)
 };
 
 struct GridSource {
@@ -94,10 +93,10 @@ void addGridCandidates(const CoverageModel& model, const StoppageCriterion& crit
         saved.push_back(n.position);
     const SavedNodeIndex savedIndex(saved);
     for (std::size_t s = 0; s < starts.size(); ++s) {
-        const Node at = viewpointNode(model.mesh(), model.sampleFace(starts[s]),
-                                      model.samplePoint(starts[s]),
-                                      aimedPose(model.samplePoint(starts[s]),
-                                                model.sampleNormal(starts[s]), 1.0, Vec3::UnitX()));
+        const Node at =
+            viewpointNode(model.mesh(), model.sampleFace(starts[s]), model.samplePoint(starts[s]),
+                          aimedPose(model.samplePoint(starts[s]), model.sampleNormal(starts[s]),
+                                    1.0, Vec3::UnitX()));
         for (const double pf : options.gridPfs)
             for (const double angle : options.gridAnglesDeg) {
                 InsertionOptions insertion = options.insertion;
@@ -143,7 +142,8 @@ void addSingles(const CoverageModel& model, const std::vector<std::uint32_t>& at
                 if (roll != 0.0 && admissible && !admissible(p))
                     continue;
                 per[k].push_back(
-                    {p, -1, viewpointNode(model.mesh(), model.sampleFace(i), model.samplePoint(i), p)});
+                    {p, -1,
+                     viewpointNode(model.mesh(), model.sampleFace(i), model.samplePoint(i), p)});
             }
         }
     });
@@ -175,9 +175,10 @@ std::int64_t normalClass(const Vec3& n) {
 // Spatial cells of the weighted samples (group 0: the weightless ones), grown until at most
 // `most` hold weight; returns the number of groups. Samples facing apart (by normalClass) never
 // share a cell: the two skins of a thin wing stay apart, or a view of one would count for both.
-std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& problem,
-                       std::size_t most, std::vector<std::uint32_t>& groupOf) {
-    double cell = std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
+std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& problem, std::size_t most,
+                       std::vector<std::uint32_t>& groupOf) {
+    double cell =
+        std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
     while (true) {
         std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t>
             ids;
@@ -190,8 +191,7 @@ std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& proble
                                              static_cast<std::int64_t>(std::floor(p.y() / cell)),
                                              static_cast<std::int64_t>(std::floor(p.z() / cell)),
                                              normalClass(model.sampleNormal(i)));
-            groupOf[i] =
-                ids.emplace(key, static_cast<std::uint32_t>(ids.size() + 1)).first->second;
+            groupOf[i] = ids.emplace(key, static_cast<std::uint32_t>(ids.size() + 1)).first->second;
         }
         if (ids.size() <= most)
             return static_cast<std::uint32_t>(ids.size() + 1);
@@ -255,12 +255,33 @@ std::vector<OptimisedSet> groupIntoSets(const std::vector<Candidate>& candidates
     return sets;
 }
 
+// Wall time since the start and since the last lap.
+class Stopwatch {
+public:
+    double lapMs() {
+        const auto now = std::chrono::steady_clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - m_lap).count();
+        m_lap = now;
+        return ms;
+    }
+    double elapsedS() const { return elapsedMs() / 1000.0; }
+    double elapsedMs() const {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_began)
+            .count();
+    }
+
+private:
+    std::chrono::steady_clock::time_point m_began = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point m_lap = m_began;
+};
+
 } // namespace
 
 OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriterion& criterion,
                                 const std::vector<Node>& existing, const OptimiseOptions& options,
                                 const std::function<bool(double)>& progress) {
-    const auto began = std::chrono::steady_clock::now();
+    Stopwatch watch;
+    OptimiseResult result;
     if (!(options.targetCoverage > 0.0 && options.targetCoverage <= 1.0))
         throw InputError("optimiser: the target coverage must lie in (0, 1]");
     checkProgress(progress, 0.0);
@@ -302,7 +323,9 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
             candidates.push_back({n.viewpoint, -1, n});
         }
     }
+    result.seedMs = watch.lapMs();
     addGridCandidates(model, criterion, existing, options, usable, grids, candidates);
+    result.gridsMs = watch.lapMs();
     checkProgress(progress, 0.2);
     const double narrow =
         std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm());
@@ -313,8 +336,10 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
             candidates.push_back({z.pose, -1,
                                   viewpointNode(model.mesh(), model.sampleFace(z.sample),
                                                 model.samplePoint(z.sample), z.pose)});
+    result.singlesMs = watch.lapMs();
     std::vector<std::vector<std::uint32_t>> sets;
     computeSets(model, candidates, 0, need, sets);
+    result.visibilityMs = watch.lapMs();
     checkProgress(progress, 0.4);
     // Needed samples no candidate sees get a probe candidate of their own (pockets, slivers).
     for (int pass = 0; pass < 3; ++pass) {
@@ -322,12 +347,15 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         for (const auto& s : sets)
             for (const std::uint32_t i : s)
                 unseen[i] = 0;
-        const std::vector<std::uint32_t> seeds = model.thinnedSamples(unseen, 0.1 * narrow / (pass + 1));
+        const std::vector<std::uint32_t> seeds =
+            model.thinnedSamples(unseen, 0.1 * narrow / (pass + 1));
         if (seeds.empty())
             break;
         const std::size_t from = candidates.size();
         addSingles(model, seeds, {0.0}, options.admissible, candidates);
+        result.singlesMs += watch.lapMs();
         computeSets(model, candidates, from, need, sets);
+        result.visibilityMs += watch.lapMs();
     }
     checkProgress(progress, 0.5);
 
@@ -342,42 +370,50 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
             if (views[i] > 0 && options.zone->seen[i])
                 alreadyCovered += model.sampleWeight(i);
     }
-    problem.target = std::clamp(
-        options.targetCoverage * before.coverableAreaMm2 - alreadyCovered, 0.0, needed);
+    problem.target =
+        std::clamp(options.targetCoverage * before.coverableAreaMm2 - alreadyCovered, 0.0, needed);
     std::vector<std::uint32_t> atomOf;
     const SetCoverProblem merged = mergeIdenticalElements(problem, &atomOf);
-
-    OptimiseResult result;
-    auto lap = std::chrono::steady_clock::now();
-    const auto sinceLap = [&lap] {
-        const auto now = std::chrono::steady_clock::now();
-        const double ms = std::chrono::duration<double, std::milli>(now - lap).count();
-        lap = now;
-        return ms;
-    };
+    result.mergeMs = watch.lapMs();
     result.candidatesMs =
-        std::chrono::duration<double, std::milli>(lap - began).count();
+        result.seedMs + result.gridsMs + result.singlesMs + result.visibilityMs + result.mergeMs;
+
     result.candidates = candidates.size();
     result.elements = merged.weight.size();
     SetCoverSolution solution = lazyGreedyCover(merged);
     result.greedyViewpoints = solution.chosen.size();
-    solution = swapImprove(merged, pruneCover(merged, solution));
+    result.greedyMs = watch.lapMs();
+    solution = pruneCover(merged, solution);
+    result.pruneMs = watch.lapMs();
+    solution = swapImprove(merged, solution);
+    result.localSearchMs = watch.lapMs();
     if (!seedPlan.empty()) {
         SetCoverSolution seeded;
         seeded.chosen = seedPlan;
         seeded.coveredWeight = coveredWeight(merged, seeded.chosen);
-        seeded = swapImprove(merged, pruneCover(merged, seeded));
+        seeded = pruneCover(merged, seeded);
+        result.pruneMs += watch.lapMs();
+        seeded = swapImprove(merged, seeded);
+        result.localSearchMs += watch.lapMs();
         result.seedViewpoints = seedPlan.size();
         if (seeded.reachedTarget &&
             (!solution.reachedTarget || seeded.chosen.size() <= solution.chosen.size()))
             solution = std::move(seeded);
     }
-    result.heuristicsMs = sinceLap();
+    result.heuristicsMs = result.greedyMs + result.pruneMs + result.localSearchMs;
     checkProgress(progress, 0.7);
-    if (options.exact && candidates.size() <= options.maxExactCandidates &&
+    // What the budget leaves for a stage within its own limit (no budget: the limit).
+    const auto budgeted = [&](double limitS, double floorS) {
+        if (!(options.timeBudgetS > 0.0))
+            return limitS;
+        return std::min(limitS, std::max(floorS, options.timeBudgetS - watch.elapsedS()));
+    };
+    // CBC leaves the bound at least its floor.
+    if (const double exactS = budgeted(options.exactTimeLimitS, 0.0) - options.minBoundS;
+        options.exact && exactS > 0.0 && candidates.size() <= options.maxExactCandidates &&
         merged.weight.size() <= options.maxExactElements && !merged.sets.empty())
-        solution = exactCover(merged, solution, options.exactTimeLimitS);
-    result.exactMs = sinceLap();
+        solution = exactCover(merged, solution, exactS);
+    result.exactMs = watch.lapMs();
     checkProgress(progress, 0.85);
     // The bound on every (merged) row: the LP itself where CLP handles it, else the Lagrangian
     // dual of the same LP (set_cover.cpp: every dual value is a valid bound, ≤ the LP). Both
@@ -386,6 +422,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     result.boundElements = merged.weight.size();
     const double upper = solution.reachedTarget ? static_cast<double>(solution.chosen.size()) : 0.0;
     double bound = -1.0;
+    const double boundS = budgeted(options.boundTimeLimitS, options.minBoundS);
     if (merged.weight.size() > kWarmLagrangianRows) {
         // Too many rows for enough subgradient steps in the time: first on samples grouped in
         // cells (a relaxation, so its bound is valid too), then its multipliers spread over the
@@ -396,8 +433,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
         const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
         std::vector<double> cellLambda;
-        bound = lagrangianLowerBound(grouped, upper, 0.5 * options.boundTimeLimitS, 1000,
-                                     &cellLambda);
+        bound = lagrangianLowerBound(grouped, upper, 0.5 * boundS, 1000, &cellLambda);
         std::vector<double> lambda(merged.weight.size(), 0.0);
         if (cellLambda.size() == grouped.weight.size())
             for (std::size_t e = 0; e < atomOf.size(); ++e)
@@ -405,14 +441,17 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
                     grouped.weight[cellOf[e]] > 0.0)
                     lambda[atomOf[e]] +=
                         cellLambda[cellOf[e]] * problem.weight[e] / grouped.weight[cellOf[e]];
-        bound = std::max(bound, lagrangianLowerBound(merged, upper, 0.5 * options.boundTimeLimitS,
-                                                     1000, &lambda));
+        bound = std::max(
+            bound, lagrangianLowerBound(merged, upper,
+                                        budgeted(options.boundTimeLimitS, 0.5 * options.minBoundS),
+                                        1000, &lambda));
     } else {
-        bound = lagrangianLowerBound(merged, upper, options.boundTimeLimitS);
+        bound = lagrangianLowerBound(merged, upper, boundS);
     }
     result.boundMethod = "Lagrangian";
     if (merged.weight.size() <= options.maxBoundElements) {
-        const double lp = setCoverLowerBound(merged, options.boundTimeLimitS);
+        const double lp =
+            setCoverLowerBound(merged, budgeted(options.boundTimeLimitS, options.minBoundS));
         if (lp >= bound) {
             bound = lp;
             result.boundMethod = "LP";
@@ -420,11 +459,11 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     } else if (bound < 0.0) {
         const SetCoverProblem grouped = groupedForBound(model, problem, options.maxBoundElements);
         result.boundElements = grouped.weight.size();
-        bound = setCoverLowerBound(grouped, options.boundTimeLimitS);
+        bound = setCoverLowerBound(grouped, budgeted(options.boundTimeLimitS, options.minBoundS));
         result.boundMethod = "grouped LP";
     }
     result.lowerBound = bound;
-    result.boundMs = sinceLap();
+    result.boundMs = watch.lapMs();
     result.optimal = solution.optimal;
     result.stopReason = solution.reachedTarget
                             ? "target coverage reached"
@@ -436,8 +475,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         fixed.push_back(candidates[c].pose);
     result.coverage = model.summarize(model.viewCounts(fixed));
     result.coverage.viewpoints = fixed.size();
-    result.elapsedMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    result.elapsedMs = watch.elapsedMs();
     checkProgress(progress, 1.0);
     return result;
 }

@@ -387,6 +387,11 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     // Warm multipliers are near the optimum already: smaller steps.
     double mu = multipliers && multipliers->size() == n ? 0.1 : 2.0;
     int sinceBest = 0;
+    // Converged: the best value rose by less than kConvergedGain (relative) over the last
+    // kConvergedWindow steps. Stopping there is as valid as at any step.
+    constexpr int kConvergedWindow = 100;
+    constexpr double kConvergedGain = 1e-4;
+    std::vector<double> bestAt; // the best value after each step
     for (int it = 0; it < maxIterations; ++it) {
         // Reduced costs, one set per task (deterministic: no shared sums).
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
@@ -431,6 +436,11 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
         }
         // The known plan's size is as high as any bound can go.
         if (upperBound > 0.0 && best >= upperBound - 1e-9)
+            break;
+        bestAt.push_back(best);
+        if (it >= kConvergedWindow &&
+            best - bestAt[static_cast<std::size_t>(it - kConvergedWindow)] <
+                kConvergedGain * std::max(1.0, std::abs(best)))
             break;
         double norm = 0.0;
         for (std::size_t e = 0; e < n; ++e) {

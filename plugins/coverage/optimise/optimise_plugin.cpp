@@ -19,6 +19,9 @@ pluginapi::ParameterSchema OptimiseCoveragePlugin::parameters() const {
                QStringLiteral("Time limit of the exact solver")),
         number("bound_time_limit", defaults.boundTimeLimitS, 0.0, 3600.0, "s",
                QStringLiteral("Time limit of each lower bound")),
+        number("time_budget", defaults.timeBudgetS, 0.0, 3600.0, "s",
+               QStringLiteral("Wall time of the whole run (0: none): the exact solver and the "
+                              "lower bound get what planning leaves")),
     };
 }
 
@@ -32,6 +35,7 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     options.exact = values.value(QStringLiteral("exact")).toBool();
     options.exactTimeLimitS = values.value(QStringLiteral("exact_time_limit")).toDouble();
     options.boundTimeLimitS = values.value(QStringLiteral("bound_time_limit")).toDouble();
+    options.timeBudgetS = values.value(QStringLiteral("time_budget")).toDouble();
     const auto progress = [&request](double fraction) {
         return !request.progress || request.progress(fraction, -1.0);
     };
