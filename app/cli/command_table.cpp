@@ -97,7 +97,7 @@ std::span<const Command> commands() {
                 runSimulateCommand},
         Command{"report", "report P.cppproj -o FILE [--html] [--program FILE]...",
                 runReportCommand},
-        Command{"demo", "demo [--sample NAME]", runDemoCommand},
+        Command{"demo", "demo [--sample NAME] [--dir DIR]", runDemoCommand},
     };
     return table;
 }

@@ -490,7 +490,7 @@ private slots:
     }
 
     void demoRuns() {
-        const Run r = cli({"demo"});
+        const Run r = cli({"demo", "--dir", path("demo")});
         QCOMPARE(r.status, 0);
         const QJsonObject o = r.json().object();
         // The cylinder-cutouts panel (R 1000, two cut-outs), started on its crown.
@@ -524,6 +524,40 @@ private slots:
         }
         QVERIFY(completed >= 3);
         QVERIFY(r.err.contains("cylinder-cutouts"));
+
+        // Then the whole job, each step the real command: a project covered to the target, the
+        // KRL program recorded in it, the report.
+        const QJsonArray steps = o.value("steps").toArray();
+        QCOMPARE(steps.size(), 4);
+        for (const QJsonValue& step : steps)
+            QVERIFY(r.err.contains(step.toObject().value("command").toString().toUtf8()));
+        const QJsonObject coverage = o.value("coverage").toObject();
+        QVERIFY(coverage.value("coverable_coverage").toDouble() >= 0.995);
+        const int viewpoints = coverage.value("viewpoints_added").toInt();
+        QVERIFY2(viewpoints >= 144 && viewpoints <= 190, qPrintable(QString::number(viewpoints)));
+        const QJsonObject program = o.value("program").toObject();
+        QCOMPARE(program.value("viewpoints").toInt(), viewpoints);
+        QCOMPARE(program.value("files").toArray().size(), 2);
+        for (const QJsonValue& file : program.value("files").toArray())
+            QVERIFY2(QFileInfo(file.toString()).size() > 1000, qPrintable(file.toString()));
+        QFile report(o.value("report").toString());
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        QVERIFY(report.read(5) == "%PDF-");
+        QFile project(o.value("project").toString());
+        QVERIFY(project.open(QIODevice::ReadOnly));
+        const QJsonObject saved = QJsonDocument::fromJson(project.readAll()).object();
+        QCOMPARE(saved.value("export").toObject().value("programs").toArray().size(), 2);
+    }
+
+    void demoRefusesBadInput() {
+        const Run unknown = cli({"demo", "--sample", "no-such-panel", "--dir", path("demo-bad")});
+        QCOMPARE(unknown.status, 2);
+        QVERIFY(unknown.err.contains("no-such-panel") && unknown.err.contains("flat-plate"));
+        QVERIFY(!QFileInfo::exists(path("demo-bad")));
+        writeFile(path("demo-file"), "not a folder");
+        const Run onFile = cli({"demo", "--dir", path("demo-file")});
+        QCOMPARE(onFile.status, 2);
+        QVERIFY(onFile.err.contains("not a folder"));
     }
 
     void initTestCase() { QVERIFY(m_dir.isValid()); }
