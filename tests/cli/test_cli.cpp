@@ -490,7 +490,8 @@ private slots:
     }
 
     void demoRuns() {
-        const Run r = cli({"demo", "--dir", path("demo")});
+        // Four commands in a row: minutes under the sanitizers, seconds otherwise.
+        const Run r = cli({"demo", "--dir", path("demo")}, 400000);
         QCOMPARE(r.status, 0);
         const QJsonObject o = r.json().object();
         // The cylinder-cutouts panel (R 1000, two cut-outs), started on its crown.
