@@ -49,3 +49,8 @@ add_dependencies(test_gui_robot_export geocover_plugins)
 # PanelLoader: the walk layout after the panel, as a background job the next load drops.
 geocover_add_test(test_gui_panel_loader SOURCES test_gui_panel_loader.cpp
     LIBRARIES geocover::gui LABELS gui)
+# File → Export Program records the files in the project; saved, reopened, and checked by the
+# report (unchanged, changed).
+geocover_add_test(test_gui_export_record SOURCES test_gui_export_record.cpp
+    LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
+add_dependencies(test_gui_export_record geocover_plugins)
