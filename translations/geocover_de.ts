@@ -703,6 +703,10 @@
         <source>cycle time %1 s, %2 collision(s), %3 flip(s)</source>
         <translation>Taktzeit %1 s, %2 Kollision(en), %3 Konfigurationswechsel</translation>
     </message>
+    <message>
+        <source>robot placed at x %1, y %2, height %3 mm, yaw %4°: </source>
+        <translation>Roboter platziert bei x %1, y %2, Höhe %3 mm, Drehung %4°: </translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -1831,10 +1835,6 @@ Beides lässt sich rückgängig machen.</numerusform>
         <translation>Min. Manipulierbarkeit:</translation>
     </message>
     <message>
-        <source>Search the base position on the floor (x, y and yaw) where the most viewpoints are reachable; one undo step</source>
-        <translation>Die Sockelposition auf dem Boden (x, y und Drehung) suchen, von der die meisten Blickpunkte erreichbar sind; ein Rückgängig-Schritt</translation>
-    </message>
-    <message>
         <source>No robot</source>
         <translation>Kein Roboter</translation>
     </message>
@@ -1929,6 +1929,30 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>Placement yaw:</source>
         <translation>Platzierungs-Gierwinkel:</translation>
+    </message>
+    <message>
+        <source>With a height step: Place Robot Automatically tries base heights (pedestals) from this ...</source>
+        <translation>Mit Höhenschritt: „Roboter automatisch platzieren“ probiert Sockelhöhen ab dieser …</translation>
+    </message>
+    <message>
+        <source>... to this height</source>
+        <translation>… bis zu dieser Höhe</translation>
+    </message>
+    <message>
+        <source>Height step of Place Robot Automatically (off: the base keeps its z)</source>
+        <translation>Höhenschritt von „Roboter automatisch platzieren“ (aus: der Sockel behält sein z)</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Placement height:</source>
+        <translation>Platzierungshöhe:</translation>
+    </message>
+    <message>
+        <source>Search the base position on the floor (x, y and yaw, and the height with a height step) where the most viewpoints are reachable; one undo step</source>
+        <translation>Die Sockelposition auf dem Boden (x, y und Drehung, mit Höhenschritt auch die Höhe) suchen, von der die meisten Blickpunkte erreichbar sind; ein Rückgängig-Schritt</translation>
     </message>
 </context>
 <context>

@@ -703,6 +703,10 @@
         <source>cycle time %1 s, %2 collision(s), %3 flip(s)</source>
         <translation>temps de cycle %1 s, %2 collision(s), %3 changement(s) de configuration</translation>
     </message>
+    <message>
+        <source>robot placed at x %1, y %2, height %3 mm, yaw %4°: </source>
+        <translation>robot placé en x %1, y %2, hauteur %3 mm, lacet %4° : </translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::AboutPluginsDialog</name>
@@ -1831,10 +1835,6 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <translation>Manipulabilité min. :</translation>
     </message>
     <message>
-        <source>Search the base position on the floor (x, y and yaw) where the most viewpoints are reachable; one undo step</source>
-        <translation>Chercher la position de la base au sol (x, y et lacet) d’où le plus de points de vue sont atteignables ; une étape d’annulation</translation>
-    </message>
-    <message>
         <source>No robot</source>
         <translation>Aucun robot</translation>
     </message>
@@ -1929,6 +1929,30 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>Placement yaw:</source>
         <translation>Lacet de placement&#xa0;:</translation>
+    </message>
+    <message>
+        <source>With a height step: Place Robot Automatically tries base heights (pedestals) from this ...</source>
+        <translation>Avec un pas de hauteur&#xa0;: «&#xa0;Placer le robot automatiquement&#xa0;» essaie des hauteurs de socle à partir de celle-ci …</translation>
+    </message>
+    <message>
+        <source>... to this height</source>
+        <translation>… jusqu&apos;à cette hauteur</translation>
+    </message>
+    <message>
+        <source>Height step of Place Robot Automatically (off: the base keeps its z)</source>
+        <translation>Pas de hauteur de «&#xa0;Placer le robot automatiquement&#xa0;» (désactivé&#xa0;: la base garde son z)</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>désactivé</translation>
+    </message>
+    <message>
+        <source>Placement height:</source>
+        <translation>Hauteur de placement&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Search the base position on the floor (x, y and yaw, and the height with a height step) where the most viewpoints are reachable; one undo step</source>
+        <translation>Chercher la position de la base au sol (x, y et lacet, et la hauteur avec un pas de hauteur) d&apos;où le plus de points de vue sont atteignables&#xa0;; une étape d&apos;annulation</translation>
     </message>
 </context>
 <context>

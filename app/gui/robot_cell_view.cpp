@@ -227,7 +227,7 @@ void RobotCellView::updateMap() {
     view.step = map->step;
     view.z = map->z;
     for (const document::BaseMap::Cell& c : map->cells)
-        view.cells.push_back({c.x, c.y, c.fraction});
+        view.cells.push_back({c.x, c.y, c.fraction, c.z});
     m_viewport->setBaseMap(std::move(view));
 }
 

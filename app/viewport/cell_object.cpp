@@ -142,10 +142,11 @@ void CellObject::setBaseMap(std::optional<BaseMapView> map) {
     TriangleBatch batch;
     if (map) {
         // Slightly above the floor grid so it is not hidden by it; squares a little smaller
-        // than their cells, so the grid of the search stays readable.
+        // than their cells, so the grid of the search stays readable. Each at its best base
+        // height: a search over pedestal heights shows them as steps.
         const double h = 0.45 * map->step;
-        const double z = map->z + 1.0;
         for (const BaseMapView::Cell& c : map->cells) {
+            const double z = c.z + 1.0;
             const Rgb colour = Rgb::fromQColor(baseMapColour(c.fraction));
             addQuad(batch, Vec3(c.x - h, c.y - h, z), Vec3(c.x + h, c.y - h, z),
                     Vec3(c.x + h, c.y + h, z), Vec3(c.x - h, c.y + h, z), colour);

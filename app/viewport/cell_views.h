@@ -42,10 +42,11 @@ struct BaseMapView {
     struct Cell {
         double x = 0.0, y = 0.0; ///< centre (mm)
         double fraction = 0.0;   ///< 0..1
+        double z = 0.0;          ///< drawn at this height: the best base height there (mm)
     };
     std::vector<Cell> cells;
     double step = 200.0; ///< cell size (mm)
-    double z = 0.0;      ///< floor height (mm)
+    double z = 0.0;      ///< floor height searched at when the height was fixed (mm)
 };
 
 /// The colours reachability is shown in (also the table's): reachable green, unreachable red.

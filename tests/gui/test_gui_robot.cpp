@@ -158,9 +158,11 @@ private slots:
                                           {"placementStep", 350.0},
                                           {"placementYawMax", 90.0},
                                           {"placementYawMin", -90.0},
-                                          {"placementYawStep", 10.0}})
+                                          {"placementYawStep", 10.0},
+                                          {"placementZMax", 1200.0},
+                                          {"placementZStep", 300.0}})
             child<QDoubleSpinBox>(name)->setValue(value);
-        QCOMPARE(doc().undoStack()->count(), steps + 9);
+        QCOMPARE(doc().undoStack()->count(), steps + 11);
         const document::RobotCell cell = *doc().cell();
         QCOMPARE(cell.rollToleranceDeg, 3.0);
         QCOMPARE(cell.tiltToleranceDeg, 7.0);
@@ -168,7 +170,11 @@ private slots:
         QCOMPARE(cell.placementYawMinDeg, -90.0);
         QCOMPARE(cell.placementYawMaxDeg, 90.0);
         QCOMPARE(cell.placementYawStepDeg, 10.0);
-        for (int k = 0; k < 7; ++k)
+        QCOMPARE(cell.placementZMinMm, 0.0);
+        QCOMPARE(cell.placementZMaxMm, 1200.0);
+        QCOMPARE(cell.placementZStepMm, 300.0);
+        QVERIFY(cell.searchesHeight());
+        for (int k = 0; k < 9; ++k)
             doc().undoStack()->undo();
         QCOMPARE(standoff->value(), 40.0);
         doc().undoStack()->undo();
@@ -177,7 +183,7 @@ private slots:
         doc().undoStack()->undo(); // the five changes of base X at once
         QCOMPARE(x->value(), 0.0);
         QCOMPARE(doc().cell()->base[0], 0.0);
-        QCOMPARE(doc().undoStack()->count() - doc().undoStack()->index(), 9);
+        QCOMPARE(doc().undoStack()->count() - doc().undoStack()->index(), 11);
     }
 
     // A URDF whose only visual is an STL mesh (a disc of 48 triangles, in metres, referenced

@@ -64,6 +64,9 @@ RobotDock::RobotDock(document::Document* document, QStringList solvers, QWidget*
     , m_placeYawMin(new QDoubleSpinBox(this))
     , m_placeYawMax(new QDoubleSpinBox(this))
     , m_placeYawStep(new QDoubleSpinBox(this))
+    , m_placeZMin(new QDoubleSpinBox(this))
+    , m_placeZMax(new QDoubleSpinBox(this))
+    , m_placeZStep(new QDoubleSpinBox(this))
     , m_check(new QPushButton(tr("Check Reachability"), this))
     , m_place(new QPushButton(tr("Place Robot Automatically"), this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
@@ -160,13 +163,25 @@ void RobotDock::buildForm() {
           tr("... to this yaw (a full turn: every direction)"));
     setUp(m_placeYawStep, "placementYawStep", 1.0, 360.0, deg,
           tr("Yaw step of Place Robot Automatically"));
+    setUp(m_placeZMin, "placementZMin", -document::kMaxPlacementHeightMm,
+          document::kMaxPlacementHeightMm, mm,
+          tr("With a height step: Place Robot Automatically tries base heights (pedestals) from "
+             "this ..."));
+    setUp(m_placeZMax, "placementZMax", -document::kMaxPlacementHeightMm,
+          document::kMaxPlacementHeightMm, mm, tr("... to this height"));
+    setUp(m_placeZStep, "placementZStep", 0.0, document::kMaxPlacementHeightMm, mm,
+          tr("Height step of Place Robot Automatically (off: the base keeps its z)"));
+    m_placeZStep->setSpecialValueText(tr("off"));
+    for (QDoubleSpinBox* box : {m_placeZMin, m_placeZMax, m_placeZStep})
+        box->setSingleStep(100.0);
     m_placeStep->setSingleStep(50.0);
     m_placeYawMin->setSingleStep(15.0);
     m_placeYawMax->setSingleStep(15.0);
     m_placeYawStep->setSingleStep(5.0);
     for (QDoubleSpinBox* box :
          {m_limitMargin, m_wristSingular, m_minManipulability, m_rollTolerance, m_tiltTolerance,
-          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep})
+          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep,
+          m_placeZMin, m_placeZMax, m_placeZStep})
         box->setKeyboardTracking(false);
     auto* yaws = new QHBoxLayout;
     yaws->addWidget(m_placeYawMin);
@@ -174,6 +189,12 @@ void RobotDock::buildForm() {
     yaws->addWidget(m_placeYawMax);
     yaws->addWidget(new QLabel(tr("step"), this));
     yaws->addWidget(m_placeYawStep);
+    auto* heights = new QHBoxLayout;
+    heights->addWidget(m_placeZMin);
+    heights->addWidget(new QLabel(tr("to"), this));
+    heights->addWidget(m_placeZMax);
+    heights->addWidget(new QLabel(tr("step"), this));
+    heights->addWidget(m_placeZStep);
     auto* freedom = new QFormLayout;
     freedom->addRow(tr("Viewpoint:"), m_roll);
     freedom->addRow(tr("Roll tolerance ±:"), m_rollTolerance);
@@ -184,11 +205,13 @@ void RobotDock::buildForm() {
     freedom->addRow(tr("Min. manipulability:"), m_minManipulability);
     freedom->addRow(tr("Placement step:"), m_placeStep);
     freedom->addRow(tr("Placement yaw:"), yaws);
+    freedom->addRow(tr("Placement height:"), heights);
 
     m_check->setObjectName(QStringLiteral("checkReachability"));
     m_place->setObjectName(QStringLiteral("placeRobot"));
-    m_place->setToolTip(tr("Search the base position on the floor (x, y and yaw) where the most "
-                           "viewpoints are reachable; one undo step"));
+    m_place->setToolTip(tr("Search the base position on the floor (x, y and yaw, and the height "
+                           "with a height step) where the most viewpoints are reachable; one "
+                           "undo step"));
     m_cancel->setObjectName(QStringLiteral("cancelRobotJob"));
     m_progress->setObjectName(QStringLiteral("robotProgress"));
     m_progress->setVisible(false);
@@ -219,7 +242,8 @@ void RobotDock::buildForm() {
         connectField(box);
     for (QDoubleSpinBox* box :
          {m_limitMargin, m_wristSingular, m_minManipulability, m_rollTolerance, m_tiltTolerance,
-          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep})
+          m_standoffTolerance, m_placeStep, m_placeYawMin, m_placeYawMax, m_placeYawStep,
+          m_placeZMin, m_placeZMax, m_placeZStep})
         connectField(box);
     connect(m_roll, &QCheckBox::toggled, this, [this] { commit(); });
     connect(m_check, &QPushButton::clicked, this, &RobotDock::checkReachability);
@@ -288,6 +312,9 @@ void RobotDock::showCell() {
     m_placeYawMin->setValue(shown.placementYawMinDeg);
     m_placeYawMax->setValue(shown.placementYawMaxDeg);
     m_placeYawStep->setValue(shown.placementYawStepDeg);
+    m_placeZMin->setValue(shown.placementZMinMm);
+    m_placeZMax->setValue(shown.placementZMaxMm);
+    m_placeZStep->setValue(shown.placementZStepMm);
     m_showing = false;
     updateSummary();
 }
@@ -321,6 +348,9 @@ std::optional<document::RobotCell> RobotDock::formCell() const {
     cell.placementYawMinDeg = m_placeYawMin->value();
     cell.placementYawMaxDeg = m_placeYawMax->value();
     cell.placementYawStepDeg = m_placeYawStep->value();
+    cell.placementZMinMm = m_placeZMin->value();
+    cell.placementZMaxMm = m_placeZMax->value();
+    cell.placementZStepMm = m_placeZStep->value();
     return cell;
 }
 

@@ -78,6 +78,9 @@ private:
     QDoubleSpinBox* m_placeYawMin;
     QDoubleSpinBox* m_placeYawMax;
     QDoubleSpinBox* m_placeYawStep;
+    QDoubleSpinBox* m_placeZMin;
+    QDoubleSpinBox* m_placeZMax;
+    QDoubleSpinBox* m_placeZStep;
     int m_fields = 0;  ///< spin boxes connected so far (each its merge key)
     int m_editRun = 0; ///< bumped when a box's editing finishes: the next edit is a new step
     QPushButton* m_check;
