@@ -15,7 +15,7 @@ class CoverageModel;
 struct AutoCoverageOptions {
     InsertionOptions insertion;
     CoverageOptions coverage;
-    double targetCoverage = 0.95;  ///< stop once this fraction of the coverable zone is seen
+    double targetCoverage = 0.95; ///< stop once this fraction of the coverable zone is seen
     std::size_t maxSets = 40;
     /// Start directions tried at each new start (degrees about the normal, from the projected
     /// global X axis); the one giving the most nodes wins.
@@ -44,8 +44,8 @@ struct AutoSet {
 
 struct AutoCoverageResult {
     std::vector<AutoSet> sets;
-    CoverageResult coverage;          ///< of all sets together (plus the existing viewpoints)
-    std::string stopReason;           ///< "target reached", "no uncovered region left", ...
+    CoverageResult coverage; ///< of all sets together (plus the existing viewpoints)
+    std::string stopReason;  ///< "target reached", "no uncovered region left", ...
     double elapsedMs = 0.0;
 };
 
@@ -70,11 +70,11 @@ std::size_t dropNodes(std::vector<Node>& nodes, const std::vector<std::uint8_t>&
 
 /// The geodesic coverage planner's complete plan: grids by autoCover, then gap filling.
 struct CompleteCoverageResult {
-    AutoCoverageResult grids;     ///< the grid sets (their stop reason)
-    std::vector<Node> gapFill;    ///< the gap-filling viewpoints (one set)
-    double gridPf = 1.0;          ///< the grid spacing that gave the fewest viewpoints
-    CoverageResult coverage;      ///< of everything together
-    std::string stopReason;       ///< why the last stage stopped
+    AutoCoverageResult grids;  ///< the grid sets (their stop reason)
+    std::vector<Node> gapFill; ///< the gap-filling viewpoints (one set)
+    double gridPf = 1.0;       ///< the grid spacing that gave the fewest viewpoints
+    CoverageResult coverage;   ///< of everything together
+    std::string stopReason;    ///< why the last stage stopped
     double elapsedMs = 0.0;
     /// Viewpoints (grid nodes and gap fill) that pruning dropped at the end.
     std::size_t pruned = 0;
@@ -86,8 +86,11 @@ struct CompleteCoverageResult {
 inline constexpr std::size_t kCompleteCoverageMinGridNodes = 8;
 inline constexpr double kCompleteCoverageMinRegionFootprints = 1.0;
 
-/// The grid spacings the geodesic coverage planner tries (see completeCoverage).
-inline const std::vector<double> kCompleteCoverageGridPfs = {1.0, 0.95, 0.9};
+/// The grid spacings the geodesic coverage planner tries (see completeCoverage). 1.02 comes
+/// last, so it wins only with strictly fewer viewpoints: a grid spaced 2 % past its footprints
+/// on a convex surface of revolution (the nose cone, 146 against 154 at pf 1) meets itself
+/// along its seam with less overlap; on the other reference panels it never wins.
+inline const std::vector<double> kCompleteCoverageGridPfs = {1.0, 0.95, 0.9, 1.02};
 
 /// Automatic coverage to the target (a fraction of the coverable zone): for each grid pf in
 /// `gridPfs` (the camera's pf when empty) grows grids (autoCover, grids under
@@ -97,11 +100,10 @@ inline const std::vector<double> kCompleteCoverageGridPfs = {1.0, 0.95, 0.9};
 /// earlier pf). The grid spacing is the mode's own choice: a pf above 1 leaves gaps by design
 /// and would hand most of the work to gap filling. progress(stage, coverage) returns false to
 /// cancel.
-CompleteCoverageResult completeCoverage(const CoverageModel& model,
-                                        const StoppageCriterion& criterion,
-                                        const std::vector<Node>& existing,
-                                        const AutoCoverageOptions& options,
-                                        const std::vector<double>& gridPfs = kCompleteCoverageGridPfs,
-                                        const std::function<bool(std::size_t, double)>& progress = {});
+CompleteCoverageResult
+completeCoverage(const CoverageModel& model, const StoppageCriterion& criterion,
+                 const std::vector<Node>& existing, const AutoCoverageOptions& options,
+                 const std::vector<double>& gridPfs = kCompleteCoverageGridPfs,
+                 const std::function<bool(std::size_t, double)>& progress = {});
 
 } // namespace geocover::planning

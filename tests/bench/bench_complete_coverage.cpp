@@ -1,6 +1,7 @@
 // Complete coverage speed (issue targets): lazy greedy over 10,000 candidates (≤ 1 s), and gap
 // filling plus pruning on a ~6 m² panel evaluated on ~1M samples (≤ 5 s wall).
 
+#include "../planning/neighbour_spacing.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
 #include "planning/auto_coverage.h"
@@ -122,32 +123,10 @@ void BM_GapFillAndPrune6m2(benchmark::State& state) {
 }
 BENCHMARK(BM_GapFillAndPrune6m2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-// The direct criterion's rule (plugins/criteria/direct, its defaults): a node whose distance
-// to a grid neighbour leaves [0.8, 1.2] steps is a leaf. `geocover-cli results` plans with it.
-class NeighbourSpacing final : public StoppageCriterion {
-public:
-    Verdict evaluate(const Node& candidate, const CriterionContext& context) const override {
-        const double ph = context.camera().stepHorizontalMm();
-        const double pv = context.camera().stepVerticalMm();
-        const GridIndex g = candidate.index;
-        const struct {
-            GridIndex at;
-            double step;
-        } neighbours[4] = {
-            {{g.i + 1, g.j}, ph}, {{g.i - 1, g.j}, ph}, {{g.i, g.j + 1}, pv}, {{g.i, g.j - 1}, pv}};
-        for (const auto& n : neighbours)
-            if (const Node* other = context.nodeAt(n.at)) {
-                const double d = (other->position - candidate.position).norm();
-                if (d < 0.8 * n.step || d > 1.2 * n.step)
-                    return Verdict::Leaf;
-            }
-        return Verdict::Continue;
-    }
-};
-
 // Reference panel number state.range(0) of the catalogue, named in the benchmark's label.
 std::unique_ptr<geometry::PanelMesh> referencePanel(benchmark::State& state) {
-    const std::string name = samples::sampleCatalog()[static_cast<std::size_t>(state.range(0))].name;
+    const std::string name =
+        samples::sampleCatalog()[static_cast<std::size_t>(state.range(0))].name;
     state.SetLabel(name);
     geometry::TriangleMesh m = samples::makeSample(name);
     geometry::cleanupMesh(m);
@@ -179,14 +158,15 @@ auto planReference(benchmark::State& state, double& ideal, const Plan& plan) {
 void BM_CompleteCoverageReference(benchmark::State& state) {
     double ideal = 0;
     const CompleteCoverageResult r = planReference<AutoCoverageOptions>(
-        state, ideal, [](const CoverageModel& model, const StoppageCriterion& criterion,
-                         const AutoCoverageOptions& options) {
+        state, ideal,
+        [](const CoverageModel& model, const StoppageCriterion& criterion,
+           const AutoCoverageOptions& options) {
             return completeCoverage(model, criterion, {}, options);
         });
     std::size_t smallest = 0;
     for (const AutoSet& s : r.grids.sets)
-        smallest = smallest == 0 ? s.insertion.nodes.size()
-                                 : std::min(smallest, s.insertion.nodes.size());
+        smallest =
+            smallest == 0 ? s.insertion.nodes.size() : std::min(smallest, s.insertion.nodes.size());
     state.counters["viewpoints"] = static_cast<double>(r.viewpoints());
     state.counters["x_ideal"] = static_cast<double>(r.viewpoints()) / ideal;
     state.counters["coverable"] = r.coverage.coverableCoverage;
@@ -249,7 +229,12 @@ void BM_Optimise5m2(benchmark::State& state) {
     state.counters["exact_s"] = r.exactMs / 1000;
     state.counters["bound_s"] = r.boundMs / 1000;
 }
-BENCHMARK(BM_Optimise5m2)->Arg(0)->Arg(22)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Optimise5m2)
+    ->Arg(0)
+    ->Arg(22)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // The optimiser on each reference panel, with its certified
 // lower bound and where the time goes (candidates = seed plan, grids, singles and their
@@ -257,8 +242,9 @@ BENCHMARK(BM_Optimise5m2)->Arg(0)->Arg(22)->Unit(benchmark::kMillisecond)->UseRe
 void BM_OptimiserReference(benchmark::State& state) {
     double ideal = 0;
     const OptimiseResult r = planReference<OptimiseOptions>(
-        state, ideal, [](const CoverageModel& model, const StoppageCriterion& criterion,
-                         const OptimiseOptions& options) {
+        state, ideal,
+        [](const CoverageModel& model, const StoppageCriterion& criterion,
+           const OptimiseOptions& options) {
             return optimiseCoverage(model, criterion, {}, options);
         });
     state.counters["viewpoints"] = static_cast<double>(r.viewpoints);

@@ -6,11 +6,13 @@
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
+#include "planning/auto_coverage.h"
 
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -257,9 +259,11 @@ void TestDocumentPreview::autoCoverageIsOneUndoStep() {
     QVERIFY(outcome.setsAdded > 0);
     QCOMPARE(int(d.sets().size()), outcome.setsAdded);
     QCOMPARE(d.undoStack()->count(), 1);
-    // The mode chose its own grid spacing (the best of 1.0, 0.95 and 0.9), not the request's.
+    // The mode chose its own grid spacing (the best of kCompleteCoverageGridPfs), not the
+    // request's.
     const double gridPf = d.sets().front().origin.projectionFactor;
-    QVERIFY(gridPf == 1.0 || gridPf == 0.95 || gridPf == 0.9);
+    QVERIFY(std::count(planning::kCompleteCoverageGridPfs.begin(),
+                       planning::kCompleteCoverageGridPfs.end(), gridPf) == 1);
     QCOMPARE(d.sets().front().session, SessionId::None);
     const QByteArray after = test::canonical(d);
     d.undoStack()->undo();

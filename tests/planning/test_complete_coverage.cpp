@@ -4,6 +4,7 @@
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "neighbour_spacing.h"
 #include "planning/auto_coverage.h"
 #include "planning/coverage.h"
 #include "planning/coverage_model.h"
@@ -13,7 +14,6 @@
 #include "planning/optimised_coverage.h"
 #include "planning/set_cover.h"
 #include "samples/samples.h"
-
 #include "test_meshes.h"
 
 #include <QTest>
@@ -56,7 +56,8 @@ Tiling tiling(int nx, int ny) {
     t.mesh = panel(testing::plate(0, nx * t.w, 0, ny * t.h, 8 * nx, 6 * ny));
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i)
-            t.nodes.push_back(nodeLookingDown((i + 0.5) * t.w, (j + 0.5) * t.h, t.camera.standoffMm));
+            t.nodes.push_back(
+                nodeLookingDown((i + 0.5) * t.w, (j + 0.5) * t.h, t.camera.standoffMm));
     return t;
 }
 
@@ -107,7 +108,9 @@ SetCoverProblem randomProblem(std::mt19937& rng, int sets, int elements, double 
 
 class StartAt : public StoppageCriterion {
 public:
-    Verdict evaluate(const Node&, const CriterionContext&) const override { return Verdict::Continue; }
+    Verdict evaluate(const Node&, const CriterionContext&) const override {
+        return Verdict::Continue;
+    }
 };
 
 } // namespace
@@ -161,7 +164,8 @@ private slots:
         for (std::size_t f = 0; f < half.size(); ++f) {
             const auto& tri = t.mesh->triangle(static_cast<std::int32_t>(f));
             const double cx = (t.mesh->position(tri[0]).x() + t.mesh->position(tri[1]).x() +
-                               t.mesh->position(tri[2]).x()) / 3;
+                               t.mesh->position(tri[2]).x()) /
+                              3;
             half[f] = cx < 2 * t.w;
         }
         CoverageOptions options;
@@ -253,7 +257,8 @@ private slots:
             QVERIFY(!(outer[f] && inner[f]));
         // An open sheet: every face.
         const FaceMask all = defaultInspectionZone(*sheet);
-        QCOMPARE(static_cast<std::size_t>(std::count(all.begin(), all.end(), 1)), sheet->faceCount());
+        QCOMPARE(static_cast<std::size_t>(std::count(all.begin(), all.end(), 1)),
+                 sheet->faceCount());
     }
 
     void zoneEditsAndRanges() {
@@ -289,7 +294,8 @@ private slots:
         start.point = geometry::locateOnSurface(*mesh, Vec3(400, 400, 800));
         const InsertionResult grid = insertNodes(*mesh, start, criterion, {}, insertion);
         CoverageOptions coarse;
-        coarse.sampleSpacingMm = std::min(camera.footprintWidthMm(), camera.footprintHeightMm()) / 8;
+        coarse.sampleSpacingMm =
+            std::min(camera.footprintWidthMm(), camera.footprintHeightMm()) / 8;
         CoverageOptions fine = coarse;
         fine.sampleSpacingMm /= std::sqrt(2.0); // twice the samples
         const double a = evaluateCoverage(*mesh, posesOf(grid.nodes), camera, coarse).coverage;
@@ -343,9 +349,9 @@ private slots:
             // With and without the optimum as the step's aim.
             for (const double upper : {0.0, static_cast<double>(optimum)}) {
                 const double bound = lagrangianLowerBound(p, upper);
-                QVERIFY2(bound <= static_cast<double>(optimum) + 1e-9,
-                         qPrintable(QString("trial %1: %2 > %3").arg(trial).arg(bound).arg(
-                             optimum)));
+                QVERIFY2(
+                    bound <= static_cast<double>(optimum) + 1e-9,
+                    qPrintable(QString("trial %1: %2 > %3").arg(trial).arg(bound).arg(optimum)));
                 QVERIFY2(bound <= lp + 1e-6 * lp, // CLP solves to its tolerances
                          qPrintable(QString("trial %1: %2 > LP %3").arg(trial).arg(bound).arg(lp)));
                 QVERIFY2(bound > 0, qPrintable(QString("trial %1: %2").arg(trial).arg(bound)));
@@ -427,12 +433,43 @@ private slots:
         for (std::size_t k = first.size(); k < all.size(); ++k) {
             std::vector<ViewpointPose> without = all;
             without.erase(without.begin() + static_cast<long>(k));
-            QVERIFY2(model.summarize(model.viewCounts(without)).coverableCoverage < 0.995,
-                     qPrintable(QString("viewpoint %1 of %2 is not needed").arg(k).arg(
-                         all.size())));
+            QVERIFY2(
+                model.summarize(model.viewCounts(without)).coverableCoverage < 0.995,
+                qPrintable(QString("viewpoint %1 of %2 is not needed").arg(k).arg(all.size())));
         }
         for (std::size_t k = 0; k < r.gapFill.size(); ++k)
             QCOMPARE(r.gapFill[k].index.i, static_cast<int>(k));
+    }
+
+    void noseConeWithinTheTargetOfIdeal() {
+        // Issue 12's target on the one reference panel that missed it: the automatic mode (the
+        // geodesic planner, direct criterion, as `geocover-cli results` runs it) completes the
+        // nose cone at ≤ 1.3 × the ideal count (zone area / one pf-1 footprint). A grid wrapping
+        // the cone overlaps itself along its seam; pf 1.02 among the spacings brings it to 146.
+        const auto mesh = panel(samples::makeSample("nose-cone"));
+        AutoCoverageOptions options;
+        options.insertion.camera.projectionFactor = 0.9;
+        options.targetCoverage = 0.995;
+        const CoverageModel model(*mesh, options.insertion.camera);
+        const NeighbourSpacing criterion;
+        const CompleteCoverageResult r = completeCoverage(model, criterion, {}, options);
+        const CameraModel& c = options.insertion.camera;
+        const double ideal = r.coverage.areaMm2 / (c.footprintWidthMm() * c.footprintHeightMm());
+        qInfo("nose cone: %zu viewpoints (grid pf %.2f), ideal %.1f, %.3f × ideal, %.2f %%",
+              r.viewpoints(), r.gridPf, ideal, r.viewpoints() / ideal,
+              100 * r.coverage.coverableCoverage);
+        QVERIFY(ideal > 100 && ideal < 130); // the panel is the one the docs describe
+        QVERIFY(r.coverage.coverableCoverage >= 0.995);
+        QVERIFY(static_cast<double>(r.viewpoints()) <= 1.3 * ideal);
+        // An independent evaluation of the plan agrees.
+        std::vector<ViewpointPose> poses;
+        for (const AutoSet& set : r.grids.sets)
+            for (const Node& n : set.insertion.nodes)
+                poses.push_back(n.viewpoint);
+        for (const Node& n : r.gapFill)
+            poses.push_back(n.viewpoint);
+        QCOMPARE(poses.size(), r.viewpoints());
+        QVERIFY(model.summarize(model.viewCounts(poses)).coverableCoverage >= 0.995);
     }
 
     void optimiserReachesTargetAboveItsBound() {

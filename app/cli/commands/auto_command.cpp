@@ -52,7 +52,7 @@ int runAutoCommand(CliContext& context) {
                                      "40");
     const QCommandLineOption gridPf("grid-pf",
                                     "geodesic: pf of the grids (grid_pf; default: the best of "
-                                    "1.0, 0.95 and 0.9).",
+                                    "1.0, 0.95, 0.9 and 1.02).",
                                     "F");
     const QCommandLineOption noFill("no-fill",
                                     "geodesic: the grids alone, as far as they go (fill=false; "

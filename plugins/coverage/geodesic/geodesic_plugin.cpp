@@ -118,8 +118,8 @@ pluginapi::ParameterSchema GeodesicCoveragePlugin::parameters() const {
     using namespace pluginapi::param;
     return {
         number("grid_pf", 0.0, 0.0, 10.0, "",
-               QStringLiteral("Projection factor of the grids; 0: the one of 1.0, 0.95 and 0.9 "
-                              "that needs fewest viewpoints")),
+               QStringLiteral("Projection factor of the grids; 0: the one of 1.0, 0.95, 0.9 and "
+                              "1.02 that needs fewest viewpoints")),
         whole("max_sets", 40, 1, 10000, QStringLiteral("Most grid sets to add")),
         flag(document::kGeodesicFillParameter, true,
              QStringLiteral("Close what the grids leave with single viewpoints and prune; off: "
