@@ -83,7 +83,8 @@ std::span<const Command> commands() {
                 "[--param KEY=VALUE]... [--base X,Y,Z,A,B,C] [--tool X,Y,Z,A,B,C] [--no-roll] "
                 "[--limit-margin DEG] [--wrist-singular DEG] [--min-manipulability F] [--roll-tol "
                 "DEG] [--tilt-tol DEG] [--standoff-tol MM] [--place [--place-step MM] "
-                "[--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX]] [-o REACH.json]",
+                "[--place-yaw-step DEG] [--place-region XMIN,XMAX,YMIN,YMAX] "
+                "[--place-z MIN:MAX:STEP]] [-o REACH.json]",
                 runReachCommand},
         Command{"simulate",
                 "simulate PLAN.json|PATH.json|P.cppproj [--robot ID | --robot-file URDF] "
