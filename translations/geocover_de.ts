@@ -513,16 +513,16 @@
         </translation>
     </message>
     <message>
-        <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
-        <translation>Export: Der Verfahrweg besucht nicht die gespeicherten Blickpunkte, wie sie jetzt sind: Planen Sie ihn neu (Verfahrweg → Weg planen)</translation>
-    </message>
-    <message>
         <source>export: the robot cell&apos;s program has not been simulated for this travel path</source>
         <translation>Export: Das Programm der Roboterzelle wurde für diesen Verfahrweg nicht simuliert</translation>
     </message>
     <message>
         <source>export: the post-processor&apos;s %1 would override what the robot cell sets (tool = camera mount, work object = from the base, approach = the path&apos;s clearance): set them back to their defaults</source>
         <translation>Export: %1 des Postprozessors würde überschreiben, was die Roboterzelle festlegt (Werkzeug = Kamerahalterung, Werkstück = aus der Basis, Anfahrt = Abstand des Wegs): setzen Sie sie auf ihre Standardwerte zurück</translation>
+    </message>
+    <message>
+        <source>export: the travel path is out of date: %1; plan it again (Travel → Plan Path)</source>
+        <translation>Export: Der Verfahrweg ist veraltet: %1; planen Sie ihn neu (Verfahrweg → Verfahrweg planen)</translation>
     </message>
 </context>
 <context>
@@ -2149,6 +2149,18 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>flip</source>
         <translation>Wechsel</translation>
+    </message>
+    <message>
+        <source>the panel placement changed since it was planned</source>
+        <translation>die Platzierung des Bauteils hat sich geändert, seit er geplant wurde</translation>
+    </message>
+    <message>
+        <source>it does not visit the saved viewpoints as they are now (moved, or a set shown or hidden)</source>
+        <translation>er besucht die gespeicherten Blickpunkte nicht, wie sie jetzt sind (verschoben, oder ein Satz ein- oder ausgeblendet)</translation>
+    </message>
+    <message>
+        <source>The travel path is out of date: %1. Plan it again (Travel → Plan Path) before simulating or exporting.</source>
+        <translation>Der Verfahrweg ist veraltet: %1. Planen Sie ihn neu (Verfahrweg → Verfahrweg planen), bevor Sie simulieren oder exportieren.</translation>
     </message>
 </context>
 <context>

@@ -513,16 +513,16 @@
         </translation>
     </message>
     <message>
-        <source>export: the travel path does not visit the saved viewpoints as they are now: plan it again (Travel → Plan Path)</source>
-        <translation>export : le trajet ne visite pas les points de vue enregistrés tels qu&apos;ils sont : planifiez-le à nouveau (Trajet → Planifier le trajet)</translation>
-    </message>
-    <message>
         <source>export: the robot cell&apos;s program has not been simulated for this travel path</source>
         <translation>export : le programme de la cellule robot n&apos;a pas été simulé pour ce trajet</translation>
     </message>
     <message>
         <source>export: the post-processor&apos;s %1 would override what the robot cell sets (tool = camera mount, work object = from the base, approach = the path&apos;s clearance): set them back to their defaults</source>
         <translation>export : %1 du post-processeur remplacerait ce que fixe la cellule robot (outil = support de caméra, repère objet = d&apos;après la base, approche = dégagement du trajet) : remettez-les à leurs valeurs par défaut</translation>
+    </message>
+    <message>
+        <source>export: the travel path is out of date: %1; plan it again (Travel → Plan Path)</source>
+        <translation>export : la trajectoire est périmée : %1 ; planifiez-la à nouveau (Trajectoire → Planifier la trajectoire)</translation>
     </message>
 </context>
 <context>
@@ -2149,6 +2149,18 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>flip</source>
         <translation>changement</translation>
+    </message>
+    <message>
+        <source>the panel placement changed since it was planned</source>
+        <translation>le placement du panneau a changé depuis sa planification</translation>
+    </message>
+    <message>
+        <source>it does not visit the saved viewpoints as they are now (moved, or a set shown or hidden)</source>
+        <translation>elle ne visite pas les points de vue enregistrés tels qu’ils sont (déplacés, ou un ensemble affiché ou masqué)</translation>
+    </message>
+    <message>
+        <source>The travel path is out of date: %1. Plan it again (Travel → Plan Path) before simulating or exporting.</source>
+        <translation>La trajectoire est périmée : %1. Planifiez-la à nouveau (Trajectoire → Planifier la trajectoire) avant de simuler ou d’exporter.</translation>
     </message>
 </context>
 <context>

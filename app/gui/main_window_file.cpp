@@ -3,6 +3,7 @@
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "gui/document_binder.h"
@@ -374,10 +375,12 @@ void MainWindow::exportProgramDialog() {
             return document::travelFromJson(m_document->travelSettings().result,
                                             tr("travel plan"));
         };
-        // No path yet, or one of other viewpoints than the saved ones: plan it first.
+        // No path yet, or one out of date (the panel moved, other viewpoints than the saved
+        // ones): plan it first.
         const auto current = [&] {
             return !m_document->travelSettings().result.isEmpty() &&
-                   travelMatchesPlan(*m_document, stored());
+                   document::travelStaleness(*m_document, stored()) ==
+                       document::TravelStaleness::Current;
         };
         if (!current()) {
             planPath();

@@ -3,6 +3,7 @@
 #include "document/cell_simulation.h"
 #include "document/document.h"
 #include "document/placement.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "host/plugin_lookup.h"
@@ -10,6 +11,7 @@
 #include "planning/travel_path.h"
 #include "pluginapi/post_plugin.h"
 #include "pluginapi/travel_plugin.h"
+#include "widgets/travel_dock.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -18,8 +20,7 @@
 namespace geocover::gui {
 namespace {
 
-template <class Interface>
-std::vector<PluginChoice> choices(const host::PluginManager& plugins) {
+template <class Interface> std::vector<PluginChoice> choices(const host::PluginManager& plugins) {
     std::vector<PluginChoice> result;
     for (const auto& [record, plugin] : plugins.instancesOf<Interface>())
         result.push_back({record->meta.id, record->meta.displayName});
@@ -50,12 +51,12 @@ document::TravelResult planDocumentTravel(const document::Document& document,
                                           const host::PluginManager& plugins) {
     const document::Plan plan = document.plan(document::PlanFrame::World, true);
     if (plan.nodeCount() == 0)
-        throw InputError(QCoreApplication::translate(
-                             "TravelRunner", "travel: there are no visible saved viewpoints to visit")
-                             .toStdString());
+        throw InputError(
+            QCoreApplication::translate("TravelRunner",
+                                        "travel: there are no visible saved viewpoints to visit")
+                .toStdString());
     const document::TravelSettings& settings = document.travelSettings();
-    const auto& planner =
-        host::pluginById<pluginapi::TravelPlugin>(plugins, settings.plannerId);
+    const auto& planner = host::pluginById<pluginapi::TravelPlugin>(plugins, settings.plannerId);
     const pluginapi::ParameterValues values = pluginapi::validateParameters(
         planner.parameters(), settings.parameters.toVariantMap(), settings.plannerId);
 
@@ -72,27 +73,8 @@ document::TravelResult planDocumentTravel(const document::Document& document,
     result.meshFile = QFileInfo(document.panel().sourcePath).fileName();
     result.setNames = document::setNames(plan);
     result.path = planner.plan(request, values);
+    result.placement = document.placement(); // so a later change of it is seen
     return result;
-}
-
-bool travelMatchesPlan(const document::Document& document, const document::TravelResult& travel) {
-    std::vector<planning::TravelStop> stops;
-    for (const planning::ViewpointPose& pose :
-         document.plan(document::PlanFrame::World, true).viewpoints())
-        stops.push_back({0, {}, pose});
-    stops = planning::withoutRepeatedPoses(stops);
-    if (stops.empty() || stops.size() != travel.path.order.size())
-        return false;
-    std::vector<bool> visited(stops.size(), false);
-    for (const planning::TravelStop& stop : travel.path.order) {
-        std::size_t k = 0;
-        while (k < stops.size() && (visited[k] || !planning::samePose(stops[k].pose, stop.pose)))
-            ++k;
-        if (k == stops.size())
-            return false;
-        visited[k] = true;
-    }
-    return true;
 }
 
 std::optional<host::RobotProgram> documentRobotProgram(const document::Document& document,
@@ -107,15 +89,14 @@ std::optional<host::RobotProgram> documentRobotProgram(const document::Document&
                              .toStdString());
     // The workstation's travel path is in the world frame, as the simulation's stops are.
     return host::programFromSimulation(*sim->robot.model, *sim->robot.solver,
-                                       sim->cell.reachOptions(), travel.path, {}, sim->result);
+                                       sim->reach, travel.path, {}, sim->result,
+                                       sim->settings.limits);
 }
 
-QStringList exportProgram(const document::Document& document,
-                          const host::PluginManager& plugins,
+QStringList exportProgram(const document::Document& document, const host::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile,
                           const host::RobotProgram* robot) {
-    const int off =
-        static_cast<int>(document.nodesOffPanel(document::kReprojectToleranceMm, true));
+    const int off = static_cast<int>(document.nodesOffPanel(document::kReprojectToleranceMm, true));
     if (off > 0) {
         const QString message = QCoreApplication::translate(
             "TravelRunner",
@@ -124,15 +105,15 @@ QStringList exportProgram(const document::Document& document,
             nullptr, off);
         throw InputError(message.arg(document::kReprojectToleranceMm).toStdString());
     }
-    if (!travelMatchesPlan(document, travel))
-        throw InputError(QCoreApplication::translate(
-                             "TravelRunner", "export: the travel path does not visit the saved "
-                                             "viewpoints as they are now: plan it again "
-                                             "(Travel → Plan Path)")
+    if (const auto stale = document::travelStaleness(document, travel);
+        stale != document::TravelStaleness::Current)
+        throw InputError(QCoreApplication::translate("TravelRunner",
+                                                     "export: the travel path is out of date: "
+                                                     "%1; plan it again (Travel → Plan Path)")
+                             .arg(TravelDock::stalenessMessage(stale))
                              .toStdString());
     const document::ExportSettings& settings = document.exportSettings();
-    const auto& post =
-        host::pluginById<pluginapi::PostPlugin>(plugins, settings.postId);
+    const auto& post = host::pluginById<pluginapi::PostPlugin>(plugins, settings.postId);
     pluginapi::ParameterValues values = pluginapi::validateParameters(
         post.parameters(), settings.parameters.toVariantMap(), settings.postId);
     const QFileInfo target(mainFile);

@@ -26,14 +26,11 @@ std::vector<PluginChoice> travelPlanners(const host::PluginManager& plugins);
 std::vector<PluginChoice> postProcessors(const host::PluginManager& plugins);
 
 /// Plans the path through every saved viewpoint (world frame) with the document's planner and
-/// its stored values; with link=checked the links are checked against the placed panel.
+/// its stored values; with link=checked the links are checked against the placed panel. The
+/// result records the placement it was planned under (TravelResult::placement).
 /// Throws InputError naming the planner or parameter at fault, or when there is nothing to plan.
 document::TravelResult planDocumentTravel(const document::Document& document,
                                           const host::PluginManager& plugins);
-
-/// True when `travel` visits exactly the document's visible saved viewpoints as they are now
-/// (each once): false after sets changed, the panel was replaced or the path is missing.
-bool travelMatchesPlan(const document::Document& document, const document::TravelResult& travel);
 
 /// The program of `travel` for the document's robot cell, from the Document's simulation of it
 /// (host::programFromSimulation, as `geocover-cli export --robot`): nullopt without a cell.
@@ -43,12 +40,11 @@ std::optional<host::RobotProgram> documentRobotProgram(const document::Document&
 
 /// Writes the program of `travel` with the document's post-processor and its stored values to
 /// `mainFile` and its sub-programs beside it (all or nothing). Returns the paths written.
-/// Refuses (InputError) a path that does not match the saved viewpoints (travelMatchesPlan)
+/// Refuses (InputError) a path that is out of date (document::travelStaleness)
 /// and viewpoints that no longer lie on the panel: nothing is written then. With `robot` (the
 /// cell's program of `travel`), the program carries its joints, frames and cycle time; a stored
 /// post value that sets what the cell sets (tool, work object, clearance) is refused.
-QStringList exportProgram(const document::Document& document,
-                          const host::PluginManager& plugins,
+QStringList exportProgram(const document::Document& document, const host::PluginManager& plugins,
                           const document::TravelResult& travel, const QString& mainFile,
                           const host::RobotProgram* robot = nullptr);
 

@@ -41,6 +41,7 @@ target_sources(geocover_document PRIVATE
     src/reachable_viewpoints.cpp
     src/simulation_job.cpp
     src/document_simulation.cpp
+    src/travel_staleness.cpp
     src/commands/panel_commands.cpp
     src/commands/session_commands.cpp
     src/commands/set_commands.cpp

@@ -3,10 +3,12 @@
 #include "document/plan.h"
 #include "planning/travel_path.h"
 
+#include <Eigen/Core>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
 #include <QVariantMap>
+#include <optional>
 #include <vector>
 
 namespace geocover::document {
@@ -20,6 +22,9 @@ struct TravelResult {
     QString meshFile;       ///< the plan's mesh (may be empty)
     QStringList setNames;   ///< indexed by TravelStop::set
     planning::TravelPath path;
+    /// A project's path: the panel placement (panel → world) it was planned under, so a later
+    /// change of it is seen (travel_staleness.h); none for a path planned from a plan file.
+    std::optional<Eigen::Matrix4d> placement;
 };
 
 /// Every node of every set as a stop to visit, set by set (TravelStop::set = index of the set).
@@ -28,7 +33,8 @@ QStringList setNames(const Plan& plan);
 
 /// {format "geocover-path", version, planner, parameters, plan, mesh, sets, settings,
 /// order [{set, set_name, i, j, viewpoint}], waypoints [{kind, stop, position, axis, right,
-/// up}], viewpoints, moves, length_mm, cycle_time_s, lifted_links, blocked_links}.
+/// up}], viewpoints, moves, length_mm, cycle_time_s, lifted_links, blocked_links}, and a
+/// project's `placement` (16 numbers, row by row) when it has one.
 QJsonObject travelToJson(const TravelResult& result);
 
 /// Reads what travelToJson wrote; length, moves and cycle time are recomputed from the waypoints.

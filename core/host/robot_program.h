@@ -59,6 +59,10 @@ struct RobotProgram {
     /// programs write, so the file is the program the simulation timed and checked.
     std::vector<pluginapi::PostMove> moves;
     pluginapi::PostCycleTime cycleTime;
+    /// The PTP speed the simulation timed: percent of each joint's speed limit (`--speed` ×
+    /// 100). The KRL program commands it (ptp_velocity, cellFrameValues); RAPID runs each PTP in
+    /// its simulated time (\T).
+    double ptpSpeedPercent = 100.0;
     planning::RigidTransform workObject; ///< the path's frame in the robot base
     planning::RigidTransform tool;       ///< the camera frame in tool0 (the mount)
     std::vector<ProgramProblem> unreachable;
@@ -85,12 +89,16 @@ RobotProgram robotProgram(const ProgramCell& cell, const planning::TravelPath& p
 /// The program of `path` from a simulation of its stops already run in the cell (the
 /// Document's, for the workstation): `simulation` must be of path.order placed by `pathToWorld`
 /// with the robot `model`, `solver` and `reach` options.
-RobotProgram programFromSimulation(const robot::RobotModel& model,
-                                   const robot::KinematicsSolver& solver,
-                                   const robot::ReachOptions& reach,
-                                   const planning::TravelPath& path,
-                                   const planning::RigidTransform& pathToWorld,
-                                   motion::SimulationResult simulation);
+/// `limits` are the PTP limits it was timed with (motion::SimulationSettings::limits).
+RobotProgram
+programFromSimulation(const robot::RobotModel& model, const robot::KinematicsSolver& solver,
+                      const robot::ReachOptions& reach, const planning::TravelPath& path,
+                      const planning::RigidTransform& pathToWorld,
+                      motion::SimulationResult simulation, const motion::JointMotionLimits& limits);
+
+/// The PTP speed of `limits`: percent of the model's joint speed limits (the smallest share;
+/// `--speed` scales every joint alike).
+double ptpSpeedPercent(const robot::RobotModel& model, const motion::JointMotionLimits& limits);
 
 /// "3 of 40 viewpoints are not reachable, 1 move collides: set 0 (i 2, j 1) out_of_reach, ...":
 /// the counts and the first `listed` problems, in English (the CLI's message; the workstation
@@ -99,7 +107,8 @@ QString refusalText(const RobotProgram& program, int listed = 3);
 /// The first `listed` problems, "set 0 (i 2, j 1) out_of_reach", one an entry.
 QStringList problemList(const RobotProgram& program, int listed = 3);
 
-/// The post-processor's wobj_* and tool_* values for the program (mm, degrees, ZYX Euler).
+/// The post-processor's wobj_* and tool_* values for the program (mm, degrees, ZYX Euler) and
+/// its ptp_velocity (the simulated PTP speed, percent).
 pluginapi::ParameterValues cellFrameValues(const RobotProgram& program);
 /// The values the cell sets (tool_*, wobj_*, clearance_mm, dwell_s) that `assignments`
 /// (KEY=VALUE) also give; empty when none clash.

@@ -2,17 +2,21 @@
 // simulate() run directly on the same cell, panel and order; the cycle time is the moves plus
 // dwell and trigger at each viewpoint; a panel placed through the viewpoints is a collision at
 // each; the result is dropped when the cell, the placement, the travel path or a set's nodes
-// change (and kept when a set is only renamed); Cancel; every failure one message.
+// change (and kept when a set is only renamed); a travel path out of date (the panel moved
+// since it was planned) is refused, also after saving and reopening; Cancel; every failure one
+// message.
 #include "../support/library_robots.h"
 #include "document/cell_simulation.h"
 #include "document/document.h"
 #include "document/path_json.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "robot/opw_solver.h"
 #include "robot/robot_library.h"
 
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 #include <cmath>
@@ -161,15 +165,100 @@ private slots:
         makeCell(d, robots, 2);
         QVERIFY(simulate(d));
         QCOMPARE(d.simulation()->result.collisions, 0);
-        // Lift the plate to the first viewpoint's height: the camera body crosses it.
+        // Lift the plate to the first viewpoint's height, the viewpoints saved again where they
+        // were in the world (panel frame = placement⁻¹ · world) and the path planned again: the
+        // camera body crosses the plate.
         const double z = reachablePoses(2)[0].translation.z();
         Eigen::Matrix4d up = Eigen::Matrix4d::Identity();
         up(2, 3) = 2000.0 + z;
         d.setPlacement(up);
         QVERIFY(!d.simulation());
+        d.deleteSet(d.sets().front().id);
+        std::vector<planning::RigidTransform> poses = reachablePoses(2);
+        for (planning::RigidTransform& p : poses)
+            p.translation.z() -= up(2, 3);
+        d.addSet(setOf(poses, QStringLiteral("near")));
+        planTravel(d);
         QVERIFY(simulate(d));
         QVERIFY(d.simulation()->result.collisions >= 1);
         QVERIFY(d.simulation()->result.moves[0].collision.has_value());
+    }
+
+    void staleTravelPathIsRefused() {
+        // The path is planned under the identity placement; the panel then moves 100 mm: its
+        // viewpoints move with it in the world, the stored path does not.
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots, 2);
+        QCOMPARE(travelStaleness(d), TravelStaleness::Current);
+        Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
+        moved(0, 3) = 100.0;
+        d.setPlacement(moved);
+        // Without a recorded placement the path is judged by its poses.
+        QCOMPARE(travelStaleness(d), TravelStaleness::ViewpointsChanged);
+        try {
+            d.requestSimulation();
+            QFAIL("a stale path was simulated");
+        } catch (const InputError& e) {
+            const QString m = QString::fromUtf8(e.what());
+            QVERIFY2(m.contains(QStringLiteral("out of date")) &&
+                         m.contains(QStringLiteral("Plan Path")),
+                     qPrintable(m));
+        }
+        QVERIFY(!d.isSimulationRunning());
+        // Planned again (with the placement recorded, as Plan Path does): current.
+        TravelResult travel = travelFromJson(d.travelSettings().result, QStringLiteral("path"));
+        travel.path = planning::buildTravelPath(travelStops(d.plan()), planning::MoveSettings{});
+        travel.placement = d.placement();
+        TravelSettings settings = d.travelSettings();
+        settings.result = travelToJson(travel);
+        d.setTravelSettings(settings);
+        QCOMPARE(travelStaleness(d), TravelStaleness::Current);
+        QVERIFY(simulate(d));
+        // Moved back, the placement recorded with the path names the cause.
+        d.setPlacement(Eigen::Matrix4d::Identity());
+        QCOMPARE(travelStaleness(d), TravelStaleness::PlacementChanged);
+        QVERIFY(!d.simulation());
+        d.undoStack()->undo(); // the placement back to `moved`: current again
+        QCOMPARE(travelStaleness(d), TravelStaleness::Current);
+        // The base and the camera mount do not make the path stale (it is the camera's, in
+        // the world): the simulation runs for the moved cell.
+        RobotCell cell = *d.cell();
+        cell.base[1] = 40.0;
+        cell.mount[2] = 160.0;
+        d.setCell(cell);
+        QCOMPARE(travelStaleness(d), TravelStaleness::Current);
+        QVERIFY(simulate(d));
+    }
+
+    void staleTravelPathStaysStaleThroughSaveAndOpen() {
+        // Staleness is not a stored flag: the saved path's poses and placement against the
+        // saved sets and placement give the same answer after reopening.
+        TestRobots robots;
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("stale.cppproj"));
+        {
+            Document d;
+            makeCell(d, robots, 2);
+            TravelResult travel = travelFromJson(d.travelSettings().result, QStringLiteral("path"));
+            travel.placement = d.placement();
+            TravelSettings settings = d.travelSettings();
+            settings.result = travelToJson(travel);
+            d.setTravelSettings(settings);
+            Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
+            moved(1, 3) = -250.0;
+            d.setPlacement(moved);
+            QCOMPARE(travelStaleness(d), TravelStaleness::PlacementChanged);
+            d.save(file);
+        }
+        Document reopened;
+        reopened.setRobotProvider(&robots);
+        reopened.load(file);
+        QCOMPARE(travelStaleness(reopened), TravelStaleness::PlacementChanged);
+        const TravelResult stored =
+            travelFromJson(reopened.travelSettings().result, QStringLiteral("path"));
+        QVERIFY(stored.placement && stored.placement->isIdentity(0.0));
+        QVERIFY_THROWS_EXCEPTION(InputError, reopened.requestSimulation());
     }
 
     void droppedWhenItsInputsChange() {

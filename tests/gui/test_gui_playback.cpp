@@ -3,7 +3,8 @@
 // clearance and move table are the Document's simulation; the timeline steps the robot drawn
 // in the viewport to each move's end joints (and between them mid-move); Play advances it; a
 // panel placed through a viewpoint marks the slider red and draws the link at fault red; the
-// camera's frustum and footprint follow the robot through the moves.
+// camera's frustum and footprint follow the robot through the moves, drawn beside the placed
+// panel.
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
@@ -78,7 +79,7 @@ private:
     void simulate() {
         QSignalSpy finished(&doc(), &document::Document::simulationFinished);
         m_window->actions().simulate->trigger();
-        QVERIFY(doc().isSimulationRunning());
+        QVERIFY2(doc().isSimulationRunning(), qPrintable(label("simulationStatus")));
         QVERIFY(finished.wait(120000));
         QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
         QVERIFY(doc().simulation());
@@ -187,13 +188,12 @@ private slots:
     }
 
     void collisionIsMarkedAndItsLinkDrawnRed() {
-        // The path planned with the plate (1 m × 0.6 m) out of the way; then the plate is lifted
-        // to the first viewpoint's height in front of the robot (the path keeps its world
-        // poses): the robot meets it on its way.
-        setUpCell(translation(geometry::Vec3(0, 0, -3000)));
-        const geometry::Aabb box = doc().panelMesh()->bounds();
+        // The plate (1 m × 0.6 m) at the first viewpoint's height in front of the robot, the
+        // viewpoints where they are without it (saved in the panel frame): the robot meets it
+        // on its way.
+        const geometry::Aabb box = doc().panelMesh()->bounds(); // panel frame
         const geometry::Vec3 over(300.0, 0.0, cameraPoses(5)[0].translation.z());
-        doc().setPlacement(translation(over - box.center()));
+        setUpCell(translation(over - box.center()));
         simulate();
         const motion::SimulationResult& r = doc().simulation()->result;
         QVERIFY(r.collisions >= 1);
@@ -235,6 +235,11 @@ private slots:
         QCOMPARE_LE((live->pose.axis - first.rotation.col(2)).norm(), 1e-6);
         QCOMPARE_LE((live->pose.right - first.rotation.col(0)).norm(), 1e-6);
         QCOMPARE_LE((live->node - target).norm(), 1e-3);
+        // Drawn through the placement's inverse, the camera's node is the drawn plate's centre.
+        const Eigen::Matrix4d toScene = scene.worldToScene();
+        const geometry::Vec3 nodeInScene =
+            toScene.topLeftCorner<3, 3>() * live->node + toScene.topRightCorner<3, 1>();
+        QCOMPARE_LE((nodeInScene - doc().panelMesh()->bounds().center()).norm(), 1e-3);
         QCOMPARE(live->footprint.size(), live->footprintOnSurface.size());
         QVERIFY(!live->footprint.empty());
         // The footprint lies on the plate's plane (placed with the panel), around the centre.

@@ -83,8 +83,18 @@ private slots:
         window.actions().simulate->trigger();
         QVERIFY(finished.wait(120000));
         QVERIFY(d.simulation());
-        view.lookAt(geometry::Vec3(1200, -4200, 2200), geometry::Vec3(700, 0, 600),
-                    geometry::Vec3::UnitZ());
+        // The robot from the front, given in the world; the view is the panel's frame (the
+        // robot 3 m above the plate, then beside it), so the eye follows the placement.
+        const auto lookAtRobot = [&] {
+            const Eigen::Matrix4d toScene = d.placement().inverse();
+            const auto scene = [&](const geometry::Vec3& world) {
+                return geometry::Vec3(toScene.topLeftCorner<3, 3>() * world +
+                                      toScene.topRightCorner<3, 1>());
+            };
+            view.lookAt(scene(geometry::Vec3(1200, -4200, 2200)),
+                        scene(geometry::Vec3(700, 0, 600)), geometry::Vec3::UnitZ());
+        };
+        lookAtRobot();
 
         TravelDock& dock = window.travelDock();
         const motion::PlaybackTimeline& playback = dock.playback();
@@ -101,10 +111,20 @@ private slots:
         QVERIFY2(differing(mid, atEnd) > 2000,
                  qPrintable(QString("%1 pixels differ").arg(differing(mid, atEnd))));
 
-        // The plate lifted into the robot's way (the path keeps its world poses): red link.
+        // The plate lifted into the robot's way, the viewpoints saved again where they were in
+        // the world and the path planned again (the one planned before is out of date): red
+        // link.
         const geometry::Aabb box = d.panelMesh()->bounds();
         const geometry::Vec3 over(300.0, 0.0, test::reachablePoses(1, {})[0].translation.z());
         d.setPlacement(translation(over - box.center()));
+        lookAtRobot();
+        d.deleteSet(d.sets().front().id);
+        toPanel.translation = box.center() - over;
+        poses = test::reachablePoses(5, {});
+        for (planning::RigidTransform& p : poses)
+            p = toPanel * p * cell.mountFrame();
+        d.addSet(test::setOfPoses(poses, QStringLiteral("near")));
+        window.actions().planPath->trigger();
         finished.clear();
         window.actions().simulate->trigger();
         QVERIFY(finished.wait(120000));

@@ -125,13 +125,18 @@ private slots:
         QVERIFY(doc().simulation()); // run for the export
         QVERIFY(QFile::exists(src));
         const QByteArray dat = readFile(m_dir.filePath("cell.dat"));
-        int targets = 0;
-        for (const QByteArray& line : dat.split('\n'))
+        int targets = 0, axes = 0;
+        for (const QByteArray& line : dat.split('\n')) {
             if (line.startsWith("DECL E6POS")) {
                 ++targets;
                 QVERIFY2(line.contains(",S ") && line.contains(",T "), line.constData());
             }
-        QCOMPARE(targets, 9); // approach, viewpoint, retract for each of the three
+            axes += line.startsWith("DECL E6AXIS") ? 1 : 0;
+        }
+        // Approach, viewpoint, retract for each of the three, home twice: S and T, or joints
+        // for home and a PTP target at a sign boundary (looking straight down, A4 = 0).
+        QCOMPARE(targets + axes, 9 + 2);
+        QVERIFY(targets >= 6); // viewpoints and retracts are LIN: Cartesian
         const QRegularExpression cycle(QStringLiteral("Robot cycle ([0-9.]+) s, (\\d+) moves"));
         const auto m = cycle.match(QString::fromLatin1(readFile(src)));
         QVERIFY(m.hasMatch());

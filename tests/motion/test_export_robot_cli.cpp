@@ -211,14 +211,20 @@ private slots:
         QVERIFY(QFile::exists(src));
         QCOMPARE(forced.json().value("robot").toObject().value("forced").toBool(), true);
         // The program is the simulated one: the unreachable viewpoint is passed over (named in
-        // the header), every target carries its configuration.
+        // the header), every target carries its configuration: S and T, or its joints for home
+        // and a PTP target at a sign boundary (docs/motion.md; the approach starts straight in
+        // front of the robot, looking down: A1 = A4 = 0).
         const QStringList dat =
             QString::fromLatin1(readFile(m_dir.filePath("far.dat"))).split("\r\n");
-        int withSt = 0, without = 0;
-        for (const QString& l : dat)
+        int withSt = 0, without = 0, axes = 0;
+        for (const QString& l : dat) {
             if (l.startsWith("DECL E6POS"))
                 (l.contains(",S ") ? withSt : without) += 1;
-        QCOMPARE(withSt, 3 * 3); // approach start, viewpoint and retract of the three
+            axes += l.startsWith("DECL E6AXIS") ? 1 : 0;
+        }
+        // Approach start, viewpoint and retract of the three, and home twice.
+        QCOMPARE(withSt + axes, 3 * 3 + 2);
+        QVERIFY(withSt >= 2 * 3); // viewpoints and retracts are LIN: Cartesian
         QCOMPARE(without, 0);
         const QByteArray srcText = readFile(src);
         QVERIFY2(QString::fromLatin1(srcText).contains(
@@ -256,7 +262,9 @@ private slots:
         QCOMPARE_LE(std::abs(cycle - robot.value("cycle_time_s").toDouble()), 0.005);
         QCOMPARE(moves, 4);
         const QByteArray dat = readFile(m_dir.filePath("proj.dat"));
-        QCOMPARE(dat.count(",S "), 9); // approach, viewpoint and retract of each viewpoint
+        // Approach, viewpoint and retract of each viewpoint (a PTP target at a sign boundary as
+        // joints), and home twice.
+        QCOMPARE(dat.count(",S ") + dat.count("DECL E6AXIS"), 9 + 2);
         // --base still overrides the cell's: 10 m away nothing is reachable, so it is refused.
         const CliRun moved =
             runCli({"export", project, "--post", "kuka-krl", "--mesh", m_dir.filePath("plate.stl"),

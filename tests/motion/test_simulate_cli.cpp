@@ -45,6 +45,36 @@ class TestSimulateCli : public QObject {
         return file;
     }
 
+    /// The plate, three viewpoints the KR 16-2 at 0, 0, −400 reaches, that cell and a travel
+    /// path through them planned under the identity placement (recorded, as Plan Path does).
+    void makeProject(document::Document& d, testing::LibraryRobots& robots,
+                     const planning::MoveSettings& moves) {
+        d.setRobotProvider(&robots);
+        const QString plate = m_dir.filePath("plate.stl");
+        d.importPanel(std::make_shared<const geometry::PanelMesh>(testing::plateMesh()), plate,
+                      "mm", {});
+        document::SavedSet set;
+        set.name = "s";
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k)
+            nodes->nodes.push_back(plateNode(900 + 100 * k, 50 * k, k));
+        set.nodes = std::move(nodes);
+        d.addSet(set);
+        document::RobotCell cell;
+        cell.robotId = "kuka-kr16-2";
+        cell.base = {0.0, 0.0, -400.0, 0.0, 0.0, 0.0};
+        cell.mount = {0.0, 0.0, 150.0, 0.0, 0.0, 0.0};
+        d.setCell(cell);
+        document::TravelResult travel;
+        travel.planner = "boustrophedon";
+        travel.setNames = document::setNames(d.plan());
+        travel.path = planning::buildTravelPath(document::travelStops(d.plan()), moves);
+        travel.placement = d.placement();
+        document::TravelSettings settings = d.travelSettings();
+        settings.result = document::travelToJson(travel);
+        d.setTravelSettings(settings);
+    }
+
 private slots:
     void initTestCase() { QVERIFY(testing::writePlate(m_dir.filePath("plate.stl"))); }
 
@@ -110,32 +140,10 @@ private slots:
         // simulation, in `simulate P.cppproj` and in the exported program's header.
         testing::LibraryRobots robots;
         document::Document d;
-        d.setRobotProvider(&robots);
-        const QString plate = m_dir.filePath("plate.stl");
-        d.importPanel(std::make_shared<const geometry::PanelMesh>(testing::plateMesh()), plate,
-                      "mm", {});
-        document::SavedSet set;
-        set.name = "s";
-        auto nodes = std::make_shared<document::SetNodes>();
-        for (int k = 0; k < 3; ++k)
-            nodes->nodes.push_back(plateNode(900 + 100 * k, 50 * k, k));
-        set.nodes = std::move(nodes);
-        d.addSet(set);
-        document::RobotCell cell;
-        cell.robotId = "kuka-kr16-2";
-        cell.base = {0.0, 0.0, -400.0, 0.0, 0.0, 0.0};
-        cell.mount = {0.0, 0.0, 150.0, 0.0, 0.0, 0.0};
-        d.setCell(cell);
         planning::MoveSettings moves;
         moves.dwellS = 3.5;
         moves.clearanceMm = 40.0;
-        document::TravelResult travel;
-        travel.planner = "test";
-        travel.setNames = document::setNames(d.plan());
-        travel.path = planning::buildTravelPath(document::travelStops(d.plan()), moves);
-        document::TravelSettings settings = d.travelSettings();
-        settings.result = document::travelToJson(travel);
-        d.setTravelSettings(settings);
+        makeProject(d, robots, moves);
         d.requestSimulation();
         QVERIFY(d.waitForSimulation(120000) && d.simulation());
         const double documentCycle = d.simulation()->result.cycleTimeS;
@@ -168,6 +176,51 @@ private slots:
                                "-o", m_dir.filePath("clash.src")});
         QCOMPARE(clash.status, 2);
         QVERIFY2(clash.err.contains("dwell_s"), clash.err.constData());
+    }
+
+    void staleProjectPathIsRefusedUntilReplanned() {
+        // The panel moved 60 mm after the path was planned: the saved viewpoints moved with it
+        // in the world, the stored path did not. simulate and export refuse it in one message
+        // naming what changed and what to do; --replan plans it afresh for the run.
+        testing::LibraryRobots robots;
+        document::Document d;
+        makeProject(d, robots, planning::MoveSettings{});
+        Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
+        moved(0, 3) = 60.0;
+        d.setPlacement(moved);
+        const QString project = m_dir.filePath("stale.cppproj");
+        d.save(project);
+
+        const Run sim = cli({"simulate", project});
+        QCOMPARE(sim.status, 2);
+        const QString message = QString::fromUtf8(sim.err).trimmed();
+        QVERIFY2(!message.contains('\n'), qPrintable(message));
+        for (const char* part : {"out of date", "panel placement changed", "Plan Path", "--replan"})
+            QVERIFY2(message.contains(QLatin1String(part)), qPrintable(message));
+        const Run exp =
+            cli({"export", project, "--post", "kuka-krl", "-o", m_dir.filePath("STALE.src")});
+        QCOMPARE(exp.status, 2);
+        QVERIFY2(exp.err.contains("panel placement changed"), exp.err.constData());
+        QVERIFY(!QFile::exists(m_dir.filePath("STALE.src")));
+
+        // Re-planned for the run: the viewpoints where the panel now puts them (60 mm on).
+        const Run again = cli({"simulate", project, "--replan"});
+        QVERIFY2(again.status == 0, again.err.constData());
+        const QJsonObject json = again.json();
+        QCOMPARE(json.value("viewpoints").toInt(), 3);
+        QCOMPARE(json.value("unreachable").toInt(), 0);
+        const Run out = cli({"export", project, "--post", "kuka-krl", "--replan", "-o",
+                             m_dir.filePath("REPLANNED.src")});
+        QVERIFY2(out.status == 0, out.err.constData());
+        QVERIFY(QFile::exists(m_dir.filePath("REPLANNED.src")));
+        // The project itself still holds the stale path.
+        const Run still = cli({"simulate", project});
+        QCOMPARE(still.status, 2);
+        // --replan is for projects.
+        const QString plan = writePlan({plateNode(1000, 0, 0)}, "replan.json");
+        const Run bad = cli({"simulate", plan, "--robot", "kuka-kr16-2", "--replan"});
+        QCOMPARE(bad.status, 1);
+        QVERIFY2(bad.err.contains("--replan needs a project"), bad.err.constData());
     }
 
     void badInputIsOneLineAndStatus2() {

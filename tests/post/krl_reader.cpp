@@ -181,14 +181,18 @@ private:
         static const QStringList fixedLines{
             QStringLiteral("GLOBAL INTERRUPT DECL 3 WHEN $STOPMESS==TRUE DO IR_STOPM ( )"),
             QStringLiteral("INTERRUPT ON 3"), QStringLiteral("BAS (#INITMOV,0 )")};
-        static const QRegularExpression basPtp(QStringLiteral("^BAS \\(#VEL_PTP,([0-9]+) \\)$"));
+        // BAS takes a REAL: a robot cell's program commands the simulated percentage.
+        static const QRegularExpression basPtp(
+            QStringLiteral("^BAS \\(#(VEL|ACC)_PTP,([0-9]+(\\.[0-9]+)?) \\)$"));
         QRegularExpressionMatch m;
         if (fixedLines.contains(s) || ori.match(s).hasMatch()) {
             return;
         } else if ((m = basPtp.match(s)).hasMatch()) {
-            const int percent = m.captured(1).toInt();
-            if (percent < 1 || percent > 100)
-                fail(file, line, QStringLiteral("PTP velocity out of 1..100"));
+            const double percent = m.captured(2).toDouble();
+            if (!(percent > 0.0 && percent <= 100.0))
+                fail(file, line, QStringLiteral("PTP velocity or acceleration out of (0, 100]"));
+            (m.captured(1) == QLatin1String("VEL") ? m_program.ptpVelocityPercent
+                                                   : m_program.ptpAccelerationPercent) = percent;
         } else if (s == QStringLiteral("$BASE=WOBJ") || s == QStringLiteral("$TOOL=TCP")) {
             const QString frame = s.section(QLatin1Char('='), 1);
             if (!m_frames.contains(frame))

@@ -140,14 +140,19 @@ inline void checkPose(const Step& s, const Vec& position, const Rot& frame, std:
         qPrintable(QString("move %1 (line %2) is turned %3 deg off").arg(w).arg(s.line).arg(da)));
 }
 
+/// Which of a cell's moves a program writes as joints (KRL E6AXIS, RAPID MoveAbsJ).
+using JointTargetRule = std::function<bool(const pluginapi::PostMove&)>;
+
 /// Every move of a robot cell's program against the cell's moves: the motion (`ptp`, `lin`
-/// and `axis` name it in the program's language), a joint target's axes to 1e-4° (home always,
-/// and every move with `axisTargets`), else the pose to 0.01 mm and 0.01°; after each viewpoint
-/// the trigger and dwell.
+/// and `axis`, a joint target's PTP, name it in the program's language; `axis` empty: `ptp`), a
+/// joint target's axes to 1e-4° (`asJoints`), else the pose to 0.01 mm and 0.01°; with
+/// `timed`, each PTP after the first its simulated time (RAPID \T, to 1 ms); after each
+/// viewpoint the trigger and dwell.
 inline void checkAgainstMoves(const std::vector<Step>& steps,
-                              const std::vector<pluginapi::PostMove>& moves, bool axisTargets,
-                              const QString& ptp, const QString& lin, const QString& axis,
-                              double dwellS, bool trigger) {
+                              const std::vector<pluginapi::PostMove>& moves,
+                              const JointTargetRule& asJoints, const QString& ptp,
+                              const QString& lin, const QString& axis, double dwellS, bool trigger,
+                              bool timed = false) {
     using Point = pluginapi::PostMove::Point;
     std::size_t w = 0;
     for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -156,10 +161,9 @@ inline void checkAgainstMoves(const std::vector<Step>& steps,
             continue;
         QVERIFY2(w < moves.size(), "more moves than the cell's");
         const pluginapi::PostMove& m = moves[w];
-        const bool joints = m.point == Point::Home || axisTargets;
+        const bool joints = asJoints(m);
         const bool isLin = m.motion == pluginapi::PostMove::Motion::Lin;
-        const QString motion =
-            joints && m.point == Point::Home && !axis.isEmpty() ? axis : (isLin ? lin : ptp);
+        const QString motion = joints && !isLin && !axis.isEmpty() ? axis : (isLin ? lin : ptp);
         QVERIFY2(s.motion == motion, qPrintable(QString("move %1 (line %2) is %3, not %4")
                                                     .arg(w)
                                                     .arg(s.line)
@@ -177,6 +181,13 @@ inline void checkAgainstMoves(const std::vector<Step>& steps,
         } else {
             checkPose(s, m.pose.translation, m.pose.rotation, w);
         }
+        if (timed)
+            QVERIFY2(std::abs(s.seconds - (isLin || w == 0 ? 0.0 : m.timeS)) < 5e-4,
+                     qPrintable(QString("move %1 (line %2) takes %3 s, not %4 s")
+                                    .arg(w)
+                                    .arg(s.line)
+                                    .arg(s.seconds)
+                                    .arg(m.timeS)));
         if (m.point == Point::Viewpoint)
             checkHoldAfter(steps, k, dwellS, trigger, false);
         ++w;

@@ -35,7 +35,7 @@ struct Step {
     Rot rotation = Rot::Identity(); ///< tool frame, panel frame (KRL, RAPID)
     Vec opticalAxis = Vec::UnitZ(); ///< panel frame; the only orientation G-code carries
     double speedMmS = 0.0;
-    double seconds = 0.0;      ///< Wait, Pulse
+    double seconds = 0.0;      ///< Wait, Pulse; a RAPID move's \T (0: none)
     int output = 0;            ///< trigger output number (KRL, G-code)
     QString target;            ///< Call: the called routine; RAPID trigger: the signal
     double rotary[2] = {0, 0}; ///< G-code: tilt and C as written
@@ -55,6 +55,8 @@ struct Program {
     Vec toolOrigin = Vec::Zero();
     int longestLine = 0;
     int longestName = 0;
+    double ptpVelocityPercent = 0.0;     ///< KRL BAS #VEL_PTP (0: not set)
+    double ptpAccelerationPercent = 0.0; ///< KRL BAS #ACC_PTP (0: not set)
 };
 
 /// Rz(a)·Ry(b)·Rx(c) in degrees, written out.

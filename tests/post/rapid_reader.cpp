@@ -218,8 +218,8 @@ private:
 
     void statement(const QString& s, int line) {
         static const QRegularExpression move(QStringLiteral(
-            "^(MoveJ|MoveL|MoveAbsJ) ([A-Za-z0-9_]+), ([A-Za-z0-9_]+), (fine|z[0-9]+), "
-            "([A-Za-z0-9_]+) \\\\WObj:=([A-Za-z0-9_]+)$"));
+            "^(MoveJ|MoveL|MoveAbsJ) ([A-Za-z0-9_]+), ([A-Za-z0-9_]+)(?: \\\\T:=([0-9.]+))?, "
+            "(fine|z[0-9]+), ([A-Za-z0-9_]+) \\\\WObj:=([A-Za-z0-9_]+)$"));
         static const QRegularExpression setDo(
             QStringLiteral("^SetDO ([A-Za-z][A-Za-z0-9_]*), ([01])$"));
         static const QRegularExpression pulse(
@@ -235,8 +235,8 @@ private:
         } else if ((m = move.match(s)).hasMatch()) {
             const bool absJ = m.captured(1) == QLatin1String("MoveAbsJ");
             if (!(absJ ? m_joints.contains(m.captured(2)) : m_targets.contains(m.captured(2))) ||
-                !m_speeds.contains(m.captured(3)) || !m_tools.contains(m.captured(5)) ||
-                !m_wobjs.contains(m.captured(6)))
+                !m_speeds.contains(m.captured(3)) || !m_tools.contains(m.captured(6)) ||
+                !m_wobjs.contains(m.captured(7)))
                 fail(line, QStringLiteral("undeclared data in: %1").arg(s));
             step.motion = m.captured(1);
             if (absJ) {
@@ -247,7 +247,8 @@ private:
                 step.opticalAxis = step.rotation.col(2);
             }
             step.speedMmS = m_speeds[m.captured(3)];
-            step.target = m.captured(4); // the zone
+            step.target = m.captured(5);             // the zone
+            step.seconds = m.captured(4).toDouble(); // \T, 0 without
         } else if ((m = setDo.match(s)).hasMatch()) {
             step.kind = m.captured(2) == QLatin1String("1") ? Step::Kind::TriggerOn
                                                             : Step::Kind::TriggerOff;

@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
+#include <algorithm>
 
 using namespace geocover;
 using namespace geocover::testing;
@@ -146,10 +147,16 @@ class TestPostProcessors : public QObject {
             }
             const double n = static_cast<double>(out.size());
             m.joints.valid = true;
-            m.joints.jointsDeg = {0.5 * n, -90 + n, 90 - n, 0.25 * n, 45, -1.5 * n};
+            // Never within 0.01° of a KUKA (0°) or ABB (k · 90°) configuration boundary.
+            m.joints.jointsDeg = {
+                10.37 + 0.5 * n, -60.17 - 0.1 * n, 80.23 - 0.1 * n, 5.13 + 0.25 * n, 45,
+                10.41 + 0.3 * n};
             m.joints.kukaStatus = static_cast<int>(out.size()) % 8;
             m.joints.kukaTurn = (5 * static_cast<int>(out.size())) % 64;
             m.joints.abbConfdata = {static_cast<int>(out.size()) % 3 - 1, 0, 1, 2};
+            m.timeS = 0.4 + 0.0137 * n; // the first move home: from anywhere, untimed
+            if (out.empty())
+                m.timeS = 0.0;
             if (lift.norm() > 0)
                 m.viaLiftMm = lift.norm();
             out.push_back(m);
@@ -177,13 +184,17 @@ class TestPostProcessors : public QObject {
         return out;
     }
 
+    /// As export --robot runs the post: the values parsed, then what the cell sets
+    /// (host::cellFrameValues: here the simulated PTP speed, `ptpPercent`).
     std::vector<pluginapi::PostFile> runWithMoves(const char* id, const QStringList& params,
                                                   const QString& file,
-                                                  const std::vector<pluginapi::PostMove>& moves) {
+                                                  const std::vector<pluginapi::PostMove>& moves,
+                                                  double ptpPercent = 100.0) {
         const auto joints = jointTargets(m_large);
         pluginapi::PostPlugin* post = postPlugin(m_plugins, id);
-        const auto values = pluginapi::parseParameterAssignments(post->parameters(), params,
-                                                                 QString::fromLatin1(id));
+        auto values = pluginapi::parseParameterAssignments(post->parameters(), params,
+                                                           QString::fromLatin1(id));
+        values.insert(QStringLiteral("ptp_velocity"), ptpPercent);
         pluginapi::PostRequest request{m_large, m_sets, file};
         request.joints = &joints;
         request.moves = &moves;
@@ -198,26 +209,111 @@ private slots:
     void robotProgramsReadBack() {
         const std::vector<pluginapi::PostMove> moves = cellMoves(m_large);
         const double dwell = m_large.settings.dwellS;
+        using Point = pluginapi::PostMove::Point;
+        const JointTargetRule home = [](const pluginapi::PostMove& m) {
+            return m.point == Point::Home;
+        };
+        const JointTargetRule all = [](const pluginapi::PostMove&) { return true; };
         try {
             for (const QStringList& split : {QStringList{}, QStringList{"max_points=7"}}) {
                 const auto krl = runWithMoves("kuka-krl", kWobj + kTool + split, "cell.src", moves);
                 QCOMPARE(krl.size() > 2, !split.isEmpty()); // sub-programs
-                checkAgainstMoves(krlSteps(readKrlFiles(krl)), moves, false, "PTP", "LIN", {},
-                                  dwell, true);
+                checkAgainstMoves(krlSteps(readKrlFiles(krl)), moves, home, "PTP", "LIN", {}, dwell,
+                                  true);
                 const auto axis = runWithMoves(
                     "kuka-krl", kWobj + kTool + split + QStringList{"axis_targets=true"},
                     "cell.src", moves);
-                checkAgainstMoves(krlSteps(readKrlFiles(axis)), moves, true, "PTP", "LIN", {},
-                                  dwell, true);
+                checkAgainstMoves(krlSteps(readKrlFiles(axis)), moves, all, "PTP", "LIN", {}, dwell,
+                                  true);
                 const auto rapid =
                     runWithMoves("abb-rapid", kWobj + kTool + split, "cell.mod", moves);
                 QVERIFY(QString::fromLatin1(rapid[0].content).contains("ConfJ \\On;"));
-                checkAgainstMoves(rapidSteps(rapid), moves, false, "MoveJ", "MoveL", "MoveAbsJ",
-                                  dwell, true);
+                checkAgainstMoves(rapidSteps(rapid), moves, home, "MoveJ", "MoveL", "MoveAbsJ",
+                                  dwell, true, true);
             }
         } catch (const ReadError& e) {
             QFAIL(e.what());
         }
+    }
+
+    // Issue 16: the program commands the speed the simulation timed: KRL BAS #VEL_PTP at the
+    // simulated percentage and #ACC_PTP at its square (the same profile, slower), RAPID each
+    // PTP in its simulated time (\T; the program's header cycle time is then the file's).
+    void robotProgramsCommandTheSimulatedSpeed() {
+        const std::vector<pluginapi::PostMove> moves = cellMoves(m_large);
+        try {
+            const auto krl = runWithMoves("kuka-krl", kWobj + kTool, "cell.src", moves, 37.5);
+            const std::vector<Program> read = readKrlFiles(krl);
+            QCOMPARE(read.front().ptpVelocityPercent, 37.5);
+            QCOMPARE(read.front().ptpAccelerationPercent, 14.06); // 37.5² / 100, to 0.01
+            // Without a cell the post's own ptp_velocity, and no acceleration of ours.
+            const std::vector<Program> plain =
+                readKrlFiles(run("kuka-krl", m_large, {"ptp_velocity=35"}, "cell.src"));
+            QCOMPARE(plain.front().ptpVelocityPercent, 35.0);
+            QCOMPARE(plain.front().ptpAccelerationPercent, 0.0);
+            const auto rapid = runWithMoves("abb-rapid", kWobj + kTool, "cell.mod", moves);
+            checkAgainstMoves(
+                rapidSteps(rapid), moves,
+                [](const pluginapi::PostMove& m) {
+                    return m.point == pluginapi::PostMove::Point::Home;
+                },
+                "MoveJ", "MoveL", "MoveAbsJ", m_large.settings.dwellS, true, true);
+        } catch (const ReadError& e) {
+            QFAIL(e.what());
+        }
+    }
+
+    // Issue 16: a PTP target with a joint within 0.01° of a configuration boundary (KUKA: any
+    // axis at 0°, its T bit; ABB: axis 1, 4 or 6 at a multiple of 90°, A5 at 0°) is written as
+    // joints, E6AXIS / MoveAbsJ, so the rounded Cartesian target cannot read back on the
+    // other branch; one 0.02° off, and a LIN at the boundary, keep their Cartesian targets.
+    void boundaryTargetsAreWrittenAsJoints() {
+        std::vector<pluginapi::PostMove> moves = cellMoves(m_large);
+        using pluginapi::PostMove;
+        std::vector<std::size_t> atBoundary, offBoundary, linAtBoundary;
+        for (std::size_t k = 1; k + 1 < moves.size(); ++k) {
+            PostMove& m = moves[k];
+            const bool lin = m.motion == PostMove::Motion::Lin;
+            if (!lin && atBoundary.size() < 3) { // A4 straight down, A1 at 90° + rounding
+                m.joints.jointsDeg[3] = atBoundary.empty() ? 0.004 : -0.003;
+                if (atBoundary.size() == 2)
+                    m.joints.jointsDeg = {90.006, -80, 85, 12, 40, 30};
+                atBoundary.push_back(k);
+            } else if (!lin && offBoundary.empty()) {
+                m.joints.jointsDeg = {20, -80, 85, 0.02, 40, 30};
+                offBoundary.push_back(k);
+            } else if (lin && linAtBoundary.empty()) {
+                m.joints.jointsDeg[3] = 0.0;
+                linAtBoundary.push_back(k);
+            }
+        }
+        const auto inList = [](const std::vector<std::size_t>& list, std::size_t k) {
+            return std::find(list.begin(), list.end(), k) != list.end();
+        };
+        // The tests' own reading of the two conventions' boundaries.
+        const auto index = [&moves](const PostMove& m) {
+            return static_cast<std::size_t>(&m - moves.data());
+        };
+        // The first two at A4 ≈ 0 are boundaries of both, the third (A1 ≈ 90°) ABB's only.
+        const JointTargetRule kuka = [&](const PostMove& m) {
+            return m.point == PostMove::Point::Home ||
+                   (inList(atBoundary, index(m)) && index(m) != atBoundary.back());
+        };
+        const JointTargetRule abb = [&](const PostMove& m) {
+            return m.point == PostMove::Point::Home || inList(atBoundary, index(m));
+        };
+        try {
+            const auto krl = runWithMoves("kuka-krl", kWobj + kTool, "cell.src", moves);
+            checkAgainstMoves(krlSteps(readKrlFiles(krl)), moves, kuka, "PTP", "LIN", {},
+                              m_large.settings.dwellS, true);
+            const auto rapid = runWithMoves("abb-rapid", kWobj + kTool, "cell.mod", moves);
+            checkAgainstMoves(rapidSteps(rapid), moves, abb, "MoveJ", "MoveL", "MoveAbsJ",
+                              m_large.settings.dwellS, true, true);
+        } catch (const ReadError& e) {
+            QFAIL(e.what());
+        }
+        QCOMPARE(offBoundary.size(), std::size_t(1));
+        QCOMPARE(linAtBoundary.size(), std::size_t(1));
     }
 
     // Issue 16: with the cell's joints the KRL E6POS carry S and T (or become E6AXIS), the RAPID

@@ -33,7 +33,7 @@ QString usageText() {
     cell.replace(QLatin1String("--param"), QLatin1String("--solver-param"));
     return QStringLiteral("export PATH.json|PLAN.json|P.cppproj --post ID [--param KEY=VALUE]... "
                           "[--planner ID] [--planner-param KEY=VALUE]... [--mesh MESH] [--units U] "
-                          "%1 %2 [--force] [--record] -o FILE")
+                          "%1 %2 [--force] [--record] [--replan] -o FILE")
         .arg(cell, QString::fromLatin1(kSimulationUsage));
 }
 
@@ -66,9 +66,13 @@ ExportInput readInput(CliContext& context, const QCommandLineParser& parser, con
         in.project = std::make_unique<document::Document>(in.criteria.get());
         in.project->load(input);
         in.standoffMm = in.project->camera().standoffMm;
-        // Its own travel path when it has one (what `simulate` and the workstation run).
-        if (const QJsonObject& path = in.project->travelSettings().result; !path.isEmpty())
-            in.travel = document::travelFromJson(path, input);
+        // Its own travel path when it has one (what `simulate` and the workstation run),
+        // refused when out of date unless --replan plans it afresh.
+        const QString planner = parser.isSet("planner") ? parser.value("planner") : QString();
+        if (auto travel = projectTravel(context, *in.project, input, parser.isSet("replan"),
+                                        planner, parser.values("planner-param"),
+                                        parser.value("mesh"), parser.value("units")))
+            in.travel = std::move(*travel);
         else
             plan(in.project->plan(document::PlanFrame::World));
         return in;
@@ -125,6 +129,7 @@ int runExportCommand(CliContext& context) {
         {"record", "With a project: record the files written (post, robot, time, SHA-256) in it "
                    "and save it."},
         {{"o", "output"}, "Main program file to write.", "FILE"},
+        replanOption(),
     });
     parser.addOptions(robotCellOptions(kSolverParam));
     parser.addOptions(simulationOptions());
@@ -137,6 +142,10 @@ int runExportCommand(CliContext& context) {
     if (parser.isSet("record") && !isProject(input))
         throw UsageError(
             "export: --record needs a project (P.cppproj) to record the files in\nusage: " + usage);
+    if (parser.isSet("replan") && !isProject(input))
+        throw UsageError("export: --replan needs a project (P.cppproj), whose travel path it "
+                         "plans afresh\nusage: " +
+                         usage);
     const bool withRobot = parser.isSet("robot") || parser.isSet("robot-file") ||
                            (isProject(input) && projectHasCell(context, input));
     if (!withRobot && !robotOnlyOptionsSet(parser).isEmpty())
@@ -161,7 +170,8 @@ int runExportCommand(CliContext& context) {
             throw InputError(("export: --param " + clashes.join(", ") +
                               " would override what the robot cell sets (the tool is the camera "
                               "mount --tool, the work object follows from --base, the approach "
-                              "and the dwell are the path's): drop them or export without a robot")
+                              "and the dwell are the path's, the PTP speed is the simulated "
+                              "--speed): drop them or export without a robot")
                                  .toStdString());
         cell = parseRobotCell(context, parser, "export", usage, input, kSolverParam);
         if (in.standoffMm) // tolerances as `reach` and `simulate` apply them

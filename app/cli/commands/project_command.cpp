@@ -2,6 +2,7 @@
 #include "cli_support.h"
 #include "commands/commands.h"
 #include "commands/reachable_options.h"
+#include "commands/travel_command.h"
 #include "document/document.h"
 #include "document/file_hash.h"
 #include "document/placement.h"
@@ -316,21 +317,6 @@ int projectRun(CliContext& context, host::PluginCriterionProvider& criteria) {
     return kExitOk;
 }
 
-// The project's saved settings as key=value, before the command line's (the later one wins).
-QStringList assignments(const QJsonObject& saved, const QStringList& given) {
-    QStringList list;
-    for (auto it = saved.begin(); it != saved.end(); ++it) {
-        const QJsonValue v = it.value();
-        if (v.isBool())
-            list << it.key() + (v.toBool() ? "=true" : "=false");
-        else if (v.isDouble())
-            list << it.key() + "=" + QString::number(v.toDouble(), 'g', 17);
-        else if (v.isString())
-            list << it.key() + "=" + v.toString();
-    }
-    return list + given;
-}
-
 // Export goes through `export` itself: the saved sets as a plan (world frame) and the placed
 // panel as STL in a temporary folder, the project's planner and post-processor by default.
 int projectExport(CliContext& context, host::PluginCriterionProvider& criteria) {
@@ -366,13 +352,14 @@ int projectExport(CliContext& context, host::PluginCriterionProvider& criteria) 
     document::writePlanFile(plan, planFile);
 
     const QStringList plannerParams =
-        assignments(d.travelSettings().parameters, parser.values(plannerParam));
+        parameterAssignments(d.travelSettings().parameters, parser.values(plannerParam));
     QStringList args{
         "export",    planFile,
         "--post",    parser.isSet(post) ? parser.value(post) : d.exportSettings().postId,
         "--planner", parser.isSet(planner) ? parser.value(planner) : d.travelSettings().plannerId,
         "-o",        QFileInfo(parser.value(output)).absoluteFilePath()};
-    for (const QString& a : assignments(d.exportSettings().parameters, parser.values(param)))
+    for (const QString& a :
+         parameterAssignments(d.exportSettings().parameters, parser.values(param)))
         args << "--param" << a;
     for (const QString& a : plannerParams)
         args << "--planner-param" << a;

@@ -5,6 +5,7 @@
 #include "commands/robot_commands.h"
 #include "commands/robot_options.h"
 #include "commands/simulation_options.h"
+#include "commands/travel_command.h"
 #include "document/document.h"
 #include "document/path_json.h"
 #include "document/plan_json.h"
@@ -26,7 +27,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 const QString kUsage =
     QStringLiteral("simulate PLAN.json|PATH.json|P.cppproj %1 [--mesh MESH] [--units U] %2 "
-                   "[--approach MM] [--dwell S] [-o SIM.json]")
+                   "[--approach MM] [--dwell S] [--replan] [-o SIM.json]")
         .arg(QString::fromLatin1(kRobotCellUsage), QString::fromLatin1(kSimulationUsage));
 
 /// One viewpoint of the program, where it came from and its pose in the world.
@@ -50,7 +51,7 @@ struct SimulationInput {
 };
 
 SimulationInput readInput(CliContext& context, const QString& input, const QString& mesh,
-                          const QString& units) {
+                          const QString& units, bool replan) {
     SimulationInput out;
     QString meshFile;
     if (QFileInfo(input).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) == 0) {
@@ -58,15 +59,13 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
         document::Document d(&criteria);
         d.load(input);
         out.standoffMm = d.camera().standoffMm;
-        if (!d.travelSettings().result.isEmpty()) {
+        if (const auto travel = projectTravel(context, d, input, replan, {}, {}, mesh, units)) {
             // The project's travel path (world frame), its order, approach and dwell: what the
-            // workstation simulates, so both give the same cycle time.
-            const document::TravelResult travel =
-                document::travelFromJson(d.travelSettings().result, input);
-            for (const planning::TravelStop& stop : travel.path.order)
+            // workstation simulates, so both give the same cycle time. Refused when out of date.
+            for (const planning::TravelStop& stop : travel->path.order)
                 out.stops.push_back({stop.set, stop.index, stop.pose});
-            out.approachMm = travel.path.settings.clearanceMm;
-            out.dwellS = travel.path.settings.dwellS;
+            out.approachMm = travel->path.settings.clearanceMm;
+            out.dwellS = travel->path.settings.dwellS;
         } else {
             const document::Plan plan = d.plan(document::PlanFrame::World);
             for (std::size_t s = 0; s < plan.sets.size(); ++s)
@@ -215,12 +214,18 @@ int runSimulateCommand(CliContext& context) {
          "MM"},
         {"dwell", "Held at each viewpoint (default: the path's, 2).", "S"},
         {{"o", "output"}, "Simulation file to write.", "SIM.json"},
+        replanOption(),
     });
     parseOrThrow(parser, context.arguments(), 2, kUsage);
     const QString input = parser.positionalArguments().at(1);
+    if (parser.isSet("replan") &&
+        QFileInfo(input).suffix().compare(QLatin1String("cppproj"), Qt::CaseInsensitive) != 0)
+        throw UsageError("simulate: --replan needs a project (P.cppproj), whose travel path it "
+                         "plans afresh\nusage: " +
+                         kUsage);
     RobotCellArgs cell = parseRobotCell(context, parser, "simulate", kUsage, input);
-    const SimulationInput in =
-        readInput(context, input, parser.value("mesh"), parser.value("units"));
+    const SimulationInput in = readInput(context, input, parser.value("mesh"),
+                                         parser.value("units"), parser.isSet("replan"));
     if (in.standoffMm) // tolerances as `reach` applies them to the same plan
         robot::setCameraDepth(cell.reach, *in.standoffMm,
                               planning::CoverageOptions{}.depthTolerance);

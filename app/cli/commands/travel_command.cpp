@@ -2,7 +2,9 @@
 
 #include "cli_support.h"
 #include "commands/commands.h"
+#include "document/document.h"
 #include "document/plan_json.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "geometry/ray_caster.h"
 #include "host/plugin_lookup.h"
@@ -68,6 +70,52 @@ document::TravelResult planTravel(CliContext& context, const document::Plan& pla
         printMessage(
             QString("warning: %1 link(s) still cross the panel").arg(result.path.blockedLinks));
     return result;
+}
+
+QStringList parameterAssignments(const QJsonObject& saved, const QStringList& given) {
+    QStringList list;
+    for (auto it = saved.begin(); it != saved.end(); ++it) {
+        const QJsonValue v = it.value();
+        if (v.isBool())
+            list << it.key() + (v.toBool() ? "=true" : "=false");
+        else if (v.isDouble())
+            list << it.key() + "=" + QString::number(v.toDouble(), 'g', 17);
+        else if (v.isString())
+            list << it.key() + "=" + v.toString();
+    }
+    return list + given;
+}
+
+QCommandLineOption replanOption() {
+    return {"replan", "With a project: plan its travel path afresh for this run (its planner, "
+                      "its visible saved sets) instead of the stored one; the project is not "
+                      "changed."};
+}
+
+std::optional<document::TravelResult>
+projectTravel(CliContext& context, const document::Document& project, const QString& input,
+              bool replan, const QString& plannerId, const QStringList& parameters,
+              const QString& meshPath, const QString& units) {
+    const document::TravelSettings& saved = project.travelSettings();
+    if (replan) {
+        document::TravelResult travel =
+            planTravel(context, project.plan(document::PlanFrame::World, true), input,
+                       plannerId.isEmpty() ? saved.plannerId : plannerId,
+                       parameterAssignments(saved.parameters, parameters), meshPath, units);
+        travel.placement = project.placement();
+        return travel;
+    }
+    if (saved.result.isEmpty())
+        return std::nullopt;
+    document::TravelResult travel = document::travelFromJson(saved.result, input);
+    const document::TravelStaleness stale = document::travelStaleness(project, travel);
+    if (stale != document::TravelStaleness::Current)
+        throw InputError((input + ": the project's travel path is out of date: " +
+                          document::stalenessText(stale) +
+                          "; plan it again (the workstation's Travel → Plan Path, then save) "
+                          "or give --replan to plan it afresh for this run")
+                             .toStdString());
+    return travel;
 }
 
 int runTravelCommand(CliContext& context) {

@@ -2,6 +2,7 @@
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "widgets/timeline_widget.h"
 
@@ -55,6 +56,7 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_progress(new QProgressBar(this))
     , m_status(new QLabel(this))
+    , m_stale(new QLabel(this))
     , m_cycleTime(new QLabel(this))
     , m_collisions(new QLabel(this))
     , m_flips(new QLabel(this))
@@ -70,6 +72,9 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     m_progress->setRange(0, 1000);
     m_status->setObjectName(QStringLiteral("simulationStatus"));
     m_status->setWordWrap(true);
+    m_stale->setObjectName(QStringLiteral("travelPathStale"));
+    m_stale->setWordWrap(true);
+    m_stale->setStyleSheet(QStringLiteral("color: rgb(200, 30, 30)"));
     m_cycleTime->setObjectName(QStringLiteral("simCycleTime"));
     m_collisions->setObjectName(QStringLiteral("simCollisions"));
     m_flips->setObjectName(QStringLiteral("simFlips"));
@@ -96,6 +101,7 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     figures->addRow(tr("Viewpoints passed over:"), m_unreachable);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(run);
+    layout->addWidget(m_stale);
     layout->addWidget(m_status);
     layout->addLayout(figures);
     layout->addWidget(m_moves, 1);
@@ -118,8 +124,41 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
         if (m_shown && row >= 0 && static_cast<std::size_t>(row) < m_playback.moveCount())
             m_timeline->setTime(m_playback.moveStart(static_cast<std::size_t>(row)));
     });
+    for (const auto signal :
+         {&Document::placementChanged, &Document::travelSettingsChanged, &Document::documentReset})
+        connect(document, signal, this, &TravelDock::showStaleness);
+    for (const auto signal : {&Document::setAdded, &Document::setRemoved, &Document::setChanged})
+        connect(document, signal, this, &TravelDock::showStaleness);
     setRunning(false);
     showSimulation();
+    showStaleness();
+}
+
+QString TravelDock::stalenessMessage(document::TravelStaleness staleness) {
+    switch (staleness) {
+    case document::TravelStaleness::Current:
+        return {};
+    case document::TravelStaleness::PlacementChanged:
+        return tr("the panel placement changed since it was planned");
+    case document::TravelStaleness::ViewpointsChanged:
+        return tr("it does not visit the saved viewpoints as they are now (moved, or a set "
+                  "shown or hidden)");
+    }
+    return {};
+}
+
+void TravelDock::showStaleness() {
+    document::TravelStaleness stale = document::TravelStaleness::Current;
+    try {
+        if (m_document)
+            stale = document::travelStaleness(*m_document);
+    } catch (const InputError&) {
+        // An unreadable stored path: the simulation's request says why.
+    }
+    m_stale->setVisible(stale != document::TravelStaleness::Current);
+    m_stale->setText(tr("The travel path is out of date: %1. Plan it again (Travel → Plan "
+                        "Path) before simulating or exporting.")
+                         .arg(stalenessMessage(stale)));
 }
 
 void TravelDock::simulate() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/travel_staleness.h"
 #include "motion/playback.h"
 
 #include <QPointer>
@@ -22,7 +23,8 @@ namespace geocover::gui {
 class TimelineWidget;
 
 /// The Travel dock (issue 16): Simulate runs the Document's simulation of the travel path with
-/// the robot cell (progress, Cancel); then the cycle time, collisions, flips, the smallest
+/// the robot cell (progress, Cancel; refused while the travel path is out of date, which the dock
+/// says in red: document::travelStaleness); then the cycle time, collisions, flips, the smallest
 /// clearance and a table of the moves (time, clearance, contact, via point, flip), and the
 /// timeline that plays the program back (docs/motion.md, "Playback"). The dock computes the
 /// pose at the timeline's time (motion::PlaybackTimeline); PlaybackView draws it.
@@ -42,6 +44,9 @@ public:
     /// The simulation shown (null: none).
     const std::shared_ptr<const document::CellSimulation>& shown() const { return m_shown; }
     QTableWidget& movesTable() const { return *m_moves; }
+    /// Why a travel path is out of date, translated, as the end of a sentence; empty for a
+    /// current one (document::stalenessText in English).
+    static QString stalenessMessage(document::TravelStaleness staleness);
 
 signals:
     void problem(const QString& message);
@@ -50,6 +55,7 @@ signals:
 
 private:
     void showSimulation(); ///< document → figures, table, timeline
+    void showStaleness();  ///< whether the stored travel path is out of date
     void finished(bool ok, const QString& message);
     void setRunning(bool running);
 
@@ -58,6 +64,7 @@ private:
     QPushButton* m_cancel;
     QProgressBar* m_progress;
     QLabel* m_status;
+    QLabel* m_stale;
     QLabel* m_cycleTime;
     QLabel* m_collisions;
     QLabel* m_flips;

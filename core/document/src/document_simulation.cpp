@@ -5,6 +5,7 @@
 #include "document/document.h"
 #include "document/path_json.h"
 #include "document/placement.h"
+#include "document/travel_staleness.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "simulation_job.h"
@@ -16,7 +17,7 @@ void Document::initSimulation() {
     const auto drop = [this] { dropSimulation(tr("what was simulated changed")); };
     for (const auto signal :
          {&Document::cellChanged, &Document::placementChanged, &Document::panelChanged,
-          &Document::travelSettingsChanged, &Document::documentReset})
+          &Document::travelSettingsChanged, &Document::documentReset, &Document::cameraChanged})
         connect(this, signal, this, drop);
     connect(this, &Document::setAdded, this, drop);
     connect(this, &Document::setRemoved, this, drop);
@@ -48,9 +49,16 @@ void Document::requestSimulation() {
     const TravelResult travel = travelFromJson(m_data.travel.result, QStringLiteral("travel path"));
     if (travel.path.order.empty())
         throw InputError("simulation: the travel path visits no viewpoint");
+    if (const TravelStaleness stale = travelStaleness(*this, travel);
+        stale != TravelStaleness::Current)
+        throw InputError(("simulation: the travel path is out of date: " + stalenessText(stale) +
+                          "; plan it again (Travel → Plan Path)")
+                             .toStdString());
     auto job = std::make_shared<detail::SimulationJob>();
     auto simulation = std::make_shared<CellSimulation>();
     simulation->cell = *m_data.cell;
+    // The camera's d0 is the tilt tolerance's pivot and bounds the stand-off, as in `simulate`.
+    simulation->reach = simulation->cell.reachOptions(&m_data.camera);
     simulation->robot = robotProvider()->load(simulation->cell); // InputError in one line
     simulation->collision = simulationCollisionOptions(simulation->cell);
     simulation->settings = simulationSettings(*simulation->robot.model, travel.path.settings);

@@ -140,7 +140,7 @@ QJsonObject travelToJson(const TravelResult& r) {
         putPose(o, w.pose);
         waypoints.append(o);
     }
-    return QJsonObject{
+    QJsonObject out{
         {"format", QString::fromLatin1(kPathFormat)},
         {"version", kPathFormatVersion},
         {"planner", r.planner},
@@ -158,6 +158,14 @@ QJsonObject travelToJson(const TravelResult& r) {
         {"lifted_links", static_cast<qint64>(r.path.liftedLinks)},
         {"blocked_links", static_cast<qint64>(r.path.blockedLinks)},
     };
+    if (r.placement) {
+        QJsonArray placement;
+        for (int row = 0; row < 4; ++row)
+            for (int col = 0; col < 4; ++col)
+                placement.append((*r.placement)(row, col));
+        out.insert("placement", placement);
+    }
+    return out;
 }
 
 bool isTravelJson(const QJsonObject& json) {
@@ -192,6 +200,14 @@ TravelResult travelFromJson(const QJsonObject& json, const QString& source) {
         r.path.liftedLinks = static_cast<std::size_t>(lifted->integer(0));
     if (auto blocked = root.optional("blocked_links"))
         r.path.blockedLinks = static_cast<std::size_t>(blocked->integer(0));
+    if (auto placement = root.optional("placement")) {
+        if (placement->size() != 16)
+            placement->fail(QStringLiteral("expected 16 numbers (the 4 x 4 matrix, row by row)"));
+        Eigen::Matrix4d m;
+        for (int k = 0; k < 16; ++k)
+            m(k / 4, k % 4) = placement->at(k).number();
+        r.placement = m;
+    }
     planning::measureTravelPath(r.path);
     return r;
 }

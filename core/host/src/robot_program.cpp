@@ -1,6 +1,7 @@
 #include "host/robot_program.h"
 
 #include "motion/default_settings.h"
+#include "motion/ptp_timing.h"
 #include "planning/robot_frames.h"
 #include "robot/arm_configuration.h"
 
@@ -139,7 +140,17 @@ RobotProgram robotProgram(const ProgramCell& cell, const planning::TravelPath& p
     for (const planning::TravelStop& stop : path.order)
         viewpoints.push_back(placed(pathToWorld, stop.pose));
     return programFromSimulation(cell.model, cell.solver, cell.reach, path, pathToWorld,
-                                 simulateCell(simulated, viewpoints, panel, progress));
+                                 simulateCell(simulated, viewpoints, panel, progress),
+                                 cell.settings.limits);
+}
+
+double ptpSpeedPercent(const robot::RobotModel& model, const motion::JointMotionLimits& limits) {
+    const motion::JointMotionLimits full = motion::motionLimits(model);
+    double share = 1.0;
+    for (std::size_t i = 0; i < robot::kJointCount; ++i)
+        if (full.velocity[i] > 0.0)
+            share = std::min(share, limits.velocity[i] / full.velocity[i]);
+    return 100.0 * share;
 }
 
 RobotProgram programFromSimulation(const robot::RobotModel& model,
@@ -147,13 +158,15 @@ RobotProgram programFromSimulation(const robot::RobotModel& model,
                                    const robot::ReachOptions& reach,
                                    const planning::TravelPath& path,
                                    const planning::RigidTransform& pathToWorld,
-                                   motion::SimulationResult simulation) {
+                                   motion::SimulationResult simulation,
+                                   const motion::JointMotionLimits& limits) {
     RobotProgram out;
     out.simulation = std::move(simulation);
     out.cancelled = out.simulation.cancelled;
     out.workObject = reach.base.inverse() * pathToWorld;
     out.tool = reach.mount;
     out.path = path;
+    out.ptpSpeedPercent = ptpSpeedPercent(model, limits);
     if (out.cancelled)
         return out;
     out.cycleTime.totalS = out.simulation.cycleTimeS;
@@ -251,17 +264,19 @@ pluginapi::ParameterValues cellFrameValues(const RobotProgram& program) {
         for (int k = 0; k < 6; ++k)
             values.insert(QString::fromLatin1(prefix) + QString::fromLatin1(axes[k]), v[k]);
     }
+    values.insert(QStringLiteral("ptp_velocity"), program.ptpSpeedPercent);
     return values;
 }
 
 namespace {
 
 /// The post-processor values a robot cell decides: its frames, the approach distance (a
-/// re-cleared path would leave the chosen joints behind) and the dwell (the path's, which the
-/// simulation times).
+/// re-cleared path would leave the chosen joints behind), the dwell (the path's, which the
+/// simulation times) and the PTP speed (the simulated one, `--speed`).
 bool setByCell(const QString& key) {
     return key.startsWith(QLatin1String("wobj_")) || key.startsWith(QLatin1String("tool_")) ||
-           key == QLatin1String("clearance_mm") || key == QLatin1String("dwell_s");
+           key == QLatin1String("clearance_mm") || key == QLatin1String("dwell_s") ||
+           key == QLatin1String("ptp_velocity");
 }
 
 } // namespace

@@ -136,31 +136,40 @@ public:
                 writeCalls();
             const pluginapi::PostMove& move = moves[k];
             const QString target = QString::number(++number);
-            if (move.point == Point::Home) {
+            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
+            // Joints for home and for a PTP target at a quadrant boundary (a LIN keeps the
+            // configuration it starts in).
+            const bool absJ =
+                move.point == Point::Home || (!lin && post::nearAbbBoundary(move.joints.jointsDeg));
+            if (absJ)
                 out << kIndent + QStringLiteral("LOCAL CONST jointtarget j%1 := [%2,"
                                                 "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
                                      .arg(target, jointsText(move.joints.jointsDeg));
-                body << comment(QStringLiteral("home"), 2)
-                     << in + QStringLiteral("MoveAbsJ j%1, vTravel, fine, tCamera \\WObj:=wPanel;")
-                                 .arg(target);
-                continue;
-            }
-            out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,%4,"
-                                            "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
-                                 .arg(target, pos(move.pose.translation),
-                                      orient(move.pose.rotation),
-                                      confdataText(move.joints.abbConfdata));
-            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
-            const bool stop = move.point == Point::Viewpoint || move.point == Point::ApproachStart;
+            else
+                out << kIndent + QStringLiteral("LOCAL CONST robtarget p%1 := [%2,%3,%4,"
+                                                "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];")
+                                     .arg(target, pos(move.pose.translation),
+                                          orient(move.pose.rotation),
+                                          confdataText(move.joints.abbConfdata));
+            const bool stop = move.point == Point::Viewpoint ||
+                              move.point == Point::ApproachStart || move.point == Point::Home;
             if (move.point == Point::Viewpoint)
                 body << comment(post::viewpointTitle(m_path, move.stop, m_setNames), 2);
             else if (move.point == Point::Via)
                 body << comment(QStringLiteral("via point %1 mm over the panel")
                                     .arg(post::fixed(move.viaLiftMm.value_or(0.0), 0)),
                                 2);
-            body << in + QStringLiteral("%1 p%2, %3, %4, tCamera \\WObj:=wPanel;")
-                             .arg(lin ? QStringLiteral("MoveL") : QStringLiteral("MoveJ"), target,
-                                  lin ? QStringLiteral("vApproach") : QStringLiteral("vTravel"),
+            else if (move.point == Point::Home)
+                body << comment(QStringLiteral("home"), 2);
+            // A PTP in the time the simulation gave it (\T), so the header's cycle time is the
+            // program's; the first move home, from wherever the robot is, at vTravel.
+            QString speed = lin ? QStringLiteral("vApproach") : QStringLiteral("vTravel");
+            if (!lin && move.timeS > 0.0)
+                speed += QStringLiteral(" \\T:=") + post::fixed(move.timeS, 3);
+            body << in + QStringLiteral("%1 %2%3, %4, %5, tCamera \\WObj:=wPanel;")
+                             .arg(absJ ? QStringLiteral("MoveAbsJ")
+                                       : (lin ? QStringLiteral("MoveL") : QStringLiteral("MoveJ")),
+                                  absJ ? QStringLiteral("j") : QStringLiteral("p"), target, speed,
                                   stop ? QStringLiteral("fine") : m_o.zone);
             if (move.point == Point::Viewpoint) {
                 QStringList held;

@@ -170,6 +170,26 @@ std::vector<int> passedOver(const planning::TravelPath& path,
     return out;
 }
 
+bool nearKukaBoundary(const std::array<double, 6>& deg) {
+    for (const double d : deg)
+        if (std::abs(d) < kConfigurationBoundaryDeg)
+            return true;
+    return false;
+}
+
+bool nearAbbBoundary(const std::array<double, 6>& deg) {
+    for (const std::size_t i : {0u, 3u, 5u}) {
+        const double off = deg[i] - 90.0 * std::round(deg[i] / 90.0);
+        if (std::abs(off) < kConfigurationBoundaryDeg)
+            return true;
+    }
+    return std::abs(deg[4]) < kConfigurationBoundaryDeg;
+}
+
+QString percentText(double percent) {
+    return QString::number(std::round(percent * 100.0) / 100.0, 'g', 6);
+}
+
 QString fixed(double value, int decimals) {
     QString s = QString::number(value, 'f', decimals);
     bool allZero = true;

@@ -7,6 +7,7 @@
 
 #include <QString>
 #include <QStringList>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -75,6 +76,19 @@ MoveModules moveModules(const std::vector<pluginapi::PostMove>& moves, int maxVi
 /// order: a program of simulated moves names them in its header.
 std::vector<int> passedOver(const planning::TravelPath& path,
                             const std::vector<pluginapi::PostMove>& moves);
+
+/// A PTP target whose joint lies within this of a configuration boundary (degrees) is written
+/// as joints: the Cartesian target, rounded to 1e-3 mm and 1e-4°, could read back on the far
+/// side (about 1e-4° of joint motion), where the controller would take the other branch.
+inline constexpr double kConfigurationBoundaryDeg = 0.01;
+/// True when an axis of `deg` is within kConfigurationBoundaryDeg of 0°, where its KUKA T bit
+/// (and for A5 the S bit) changes.
+bool nearKukaBoundary(const std::array<double, 6>& deg);
+/// True when axis 1, 4 or 6 is within kConfigurationBoundaryDeg of a multiple of 90° (ABB cf1,
+/// cf4, cf6) or axis 5 of 0° (cfx's wrist bit).
+bool nearAbbBoundary(const std::array<double, 6>& deg);
+/// "50", "37.5": a percentage as KRL reads it (BAS takes a REAL).
+QString percentText(double percent);
 
 /// Fixed-point text that never reads "-0.000".
 QString fixed(double value, int decimals);

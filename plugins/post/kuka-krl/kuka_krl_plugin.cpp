@@ -76,7 +76,8 @@ QString velocity(double mmPerS) {
 
 struct KrlOptions {
     bool home = true;
-    int ptpVelocityPercent = 20;
+    /// BAS #VEL_PTP; with the cell's moves the simulated speed (host::cellFrameValues).
+    double ptpVelocityPercent = 20;
     /// With the cell's joints: E6AXIS joint targets instead of E6POS with S and T.
     bool axisTargets = false;
     const std::vector<pluginapi::PostJointTarget>* joints = nullptr;
@@ -176,7 +177,11 @@ public:
                 writeCalls();
             const pluginapi::PostMove& move = moves[k];
             const QString target = QStringLiteral("XP%1").arg(++number);
-            if (move.point == Point::Home || m_o.axisTargets) {
+            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
+            // Joints for home, on request, and for a PTP target at a sign boundary (a LIN keeps
+            // the configuration it starts in).
+            if (move.point == Point::Home || m_o.axisTargets ||
+                (!lin && post::nearKukaBoundary(move.joints.jointsDeg))) {
                 m.dat << QStringLiteral("DECL E6AXIS %1={%2}")
                              .arg(target, axisText(move.joints.jointsDeg));
             } else {
@@ -186,7 +191,6 @@ public:
                              .arg(move.joints.kukaStatus)
                              .arg(move.joints.kukaTurn);
             }
-            const bool lin = move.motion == pluginapi::PostMove::Motion::Lin;
             if (lin && speed != m_s.approachSpeedMmS) {
                 m.src << velocity(m_s.approachSpeedMmS);
                 speed = m_s.approachSpeedMmS;
@@ -253,8 +257,14 @@ private:
         if (m_o.cycle)
             src << comment(post::cycleSummary(m_o.cycle));
         src << QStringLiteral("$BASE=WOBJ") << QStringLiteral("$TOOL=TCP")
-            << QStringLiteral("BAS (#VEL_PTP,%1 )").arg(m_o.ptpVelocityPercent)
-            << velocity(m_s.travelSpeedMmS);
+            << QStringLiteral("BAS (#VEL_PTP,%1 )").arg(post::percentText(m_o.ptpVelocityPercent));
+        // The simulated moves: the acceleration the simulation assumed at that speed (the
+        // speed's share squared: the same profile, slower; docs/motion.md).
+        if (m_o.moves)
+            src << QStringLiteral("BAS (#ACC_PTP,%1 )")
+                       .arg(post::percentText(m_o.ptpVelocityPercent * m_o.ptpVelocityPercent /
+                                              100.0));
+        src << velocity(m_s.travelSpeedMmS);
         if (m_s.rotationSpeedDegS > 0.0)
             src << QStringLiteral("$VEL.ORI1=") + post::fixed(m_s.rotationSpeedDegS, 1)
                 << QStringLiteral("$VEL.ORI2=") + post::fixed(m_s.rotationSpeedDegS, 1);
@@ -355,7 +365,7 @@ KukaKrlPlugin::generate(const pluginapi::PostRequest& request,
     const QString name = moduleName(request, settings);
     KrlOptions options;
     options.home = values.value(QStringLiteral("home")).toBool();
-    options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity")).toInt();
+    options.ptpVelocityPercent = values.value(QStringLiteral("ptp_velocity")).toDouble();
     options.axisTargets = values.value(QStringLiteral("axis_targets")).toBool();
     options.joints = post::jointTargets(request, path);
     options.cycle = request.cycleTime;
