@@ -22,36 +22,17 @@ QColor heatColour(HeatClass c) {
     return QColor(rgb[0], rgb[1], rgb[2]);
 }
 
-// Orthographic projection onto the image plane, fitted to the panel with a margin.
+// Pixel positions through a ViewFrame, precomputed for the triangle loops.
 class Projection {
 public:
-    Projection(const geometry::PanelMesh& mesh, const PanelView& view) {
-        m_w = view.towardsViewer.normalized();
-        geometry::Vec3 up = view.up - view.up.dot(m_w) * m_w;
-        if (up.norm() < 1e-9) // looking along `up`: any perpendicular will do
-            up = m_w.unitOrthogonal();
-        m_v = up.normalized();
-        m_u = m_v.cross(m_w);
-        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-        for (const geometry::Vec3& p : mesh.mesh().positions) {
-            x0 = std::min(x0, p.dot(m_u)), x1 = std::max(x1, p.dot(m_u));
-            y0 = std::min(y0, p.dot(m_v)), y1 = std::max(y1, p.dot(m_v));
-        }
-        const double margin = 0.04 * std::max(view.size.width(), view.size.height());
-        m_scale = std::min((view.size.width() - 2 * margin) / std::max(x1 - x0, 1e-9),
-                           (view.size.height() - 2 * margin) / std::max(y1 - y0, 1e-9));
-        m_cx = 0.5 * (x0 + x1), m_cy = 0.5 * (y0 + y1);
-        m_ox = 0.5 * view.size.width(), m_oy = 0.5 * view.size.height();
-    }
-    QPointF operator()(const geometry::Vec3& p) const {
-        return {m_ox + (p.dot(m_u) - m_cx) * m_scale, m_oy - (p.dot(m_v) - m_cy) * m_scale};
-    }
-    double depth(const geometry::Vec3& p) const { return p.dot(m_w); }
-    const geometry::Vec3& towardsViewer() const { return m_w; }
+    explicit Projection(const ViewFrame& frame)
+        : m_frame(frame) {}
+    QPointF operator()(const geometry::Vec3& p) const { return m_frame.pixel(p); }
+    double depth(const geometry::Vec3& p) const { return p.dot(m_frame.towardsViewer); }
+    const geometry::Vec3& towardsViewer() const { return m_frame.towardsViewer; }
 
 private:
-    geometry::Vec3 m_u, m_v, m_w;
-    double m_scale = 1.0, m_cx = 0, m_cy = 0, m_ox = 0, m_oy = 0;
+    const ViewFrame& m_frame;
 };
 
 QColor shade(QColor c, const geometry::Vec3& normal, const geometry::Vec3& towardsViewer) {
@@ -61,9 +42,11 @@ QColor shade(QColor c, const geometry::Vec3& normal, const geometry::Vec3& towar
                             static_cast<float>(c.blueF() * light));
 }
 
-// Edges of face f that separate an uncovered or uncoverable patch from anything else.
-void drawOutline(QPainter& painter, const geometry::PanelMesh& mesh,
-                 const std::vector<HeatClass>& heat, const Projection& project, std::int32_t f) {
+// Calls edge(a, b) for each edge of face f that separates an uncovered or uncoverable patch
+// from anything else.
+template <class Edge>
+void forOutlineEdges(const geometry::PanelMesh& mesh, const std::vector<HeatClass>& heat,
+                     std::int32_t f, Edge&& edge) {
     if (!outlined(heat[static_cast<std::size_t>(f)]))
         return;
     const geometry::Triangle& t = mesh.triangle(f);
@@ -73,8 +56,8 @@ void drawOutline(QPainter& painter, const geometry::PanelMesh& mesh,
         if (other >= 0 &&
             heat[static_cast<std::size_t>(other)] == heat[static_cast<std::size_t>(f)])
             continue;
-        painter.drawLine(project(mesh.position(t[static_cast<std::size_t>(k)])),
-                         project(mesh.position(t[static_cast<std::size_t>((k + 1) % 3)])));
+        edge(mesh.position(t[static_cast<std::size_t>(k)]),
+             mesh.position(t[static_cast<std::size_t>((k + 1) % 3)]));
     }
 }
 
@@ -93,6 +76,68 @@ void drawMark(QPainter& painter, const QPointF& at, const QString& label, double
 
 } // namespace
 
+QPointF ViewFrame::pixel(const geometry::Vec3& p) const {
+    const geometry::Vec3 d = p - centre;
+    return {0.5 * size.width() + d.dot(right) * pixelsPerMm,
+            0.5 * size.height() - d.dot(up) * pixelsPerMm};
+}
+
+ViewFrame frameView(const geometry::PanelMesh& mesh, const PanelView& view) {
+    ViewFrame f;
+    f.size = view.size;
+    f.towardsViewer = view.towardsViewer.normalized();
+    const geometry::Vec3& w = f.towardsViewer;
+    geometry::Vec3 up = view.up - view.up.dot(w) * w;
+    if (up.norm() < 1e-9) // looking along `up`: any perpendicular will do
+        up = w.unitOrthogonal();
+    f.up = up.normalized();
+    f.right = f.up.cross(w);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
+    for (const geometry::Vec3& p : mesh.mesh().positions) {
+        x0 = std::min(x0, p.dot(f.right)), x1 = std::max(x1, p.dot(f.right));
+        y0 = std::min(y0, p.dot(f.up)), y1 = std::max(y1, p.dot(f.up));
+        z0 = std::min(z0, p.dot(w)), z1 = std::max(z1, p.dot(w));
+    }
+    const double margin = 0.04 * std::max(view.size.width(), view.size.height());
+    f.pixelsPerMm = std::min((view.size.width() - 2 * margin) / std::max(x1 - x0, 1e-9),
+                             (view.size.height() - 2 * margin) / std::max(y1 - y0, 1e-9));
+    f.centre = 0.5 * (x0 + x1) * f.right + 0.5 * (y0 + y1) * f.up + 0.5 * (z0 + z1) * w;
+    f.nearest = z1, f.farthest = z0;
+    return f;
+}
+
+PanelPicture panelPicture(std::shared_ptr<const geometry::PanelMesh> mesh,
+                          const std::vector<HeatClass>& heat, const PanelView& view) {
+    PanelPicture picture;
+    picture.frame = frameView(*mesh, view);
+    picture.faceColours.reserve(heat.size());
+    for (const HeatClass c : heat)
+        picture.faceColours.push_back(planning::heatmapColour(c));
+    for (std::size_t f = 0; f < mesh->faceCount(); ++f)
+        forOutlineEdges(*mesh, heat, static_cast<std::int32_t>(f),
+                        [&](const geometry::Vec3& a, const geometry::Vec3& b) {
+                            picture.outline.emplace_back(a, b);
+                        });
+    picture.mesh = std::move(mesh);
+    return picture;
+}
+
+void drawMarks(QImage& image, const geometry::PanelMesh& mesh, const std::vector<RegionMark>& marks,
+               const ViewFrame& frame, double side) {
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    for (const RegionMark& mark : marks) {
+        if (mark.seedFace < 0 || static_cast<std::size_t>(mark.seedFace) >= mesh.faceCount())
+            continue;
+        if (side * mesh.faceNormal(mark.seedFace).dot(frame.towardsViewer) <= 0.0)
+            continue; // the region faces away in this view
+        const geometry::Triangle& t = mesh.triangle(mark.seedFace);
+        const geometry::Vec3 centre =
+            (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
+        drawMark(painter, frame.pixel(centre), mark.label, frame.size.height() / 40.0);
+    }
+}
+
 geometry::Vec3 meanZoneNormal(const geometry::PanelMesh& mesh, const std::vector<HeatClass>& heat,
                               double side) {
     geometry::Vec3 sum = geometry::Vec3::Zero();
@@ -108,7 +153,8 @@ QImage renderPanel(const geometry::PanelMesh& mesh, const std::vector<HeatClass>
                    const std::vector<RegionMark>& marks, const PanelView& view, double side) {
     QImage image(view.size, QImage::Format_RGB32);
     image.fill(Qt::white);
-    const Projection project(mesh, view);
+    const ViewFrame frame = frameView(mesh, view);
+    const Projection project(frame);
     std::vector<std::int32_t> order(mesh.faceCount());
     std::iota(order.begin(), order.end(), 0);
     std::vector<double> depth(mesh.faceCount());
@@ -135,19 +181,12 @@ QImage renderPanel(const geometry::PanelMesh& mesh, const std::vector<HeatClass>
         painter.setBrush(colour);
         painter.drawPolygon(corners, 3);
         painter.setPen(outline);
-        drawOutline(painter, mesh, heat, project, f);
+        forOutlineEdges(mesh, heat, f, [&](const geometry::Vec3& a, const geometry::Vec3& b) {
+            painter.drawLine(project(a), project(b));
+        });
     }
-    painter.setRenderHint(QPainter::Antialiasing, true);
-    for (const RegionMark& mark : marks) {
-        if (mark.seedFace < 0 || static_cast<std::size_t>(mark.seedFace) >= mesh.faceCount())
-            continue;
-        if (side * mesh.faceNormal(mark.seedFace).dot(project.towardsViewer()) <= 0.0)
-            continue; // the region faces away in this view
-        const geometry::Triangle& t = mesh.triangle(mark.seedFace);
-        const geometry::Vec3 centre =
-            (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
-        drawMark(painter, project(centre), mark.label, view.size.height() / 40.0);
-    }
+    painter.end();
+    drawMarks(image, mesh, marks, frame, side);
     return image;
 }
 

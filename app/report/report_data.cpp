@@ -67,7 +67,7 @@ std::vector<std::pair<QString, PanelView>> panelViews(const geometry::Vec3& norm
     plan.towardsViewer = normal;
     plan.up = along;
     plan.shaded = false;
-    return {{QStringLiteral("Plan view (heat-map colours unshaded, to scale)"), plan},
+    return {{QStringLiteral("Plan view, heat-map colours unshaded, to scale"), plan},
             {QStringLiteral("Oblique view from +X"), oblique(across)},
             {QStringLiteral("Oblique view from -X"), oblique(-across)},
             {QStringLiteral("Oblique view from -Y"), oblique(-along)}};
@@ -173,8 +173,22 @@ ReportData buildReport(ReportSource source, ReportContext context, const ReportP
     const std::vector<RegionMark> marks = regionMarks(r.coverage);
     int n = 0;
     for (const auto& [caption, view] : panelViews(meanZoneNormal(mesh, heat, side))) {
-        r.views.push_back(
-            {QString("view%1").arg(++n), caption, renderPanel(mesh, heat, marks, view, side)});
+        ReportImage image{QString("view%1").arg(++n), caption, {}};
+        if (view.shaded && context.panelRenderer) {
+            const PanelPicture picture = panelPicture(source.data.panel.mesh, heat, view);
+            image.image = context.panelRenderer(picture);
+            if (image.image.size() == view.size) {
+                drawMarks(image.image, mesh, marks, picture.frame, side);
+                image.caption += " (rendered with " + context.panelRendererName + ")";
+            } else {
+                image.image = QImage();
+            }
+        }
+        if (image.image.isNull()) {
+            image.image = renderPanel(mesh, heat, marks, view, side);
+            image.caption += QStringLiteral(" (software renderer)");
+        }
+        r.views.push_back(std::move(image));
         step(progress, 0.75 + 0.05 * n);
     }
     r.source = std::move(source);

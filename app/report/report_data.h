@@ -5,6 +5,7 @@
 #include "document/plan.h"
 #include "document/project_data.h"
 #include "planning/coverage.h"
+#include "report/panel_render.h"
 
 #include <QImage>
 #include <QString>
@@ -63,6 +64,11 @@ struct ReportContext {
     QString generated;
     std::vector<PluginEntry> plugins;
     std::vector<ProgramFile> programs;
+    /// Draws the oblique views instead of the software renderer (the workstation's Qt 3D frame,
+    /// app/gui/report_pictures.h); empty, or a picture it cannot draw: the software renderer.
+    /// The plan view is always the software one: its exact colours are a measurement.
+    PanelRenderer panelRenderer;
+    QString panelRendererName; ///< as the captions name it, e.g. "Qt 3D"
 };
 
 /// Area-weighted distribution in equal bins [lo + k·step, lo + (k+1)·step).

@@ -37,3 +37,11 @@ geocover_add_test(test_gui_report SOURCES test_gui_report.cpp
                   LIBRARIES geocover::gui LABELS gui TIMEOUT 600)
 target_include_directories(test_gui_report PRIVATE "${PROJECT_SOURCE_DIR}/tests/gui")
 add_dependencies(test_gui_report geocover_cli geocover_criterion_indirect)
+
+# The report's renderer hook (ReportContext::panelRenderer): the oblique views are the pictures it
+# returns, labelled by the report; a picture it cannot give is the software one; captions say
+# which.
+geocover_add_test(test_report_renderer_hook SOURCES test_report_renderer_hook.cpp
+                  LIBRARIES geocover::report Qt6::Gui TIMEOUT 300)
+target_include_directories(test_report_renderer_hook PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+add_dependencies(test_report_renderer_hook geocover_cli geocover_criterion_indirect)
