@@ -11,7 +11,9 @@
 namespace geocover::document {
 
 struct CellSimulation {
-    RobotCell cell;  ///< what it was computed for
+    RobotCell cell; ///< what it was computed for
+    /// The cell's reach options with the camera's d0 (the tilt pivot, the stand-off band)
+    robot::ReachOptions reach;
     CellRobot robot; ///< the model (for drawing) and solver used
     motion::CollisionOptions collision;
     motion::SimulationSettings settings;

@@ -15,7 +15,7 @@ computeSimulation(const SimulationJob& job, const std::function<void(double)>& p
     const motion::CollisionScene scene(model, job.panel, out->collision);
     if (job.isCancelled())
         throw planning::Cancelled();
-    const robot::ReachEvaluator evaluator(model, solver, out->cell.reachOptions());
+    const robot::ReachEvaluator evaluator(model, solver, out->reach);
     std::vector<planning::ViewpointPose> poses;
     poses.reserve(out->stops.size());
     for (const planning::TravelStop& stop : out->stops)
