@@ -542,6 +542,19 @@ void TestDocumentCell::robotJobCancels() {
     QCOMPARE(finished.last().at(1).toString(), QStringLiteral("the robot cell changed"));
     QTest::qWait(50); // a late delivery of the stopped job changes nothing
     QVERIFY(!d.reachability());
+
+    // So does a change to the mount for a running placement: its base never lands.
+    d.requestRobotPlacement(20.0, 5.0);
+    RobotCell mounted = moved;
+    mounted.mount[2] = 120.0;
+    d.setCell(mounted);
+    QVERIFY(!d.isRobotJobRunning());
+    QCOMPARE(finished.last().at(1).toString(), QStringLiteral("the robot cell changed"));
+    QVERIFY(d.waitForRobotJob(60000));
+    QTest::qWait(50);
+    QVERIFY(*d.cell() == mounted);
+    QVERIFY(!d.reachability());
+    QVERIFY(!d.baseMap());
 }
 
 void TestDocumentCell::robotJobFailuresAreMessages() {
