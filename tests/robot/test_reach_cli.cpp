@@ -131,6 +131,16 @@ private slots:
         const Run placed = cli({"reach", planFile, "--robot", "kuka-kr16-2", "--place"});
         QVERIFY2(placed.status == 0, placed.err.constData());
         QVERIFY(placed.json().value("placement").toObject().value("reachable").toInt() >= 3);
+        QCOMPARE(placed.json().value("placement").toObject().value("z").toDouble(), 0.0);
+        // With --place-z the base's height is searched too and reported, within the range.
+        const Run raised = cli(
+            {"reach", planFile, "--robot", "kuka-kr16-2", "--place", "--place-z", "-200:400:200"});
+        QVERIFY2(raised.status == 0, raised.err.constData());
+        const QJsonObject at = raised.json().value("placement").toObject();
+        QVERIFY(at.value("reachable").toInt() >= 3);
+        QVERIFY(at.value("z").toDouble() >= -200.0 && at.value("z").toDouble() <= 400.0);
+        QCOMPARE(raised.json().value("base").toObject().value("z").toDouble(),
+                 at.value("z").toDouble());
     }
 
     // Viewpoints looking down along a line out of the KR 16-2's reach: with a tilt and a
@@ -209,7 +219,10 @@ private slots:
              {QStringList{"reach", planFile, "--robot-file", broken},
               QStringList{"reach", planFile, "--robot", "no-such-robot"},
               QStringList{"reach", planFile, "--robot", "ur10", "--solver", "opw"},
-              QStringList{"reach", planFile, "--robot", "ur10", "--base", "1,2,3"}}) {
+              QStringList{"reach", planFile, "--robot", "ur10", "--base", "1,2,3"},
+              QStringList{"reach", planFile, "--robot", "ur10", "--place", "--place-z", "0:100"},
+              QStringList{"reach", planFile, "--robot", "ur10", "--place", "--place-z",
+                          "400:0:100"}}) {
             const Run r = cli(args);
             QCOMPARE(r.status, 2);
             QCOMPARE(r.err.trimmed().count('\n'), 0);
