@@ -72,7 +72,8 @@ std::span<const Command> commands() {
             "[--wrist-singular DEG] [--min-manipulability F] [--roll-tol DEG] [--tilt-tol "
             "DEG] [--standoff-tol MM] [--margin MM] [--floor Z | --no-floor] [--camera-box "
             "X,Y,Z] [--home J1,...,J6] [--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] "
-            "[--watch MM] [--flip-penalty S] [--near-clearance-only] [--force] [--record] -o FILE",
+            "[--watch MM] [--flip-penalty S] [--near-clearance-only] [--force] [--record] "
+            "[--replan] -o FILE",
             runExportCommand},
         Command{"project",
                 "project new|info|run|export ... (`geocover-cli project SUBCOMMAND --help`)",
@@ -93,8 +94,8 @@ std::span<const Command> commands() {
                 "[--roll-tol DEG] [--tilt-tol DEG] [--standoff-tol MM] [--mesh MESH] [--units U] "
                 "[--margin MM] [--floor Z | --no-floor] [--camera-box X,Y,Z] [--home J1,...,J6] "
                 "[--speed F] [--accel DEG_S2|A1,...,A6] [--trigger S] [--watch MM] "
-                "[--flip-penalty S] [--near-clearance-only] [--approach MM] [--dwell S] [-o "
-                "SIM.json]",
+                "[--flip-penalty S] [--near-clearance-only] [--approach MM] [--dwell S] "
+                "[--replan] [-o SIM.json]",
                 runSimulateCommand},
         Command{"report", "report P.cppproj -o FILE [--html] [--program FILE]...",
                 runReportCommand},
