@@ -143,11 +143,13 @@ private slots:
         planning::MoveSettings moves;
         moves.dwellS = 3.5;
         moves.clearanceMm = 40.0;
+        moves.approachSpeedMmS = 20.0; // and its LIN speed, not the default 50 mm/s
         makeProject(d, robots, moves);
         d.requestSimulation();
         QVERIFY(d.waitForSimulation(120000) && d.simulation());
         const double documentCycle = d.simulation()->result.cycleTimeS;
         QCOMPARE(d.simulation()->settings.dwellS, 3.5);
+        QCOMPARE(d.simulation()->settings.approachSpeedMmS, 20.0);
         const QString project = m_dir.filePath("dwell.cppproj");
         d.save(project);
 
@@ -158,7 +160,18 @@ private slots:
         const QJsonObject json = readJson(out);
         QCOMPARE(json.value("settings").toObject().value("dwell_s").toDouble(), 3.5);
         QCOMPARE(json.value("settings").toObject().value("approach_mm").toDouble(), 40.0);
+        QCOMPARE(json.value("settings").toObject().value("approach_speed_mm_s").toDouble(), 20.0);
         QCOMPARE_LE(std::abs(json.value("cycle_time_s").toDouble() - documentCycle), 1e-9);
+        // Each LIN (retract, approach: 40 mm at 20 mm/s, 500 mm/s²) is the trapezoid
+        // d/v + v/a = 2.04 s, unless the joints need longer.
+        int lins = 0;
+        for (const QJsonValue& move : json.value("moves").toArray())
+            for (const QJsonValue& segment : move.toObject().value("segments").toArray())
+                if (segment.toObject().value("kind").toString() == QLatin1String("approach")) {
+                    QCOMPARE_GE(segment.toObject().value("time_s").toDouble(), 2.04 - 1e-9);
+                    ++lins;
+                }
+        QCOMPARE(lins, 3);
 
         // export --robot holds the same dwell: the header's cycle, WAIT SEC 3.5; a post dwell_s
         // that would differ from the simulated one is refused.
@@ -176,6 +189,13 @@ private slots:
                                "-o", m_dir.filePath("clash.src")});
         QCOMPARE(clash.status, 2);
         QVERIFY2(clash.err.contains("dwell_s"), clash.err.constData());
+        // The program's LIN moves go at the path's 20 mm/s ($VEL.CP in m/s); another LIN speed
+        // from the post would not be what was timed.
+        QVERIFY(testing::readFile(src).contains("$VEL.CP=0.0200"));
+        const Run linClash = cli({"export", project, "--post", "kuka-krl", "--param",
+                                  "approach_speed_mm_s=30", "-o", m_dir.filePath("clash2.src")});
+        QCOMPARE(linClash.status, 2);
+        QVERIFY2(linClash.err.contains("approach_speed_mm_s"), linClash.err.constData());
     }
 
     void staleProjectPathIsRefusedUntilReplanned() {

@@ -44,6 +44,7 @@ struct SimulationInput {
     geometry::TriangleMesh panel;
     QString panelFile;
     std::optional<double> approachMm;
+    std::optional<double> approachSpeedMmS; ///< the path's LIN speed of approach and retract
     std::optional<double> dwellS;
     /// The camera's stand-off d0 of a plan or project: tilt tolerances turn about the point it
     /// looks at and stand-off ones stay in its depth band, as `reach` has them.
@@ -65,6 +66,7 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
             for (const planning::TravelStop& stop : travel->path.order)
                 out.stops.push_back({stop.set, stop.index, stop.pose});
             out.approachMm = travel->path.settings.clearanceMm;
+            out.approachSpeedMmS = travel->path.settings.approachSpeedMmS;
             out.dwellS = travel->path.settings.dwellS;
         } else {
             const document::Plan plan = d.plan(document::PlanFrame::World);
@@ -83,6 +85,7 @@ SimulationInput readInput(CliContext& context, const QString& input, const QStri
         for (const planning::TravelStop& stop : path.path.order)
             out.stops.push_back({stop.set, stop.index, stop.pose});
         out.approachMm = path.path.settings.clearanceMm;
+        out.approachSpeedMmS = path.path.settings.approachSpeedMmS;
         out.dwellS = path.path.settings.dwellS;
         meshFile = path.meshFile;
     } else {
@@ -237,6 +240,8 @@ int runSimulateCommand(CliContext& context) {
                                                    : in.approachMm.value_or(50.0);
     settings.dwellS =
         parser.isSet("dwell") ? positiveOption(parser, "dwell", true) : in.dwellS.value_or(2.0);
+    if (in.approachSpeedMmS)
+        settings.approachSpeedMmS = *in.approachSpeedMmS;
 
     std::vector<planning::ViewpointPose> poses;
     for (const Stop& s : in.stops)
@@ -280,6 +285,7 @@ int runSimulateCommand(CliContext& context) {
                               {"velocity_deg_s", velocity},
                               {"acceleration_deg_s2", acceleration},
                               {"approach_mm", settings.approachMm},
+                              {"approach_speed_mm_s", settings.approachSpeedMmS},
                               {"dwell_s", settings.dwellS},
                               {"trigger_s", settings.triggerS},
                               {"flip_penalty_s", settings.sequence.flipPenaltyS}});

@@ -24,6 +24,7 @@ motion::SimulationSettings simulationSettings(const robot::RobotModel& model,
     // The defaults of geocover-cli simulate without options, so both give the same figures.
     motion::SimulationSettings out = motion::defaultSimulationSettings(model);
     out.approachMm = travel.clearanceMm;
+    out.approachSpeedMmS = travel.approachSpeedMmS;
     out.dwellS = travel.dwellS;
     return out;
 }

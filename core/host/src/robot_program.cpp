@@ -131,9 +131,10 @@ RobotProgram robotProgram(const ProgramCell& cell, const planning::TravelPath& p
                           const planning::RigidTransform& pathToWorld,
                           const geometry::TriangleMesh& panel, const motion::Progress& progress) {
     ProgramCell simulated = cell;
-    // The path's approach (its approach and retract points are there) and dwell: the one
-    // dwell the program holds, the workstation's simulation times and the CLI's (docs/motion.md).
+    // The path's approach (its approach and retract points are there), its LIN speed and its
+    // dwell: what the program commands, so the simulation times the file (docs/motion.md).
     simulated.settings.approachMm = path.settings.clearanceMm;
+    simulated.settings.approachSpeedMmS = path.settings.approachSpeedMmS;
     simulated.settings.dwellS = path.settings.dwellS;
     std::vector<planning::ViewpointPose> viewpoints;
     viewpoints.reserve(path.order.size());
@@ -271,12 +272,13 @@ pluginapi::ParameterValues cellFrameValues(const RobotProgram& program) {
 namespace {
 
 /// The post-processor values a robot cell decides: its frames, the approach distance (a
-/// re-cleared path would leave the chosen joints behind), the dwell (the path's, which the
-/// simulation times) and the PTP speed (the simulated one, `--speed`).
+/// re-cleared path would leave the chosen joints behind), the dwell and the approach's LIN
+/// speed (the path's, which the simulation times) and the PTP speed (the simulated one,
+/// `--speed`).
 bool setByCell(const QString& key) {
     return key.startsWith(QLatin1String("wobj_")) || key.startsWith(QLatin1String("tool_")) ||
            key == QLatin1String("clearance_mm") || key == QLatin1String("dwell_s") ||
-           key == QLatin1String("ptp_velocity");
+           key == QLatin1String("approach_speed_mm_s") || key == QLatin1String("ptp_velocity");
 }
 
 } // namespace
