@@ -121,47 +121,20 @@ void BM_Reach1000(benchmark::State& state) {
 }
 BENCHMARK(BM_Reach1000)->Unit(benchmark::kMillisecond);
 
-void BM_BasePlacement(benchmark::State& state) {
+// 500 viewpoints on a sphere around (1150, 0, 500 + lift) and a base grid over x, y and yaw
+// (36° steps) with `options`' step and pedestal heights, then refinement.
+void placeBaseFor(benchmark::State& state, double lift, PlacementOptions options) {
     const RobotModel model = load("kuka-kr16-2");
     const OpwSolver solver(model);
     const ReachEvaluator eval(model, solver);
-    // 500 viewpoints around (1150, 0, 500); a 10 × 10 × 10 grid (x, y, yaw) then refinement.
-    const auto vps = sphereViewpoints(Vec3(1150, 0, 500), 250, 500);
-    PlacementOptions options;
-    options.xMin = -400;
-    options.xMax = 1400;
-    options.yMin = -900;
-    options.yMax = 900;
-    options.step = 200;
-    options.yawStepDeg = 36;
-    PlacementResult result;
-    for (auto _ : state)
-        result = placeBase(eval, vps, options);
-    state.counters["candidates"] = result.evaluated;
-    state.counters["grid"] = static_cast<double>(result.map.size());
-    state.counters["reachable"] = result.best.reachable;
-}
-BENCHMARK(BM_BasePlacement)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-void BM_BasePlacementHeights(benchmark::State& state) {
-    const RobotModel model = load("kuka-kr16-2");
-    const OpwSolver solver(model);
-    const ReachEvaluator eval(model, solver);
-    // The same 500 viewpoints 600 mm higher; a 7 × 7 × 10 grid (x, y, yaw) at three pedestal
-    // heights (0, 400, 800 mm), then refinement in all four.
     auto vps = sphereViewpoints(Vec3(1150, 0, 500), 250, 500);
     for (planning::ViewpointPose& v : vps)
-        v.position.z() += 600.0;
-    PlacementOptions options;
+        v.position.z() += lift;
     options.xMin = -400;
     options.xMax = 1400;
     options.yMin = -900;
     options.yMax = 900;
-    options.step = 300;
     options.yawStepDeg = 36;
-    options.zMin = 0;
-    options.zMax = 800;
-    options.zStep = 400;
     PlacementResult result;
     for (auto _ : state)
         result = placeBase(eval, vps, options);
@@ -169,6 +142,25 @@ void BM_BasePlacementHeights(benchmark::State& state) {
     state.counters["grid"] = static_cast<double>(result.map.size());
     state.counters["reachable"] = result.best.reachable;
     state.counters["z"] = result.best.z;
+}
+
+// A 10 × 10 × 10 grid (x, y, yaw) on the floor.
+void BM_BasePlacement(benchmark::State& state) {
+    PlacementOptions options;
+    options.step = 200;
+    placeBaseFor(state, 0.0, options);
+}
+BENCHMARK(BM_BasePlacement)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The viewpoints 600 mm higher; a 7 × 7 × 10 grid at three pedestal heights (0, 400, 800 mm),
+// refined in all four.
+void BM_BasePlacementHeights(benchmark::State& state) {
+    PlacementOptions options;
+    options.step = 300;
+    options.zMin = 0;
+    options.zMax = 800;
+    options.zStep = 400;
+    placeBaseFor(state, 600.0, options);
 }
 BENCHMARK(BM_BasePlacementHeights)->Unit(benchmark::kMillisecond)->UseRealTime();
 

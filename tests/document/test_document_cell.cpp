@@ -33,6 +33,17 @@ RobotCell kr16Cell() {
     return cell;
 }
 
+// A coarse placement search (400 mm squares) over yaws 80–100° in 10° steps: quick, and a base
+// turned 90° is inside it.
+RobotCell narrowYawCell() {
+    RobotCell cell = kr16Cell();
+    cell.placementStepMm = 400.0;
+    cell.placementYawMinDeg = 80.0;
+    cell.placementYawMaxDeg = 100.0;
+    cell.placementYawStepDeg = 10.0;
+    return cell;
+}
+
 RobotCell richCell() {
     RobotCell cell = kr16Cell();
     cell.solverId = QStringLiteral("kdl");
@@ -648,11 +659,7 @@ void TestDocumentCell::placementStaysInTheCellsYawRange() {
     const planning::RigidTransform trueBase =
         frameFromXyzAbc(XyzAbc{3000.0, 0.0, 0.0, 90.0, 0.0, 0.0});
     d.addSet(setOf(reachablePoses(12, trueBase), "far"));
-    RobotCell cell = kr16Cell();
-    cell.placementStepMm = 400.0;
-    cell.placementYawMinDeg = 80.0;
-    cell.placementYawMaxDeg = 100.0;
-    cell.placementYawStepDeg = 10.0;
+    RobotCell cell = narrowYawCell();
     d.setCell(cell);
     d.requestRobotPlacement(); // the cell's step and yaws
     QVERIFY(d.waitForRobotJob(120000));
@@ -673,11 +680,7 @@ void TestDocumentCell::placementSearchesTheCellsHeights() {
     const planning::RigidTransform trueBase =
         frameFromXyzAbc(XyzAbc{3000.0, 0.0, 2400.0, 90.0, 0.0, 0.0});
     d.addSet(setOf(reachablePoses(12, trueBase), "high"));
-    RobotCell cell = kr16Cell();
-    cell.placementStepMm = 400.0;
-    cell.placementYawMinDeg = 80.0;
-    cell.placementYawMaxDeg = 100.0;
-    cell.placementYawStepDeg = 10.0;
+    RobotCell cell = narrowYawCell();
     d.setCell(cell);
     d.requestRobotPlacement();
     QVERIFY(d.waitForRobotJob(120000));

@@ -8,6 +8,7 @@
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
+#include "document/placement.h"
 #include "geometry/panel_mesh.h"
 #include "gui/playback_view.h"
 #include "gui/robot_cell_ui.h"
@@ -236,9 +237,7 @@ private slots:
         QCOMPARE_LE((live->pose.right - first.rotation.col(0)).norm(), 1e-6);
         QCOMPARE_LE((live->node - target).norm(), 1e-3);
         // Drawn through the placement's inverse, the camera's node is the drawn plate's centre.
-        const Eigen::Matrix4d toScene = scene.worldToScene();
-        const geometry::Vec3 nodeInScene =
-            toScene.topLeftCorner<3, 3>() * live->node + toScene.topRightCorner<3, 1>();
+        const geometry::Vec3 nodeInScene = document::placePoint(scene.worldToScene(), live->node);
         QCOMPARE_LE((nodeInScene - doc().panelMesh()->bounds().center()).norm(), 1e-3);
         QCOMPARE(live->footprint.size(), live->footprintOnSurface.size());
         QVERIFY(!live->footprint.empty());

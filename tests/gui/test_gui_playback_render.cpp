@@ -6,6 +6,7 @@
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
+#include "document/placement.h"
 #include "geometry/panel_mesh.h"
 #include "gui/robot_cell_ui.h"
 #include "gui/robot_cell_view.h"
@@ -88,8 +89,7 @@ private slots:
         const auto lookAtRobot = [&] {
             const Eigen::Matrix4d toScene = d.placement().inverse();
             const auto scene = [&](const geometry::Vec3& world) {
-                return geometry::Vec3(toScene.topLeftCorner<3, 3>() * world +
-                                      toScene.topRightCorner<3, 1>());
+                return document::placePoint(toScene, world);
             };
             view.lookAt(scene(geometry::Vec3(1200, -4200, 2200)),
                         scene(geometry::Vec3(700, 0, 600)), geometry::Vec3::UnitZ());
