@@ -267,6 +267,52 @@ private slots:
         QCOMPARE(moved.json().value("summary").toObject().value("reachable").toInt(), 0);
         QCOMPARE(moved.json().value("robot"), own.json().value("robot"));
     }
+
+    // reach --place on a project searches as the cell says (grid step, yaw range, heights), as
+    // Place Robot Automatically does; an option given overrides its part.
+    void reachPlaceSearchesAsTheProjectsCellSays() {
+        document::Document d;
+        document::SavedSet set;
+        set.name = QStringLiteral("near");
+        auto nodes = std::make_shared<document::SetNodes>();
+        for (int k = 0; k < 3; ++k)
+            nodes->nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
+        set.nodes = std::move(nodes);
+        d.addSet(set);
+        document::RobotCell cell;
+        cell.robotId = QStringLiteral("kuka-kr16-2");
+        cell.placementStepMm = 400.0;
+        cell.placementYawMinDeg = 170.0;
+        cell.placementYawMaxDeg = 190.0;
+        cell.placementYawStepDeg = 10.0;
+        cell.placementZMinMm = 0.0;
+        cell.placementZMaxMm = 400.0;
+        cell.placementZStepMm = 400.0;
+        d.setCell(cell);
+        const QString project = m_dir.filePath("placed-cell.cppproj");
+        d.save(project);
+
+        const Run own = cli({"reach", project, "--place"});
+        QVERIFY2(own.status == 0, own.err.constData());
+        const QJsonObject placed = own.json().value("placement").toObject();
+        QCOMPARE(placed.value("reachable").toInt(), 3);
+        const double yaw = placed.value("yaw_deg").toDouble();
+        QVERIFY2(yaw >= 170.0 - 1e-9 && yaw <= 190.0 + 1e-9, qPrintable(QString::number(yaw)));
+        const double z = placed.value("z").toDouble();
+        QVERIFY2(z >= 0.0 && z <= 400.0, qPrintable(QString::number(z)));
+        // The cell's own yaw step spelled out searches the same; a coarser grid searches less.
+        const Run spelled = cli({"reach", project, "--place", "--place-yaw-step", "10"});
+        QVERIFY2(spelled.status == 0, spelled.err.constData());
+        const int ownCandidates = placed.value("candidates").toInt();
+        const int finerCandidates =
+            spelled.json().value("placement").toObject().value("candidates").toInt();
+        QVERIFY2(ownCandidates > 0 && finerCandidates == ownCandidates,
+                 qPrintable(QStringLiteral("%1 %2").arg(ownCandidates).arg(finerCandidates)));
+        const Run coarse = cli({"reach", project, "--place", "--place-step", "800"});
+        QVERIFY2(coarse.status == 0, coarse.err.constData());
+        QVERIFY(coarse.json().value("placement").toObject().value("candidates").toInt() <
+                ownCandidates);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestReachCli)

@@ -60,9 +60,23 @@ QJsonObject viewpointJson(const robot::RobotModel& model, const robot::Viewpoint
     return out;
 }
 
-robot::PlacementOptions placementOptions(const QCommandLineParser& parser, double z) {
+// The search from the options given; what is not given comes from the project's cell (`saved`,
+// as Place Robot Automatically searches), else PlacementOptions' defaults.
+robot::PlacementOptions placementOptions(const QCommandLineParser& parser, double z,
+                                         const std::optional<document::RobotCell>& saved) {
     robot::PlacementOptions o;
     o.z = z;
+    if (saved) {
+        o.step = saved->placementStepMm;
+        o.yawMinDeg = saved->placementYawMinDeg;
+        o.yawMaxDeg = saved->placementYawMaxDeg;
+        o.yawStepDeg = saved->placementYawStepDeg;
+        if (saved->searchesHeight()) {
+            o.zMin = saved->placementZMinMm;
+            o.zMax = saved->placementZMaxMm;
+            o.zStep = saved->placementZStepMm;
+        }
+    }
     if (parser.isSet("place-step"))
         o.step = parseNumber(parser.value("place-step"), "place-step");
     if (parser.isSet("place-yaw-step"))
@@ -125,8 +139,9 @@ int runReachCommand(CliContext& context) {
                        {"solver", solverId}};
     if (parser.isSet("place")) {
         const robot::ReachEvaluator search(model, *solver, reach);
-        const robot::PlacementResult placed =
-            robot::placeBase(search, poses, placementOptions(parser, reach.base.translation.z()));
+        const robot::PlacementOptions searchOptions =
+            placementOptions(parser, reach.base.translation.z(), cell.saved);
+        const robot::PlacementResult placed = robot::placeBase(search, poses, searchOptions);
         reach.base = placed.base;
         result.insert("placement", QJsonObject{{"x", placed.best.x},
                                                {"y", placed.best.y},

@@ -135,6 +135,7 @@ RobotCellArgs parseRobotCell(CliContext& context, const QCommandLineParser& pars
     tolerance(QStringLiteral("tilt-tol"), robot::kMaxTiltToleranceDeg, out.reach.tolerance.tiltDeg);
     tolerance(QStringLiteral("standoff-tol"), robot::kMaxStandoffToleranceMm,
               out.reach.tolerance.standoffMm);
+    out.saved = std::move(saved);
     return out;
 }
 

@@ -3,6 +3,7 @@
 // The robot cell options shared by `reach`, `simulate` and `export --robot`: which robot and
 // solver, where its base stands, where the camera sits on the flange, and the reach thresholds.
 #include "document/plan.h"
+#include "document/robot_cell.h"
 #include "robot/kinematics_solver.h"
 #include "robot/reachability.h"
 
@@ -33,6 +34,9 @@ struct RobotCellArgs {
     std::unique_ptr<robot::KinematicsSolver> solver;
     QString solverId;
     robot::ReachOptions reach;
+    /// The project's own cell when it was read from one (its placement search settings are
+    /// the defaults of reach --place).
+    std::optional<document::RobotCell> saved;
 };
 
 /// Reads the robot cell options. Without --robot and --robot-file, the cell saved in the project
