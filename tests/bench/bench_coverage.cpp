@@ -7,6 +7,7 @@
 #include "geometry/ray_caster.h"
 #include "planning/camera_model.h"
 #include "planning/coverage.h"
+#include "planning/coverage_model.h"
 #include "planning/footprint.h"
 #include "planning/viewpoint.h"
 #include "samples/samples.h"
@@ -91,6 +92,43 @@ void BM_CoverageNoOcclusion(benchmark::State& state) {
     coverageBenchmark(state, false);
 }
 
+// The three phases of evaluateCoverage apart: the samples (CoverageModel), the view counts
+// (frustum culling and occlusion rays), the summary (probe rays for the unseen samples, the
+// per-face figures and the region flood fills).
+void BM_CoverageSamples(benchmark::State& state) {
+    const Scene& scene = hemisphere(static_cast<double>(state.range(0)));
+    CameraModel camera;
+    camera.projectionFactor = 1.0;
+    for (auto _ : state) {
+        const CoverageModel model(*scene.mesh, camera);
+        benchmark::DoNotOptimize(model.sampleCount());
+    }
+}
+
+void BM_CoverageViewCounts(benchmark::State& state) {
+    const Scene& scene = hemisphere(static_cast<double>(state.range(0)));
+    CameraModel camera;
+    camera.projectionFactor = 1.0;
+    const auto poses = spiralPlan(scene, static_cast<int>(state.range(1)), camera.standoffMm);
+    const CoverageModel model(*scene.mesh, camera);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(model.viewCounts(poses).data());
+}
+
+void BM_CoverageSummary(benchmark::State& state) {
+    const Scene& scene = hemisphere(static_cast<double>(state.range(0)));
+    CameraModel camera;
+    camera.projectionFactor = 1.0;
+    const auto poses = spiralPlan(scene, static_cast<int>(state.range(1)), camera.standoffMm);
+    const auto views = CoverageModel(*scene.mesh, camera).viewCounts(poses);
+    for (auto _ : state) {
+        state.PauseTiming(); // a fresh model: the probe states are cached per model
+        const auto model = std::make_unique<CoverageModel>(*scene.mesh, camera);
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(model->summarize(views).coverage);
+    }
+}
+
 // What a cold start adds: PanelMesh (connectivity, normals) and the Embree index.
 void BM_PanelMeshAndRayIndex(benchmark::State& state) {
     geometry::TriangleMesh m = samples::makeSample(
@@ -124,6 +162,22 @@ BENCHMARK(BM_Coverage)
     ->UseRealTime();
 BENCHMARK(BM_CoverageNoOcclusion)
     ->Args({1'000'000, 400})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_CoverageSamples)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_CoverageViewCounts)
+    ->Args({1'000'000, 400})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_CoverageSummary)
+    ->Args({1'000'000, 400})
+    ->Args({1'000'000, 50})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -4,6 +4,8 @@
 #include "coverage_regions.h"
 #include "coverage_samples.h"
 #include "geometry/error.h"
+#include "geometry/huge_page_allocator.h"
+#include "geometry/large_buffer.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/ray_caster.h"
 
@@ -61,7 +63,7 @@ struct CoverageModelData {
     const geometry::RayCaster* rays = nullptr; ///< null: no occlusion tests
     double offsetMm = 0.0;                     ///< occlusion rays start this far from the surface
     double zoneArea = 0.0;
-    mutable std::vector<std::uint8_t> probe; ///< ProbeState per sample, settled lazily
+    mutable geometry::LargeVector<std::uint8_t> probe; ///< ProbeState per sample, settled lazily
 
     Vec3 normal(std::uint32_t i) const { return side * mesh->faceNormal(samples.face[i]); }
     double weight(std::uint32_t i) const {
@@ -120,6 +122,27 @@ void frustumBox(const Frustum& f, Vec3& lo, Vec3& hi) {
             }
 }
 
+// The frustum's six planes: its box alone holds several times the samples it sees (a tilted
+// view's box spans much empty space), and the cells wholly outside need no per-sample test.
+detail::CellCuller frustumCuller(const Frustum& f, double cell) {
+    const ViewpointPose& p = f.pose;
+    detail::CellCuller c;
+    const std::array<Vec3, 6> normals{p.axis,
+                                      -p.axis,
+                                      f.tanH * p.axis - p.right,
+                                      f.tanH * p.axis + p.right,
+                                      f.tanV * p.axis - p.up,
+                                      f.tanV * p.axis + p.up};
+    const std::array<double, 6> depth{-f.zMin, f.zMax, 0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < 6; ++k) {
+        c.normal[k] = normals[k];
+        c.offset[k] = depth[k] - normals[k].dot(p.position);
+    }
+    c.planes = 6;
+    c.slack = 1e-6 * (cell + f.zMax + p.position.cwiseAbs().maxCoeff());
+    return c;
+}
+
 // Samples inside the frustum and the depth band, at an acceptable incidence, in index order.
 void gatherCandidates(const CoverageModelData& d, const Frustum& f,
                       const std::vector<std::uint8_t>* only, std::vector<std::uint32_t>& out) {
@@ -127,7 +150,8 @@ void gatherCandidates(const CoverageModelData& d, const Frustum& f,
     frustumBox(f, lo, hi);
     const ViewpointPose& p = f.pose;
     const detail::CoverageSamples& s = d.samples;
-    detail::forEachRunInBox(s, lo, hi, [&](std::uint32_t begin, std::uint32_t end) {
+    const detail::CellCuller culler = frustumCuller(f, s.cell);
+    detail::forEachRunInRegion(s, lo, hi, culler, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i) {
             if (only && !(*only)[i])
                 continue;
@@ -371,7 +395,8 @@ CoverageModel::viewCounts(const std::vector<ViewpointPose>& poses,
         f.pose = detail::orthonormalFrame(poses[v], "coverage viewpoint " + std::to_string(v));
         frusta.push_back(f);
     }
-    std::vector<std::uint32_t> views(d.samples.size(), 0);
+    std::vector<std::uint32_t> views;
+    geometry::assignLarge(views, d.samples.size(), 0u);
     const std::size_t n = frusta.size();
     const std::size_t batch =
         keepGoing ? std::max<std::size_t>(8, n / 50) : std::max<std::size_t>(n, 1);
@@ -436,7 +461,13 @@ std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
                                        const std::vector<std::uint32_t>& views) {
     const geometry::PanelMesh& mesh = *d.mesh;
     std::vector<FaceSampleHeat> heat;
-    std::vector<std::int32_t> slot(mesh.faceCount(), -1);
+    bool anyCut = false; // a fine tessellation has one sample a face: nothing to do
+    for (std::size_t f = 0; f < mesh.faceCount() && !anyCut; ++f)
+        anyCut = d.samples.sampleCount(static_cast<std::int32_t>(f)) > 1;
+    if (!anyCut)
+        return heat;
+    geometry::LargeVector<std::int32_t> slot;
+    slot.assign(mesh.faceCount(), -1);
     for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
         const auto face = static_cast<std::int32_t>(f);
         const std::uint32_t n = d.samples.sampleCount(face);
@@ -469,7 +500,11 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     classifyUncovered(views);
     const geometry::PanelMesh& mesh = *d.mesh;
     const std::size_t faces = mesh.faceCount();
-    std::vector<std::uint32_t> seen(faces, 0), most(faces, 0), hidden(faces, 0);
+    // Megabytes of fresh memory on a large panel, each array written once: on huge pages.
+    geometry::LargeVector<std::uint32_t> seen, most, hidden;
+    seen.assign(faces, 0);
+    most.assign(faces, 0);
+    hidden.assign(faces, 0);
     std::vector<double> histogram(kMaxOverlapBucket + 1, 0.0);
     double overlapArea = 0.0;
     for (std::uint32_t i = 0; i < d.samples.size(); ++i) {
@@ -484,11 +519,12 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     }
     CoverageResult r;
     r.samples = d.samples.size();
-    r.faceCoverage.assign(faces, 0.0f);
-    r.faceUncoverable.assign(faces, 0.0f);
-    r.faceViewCount.assign(faces, 0);
-    r.faceInZone.assign(faces, 0);
-    std::vector<float> missing(faces, 0.0f);
+    geometry::assignLarge(r.faceCoverage, faces, 0.0f);
+    geometry::assignLarge(r.faceUncoverable, faces, 0.0f);
+    geometry::assignLarge(r.faceViewCount, faces, std::uint16_t{0});
+    geometry::assignLarge(r.faceInZone, faces, std::uint8_t{0});
+    geometry::LargeVector<float> missing;
+    missing.assign(faces, 0.0f);
     std::uint32_t maxViews = 0;
     double uncoverableArea = 0.0;
     for (std::size_t f = 0; f < faces; ++f) {

@@ -1,5 +1,6 @@
 #include "coverage_regions.h"
 
+#include "geometry/huge_page_allocator.h"
 #include "geometry/panel_mesh.h"
 
 #include <algorithm>
@@ -17,7 +18,7 @@ Vec3 faceCentroid(const geometry::PanelMesh& mesh, std::int32_t f) {
     return (mesh.position(t[0]) + mesh.position(t[1]) + mesh.position(t[2])) / 3.0;
 }
 
-std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t f) {
+std::int32_t findRoot(geometry::LargeVector<std::int32_t>& parent, std::int32_t f) {
     while (parent[f] != f) {
         parent[f] = parent[parent[f]]; // path halving
         f = parent[f];
@@ -28,11 +29,12 @@ std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t f) {
 // Labels every uncovered face with its patch (faces joined across interior edges), patches
 // numbered in order of their lowest face; the others get -1. Union–find in face order reads the
 // connectivity in sequence, where a flood fill would jump around the mesh. Returns the count.
-std::int32_t labelPatches(const geometry::PanelMesh& mesh, const std::vector<std::uint8_t>& open,
-                          std::vector<std::int32_t>& label) {
+std::int32_t labelPatches(const geometry::PanelMesh& mesh,
+                          const geometry::LargeVector<std::uint8_t>& open,
+                          geometry::LargeVector<std::int32_t>& label) {
     const geometry::MeshTopology& topo = mesh.topology();
     const auto n = static_cast<std::int32_t>(mesh.faceCount());
-    std::vector<std::int32_t> parent(mesh.faceCount());
+    geometry::LargeVector<std::int32_t> parent(mesh.faceCount()); // each entry set below
     for (std::int32_t f = 0; f < n; ++f) {
         parent[f] = f;
         if (!open[f])
@@ -72,13 +74,18 @@ struct PatchSums {
 } // namespace
 
 std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mesh,
-                                                  const std::vector<float>& faceMissing,
+                                                  std::span<const float> faceMissing,
                                                   const std::vector<std::uint8_t>& faceMask) {
     const std::size_t n = mesh.faceCount();
-    std::vector<std::uint8_t> open(n, 0);
-    for (std::size_t f = 0; f < n; ++f)
+    geometry::LargeVector<std::uint8_t> open(n); // each entry set below
+    bool anyOpen = false;
+    for (std::size_t f = 0; f < n; ++f) {
         open[f] = (faceMask.empty() || faceMask[f]) && faceMissing[f] > kMissingAbove;
-    std::vector<std::int32_t> label;
+        anyOpen |= open[f] != 0;
+    }
+    if (!anyOpen) // no patch (a panel seen everywhere): skip the passes over every face
+        return {};
+    geometry::LargeVector<std::int32_t> label;
     const std::int32_t patches = labelPatches(mesh, open, label);
 
     // The sums run in face order, not flood order: memory is read in sequence, and the result

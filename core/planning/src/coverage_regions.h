@@ -5,6 +5,7 @@
 #include "planning/coverage.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace geocover::planning::detail {
@@ -13,7 +14,7 @@ namespace geocover::planning::detail {
 /// largest missing area first (ties: lower seed face first). faceMissing[f] is the fraction of
 /// face f's area that belongs to the regions (uncovered, or uncoverable).
 std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mesh,
-                                                  const std::vector<float>& faceMissing,
+                                                  std::span<const float> faceMissing,
                                                   const std::vector<std::uint8_t>& faceMask);
 
 } // namespace geocover::planning::detail

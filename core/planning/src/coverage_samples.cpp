@@ -26,10 +26,11 @@ std::int32_t subdivisions(const geometry::PanelMesh& mesh, std::int32_t f, doubl
 }
 
 // Per face k (0 for a masked face), coarsening the spacing until the total fits the cap.
-std::vector<std::int32_t> chooseSubdivisions(const geometry::PanelMesh& mesh, double spacing,
-                                             const std::vector<std::uint8_t>& mask) {
+geometry::LargeVector<std::int32_t> chooseSubdivisions(const geometry::PanelMesh& mesh,
+                                                       double spacing,
+                                                       const std::vector<std::uint8_t>& mask) {
     const auto faces = static_cast<std::int32_t>(mesh.faceCount());
-    std::vector<std::int32_t> k(mesh.faceCount(), 0);
+    geometry::LargeVector<std::int32_t> k(mesh.faceCount()); // each entry set below
     for (int attempt = 0;; ++attempt) {
         tbb::parallel_for(tbb::blocked_range<std::int32_t>(0, faces, 4096), [&](const auto& r) {
             for (std::int32_t f = r.begin(); f != r.end(); ++f)
@@ -110,7 +111,7 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
     if (!faceMask.empty() && faceMask.size() != mesh.faceCount())
         throw InputError("coverage option 'faceMask' has " + std::to_string(faceMask.size()) +
                          " entries for a mesh of " + std::to_string(mesh.faceCount()) + " faces");
-    const std::vector<std::int32_t> k = chooseSubdivisions(mesh, spacing, faceMask);
+    const geometry::LargeVector<std::int32_t> k = chooseSubdivisions(mesh, spacing, faceMask);
     CoverageSamples s;
     s.faceStart.assign(mesh.faceCount() + 1, 0);
     for (std::size_t f = 0; f < k.size(); ++f)
@@ -124,32 +125,40 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
     // Counting sort by cell, stable in sample order, so the layout (and every result built on
     // it) is deterministic. Points are generated twice rather than stored twice: cheaper than
     // the memory traffic.
-    std::vector<std::uint32_t> cellOfSample(n);
+    geometry::LargeVector<std::uint32_t> slotOfSample(n); // each entry set below
     const auto faces = static_cast<std::int32_t>(mesh.faceCount());
     tbb::parallel_for(tbb::blocked_range<std::int32_t>(0, faces, 2048), [&](const auto& r) {
         for (std::int32_t f = r.begin(); f != r.end(); ++f) {
             std::uint32_t i = s.faceStart[f];
-            sampleFace(mesh, f, k[f], [&](const Vec3& p) { cellOfSample[i++] = grid.cellOf(p); });
+            sampleFace(mesh, f, k[f], [&](const Vec3& p) { slotOfSample[i++] = grid.cellOf(p); });
         }
     });
     s.cellStart.assign(grid.cellCount() + 1, 0);
-    for (const std::uint32_t c : cellOfSample)
+    for (const std::uint32_t c : slotOfSample)
         ++s.cellStart[c + 1];
     for (std::size_t c = 1; c < s.cellStart.size(); ++c)
         s.cellStart[c] += s.cellStart[c - 1];
-    std::vector<std::uint32_t> next(s.cellStart.begin(), s.cellStart.end() - 1);
-    s.point.resize(n); // Eigen vectors: not zero-filled
+    {
+        // The one serial step: each sample's place, its cell's next free slot in sample order.
+        geometry::LargeVector<std::uint32_t> next(s.cellStart.begin(), s.cellStart.end() - 1);
+        for (std::uint32_t& slot : slotOfSample)
+            slot = next[slot]++;
+    }
+    s.point.resize(n); // default-initialised: every entry is written below
     s.face.resize(n);
     s.indexInFace.resize(n);
-    for (std::int32_t f = 0; f < faces; ++f) {
-        std::uint32_t i = s.faceStart[f];
-        sampleFace(mesh, f, k[f], [&](const Vec3& p) {
-            const std::uint32_t slot = next[cellOfSample[i]]++;
-            s.point[slot] = p;
-            s.face[slot] = f;
-            s.indexInFace[slot] = i++ - s.faceStart[f];
-        });
-    }
+    tbb::parallel_for(tbb::blocked_range<std::int32_t>(0, faces, 2048), [&](const auto& r) {
+        for (std::int32_t f = r.begin(); f != r.end(); ++f) {
+            const std::uint32_t first = s.faceStart[f];
+            std::uint32_t i = first;
+            sampleFace(mesh, f, k[f], [&](const Vec3& p) {
+                const std::uint32_t slot = slotOfSample[i];
+                s.point[slot] = p;
+                s.face[slot] = f;
+                s.indexInFace[slot] = i++ - first;
+            });
+        }
+    });
     return s;
 }
 

@@ -3,9 +3,9 @@
 // The data a geodesic step reads, packed and reordered for locality (issue #18); internal to
 // traceGeodesic, never seen outside the walk.
 
+#include "geometry/huge_page_allocator.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_topology.h"
-#include "huge_page_allocator.h"
 
 #include <array>
 #include <cstdint>

@@ -1,19 +1,23 @@
 #pragma once
 
-// An allocator for large arrays read at random (the walk layout): on Linux it asks for
-// transparent huge pages, so a walk over a 2M-triangle mesh needs a few dozen TLB entries where
-// 4 KiB pages needed one per face visited (a page walk each on top of the cache miss).
+// An allocator for large arrays: on Linux it asks for transparent huge pages over the whole
+// room, from its first byte. Read at random (the walk layout), a walk over a 2M-triangle mesh
+// needs a few dozen TLB entries where 4 KiB pages needed one per face visited (a page walk each
+// on top of the cache miss); written once (coverage's per-face temporaries), fresh memory takes
+// one page fault per 2 MiB instead of 512 (large_buffer.h's helpers can only advise the whole
+// huge pages inside a std::vector's room, often half of it).
 
 #include <cstddef>
 #include <cstdlib>
 #include <new>
 #include <utility>
+#include <vector>
 
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
 
-namespace geocover::geometry::detail {
+namespace geocover::geometry {
 
 template <class T> struct HugePageAllocator {
     using value_type = T;
@@ -57,4 +61,8 @@ template <class T> struct HugePageAllocator {
     }
 };
 
-} // namespace geocover::geometry::detail
+/// A std::vector on huge pages. Mind construct(): resize(n) leaves the new entries
+/// default-initialised (indeterminate for numbers); assign(n, value) to set them.
+template <class T> using LargeVector = std::vector<T, HugePageAllocator<T>>;
+
+} // namespace geocover::geometry
