@@ -47,6 +47,11 @@ struct OptimiseOptions {
     /// bound on every row stands (samples grouped in spatial cells, relaxByGroups, only when
     /// that fails).
     std::size_t maxBoundElements = 1500;
+    /// The set cover runs on at most about this many samples: a model sampled finer (e.g. 1M
+    /// samples for the figures) gets a coarser one of its own for the candidates, the cover and
+    /// the bound; the plan is then evaluated on every sample of the model and topped up by gap
+    /// filling there where it falls short. Not with `zone` (its figures are the model's samples).
+    std::size_t maxCoverSamples = 200000;
     /// Only candidates it admits are used (empty: any), the geodesic seed's included; with
     /// `zone` (must outlive the call), only the samples some admissible candidate sees are rows
     /// of the problem, so the bound is that of the restricted plan.
@@ -67,7 +72,11 @@ struct OptimiseResult {
     std::vector<OptimisedSet> sets;
     CoverageResult coverage; ///< of the existing and the chosen viewpoints together
     std::size_t candidates = 0;
-    std::size_t elements = 0;         ///< sample groups after merging identical ones
+    std::size_t elements = 0; ///< sample groups after merging identical ones
+    /// Samples the cover ran on (the model's, or the coarser ones: maxCoverSamples).
+    std::size_t coverSamples = 0;
+    /// Viewpoints gap filling added on the model's own samples after a cover on coarser ones.
+    std::size_t topUpViewpoints = 0;
     std::size_t viewpoints = 0;       ///< chosen (existing ones not counted)
     std::size_t greedyViewpoints = 0; ///< lazy greedy before pruning and local search
     std::size_t seedViewpoints = 0;   ///< the geodesic plan it started from (0: not seeded)
@@ -89,6 +98,8 @@ struct OptimiseResult {
     /// heuristicsMs is lazy greedy, pruning and the 2-for-1 local search.
     double seedMs = 0.0, gridsMs = 0.0, singlesMs = 0.0, visibilityMs = 0.0, mergeMs = 0.0;
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
+    /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
+    double coverModelMs = 0.0, evaluationMs = 0.0;
 };
 
 /// The optimising coverage planner (paper §7's "alternative method using optimization"):

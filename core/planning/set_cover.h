@@ -8,9 +8,9 @@ namespace geocover::planning {
 /// Weighted partial set cover: choose the fewest candidate sets whose union weighs at least
 /// `target` (elements are area samples or groups of them; weights are areas).
 struct SetCoverProblem {
-    std::vector<double> weight;                     ///< per element, ≥ 0
-    std::vector<std::vector<std::uint32_t>> sets;   ///< per candidate: its elements, ascending
-    double target = 0.0;                            ///< weight the chosen sets must cover
+    std::vector<double> weight;                   ///< per element, ≥ 0
+    std::vector<std::vector<std::uint32_t>> sets; ///< per candidate: its elements, ascending
+    double target = 0.0;                          ///< weight the chosen sets must cover
 };
 
 struct SetCoverSolution {
@@ -32,10 +32,13 @@ SetCoverSolution lazyGreedyCover(const SetCoverProblem& problem,
 /// unique contribution is smallest while the rest still reach the target.
 SetCoverSolution pruneCover(const SetCoverProblem& problem, SetCoverSolution solution);
 
-/// One pass of 2-for-1 local search: replaces two chosen candidates by one unchosen candidate
-/// where the target still holds. Returns the improved solution (or the same).
+/// 2-for-1 local search: replaces two chosen candidates by one unchosen candidate where the
+/// target still holds. Each pass tries every unchosen candidate c against the pairs it could
+/// replace (the chosen sets whose own weight c covers again, and the cheapest ones), applying
+/// each improvement at once; passes repeat while one improves, at most `maxPasses`. Returns the
+/// improved solution (or the same). Linear in the candidates' sizes per pass.
 SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution solution,
-                             std::size_t maxTries = 20000);
+                             int maxPasses = 3);
 
 /// Elements with the same candidate list merged into one (weights added): the same optimum with
 /// far fewer rows for the exact solver and the LP.

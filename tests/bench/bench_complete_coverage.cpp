@@ -184,8 +184,8 @@ BENCHMARK(BM_CompleteCoverageReference)
 
 // The case: plan, gap fill and optimisation (optimiseCoverage from nothing: the geodesic
 // seed, candidates, set cover, the bound) on a ~5 m² panel — the hemisphere scaled to 5 m² —
-// with coverage sampled at about 1M points, with the optimiser's defaults (its time budget).
-// Counters: the viewpoints, the bound and the seconds of each phase.
+// with coverage sampled at the automatic spacing and at about 1M points, with the optimiser's
+// defaults (its time budget). Counters: the viewpoints, the bound and the seconds of each phase.
 void BM_Optimise5m2(benchmark::State& state) {
     geometry::TriangleMesh m = samples::makeSample("hemisphere");
     geometry::cleanupMesh(m);
@@ -228,10 +228,15 @@ void BM_Optimise5m2(benchmark::State& state) {
     state.counters["swap_s"] = r.localSearchMs / 1000;
     state.counters["exact_s"] = r.exactMs / 1000;
     state.counters["bound_s"] = r.boundMs / 1000;
+    state.counters["cover_samples"] = static_cast<double>(r.coverSamples);
+    state.counters["top_up"] = static_cast<double>(r.topUpViewpoints);
+    state.counters["cover_model_s"] = r.coverModelMs / 1000;
+    state.counters["eval_s"] = r.evaluationMs / 1000;
 }
+// 0: the automatic spacing (~145k samples); 4.0 mm: ~1M samples, the case.
 BENCHMARK(BM_Optimise5m2)
     ->Arg(0)
-    ->Arg(22)
+    ->Arg(40)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

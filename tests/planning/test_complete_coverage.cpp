@@ -382,6 +382,38 @@ private slots:
         QCOMPARE(lagrangianLowerBound(p), 0.0);
     }
 
+    void swapReplacesTwoByOne() {
+        // Two halves chosen where one set covers both: the 2-for-1 exchange finds it, whatever
+        // the order of the chosen sets.
+        SetCoverProblem p;
+        p.weight = {1, 1, 1, 1, 1, 1};
+        p.sets = {{0, 1, 2}, {3, 4, 5}, {0, 1, 2, 3, 4, 5}, {0, 1}, {4, 5}};
+        p.target = 6;
+        for (const std::vector<std::uint32_t>& chosen :
+             {std::vector<std::uint32_t>{0, 1}, std::vector<std::uint32_t>{1, 0}}) {
+            SetCoverSolution s;
+            s.chosen = chosen;
+            s.coveredWeight = coveredWeight(p, s.chosen);
+            s.reachedTarget = true;
+            const SetCoverSolution better = swapImprove(p, s);
+            QVERIFY(better.reachedTarget);
+            QCOMPARE(better.chosen, std::vector<std::uint32_t>{2});
+        }
+        // A partial target of 4 from {0,1} and {4,5}: neither half-cover of 3 will do, the
+        // whole one replaces the pair.
+        SetCoverSolution s;
+        s.chosen = {3, 4};
+        s.coveredWeight = coveredWeight(p, s.chosen);
+        s.reachedTarget = true;
+        p.target = 4;
+        QCOMPARE(swapImprove(p, s).chosen, std::vector<std::uint32_t>{2});
+        // Nothing to gain: left as it is.
+        p.target = 6;
+        s.chosen = {2};
+        s.coveredWeight = 6;
+        QCOMPARE(swapImprove(p, s).chosen, std::vector<std::uint32_t>{2});
+    }
+
     void greedyIsExactOnDisjointSets() {
         SetCoverProblem p;
         p.weight = {1, 1, 1, 1, 1, 1};
@@ -502,6 +534,35 @@ private slots:
         for (const auto& set : r.sets)
             nodes += set.nodes.size();
         QCOMPARE(nodes, r.viewpoints);
+    }
+
+    void optimiserOnFineSamplesPlansOnCoarserOnes() {
+        // A model sampled 4× finer than the automatic spacing, with a cap below its count: the
+        // cover runs on coarser samples of its own, the plan is judged on every fine sample.
+        Tiling t = tiling(4, 3);
+        CoverageOptions fine;
+        fine.sampleSpacingMm = std::min(t.w, t.h) / 16;
+        const CoverageModel model(*t.mesh, t.camera, fine);
+        StartAt criterion;
+        OptimiseOptions options;
+        options.insertion.camera = t.camera;
+        options.timeBudgetS = 0;
+        options.maxCoverSamples = model.sampleCount() / 3;
+        const OptimiseResult r = optimiseCoverage(model, criterion, {}, options);
+        QVERIFY(r.coverSamples > 0 && r.coverSamples <= model.sampleCount() / 2);
+        std::vector<ViewpointPose> poses;
+        for (const auto& set : r.sets)
+            for (const Node& n : set.nodes)
+                poses.push_back(n.viewpoint);
+        QCOMPARE(poses.size(), r.viewpoints);
+        const CoverageResult onFine = model.summarize(model.viewCounts(poses));
+        QVERIFY(onFine.coverableCoverage >= 0.995);
+        QVERIFY(std::abs(onFine.coverableCoverage - r.coverage.coverableCoverage) < 1e-12);
+        QVERIFY(r.lowerBound > 11.0);
+        QVERIFY(r.viewpoints <= 24);
+        // Without the cap the cover runs on the model's own samples.
+        options.maxCoverSamples = 0;
+        QCOMPARE(optimiseCoverage(model, criterion, {}, options).coverSamples, model.sampleCount());
     }
 };
 

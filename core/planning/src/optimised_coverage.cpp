@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -275,9 +276,33 @@ private:
     std::chrono::steady_clock::time_point m_lap = m_began;
 };
 
+// A model of the same panel on about options.maxCoverSamples samples when `full` has more
+// (null: plan on `full`). The cover's cost grows with its samples (visibility rays, rows, local
+// search) while its plan hardly moves: the automatic spacing already meets SPEC §9's
+// convergence rule, and what the coarser samples miss gap filling tops up on the full ones.
+std::unique_ptr<CoverageModel> coverModel(const CoverageModel& full, const OptimiseOptions& options,
+                                          const std::function<bool(double)>& progress) {
+    const std::size_t n = full.sampleCount();
+    if (options.zone || options.maxCoverSamples == 0 || n <= options.maxCoverSamples)
+        return nullptr;
+    const CameraModel& c = full.camera();
+    const double automatic = std::min(c.footprintWidthMm(), c.footprintHeightMm()) / 8.0;
+    const double spacing =
+        full.options().sampleSpacingMm > 0.0 ? full.options().sampleSpacingMm : automatic;
+    CoverageOptions coarse = full.options();
+    coarse.sampleSpacingMm =
+        spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(options.maxCoverSamples));
+    auto model = std::make_unique<CoverageModel>(
+        full.mesh(), c, coarse, [&](double) { return !progress || progress(0.0); });
+    // Faces smaller than the spacing keep one sample each: no gain, plan on the full model.
+    if (4 * model->sampleCount() > 3 * n)
+        return nullptr;
+    return model;
+}
+
 } // namespace
 
-OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriterion& criterion,
+OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriterion& criterion,
                                 const std::vector<Node>& existing, const OptimiseOptions& options,
                                 const std::function<bool(double)>& progress) {
     Stopwatch watch;
@@ -285,6 +310,10 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     if (!(options.targetCoverage > 0.0 && options.targetCoverage <= 1.0))
         throw InputError("optimiser: the target coverage must lie in (0, 1]");
     checkProgress(progress, 0.0);
+    const std::unique_ptr<CoverageModel> coarse = coverModel(full, options, progress);
+    const CoverageModel& model = coarse ? *coarse : full;
+    result.coverSamples = model.sampleCount();
+    result.coverModelMs = watch.lapMs();
     std::vector<ViewpointPose> fixed;
     for (const Node& n : existing)
         fixed.push_back(n.viewpoint);
@@ -385,7 +414,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     result.greedyMs = watch.lapMs();
     solution = pruneCover(merged, solution);
     result.pruneMs = watch.lapMs();
-    solution = swapImprove(merged, solution);
+    // A 2-for-1 exchange can leave a third viewpoint redundant: pruned again.
+    solution = pruneCover(merged, swapImprove(merged, solution));
     result.localSearchMs = watch.lapMs();
     if (!seedPlan.empty()) {
         SetCoverSolution seeded;
@@ -393,7 +423,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
         seeded.coveredWeight = coveredWeight(merged, seeded.chosen);
         seeded = pruneCover(merged, seeded);
         result.pruneMs += watch.lapMs();
-        seeded = swapImprove(merged, seeded);
+        seeded = pruneCover(merged, swapImprove(merged, seeded));
         result.localSearchMs += watch.lapMs();
         result.seedViewpoints = seedPlan.size();
         if (seeded.reachedTarget &&
@@ -473,8 +503,27 @@ OptimiseResult optimiseCoverage(const CoverageModel& model, const StoppageCriter
     result.viewpoints = solution.chosen.size();
     for (const std::uint32_t c : solution.chosen)
         fixed.push_back(candidates[c].pose);
-    result.coverage = model.summarize(model.viewCounts(fixed));
+    watch.lapMs();
+    result.coverage = full.summarize(full.viewCounts(fixed));
     result.coverage.viewpoints = fixed.size();
+    if (coarse && result.coverage.coverableCoverage < options.targetCoverage) {
+        // What the coarser samples did not see of the full ones: gap filling on the full model.
+        std::vector<Node> plan = existing;
+        for (const std::uint32_t c : solution.chosen)
+            plan.push_back(candidates[c].node);
+        GapFillOptions fill;
+        fill.targetCoverage = options.targetCoverage;
+        fill.admissible = options.admissible;
+        GapFillResult topUp = fillGaps(full, plan, fill);
+        if (!topUp.nodes.empty()) {
+            result.topUpViewpoints = topUp.nodes.size();
+            result.viewpoints += topUp.nodes.size();
+            result.coverage = topUp.coverage;
+            result.coverage.viewpoints = fixed.size() + topUp.nodes.size();
+            result.sets.push_back({"optimised gap filling", 0.0, std::move(topUp.nodes)});
+        }
+    }
+    result.evaluationMs = watch.lapMs();
     result.elapsedMs = watch.elapsedMs();
     checkProgress(progress, 1.0);
     return result;

@@ -152,69 +152,123 @@ SetCoverSolution pruneCover(const SetCoverProblem& problem, SetCoverSolution sol
 }
 
 SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution solution,
-                             std::size_t maxTries) {
+                             int maxPasses) {
     if (!solution.reachedTarget || solution.chosen.size() < 2)
         return solution;
-    std::vector<std::uint8_t> isChosen(problem.sets.size(), 0);
+    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    // Per element: how many chosen sets cover it and the XOR of their indices (the one set
+    // itself where only one does); per chosen set the weight only it covers.
+    std::vector<std::uint32_t> count(n, 0), owner(n, 0);
+    std::vector<std::uint8_t> isChosen(m, 0);
+    std::vector<double> unique(m, 0.0);
+    const auto toggle = [&](std::uint32_t s, bool in) {
+        isChosen[s] = in ? 1 : 0;
+        for (const std::uint32_t e : problem.sets[s]) {
+            count[e] = in ? count[e] + 1 : count[e] - 1;
+            owner[e] ^= s;
+        }
+    };
     for (const std::uint32_t s : solution.chosen)
-        isChosen[s] = 1;
-    // Candidates containing each element: a replacement must cover what the pair alone covers.
-    std::vector<std::vector<std::uint32_t>> containing(problem.weight.size());
-    for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
-        for (const std::uint32_t e : problem.sets[s])
-            containing[e].push_back(s);
-    std::size_t tries = 0;
+        toggle(s, true);
+    double covered = 0.0;
+    // The chosen sets by unique weight, smallest first (the cheapest ones to give up).
+    std::vector<std::uint32_t> cheapest;
+    const auto settle = [&] {
+        covered = 0.0;
+        for (const std::uint32_t s : solution.chosen)
+            unique[s] = 0.0;
+        for (std::size_t e = 0; e < n; ++e) {
+            if (count[e] > 0)
+                covered += problem.weight[e];
+            if (count[e] == 1)
+                unique[owner[e]] += problem.weight[e];
+        }
+        cheapest = solution.chosen;
+        std::sort(cheapest.begin(), cheapest.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return unique[a] < unique[b] || (unique[a] == unique[b] && a < b);
+        });
+        cheapest.resize(std::min<std::size_t>(cheapest.size(), 4));
+    };
+    settle();
+    std::vector<std::uint32_t> stamp(n, std::numeric_limits<std::uint32_t>::max());
+    // Per chosen set: its unique weight the candidate c at hand covers too (when touchedBy = c).
+    std::vector<double> back(m, 0.0);
+    std::vector<std::uint32_t> touchedBy(m, std::numeric_limits<std::uint32_t>::max());
+    std::vector<std::uint32_t> touched;
+    std::vector<std::pair<double, std::uint32_t>> pick; // (r, chosen set)
+    const auto inSet = [&](std::uint32_t set, std::uint32_t e) {
+        return std::binary_search(problem.sets[set].begin(), problem.sets[set].end(), e);
+    };
+    // What dropping a and b loses once c is in: what only they cover and c does not.
+    const auto lossOf = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        double loss = 0.0;
+        for (const std::uint32_t e : problem.sets[a])
+            if (stamp[e] != c && count[e] == 1u + (inSet(b, e) ? 1u : 0u))
+                loss += problem.weight[e];
+        for (const std::uint32_t e : problem.sets[b])
+            if (stamp[e] != c && count[e] == 1u && !inSet(a, e))
+                loss += problem.weight[e];
+        return loss;
+    };
+    // For each unchosen candidate c the pairs it could replace, cheapest first: a pair loses at
+    // least the unique weights c does not cover again (r below), so only the few chosen sets
+    // with the smallest r are worth the exact count. Any improvement found is applied at once.
     bool improved = true;
-    while (improved && tries < maxTries) {
+    for (int pass = 0; improved && pass < maxPasses; ++pass) {
         improved = false;
-        std::vector<std::uint32_t> m = multiplicity(problem, solution.chosen);
-        const double covered = coveredWeight(problem, solution.chosen);
-        // Past maxTries no candidate is tried any more, so no pair can improve: stop there
-        // (the same result as running the loops out, without computing every pair's loss).
-        for (std::size_t a = 0; a < solution.chosen.size() && !improved && tries <= maxTries; ++a)
-            for (std::size_t b = a + 1;
-                 b < solution.chosen.size() && !improved && tries <= maxTries; ++b) {
-                const std::uint32_t sa = solution.chosen[a], sb = solution.chosen[b];
-                // Elements only the pair covers: what removing both would lose.
-                const auto inSet = [&](std::uint32_t set, std::uint32_t e) {
-                    return std::binary_search(problem.sets[set].begin(), problem.sets[set].end(),
-                                              e);
-                };
-                std::vector<std::uint32_t> lostElements;
-                double lost = 0.0;
-                for (const std::uint32_t e : problem.sets[sa])
-                    if (m[e] == 1u + (inSet(sb, e) ? 1u : 0u)) {
-                        lostElements.push_back(e);
-                        lost += problem.weight[e];
+        for (std::uint32_t c = 0; c < m; ++c) {
+            if (isChosen[c] || problem.sets[c].empty())
+                continue;
+            double gain = 0.0;
+            touched.clear();
+            for (const std::uint32_t e : problem.sets[c]) {
+                stamp[e] = c;
+                if (count[e] == 0)
+                    gain += problem.weight[e];
+                else if (count[e] == 1) {
+                    const std::uint32_t a = owner[e];
+                    if (touchedBy[a] != c) {
+                        touchedBy[a] = c;
+                        back[a] = 0.0;
+                        touched.push_back(a);
                     }
-                for (const std::uint32_t e : problem.sets[sb])
-                    if (m[e] == 1u && !inSet(sa, e)) {
-                        lostElements.push_back(e);
-                        lost += problem.weight[e];
-                    }
-                if (lostElements.empty())
-                    continue;
-                // Only candidates that contain the heaviest lost element can make up for it.
-                const std::uint32_t pivot = *std::max_element(
-                    lostElements.begin(), lostElements.end(),
-                    [&](auto x, auto y) { return problem.weight[x] < problem.weight[y]; });
-                for (const std::uint32_t c : containing[pivot]) {
-                    if (isChosen[c] || ++tries > maxTries)
-                        continue;
-                    double regained = 0.0;
-                    for (const std::uint32_t e : lostElements)
-                        if (std::binary_search(problem.sets[c].begin(), problem.sets[c].end(), e))
-                            regained += problem.weight[e];
-                    if (!reaches(covered - lost + regained, problem.target))
-                        continue;
-                    isChosen[sa] = isChosen[sb] = 0;
-                    isChosen[c] = 1;
-                    solution.chosen.erase(solution.chosen.begin() + static_cast<long>(b));
-                    solution.chosen[a] = c;
-                    improved = true;
-                    break;
+                    back[a] += problem.weight[e];
                 }
             }
+            pick.clear();
+            for (const std::uint32_t a : touched)
+                pick.emplace_back(unique[a] - back[a], a);
+            for (const std::uint32_t a : cheapest)
+                if (touchedBy[a] != c)
+                    pick.emplace_back(unique[a], a);
+            const std::size_t keep = std::min<std::size_t>(pick.size(), 4);
+            std::partial_sort(pick.begin(), pick.begin() + static_cast<std::ptrdiff_t>(keep),
+                              pick.end());
+            std::uint32_t dropA = 0, dropB = 0;
+            bool found = false;
+            for (std::size_t i = 0; i < keep && !found; ++i)
+                for (std::size_t j = i + 1; j < keep && !found; ++j) {
+                    if (!reaches(covered + gain - pick[i].first - pick[j].first, problem.target))
+                        break; // the rest of j only costs more
+
+                    const double loss = lossOf(pick[i].second, pick[j].second, c);
+                    if (reaches(covered + gain - loss, problem.target)) {
+                        dropA = pick[i].second;
+                        dropB = pick[j].second;
+                        found = true;
+                    }
+                }
+            if (!found)
+                continue;
+            toggle(dropA, false);
+            toggle(dropB, false);
+            toggle(c, true);
+            std::erase_if(solution.chosen,
+                          [&](std::uint32_t s) { return s == dropA || s == dropB; });
+            solution.chosen.push_back(c);
+            settle();
+            improved = true;
+        }
     }
     solution.coveredWeight = coveredWeight(problem, solution.chosen);
     solution.reachedTarget = reaches(solution.coveredWeight, problem.target);
@@ -279,37 +333,44 @@ SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem,
     });
     SetCoverProblem merged;
     merged.target = problem.target;
-    merged.sets.resize(problem.sets.size());
-    if (atomOf)
-        atomOf->assign(n, std::numeric_limits<std::uint32_t>::max());
+    std::vector<std::uint32_t> atom(n, std::numeric_limits<std::uint32_t>::max());
     // Atoms numbered by their first element, as the lists were met in element order.
-    std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, std::uint32_t>>> byHash;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byHash; // hash -> atoms
     std::vector<std::uint32_t> firstOf; // per atom: its first element
+    byHash.reserve(n);
     for (std::uint32_t e = 0; e < n; ++e) {
         if (offset[e + 1] == offset[e] || !(problem.weight[e] > 0.0))
             continue; // no candidate sees it: it can never count towards the target
         auto& bucket = byHash[hash[e]];
-        std::uint32_t atom = std::numeric_limits<std::uint32_t>::max();
         const auto [b, l] = listOf(e);
-        for (const auto& [a, first] : bucket) {
-            const auto [fb, fl] = listOf(first);
+        for (const std::uint32_t a : bucket) {
+            const auto [fb, fl] = listOf(firstOf[a]);
             if (std::equal(b, l, fb, fl)) {
-                atom = a;
+                atom[e] = a;
                 break;
             }
         }
-        if (atom == std::numeric_limits<std::uint32_t>::max()) {
-            atom = static_cast<std::uint32_t>(merged.weight.size());
-            bucket.emplace_back(atom, e);
+        if (atom[e] == std::numeric_limits<std::uint32_t>::max()) {
+            atom[e] = static_cast<std::uint32_t>(firstOf.size());
+            bucket.push_back(atom[e]);
             firstOf.push_back(e);
             merged.weight.push_back(0.0);
-            for (auto it = b; it != l; ++it)
-                merged.sets[*it].push_back(atom);
         }
-        merged.weight[atom] += problem.weight[e];
-        if (atomOf)
-            (*atomOf)[e] = atom;
+        merged.weight[atom[e]] += problem.weight[e];
     }
+    // Each set holds every element of an atom or none, so its atoms are its elements that came
+    // first in theirs — ascending, as atoms are numbered in element order. One set per task.
+    merged.sets.resize(problem.sets.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, problem.sets.size(), 16),
+                      [&](const auto& r) {
+                          for (std::size_t s = r.begin(); s != r.end(); ++s)
+                              for (const std::uint32_t e : problem.sets[s])
+                                  if (atom[e] != std::numeric_limits<std::uint32_t>::max() &&
+                                      firstOf[atom[e]] == e)
+                                      merged.sets[s].push_back(atom[e]);
+                      });
+    if (atomOf)
+        *atomOf = std::move(atom);
     return merged;
 }
 
