@@ -4,17 +4,19 @@
 #include "geometry/error.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "geometry/ray_caster.h"
 #include "planning/camera_model.h"
 #include "planning/coverage.h"
+#include "planning/coverage_model.h"
 #include "planning/viewpoint.h"
 #include "samples/samples.h"
-
 #include "test_meshes.h"
 
 #include <QTest>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <random>
 
 using namespace geocover;
 using namespace geocover::planning;
@@ -272,6 +274,73 @@ private slots:
                 QCOMPARE(whole.faceViewCount[f], std::uint16_t(0));
     }
 
+    // The samples each pose sees, culled by grid cell against its frustum, are exactly those a
+    // test of every sample against the rules (frustum, depth band, incidence, free ray) keeps:
+    // poses around a curved panel, straight and tilted, near and far, inside and outside.
+    void frustumCullingDropsNoSample() {
+        geometry::TriangleMesh m = samples::makeSample("hemisphere", {0.0, 3.0});
+        const auto mesh = panel(std::move(m));
+        const CameraModel cam;
+        const CoverageModel model(*mesh, cam);
+        const geometry::Aabb& box = mesh->bounds();
+        const Vec3 centre(box.center().x(), box.center().y(), box.min.z());
+        const double radius = 0.5 * box.size().x();
+        const double tanH = std::tan(cam.hfovDeg() * kDeg / 2),
+                     tanV = std::tan(cam.vfovDeg * kDeg / 2);
+        const double zMin = 0.75 * cam.standoffMm, zMax = 1.25 * cam.standoffMm;
+        const double offset = 1e-5 * std::max(box.diagonal(), 1e-3);
+        const double cosMax = std::cos(60.0 * kDeg);
+        std::mt19937 rng(18);
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        const auto randomUnit = [&] {
+            Vec3 v;
+            do
+                v = Vec3(unit(rng), unit(rng), unit(rng));
+            while (v.norm() < 0.1 || v.norm() > 1.0);
+            return Vec3(v.normalized());
+        };
+        std::vector<ViewpointPose> poses;
+        std::vector<std::uint32_t> expected(model.sampleCount(), 0), seen;
+        std::size_t total = 0;
+        for (int k = 0; k < 60; ++k) {
+            Vec3 n = randomUnit();
+            n.z() = std::abs(n.z());
+            const Vec3 target = centre + radius * n.normalized();
+            // Tilted up to ~50° off the normal, at 0.8–1.2 d0, some from inside the dome.
+            const Vec3 axis = -(n + 0.6 * randomUnit()).normalized();
+            const double dist =
+                cam.standoffMm * (k % 7 == 0 ? -1.0 : 0.8 + 0.4 * (unit(rng) + 1) / 2);
+            ViewpointPose pose;
+            pose.axis = axis;
+            pose.position = target - dist * axis;
+            pose.right = axis.cross(randomUnit()).normalized();
+            pose.up = pose.right.cross(pose.axis);
+            poses.push_back(pose);
+            std::vector<std::uint32_t> brute;
+            for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
+                const Vec3 v = model.samplePoint(i) - pose.position;
+                const double z = v.dot(axis);
+                if (z < zMin || z > zMax || std::abs(v.dot(pose.right)) > z * tanH ||
+                    std::abs(v.dot(pose.up)) > z * tanV)
+                    continue;
+                const double facing = -model.sampleNormal(i).dot(v);
+                if (!(facing > 0.0) || facing < cosMax * v.norm())
+                    continue;
+                const Vec3 toCamera = -v;
+                if (mesh->rayCaster().occluded(model.samplePoint(i), toCamera, 1.0,
+                                               offset / toCamera.norm()))
+                    continue;
+                brute.push_back(i);
+                ++expected[i];
+            }
+            model.visibleSamples(pose, seen);
+            QCOMPARE(seen, brute);
+            total += brute.size();
+        }
+        QVERIFY2(total > 20000, qPrintable(QString::number(total))); // the poses see the panel
+        QCOMPARE(model.viewCounts(poses), expected);
+    }
+
     void incidenceLimit() {
         // A 30 mm plate on the axis at d0, its normal 70° from the direction to the camera
         // (±3° across the plate).
@@ -465,8 +534,8 @@ private slots:
         r.faceViewCount = {0, 0, 1, 2, 5, 3};
         r.faceUncoverable = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f};
         const std::vector<HeatClass> c = heatClasses(r, {1, 1, 1, 1, 1, 0});
-        const std::vector<HeatClass> expected = {HeatClass::Uncovered, HeatClass::Uncoverable,
-                                                 HeatClass::Once,      HeatClass::Twice,
+        const std::vector<HeatClass> expected = {HeatClass::Uncovered,   HeatClass::Uncoverable,
+                                                 HeatClass::Once,        HeatClass::Twice,
                                                  HeatClass::ThreeOrMore, HeatClass::OutsideZone};
         QVERIFY(c == expected);
     }
