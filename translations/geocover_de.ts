@@ -464,6 +464,14 @@
         <source>Automatic Coverage, Fill Gaps and Optimise Coverage place only viewpoints the robot cell reaches, collision-free (needs a robot in the Robot dock)</source>
         <translation>Automatische Abdeckung, Lücken füllen und Abdeckung optimieren setzen nur Blickpunkte, die die Roboterzelle kollisionsfrei erreicht (braucht einen Roboter im Roboter-Dock)</translation>
     </message>
+    <message>
+        <source>Si&amp;mulation Settings…</source>
+        <translation>Si&amp;mulationseinstellungen…</translation>
+    </message>
+    <message>
+        <source>How the robot&apos;s program is simulated: collision margin, floor, camera body, home pose, joint speed, trigger time</source>
+        <translation>Wie das Roboterprogramm simuliert wird: Kollisionsabstand, Boden, Kamerakörper, Grundstellung, Achsgeschwindigkeit, Auslösezeit</translation>
+    </message>
 </context>
 <context>
     <name>RobotMeshes</name>
@@ -1979,6 +1987,141 @@ Beides lässt sich rückgängig machen.</numerusform>
     </message>
 </context>
 <context>
+    <name>geocover::gui::SimulationSettingsDialog</name>
+    <message>
+        <source>Simulation Settings</source>
+        <translation>Simulationseinstellungen</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Clearance every robot link and the camera keep from the panel and the floor; nearer is a collision</source>
+        <translation>Abstand, den jedes Roboterglied und die Kamera zum Bauteil und zum Boden halten; näher ist eine Kollision</translation>
+    </message>
+    <message>
+        <source>At the base&apos;s height</source>
+        <translation>Auf Höhe des Sockels</translation>
+    </message>
+    <message>
+        <source>At a height of</source>
+        <translation>Auf der Höhe</translation>
+    </message>
+    <message>
+        <source>No floor</source>
+        <translation>Kein Boden</translation>
+    </message>
+    <message>
+        <source>The camera body&apos;s edge along its X, Y and Z (the optical axis), behind the lens</source>
+        <translation>Kantenlängen des Kamerakörpers entlang X, Y und Z (der optischen Achse), hinter dem Objektiv</translation>
+    </message>
+    <message>
+        <source>The robot family&apos;s home</source>
+        <translation>Grundstellung der Roboterfamilie</translation>
+    </message>
+    <message>
+        <source>These joint angles</source>
+        <translation>Diese Achswinkel</translation>
+    </message>
+    <message>
+        <source>Where the program starts and ends (KUKA 0, −90, 90, 0, 45, 0°; ABB 0, 0, 0, 0, 30, 0°)</source>
+        <translation>Wo das Programm beginnt und endet (KUKA 0, −90, 90, 0, 45, 0°; ABB 0, 0, 0, 0, 30, 0°)</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Share of the joints&apos; speed limits the PTP moves use</source>
+        <translation>Anteil der Achsgeschwindigkeitsgrenzen, den die PTP-Bewegungen nutzen</translation>
+    </message>
+    <message>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+    <message>
+        <source>Full speed in 0.5 s</source>
+        <translation>Volle Geschwindigkeit in 0,5 s</translation>
+    </message>
+    <message>
+        <source>Every joint&apos;s acceleration; the lowest value: each joint reaches its full speed in 0.5 s</source>
+        <translation>Beschleunigung jeder Achse; der kleinste Wert: jede Achse erreicht ihre volle Geschwindigkeit in 0,5 s</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Camera trigger at each viewpoint, added to the dwell</source>
+        <translation>Kameraauslösung an jedem Blickpunkt, zur Verweilzeit addiert</translation>
+    </message>
+    <message>
+        <source>Clearances below this distance are measured exactly</source>
+        <translation>Abstände unter diesem Wert werden genau gemessen</translation>
+    </message>
+    <message>
+        <source>What a configuration change costs when the joint solutions are chosen: high values avoid flips at almost any price</source>
+        <translation>Was ein Konfigurationswechsel bei der Wahl der Achslösungen kostet: hohe Werte vermeiden Wechsel fast um jeden Preis</translation>
+    </message>
+    <message>
+        <source>Measure the clearance at every viewpoint</source>
+        <translation>Abstand an jedem Blickpunkt messen</translation>
+    </message>
+    <message>
+        <source>Off: only where a shape comes within the watch distance (faster on big panels)</source>
+        <translation>Aus: nur wo eine Form näher als der Beobachtungsabstand kommt (schneller bei großen Bauteilen)</translation>
+    </message>
+    <message>
+        <source>Collision margin:</source>
+        <translation>Kollisionsabstand:</translation>
+    </message>
+    <message>
+        <source>Floor:</source>
+        <translation>Boden:</translation>
+    </message>
+    <message>
+        <source>Camera body X, Y, Z:</source>
+        <translation>Kamerakörper X, Y, Z:</translation>
+    </message>
+    <message>
+        <source>Home pose:</source>
+        <translation>Grundstellung:</translation>
+    </message>
+    <message>
+        <source>A1–A3:</source>
+        <translation>A1–A3:</translation>
+    </message>
+    <message>
+        <source>A4–A6:</source>
+        <translation>A4–A6:</translation>
+    </message>
+    <message>
+        <source>Joint speed:</source>
+        <translation>Achsgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Joint acceleration:</source>
+        <translation>Achsbeschleunigung:</translation>
+    </message>
+    <message>
+        <source>Camera trigger:</source>
+        <translation>Kameraauslösung:</translation>
+    </message>
+    <message>
+        <source>Watch distance:</source>
+        <translation>Beobachtungsabstand:</translation>
+    </message>
+    <message>
+        <source>Flip penalty:</source>
+        <translation>Strafe für Konfigurationswechsel:</translation>
+    </message>
+</context>
+<context>
     <name>geocover::gui::TaskProgress</name>
     <message>
         <source>Cancel</source>
@@ -2161,6 +2304,26 @@ Beides lässt sich rückgängig machen.</numerusform>
     <message>
         <source>The travel path is out of date: %1. Plan it again (Travel → Plan Path) before simulating or exporting.</source>
         <translation>Der Verfahrweg ist veraltet: %1. Planen Sie ihn neu (Verfahrweg → Verfahrweg planen), bevor Sie simulieren oder exportieren.</translation>
+    </message>
+    <message>
+        <source>Settings…</source>
+        <translation>Einstellungen…</translation>
+    </message>
+    <message>
+        <source>How the program is simulated: collision margin, floor, camera body, home pose, joint speed, trigger time</source>
+        <translation>Wie das Programm simuliert wird: Kollisionsabstand, Boden, Kamerakörper, Grundstellung, Achsgeschwindigkeit, Auslösezeit</translation>
+    </message>
+    <message>
+        <source>Simulation settings: choose a robot first (the Robot dock)</source>
+        <translation>Simulationseinstellungen: zuerst einen Roboter wählen (Roboter-Dock)</translation>
+    </message>
+    <message>
+        <source>Change simulation settings</source>
+        <translation>Simulationseinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>Simulation settings: %1</source>
+        <translation>Simulationseinstellungen: %1</translation>
     </message>
 </context>
 <context>

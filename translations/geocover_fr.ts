@@ -464,6 +464,14 @@
         <source>Automatic Coverage, Fill Gaps and Optimise Coverage place only viewpoints the robot cell reaches, collision-free (needs a robot in the Robot dock)</source>
         <translation>Couverture automatique, Combler les lacunes et Optimiser la couverture ne placent que des points de vue que la cellule robot atteint sans collision (il faut un robot dans le dock Robot)</translation>
     </message>
+    <message>
+        <source>Si&amp;mulation Settings…</source>
+        <translation>Réglages de si&amp;mulation…</translation>
+    </message>
+    <message>
+        <source>How the robot&apos;s program is simulated: collision margin, floor, camera body, home pose, joint speed, trigger time</source>
+        <translation>Comment le programme du robot est simulé : marge de collision, sol, corps de caméra, position de repos, vitesse des axes, temps de déclenchement</translation>
+    </message>
 </context>
 <context>
     <name>RobotMeshes</name>
@@ -1979,6 +1987,141 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     </message>
 </context>
 <context>
+    <name>geocover::gui::SimulationSettingsDialog</name>
+    <message>
+        <source>Simulation Settings</source>
+        <translation>Réglages de simulation</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Clearance every robot link and the camera keep from the panel and the floor; nearer is a collision</source>
+        <translation>Distance que chaque segment du robot et la caméra gardent du panneau et du sol ; plus près est une collision</translation>
+    </message>
+    <message>
+        <source>At the base&apos;s height</source>
+        <translation>À la hauteur de l&apos;embase</translation>
+    </message>
+    <message>
+        <source>At a height of</source>
+        <translation>À la hauteur</translation>
+    </message>
+    <message>
+        <source>No floor</source>
+        <translation>Pas de sol</translation>
+    </message>
+    <message>
+        <source>The camera body&apos;s edge along its X, Y and Z (the optical axis), behind the lens</source>
+        <translation>Arêtes du corps de la caméra selon X, Y et Z (l&apos;axe optique), derrière l&apos;objectif</translation>
+    </message>
+    <message>
+        <source>The robot family&apos;s home</source>
+        <translation>Position de repos de la famille du robot</translation>
+    </message>
+    <message>
+        <source>These joint angles</source>
+        <translation>Ces angles d&apos;axes</translation>
+    </message>
+    <message>
+        <source>Where the program starts and ends (KUKA 0, −90, 90, 0, 45, 0°; ABB 0, 0, 0, 0, 30, 0°)</source>
+        <translation>Où le programme commence et finit (KUKA 0, −90, 90, 0, 45, 0° ; ABB 0, 0, 0, 0, 30, 0°)</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Share of the joints&apos; speed limits the PTP moves use</source>
+        <translation>Part des vitesses limites des axes utilisée par les mouvements PTP</translation>
+    </message>
+    <message>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+    <message>
+        <source>Full speed in 0.5 s</source>
+        <translation>Pleine vitesse en 0,5 s</translation>
+    </message>
+    <message>
+        <source>Every joint&apos;s acceleration; the lowest value: each joint reaches its full speed in 0.5 s</source>
+        <translation>Accélération de chaque axe ; la plus petite valeur : chaque axe atteint sa pleine vitesse en 0,5 s</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Camera trigger at each viewpoint, added to the dwell</source>
+        <translation>Déclenchement de la caméra à chaque point de vue, ajouté à l&apos;arrêt</translation>
+    </message>
+    <message>
+        <source>Clearances below this distance are measured exactly</source>
+        <translation>Les distances inférieures à cette valeur sont mesurées exactement</translation>
+    </message>
+    <message>
+        <source>What a configuration change costs when the joint solutions are chosen: high values avoid flips at almost any price</source>
+        <translation>Coût d&apos;un changement de configuration dans le choix des solutions articulaires : une valeur élevée les évite presque à tout prix</translation>
+    </message>
+    <message>
+        <source>Measure the clearance at every viewpoint</source>
+        <translation>Mesurer la distance à chaque point de vue</translation>
+    </message>
+    <message>
+        <source>Off: only where a shape comes within the watch distance (faster on big panels)</source>
+        <translation>Désactivé : seulement là où une forme approche à moins de la distance de surveillance (plus rapide sur les grands panneaux)</translation>
+    </message>
+    <message>
+        <source>Collision margin:</source>
+        <translation>Marge de collision :</translation>
+    </message>
+    <message>
+        <source>Floor:</source>
+        <translation>Sol :</translation>
+    </message>
+    <message>
+        <source>Camera body X, Y, Z:</source>
+        <translation>Corps de caméra X, Y, Z :</translation>
+    </message>
+    <message>
+        <source>Home pose:</source>
+        <translation>Position de repos :</translation>
+    </message>
+    <message>
+        <source>A1–A3:</source>
+        <translation>A1–A3 :</translation>
+    </message>
+    <message>
+        <source>A4–A6:</source>
+        <translation>A4–A6 :</translation>
+    </message>
+    <message>
+        <source>Joint speed:</source>
+        <translation>Vitesse des axes :</translation>
+    </message>
+    <message>
+        <source>Joint acceleration:</source>
+        <translation>Accélération des axes :</translation>
+    </message>
+    <message>
+        <source>Camera trigger:</source>
+        <translation>Déclenchement :</translation>
+    </message>
+    <message>
+        <source>Watch distance:</source>
+        <translation>Distance de surveillance :</translation>
+    </message>
+    <message>
+        <source>Flip penalty:</source>
+        <translation>Pénalité de changement de configuration :</translation>
+    </message>
+</context>
+<context>
     <name>geocover::gui::TaskProgress</name>
     <message>
         <source>Cancel</source>
@@ -2161,6 +2304,26 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
     <message>
         <source>The travel path is out of date: %1. Plan it again (Travel → Plan Path) before simulating or exporting.</source>
         <translation>La trajectoire est périmée : %1. Planifiez-la à nouveau (Trajectoire → Planifier la trajectoire) avant de simuler ou d’exporter.</translation>
+    </message>
+    <message>
+        <source>Settings…</source>
+        <translation>Réglages…</translation>
+    </message>
+    <message>
+        <source>How the program is simulated: collision margin, floor, camera body, home pose, joint speed, trigger time</source>
+        <translation>Comment le programme est simulé : marge de collision, sol, corps de caméra, position de repos, vitesse des axes, temps de déclenchement</translation>
+    </message>
+    <message>
+        <source>Simulation settings: choose a robot first (the Robot dock)</source>
+        <translation>Réglages de simulation : choisissez d&apos;abord un robot (panneau Robot)</translation>
+    </message>
+    <message>
+        <source>Change simulation settings</source>
+        <translation>Modifier les réglages de simulation</translation>
+    </message>
+    <message>
+        <source>Simulation settings: %1</source>
+        <translation>Réglages de simulation : %1</translation>
     </message>
 </context>
 <context>

@@ -241,6 +241,8 @@ void MainWindow::createTravelDock(QDockWidget* beside) {
         travel->raise();
         m_travel->simulate();
     });
+    connect(m_actions.simulationSettings, &QAction::triggered, m_travel,
+            &TravelDock::editSimulationSettings);
     m_playback = new PlaybackView(*m_document, *m_travel, m_robotCell->view(), this);
     connect(m_playback, &PlaybackView::viewpointReached, this,
             [this](std::optional<ViewpointKey> key) {

@@ -198,6 +198,10 @@ void createTravelAndHelpMenus(QMainWindow& w, WindowActions& a) {
         a.simulate = m.add(QObject::tr("&Simulate Robot"),
                            QObject::tr("Simulate the robot's program over the travel path: "
                                        "collisions, flips and cycle time (the Travel dock)"));
+        a.simulationSettings =
+            m.add(QObject::tr("Si&mulation Settings…"),
+                  QObject::tr("How the robot's program is simulated: collision margin, floor, "
+                              "camera body, home pose, joint speed, trigger time"));
         a.plannerMenu = m.submenu(QObject::tr("Pla&nner"));
         a.plannerGroup = new QActionGroup(&w);
         a.postMenu = m.submenu(QObject::tr("P&ost-Processor"));

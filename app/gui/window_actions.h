@@ -65,6 +65,7 @@ struct WindowActions {
     // Travel
     QAction* planPath = nullptr;
     QAction* simulate = nullptr; ///< the robot's program over the travel path (Travel dock)
+    QAction* simulationSettings = nullptr; ///< the cell's simulation settings (a dialog)
     QMenu* plannerMenu = nullptr;
     QActionGroup* plannerGroup = nullptr; ///< data = planner id
     QMenu* postMenu = nullptr;

@@ -27,13 +27,20 @@ struct CellSimulation {
     int unreachable() const;
 };
 
-/// The cell's collision options as `geocover-cli simulate` takes them by default: the camera
-/// mount, a 10 mm margin, the floor at the base's height, a 100 × 100 × 150 mm camera body.
+/// The collision options of `s` with the floor at `baseZ` unless it gives its own (the watch
+/// distance at least the margin, the camera body behind the lens); base and mount left identity.
+motion::CollisionOptions simulationCollisionOptions(const CellSimulationSettings& s, double baseZ);
+/// The cell's: its simulation settings with its base and camera mount.
 motion::CollisionOptions simulationCollisionOptions(const RobotCell& cell);
-/// The settings the workstation simulates with, as the CLI's defaults: the family's home pose
-/// (KUKA 0, −90, 90, 0, 45, 0°; ABB 0, 0, 0, 0, 30, 0°; else zero), the model's joint limits,
-/// and the travel path's own approach (clearance) and dwell.
+/// The settings `s` gives for `model`: the home pose (the family's when none: KUKA 0, −90, 90,
+/// 0, 45, 0°; ABB 0, 0, 0, 0, 30, 0°; else zero), the model's joint limits scaled by the speed
+/// factor, the trigger, the flip penalty. Approach, LIN speed and dwell keep their defaults.
+/// Throws InputError when the home pose is outside the model's joint limits.
 motion::SimulationSettings simulationSettings(const robot::RobotModel& model,
+                                              const CellSimulationSettings& s);
+/// The settings the workstation simulates the cell with: the cell's, with the travel path's
+/// own approach (clearance), LIN speed and dwell.
+motion::SimulationSettings simulationSettings(const robot::RobotModel& model, const RobotCell& cell,
                                               const planning::MoveSettings& travel);
 
 } // namespace geocover::document

@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QString>
 #include <array>
+#include <optional>
 
 namespace geocover::robot {
 struct ReachOptions;
@@ -25,6 +26,29 @@ inline constexpr double kMinPlacementStepMm = 10.0;
 inline constexpr double kMaxPlacementStepMm = 10000.0;
 /// The base heights the placement search accepts (mm, either sign) and their largest step.
 inline constexpr double kMaxPlacementHeightMm = 10000.0;
+/// The largest margin, floor height, camera edge and watch distance a simulation accepts (mm).
+inline constexpr double kMaxSimulationLengthMm = 10000.0;
+
+/// How the cell's program is simulated: the collision margin and bodies, the home pose, the
+/// joints' speed and the per-viewpoint times (geocover-cli simulate's options, docs/motion.md).
+/// The workstation's simulation uses them; `simulate` and `export --robot` on the project too,
+/// unless an option is given. The defaults are the CLI's.
+struct CellSimulationSettings {
+    double marginMm = 10.0; ///< clearance every shape keeps from the panel and the floor
+    bool withFloor = true;
+    std::optional<double> floorZMm; ///< world z of the floor; none: the base's z
+    std::array<double, 3> cameraBoxMm{100.0, 100.0, 150.0}; ///< along the camera's X, Y, Z
+    std::optional<std::array<double, 6>> homeDeg;           ///< none: the family's home
+    double speedFactor = 1.0; ///< fraction of the joints' speed limits, (0, 1]
+    /// Joint accelerations (deg/s²); none: each joint reaches full speed in 0.5 s.
+    std::optional<std::array<double, 6>> accelDegS2;
+    double triggerS = 0.1;     ///< camera trigger at each viewpoint
+    double watchMm = 100.0;    ///< clearances below this are measured exactly
+    double flipPenaltyS = 1e4; ///< cost of a configuration change in the sequencing
+    bool measureEveryViewpoint = true;
+
+    bool operator==(const CellSimulationSettings&) const = default;
+};
 
 struct RobotCell {
     /// A robot of the robot library (file name without ".urdf"); empty when robotFile is given.
@@ -57,6 +81,7 @@ struct RobotCell {
     double placementZMaxMm = 0.0;
     double placementZStepMm = 0.0; ///< 0: the base's own z only
     bool searchesHeight() const { return placementZStepMm > 0.0; }
+    CellSimulationSettings simulation;
     QJsonObject extras; ///< unknown fields of a newer file, written back
 
     bool operator==(const RobotCell&) const = default;
@@ -80,5 +105,8 @@ XyzAbc xyzAbcFromFrame(const planning::RigidTransform& frame);
 /// used: no robot or both id and file, a non-finite number, a threshold, tolerance or placement
 /// search value out of its range.
 void validateCell(const RobotCell& cell);
+/// Throws InputError naming the first value out of range (the home pose is checked against the
+/// robot's limits when it is simulated).
+void validateSimulationSettings(const CellSimulationSettings& settings);
 
 } // namespace geocover::document

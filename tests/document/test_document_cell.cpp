@@ -11,6 +11,7 @@
 #include "robot/robot_library.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -63,6 +64,18 @@ RobotCell richCell() {
     cell.placementZMinMm = -200.0;
     cell.placementZMaxMm = 900.0;
     cell.placementZStepMm = 300.0;
+    CellSimulationSettings& sim = cell.simulation;
+    sim.marginMm = 25.0;
+    sim.withFloor = false;
+    sim.floorZMm = -450.0;
+    sim.cameraBoxMm = {80.0, 90.0, 120.0};
+    sim.homeDeg = std::array<double, 6>{0.0, -80.0, 85.0, 0.0, 40.0, 10.0};
+    sim.speedFactor = 0.5;
+    sim.accelDegS2 = std::array<double, 6>{100.0, 90.0, 80.0, 200.0, 200.0, 300.0};
+    sim.triggerS = 0.25;
+    sim.watchMm = 150.0;
+    sim.flipPenaltyS = 60.0;
+    sim.measureEveryViewpoint = false;
     return cell;
 }
 
@@ -178,6 +191,9 @@ void TestDocumentCell::cellRoundTripsInFormat12() {
     QCOMPARE(json["cell"]["tolerance"]["standoff_mm"].toDouble(), 40.0);
     QCOMPARE(json["cell"]["placement_search"]["yaw_min_deg"].toDouble(), -45.0);
     QCOMPARE(json["cell"]["placement_search"]["step_mm"].toDouble(), 150.0);
+    QCOMPARE(json["cell"]["simulation"]["speed_factor"].toDouble(), 0.5);
+    QCOMPARE(json["cell"]["simulation"]["home_deg"][2].toDouble(), 85.0);
+    QCOMPARE(json["cell"]["simulation"]["floor"].toBool(), false);
 
     Document loaded;
     loaded.load(path);
@@ -354,6 +370,7 @@ void TestDocumentCell::cellWithoutTheNewerFieldsHasTheirDefaults() {
     QJsonObject cell = json["cell"].toObject();
     cell.remove("tolerance");
     cell.remove("placement_search");
+    cell.remove("simulation");
     json["cell"] = cell;
     writeJson(path, json);
     Document loaded;
@@ -368,6 +385,7 @@ void TestDocumentCell::cellWithoutTheNewerFieldsHasTheirDefaults() {
     expected.placementZMinMm = defaults.placementZMinMm;
     expected.placementZMaxMm = defaults.placementZMaxMm;
     expected.placementZStepMm = defaults.placementZStepMm;
+    expected.simulation = {};
     QVERIFY(!expected.searchesHeight());
     QVERIFY(*loaded.cell() == expected);
     QCOMPARE(loaded.cell()->reachOptions().tolerance, robot::ViewpointTolerance{});
@@ -403,6 +421,16 @@ void TestDocumentCell::damagedCellIsOneMessage_data() {
                                   << QJsonValue(QJsonObject{
                                          {"z_min_mm", 900}, {"z_max_mm", 0}, {"z_step_mm", 100}})
                                   << QString("cell.placement_search: expected z_min_mm");
+    QTest::newRow("speed") << QString("simulation") << QJsonValue(QJsonObject{{"speed_factor", 0}})
+                           << QString("cell.simulation.speed_factor");
+    QTest::newRow("camera box") << QString("simulation")
+                                << QJsonValue(QJsonObject{{"camera_box_mm", QJsonArray{1, 2}}})
+                                << QString("cell.simulation.camera_box_mm: expected 3 numbers");
+    QTest::newRow("home") << QString("simulation")
+                          << QJsonValue(QJsonObject{{"home_deg", QJsonArray{0, 0, 0, 0, 0, "x"}}})
+                          << QString("cell.simulation.home_deg[5]");
+    QTest::newRow("margin") << QString("simulation") << QJsonValue(QJsonObject{{"margin_mm", -1}})
+                            << QString("cell.simulation.margin_mm");
     QTest::newRow("height step") << QString("placement_search")
                                  << QJsonValue(QJsonObject{{"z_step_mm", -5}})
                                  << QString("cell.placement_search.z_step_mm");

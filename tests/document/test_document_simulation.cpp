@@ -4,7 +4,7 @@
 // each; the result is dropped when the cell, the placement, the travel path or a set's nodes
 // change (and kept when a set is only renamed); a travel path out of date (the panel moved
 // since it was planned) is refused, also after saving and reopening; Cancel; every failure one
-// message.
+// message. The cell's simulation settings are the ones it runs with.
 #include "../support/library_robots.h"
 #include "document/cell_simulation.h"
 #include "document/document.h"
@@ -286,6 +286,70 @@ private slots:
         QVERIFY(simulate(d));
         d.undoStack()->undo();
         QVERIFY(!d.simulation());
+    }
+
+    // The cell's simulation settings (the Travel dock's Settings) are what the simulation runs
+    // with: half the joint speed makes every PTP at least as long and the cycle longer; the
+    // trigger adds to the hold; the home pose, margin, floor and camera body reach the motion
+    // core; a change drops the result and Undo brings the old settings back. A home pose outside
+    // the joint limits is one message.
+    void theCellsSimulationSettingsAreUsed() {
+        TestRobots robots;
+        Document d;
+        makeCell(d, robots, 3);
+        QVERIFY(simulate(d));
+        const auto before = d.simulation();
+        RobotCell slow = kr16Cell();
+        CellSimulationSettings& s = slow.simulation;
+        s.speedFactor = 0.5;
+        s.triggerS = 0.4;
+        s.homeDeg = std::array<double, 6>{0.0, -80.0, 80.0, 0.0, 40.0, 0.0};
+        s.marginMm = 5.0;
+        s.withFloor = false;
+        s.cameraBoxMm = {60.0, 70.0, 80.0};
+        d.setCell(slow);
+        QVERIFY(!d.simulation());
+        QVERIFY(simulate(d));
+        const auto after = d.simulation();
+        QCOMPARE(after->holdS(), 2.0 + 0.4);
+        QCOMPARE_LE(std::abs(after->settings.home[1] - (-80.0 * kDeg)), 1e-12);
+        QCOMPARE_LE(std::abs(after->settings.home[4] - 40.0 * kDeg), 1e-12);
+        for (std::size_t j = 0; j < robot::kJointCount; ++j)
+            QCOMPARE_LE(std::abs(after->settings.limits.velocity[j] -
+                                 0.5 * before->settings.limits.velocity[j]),
+                        1e-9);
+        QCOMPARE(after->collision.marginMm, 5.0);
+        QCOMPARE(after->collision.withFloor, false);
+        QCOMPARE(after->collision.camera.size, geometry::Vec3(60.0, 70.0, 80.0));
+        QCOMPARE(after->collision.camera.center, geometry::Vec3(0.0, 0.0, -40.0));
+        // The middle moves (viewpoint to viewpoint) have the same joints at half the speed.
+        const auto& a = before->result.moves;
+        const auto& b = after->result.moves;
+        QCOMPARE(a.size(), b.size());
+        for (std::size_t k = 1; k + 1 < a.size(); ++k) {
+            QCOMPARE(a[k].joints, b[k].joints);
+            QVERIFY2(b[k].timeS > a[k].timeS,
+                     qPrintable(QStringLiteral("%1 %2").arg(a[k].timeS).arg(b[k].timeS)));
+        }
+        QVERIFY(after->result.cycleTimeS > before->result.cycleTimeS + 3 * 0.3);
+
+        d.undoStack()->undo();
+        QCOMPARE(d.cell()->simulation, CellSimulationSettings{});
+        RobotCell bent = kr16Cell();
+        bent.simulation.homeDeg = std::array<double, 6>{0.0, -80.0, 80.0, 0.0, 179.0, 0.0};
+        d.setCell(bent);
+        try {
+            d.requestSimulation();
+            QFAIL("a home pose outside the limits was simulated");
+        } catch (const InputError& e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QLatin1String("home pose")), e.what());
+        }
+        QVERIFY(!d.isSimulationRunning());
+        // A setting out of range is refused before it becomes the cell.
+        RobotCell fast = kr16Cell();
+        fast.simulation.speedFactor = 1.5;
+        QVERIFY_THROWS_EXCEPTION(InputError, d.setCell(fast));
+        QCOMPARE(d.cell()->simulation.homeDeg, bent.simulation.homeDeg);
     }
 
     void cancels() {

@@ -4,7 +4,7 @@
 // in the viewport to each move's end joints (and between them mid-move); Play advances it; a
 // panel placed through a viewpoint marks the slider red and draws the link at fault red; the
 // camera's frustum and footprint follow the robot through the moves, drawn beside the placed
-// panel.
+// panel; Travel → Simulation Settings sets what the next simulation runs with.
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
@@ -19,10 +19,15 @@
 #include "viewport/live_camera_object.h"
 #include "viewport/scene.h"
 #include "viewport/viewport.h"
+#include "widgets/simulation_settings_dialog.h"
 #include "widgets/timeline_widget.h"
 #include "widgets/travel_dock.h"
 
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -262,6 +267,77 @@ private slots:
         doc().setPlacement(translation(geometry::Vec3(0, 0, -2500)));
         QVERIFY(!robotView().drawnLiveCamera());
         QVERIFY(!scene.liveCameraObject().isShown());
+    }
+
+    // Travel → Simulation Settings: without a robot one message; with one, the dialog shows the
+    // cell's settings, OK makes the form's the cell's (one undo step) and the next simulation
+    // runs with them (the trigger in the hold, the own home pose, half the speed); Restore
+    // Defaults gives the CLI's defaults.
+    void simulationSettingsDialogSetsTheCells() {
+        QSignalSpy problems(&dock(), &TravelDock::problem);
+        m_window->actions().simulationSettings->trigger();
+        QCOMPARE(problems.count(), 1);
+        QVERIFY(!dock().findChild<SimulationSettingsDialog*>());
+        auto* button = dock().findChild<QPushButton*>(QStringLiteral("simulationSettings"));
+        QVERIFY(button && !button->isEnabled());
+
+        setUpCell(translation(geometry::Vec3(0, 0, -3000)));
+        QVERIFY(button->isEnabled());
+        simulate();
+        const double before = doc().simulation()->result.cycleTimeS;
+        m_window->actions().simulationSettings->trigger();
+        auto* dialog = dock().findChild<SimulationSettingsDialog*>();
+        QVERIFY(dialog && dialog->isVisible());
+        QCOMPARE(dialog->settings(), document::CellSimulationSettings{});
+        for (const char* name : {"simSpeed", "simTrigger", "simMargin", "simHomeJ1", "simHomeJ2",
+                                 "simHomeJ3", "simHomeJ4", "simHomeJ5", "simHomeJ6"})
+            QVERIFY2(dialog->findChild<QDoubleSpinBox*>(QLatin1String(name)), name);
+        const auto spin = [&](const char* name) {
+            return dialog->findChild<QDoubleSpinBox*>(QLatin1String(name));
+        };
+        spin("simSpeed")->setValue(50.0);
+        spin("simTrigger")->setValue(0.5);
+        spin("simMargin")->setValue(4.0);
+        dialog->findChild<QComboBox*>(QStringLiteral("simHome"))->setCurrentIndex(1);
+        QVERIFY(spin("simHomeJ2")->isEnabled());
+        const std::array<double, 6> home{0.0, -80.0, 80.0, 0.0, 40.0, 0.0};
+        for (int k = 0; k < 6; ++k)
+            spin(qPrintable(QStringLiteral("simHomeJ%1").arg(k + 1)))
+                ->setValue(home[static_cast<std::size_t>(k)]);
+        dialog->findChild<QComboBox*>(QStringLiteral("simFloor"))->setCurrentIndex(2);
+        QVERIFY(!dialog->findChild<QDoubleSpinBox*>(QStringLiteral("simFloorZ"))->isEnabled());
+        dialog->grab().save(QStringLiteral("gui-simulation-settings.png")); // to look at
+        const int steps = doc().undoStack()->count();
+        dialog->accept();
+        const document::CellSimulationSettings& s = doc().cell()->simulation;
+        QCOMPARE(s.speedFactor, 0.5);
+        QCOMPARE(s.triggerS, 0.5);
+        QCOMPARE(s.marginMm, 4.0);
+        QCOMPARE(s.homeDeg, std::optional(home));
+        QCOMPARE(s.withFloor, false);
+        QCOMPARE(doc().undoStack()->count(), steps + 1);
+        QCOMPARE(doc().undoStack()->undoText(), TravelDock::tr("Change simulation settings"));
+        QVERIFY(!doc().simulation());
+        simulate();
+        const auto sim = doc().simulation();
+        QCOMPARE(sim->holdS(), 2.0 + 0.5);
+        QCOMPARE_LE(std::abs(sim->settings.home[1] + 80.0 * M_PI / 180.0), 1e-12);
+        QCOMPARE(sim->collision.withFloor, false);
+        QVERIFY(sim->result.cycleTimeS > before);
+
+        // Opened again it shows them; Restore Defaults, OK: the defaults, and Undo the above.
+        QTRY_VERIFY(!dock().findChild<SimulationSettingsDialog*>()); // closed ones are deleted
+        m_window->actions().simulationSettings->trigger();
+        dialog = dock().findChild<SimulationSettingsDialog*>();
+        QVERIFY(dialog);
+        QCOMPARE(dialog->settings(), s);
+        auto* buttons = dialog->findChild<QDialogButtonBox*>();
+        buttons->button(QDialogButtonBox::RestoreDefaults)->click();
+        QCOMPARE(dialog->settings(), document::CellSimulationSettings{});
+        dialog->reject();
+        QCOMPARE(doc().cell()->simulation.speedFactor, 0.5); // Cancel changes nothing
+        doc().undoStack()->undo();
+        QCOMPARE(doc().cell()->simulation, document::CellSimulationSettings{});
     }
 };
 

@@ -198,6 +198,76 @@ private slots:
         QVERIFY2(linClash.err.contains("approach_speed_mm_s"), linClash.err.constData());
     }
 
+    // The cell's simulation settings (the workstation's Simulation Settings) are what simulate
+    // and export --robot take on the project: the same cycle as the workstation, the settings in
+    // the JSON; each option given overrides its part; a saved home outside the limits is one
+    // message naming the project's cell.
+    void projectsSimulationSettingsAreTheDefaults() {
+        testing::LibraryRobots robots;
+        document::Document d;
+        makeProject(d, robots, planning::MoveSettings{});
+        document::RobotCell cell = *d.cell();
+        document::CellSimulationSettings& s = cell.simulation;
+        s.speedFactor = 0.5;
+        s.triggerS = 0.4;
+        s.marginMm = 5.0;
+        s.watchMm = 50.0;
+        s.cameraBoxMm = {60.0, 70.0, 80.0};
+        s.homeDeg = std::array<double, 6>{0.0, -80.0, 80.0, 0.0, 40.0, 0.0};
+        s.flipPenaltyS = 100.0;
+        d.setCell(cell);
+        d.requestSimulation();
+        QVERIFY(d.waitForSimulation(120000) && d.simulation());
+        const double documentCycle = d.simulation()->result.cycleTimeS;
+        const QString project = m_dir.filePath("settings.cppproj");
+        d.save(project);
+
+        const QString out = m_dir.filePath("settings.sim.json");
+        const Run r = cli({"simulate", project, "-o", out});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject json = readJson(out);
+        const QJsonObject settings = json.value("settings").toObject();
+        QCOMPARE(settings.value("margin_mm").toDouble(), 5.0);
+        QCOMPARE(settings.value("watch_mm").toDouble(), 50.0);
+        QCOMPARE(settings.value("trigger_s").toDouble(), 0.4);
+        QCOMPARE(settings.value("flip_penalty_s").toDouble(), 100.0);
+        QCOMPARE(settings.value("camera_box_mm").toArray().at(2).toDouble(), 80.0);
+        QCOMPARE_LE(std::abs(settings.value("home_deg").toArray().at(1).toDouble() + 80.0), 1e-9);
+        QCOMPARE_LE(std::abs(json.value("cycle_time_s").toDouble() - documentCycle), 1e-9);
+        const Run e = cli({"export", project, "--post", "kuka-krl", "-o",
+                           m_dir.filePath("settings.src")});
+        QVERIFY2(e.status == 0, e.err.constData());
+        QCOMPARE_LE(
+            std::abs(e.json().value("robot").toObject().value("cycle_time_s").toDouble() -
+                     documentCycle),
+            1e-9);
+
+        // Options given override their part: full speed and the CLI's trigger are faster.
+        const Run fast = cli({"simulate", project, "--speed", "1", "--trigger", "0.1"});
+        QVERIFY2(fast.status == 0, fast.err.constData());
+        QCOMPARE(fast.json().value("settings").toObject().value("trigger_s").toDouble(), 0.1);
+        QCOMPARE(fast.json().value("settings").toObject().value("margin_mm").toDouble(), 5.0);
+        QVERIFY(fast.json().value("cycle_time_s").toDouble() < documentCycle - 3 * 0.3);
+
+        // A saved home outside A5's ±130° (a file edited by hand): one line naming it.
+        QJsonObject file = readJson(project);
+        QJsonObject savedCell = file["cell"].toObject();
+        QJsonObject simulation = savedCell["simulation"].toObject();
+        simulation["home_deg"] = QJsonArray{0, -80, 80, 0, 170, 0};
+        savedCell["simulation"] = simulation;
+        file["cell"] = savedCell;
+        const QString bent = m_dir.filePath("bent-home.cppproj");
+        QFile f(bent);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(file).toJson());
+        f.close();
+        const Run refused = cli({"simulate", bent});
+        QCOMPARE(refused.status, 2);
+        QVERIFY2(refused.err.contains("project's robot cell: the home pose"),
+                 refused.err.constData());
+        QCOMPARE(refused.err.trimmed().count('\n'), 0);
+    }
+
     void staleProjectPathIsRefusedUntilReplanned() {
         // The panel moved 60 mm after the path was planned: the saved viewpoints moved with it
         // in the world, the stored path did not. simulate and export refuse it in one message

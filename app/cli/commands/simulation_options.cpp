@@ -1,6 +1,7 @@
 #include "commands/simulation_options.h"
 
 #include "cli_support.h"
+#include "document/cell_simulation.h"
 #include "document/document.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
@@ -13,28 +14,36 @@
 namespace geocover::cli {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
-/// The home pose: --home (degrees), else one the family's robots park in.
-robot::JointVector homePose(const QCommandLineParser& parser, const robot::RobotModel& model) {
-    robot::JointVector home = motion::defaultHome(model);
-    if (parser.isSet("home")) {
-        const auto v = parseNumbers(parser.value("home"), "home");
-        for (std::size_t i = 0; i < robot::kJointCount; ++i)
-            home[i] = v[i] * kDeg;
+/// The simulation settings: the project's cell's (`saved`) or the defaults, each option given
+/// replacing its part.
+document::CellSimulationSettings simulationSettingsOf(const QCommandLineParser& parser,
+                                                      const RobotCellArgs& cell) {
+    document::CellSimulationSettings s =
+        cell.saved ? cell.saved->simulation : document::CellSimulationSettings{};
+    if (parser.isSet("margin"))
+        s.marginMm = positiveOption(parser, "margin", true);
+    if (parser.isSet("watch"))
+        s.watchMm = positiveOption(parser, "watch", true);
+    if (parser.isSet("no-floor"))
+        s.withFloor = false;
+    if (parser.isSet("floor")) {
+        s.withFloor = !parser.isSet("no-floor");
+        s.floorZMm = parseNumber(parser.value("floor"), "floor");
     }
-    if (!robot::withinLimits(model, home))
-        throw InputError("--home: the pose is outside the joint limits of " + model.name);
-    return home;
-}
-
-motion::JointMotionLimits limitsOption(const QCommandLineParser& parser,
-                                       const robot::RobotModel& model) {
-    const double speed = positiveOption(parser, "speed", false);
-    if (speed > 1.0)
-        throw InputError("--speed: expected a factor in (0, 1], got '" +
-                         parser.value("speed").toStdString() + "'");
-    std::optional<std::array<double, robot::kJointCount>> accel;
+    if (parser.isSet("camera-box")) {
+        const auto box = parseNumbers(parser.value("camera-box"), "camera-box", 3);
+        s.cameraBoxMm = {box[0], box[1], box[2]};
+        if (!(s.cameraBoxMm[0] > 0 && s.cameraBoxMm[1] > 0 && s.cameraBoxMm[2] > 0))
+            throw InputError("--camera-box: expected three positive edge lengths (mm)");
+    }
+    if (parser.isSet("home"))
+        s.homeDeg = parseNumbers(parser.value("home"), "home");
+    if (parser.isSet("speed")) {
+        s.speedFactor = positiveOption(parser, "speed", false);
+        if (s.speedFactor > 1.0)
+            throw InputError("--speed: expected a factor in (0, 1], got '" +
+                             parser.value("speed").toStdString() + "'");
+    }
     if (parser.isSet("accel")) {
         const QString text = parser.value("accel");
         std::array<double, robot::kJointCount> a{};
@@ -42,15 +51,19 @@ motion::JointMotionLimits limitsOption(const QCommandLineParser& parser,
             a = parseNumbers(text, "accel");
         else
             a.fill(parseNumber(text, "accel"));
-        for (double& v : a) {
+        for (const double v : a)
             if (!(v > 0))
                 throw InputError("--accel: expected positive accelerations (deg/s²), got '" +
                                  text.toStdString() + "'");
-            v *= kDeg;
-        }
-        accel = a;
+        s.accelDegS2 = a;
     }
-    return motion::motionLimits(model, speed, accel);
+    if (parser.isSet("trigger"))
+        s.triggerS = positiveOption(parser, "trigger", true);
+    if (parser.isSet("flip-penalty"))
+        s.flipPenaltyS = positiveOption(parser, "flip-penalty", true);
+    if (parser.isSet("near-clearance-only"))
+        s.measureEveryViewpoint = false;
+    return s;
 }
 
 } // namespace
@@ -119,24 +132,16 @@ double positiveOption(const QCommandLineParser& parser, const QString& option, b
 
 host::ProgramCell programCell(const QCommandLineParser& parser, const RobotCellArgs& cell) {
     host::ProgramCell out = host::defaultProgramCell(cell.model, *cell.solver, cell.reach);
-    motion::CollisionOptions& c = out.collision;
-    c.marginMm = positiveOption(parser, "margin", true);
-    c.watchMm = std::max(c.marginMm, positiveOption(parser, "watch", true));
-    c.withFloor = !parser.isSet("no-floor");
-    c.floorZ = parser.isSet("floor") ? parseNumber(parser.value("floor"), "floor")
-                                     : cell.reach.base.translation.z();
-    const auto box = parseNumbers(parser.value("camera-box"), "camera-box", 3);
-    if (!(box[0] > 0 && box[1] > 0 && box[2] > 0))
-        throw InputError("--camera-box: expected three positive edge lengths (mm)");
-    c.camera.size = geometry::Vec3(box[0], box[1], box[2]);
-    c.camera.center = geometry::Vec3(0, 0, -0.5 * box[2]);
-
-    motion::SimulationSettings& s = out.settings;
-    s.home = homePose(parser, cell.model);
-    s.limits = limitsOption(parser, cell.model);
-    s.triggerS = positiveOption(parser, "trigger", true);
-    s.sequence.flipPenaltyS = positiveOption(parser, "flip-penalty", true);
-    s.measureEveryViewpoint = !parser.isSet("near-clearance-only");
+    const document::CellSimulationSettings s = simulationSettingsOf(parser, cell);
+    document::validateSimulationSettings(s); // "robot cell: simulation margin (mm): ..."
+    out.collision = document::simulationCollisionOptions(s, cell.reach.base.translation.z());
+    try {
+        out.settings = document::simulationSettings(cell.model, s);
+    } catch (const InputError&) {
+        throw InputError((parser.isSet("home") ? "--home: the pose"
+                                               : "the project's robot cell: the home pose") +
+                         std::string(" is outside the joint limits of ") + cell.model.name);
+    }
     return out;
 }
 

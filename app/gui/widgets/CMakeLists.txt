@@ -15,6 +15,7 @@ add_library(geocover_gui_widgets STATIC
     reach_text.cpp
     robot_dock.cpp
     shortcuts_dialog.cpp
+    simulation_settings_dialog.cpp
     timeline_widget.cpp
     tolerant_spin_box.cpp
     travel_dock.cpp

@@ -4,6 +4,7 @@
 #include "document/document.h"
 #include "document/travel_staleness.h"
 #include "geometry/error.h"
+#include "widgets/simulation_settings_dialog.h"
 #include "widgets/timeline_widget.h"
 
 #include <QFormLayout>
@@ -53,6 +54,7 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     : QWidget(parent)
     , m_document(document)
     , m_simulate(new QPushButton(tr("Simulate"), this))
+    , m_settings(new QPushButton(tr("Settings…"), this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_progress(new QProgressBar(this))
     , m_status(new QLabel(this))
@@ -67,6 +69,9 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     m_simulate->setObjectName(QStringLiteral("simulateRobot"));
     m_simulate->setToolTip(tr("Simulate the robot's program over the travel path: joint "
                               "solutions, collisions and cycle time"));
+    m_settings->setObjectName(QStringLiteral("simulationSettings"));
+    m_settings->setToolTip(tr("How the program is simulated: collision margin, floor, camera "
+                              "body, home pose, joint speed, trigger time"));
     m_cancel->setObjectName(QStringLiteral("cancelSimulation"));
     m_progress->setObjectName(QStringLiteral("simulationProgress"));
     m_progress->setRange(0, 1000);
@@ -91,6 +96,7 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
 
     auto* run = new QHBoxLayout;
     run->addWidget(m_simulate);
+    run->addWidget(m_settings);
     run->addWidget(m_progress, 1);
     run->addWidget(m_cancel);
     auto* figures = new QFormLayout;
@@ -109,6 +115,9 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
 
     using document::Document;
     connect(m_simulate, &QPushButton::clicked, this, &TravelDock::simulate);
+    connect(m_settings, &QPushButton::clicked, this, &TravelDock::editSimulationSettings);
+    connect(document, &Document::cellChanged, this,
+            [this] { m_settings->setEnabled(m_document && m_document->cell()); });
     connect(m_cancel, &QPushButton::clicked, this, [this] {
         if (m_document)
             m_document->cancelSimulation();
@@ -130,6 +139,7 @@ TravelDock::TravelDock(document::Document* document, QWidget* parent)
     for (const auto signal : {&Document::setAdded, &Document::setRemoved, &Document::setChanged})
         connect(document, signal, this, &TravelDock::showStaleness);
     setRunning(false);
+    m_settings->setEnabled(document->cell().has_value());
     showSimulation();
     showStaleness();
 }
@@ -159,6 +169,30 @@ void TravelDock::showStaleness() {
     m_stale->setText(tr("The travel path is out of date: %1. Plan it again (Travel → Plan "
                         "Path) before simulating or exporting.")
                          .arg(stalenessMessage(stale)));
+}
+
+void TravelDock::editSimulationSettings() {
+    if (!m_document || !m_document->cell()) {
+        emit problem(tr("Simulation settings: choose a robot first (the Robot dock)"));
+        return;
+    }
+    auto* dialog = new SimulationSettingsDialog(m_document->cell()->simulation, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this,
+            [this, dialog] { applySimulationSettings(dialog->settings()); });
+    dialog->open();
+}
+
+void TravelDock::applySimulationSettings(const document::CellSimulationSettings& settings) {
+    if (!m_document || !m_document->cell())
+        return;
+    document::RobotCell cell = *m_document->cell();
+    cell.simulation = settings;
+    try {
+        m_document->setCell(cell, tr("Change simulation settings"));
+    } catch (const InputError& e) {
+        emit problem(tr("Simulation settings: %1").arg(QString::fromStdString(e.what())));
+    }
 }
 
 void TravelDock::simulate() {

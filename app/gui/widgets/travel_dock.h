@@ -16,6 +16,7 @@ class QTableWidget;
 namespace geocover::document {
 class Document;
 struct CellSimulation;
+struct CellSimulationSettings;
 } // namespace geocover::document
 
 namespace geocover::gui {
@@ -37,6 +38,13 @@ public:
 
     /// Starts the simulation (Travel → Simulate Robot); a refusal goes to problem().
     void simulate();
+    /// Opens the Simulation Settings dialog for the cell (Travel → Simulation Settings, the
+    /// dock's Settings…); OK makes its settings the cell's, one undo step. Without a cell, a
+    /// problem().
+    void editSimulationSettings();
+    /// The cell's simulation settings become `settings` (one undo step, nothing when equal); a
+    /// refusal goes to problem().
+    void applySimulationSettings(const document::CellSimulationSettings& settings);
     TimelineWidget& timeline() const { return *m_timeline; }
     /// The program at the timeline's time; nullopt without a simulation.
     std::optional<motion::PlaybackState> playbackState() const;
@@ -61,6 +69,7 @@ private:
 
     QPointer<document::Document> m_document;
     QPushButton* m_simulate;
+    QPushButton* m_settings;
     QPushButton* m_cancel;
     QProgressBar* m_progress;
     QLabel* m_status;

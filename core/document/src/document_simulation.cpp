@@ -61,7 +61,8 @@ void Document::requestSimulation() {
     simulation->reach = simulation->cell.reachOptions(&m_data.camera);
     simulation->robot = robotProvider()->load(simulation->cell); // InputError in one line
     simulation->collision = simulationCollisionOptions(simulation->cell);
-    simulation->settings = simulationSettings(*simulation->robot.model, travel.path.settings);
+    simulation->settings =
+        simulationSettings(*simulation->robot.model, simulation->cell, travel.path.settings);
     simulation->stops = travel.path.order;
     job->simulation = std::move(simulation);
     job->panel = panelMesh()->mesh();

@@ -96,6 +96,33 @@ void validateCell(const RobotCell& cell) {
                  "placement height to (mm)");
     if (cell.searchesHeight() && !(cell.placementZMinMm <= cell.placementZMaxMm))
         throw InputError("robot cell: placement height range: expected from <= to");
+    validateSimulationSettings(cell.simulation);
+}
+
+void validateSimulationSettings(const CellSimulationSettings& s) {
+    requireRange(s.marginMm, 0.0, kMaxSimulationLengthMm, "simulation margin (mm)");
+    if (s.floorZMm)
+        requireRange(*s.floorZMm, -kMaxSimulationLengthMm, kMaxSimulationLengthMm,
+                     "simulation floor z (mm)");
+    for (const double edge : s.cameraBoxMm)
+        if (!(edge > 0.0 && edge <= kMaxSimulationLengthMm))
+            throw InputError("robot cell: simulation camera body: expected edges in (0, " +
+                             std::to_string(kMaxSimulationLengthMm) + "] mm");
+    if (s.homeDeg)
+        for (const double q : *s.homeDeg)
+            requireRange(q, -360.0, 360.0, "simulation home pose (degrees)");
+    if (!(s.speedFactor > 0.0 && s.speedFactor <= 1.0))
+        throw InputError("robot cell: simulation speed: expected a fraction in (0, 1] of the "
+                         "joints' speed limits, got " +
+                         std::to_string(s.speedFactor));
+    if (s.accelDegS2)
+        for (const double a : *s.accelDegS2)
+            if (!(a > 0.0 && std::isfinite(a)))
+                throw InputError("robot cell: simulation acceleration: expected positive "
+                                 "joint accelerations (deg/s²)");
+    requireRange(s.triggerS, 0.0, 3600.0, "simulation trigger time (s)");
+    requireRange(s.watchMm, 0.0, kMaxSimulationLengthMm, "simulation watch distance (mm)");
+    requireRange(s.flipPenaltyS, 0.0, 1e9, "simulation flip penalty (s)");
 }
 
 } // namespace geocover::document
