@@ -1305,6 +1305,10 @@ Beides lässt sich rückgängig machen.</numerusform>
         <source>%1, reachable viewpoints only</source>
         <translation>%1, nur erreichbare Blickpunkte</translation>
     </message>
+    <message>
+        <source>Export Program: the travel path was out of date (%1); planned it again</source>
+        <translation>Programm exportieren: der Verfahrweg war veraltet (%1); neu geplant</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>

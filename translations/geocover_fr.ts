@@ -1305,6 +1305,10 @@ Dans les deux cas, l&apos;opération peut être annulée.</numerusform>
         <source>%1, reachable viewpoints only</source>
         <translation>%1, points de vue atteignables uniquement</translation>
     </message>
+    <message>
+        <source>Export Program: the travel path was out of date (%1); planned it again</source>
+        <translation>Exporter le programme : la trajectoire n&apos;était plus à jour (%1) ; replanifiée</translation>
+    </message>
 </context>
 <context>
     <name>geocover::gui::MessageLog</name>

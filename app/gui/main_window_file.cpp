@@ -22,6 +22,7 @@
 #include "viewport/viewport.h"
 #include "widgets/message_log.h"
 #include "widgets/preferences_dialog.h"
+#include "widgets/travel_dock.h"
 
 #include <QActionGroup>
 #include <algorithm>
@@ -383,9 +384,18 @@ void MainWindow::exportProgramDialog() {
                        document::TravelStaleness::Current;
         };
         if (!current()) {
+            const document::TravelStaleness why =
+                m_document->travelSettings().result.isEmpty()
+                    ? document::TravelStaleness::Current
+                    : document::travelStaleness(*m_document, stored());
             planPath();
             if (!current())
                 return; // planning failed and was reported
+            if (why != document::TravelStaleness::Current)
+                m_messages->append(MessageLog::Level::Info,
+                                   tr("Export Program: the travel path was out of date (%1); "
+                                      "planned it again")
+                                       .arg(TravelDock::stalenessMessage(why)));
         }
         const document::TravelResult travel = stored();
         // A project with a robot cell: the program the cell runs (simulated first, when it is

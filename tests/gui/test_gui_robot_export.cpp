@@ -1,17 +1,21 @@
 // File → Export Program for a project with a robot cell (issue 16), offscreen: the program is
 // the cell's (the Document's simulation run first when there is none): every KRL target has S
 // and T, the header carries the simulation's cycle time; a viewpoint out of reach asks before
-// exporting — Cancel writes nothing, "Export Anyway" writes and says so in the Messages dock.
+// exporting — Cancel writes nothing, "Export Anyway" writes and says so in the Messages dock; a
+// travel path out of date (the panel moved) is shown in red and planned again by the export.
 
 #include "document/cell_simulation.h"
 #include "document/document.h"
+#include "document/travel_staleness.h"
 #include "geometry/mesh.h"
 #include "geometry/panel_mesh.h"
 #include "gui_fixtures.h"
 #include "planning/viewpoint.h"
 #include "widgets/message_log.h"
+#include "widgets/travel_dock.h"
 
 #include <QFile>
+#include <QLabel>
 #include <QRegularExpression>
 #include <QUndoStack>
 
@@ -143,6 +147,43 @@ private slots:
         QCOMPARE_LE(std::abs(m.captured(1).toDouble() - doc().simulation()->result.cycleTimeS),
                     0.005);
         QCOMPARE(m.captured(2).toInt(), 4); // home → three viewpoints → home
+    }
+
+    // The panel moved after Plan Path: the Travel dock says in red that the path is out of
+    // date; Export Program plans it again first (the program is the new path's) and says so.
+    void stalePathIsShownAndPlannedAgainOnExport() {
+        doc().addSet(setLookingDown(m_near, QStringLiteral("near")));
+        m_window->actions().planPath->trigger();
+        auto* stale = m_window->travelDock().findChild<QLabel*>(QStringLiteral("travelPathStale"));
+        QVERIFY(stale && stale->isHidden());
+        Eigen::Matrix4d moved = Eigen::Matrix4d::Identity();
+        moved(1, 3) = 20.0;
+        doc().setPlacement(moved);
+        QVERIFY(!stale->isHidden());
+        QVERIFY2(stale->text().contains(TravelDock::tr("the panel placement changed")),
+                 qPrintable(stale->text()));
+        QCOMPARE(document::travelStaleness(doc()), document::TravelStaleness::PlacementChanged);
+
+        const QString src = m_dir.filePath("replanned.src");
+        m_prompts.files.enqueue(src);
+        m_window->actions().exportProgram->trigger();
+        QVERIFY2(m_prompts.errors.isEmpty(), qPrintable(m_prompts.errors.join('\n')));
+        QVERIFY(QFile::exists(src));
+        QCOMPARE(document::travelStaleness(doc()), document::TravelStaleness::Current);
+        QVERIFY(stale->isHidden());
+        QVERIFY2(m_window->messages().lines().join('\n').contains("planned it again"),
+                 qPrintable(m_window->messages().lines().join('\n')));
+        // The simulation exported is the new path's, with the panel 20 mm along y.
+        QVERIFY(doc().simulation());
+        const auto& stops = doc().simulation()->stops;
+        QCOMPARE(stops.size(), m_near.size());
+        for (const planning::TravelStop& stop : stops) {
+            bool found = false;
+            for (const geometry::Vec3& p : m_near)
+                found =
+                    found || (stop.pose.position - (p + geometry::Vec3(0, 20, 300))).norm() < 1e-6;
+            QVERIFY(found);
+        }
     }
 
     void unreachableViewpointAsksBeforeExporting() {
