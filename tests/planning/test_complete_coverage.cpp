@@ -414,6 +414,43 @@ private slots:
         QCOMPARE(swapImprove(p, s).chosen, std::vector<std::uint32_t>{2});
     }
 
+    void boundsMeetKnownFractionalOptima() {
+        // Set covers whose LP optimum is fractional and known (by symmetry: averaging an
+        // optimal solution over the rotations gives one with every x alike): the triangle's
+        // three pairs need 1.5 in the LP, 2 as sets; the 5-cycle's five pairs 2.5 against 3;
+        // the 5-cycle at a partial target of 4.5 elements x = 0.45 each (2x ≥ 0.9), 2.25
+        // against 3. CLP meets them; the Lagrangian dual stays below and comes within 2 %.
+        struct Known {
+            SetCoverProblem p;
+            double lp;
+            std::size_t optimum;
+        };
+        SetCoverProblem triangle;
+        triangle.weight = {1, 1, 1};
+        triangle.sets = {{0, 1}, {1, 2}, {0, 2}};
+        triangle.target = 3;
+        SetCoverProblem cycle;
+        cycle.weight = {1, 1, 1, 1, 1};
+        cycle.sets = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}};
+        cycle.target = 5;
+        SetCoverProblem partial = cycle;
+        partial.target = 4.5;
+        for (const Known& k :
+             {Known{triangle, 1.5, 2}, Known{cycle, 2.5, 3}, Known{partial, 2.25, 3}}) {
+            QCOMPARE(bruteForce(k.p), k.optimum);
+            QVERIFY2(std::abs(setCoverLowerBound(k.p) - k.lp) < 1e-6,
+                     qPrintable(QString("LP %1, known %2").arg(setCoverLowerBound(k.p)).arg(k.lp)));
+            for (const double upper : {0.0, static_cast<double>(k.optimum)}) {
+                const double dual = lagrangianLowerBound(k.p, upper);
+                QVERIFY2(dual <= k.lp + 1e-9 && dual >= 0.98 * k.lp,
+                         qPrintable(QString("dual %1, LP %2").arg(dual).arg(k.lp)));
+            }
+            const SetCoverSolution exact = exactCover(k.p, lazyGreedyCover(k.p));
+            QVERIFY(exact.optimal);
+            QCOMPARE(exact.chosen.size(), k.optimum);
+        }
+    }
+
     void greedyIsExactOnDisjointSets() {
         SetCoverProblem p;
         p.weight = {1, 1, 1, 1, 1, 1};
