@@ -1,15 +1,16 @@
 // Mesh clean-up, connectivity and derived quantities against meshes whose answers are known.
 
 #include "geometry/error.h"
+#include "geometry/huge_page_allocator.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/panel_mesh.h"
 
 #include <QTest>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -161,11 +162,11 @@ private slots:
 
     void cleanupDropsDegenerateAndDuplicateTriangles() {
         TriangleMesh mesh = grid(2, 2);
-        mesh.triangles.push_back(mesh.triangles[0]);                 // exact duplicate
+        mesh.triangles.push_back(mesh.triangles[0]); // exact duplicate
         mesh.triangles.push_back({mesh.triangles[1][0], mesh.triangles[1][2],
-                                  mesh.triangles[1][1]});            // reversed duplicate
-        mesh.triangles.push_back({0, 1, 2});                         // collinear: zero area
-        mesh.triangles.push_back({4, 4, 5});                         // repeated index
+                                  mesh.triangles[1][1]}); // reversed duplicate
+        mesh.triangles.push_back({0, 1, 2});              // collinear: zero area
+        mesh.triangles.push_back({4, 4, 5});              // repeated index
         const CleanupReport report = cleanupMesh(mesh);
         QCOMPARE(report.duplicateTriangles, std::size_t(2));
         QCOMPARE(report.degenerateTriangles, std::size_t(2));
@@ -235,8 +236,7 @@ private slots:
             const double radius = tolerance * (c % 3 == 0 ? 0.4 : c % 3 == 1 ? 0.8 : 2.0);
             const int count = 1 + c % 5;
             for (int k = 0; k < count; ++k)
-                mesh.positions.push_back(centre +
-                                         radius * Vec3(unit(rng), unit(rng), unit(rng)));
+                mesh.positions.push_back(centre + radius * Vec3(unit(rng), unit(rng), unit(rng)));
         }
         std::shuffle(mesh.positions.begin() + 3, mesh.positions.end(), rng);
         std::vector<Vec3> kept;
@@ -289,6 +289,34 @@ private slots:
         QCOMPARE(panel.sharpEdgeCount(30.0 * std::numbers::pi / 180), std::size_t(1));
         QCOMPARE(panel.sharpEdgeCount(100.0 * std::numbers::pi / 180), std::size_t(0));
         QVERIFY(std::abs(panel.area() - 1.0) < 1e-12);
+    }
+
+    // LargeVector's room is whole huge pages, and a freed room of one size serves the next
+    // array of that size (coverage's temporaries, remade at every evaluation); the walk
+    // layout's allocator (no reuse) and small arrays keep their plain behaviour.
+    void largeVectorRoomIsAlignedAndReused() {
+        constexpr std::size_t kHugePage = std::size_t{2} << 20;
+        const std::size_t n = 3 * kHugePage / sizeof(std::uint32_t) + 5; // 4 huge pages of room
+        const void* first = nullptr;
+        {
+            geocover::geometry::LargeVector<std::uint32_t> a;
+            a.assign(n, 7u);
+            first = a.data();
+            QCOMPARE(reinterpret_cast<std::uintptr_t>(first) % kHugePage, std::uintptr_t{0});
+            QCOMPARE(std::count(a.begin(), a.end(), 7u), static_cast<std::ptrdiff_t>(n));
+        }
+        {
+            geocover::geometry::LargeVector<std::uint32_t> other;
+            other.assign(n / 2, 1u); // another size: not the kept room
+            QVERIFY(static_cast<const void*>(other.data()) != first);
+            geocover::geometry::LargeVector<std::uint32_t> b;
+            b.assign(n, 3u);
+            QCOMPARE(static_cast<const void*>(b.data()), first); // the same size: reused
+            QCOMPARE(std::count(b.begin(), b.end(), 3u), static_cast<std::ptrdiff_t>(n));
+        }
+        geocover::geometry::LargeVector<std::uint8_t> small;
+        small.assign(1000, 1);
+        QCOMPARE(std::count(small.begin(), small.end(), 1), std::ptrdiff_t{1000});
     }
 };
 
