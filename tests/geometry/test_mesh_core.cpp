@@ -292,8 +292,8 @@ private slots:
     }
 
     // LargeVector's room is whole huge pages, and a freed room of one size serves the next
-    // array of that size (coverage's temporaries, remade at every evaluation); the walk
-    // layout's allocator (no reuse) and small arrays keep their plain behaviour.
+    // array of that size (coverage's temporaries, remade at every evaluation), not an array of
+    // another size; a small array (plain heap) holds its values too.
     void largeVectorRoomIsAlignedAndReused() {
         constexpr std::size_t kHugePage = std::size_t{2} << 20;
         const std::size_t n = 3 * kHugePage / sizeof(std::uint32_t) + 5; // 4 huge pages of room
