@@ -123,6 +123,7 @@ ReportSource snapshotOf(const document::Document& document) {
         source.zone = document.inspectionZone();
     source.customZone = document.hasCustomZone();
     source.reach = document.reachability(); // immutable, shared with the worker
+    source.simulation = document.simulation();
     return source;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/cell_reachability.h"
+#include "document/cell_simulation.h"
 #include "document/path_json.h"
 #include "document/plan.h"
 #include "document/project_data.h"
@@ -32,6 +33,8 @@ struct ReportSource {
     bool customZone = false;  ///< the engineer edited the zone (else the default)
     /// The robot cell's last reachability check of these sets (null: none, or no cell).
     std::shared_ptr<const document::CellReachability> reach;
+    /// The robot cell's last simulation of the travel path (null: none, or no cell).
+    std::shared_ptr<const document::CellSimulation> simulation;
 };
 
 /// The snapshot of a document (call on the document's thread).

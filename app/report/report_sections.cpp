@@ -3,6 +3,7 @@
 #include "geometry/panel_mesh.h"
 
 #include <QFileInfo>
+#include <cmath>
 
 namespace geocover::report {
 namespace {
@@ -296,6 +297,53 @@ QString viewpointSection(const ReportData& r) {
            table(headers, rows, QStringLiteral("small"));
 }
 
+QString degreesList(const robot::JointVector& q) {
+    QStringList out;
+    for (const double v : q)
+        out << number(v * 180.0 / M_PI, 1);
+    return out.join(QStringLiteral(", "));
+}
+
+// The program the robot cell runs over the travel path, as the Document simulated it: the
+// figures an engineer checks before the program goes to the cell, and the settings behind them.
+QString robotProgramPart(const ReportData& r) {
+    const std::optional<document::RobotCell>& cell = r.source.data.cell;
+    if (!cell)
+        return {};
+    const document::CellSimulation* sim = r.source.simulation && r.source.simulation->cell == *cell
+                                              ? r.source.simulation.get()
+                                              : nullptr;
+    if (!sim)
+        return paragraph("The robot cell's program (" + cell->robotName() +
+                         ") was not simulated for this report" +
+                         (r.travel ? QStringLiteral(".") : QStringLiteral(": no travel path.")));
+    const motion::SimulationResult& res = sim->result;
+    const motion::CollisionOptions& c = sim->collision;
+    const motion::SimulationSettings& s = sim->settings;
+    QString html = paragraph(
+        "The program " + cell->robotName() +
+        " runs over the travel path, simulated: joint solutions, collisions with the placed "
+        "panel, the floor and itself, and the cycle time (move times, dwell and trigger).");
+    html += facts(
+        {{"Robot", cell->robotName()},
+         {"Simulated cycle time (s)", number(res.cycleTimeS, 1)},
+         {"Robot moves", count(res.moves.size())},
+         {"Moves with a contact", count(static_cast<std::size_t>(res.collisions))},
+         {"Configuration flips", count(static_cast<std::size_t>(sim->flips()))},
+         {"Smallest clearance (mm)",
+          std::isfinite(res.minClearanceMm) ? number(res.minClearanceMm, 1) : QStringLiteral("–")},
+         {"Viewpoints passed over", count(static_cast<std::size_t>(sim->unreachable()))}});
+    const geometry::Vec3& box = c.camera.size;
+    html += paragraph(
+        "Simulation settings: margin " + number(c.marginMm, 1) + " mm; floor " +
+        (c.withFloor ? "at z = " + millimetres(c.floorZ) + " mm" : QStringLiteral("not checked")) +
+        "; camera body " + number(box.x(), 0) + " × " + number(box.y(), 0) + " × " +
+        number(box.z(), 0) + " mm; home " + degreesList(s.home) + "°; approach " +
+        number(s.approachMm, 0) + " mm at " + number(s.approachSpeedMmS, 0) + " mm/s; dwell " +
+        number(s.dwellS, 2) + " s; trigger " + number(s.triggerS, 2) + " s.");
+    return html;
+}
+
 QString travelSection(const ReportData& r) {
     QString html = heading(QStringLiteral("Travel and programs"));
     if (r.travel)
@@ -307,6 +355,7 @@ QString travelSection(const ReportData& r) {
                        {"Links lifted over the safe plane", count(r.travel->path.liftedLinks)}});
     else
         html += paragraph(QStringLiteral("No travel path planned in the project."));
+    html += robotProgramPart(r);
     // Two tables: the hash beside four more columns would squeeze them unreadably narrow.
     std::vector<QStringList> recorded, hashes;
     for (const RecordedProgram& p : r.recordedPrograms) {

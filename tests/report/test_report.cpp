@@ -302,6 +302,57 @@ private slots:
         QVERIFY(pdfText(path("report.pdf")).contains("No travel path planned in the project."));
     }
 
+    // A project with a robot cell and a travel path: the report's robot program part has the
+    // figures `geocover-cli simulate` gives for the same project (cycle time, moves, contacts,
+    // flips, viewpoints passed over) and the settings it ran with; without a path it says the
+    // program was not simulated.
+    void cellAndPathAddTheSimulatedProgram() {
+        geocover::document::Document project;
+        project.load(path("travel.cppproj")); // travelRowsAreThePathsFigures made it
+        geocover::document::RobotCell cell;
+        cell.robotId = QStringLiteral("kuka-kr16-2");
+        cell.base = {-1100.0, 0.0, -300.0, 0.0, 0.0, 0.0};
+        cell.mount = {0.0, 0.0, 150.0, 0.0, 0.0, 0.0};
+        cell.simulation.triggerS = 0.3;
+        project.setCell(cell);
+        project.save(path("robot.cppproj"));
+        const Run sim = cli({"simulate", path("robot.cppproj")});
+        QVERIFY2(sim.status == 0, sim.err.constData());
+        const QJsonObject simulated = QJsonDocument::fromJson(sim.out).object();
+        const Run pdf = cli({"report", path("robot.cppproj"), "-o", path("robot.pdf")});
+        QVERIFY2(pdf.status == 0, pdf.err.constData());
+        const QString text = pdfText(path("robot.pdf"));
+        const auto integer = [&](const char* key) {
+            return QString::number(simulated.value(QLatin1String(key)).toInt());
+        };
+        for (const QString& row :
+             QStringList{"Simulated cycle time \\(s\\)\\s+" +
+                             QRegularExpression::escape(QString::number(
+                                 simulated.value("cycle_time_s").toDouble(), 'f', 1)),
+                         "Robot moves\\s+" +
+                             QString::number(simulated.value("moves").toArray().size()) + "\\b",
+                         "Moves with a contact\\s+" + integer("collisions") + "\\b",
+                         "Configuration flips\\s+" + integer("flips") + "\\b",
+                         "Viewpoints passed over\\s+" + integer("unreachable") + "\\b"})
+            QVERIFY2(text.contains(QRegularExpression(row)), qPrintable(row + "\n" + text));
+        QVERIFY(text.contains("trigger 0.30 s"));
+        QVERIFY(simulated.value("cycle_time_s").toDouble() > 0.0);
+
+        // The same cell without a travel path: not simulated, and the report says so.
+        geocover::document::TravelSettings none = project.travelSettings();
+        none.result = {};
+        project.setTravelSettings(none);
+        project.save(path("robot-nopath.cppproj"));
+        const Run html =
+            cli({"report", path("robot-nopath.cppproj"), "--html", "-o", path("nopath.html")});
+        QVERIFY2(html.status == 0, html.err.constData());
+        QFile file(path("nopath.html"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(file.readAll())
+                    .contains("The robot cell's program (kuka-kr16-2) was not simulated for "
+                              "this report: no travel path."));
+    }
+
     void projectWithoutViewpointsIsOneMessage() {
         QCOMPARE(cli({"project", "new", "--panel", path("plate.stl"), "-o", path("empty.cppproj")})
                      .status,

@@ -19,16 +19,36 @@ namespace {
 
 /// A project with a robot cell: its viewpoints' reachability for the report's table. A robot
 /// that cannot be loaded is said on stderr and the report says the cell was not checked.
-void checkReachability(document::Document& project, const document::RobotProvider& robots) {
+void checkReachability(document::Document& project) {
     if (!project.cell() || project.sets().empty())
         return;
-    project.setRobotProvider(&robots);
     try {
         project.requestReachability();
         project.waitForRobotJob();
     } catch (const InputError& e) {
         std::fprintf(stderr, "report: the robot cell is not checked: %s\n", e.what());
     }
+}
+
+/// A project with a robot cell and a travel path: the program the cell runs over it, simulated
+/// as the workstation does, for the report's robot program figures. A path out of date or a
+/// robot that cannot be loaded is said on stderr and the report says it was not simulated.
+void simulateProgram(document::Document& project) {
+    if (!project.cell() || project.travelSettings().result.isEmpty() || !project.hasPanel())
+        return;
+    const QMetaObject::Connection failed = QObject::connect(
+        &project, &document::Document::simulationFinished, [](bool ok, const QString& why) {
+            if (!ok)
+                std::fprintf(stderr, "report: the robot program is not simulated: %s\n",
+                             qPrintable(why));
+        });
+    try {
+        project.requestSimulation();
+        project.waitForSimulation();
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "report: the robot program is not simulated: %s\n", e.what());
+    }
+    QObject::disconnect(failed);
 }
 
 } // namespace
@@ -51,7 +71,9 @@ int runReportCommand(CliContext& context) {
                                      host::robotDirs(QCoreApplication::applicationDirPath()));
     document::Document project;
     project.load(parser.positionalArguments().at(1));
-    checkReachability(project, robots);
+    project.setRobotProvider(&robots);
+    checkReachability(project);
+    simulateProgram(project);
     report::ReportContext about;
     about.programVersion = QStringLiteral(GEOCOVER_VERSION);
     about.generated = report::generatedNow();
