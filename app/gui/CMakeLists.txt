@@ -20,6 +20,7 @@ add_library(geocover_gui STATIC
     robot_cell_view.cpp
     robot_meshes.cpp
     report_exporter.cpp
+    report_pictures.cpp
     screenshot.cpp
     task_progress.cpp
     translations.cpp

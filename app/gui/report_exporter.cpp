@@ -5,6 +5,7 @@
 #include "gui/task_progress.h"
 #include "report/report_writer.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 namespace geocover::gui {
@@ -45,6 +46,8 @@ bool ReportExporter::start(const QString& requested) {
     context.plugins = m_plugins;
 
     auto task = std::make_shared<ReportTask>(tr("writing the report"));
+    context.panelRenderer = m_pictures.renderer(task->token());
+    context.panelRendererName = ReportPictures::name();
     m_task = task;
     m_progress.begin(tr("Writing the report"), [task] { task->cancel(); });
     const auto work = [this, source, context, path = m_path, html](ReportTask& t) {
@@ -66,7 +69,8 @@ bool ReportExporter::start(const QString& requested) {
 }
 
 void ReportExporter::waitForFinished() {
-    m_pool.waitForDone();
+    while (!m_pool.waitForDone(10))
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
     if (const auto task = m_task; task && task->claim())
         finished(task);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "document/background_task.h"
+#include "gui/report_pictures.h"
 #include "report/report_data.h"
 
 #include <QObject>
@@ -18,7 +19,8 @@ class TaskProgress;
 
 /// File → Export Report: builds the inspection plan report (app/report) of the document as it
 /// is now on a worker thread, with progress and Cancel in the status bar, and writes it as PDF,
-/// or as XHTML when the file name ends in .html / .htm.
+/// or as XHTML when the file name ends in .html / .htm. Its oblique views are the Qt 3D frame
+/// where OpenGL is there (ReportPictures), else the report's software pictures.
 class ReportExporter : public QObject {
     Q_OBJECT
 public:
@@ -31,8 +33,10 @@ public:
     /// emitted, when there is nothing to report or another task runs.
     bool start(const QString& path);
     bool isRunning() const { return m_task != nullptr; }
-    /// Waits for the running report and delivers its signal (tests).
+    /// Waits for the running report and delivers its signal (tests). Runs this thread's events
+    /// meanwhile: the report's Qt 3D pictures are drawn here.
     void waitForFinished();
+    ReportPictures& pictures() { return m_pictures; }
 
 signals:
     void written(const QString& path);
@@ -47,6 +51,7 @@ private:
     TaskProgress& m_progress;
     std::shared_ptr<ReportTask> m_task; ///< the running report (document/background_task.h)
     QString m_path;
+    ReportPictures m_pictures;
     QThreadPool m_pool; ///< its own, so the destructor waits for the report it runs only
 };
 

@@ -25,6 +25,7 @@ add_library(geocover_viewport STATIC
     input_handler.cpp
     viewport.cpp
     widget_grab.cpp
+    panel_snapshot.cpp
 )
 add_library(geocover::viewport ALIAS geocover_viewport)
 set_target_properties(geocover_viewport PROPERTIES AUTOMOC ON)
