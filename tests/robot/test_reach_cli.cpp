@@ -51,6 +51,17 @@ planning::Node nodeAt(double x, double y, double z, int i) {
     return n;
 }
 
+/// Three viewpoints 1.0–1.2 m ahead of a KR 16-2 at the origin, looking down.
+document::SavedSet nearSet() {
+    document::SavedSet set;
+    set.name = QStringLiteral("near");
+    auto nodes = std::make_shared<document::SetNodes>();
+    for (int k = 0; k < 3; ++k)
+        nodes->nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
+    set.nodes = std::move(nodes);
+    return set;
+}
+
 } // namespace
 
 class TestReachCli : public QObject {
@@ -235,13 +246,7 @@ private slots:
     // overrides its part of the cell.
     void reachTakesTheProjectsOwnCell() {
         document::Document d;
-        document::SavedSet set;
-        set.name = QStringLiteral("near");
-        auto nodes = std::make_shared<document::SetNodes>();
-        for (int k = 0; k < 3; ++k)
-            nodes->nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
-        set.nodes = std::move(nodes);
-        d.addSet(set);
+        d.addSet(nearSet());
         document::RobotCell cell;
         cell.robotId = QStringLiteral("kuka-kr16-2");
         cell.base = {-200.0, 50.0, 0.0, 10.0, 0.0, 0.0};
@@ -272,13 +277,7 @@ private slots:
     // Place Robot Automatically does; an option given overrides its part.
     void reachPlaceSearchesAsTheProjectsCellSays() {
         document::Document d;
-        document::SavedSet set;
-        set.name = QStringLiteral("near");
-        auto nodes = std::make_shared<document::SetNodes>();
-        for (int k = 0; k < 3; ++k)
-            nodes->nodes.push_back(nodeAt(1000 + 100 * k, 0, 0, k));
-        set.nodes = std::move(nodes);
-        d.addSet(set);
+        d.addSet(nearSet());
         document::RobotCell cell;
         cell.robotId = QStringLiteral("kuka-kr16-2");
         cell.placementStepMm = 400.0;
