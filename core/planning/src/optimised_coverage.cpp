@@ -165,6 +165,9 @@ void computeSets(const CoverageModel& model, const std::vector<Candidate>& candi
 
 // Above this many merged rows the Lagrangian bound starts from a grouped problem's multipliers.
 constexpr std::size_t kWarmLagrangianRows = 200000;
+// The dual's steps are cut by its time and its convergence test, not by a count: at 1,000 steps
+// it stopped on the octant at 87.1 where 4 s of steps reach 87.9.
+constexpr int kBoundSteps = 1000000;
 
 // The axis direction (0..5: ±x, ±y, ±z) nearest to n.
 std::int64_t normalClass(const Vec3& n) {
@@ -463,7 +466,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
         const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
         const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
         std::vector<double> cellLambda;
-        bound = lagrangianLowerBound(grouped, upper, 0.5 * boundS, 1000, &cellLambda);
+        bound = lagrangianLowerBound(grouped, upper, 0.5 * boundS, kBoundSteps, &cellLambda);
         std::vector<double> lambda(merged.weight.size(), 0.0);
         if (cellLambda.size() == grouped.weight.size())
             for (std::size_t e = 0; e < atomOf.size(); ++e)
@@ -474,9 +477,9 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
         bound = std::max(
             bound, lagrangianLowerBound(merged, upper,
                                         budgeted(options.boundTimeLimitS, 0.5 * options.minBoundS),
-                                        1000, &lambda));
+                                        kBoundSteps, &lambda));
     } else {
-        bound = lagrangianLowerBound(merged, upper, boundS);
+        bound = lagrangianLowerBound(merged, upper, boundS, kBoundSteps);
     }
     result.boundMethod = "Lagrangian";
     if (merged.weight.size() <= options.maxBoundElements) {

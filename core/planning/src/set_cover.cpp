@@ -471,14 +471,35 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
                 for (const std::uint32_t e : problem.sets[s])
                     g[e] -= 1.0;
             }
-        // The knapsack: cheapest λ per weight first.
-        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        // The knapsack: cheapest λ per weight first. Only the cheapest prefix that reaches the
+        // target is needed in order: halves are split off by selection (linear on average)
+        // while the cheaper half alone does not reach it, then the rest is sorted.
+        const auto cheaper = [&](std::uint32_t a, std::uint32_t b) {
             const double ra = lambda[a] / w[a], rb = lambda[b] / w[b];
             return ra < rb || (ra == rb && a < b);
-        });
+        };
+        std::size_t lo = 0, hi = order.size();
+        double before = 0.0; // weight of order[0, lo), all of it taken
+        while (hi - lo > 64) {
+            const std::size_t mid = lo + (hi - lo) / 2;
+            const auto at = [&](std::size_t k) { return order.begin() + static_cast<long>(k); };
+            std::nth_element(at(lo), at(mid), at(hi), cheaper);
+            double half = 0.0;
+            for (std::size_t k = lo; k < mid; ++k)
+                half += w[order[k]];
+            if (before + half >= 1.0) {
+                hi = mid;
+            } else {
+                before += half;
+                lo = mid;
+            }
+        }
+        std::sort(order.begin() + static_cast<long>(lo), order.begin() + static_cast<long>(hi),
+                  cheaper);
         std::fill(y.begin(), y.end(), 0.0);
         double filled = 0.0;
-        for (const std::uint32_t e : order) {
+        for (std::size_t k = 0; k < hi; ++k) {
+            const std::uint32_t e = order[k];
             if (filled >= 1.0)
                 break;
             const double take = std::min(1.0, (1.0 - filled) / w[e]);
