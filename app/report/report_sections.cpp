@@ -250,7 +250,9 @@ QString viewpointSection(const ReportData& r) {
     const auto& cell = r.source.data.cell;
     // The check of this very cell only (the snapshot's answers were computed for its sets).
     const document::CellReachability* reach =
-        r.source.reach && cell && r.source.reach->cell == *cell ? r.source.reach.get() : nullptr;
+        r.source.reach && cell && r.source.reach->cell.sameButSimulation(*cell)
+            ? r.source.reach.get()
+            : nullptr;
     std::vector<QStringList> rows;
     std::size_t n = 0;
     const auto& sets = r.source.worldPlan.sets;

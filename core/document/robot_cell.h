@@ -93,8 +93,12 @@ struct RobotCell {
     /// Everything the reach evaluator needs but the robot and solver; with `camera`, its d0 is
     /// the tilt pivot and bounds the stand-off to the depth band (robot::setCameraDepth).
     robot::ReachOptions reachOptions(const planning::CameraModel* camera = nullptr) const;
-    /// Equal but for the base pose (a placement map stays valid across such a change).
+    /// Equal but for the base pose and the simulation settings (a placement map stays valid
+    /// across such a change).
     bool sameButBase(const RobotCell& other) const;
+    /// Equal but for the simulation settings: what the robot reaches and where its base may go
+    /// are the same (reachability and the placement map stay valid).
+    bool sameButSimulation(const RobotCell& other) const;
 };
 
 /// The frame of six numbers, and back (angles by planning::eulerZyxFromRotation).

@@ -536,6 +536,13 @@ void TestDocumentCell::reachabilityIsDroppedWhenItsInputsChange() {
     QVERIFY(!d.reachability());
     QCOMPARE(changed.count(), 1);
     check();
+    // How the program is simulated is not what the robot reaches: the answers stand.
+    RobotCell slower = moved;
+    slower.simulation.speedFactor = 0.5;
+    slower.simulation.marginMm = 30.0;
+    d.setCell(slower);
+    QVERIFY(d.reachability());
+    QCOMPARE(changed.count(), 2);
     d.deleteSet(other);
     QVERIFY(!d.reachability());
     check();
@@ -668,6 +675,19 @@ void TestDocumentCell::placementFindsABaseReachingEveryViewpoint() {
         best = std::max(best, c.fraction);
     }
     QVERIFY(best > 0.5);
+    // Another simulation setting keeps the answers and the map; a later base move still keeps
+    // the map.
+    RobotCell triggered = placed;
+    triggered.simulation.triggerS = 0.5;
+    d.setCell(triggered);
+    QVERIFY(d.reachability() && d.baseMap() == map);
+    triggered.base[0] += 50.0;
+    d.setCell(triggered);
+    QVERIFY(!d.reachability());
+    QVERIFY(d.baseMap() == map);
+    d.undoStack()->undo();
+    d.undoStack()->undo();
+    QVERIFY(*d.cell() == placed);
     // Undo puts the base back; the map (independent of the base) stays, the answers go.
     d.undoStack()->undo();
     QCOMPARE(d.cell()->base[0], 0.0);

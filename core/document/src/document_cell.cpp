@@ -79,9 +79,12 @@ void Document::setCell(std::optional<RobotCell> cell, const QString& text, int m
 void Document::applyCell(const std::optional<RobotCell>& cell) {
     if (cell == m_data.cell)
         return;
+    // How the program is simulated changes neither what the robot reaches nor where its base
+    // may go: the reachability, the placement map and a running robot job stay.
+    const bool reachSame = cell && m_data.cell && cell->sameButSimulation(*m_data.cell);
     m_data.cell = cell;
     touched();
-    if (!m_robot->delivering) {
+    if (!m_robot->delivering && !reachSame) {
         const bool keepMap = cell && m_robot->map && m_robot->mapCell.sameButBase(*cell);
         dropRobotResults(keepMap, tr("the robot cell changed"));
     }

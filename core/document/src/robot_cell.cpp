@@ -38,6 +38,12 @@ robot::ReachOptions RobotCell::reachOptions(const planning::CameraModel* camera)
 bool RobotCell::sameButBase(const RobotCell& other) const {
     RobotCell a = *this;
     a.base = other.base;
+    return a.sameButSimulation(other);
+}
+
+bool RobotCell::sameButSimulation(const RobotCell& other) const {
+    RobotCell a = *this;
+    a.simulation = other.simulation;
     return a == other;
 }
 
