@@ -51,7 +51,7 @@ struct OptimiseOptions {
     /// samples for the figures) gets a coarser one of its own for the candidates, the cover and
     /// the bound; the plan is then evaluated on every sample of the model and topped up by gap
     /// filling there where it falls short. Not with `zone` (its figures are the model's samples).
-    std::size_t maxCoverSamples = 200000;
+    std::size_t maxCoverSamples = 150000;
     /// Only candidates it admits are used (empty: any), the geodesic seed's included; with
     /// `zone` (must outlive the call), only the samples some admissible candidate sees are rows
     /// of the problem, so the bound is that of the restricted plan.
