@@ -53,11 +53,9 @@ geocover_add_render_test(test_report_qt3d_picture SOURCES test_report_qt3d_pictu
 target_include_directories(test_report_qt3d_picture PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
 
 # File → Export Report under Xvfb: the oblique views are the Qt 3D pictures, read back from the
-# PDF; with no time for a frame the report falls back to the software pictures.
+# XHTML report and compared with the software ones; with no time for a frame it falls back.
 geocover_add_render_test(test_report_render SOURCES test_report_render.cpp
                          LIBRARIES geocover::gui LABELS gui)
 target_include_directories(test_report_render PRIVATE "${PROJECT_SOURCE_DIR}/tests"
                            "${PROJECT_SOURCE_DIR}/tests/gui" "${PROJECT_SOURCE_DIR}/tests/viewport")
-target_compile_definitions(test_report_render PRIVATE
-    GEOCOVER_PDFTOTEXT="${GEOCOVER_PDFTOTEXT}" GEOCOVER_PDFTOPPM="${GEOCOVER_PDFTOPPM}")
 add_dependencies(test_report_render geocover_cli geocover_criterion_indirect)

@@ -16,6 +16,7 @@
 #include "samples/samples.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QTest>
 #include <algorithm>
@@ -131,7 +132,10 @@ class TestReportQt3dPicture : public QObject {
         QVERIFY(!picture.outline.empty()); // the uncovered bands' borders
 
         gui::ReportPictures pictures;
+        QElapsedTimer clock;
+        clock.start();
         const QImage qt3d = pictures.render(picture);
+        qInfo("%s: the Qt 3D picture in %lld ms", name, clock.elapsed()); // a figure, no limit
         QVERIFY2(!qt3d.isNull(), qPrintable(pictures.lastError()));
         QCOMPARE(qt3d.size(), view.size);
         const QImage software = report::renderPanel(*mesh, heat, {}, view, 1.0);

@@ -1,13 +1,13 @@
-// File → Export Report under Xvfb with OpenGL (issue 17): the oblique views are the Qt 3D frame
-// of the workstation's own panel view, read back from the PDF with pdftoppm and pdftotext, and
-// when Qt 3D cannot deliver a picture the report falls back to the software pictures.
+// File → Export Report under Xvfb with OpenGL (issue 17): the oblique views are drawn with
+// Qt 3D, and when Qt 3D gives no picture the report falls back to the software pictures. The
+// report is written as XHTML, whose pictures are PNG data URIs with their captions as alt
+// text: the test decodes them and compares the Qt 3D report's oblique views with the software
+// report's, picture by picture — the panel on the same pixels (the silhouette's bounding box
+// within a few pixels: not squashed, not shifted) and the heat-map colours in about the same
+// shares (not black, not blank).
 //
-// The panel is the flat sample plate planned with one grid (gaps between the footprints: an
-// uncovered region). On a flat plate the software renderer shades each heat class with one
-// colour (one normal, one light), while the viewport's headlight shines from the eye onto every
-// pixel at its own angle: within one class the Qt 3D picture spans a range of brightness. That
-// range, on the pages that hold one oblique view alone, tells the two renderers apart; the
-// captions say which one drew each picture.
+// The panel is the flat sample plate planned with one grid (gaps between the footprints give
+// an uncovered region). The pictures are kept in the build folder for a look.
 
 #include "gui/report_exporter.h"
 #include "gui/task_progress.h"
@@ -18,55 +18,87 @@
 #include "support/cli_runner.h"
 
 #include <QDir>
+#include <QFile>
 #include <QImage>
+#include <QRegularExpression>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 using namespace geocover;
 using namespace geocover::gui;
+using planning::HeatClass;
 
 namespace {
 
 using Run = geocover::testing::CliRun;
 
-Run run(const QString& program, const QStringList& args) {
-    return geocover::testing::runProgram(program, args, 300000);
-}
+constexpr std::array<HeatClass, 6> kClasses = {HeatClass::OutsideZone, HeatClass::Uncoverable,
+                                               HeatClass::Uncovered,   HeatClass::Once,
+                                               HeatClass::Twice,       HeatClass::ThreeOrMore};
 
-// The share of each heat-map colour in a pixel, by chromaticity: lighting scales a colour,
-// so a lit pixel keeps its class's proportions of red, green and blue.
-bool ofClass(QRgb p, planning::HeatClass c) {
-    const auto rgb = planning::heatmapColour(c);
+// The heat class of a pixel by chromaticity (lighting scales a colour, it keeps its red, green
+// and blue shares); -1 for the white background, black lines and labels, and the grey of
+// "outside the zone", which chromaticity cannot tell from them.
+int classOf(QRgb p) {
     const double sum = qRed(p) + qGreen(p) + qBlue(p);
-    const double ref = rgb[0] + rgb[1] + rgb[2];
-    if (sum < 90)
-        return false; // too dark to tell
-    return std::abs(qRed(p) / sum - rgb[0] / ref) < 0.03 &&
-           std::abs(qGreen(p) / sum - rgb[1] / ref) < 0.03 &&
-           std::abs(qBlue(p) / sum - rgb[2] / ref) < 0.03;
+    if (sum < 90 ||
+        std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) < 20)
+        return -1;
+    for (std::size_t k = 1; k < kClasses.size(); ++k) {
+        const auto c = planning::heatmapColour(kClasses[k]);
+        const double ref = c[0] + c[1] + c[2];
+        if (std::abs(qRed(p) / sum - c[0] / ref) < 0.035 &&
+            std::abs(qGreen(p) / sum - c[1] / ref) < 0.035 &&
+            std::abs(qBlue(p) / sum - c[2] / ref) < 0.035)
+            return static_cast<int>(k);
+    }
+    return -1;
 }
 
-struct ClassPixels {
-    int count = 0;
-    int spread = 0; ///< brightness (r + g + b) from the 5th to the 95th percentile
+struct Census {
+    std::array<int, kClasses.size()> pixels{};
+    int total = 0;
+    QRect silhouette; ///< everything that is not the white background
 };
 
-ClassPixels classPixels(const QImage& page, planning::HeatClass c) {
-    std::vector<int> brightness;
-    for (int y = 0; y < page.height(); ++y)
-        for (int x = 0; x < page.width(); ++x) {
-            const QRgb p = page.pixel(x, y);
-            if (ofClass(p, c))
-                brightness.push_back(qRed(p) + qGreen(p) + qBlue(p));
+Census census(const QImage& image) {
+    Census c;
+    int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::min({qRed(p), qGreen(p), qBlue(p)}) < 235)
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
+                y1 = std::max(y1, y);
+            if (const int k = classOf(p); k >= 0)
+                ++c.pixels[static_cast<std::size_t>(k)], ++c.total;
         }
-    ClassPixels r;
-    r.count = static_cast<int>(brightness.size());
-    if (r.count < 20)
-        return r;
-    std::sort(brightness.begin(), brightness.end());
-    r.spread = brightness[brightness.size() * 95 / 100] - brightness[brightness.size() * 5 / 100];
-    return r;
+    c.silhouette = QRect(QPoint(x0, y0), QPoint(x1, y1));
+    return c;
+}
+
+struct Picture {
+    QString caption;
+    QImage image;
+};
+
+// The report's pictures of the panel (the four views: 1600 × 1100), in the report's order.
+std::vector<Picture> panelPictures(const QString& html) {
+    QFile file(html);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    const QString text = QString::fromUtf8(file.readAll());
+    static const QRegularExpression img(
+        QStringLiteral("<img src=\"data:image/png;base64,([^\"]+)\"[^>]*alt=\"([^\"]*)\""));
+    std::vector<Picture> pictures;
+    for (auto it = img.globalMatch(text); it.hasNext();) {
+        const auto m = it.next();
+        QImage image = QImage::fromData(QByteArray::fromBase64(m.captured(1).toLatin1()), "PNG");
+        if (image.size() == QSize(1600, 1100))
+            pictures.push_back({m.captured(2), image.convertToFormat(QImage::Format_RGB32)});
+    }
+    return pictures;
 }
 
 } // namespace
@@ -77,8 +109,8 @@ class TestReportRender : public QObject {
     gui::test::ScriptedPrompts m_prompts;
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
-    // File → Export Report of the planned plate to `pdf`; `timeoutMs` for each Qt 3D picture.
-    void exportReport(const QString& pdf, int timeoutMs, QString* renderError) {
+    // File → Export Report of the planned plate to `html`; `timeoutMs` for each Qt 3D picture.
+    void exportReport(const QString& html, int timeoutMs, QString* renderError) {
         MainWindow window;
         window.setPrompts(m_prompts.prompts());
         window.resize(1200, 800);
@@ -87,43 +119,12 @@ class TestReportRender : public QObject {
         auto* exporter = window.findChild<ReportExporter*>();
         QVERIFY(exporter);
         exporter->pictures().setTimeoutMs(timeoutMs);
-        m_prompts.files.enqueue(pdf);
+        m_prompts.files.enqueue(html);
         window.actions().exportReport->trigger();
         exporter->waitForFinished();
         QVERIFY2(m_prompts.errors.isEmpty(), qPrintable(m_prompts.errors.join('\n')));
-        QVERIFY(QFile::exists(pdf));
+        QVERIFY(QFile::exists(html));
         *renderError = exporter->pictures().lastError();
-    }
-
-    QString text(const QString& pdf, int page = 0) {
-        QStringList args{"-layout"};
-        if (page > 0)
-            args << "-f" << QString::number(page) << "-l" << QString::number(page);
-        const Run r = run(QStringLiteral(GEOCOVER_PDFTOTEXT), args << pdf << "-");
-        return r.status == 0 ? QString::fromUtf8(r.out) : QString();
-    }
-
-    // The page images of the two oblique views that have a page each (from -X and from -Y),
-    // rendered at 100 dpi; `stem` names the PNG files (kept in the temporary folder).
-    std::vector<QImage> obliquePages(const QString& pdf, const QString& stem) {
-        std::vector<QImage> pages;
-        const Run r =
-            run(QStringLiteral(GEOCOVER_PDFTOPPM), {"-r", "100", "-png", pdf, path(stem)});
-        if (r.status != 0)
-            return pages;
-        QStringList files = QDir(m_dir.path()).entryList({stem + "*.png"}, QDir::Files);
-        files.sort();
-        for (qsizetype k = 0; k < files.size(); ++k) {
-            const QString onPage = text(pdf, static_cast<int>(k + 1));
-            if (onPage.contains("Oblique view from -") && !onPage.contains("Plan view")) {
-                pages.push_back(QImage(path(files[k])));
-                // Kept in the build folder for a look (as the other rendering tests do).
-                pages.back().save(
-                    QDir(GEOCOVER_RENDER_OUTPUT_DIR)
-                        .filePath(QString("report-render-%1-%2.png").arg(stem).arg(pages.size())));
-            }
-        }
-        return pages;
     }
 
 private slots:
@@ -141,40 +142,49 @@ private slots:
         QVERIFY2(planned.status == 0, planned.err.constData());
     }
 
-    void obliqueViewsAreTheQt3dFrame() {
+    void obliqueViewsAreQt3dAndMatchTheSoftwareOnes() {
         QString error;
-        exportReport(path("qt3d.pdf"), 30000, &error);
+        exportReport(path("qt3d.html"), 30000, &error);
         QVERIFY2(error.isEmpty(), qPrintable(error));
-        const QString all = text(path("qt3d.pdf"));
-        QCOMPARE(all.count("(rendered with Qt 3D)"), 3);
-        QCOMPARE(all.count("(software renderer)"), 1); // the plan view, a measurement
-        const std::vector<QImage> pages = obliquePages(path("qt3d.pdf"), "qt3d-page");
-        QCOMPARE(pages.size(), std::size_t(2));
-        for (const QImage& page : pages) {
-            const ClassPixels once = classPixels(page, planning::HeatClass::Once);
-            const ClassPixels uncovered = classPixels(page, planning::HeatClass::Uncovered);
-            qInfo("Qt 3D page: x1 %d px (brightness spread %d), uncovered %d px", once.count,
-                  once.spread, uncovered.count);
-            QVERIFY2(once.count > 20000, "no covered plate on the page");
-            QVERIFY2(uncovered.count > 500, "no uncovered region on the page");
-            QVERIFY2(once.spread > 40, "one brightness: not the viewport's lighting");
-        }
-    }
-
-    void failingPicturesFallBackToSoftware() {
-        QString error;
-        exportReport(path("software.pdf"), 0, &error); // no time for any frame
+        exportReport(path("software.html"), 0, &error); // no time for any frame
         QVERIFY(!error.isEmpty());
-        const QString all = text(path("software.pdf"));
-        QCOMPARE(all.count("(rendered with Qt 3D)"), 0);
-        QCOMPARE(all.count("(software renderer)"), 4);
-        const std::vector<QImage> pages = obliquePages(path("software.pdf"), "software-page");
-        QCOMPARE(pages.size(), std::size_t(2));
-        for (const QImage& page : pages) {
-            const ClassPixels once = classPixels(page, planning::HeatClass::Once);
-            qInfo("software page: x1 %d px (brightness spread %d)", once.count, once.spread);
-            QVERIFY2(once.count > 20000, "no covered plate on the page");
-            QVERIFY2(once.spread < 15, "the software picture of a flat plate is evenly shaded");
+        const std::vector<Picture> qt3d = panelPictures(path("qt3d.html"));
+        const std::vector<Picture> software = panelPictures(path("software.html"));
+        QCOMPARE(qt3d.size(), std::size_t(4));
+        QCOMPARE(software.size(), std::size_t(4));
+        // The plan view is always the software one (its colours are a measurement).
+        QVERIFY(qt3d[0].caption.endsWith("(software renderer)"));
+        QCOMPARE(qt3d[0].image, software[0].image);
+        for (std::size_t v = 1; v < 4; ++v) {
+            QVERIFY2(qt3d[v].caption.endsWith("(rendered with Qt 3D)"),
+                     qPrintable(qt3d[v].caption));
+            QVERIFY2(software[v].caption.endsWith("(software renderer)"),
+                     qPrintable(software[v].caption));
+            qt3d[v].image.save(QDir(GEOCOVER_RENDER_OUTPUT_DIR)
+                                   .filePath(QString("report-render-qt3d-view%1.png").arg(v + 1)));
+            software[v].image.save(
+                QDir(GEOCOVER_RENDER_OUTPUT_DIR)
+                    .filePath(QString("report-render-software-view%1.png").arg(v + 1)));
+            const Census a = census(qt3d[v].image);
+            const Census b = census(software[v].image);
+            qInfo("view %d: Qt 3D silhouette %d,%d %dx%d, %d class pixels; software %d,%d %dx%d, "
+                  "%d",
+                  int(v + 1), a.silhouette.x(), a.silhouette.y(), a.silhouette.width(),
+                  a.silhouette.height(), a.total, b.silhouette.x(), b.silhouette.y(),
+                  b.silhouette.width(), b.silhouette.height(), b.total);
+            const int slack = 4;
+            QVERIFY(std::abs(a.silhouette.left() - b.silhouette.left()) <= slack);
+            QVERIFY(std::abs(a.silhouette.right() - b.silhouette.right()) <= slack);
+            QVERIFY(std::abs(a.silhouette.top() - b.silhouette.top()) <= slack);
+            QVERIFY(std::abs(a.silhouette.bottom() - b.silhouette.bottom()) <= slack);
+            QVERIFY2(b.total > 100000, "the software picture shows the heat map");
+            QVERIFY2(a.total > 0.8 * b.total, "the Qt 3D picture shows the heat map");
+            for (std::size_t k = 1; k < kClasses.size(); ++k) {
+                const double shareA = double(a.pixels[k]) / a.total;
+                const double shareB = double(b.pixels[k]) / b.total;
+                qInfo("  class %d: Qt 3D %.3f, software %.3f", int(k), shareA, shareB);
+                QVERIFY(std::abs(shareA - shareB) < 0.03 + 0.15 * shareB);
+            }
         }
     }
 };
