@@ -33,6 +33,9 @@ target_compile_definitions(geocover_cli PRIVATE GEOCOVER_VERSION="${PROJECT_VERS
 target_link_libraries(geocover_cli PRIVATE
     geocover::geometry geocover::io geocover::samples geocover::planning geocover::document
     geocover::pluginapi geocover::host geocover::robot geocover::motion Qt6::Core)
+# main() joins TBB's worker threads before the process exits (main.cpp says why).
+find_package(TBB REQUIRED)
+target_link_libraries(geocover_cli PRIVATE TBB::tbb)
 # `report`: the inspection plan report (app/report).
 target_link_libraries(geocover_cli PRIVATE geocover::report)
 geocover_set_warnings(geocover_cli)

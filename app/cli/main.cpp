@@ -7,11 +7,11 @@
 
 #include <QCoreApplication>
 #include <QGuiApplication>
-
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <new>
+#include <oneapi/tbb/global_control.h>
 
 namespace {
 
@@ -41,9 +41,8 @@ std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
     return std::make_unique<QCoreApplication>(argc, argv);
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+// The command line itself: the application, the command, its messages and exit status.
+int runCommandLine(int argc, char** argv) {
     const std::unique_ptr<QCoreApplication> app = makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("geocover-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(GEOCOVER_VERSION));
@@ -87,4 +86,19 @@ int main(int argc, char** argv) {
         printMessage(QStringLiteral("internal error: ") + QString::fromStdString(error.what()));
         return kExitBadInput;
     }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // A reference to TBB's scheduler, so that its worker threads can be joined at the end. Left
+    // to themselves they are still winding down while the process exits, and LeakSanitizer's
+    // exit-time check, which stops every thread to scan its stack, has crashed on one of them.
+    tbb::task_scheduler_handle tbbWorkers{tbb::attach{}};
+    const int status = runCommandLine(argc, argv);
+    // Safe only here: the command is done and the application gone (~QCoreApplication waits
+    // for Qt's thread pool), so nothing runs TBB work any more. Joining fails harmlessly (false)
+    // when a library still holds a task arena or a global_control; the exit goes on as before.
+    tbb::finalize(tbbWorkers, std::nothrow);
+    return status;
 }

@@ -13,6 +13,9 @@ add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 # geocover-cli report ("Tracer caught signal 11", before any finding; seen since 2026-12-17, to
 # be found): leaks are not checked here, the rest of ASan and UBSan is. test_report_heatmap and
 # test_report_programs run the same command with the leak check. Ignored by the release run.
+# Suspected cause: a TBB worker still winding down during the exit-time check (thread logs);
+# geocover-cli now joins TBB's workers before it exits (app/cli/main.cpp). The exception stays
+# until repeated ASan runs of this test with detect_leaks=1 are clean.
 set_property(TEST test_report APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:check_initialization_order=1:strict_init_order=1")
 
