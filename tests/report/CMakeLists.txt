@@ -15,7 +15,8 @@ add_dependencies(test_report geocover_kinematics_opw geocover_kinematics_kdl)
 # test_report_programs run the same command with the leak check. Ignored by the release run.
 # Suspected cause: a TBB worker still winding down during the exit-time check (thread logs);
 # geocover-cli now joins TBB's workers before it exits (app/cli/main.cpp). The exception stays
-# until repeated ASan runs of this test with detect_leaks=1 are clean.
+# until repeated ASan runs of this test with detect_leaks=1 are clean: 20 of 20 were on
+# 2026-12-17 (build/h-asan, after the join), not yet proof for a crash seen once in 54 runs.
 set_property(TEST test_report APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:check_initialization_order=1:strict_init_order=1")
 
