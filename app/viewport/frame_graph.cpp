@@ -32,7 +32,15 @@ Qt3DRender::QRenderStateSet* sceneBranch(Qt3DRender::QFrameGraphNode* parent,
     auto* layers = new QLayerFilter(parent);
     layers->addLayer(backgroundLayer);
     layers->setFilterMode(QLayerFilter::DiscardAnyMatchingLayers);
-    auto* passes = new QRenderPassFilter(layers);
+    return scenePassBranch(layers, passKind);
+}
+
+} // namespace
+
+Qt3DRender::QRenderStateSet* scenePassBranch(Qt3DRender::QFrameGraphNode* parent,
+                                             const char* passKind) {
+    using namespace Qt3DRender;
+    auto* passes = new QRenderPassFilter(parent);
     auto* key = new QFilterKey(passes);
     key->setName(QString::fromLatin1(kPassKey));
     key->setValue(QString::fromLatin1(passKind));
@@ -47,8 +55,6 @@ Qt3DRender::QRenderStateSet* sceneBranch(Qt3DRender::QFrameGraphNode* parent,
     states->addRenderState(new QMultiSampleAntiAliasing);
     return states;
 }
-
-} // namespace
 
 FrameGraph buildFrameGraph(QObject* surface, Qt3DRender::QCamera* camera,
                            Qt3DRender::QLayer* backgroundLayer) {

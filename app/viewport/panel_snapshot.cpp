@@ -1,6 +1,7 @@
 #include "viewport/panel_snapshot.h"
 
 #include "geometry/panel_mesh.h"
+#include "viewport/frame_graph.h"
 #include "viewport/gl_probe.h"
 #include "viewport/materials.h"
 
@@ -18,13 +19,8 @@
 #include <Qt3DRender/QCameraLens>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
-#include <Qt3DRender/QCullFace>
-#include <Qt3DRender/QDepthTest>
-#include <Qt3DRender/QFilterKey>
-#include <Qt3DRender/QMultiSampleAntiAliasing>
 #include <Qt3DRender/QNoDraw>
 #include <Qt3DRender/QRenderCapture>
-#include <Qt3DRender/QRenderPassFilter>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderStateSet>
 #include <Qt3DRender/QRenderSurfaceSelector>
@@ -40,26 +36,6 @@ const Rgb kLineColour{0.0f, 0.0f, 0.0f};
 
 QVector3D toQt(const Vec3& v) {
     return QVector3D(float(v.x()), float(v.y()), float(v.z()));
-}
-
-// The viewport's passes (frame_graph.cpp) without its background layer: surfaces first, then
-// the blended lines, both sides of every face and an explicit depth test (BUILD-NOTES).
-Qt3DRender::QRenderStateSet* passBranch(Qt3DRender::QFrameGraphNode* parent, const char* pass) {
-    using namespace Qt3DRender;
-    auto* passes = new QRenderPassFilter(parent);
-    auto* key = new QFilterKey(passes);
-    key->setName(QString::fromLatin1(kPassKey));
-    key->setValue(QString::fromLatin1(pass));
-    passes->addMatch(key);
-    auto* states = new QRenderStateSet(passes);
-    auto* cull = new QCullFace;
-    cull->setMode(QCullFace::NoCulling);
-    auto* depth = new QDepthTest;
-    depth->setDepthFunction(QDepthTest::Less);
-    states->addRenderState(cull);
-    states->addRenderState(depth);
-    states->addRenderState(new QMultiSampleAntiAliasing);
-    return states;
 }
 
 Rgb rgbOf(const std::array<std::uint8_t, 3>& c) {
@@ -161,8 +137,8 @@ private:
         clear->setBuffers(QClearBuffers::ColorDepthBuffer);
         clear->setClearColor(s.background);
         new QNoDraw(clear);
-        passBranch(cameraSelector, kSurfacePass);
-        auto* lines = passBranch(cameraSelector, kLinePass);
+        scenePassBranch(cameraSelector, kSurfacePass); // no background layer here
+        auto* lines = scenePassBranch(cameraSelector, kLinePass);
         auto* blend = new QBlendEquationArguments;
         blend->setSourceRgb(QBlendEquationArguments::SourceAlpha);
         blend->setDestinationRgb(QBlendEquationArguments::OneMinusSourceAlpha);
