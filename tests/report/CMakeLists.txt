@@ -54,7 +54,8 @@ add_dependencies(test_report_renderer_hook geocover_cli geocover_criterion_indir
 # the same silhouette and the heat-map colours in the same proportions.
 geocover_add_render_test(test_report_qt3d_picture SOURCES test_report_qt3d_picture.cpp
                          LIBRARIES geocover::gui geocover::samples LABELS gui)
-target_include_directories(test_report_qt3d_picture PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewport")
+target_include_directories(test_report_qt3d_picture PRIVATE "${PROJECT_SOURCE_DIR}/tests"
+                           "${PROJECT_SOURCE_DIR}/tests/viewport")
 
 # File → Export Report under Xvfb: the oblique views are the Qt 3D pictures, read back from the
 # XHTML report and compared with the software ones; with no time for a frame it falls back.

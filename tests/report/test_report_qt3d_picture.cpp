@@ -14,6 +14,7 @@
 #include "render_test_main.h"
 #include "report/panel_render.h"
 #include "samples/samples.h"
+#include "support/heat_pixels.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -71,48 +72,6 @@ report::PanelView obliqueView() {
     return view;
 }
 
-// The heat class of a pixel by chromaticity (lighting scales a colour, it keeps its red, green
-// and blue shares); -1 for the background, the lines, and anything too dark or grey to tell.
-int classOf(QRgb p) {
-    const double sum = qRed(p) + qGreen(p) + qBlue(p);
-    if (sum < 90 || std::min({qRed(p), qGreen(p), qBlue(p)}) > 235)
-        return -1;
-    for (std::size_t k = 0; k < kBands.size(); ++k) {
-        const auto c = planning::heatmapColour(kBands[k]);
-        const double ref = c[0] + c[1] + c[2];
-        if (std::abs(qRed(p) / sum - c[0] / ref) < 0.035 &&
-            std::abs(qGreen(p) / sum - c[1] / ref) < 0.035 &&
-            std::abs(qBlue(p) / sum - c[2] / ref) < 0.035)
-            return static_cast<int>(k);
-    }
-    return -1;
-}
-
-struct Census {
-    std::array<int, kBands.size()> pixels{};
-    int total = 0;    ///< pixels of any class
-    int black = 0;    ///< r + g + b < 60 (lines, or a frame that did not render)
-    QRect silhouette; ///< the bounding box of everything that is not the white background
-};
-
-Census census(const QImage& image) {
-    Census c;
-    int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QRgb p = image.pixel(x, y);
-            if (std::min({qRed(p), qGreen(p), qBlue(p)}) < 235)
-                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
-                y1 = std::max(y1, y);
-            if (qRed(p) + qGreen(p) + qBlue(p) < 60)
-                ++c.black;
-            if (const int k = classOf(p); k >= 0)
-                ++c.pixels[static_cast<std::size_t>(k)], ++c.total;
-        }
-    c.silhouette = QRect(QPoint(x0, y0), QPoint(x1, y1));
-    return c;
-}
-
 QString outputPath(const QString& name) {
     return QDir(QStringLiteral(GEOCOVER_RENDER_OUTPUT_DIR)).filePath(name);
 }
@@ -142,8 +101,8 @@ class TestReportQt3dPicture : public QObject {
         qt3d.save(outputPath(QString("report-qt3d-%1.png").arg(name)));
         software.save(outputPath(QString("report-software-%1.png").arg(name)));
 
-        const Census a = census(qt3d);
-        const Census b = census(software);
+        const auto a = testing::heatCensus(qt3d, kBands);
+        const auto b = testing::heatCensus(software, kBands);
         qInfo("%s: Qt 3D silhouette %d,%d %dx%d, %d class pixels, %d black; software %d,%d "
               "%dx%d, %d class pixels, %d black",
               name, a.silhouette.x(), a.silhouette.y(), a.silhouette.width(), a.silhouette.height(),

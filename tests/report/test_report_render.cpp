@@ -16,6 +16,7 @@
 #include "planning/coverage.h"
 #include "render_test_main.h"
 #include "support/cli_runner.h"
+#include "support/heat_pixels.h"
 
 #include <QDir>
 #include <QFile>
@@ -36,47 +37,6 @@ using Run = geocover::testing::CliRun;
 constexpr std::array<HeatClass, 6> kClasses = {HeatClass::OutsideZone, HeatClass::Uncoverable,
                                                HeatClass::Uncovered,   HeatClass::Once,
                                                HeatClass::Twice,       HeatClass::ThreeOrMore};
-
-// The heat class of a pixel by chromaticity (lighting scales a colour, it keeps its red, green
-// and blue shares); -1 for the white background, black lines and labels, and the grey of
-// "outside the zone", which chromaticity cannot tell from them.
-int classOf(QRgb p) {
-    const double sum = qRed(p) + qGreen(p) + qBlue(p);
-    if (sum < 90 ||
-        std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) < 20)
-        return -1;
-    for (std::size_t k = 1; k < kClasses.size(); ++k) {
-        const auto c = planning::heatmapColour(kClasses[k]);
-        const double ref = c[0] + c[1] + c[2];
-        if (std::abs(qRed(p) / sum - c[0] / ref) < 0.035 &&
-            std::abs(qGreen(p) / sum - c[1] / ref) < 0.035 &&
-            std::abs(qBlue(p) / sum - c[2] / ref) < 0.035)
-            return static_cast<int>(k);
-    }
-    return -1;
-}
-
-struct Census {
-    std::array<int, kClasses.size()> pixels{};
-    int total = 0;
-    QRect silhouette; ///< everything that is not the white background
-};
-
-Census census(const QImage& image) {
-    Census c;
-    int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QRgb p = image.pixel(x, y);
-            if (std::min({qRed(p), qGreen(p), qBlue(p)}) < 235)
-                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
-                y1 = std::max(y1, y);
-            if (const int k = classOf(p); k >= 0)
-                ++c.pixels[static_cast<std::size_t>(k)], ++c.total;
-        }
-    c.silhouette = QRect(QPoint(x0, y0), QPoint(x1, y1));
-    return c;
-}
 
 struct Picture {
     QString caption;
@@ -165,8 +125,8 @@ private slots:
             software[v].image.save(
                 QDir(GEOCOVER_RENDER_OUTPUT_DIR)
                     .filePath(QString("report-render-software-view%1.png").arg(v + 1)));
-            const Census a = census(qt3d[v].image);
-            const Census b = census(software[v].image);
+            const auto a = geocover::testing::heatCensus(qt3d[v].image, kClasses);
+            const auto b = geocover::testing::heatCensus(software[v].image, kClasses);
             qInfo("view %d: Qt 3D silhouette %d,%d %dx%d, %d class pixels; software %d,%d %dx%d, "
                   "%d",
                   int(v + 1), a.silhouette.x(), a.silhouette.y(), a.silhouette.width(),
