@@ -42,6 +42,22 @@ Rgb rgbOf(const std::array<std::uint8_t, 3>& c) {
     return {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f};
 }
 
+} // namespace
+
+QPoint snapshotWindowPosition(const std::vector<QRect>& screens, QSize size) {
+    for (std::size_t i = 0; i < screens.size(); ++i) {
+        const QRect window(screens[i].bottomRight(), size);
+        bool hidden = true;
+        for (std::size_t j = 0; j < screens.size() && hidden; ++j)
+            hidden = j == i || !window.intersects(screens[j]);
+        if (hidden)
+            return window.topLeft();
+    }
+    return screens.empty() ? QPoint(0, 0) : screens.front().bottomRight();
+}
+
+namespace {
+
 /// The picture's scene in a window of its own: it is rendered straight into the window's
 /// frame buffer, so the viewport, the projection and the lines' screen-space width all come
 /// from one size, the picture's (a texture target of another size than its window squashed the
@@ -56,8 +72,13 @@ public:
                            Qt::WindowTransparentForInput);
         m_window->setTitle(QStringLiteral("GeoCover report picture"));
         m_window->resize(s.size);
-        if (const QScreen* screen = QGuiApplication::primaryScreen())
-            m_window->setPosition(screen->geometry().bottomRight());
+        if (const QScreen* primary = QGuiApplication::primaryScreen()) {
+            std::vector<QRect> screens{primary->geometry()};
+            for (const QScreen* other : primary->virtualSiblings())
+                if (other != primary)
+                    screens.push_back(other->geometry());
+            m_window->setPosition(snapshotWindowPosition(screens, s.size));
+        }
         m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
 
         m_root = new Qt3DCore::QEntity;

@@ -4,6 +4,8 @@
 
 #include <QColor>
 #include <QImage>
+#include <QPoint>
+#include <QRect>
 #include <QSize>
 #include <QString>
 #include <array>
@@ -36,8 +38,14 @@ struct PanelSnapshot {
     QColor background = Qt::white;
 };
 
+/// Where a window of `size` goes so that only its top-left pixel shows: at the bottom-right
+/// corner of one of `screens` (their geometries, the primary first), the first whose corner
+/// leaves the rest of the window where no screen is (beside a screen to the right or below, the
+/// picture being drawn would show there). The primary's corner when none does.
+QPoint snapshotWindowPosition(const std::vector<QRect>& screens, QSize size);
+
 /// Renders `snapshot` with Qt 3D on the GUI thread: a frameless window of exactly the picture's
-/// size, placed so that all but its top-left pixel lies beyond the screen's bottom-right corner
+/// size, placed so that all but its top-left pixel lies beyond a screen's bottom-right corner
 /// (the window must be exposed to get frames; the back buffer holds the whole picture), read
 /// back with QRenderCapture, then closed. Runs an event loop until the frame is there.
 /// A null image, with `error` saying why, where Qt 3D cannot render (viewport/gl_probe.h), when
