@@ -9,6 +9,7 @@ add_library(geocover_io STATIC
     src/byte_source.cpp
     src/exact_welder.cpp
     src/file_access.cpp
+    src/float_corner_welder.cpp
     src/format_guards.cpp
     src/mesh_reader.cpp
     src/ply_writer.cpp

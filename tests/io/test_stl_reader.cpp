@@ -72,6 +72,7 @@ private slots:
     void missingEndsolidAndTrailingText();
     void flippedNormalsWarn();
     void weldsOnlyExactlyEqualPositions();
+    void binaryWeldNumbersCornersByFirstUse();
     void largeFilesCrossBlockBoundaries();
     void fileErrors();
     void realMeshes();
@@ -336,6 +337,32 @@ void TestStlReader::weldsOnlyExactlyEqualPositions() {
     const TriangleMesh mesh = readBytes(binaryStl(facets));
     QCOMPARE(mesh.vertexCount(), std::size_t{9});
     QCOMPARE(mesh.triangleCount(), std::size_t{12});
+}
+
+void TestStlReader::binaryWeldNumbersCornersByFirstUse() {
+    // A soup of 3,000 triangles with 9,000 distinct corners, far more than the binary reader
+    // expects (about half the triangle count): its weld table grows several times on the way.
+    // Then the same triangles again, zeros of the other sign: no new vertex, the same numbers.
+    const int n = 3000;
+    std::vector<Facet> facets(2 * n);
+    for (int f = 0; f < n; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const float x = static_cast<float>(3 * f + k), y = static_cast<float>(f % 7);
+            facets[f].corners[k] = {x, y, f % 2 ? 0.0f : -0.0f};
+            facets[n + f].corners[k] = {x, y, f % 2 ? -0.0f : 0.0f};
+        }
+    const TriangleMesh mesh = readBytes(binaryStl(facets));
+    QCOMPARE(mesh.vertexCount(), std::size_t(3 * n));
+    QCOMPARE(mesh.triangleCount(), std::size_t(2 * n));
+    for (int f = 0; f < 2 * n; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int v = 3 * (f % n) + k; // numbered in the order the corners first appear
+            QCOMPARE(mesh.triangles[static_cast<std::size_t>(f)][k], v);
+            const auto& p = mesh.positions[static_cast<std::size_t>(v)];
+            QCOMPARE(p.x(), double(v));
+            QCOMPARE(p.y(), double((f % n) % 7));
+            QCOMPARE(p.z(), 0.0);
+        }
 }
 
 void TestStlReader::largeFilesCrossBlockBoundaries() {

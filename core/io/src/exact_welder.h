@@ -34,16 +34,6 @@ public:
         }
     }
 
-    /// Hints that p will be looked up soon: its slot is fetched from memory meanwhile, which
-    /// hides most cache misses when a whole block of corners is welded.
-    void prefetch(const geometry::Vec3& p) const {
-#if defined(__GNUC__)
-        __builtin_prefetch(&m_slots[keyOf(p).hash & m_mask]);
-#else
-        (void)p;
-#endif
-    }
-
 private:
     struct Slot {
         std::uint32_t vertexPlusOne = 0; ///< 0 marks an empty slot

@@ -1,5 +1,5 @@
-#include "exact_welder.h"
 #include "file_access.h"
+#include "float_corner_welder.h"
 #include "geometry/large_buffer.h"
 #include "stl_parts.h"
 
@@ -36,11 +36,11 @@ void loadFloats(const char* record, float (&values)[12]) {
 /// Triangles between a slot prefetch and its use: enough to cover a memory access.
 constexpr std::size_t kPrefetchAhead = 8;
 
-void prefetchCorners(const ExactWelder& welder, const char* record) {
+void prefetchCorners(const FloatCornerWelder& welder, const char* record) {
     float v[12];
     loadFloats(record, v);
     for (int i = 3; i < 12; i += 3)
-        welder.prefetch(geometry::Vec3(v[i], v[i + 1], v[i + 2]));
+        welder.prefetch(v[i], v[i + 1], v[i + 2]);
 }
 
 /// Checks the declared count against the size before anything is allocated from it.
@@ -73,7 +73,7 @@ geometry::TriangleMesh readBinaryStl(ByteSource& source, std::string_view name,
     // A closed mesh has about half as many vertices as triangles, an open one a little more.
     const std::size_t expectedVertices = count / 2 + count / 16 + 16;
     geometry::reserveLarge(mesh.positions, expectedVertices);
-    ExactWelder welder(mesh.positions, expectedVertices, name);
+    FloatCornerWelder welder(mesh.positions, expectedVertices, name);
     NormalCheck normals;
     std::vector<char> block(std::min(count, kBlockTriangles) * kRecordBytes);
 
@@ -94,7 +94,9 @@ geometry::TriangleMesh readBinaryStl(ByteSource& source, std::string_view name,
             }
             const geometry::Vec3 a(v[3], v[4], v[5]), b(v[6], v[7], v[8]), c(v[9], v[10], v[11]);
             normals.add(geometry::Vec3(v[0], v[1], v[2]), a, b, c);
-            mesh.triangles.push_back({welder.index(a), welder.index(b), welder.index(c)});
+            mesh.triangles.push_back({welder.index(v[3], v[4], v[5]),
+                                      welder.index(v[6], v[7], v[8]),
+                                      welder.index(v[9], v[10], v[11])});
         }
         done += n;
     }
