@@ -33,11 +33,14 @@ struct OptimiseOptions {
     double exactTimeLimitS = 10.0;
     double boundTimeLimitS = 10.0; ///< each lower bound (Lagrangian wall, LP CPU seconds)
     /// Wall seconds the whole run may take, the geodesic seed included (0: no budget). The
-    /// stages up to the plan always run; CBC and the lower bound's dual get what they leave
-    /// (each within its own limit above), the dual at least `minBoundS`, and the dual stops
-    /// earlier once it has converged (any of its values is a valid bound, so a budget makes the
-    /// bound weaker, never wrong).
+    /// stages up to the plan and its evaluation (with the top-up) always run; the bound comes
+    /// last, so nothing is left to run after it: CBC and then the bound get what those leave
+    /// (each within its own limit above), and the dual stops before a step that would pass the
+    /// budget, or earlier once it has converged (any of its values is a valid bound, so a
+    /// budget makes the bound weaker, never wrong). Planning past the budget leaves the dual
+    /// one step (the budget is then overrun by planning alone, reported as such).
     double timeBudgetS = 5.0;
+    /// CBC stops this much before the budget, so the bound has time left.
     double minBoundS = 0.5;
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
     /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
@@ -87,6 +90,12 @@ struct OptimiseResult {
     /// How the bound was computed: "LP" (CLP on every merged row), "Lagrangian" (the dual of
     /// that LP by subgradient steps, on every merged row), "grouped LP" (relaxByGroups).
     std::string boundMethod;
+    /// How the budget was split: the wall seconds left to the bound (its own limit without a
+    /// budget), the dual's steps and why it stopped (LagrangianStats::stopReason; "LP solved"
+    /// when CLP's LP made the dual unnecessary).
+    double boundBudgetS = 0.0;
+    int boundSteps = 0;
+    std::string boundStopReason;
     bool optimal = false; ///< CBC proved the choice optimal for these candidates
     std::string stopReason;
     double elapsedMs = 0.0;
@@ -99,6 +108,8 @@ struct OptimiseResult {
     double seedMs = 0.0, gridsMs = 0.0, singlesMs = 0.0, visibilityMs = 0.0, mergeMs = 0.0;
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
     /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
+    /// Every phase adds up to elapsedMs: coverModelMs + candidatesMs + heuristicsMs + exactMs +
+    /// evaluationMs + boundMs, in that order (the bound last).
     double coverModelMs = 0.0, evaluationMs = 0.0;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace geocover::planning {
@@ -67,10 +68,24 @@ double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS = 30
 /// Negative when the target cannot be reached by all the sets together.
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound = 0.0,
                             double timeLimitS = 10.0, int maxIterations = 1000);
+/// How a Lagrangian bound ended: the steps taken, their wall seconds and why they stopped —
+/// "time" (the next step would pass the time limit: each step is checked against the last
+/// one's duration, so the dual ends inside its limit), "converged" (best value up by < 1e-4
+/// relative over 100 steps), "plan size reached" (the bound met `upperBound`), "optimal" (a
+/// zero subgradient), "step size exhausted" (the step factor halved below 1e-4), "step limit"
+/// (maxIterations) or "unreachable target".
+struct LagrangianStats {
+    int steps = 0;
+    double seconds = 0.0;
+    std::string stopReason;
+};
+
 /// The same from the multipliers in `multipliers` (one per element, when it has that size),
-/// which gets the best multipliers found (a warm start for a finer problem).
+/// which gets the best multipliers found (a warm start for a finer problem); `stats` (when
+/// given) says how it ended. The first step always runs: its value is a valid bound too.
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
-                            int maxIterations, std::vector<double>* multipliers);
+                            int maxIterations, std::vector<double>* multipliers,
+                            LagrangianStats* stats = nullptr);
 
 /// The exact optimum by branch and cut (CBC) within the time limit, started from `incumbent`.
 /// Not optimal within the limit: the best solution found (never worse than the incumbent).

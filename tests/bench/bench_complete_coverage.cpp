@@ -232,6 +232,11 @@ void BM_Optimise5m2(benchmark::State& state) {
     state.counters["top_up"] = static_cast<double>(r.topUpViewpoints);
     state.counters["cover_model_s"] = r.coverModelMs / 1000;
     state.counters["eval_s"] = r.evaluationMs / 1000;
+    // How the budget was split: the seconds left to the bound, its steps, its stop reason.
+    state.counters["bound_budget_s"] = r.boundBudgetS;
+    state.counters["bound_steps"] = r.boundSteps;
+    state.counters["plan_s"] = (r.elapsedMs - r.boundMs) / 1000;
+    state.SetLabel("bound stopped: " + r.boundStopReason);
 }
 // 0: the automatic spacing (~145k samples); 4.0 mm: ~1M samples, the case.
 BENCHMARK(BM_Optimise5m2)
@@ -262,6 +267,10 @@ void BM_OptimiserReference(benchmark::State& state) {
     state.counters["heur_s"] = r.heuristicsMs / 1000;
     state.counters["exact_s"] = r.exactMs / 1000;
     state.counters["bound_s"] = r.boundMs / 1000;
+    state.counters["bound_budget_s"] = r.boundBudgetS;
+    state.counters["bound_steps"] = r.boundSteps;
+    state.SetLabel(samples::sampleCatalog()[static_cast<std::size_t>(state.range(0))].name +
+                   ", bound stopped: " + r.boundStopReason);
 }
 BENCHMARK(BM_OptimiserReference)
     ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)

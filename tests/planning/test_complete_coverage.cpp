@@ -573,6 +573,62 @@ private slots:
         QCOMPARE(nodes, r.viewpoints);
     }
 
+    void optimiserBudgetIsSplitAndReported() {
+        // The bound is the run's last stage: the phases the result reports add up to the whole
+        // run, the bound was given what the budget left after the rest (no timed assertion: the
+        // figures are checked against each other), and the dual says why it stopped.
+        Tiling t = tiling(4, 3);
+        const CoverageModel model(*t.mesh, t.camera);
+        StartAt criterion;
+        OptimiseOptions options;
+        options.insertion.camera = t.camera;
+        options.maxBoundElements = 0; // the Lagrangian dual, not CLP's LP
+        options.timeBudgetS = 1e-3;   // spent by planning already
+        OptimiseResult r = optimiseCoverage(model, criterion, {}, options);
+        const auto phases = [](const OptimiseResult& x) {
+            return x.coverModelMs + x.candidatesMs + x.heuristicsMs + x.exactMs + x.evaluationMs +
+                   x.boundMs;
+        };
+        QVERIFY2(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5,
+                 qPrintable(QString("%1 vs %2 ms").arg(phases(r)).arg(r.elapsedMs)));
+        QCOMPARE(r.boundMethod, std::string("Lagrangian"));
+        QCOMPARE(r.boundBudgetS, 0.0); // nothing left: one step, still a valid bound
+        QCOMPARE(r.boundSteps, 1);
+        QCOMPARE(r.boundStopReason, std::string("time"));
+        QVERIFY(r.lowerBound > 0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        // No budget: the dual's own limit, and it ends by converging or meeting the plan.
+        options.timeBudgetS = 0;
+        r = optimiseCoverage(model, criterion, {}, options);
+        QVERIFY(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5);
+        QCOMPARE(r.boundBudgetS, options.boundTimeLimitS);
+        QVERIFY2(r.boundStopReason == "converged" || r.boundStopReason == "plan size reached" ||
+                     r.boundStopReason == "step size exhausted",
+                 r.boundStopReason.c_str());
+        QVERIFY(r.boundSteps > 1);
+        QVERIFY(r.lowerBound > 11.0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        // Small enough for CLP: its LP, no dual.
+        options.maxBoundElements = r.elements;
+        r = optimiseCoverage(model, criterion, {}, options);
+        QCOMPARE(r.boundMethod, std::string("LP"));
+        QCOMPARE(r.boundStopReason, std::string("LP solved"));
+        QCOMPARE(r.boundSteps, 0);
+        // The dual alone: no time, one step; its own reasons otherwise.
+        SetCoverProblem cycle;
+        cycle.weight = {1, 1, 1, 1, 1};
+        cycle.sets = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}};
+        cycle.target = 5;
+        LagrangianStats stats;
+        const double once = lagrangianLowerBound(cycle, 0.0, 0.0, 1000000, nullptr, &stats);
+        QCOMPARE(stats.steps, 1);
+        QCOMPARE(stats.stopReason, std::string("time"));
+        QVERIFY(std::abs(once - 2.5) < 1e-6); // λ = w / heaviest set is already optimal here
+        lagrangianLowerBound(cycle, 0.0, 10.0, 5, nullptr, &stats);
+        QVERIFY(stats.steps <= 5);
+        cycle.target = 6;
+        QVERIFY(lagrangianLowerBound(cycle, 0.0, 10.0, 5, nullptr, &stats) < 0);
+        QCOMPARE(stats.stopReason, std::string("unreachable target"));
+    }
+
     void optimiserOnFineSamplesPlansOnCoarserOnes() {
         // A model sampled 4× finer than the automatic spacing, with a cap below its count: the
         // cover runs on coarser samples of its own, the plan is judged on every fine sample.

@@ -435,78 +435,25 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     }
     result.heuristicsMs = result.greedyMs + result.pruneMs + result.localSearchMs;
     checkProgress(progress, 0.7);
-    // What the budget leaves for a stage within its own limit (no budget: the limit).
-    const auto budgeted = [&](double limitS, double floorS) {
-        if (!(options.timeBudgetS > 0.0))
-            return limitS;
-        return std::min(limitS, std::max(floorS, options.timeBudgetS - watch.elapsedS()));
+    // The wall seconds the budget leaves now (no budget: +inf).
+    const auto left = [&] {
+        return options.timeBudgetS > 0.0 ? options.timeBudgetS - watch.elapsedS()
+                                         : std::numeric_limits<double>::infinity();
     };
-    // CBC leaves the bound at least its floor.
-    if (const double exactS = budgeted(options.exactTimeLimitS, 0.0) - options.minBoundS;
+    // CBC leaves the bound at least minBoundS.
+    if (const double exactS = std::min(options.exactTimeLimitS, left()) - options.minBoundS;
         options.exact && exactS > 0.0 && candidates.size() <= options.maxExactCandidates &&
         merged.weight.size() <= options.maxExactElements && !merged.sets.empty())
         solution = exactCover(merged, solution, exactS);
     result.exactMs = watch.lapMs();
-    checkProgress(progress, 0.85);
-    // The bound on every (merged) row: the LP itself where CLP handles it, else the Lagrangian
-    // dual of the same LP (set_cover.cpp: every dual value is a valid bound, ≤ the LP). Both
-    // are valid, so the larger stands. The grouped LP (relaxByGroups) is the fallback only when
-    // the Lagrangian cannot run.
-    result.boundElements = merged.weight.size();
-    const double upper = solution.reachedTarget ? static_cast<double>(solution.chosen.size()) : 0.0;
-    double bound = -1.0;
-    const double boundS = budgeted(options.boundTimeLimitS, options.minBoundS);
-    if (merged.weight.size() > kWarmLagrangianRows) {
-        // Too many rows for enough subgradient steps in the time: first on samples grouped in
-        // cells (a relaxation, so its bound is valid too), then its multipliers spread over the
-        // cells' atoms by weight (λ_atom = Σ_{e∈atom} λ_cell(e)·w_e / W_cell(e), which makes
-        // L_full ≥ L_grouped: every reduced cost grows or stays, the knapsack sees the same
-        // ratios merged) as the start on every row.
-        std::vector<std::uint32_t> cellOf;
-        const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
-        const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
-        std::vector<double> cellLambda;
-        bound = lagrangianLowerBound(grouped, upper, 0.5 * boundS, kBoundSteps, &cellLambda);
-        std::vector<double> lambda(merged.weight.size(), 0.0);
-        if (cellLambda.size() == grouped.weight.size())
-            for (std::size_t e = 0; e < atomOf.size(); ++e)
-                if (atomOf[e] != std::numeric_limits<std::uint32_t>::max() &&
-                    grouped.weight[cellOf[e]] > 0.0)
-                    lambda[atomOf[e]] +=
-                        cellLambda[cellOf[e]] * problem.weight[e] / grouped.weight[cellOf[e]];
-        bound = std::max(
-            bound, lagrangianLowerBound(merged, upper,
-                                        budgeted(options.boundTimeLimitS, 0.5 * options.minBoundS),
-                                        kBoundSteps, &lambda));
-    } else {
-        bound = lagrangianLowerBound(merged, upper, boundS, kBoundSteps);
-    }
-    result.boundMethod = "Lagrangian";
-    if (merged.weight.size() <= options.maxBoundElements) {
-        const double lp =
-            setCoverLowerBound(merged, budgeted(options.boundTimeLimitS, options.minBoundS));
-        if (lp >= bound) {
-            bound = lp;
-            result.boundMethod = "LP";
-        }
-    } else if (bound < 0.0) {
-        const SetCoverProblem grouped = groupedForBound(model, problem, options.maxBoundElements);
-        result.boundElements = grouped.weight.size();
-        bound = setCoverLowerBound(grouped, budgeted(options.boundTimeLimitS, options.minBoundS));
-        result.boundMethod = "grouped LP";
-    }
-    result.lowerBound = bound;
-    result.boundMs = watch.lapMs();
-    result.optimal = solution.optimal;
-    result.stopReason = solution.reachedTarget
-                            ? "target coverage reached"
-                            : "the candidates cannot reach the target: every coverable point "
-                              "they see is covered";
+    checkProgress(progress, 0.8);
+
+    // The plan, judged (and topped up) on the model's own samples before the bound: the bound
+    // is the last stage, so the budget it is given is all that is left of the run.
     result.sets = groupIntoSets(candidates, grids, solution.chosen, existing);
     result.viewpoints = solution.chosen.size();
     for (const std::uint32_t c : solution.chosen)
         fixed.push_back(candidates[c].pose);
-    watch.lapMs();
     result.coverage = full.summarize(full.viewCounts(fixed));
     result.coverage.viewpoints = fixed.size();
     if (coarse && result.coverage.coverableCoverage < options.targetCoverage) {
@@ -526,7 +473,72 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
             result.sets.push_back({"optimised gap filling", 0.0, std::move(topUp.nodes)});
         }
     }
+    result.optimal = solution.optimal;
+    result.stopReason = solution.reachedTarget
+                            ? "target coverage reached"
+                            : "the candidates cannot reach the target: every coverable point "
+                              "they see is covered";
     result.evaluationMs = watch.lapMs();
+    checkProgress(progress, 0.85);
+
+    // The bound on every (merged) row: CLP's LP itself where it is small enough (then the
+    // dual, never above the LP, is not needed), else the Lagrangian dual of the same LP
+    // (set_cover.cpp: every dual value is a valid bound, ≤ the LP). The grouped LP
+    // (relaxByGroups) is the fallback only when the Lagrangian cannot run.
+    result.boundElements = merged.weight.size();
+    const double upper = solution.reachedTarget ? static_cast<double>(solution.chosen.size()) : 0.0;
+    double bound = -1.0;
+    result.boundBudgetS = std::max(0.0, std::min(options.boundTimeLimitS, left()));
+    LagrangianStats stats;
+    if (merged.weight.size() <= options.maxBoundElements) {
+        // Small: CLP solves it in milliseconds; half the time at most, the dual keeps the rest.
+        bound = setCoverLowerBound(merged, 0.5 * result.boundBudgetS);
+        if (bound >= 0.0) {
+            result.boundMethod = "LP";
+            stats.stopReason = "LP solved";
+        }
+    }
+    if (bound < 0.0 && merged.weight.size() > kWarmLagrangianRows) {
+        // Too many rows for enough subgradient steps in the time: first on samples grouped in
+        // cells (a relaxation, so its bound is valid too), then its multipliers spread over the
+        // cells' atoms by weight (λ_atom = Σ_{e∈atom} λ_cell(e)·w_e / W_cell(e), which makes
+        // L_full ≥ L_grouped: every reduced cost grows or stays, the knapsack sees the same
+        // ratios merged) as the start on every row.
+        std::vector<std::uint32_t> cellOf;
+        const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
+        const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
+        std::vector<double> cellLambda;
+        const double rest = std::max(0.0, std::min(options.boundTimeLimitS, left()));
+        bound = lagrangianLowerBound(grouped, upper, 0.5 * rest, kBoundSteps, &cellLambda);
+        std::vector<double> lambda(merged.weight.size(), 0.0);
+        if (cellLambda.size() == grouped.weight.size())
+            for (std::size_t e = 0; e < atomOf.size(); ++e)
+                if (atomOf[e] != std::numeric_limits<std::uint32_t>::max() &&
+                    grouped.weight[cellOf[e]] > 0.0)
+                    lambda[atomOf[e]] +=
+                        cellLambda[cellOf[e]] * problem.weight[e] / grouped.weight[cellOf[e]];
+        bound = std::max(
+            bound, lagrangianLowerBound(merged, upper,
+                                        std::max(0.0, std::min(options.boundTimeLimitS, left())),
+                                        kBoundSteps, &lambda, &stats));
+        result.boundMethod = "Lagrangian";
+    } else if (bound < 0.0) {
+        bound = lagrangianLowerBound(merged, upper,
+                                     std::max(0.0, std::min(options.boundTimeLimitS, left())),
+                                     kBoundSteps, nullptr, &stats);
+        result.boundMethod = "Lagrangian";
+    }
+    if (bound < 0.0 && merged.weight.size() > options.maxBoundElements) {
+        const SetCoverProblem grouped = groupedForBound(model, problem, options.maxBoundElements);
+        result.boundElements = grouped.weight.size();
+        bound =
+            setCoverLowerBound(grouped, std::max(0.0, std::min(options.boundTimeLimitS, left())));
+        result.boundMethod = "grouped LP";
+    }
+    result.lowerBound = bound;
+    result.boundSteps = stats.steps;
+    result.boundStopReason = stats.stopReason;
+    result.boundMs = watch.lapMs();
     result.elapsedMs = watch.elapsedMs();
     checkProgress(progress, 1.0);
     return result;

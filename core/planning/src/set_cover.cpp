@@ -397,11 +397,21 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
 }
 
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
-                            int maxIterations, std::vector<double>* multipliers) {
+                            int maxIterations, std::vector<double>* multipliers,
+                            LagrangianStats* stats) {
     const auto began = std::chrono::steady_clock::now();
+    const auto secondsSince = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    LagrangianStats local;
+    LagrangianStats& report = stats ? *stats : local;
+    report = {};
+    report.stopReason = "step limit";
     const std::size_t n = problem.weight.size(), m = problem.sets.size();
-    if (!(problem.target > 0.0))
+    if (!(problem.target > 0.0)) {
+        report.stopReason = "no target";
         return 0.0;
+    }
     double total = 0.0;
     for (const double w : problem.weight)
         total += std::max(0.0, w);
@@ -414,8 +424,10 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     for (std::size_t e = 0; e < n; ++e)
         if (inSome[e])
             reachable += std::max(0.0, problem.weight[e]);
-    if (!reaches(reachable, problem.target))
+    if (!reaches(reachable, problem.target)) {
+        report.stopReason = "unreachable target";
         return -1.0;
+    }
     // Weights in units of the target (T = 1), elements with weight only.
     const double scale = 1.0 / problem.target;
     std::vector<double> w(n, 0.0);
@@ -453,7 +465,16 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     constexpr int kConvergedWindow = 100;
     constexpr double kConvergedGain = 1e-4;
     std::vector<double> bestAt; // the best value after each step
+    double lastStepS = 0.0;
     for (int it = 0; it < maxIterations; ++it) {
+        // Stop before a step that would end past the limit (the last step's duration as its
+        // estimate), so the dual ends inside its time; the first step always runs.
+        const auto stepBegan = std::chrono::steady_clock::now();
+        if (it > 0 && secondsSince(began) + lastStepS > timeLimitS) {
+            report.stopReason = "time";
+            break;
+        }
+        report.steps = it + 1;
         // Reduced costs, one set per task (deterministic: no shared sums).
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
             for (std::size_t s = r.begin(); s != r.end(); ++s) {
@@ -517,13 +538,17 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
             sinceBest = 0;
         }
         // The known plan's size is as high as any bound can go.
-        if (upperBound > 0.0 && best >= upperBound - 1e-9)
+        if (upperBound > 0.0 && best >= upperBound - 1e-9) {
+            report.stopReason = "plan size reached";
             break;
+        }
         bestAt.push_back(best);
         if (it >= kConvergedWindow &&
             best - bestAt[static_cast<std::size_t>(it - kConvergedWindow)] <
-                kConvergedGain * std::max(1.0, std::abs(best)))
+                kConvergedGain * std::max(1.0, std::abs(best))) {
+            report.stopReason = "converged";
             break;
+        }
         double norm = 0.0;
         for (std::size_t e = 0; e < n; ++e) {
             g[e] += y[e];
@@ -532,16 +557,21 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
                 g[e] = 0.0;
             norm += g[e] * g[e];
         }
-        if (!(norm > 1e-18) || mu < 1e-4)
-            break; // a zero subgradient: λ is optimal, L(λ) = LP
+        if (!(norm > 1e-18)) {
+            report.stopReason = "optimal"; // a zero subgradient: λ is optimal, L(λ) = LP
+            break;
+        }
+        if (mu < 1e-4) {
+            report.stopReason = "step size exhausted";
+            break;
+        }
         const double aim = upperBound > best ? upperBound : 1.05 * best + 1e-3;
         const double step = mu * (aim - value) / norm;
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = std::max(0.0, lambda[e] + step * g[e]);
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() >
-            timeLimitS)
-            break;
+        lastStepS = secondsSince(stepBegan);
     }
+    report.seconds = secondsSince(began);
     if (multipliers)
         *multipliers = std::move(bestLambda);
     return best - 1e-9 * std::max(1.0, std::abs(best));

@@ -71,6 +71,13 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     plan.figures.insert(QStringLiteral("greedy_viewpoints"),
                         static_cast<qlonglong>(r.greedyViewpoints));
     plan.figures.insert(QStringLiteral("optimal"), r.optimal);
+    // How the time budget was split: planning (everything before the bound), the bound's share
+    // and how its dual stopped.
+    plan.figures.insert(QStringLiteral("planning_s"), (r.elapsedMs - r.boundMs) / 1000.0);
+    plan.figures.insert(QStringLiteral("lower_bound_s"), r.boundMs / 1000.0);
+    plan.figures.insert(QStringLiteral("lower_bound_budget_s"), r.boundBudgetS);
+    plan.figures.insert(QStringLiteral("lower_bound_stop"),
+                        QString::fromStdString(r.boundStopReason));
     if (zone)
         plan.admissible =
             planning::admissibleCoverage(request.model, *zone, plan.poses(request.existing));
