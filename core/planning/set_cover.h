@@ -48,6 +48,9 @@ SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem);
 /// no set contains it or it weighs nothing).
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem,
                                        std::vector<std::uint32_t>* atomOf);
+/// The same, the merged sets made from the problem's own (no copy of its sets).
+SetCoverProblem mergeIdenticalElements(SetCoverProblem&& problem,
+                                       std::vector<std::uint32_t>* atomOf);
 
 /// A relaxation for bounds: elements grouped (groupOf[e], 0..groups-1), a group counted as
 /// covered by every set that covers any of its elements, with its members' total weight. Any

@@ -19,6 +19,7 @@
 #include <QTest>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -448,6 +449,47 @@ private slots:
             const SetCoverSolution exact = exactCover(k.p, lazyGreedyCover(k.p));
             QVERIFY(exact.optimal);
             QCOMPARE(exact.chosen.size(), k.optimum);
+        }
+    }
+
+    void mergeGroupsExactlyTheIdenticalRows() {
+        // Elements 0, 2, 5 lie in sets {0, 1}; 1 and 4 in {1}; 3 in {0}; 6 in none (dropped);
+        // 7 weighs nothing (dropped). Atoms by first element: {0,2,5}, {1,4}, {3}.
+        SetCoverProblem p;
+        p.weight = {1, 2, 3, 4, 5, 6, 7, 0};
+        p.sets = {{0, 2, 3, 5, 7}, {0, 1, 2, 4, 5, 7}};
+        p.target = 20;
+        std::vector<std::uint32_t> atomOf;
+        const SetCoverProblem merged = mergeIdenticalElements(p, &atomOf);
+        QCOMPARE(merged.weight, (std::vector<double>{10, 7, 4}));
+        QCOMPARE(merged.sets[0], (std::vector<std::uint32_t>{0, 2}));
+        QCOMPARE(merged.sets[1], (std::vector<std::uint32_t>{0, 1}));
+        constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+        QCOMPARE(atomOf, (std::vector<std::uint32_t>{0, 1, 0, 2, 1, 0, none, none}));
+        QCOMPARE(merged.target, 20.0);
+        // The overload that takes the problem's sets gives the same, on random problems too
+        // (their rows compared as lists: each atom's elements lie in the same sets).
+        std::vector<std::uint32_t> again;
+        SetCoverProblem copy = p;
+        const SetCoverProblem moved = mergeIdenticalElements(std::move(copy), &again);
+        QCOMPARE(moved.sets, merged.sets);
+        QCOMPARE(again, atomOf);
+        std::mt19937 rng(5);
+        for (int trial = 0; trial < 20; ++trial) {
+            const SetCoverProblem r = randomProblem(rng, 6, 40, 1.0);
+            std::vector<std::uint32_t> of;
+            const SetCoverProblem m = mergeIdenticalElements(r, &of);
+            std::vector<std::vector<std::uint32_t>> lists(r.weight.size());
+            for (std::uint32_t s = 0; s < r.sets.size(); ++s)
+                for (const std::uint32_t e : r.sets[s])
+                    lists[e].push_back(s);
+            for (std::size_t a = 0; a < r.weight.size(); ++a)
+                for (std::size_t b = 0; b < r.weight.size(); ++b)
+                    QCOMPARE(of[a] == of[b], lists[a] == lists[b]);
+            double total = 0;
+            for (const double w : m.weight)
+                total += w;
+            QVERIFY(std::abs(total - r.target) < 1e-9);
         }
     }
 

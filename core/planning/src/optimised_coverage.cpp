@@ -179,16 +179,16 @@ std::int64_t normalClass(const Vec3& n) {
 // Spatial cells of the weighted samples (group 0: the weightless ones), grown until at most
 // `most` hold weight; returns the number of groups. Samples facing apart (by normalClass) never
 // share a cell: the two skins of a thin wing stay apart, or a view of one would count for both.
-std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& problem, std::size_t most,
-                       std::vector<std::uint32_t>& groupOf) {
+std::uint32_t cellsFor(const CoverageModel& model, const std::vector<double>& weight,
+                       std::size_t most, std::vector<std::uint32_t>& groupOf) {
     double cell =
         std::min(model.camera().footprintWidthMm(), model.camera().footprintHeightMm()) / 8;
     while (true) {
         std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int64_t>, std::uint32_t>
             ids;
-        groupOf.assign(problem.weight.size(), 0);
-        for (std::uint32_t i = 0; i < problem.weight.size(); ++i) {
-            if (!(problem.weight[i] > 0.0))
+        groupOf.assign(weight.size(), 0);
+        for (std::uint32_t i = 0; i < weight.size(); ++i) {
+            if (!(weight[i] > 0.0))
                 continue;
             const Vec3& p = model.samplePoint(i);
             const auto key = std::make_tuple(static_cast<std::int64_t>(std::floor(p.x() / cell)),
@@ -203,12 +203,19 @@ std::uint32_t cellsFor(const CoverageModel& model, const SetCoverProblem& proble
     }
 }
 
-// The problem relaxed by spatial cells of samples (see relaxByGroups: the bound stays valid).
-SetCoverProblem groupedForBound(const CoverageModel& model, const SetCoverProblem& problem,
-                                std::size_t most) {
-    std::vector<std::uint32_t> groupOf;
-    const std::uint32_t groups = cellsFor(model, problem, most, groupOf);
-    return mergeIdenticalElements(relaxByGroups(problem, groupOf, groups));
+// The merged rows grouped in the spatial cells of their samples (each row in the cell of one of
+// its samples): a grouping of the merged problem's rows, so relaxByGroups on it is a relaxation
+// of it — and of the problem, which has the same optimum — and its bound is valid too.
+std::uint32_t atomCells(const CoverageModel& model, const std::vector<double>& weight,
+                        const std::vector<std::uint32_t>& atomOf, std::size_t atoms,
+                        std::size_t most, std::vector<std::uint32_t>& cellOfAtom) {
+    std::vector<std::uint32_t> cellOf;
+    const std::uint32_t cells = cellsFor(model, weight, most, cellOf);
+    cellOfAtom.assign(atoms, 0);
+    for (std::size_t e = 0; e < atomOf.size(); ++e)
+        if (atomOf[e] != std::numeric_limits<std::uint32_t>::max())
+            cellOfAtom[atomOf[e]] = cellOf[e];
+    return cells;
 }
 
 std::string gridName(const GridSource& g) {
@@ -405,7 +412,9 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     problem.target =
         std::clamp(options.targetCoverage * before.coverableAreaMm2 - alreadyCovered, 0.0, needed);
     std::vector<std::uint32_t> atomOf;
-    const SetCoverProblem merged = mergeIdenticalElements(problem, &atomOf);
+    const std::vector<double> sampleWeight = problem.weight;
+    // The problem's sets become the merged ones (no copy: 32M entries at 1M samples).
+    const SetCoverProblem merged = mergeIdenticalElements(std::move(problem), &atomOf);
     result.mergeMs = watch.lapMs();
     result.candidatesMs =
         result.seedMs + result.gridsMs + result.singlesMs + result.visibilityMs + result.mergeMs;
@@ -505,18 +514,18 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
         // L_full ≥ L_grouped: every reduced cost grows or stays, the knapsack sees the same
         // ratios merged) as the start on every row.
         std::vector<std::uint32_t> cellOf;
-        const std::uint32_t cells = cellsFor(model, problem, kWarmLagrangianRows / 4, cellOf);
-        const SetCoverProblem grouped = relaxByGroups(problem, cellOf, cells);
+        const std::uint32_t cells = atomCells(model, sampleWeight, atomOf, merged.weight.size(),
+                                              kWarmLagrangianRows / 4, cellOf);
+        const SetCoverProblem grouped = relaxByGroups(merged, cellOf, cells);
         std::vector<double> cellLambda;
         const double rest = std::max(0.0, std::min(options.boundTimeLimitS, left()));
         bound = lagrangianLowerBound(grouped, upper, 0.5 * rest, kBoundSteps, &cellLambda);
         std::vector<double> lambda(merged.weight.size(), 0.0);
         if (cellLambda.size() == grouped.weight.size())
-            for (std::size_t e = 0; e < atomOf.size(); ++e)
-                if (atomOf[e] != std::numeric_limits<std::uint32_t>::max() &&
-                    grouped.weight[cellOf[e]] > 0.0)
-                    lambda[atomOf[e]] +=
-                        cellLambda[cellOf[e]] * problem.weight[e] / grouped.weight[cellOf[e]];
+            for (std::size_t a = 0; a < merged.weight.size(); ++a)
+                if (grouped.weight[cellOf[a]] > 0.0)
+                    lambda[a] =
+                        cellLambda[cellOf[a]] * merged.weight[a] / grouped.weight[cellOf[a]];
         bound = std::max(
             bound, lagrangianLowerBound(merged, upper,
                                         std::max(0.0, std::min(options.boundTimeLimitS, left())),
@@ -529,7 +538,11 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
         result.boundMethod = "Lagrangian";
     }
     if (bound < 0.0 && merged.weight.size() > options.maxBoundElements) {
-        const SetCoverProblem grouped = groupedForBound(model, problem, options.maxBoundElements);
+        std::vector<std::uint32_t> cellOf;
+        const std::uint32_t cells = atomCells(model, sampleWeight, atomOf, merged.weight.size(),
+                                              options.maxBoundElements, cellOf);
+        const SetCoverProblem grouped =
+            mergeIdenticalElements(relaxByGroups(merged, cellOf, cells));
         result.boundElements = grouped.weight.size();
         bound =
             setCoverLowerBound(grouped, std::max(0.0, std::min(options.boundTimeLimitS, left())));

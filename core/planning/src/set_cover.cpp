@@ -1,6 +1,7 @@
 #include "planning/set_cover.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -8,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <queue>
 #include <unordered_map>
@@ -48,6 +50,84 @@ double uniqueWeight(const SetCoverProblem& p, std::uint32_t s,
         if (m[e] == 1)
             w += p.weight[e];
     return w;
+}
+
+// The merge by each element's exact candidate list (compressed rows, compared in full): the
+// fallback when the signatures below ever mistake two lists for one.
+SetCoverProblem mergeByLists(const SetCoverProblem& problem, std::vector<std::uint32_t>* atomOf) {
+    const std::size_t n = problem.weight.size();
+    // The candidates containing each element, in compressed rows (ascending: sets in order).
+    std::vector<std::uint64_t> offset(n + 1, 0);
+    for (const auto& set : problem.sets)
+        for (const std::uint32_t e : set)
+            ++offset[e + 1];
+    for (std::size_t e = 0; e < n; ++e)
+        offset[e + 1] += offset[e];
+    std::vector<std::uint32_t> containing(offset[n]);
+    {
+        std::vector<std::uint64_t> at(offset.begin(), offset.end() - 1);
+        for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
+            for (const std::uint32_t e : problem.sets[s])
+                containing[at[e]++] = s;
+    }
+    const auto listOf = [&](std::size_t e) {
+        return std::pair(containing.begin() + static_cast<std::ptrdiff_t>(offset[e]),
+                         containing.begin() + static_cast<std::ptrdiff_t>(offset[e + 1]));
+    };
+    const auto hashOf = [&](std::size_t e) {
+        std::uint64_t h = 0x9E3779B97F4A7C15ull ^ (offset[e + 1] - offset[e]);
+        for (auto [it, last] = listOf(e); it != last; ++it) {
+            h ^= *it + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+            h *= 0xBF58476D1CE4E5B9ull;
+        }
+        return h;
+    };
+    std::vector<std::uint64_t> hash(n, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+        for (std::size_t e = r.begin(); e != r.end(); ++e)
+            hash[e] = hashOf(e);
+    });
+    SetCoverProblem merged;
+    merged.target = problem.target;
+    std::vector<std::uint32_t> atom(n, std::numeric_limits<std::uint32_t>::max());
+    // Atoms numbered by their first element, as the lists were met in element order.
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byHash; // hash -> atoms
+    std::vector<std::uint32_t> firstOf; // per atom: its first element
+    byHash.reserve(n);
+    for (std::uint32_t e = 0; e < n; ++e) {
+        if (offset[e + 1] == offset[e] || !(problem.weight[e] > 0.0))
+            continue; // no candidate sees it: it can never count towards the target
+        auto& bucket = byHash[hash[e]];
+        const auto [b, l] = listOf(e);
+        for (const std::uint32_t a : bucket) {
+            const auto [fb, fl] = listOf(firstOf[a]);
+            if (std::equal(b, l, fb, fl)) {
+                atom[e] = a;
+                break;
+            }
+        }
+        if (atom[e] == std::numeric_limits<std::uint32_t>::max()) {
+            atom[e] = static_cast<std::uint32_t>(firstOf.size());
+            bucket.push_back(atom[e]);
+            firstOf.push_back(e);
+            merged.weight.push_back(0.0);
+        }
+        merged.weight[atom[e]] += problem.weight[e];
+    }
+    // Each set holds every element of an atom or none, so its atoms are its elements that came
+    // first in theirs — ascending, as atoms are numbered in element order. One set per task.
+    merged.sets.resize(problem.sets.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, problem.sets.size(), 16),
+                      [&](const auto& r) {
+                          for (std::size_t s = r.begin(); s != r.end(); ++s)
+                              for (const std::uint32_t e : problem.sets[s])
+                                  if (atom[e] != std::numeric_limits<std::uint32_t>::max() &&
+                                      firstOf[atom[e]] == e)
+                                      merged.sets[s].push_back(atom[e]);
+                      });
+    if (atomOf)
+        *atomOf = std::move(atom);
+    return merged;
 }
 
 } // namespace
@@ -293,86 +373,156 @@ SetCoverProblem relaxByGroups(const SetCoverProblem& problem,
     return relaxed;
 }
 
+namespace {
+SetCoverProblem mergeBySignatures(const SetCoverProblem& problem,
+                                  std::vector<std::vector<std::uint32_t>>* inPlace,
+                                  std::vector<std::uint32_t>* atomOf);
+} // namespace
+
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem) {
     return mergeIdenticalElements(problem, nullptr);
 }
 
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem,
                                        std::vector<std::uint32_t>* atomOf) {
-    const std::size_t n = problem.weight.size();
-    // The candidates containing each element, in compressed rows (ascending: sets in order).
-    std::vector<std::uint64_t> offset(n + 1, 0);
-    for (const auto& set : problem.sets)
-        for (const std::uint32_t e : set)
-            ++offset[e + 1];
-    for (std::size_t e = 0; e < n; ++e)
-        offset[e + 1] += offset[e];
-    std::vector<std::uint32_t> containing(offset[n]);
-    {
-        std::vector<std::uint64_t> at(offset.begin(), offset.end() - 1);
-        for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
-            for (const std::uint32_t e : problem.sets[s])
-                containing[at[e]++] = s;
-    }
-    const auto listOf = [&](std::size_t e) {
-        return std::pair(containing.begin() + static_cast<std::ptrdiff_t>(offset[e]),
-                         containing.begin() + static_cast<std::ptrdiff_t>(offset[e + 1]));
+    return mergeBySignatures(problem, nullptr, atomOf);
+}
+
+SetCoverProblem mergeIdenticalElements(SetCoverProblem&& problem,
+                                       std::vector<std::uint32_t>* atomOf) {
+    return mergeBySignatures(problem, &problem.sets, atomOf);
+}
+
+namespace {
+
+// The merge; with `inPlace` (the problem's own sets) the merged sets are made by filtering
+// those in place, not copied (at 1M samples the copy's fresh memory cost more than the rest).
+SetCoverProblem mergeBySignatures(const SetCoverProblem& problem,
+                                  std::vector<std::vector<std::uint32_t>>* inPlace,
+                                  std::vector<std::uint32_t>* atomOf) {
+    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    // Each element's signature: two sums (mod 2^64) of independent random keys of the sets
+    // containing it — order-free, so the sets are streamed in parallel into small per-thread
+    // arrays instead of building every element's list (32M pairs at 1M samples). Elements with
+    // equal signatures are grouped, then the grouping is checked exactly (below), so a
+    // collision can cost time, never a wrong merge.
+    struct Signature {
+        std::uint64_t a = 0, b = 0;
+        std::uint32_t sets = 0;
     };
-    const auto hashOf = [&](std::size_t e) {
-        std::uint64_t h = 0x9E3779B97F4A7C15ull ^ (offset[e + 1] - offset[e]);
-        for (auto [it, last] = listOf(e); it != last; ++it) {
-            h ^= *it + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-            h *= 0xBF58476D1CE4E5B9ull;
+    const auto key = [](std::uint64_t x) { // splitmix64
+        x += 0x9E3779B97F4A7C15ull;
+        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+        x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+        return x ^ (x >> 31);
+    };
+    tbb::enumerable_thread_specific<std::vector<Signature>> partial(
+        [n] { return std::vector<Signature>(n); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+        std::vector<Signature>& sig = partial.local();
+        for (std::size_t s = r.begin(); s != r.end(); ++s) {
+            const std::uint64_t ka = key(s), kb = key(s ^ 0x5851F42D4C957F2Dull);
+            for (const std::uint32_t e : problem.sets[s]) {
+                sig[e].a += ka;
+                sig[e].b += kb;
+                ++sig[e].sets;
+            }
         }
-        return h;
-    };
-    std::vector<std::uint64_t> hash(n, 0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
-        for (std::size_t e = r.begin(); e != r.end(); ++e)
-            hash[e] = hashOf(e);
     });
+    std::vector<Signature> sig(n);
+    for (const std::vector<Signature>& part : partial)
+        for (std::size_t e = 0; e < n; ++e) {
+            sig[e].a += part[e].a;
+            sig[e].b += part[e].b;
+            sig[e].sets += part[e].sets;
+        }
     SetCoverProblem merged;
     merged.target = problem.target;
-    std::vector<std::uint32_t> atom(n, std::numeric_limits<std::uint32_t>::max());
-    // Atoms numbered by their first element, as the lists were met in element order.
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byHash; // hash -> atoms
-    std::vector<std::uint32_t> firstOf; // per atom: its first element
-    byHash.reserve(n);
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> atom(n, kNone);
+    std::vector<std::uint32_t> firstOf, size; // per atom: its first element, its elements
+    // Atoms by signature a: the first one in `byA`, the others with the same a chained.
+    std::unordered_map<std::uint64_t, std::uint32_t> byA;
+    std::vector<std::uint32_t> sameA;
+    byA.reserve(n);
+    firstOf.reserve(n);
     for (std::uint32_t e = 0; e < n; ++e) {
-        if (offset[e + 1] == offset[e] || !(problem.weight[e] > 0.0))
+        if (sig[e].sets == 0 || !(problem.weight[e] > 0.0))
             continue; // no candidate sees it: it can never count towards the target
-        auto& bucket = byHash[hash[e]];
-        const auto [b, l] = listOf(e);
-        for (const std::uint32_t a : bucket) {
-            const auto [fb, fl] = listOf(firstOf[a]);
-            if (std::equal(b, l, fb, fl)) {
-                atom[e] = a;
+        const auto [it, fresh] = byA.try_emplace(sig[e].a, kNone);
+        for (std::uint32_t x = it->second; x != kNone; x = sameA[x]) {
+            const Signature& f = sig[firstOf[x]];
+            if (f.b == sig[e].b && f.sets == sig[e].sets) {
+                atom[e] = x;
                 break;
             }
         }
-        if (atom[e] == std::numeric_limits<std::uint32_t>::max()) {
+        if (atom[e] == kNone) {
             atom[e] = static_cast<std::uint32_t>(firstOf.size());
-            bucket.push_back(atom[e]);
+            sameA.push_back(it->second);
+            it->second = atom[e];
             firstOf.push_back(e);
+            size.push_back(0);
             merged.weight.push_back(0.0);
         }
+        ++size[atom[e]];
         merged.weight[atom[e]] += problem.weight[e];
     }
+    std::atomic<bool> exact = true;
+    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> counts(
+        [&] { return std::vector<std::uint32_t>(firstOf.size(), 0); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 16), [&](const auto& r) {
+        std::vector<std::uint32_t>& count = counts.local();
+        std::vector<std::uint32_t> touched;
+        for (std::size_t s = r.begin(); s != r.end() && exact.load(std::memory_order_relaxed);
+             ++s) {
+            touched.clear();
+            for (const std::uint32_t e : problem.sets[s])
+                if (atom[e] != kNone && count[atom[e]]++ == 0)
+                    touched.push_back(atom[e]);
+            for (const std::uint32_t x : touched) {
+                if (count[x] != size[x])
+                    exact = false;
+                count[x] = 0;
+            }
+        }
+    });
+    if (!exact)
+        return mergeByLists(problem, atomOf);
     // Each set holds every element of an atom or none, so its atoms are its elements that came
     // first in theirs — ascending, as atoms are numbered in element order. One set per task.
-    merged.sets.resize(problem.sets.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, problem.sets.size(), 16),
-                      [&](const auto& r) {
-                          for (std::size_t s = r.begin(); s != r.end(); ++s)
-                              for (const std::uint32_t e : problem.sets[s])
-                                  if (atom[e] != std::numeric_limits<std::uint32_t>::max() &&
-                                      firstOf[atom[e]] == e)
-                                      merged.sets[s].push_back(atom[e]);
-                      });
+    const auto first = [&](std::uint32_t e) { return atom[e] != kNone && firstOf[atom[e]] == e; };
+    if (inPlace) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 16), [&](const auto& r) {
+            for (std::size_t s = r.begin(); s != r.end(); ++s) {
+                std::vector<std::uint32_t>& set = (*inPlace)[s];
+                std::size_t kept = 0;
+                for (const std::uint32_t e : set) // writes never pass the reads
+                    if (first(e))
+                        set[kept++] = atom[e];
+                set.resize(kept);
+            }
+        });
+        merged.sets = std::move(*inPlace);
+    } else {
+        merged.sets.resize(m);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 16), [&](const auto& r) {
+            for (std::size_t s = r.begin(); s != r.end(); ++s) {
+                std::vector<std::uint32_t>& out = merged.sets[s];
+                out.reserve(static_cast<std::size_t>(
+                    std::count_if(problem.sets[s].begin(), problem.sets[s].end(), first)));
+                for (const std::uint32_t e : problem.sets[s])
+                    if (first(e))
+                        out.push_back(atom[e]);
+            }
+        });
+    }
     if (atomOf)
         *atomOf = std::move(atom);
     return merged;
 }
+
+} // namespace
 
 // The Lagrangian bound. Write the partial-cover LP as
 //
