@@ -19,6 +19,10 @@ class QTimer;
 class QUndoCommand;
 class QUndoStack;
 
+namespace geocover::planning {
+class CoverageModelCache;
+}
+
 namespace geocover::document {
 
 class CoveragePlannerProvider;
@@ -282,6 +286,10 @@ public:
     bool isCoverageEvaluationRunning() const { return m_coverageJob != nullptr; }
     /// The coverage of the sets as they are now; empty when not evaluated since the last change.
     const std::optional<planning::CoverageResult>& coverage() const { return m_coverage; }
+    /// The coverage samples kept between evaluations and automatic coverage runs of the panel
+    /// (planning::CoverageModelCache: rebuilt when the mesh, zone, side, camera or the coverage
+    /// options change; let go when the panel changes or the document is reset).
+    const planning::CoverageModelCache& coverageModels() const { return *m_coverageModels; }
 
     // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
     /// The robot cell (docs/design.md, "The robot cell"); empty when no robot is chosen.
@@ -488,6 +496,7 @@ private:
 
     std::shared_ptr<detail::CoverageJob> m_coverageJob;
     std::optional<planning::CoverageResult> m_coverage;
+    std::shared_ptr<planning::CoverageModelCache> m_coverageModels; ///< shared with the workers
     QThreadPool* m_coveragePool;
     QThreadPool* m_savePool;
 

@@ -13,6 +13,7 @@ add_library(geocover_planning STATIC
     src/footprint.cpp
     src/coverage.cpp
     src/coverage_model.cpp
+    src/coverage_model_cache.cpp
     src/inspection_zone.cpp
     src/gap_filling.cpp
     src/viewpoint_filter.cpp

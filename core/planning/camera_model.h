@@ -39,6 +39,8 @@ struct CameraModel {
 
     /// Throws InputError naming the first parameter out of its range.
     void validate() const;
+
+    bool operator==(const CameraModel&) const = default;
 };
 
 } // namespace geocover::planning

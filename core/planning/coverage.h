@@ -15,6 +15,8 @@ class PanelMesh;
 
 namespace geocover::planning {
 
+class CoverageModel;
+
 struct CoverageOptions {
     /// Largest angle between the surface normal and the direction to the camera.
     double maxIncidenceDeg = 60.0;
@@ -33,6 +35,8 @@ struct CoverageOptions {
     /// occludes), e.g. the back skin and side walls of a panel exported as a solid; empty: every
     /// face counts. See inspection_zone.h for the default zone.
     std::vector<std::uint8_t> faceMask;
+
+    bool operator==(const CoverageOptions&) const = default;
 };
 
 /// A connected patch of (mostly) uncovered faces.
@@ -96,6 +100,12 @@ std::int32_t subTriangleAt(std::int32_t k, double s, double t);
 CoverageResult evaluateCoverage(const geometry::PanelMesh& mesh,
                                 const std::vector<ViewpointPose>& viewpoints,
                                 const CameraModel& camera, const CoverageOptions& options = {},
+                                const std::function<bool(double progress)>& keepGoing = {});
+/// The same on a prepared model (its mesh, camera and options): what an evaluation costs once
+/// the samples exist, e.g. kept by a CoverageModelCache between evaluations of one panel. The
+/// result is the one the overload above gives for the model's inputs, sample for sample.
+CoverageResult evaluateCoverage(const CoverageModel& model,
+                                const std::vector<ViewpointPose>& viewpoints,
                                 const std::function<bool(double progress)>& keepGoing = {});
 
 /// What a face shows in the heat map (the legend's entries).

@@ -92,6 +92,26 @@ void BM_CoverageNoOcclusion(benchmark::State& state) {
     coverageBenchmark(state, false);
 }
 
+// A re-evaluation on a kept model (the Document's CoverageModelCache): the view counts and the
+// summary only. The model keeps the probe answers it settled, so from the second iteration on
+// the summary traces no probe rays for the samples the same plan leaves unseen.
+void BM_CoverageOnModel(benchmark::State& state) {
+    const Scene& scene = hemisphere(static_cast<double>(state.range(0)));
+    CameraModel camera;
+    camera.projectionFactor = 1.0;
+    const auto poses = spiralPlan(scene, static_cast<int>(state.range(1)), camera.standoffMm);
+    const CoverageModel model(*scene.mesh, camera);
+    CoverageResult result;
+    for (auto _ : state) {
+        result = evaluateCoverage(model, poses);
+        benchmark::DoNotOptimize(result.coverage);
+    }
+    state.counters["samples"] = static_cast<double>(result.samples);
+    state.counters["coverage"] = result.coverage;
+    state.counters["overlap"] = result.meanOverlap;
+    state.counters["regions"] = static_cast<double>(result.uncovered.size());
+}
+
 // The three phases of evaluateCoverage apart: the samples (CoverageModel), the view counts
 // (frustum culling and occlusion rays), the summary (probe rays for the unseen samples, the
 // per-face figures and the region flood fills).
@@ -161,6 +181,11 @@ BENCHMARK(BM_Coverage)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_CoverageNoOcclusion)
+    ->Args({1'000'000, 400})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_CoverageOnModel)
     ->Args({1'000'000, 400})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()

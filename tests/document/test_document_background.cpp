@@ -7,12 +7,14 @@
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "planning/cancel.h"
+#include "planning/coverage_model_cache.h"
 
 #include <QSignalSpy>
 #include <QTest>
 #include <QThread>
 #include <QThreadPool>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <stdexcept>
@@ -48,6 +50,7 @@ private slots:
     void deliveredOnceOnTheOwnersThread();
     void coverageEvaluationIsKeptInTheDocument();
     void coverageIsDroppedWhenWhatItCountsChanges();
+    void coverageSamplesAreKeptUntilTheirInputsChange();
     void coverageEvaluationCanBeCancelledAndSuperseded();
     void coverageNeedsAPanelAndAVisibleViewpoint();
     void automaticCoverageLeavesItsEvaluation();
@@ -202,6 +205,53 @@ void TestDocumentBackground::coverageIsDroppedWhenWhatItCountsChanges() {
     QVERIFY(evaluate());
     d.clear();
     QVERIFY(!d.coverage());
+}
+
+void TestDocumentBackground::coverageSamplesAreKeptUntilTheirInputsChange() {
+    Document d;
+    plateWithOneSet(d);
+    const auto evaluate = [&d] {
+        d.requestCoverageEvaluation();
+        return d.waitForCoverageEvaluation(60000) && d.coverage();
+    };
+    const auto fresh = [&d] {
+        planning::CoverageOptions options;
+        options.flipOuterSide = d.outerSideFlipped();
+        options.faceMask = d.inspectionZone();
+        return planning::evaluateCoverage(
+            *d.panelMesh(), d.plan(PlanFrame::Panel, true).viewpoints(), d.camera(), options);
+    };
+    QCOMPARE(d.coverageModels().builds(), std::size_t{0});
+    QVERIFY(evaluate());
+    QCOMPARE(d.coverageModels().builds(), std::size_t{1});
+    // A set added: the viewpoints changed, the samples did not.
+    d.addSet(test::syntheticSet(6, 200.0, QStringLiteral("more")));
+    QVERIFY(evaluate());
+    QCOMPARE(d.coverageModels().builds(), std::size_t{1});
+    QCOMPARE(d.coverage()->faceViewCount, fresh().faceViewCount);
+    QCOMPARE(d.coverage()->coverage, fresh().coverage);
+
+    // Half the zone: new samples, and the figures of the new zone.
+    planning::FaceMask half = d.inspectionZone();
+    std::fill(half.begin(), half.begin() + static_cast<std::ptrdiff_t>(half.size() / 2), 0);
+    d.setInspectionZone(half);
+    QVERIFY(evaluate());
+    QCOMPARE(d.coverageModels().builds(), std::size_t{2});
+    const planning::CoverageResult zoned = fresh();
+    QCOMPARE(d.coverage()->areaMm2, zoned.areaMm2);
+    QCOMPARE(d.coverage()->faceViewCount, zoned.faceViewCount);
+    QCOMPARE(d.coverage()->faceInZone, half);
+
+    d.setOuterSideFlipped(true);
+    QVERIFY(evaluate());
+    QCOMPARE(d.coverageModels().builds(), std::size_t{3});
+    QCOMPARE(d.coverage()->faceViewCount, fresh().faceViewCount);
+    planning::CameraModel camera = d.camera();
+    camera.standoffMm += 50.0;
+    d.setCamera(camera);
+    QVERIFY(evaluate());
+    QCOMPARE(d.coverageModels().builds(), std::size_t{4});
+    QCOMPARE(d.coverage()->coverage, fresh().coverage);
 }
 
 void TestDocumentBackground::coverageEvaluationCanBeCancelledAndSuperseded() {

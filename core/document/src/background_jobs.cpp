@@ -28,8 +28,9 @@ CoveragePlan computeAutoCoverage(AutoCoverageJob& job,
     planning::CoverageOptions coverage = job.coverage;
     coverage.flipOuterSide = job.insertion.flipOuterSide;
     const auto keepGoing = job.token().keepGoing();
-    const planning::CoverageModel model(*job.mesh, job.insertion.camera, coverage,
-                                        [&](double) { return keepGoing(); });
+    const auto keptModel = job.models->model(job.mesh, job.insertion.camera, coverage,
+                                             [&](double) { return keepGoing(); });
+    const planning::CoverageModel& model = *keptModel;
     // The cell's filter lives as long as the planner runs (the scene holds the placed panel).
     std::unique_ptr<ReachableViewpoints> reachable;
     if (job.reach) {

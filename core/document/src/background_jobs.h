@@ -6,6 +6,7 @@
 #include "document/project_data.h"
 #include "document/robot_provider.h"
 #include "motion/collision_scene.h"
+#include "planning/coverage_model_cache.h"
 #include "planning/node_insertion.h"
 #include "robot/reachability.h"
 
@@ -39,6 +40,7 @@ PreviewResult computePreview(PreviewJob& job);
 struct AutoCoverageJob : BackgroundTask<CoveragePlan> {
     AutoCoverageJob();
     const CoveragePlannerProvider* planners = nullptr;
+    std::shared_ptr<planning::CoverageModelCache> models; ///< the document's kept samples
     std::shared_ptr<const geometry::PanelMesh> mesh;
     std::unique_ptr<planning::StoppageCriterion> criterion;
     std::vector<planning::Node> existing;
@@ -64,6 +66,7 @@ CoveragePlan computeAutoCoverage(AutoCoverageJob& job,
 /// One evaluation of the saved sets' coverage.
 struct CoverageJob : BackgroundTask<planning::CoverageResult> {
     CoverageJob();
+    std::shared_ptr<planning::CoverageModelCache> models; ///< the document's kept samples
     std::shared_ptr<const geometry::PanelMesh> mesh;
     std::vector<planning::ViewpointPose> poses;
     planning::CameraModel camera;

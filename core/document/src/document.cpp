@@ -9,6 +9,7 @@
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
+#include "planning/coverage_model_cache.h"
 
 #include <QFileInfo>
 #include <QThread>
@@ -48,6 +49,11 @@ Document::Document(const CriterionProvider* criteria, QObject* parent)
         connect(this, signal, this, &Document::dropCoverage);
     for (const auto signal : {&Document::setAdded, &Document::setRemoved, &Document::setChanged})
         connect(this, signal, this, &Document::dropCoverage);
+    // The kept samples are keyed on their inputs, so a stale model is never used; a new panel
+    // or document only lets the old one's memory go sooner.
+    m_coverageModels = std::make_shared<planning::CoverageModelCache>();
+    for (const auto signal : {&Document::documentReset, &Document::panelChanged})
+        connect(this, signal, this, [this] { m_coverageModels->clear(); });
     connect(m_undo, &QUndoStack::cleanChanged, this,
             [this](bool clean) { emit modifiedChanged(!clean); });
     m_untitledRecoveryPath = untitledRecoveryDir() + QStringLiteral("/untitled-") +

@@ -251,6 +251,7 @@ void Document::requestAutoCoverage(const AutoCoverageRequest& request) {
     camera.validate();
     auto job = std::make_shared<detail::AutoCoverageJob>();
     job->planners = m_planners;
+    job->models = m_coverageModels;
     job->criterion = m_criteria->create(checked.criterionId, checked.criterionParameters);
     job->mesh = m_data.panel.mesh;
     for (const SavedSet& s : m_data.sets)

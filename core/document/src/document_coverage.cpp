@@ -3,6 +3,7 @@
 #include "background_jobs.h"
 #include "document/document.h"
 #include "geometry/error.h"
+#include "planning/coverage_model.h"
 
 #include <QThreadPool>
 
@@ -15,6 +16,7 @@ void Document::requestCoverageEvaluation() {
     job->poses = plan(PlanFrame::Panel, true).viewpoints();
     if (job->poses.empty())
         throw InputError("coverage: there are no visible saved viewpoints");
+    job->models = m_coverageModels;
     job->mesh = m_data.panel.mesh;
     job->camera = m_data.camera;
     job->options.bothSides = false;
@@ -25,14 +27,16 @@ void Document::requestCoverageEvaluation() {
     m_coverageJob = job;
     const auto work = [this, job](detail::CoverageJob& j) {
         const auto keepGoing = j.token().keepGoing();
-        return planning::evaluateCoverage(*j.mesh, j.poses, j.camera, j.options,
-                                          [&, this](double fraction) {
-                                              postToThreadOf(this, [this, job, fraction] {
-                                                  if (job == m_coverageJob)
-                                                      emit coverageProgress(fraction);
-                                              });
-                                              return keepGoing();
-                                          });
+        const auto progress = [&, this](double fraction) {
+            postToThreadOf(this, [this, job, fraction] {
+                if (job == m_coverageJob)
+                    emit coverageProgress(fraction);
+            });
+            return keepGoing();
+        };
+        // The samples of an earlier evaluation of this panel, zone and side when they are kept.
+        const auto model = j.models->model(j.mesh, j.camera, j.options, progress);
+        return planning::evaluateCoverage(*model, j.poses, progress);
     };
     runInBackground(*m_coveragePool, this, job, work,
                     [this](const std::shared_ptr<detail::CoverageJob>& j) { deliverCoverage(j); });

@@ -12,6 +12,12 @@ CoverageResult evaluateCoverage(const geometry::PanelMesh& mesh,
                                 const CameraModel& camera, const CoverageOptions& options,
                                 const std::function<bool(double progress)>& keepGoing) {
     const CoverageModel model(mesh, camera, options, keepGoing);
+    return evaluateCoverage(model, viewpoints, keepGoing);
+}
+
+CoverageResult evaluateCoverage(const CoverageModel& model,
+                                const std::vector<ViewpointPose>& viewpoints,
+                                const std::function<bool(double progress)>& keepGoing) {
     CoverageResult result = model.summarize(model.viewCounts(viewpoints, keepGoing));
     result.viewpoints = viewpoints.size();
     return result;
