@@ -22,6 +22,10 @@ struct OptimiseOptions {
     std::vector<double> gridPfs = {0.8, 0.9, 1.0};
     std::vector<double> gridAnglesDeg = {0.0, 45.0, 90.0, 135.0};
     std::size_t gridStarts = 3; ///< start points spread over the zone
+    /// Grids in phase with the rims too: from each convex corner of the mesh's boundary (up to
+    /// 8, the sharpest), along each of its rims at each of `gridPfs`, started half a footprint
+    /// in from both; each also seeds a plan of its own (completed by greedy, then improved).
+    bool rimAlignedGrids = true;
     /// Normal viewpoints over the zone, this fraction of the footprint's narrow side apart,
     /// each at these rolls from the projected global X axis.
     double normalSpacingFraction = 0.35;
@@ -104,9 +108,10 @@ struct OptimiseResult {
     double candidatesMs = 0.0, heuristicsMs = 0.0, exactMs = 0.0, boundMs = 0.0;
     /// The same finer: candidatesMs is the geodesic seed, the candidate grids, the singles
     /// (probe poses), the visible samples of every candidate and the merge of identical rows;
-    /// heuristicsMs is lazy greedy, pruning and the 2-for-1 local search.
+    /// heuristicsMs is lazy greedy, pruning, the 2-for-1 local search and the rim grids' plans.
     double seedMs = 0.0, gridsMs = 0.0, singlesMs = 0.0, visibilityMs = 0.0, mergeMs = 0.0;
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
+    double alignedMs = 0.0; ///< the plans seeded by each rim grid (in heuristicsMs too)
     /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
     /// Every phase adds up to elapsedMs: coverModelMs + candidatesMs + heuristicsMs + exactMs +
     /// evaluationMs + boundMs, in that order (the bound last).

@@ -615,6 +615,32 @@ private slots:
         QCOMPARE(nodes, r.viewpoints);
     }
 
+    void optimiserRimGridsTileAnExactPlate() {
+        // A plate of exactly 4 × 3 pf-1 footprints: the grid started half a footprint in from a
+        // corner along its rim is the plate's own tiling, 12 viewpoints — the optimum (the
+        // footprints cannot overlap less). Grids started inside the plate are out of phase.
+        Tiling t = tiling(4, 3);
+        const CoverageModel model(*t.mesh, t.camera);
+        StartAt criterion;
+        OptimiseOptions options;
+        options.insertion.camera = t.camera;
+        options.gridPfs = {1.0};
+        options.seedWithGeodesic = false;
+        options.exact = false;
+        OptimiseResult r = optimiseCoverage(model, criterion, {}, options);
+        QCOMPARE(r.viewpoints, std::size_t(12));
+        QVERIFY(r.coverage.coverableCoverage >= 0.995);
+        QVERIFY(r.lowerBound > 0 && r.lowerBound <= 12.0 + 1e-9);
+        bool rimSet = false;
+        for (const OptimisedSet& set : r.sets)
+            rimSet = rimSet || set.name.find("rim grid") != std::string::npos;
+        QVERIFY(rimSet);
+        options.rimAlignedGrids = false;
+        r = optimiseCoverage(model, criterion, {}, options);
+        qInfo("without rim grids: %zu viewpoints", r.viewpoints);
+        QVERIFY(r.viewpoints >= 12);
+    }
+
     void optimiserBudgetIsSplitAndReported() {
         // The bound is the run's last stage: the phases the result reports add up to the whole
         // run, the bound was given what the budget left after the rest (no timed assertion: the
@@ -648,9 +674,17 @@ private slots:
                  r.boundStopReason.c_str());
         QVERIFY(r.boundSteps > 1);
         QVERIFY(r.lowerBound > 11.0 && r.lowerBound <= static_cast<double>(r.viewpoints));
-        // Small enough for CLP: its LP, no dual.
-        options.maxBoundElements = r.elements;
-        r = optimiseCoverage(model, criterion, {}, options);
+        // Small enough for CLP: its LP, no dual (coarse samples, few candidates and time to
+        // spare, so CLP finishes under a sanitizer too: half the bound's limit is CLP's).
+        CoverageOptions coarse;
+        coarse.sampleSpacingMm = std::min(t.w, t.h) / 3;
+        const CoverageModel small(*t.mesh, t.camera, coarse);
+        options.rimAlignedGrids = false;
+        options.gridAnglesDeg = {0.0};
+        options.boundTimeLimitS = 120;
+        options.maxBoundElements = 100000;
+        r = optimiseCoverage(small, criterion, {}, options);
+        qInfo("LP on %zu rows, %zu candidates: %.0f ms", r.elements, r.candidates, r.boundMs);
         QCOMPARE(r.boundMethod, std::string("LP"));
         QCOMPARE(r.boundStopReason, std::string("LP solved"));
         QCOMPARE(r.boundSteps, 0);

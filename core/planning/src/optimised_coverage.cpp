@@ -1,7 +1,9 @@
 #include "planning/optimised_coverage.h"
 
 #include "geometry/error.h"
+#include "geometry/mesh_topology.h"
 #include "geometry/panel_mesh.h"
+#include "geometry/surface_point.h"
 #include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
@@ -9,6 +11,7 @@
 #include "planning/set_cover.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -30,7 +33,8 @@ struct Candidate {
 
 struct GridSource {
     double pf = 1.0, angleDeg = 0.0;
-    int start = 0;
+    int start = 0;  ///< the spread start's index, −1 for the geodesic seed's grids
+    int corner = 0; ///< 1, 2, …: a rim corner's aligned grid (angleDeg 0: along its first rim)
 };
 
 void checkProgress(const std::function<bool(double)>& progress, double stage) {
@@ -121,6 +125,103 @@ void addGridCandidates(const CoverageModel& model, const StoppageCriterion& crit
                     out.push_back({n.viewpoint, g, std::move(n)});
                 }
             }
+    }
+}
+
+// A corner of the mesh's boundary: where the rim turns by more than kCornerTurnDeg at one
+// vertex, convex as seen from the panel (a hole's corners are not).
+struct RimCorner {
+    Vec3 at, alongIn, alongOut, normal; // the corner, its two rims (away from it), the normal
+    double turn = 0.0;                  // radians
+};
+constexpr double kCornerTurnDeg = 30.0;
+constexpr std::size_t kMostCorners = 8;
+
+std::vector<RimCorner> rimCorners(const geometry::PanelMesh& mesh) {
+    const geometry::MeshTopology& topo = mesh.topology();
+    // The boundary half-edge leaving each vertex (a manifold rim has one).
+    std::map<std::int32_t, std::int32_t> leaving;
+    for (std::int32_t h = 0; h < static_cast<std::int32_t>(3 * mesh.faceCount()); ++h)
+        if (topo.twin(h) == geometry::MeshTopology::kBoundary)
+            leaving[mesh.triangle(topo.face(h))[h % 3]] = h;
+    const auto head = [&](std::int32_t h) {
+        return static_cast<std::int32_t>(mesh.triangle(topo.face(h))[(h % 3 + 1) % 3]);
+    };
+    std::vector<RimCorner> corners;
+    for (const auto& [a, h] : leaving) {
+        const std::int32_t b = head(h);
+        const auto next = leaving.find(b);
+        if (next == leaving.end())
+            continue;
+        const std::int32_t c = head(next->second);
+        const Vec3 in = mesh.position(b) - mesh.position(a),
+                   out = mesh.position(c) - mesh.position(b);
+        const geometry::Triangle& t = mesh.triangle(topo.face(h));
+        const Vec3 n = (mesh.position(t[1]) - mesh.position(t[0]))
+                           .cross(mesh.position(t[2]) - mesh.position(t[0]))
+                           .normalized();
+        if (in.norm() < 1e-12 || out.norm() < 1e-12 || !n.allFinite())
+            continue;
+        const double turn = std::acos(std::clamp(in.normalized().dot(out.normalized()), -1.0, 1.0));
+        // The face lies left of its half-edge: a left turn is a convex corner of the panel.
+        if (turn * 180.0 / std::numbers::pi < kCornerTurnDeg || in.cross(out).dot(n) <= 0.0)
+            continue;
+        corners.push_back({mesh.position(b), -in.normalized(), out.normalized(), n, turn});
+    }
+    std::sort(corners.begin(), corners.end(),
+              [](const RimCorner& x, const RimCorner& y) { return x.turn > y.turn; });
+    if (corners.size() > kMostCorners)
+        corners.resize(kMostCorners);
+    return corners;
+}
+
+// Grids in phase with the rims: from each convex corner of the boundary, one grid along each
+// of its two rims, started half a footprint in from both (its first footprint fills the
+// corner), so the grid's columns end on the rims instead of overhanging them — e.g. the flat
+// plate's 4 × 11 pf-1 tiling turned 90°, which no start in the panel's middle is in phase with.
+void addAlignedGridCandidates(const CoverageModel& model, const StoppageCriterion& criterion,
+                              const std::vector<Node>& existing, const OptimiseOptions& options,
+                              std::vector<GridSource>& grids, std::vector<Candidate>& out) {
+    const geometry::PanelMesh& mesh = model.mesh();
+    std::vector<Vec3> saved;
+    for (const Node& n : existing)
+        saved.push_back(n.position);
+    const SavedNodeIndex savedIndex(saved);
+    const double halfW = 0.5 * model.camera().footprintWidthMm();
+    const double halfH = 0.5 * model.camera().footprintHeightMm();
+    int corner = 0;
+    for (const RimCorner& k : rimCorners(mesh)) {
+        ++corner;
+        for (const bool alongFirst : {true, false}) {
+            const Vec3 along = alongFirst ? k.alongIn : k.alongOut;
+            // Inward, square to that rim in the tangent plane, towards the other rim.
+            Vec3 inward = k.normal.cross(along).normalized();
+            if (inward.dot(alongFirst ? k.alongOut : k.alongIn) < 0.0)
+                inward = -inward;
+            for (const double pf : options.gridPfs) {
+                InsertionOptions insertion = options.insertion;
+                insertion.camera.projectionFactor = pf;
+                insertion.recordGeodesics = false;
+                StartSpec start;
+                start.direction = along;
+                InsertionResult grid;
+                try {
+                    start.point =
+                        geometry::locateOnSurface(mesh, k.at + halfW * along + halfH * inward);
+                    grid = insertNodes(mesh, start, criterion, savedIndex, insertion);
+                } catch (const InputError&) {
+                    continue;
+                }
+                const int g = static_cast<int>(grids.size());
+                grids.push_back({pf, alongFirst ? 0.0 : 90.0, 0, corner});
+                for (Node& n : grid.nodes) {
+                    if (options.admissible && !options.admissible(n.viewpoint))
+                        continue;
+                    n.active = false;
+                    out.push_back({n.viewpoint, g, std::move(n)});
+                }
+            }
+        }
     }
 }
 
@@ -220,7 +321,10 @@ std::uint32_t atomCells(const CoverageModel& model, const std::vector<double>& w
 
 std::string gridName(const GridSource& g) {
     std::ostringstream s;
-    if (g.start < 0)
+    if (g.corner > 0)
+        s << "optimised rim grid (corner " << g.corner << ", pf " << g.pf << ", "
+          << (g.angleDeg == 0.0 ? "first" : "second") << " rim)";
+    else if (g.start < 0)
         s << "optimised geodesic grid (pf " << g.pf << ", " << g.angleDeg << "°)";
     else
         s << "optimised grid (start " << g.start + 1 << ", pf " << g.pf << ", " << g.angleDeg
@@ -364,6 +468,9 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     }
     result.seedMs = watch.lapMs();
     addGridCandidates(model, criterion, existing, options, usable, grids, candidates);
+    const std::size_t firstAligned = grids.size();
+    if (options.rimAlignedGrids)
+        addAlignedGridCandidates(model, criterion, existing, options, grids, candidates);
     result.gridsMs = watch.lapMs();
     checkProgress(progress, 0.2);
     const double narrow =
@@ -442,7 +549,37 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
             (!solution.reachedTarget || seeded.chosen.size() <= solution.chosen.size()))
             solution = std::move(seeded);
     }
-    result.heuristicsMs = result.greedyMs + result.pruneMs + result.localSearchMs;
+    // Each rim grid as a start of its own: its nodes, completed by lazy greedy and pruned; the
+    // two smallest of these plans then get the 2-for-1 search (the costly part). A grid in
+    // phase with the rims is rarely what greedy picks node by node (its rim nodes see less
+    // than an overhanging one), but as a whole it can need fewer.
+    std::vector<SetCoverSolution> fromRims;
+    for (std::size_t g = firstAligned; g < grids.size(); ++g) {
+        SetCoverSolution start;
+        std::vector<std::uint8_t> covered(merged.weight.size(), 0);
+        for (std::uint32_t c = 0; c < candidates.size(); ++c)
+            if (candidates[c].grid == static_cast<int>(g)) {
+                start.chosen.push_back(c);
+                for (const std::uint32_t e : merged.sets[c])
+                    covered[e] = 1;
+            }
+        const SetCoverSolution rest = lazyGreedyCover(merged, &covered);
+        start.chosen.insert(start.chosen.end(), rest.chosen.begin(), rest.chosen.end());
+        start = pruneCover(merged, std::move(start));
+        if (start.reachedTarget)
+            fromRims.push_back(std::move(start));
+    }
+    std::sort(fromRims.begin(), fromRims.end(),
+              [](const auto& x, const auto& y) { return x.chosen.size() < y.chosen.size(); });
+    for (std::size_t k = 0; k < std::min<std::size_t>(fromRims.size(), 2); ++k) {
+        SetCoverSolution improved = pruneCover(merged, swapImprove(merged, fromRims[k]));
+        if (improved.reachedTarget &&
+            (!solution.reachedTarget || improved.chosen.size() < solution.chosen.size()))
+            solution = std::move(improved);
+    }
+    result.alignedMs = watch.lapMs();
+    result.heuristicsMs =
+        result.greedyMs + result.pruneMs + result.localSearchMs + result.alignedMs;
     checkProgress(progress, 0.7);
     // The wall seconds the budget leaves now (no budget: +inf).
     const auto left = [&] {

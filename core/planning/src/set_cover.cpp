@@ -587,14 +587,20 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
             w[e] = problem.weight[e] * scale;
             weighted.push_back(static_cast<std::uint32_t>(e));
         }
-    // Start at λ_e = w_e / (heaviest set): no set has a negative reduced cost, and L is the
-    // area bound T / (heaviest set's weight).
+    // Start at λ_e = w_e / (the heaviest set containing e): every set's multipliers then sum
+    // to at most its own weight over itself, 1, so no reduced cost is negative, and L is the
+    // knapsack alone — at least the area bound T / (heaviest set's weight), which λ_e = w_e /
+    // (heaviest of all) gives, and more where parts of the panel are seen only by smaller sets
+    // (rims, pockets). Elements in no set keep the global ratio (any λ ≥ 0 is valid).
+    std::vector<double> heaviestOf(n, 0.0);
     double heaviest = 0.0;
     for (const auto& set : problem.sets) {
         double sw = 0.0;
         for (const std::uint32_t e : set)
             sw += w[e];
         heaviest = std::max(heaviest, sw);
+        for (const std::uint32_t e : set)
+            heaviestOf[e] = std::max(heaviestOf[e], sw);
     }
     std::vector<double> lambda(n, 0.0);
     if (multipliers && multipliers->size() == n)
@@ -602,7 +608,7 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
             lambda[e] = std::max(0.0, (*multipliers)[e]);
     else
         for (std::size_t e = 0; e < n; ++e)
-            lambda[e] = w[e] / heaviest;
+            lambda[e] = w[e] / (heaviestOf[e] > 0.0 ? heaviestOf[e] : heaviest);
     std::vector<double> bestLambda;
     std::vector<double> reduced(m, 0.0), g(n, 0.0), y(n, 0.0);
     std::vector<std::uint32_t> order = weighted;
