@@ -76,7 +76,9 @@ void coverageBenchmark(benchmark::State& state, bool occlusion) {
     CoverageResult result;
     for (auto _ : state) {
         result = evaluateCoverage(*scene.mesh, poses, camera, options);
-        benchmark::DoNotOptimize(result.coverage);
+        // Not DoNotOptimize(result.coverage): benchmark 1.7's read-write constraint on a double
+        // lvalue lets GCC 12 leave garbage in it (the coverage counter read 0).
+        benchmark::DoNotOptimize(result.faceCoverage.data());
     }
     state.counters["triangles"] = static_cast<double>(scene.mesh->faceCount());
     state.counters["samples"] = static_cast<double>(result.samples);
@@ -104,7 +106,7 @@ void BM_CoverageOnModel(benchmark::State& state) {
     CoverageResult result;
     for (auto _ : state) {
         result = evaluateCoverage(model, poses);
-        benchmark::DoNotOptimize(result.coverage);
+        benchmark::DoNotOptimize(result.faceCoverage.data());
     }
     state.counters["samples"] = static_cast<double>(result.samples);
     state.counters["coverage"] = result.coverage;

@@ -227,11 +227,13 @@ void tangentBasis(const Vec3& n, Vec3& u, Vec3& v) {
     v = n.cross(u);
 }
 
-// The first probe direction at point p with normal n whose ray to the camera is free, or −1.
-int firstFreeProbe(const CoverageModelData& d, const Vec3& p, const Vec3& n) {
+// The first probe direction at point p with normal n whose ray to the camera is free, or −1;
+// the directions before `first` are known to be blocked.
+int firstFreeProbe(const CoverageModelData& d, const Vec3& p, const Vec3& n,
+                   std::size_t first = 0) {
     Vec3 u, v;
     tangentBasis(n, u, v);
-    for (std::size_t k = 0; k < detail::kProbes.size(); ++k) {
+    for (std::size_t k = first; k < detail::kProbes.size(); ++k) {
         const detail::ProbeDirection& pr = detail::kProbes[k];
         const Vec3 dir = pr.n * n + pr.u * u + pr.v * v;
         if (d.free(p, d.camera.standoffMm * dir))
@@ -446,10 +448,50 @@ std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
 void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) const {
     const CoverageModelData& d = *m_data;
     const auto n = static_cast<std::uint32_t>(d.samples.size());
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& r) {
-        for (std::uint32_t i = r.begin(); i != r.end(); ++i)
-            if (views[i] == 0)
-                settleProbe(d, i);
+    if (!d.rays) { // every probe is free
+        tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& r) {
+            for (std::uint32_t i = r.begin(); i != r.end(); ++i)
+                if (views[i] == 0)
+                    settleProbe(d, i);
+        });
+        return;
+    }
+    // The normal probe of the unsettled samples traced in packets (neighbouring samples in grid
+    // order, near-parallel rays): it is the one free for most samples. The segments are made
+    // exactly as firstFreeProbe makes that probe's, so the answers are the same; a blocked
+    // sample tries the other probes one by one as before.
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
+        constexpr std::size_t kChunk = 256;
+        std::array<std::uint32_t, kChunk> todo;
+        std::array<geometry::Segment, kChunk> segments;
+        std::array<std::uint8_t, kChunk> blocked;
+        std::size_t count = 0;
+        const auto flush = [&] {
+            d.rays->occluded(segments.data(), count, blocked.data());
+            for (std::size_t k = 0; k < count; ++k) {
+                const std::uint32_t i = todo[k];
+                const bool free =
+                    !blocked[k] || firstFreeProbe(d, d.samples.point[i], d.normal(i), 1) >= 0;
+                std::atomic_ref<std::uint8_t>(d.probe[i])
+                    .store(free ? detail::kCoverable : detail::kUncoverable,
+                           std::memory_order_relaxed);
+            }
+            count = 0;
+        };
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+            if (views[i] != 0 ||
+                std::atomic_ref<std::uint8_t>(d.probe[i]).load(std::memory_order_relaxed) !=
+                    detail::kUnknown)
+                continue;
+            const Vec3& p = d.samples.point[i];
+            const Vec3 toCamera = d.camera.standoffMm * probeDirection(d.normal(i), 0);
+            todo[count] = i;
+            segments[count] = {p, toCamera, 1.0, d.offsetMm / toCamera.norm()};
+            if (++count == kChunk)
+                flush();
+        }
+        if (count > 0)
+            flush();
     });
 }
 
@@ -461,10 +503,7 @@ std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
                                        const std::vector<std::uint32_t>& views) {
     const geometry::PanelMesh& mesh = *d.mesh;
     std::vector<FaceSampleHeat> heat;
-    bool anyCut = false; // a fine tessellation has one sample a face: nothing to do
-    for (std::size_t f = 0; f < mesh.faceCount() && !anyCut; ++f)
-        anyCut = d.samples.sampleCount(static_cast<std::int32_t>(f)) > 1;
-    if (!anyCut)
+    if (d.samples.mostInFace <= 1) // a fine tessellation has one sample a face: nothing to do
         return heat;
     geometry::LargeVector<std::int32_t> slot;
     slot.assign(mesh.faceCount(), -1);

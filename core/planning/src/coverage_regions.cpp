@@ -26,25 +26,25 @@ std::int32_t findRoot(geometry::LargeVector<std::int32_t>& parent, std::int32_t 
     return f;
 }
 
-// Labels every uncovered face with its patch (faces joined across interior edges), patches
-// numbered in order of their lowest face; the others get -1. Union–find in face order reads the
-// connectivity in sequence, where a flood fill would jump around the mesh. Returns the count.
+// Labels every open face (`faces`, ascending) with its patch (faces joined across interior
+// edges), patches numbered in order of their lowest face. Union–find in face order reads the
+// connectivity in sequence, where a flood fill would jump around the mesh. Only the open faces'
+// entries of `parent` and `label` are written or read: the work follows the open faces, not the
+// mesh. Returns the count.
 std::int32_t labelPatches(const geometry::PanelMesh& mesh,
                           const geometry::LargeVector<std::uint8_t>& open,
+                          const std::vector<std::int32_t>& faces,
                           geometry::LargeVector<std::int32_t>& label) {
     const geometry::MeshTopology& topo = mesh.topology();
-    const auto n = static_cast<std::int32_t>(mesh.faceCount());
-    geometry::LargeVector<std::int32_t> parent(mesh.faceCount()); // each entry set below
-    for (std::int32_t f = 0; f < n; ++f) {
+    geometry::LargeVector<std::int32_t> parent(mesh.faceCount()); // open faces' entries set below
+    for (const std::int32_t f : faces) {
         parent[f] = f;
-        if (!open[f])
-            continue;
         for (int k = 0; k < 3; ++k) {
             const std::int32_t twin = topo.twin(3 * f + k);
             if (twin < 0)
                 continue;
             const std::int32_t g = geometry::MeshTopology::face(twin);
-            if (g >= f || !open[g])
+            if (g >= f || !open[g]) // a lower open face g was visited (and rooted) before f
                 continue;
             const std::int32_t a = findRoot(parent, f), b = findRoot(parent, g);
             if (a != b)
@@ -52,11 +52,9 @@ std::int32_t labelPatches(const geometry::PanelMesh& mesh,
         }
     }
     // A root is its patch's lowest face, so in face order it is labelled before its members.
-    label.assign(mesh.faceCount(), -1);
+    label.resize(mesh.faceCount()); // open faces' entries set below
     std::int32_t patches = 0;
-    for (std::int32_t f = 0; f < n; ++f) {
-        if (!open[f])
-            continue;
+    for (const std::int32_t f : faces) {
         const std::int32_t root = findRoot(parent, f);
         label[f] = root == f ? patches++ : label[root];
     }
@@ -78,26 +76,27 @@ std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mes
                                                   const std::vector<std::uint8_t>& faceMask) {
     const std::size_t n = mesh.faceCount();
     geometry::LargeVector<std::uint8_t> open(n); // each entry set below
-    bool anyOpen = false;
+    std::vector<std::int32_t> faces;             // the open ones, ascending
     for (std::size_t f = 0; f < n; ++f) {
         open[f] = (faceMask.empty() || faceMask[f]) && faceMissing[f] > kMissingAbove;
-        anyOpen |= open[f] != 0;
+        if (open[f])
+            faces.push_back(static_cast<std::int32_t>(f));
     }
-    if (!anyOpen) // no patch (a panel seen everywhere): skip the passes over every face
+    if (faces.empty()) // no patch (a panel seen everywhere)
         return {};
     geometry::LargeVector<std::int32_t> label;
-    const std::int32_t patches = labelPatches(mesh, open, label);
+    const std::int32_t patches = labelPatches(mesh, open, faces, label);
 
     // The sums run in face order, not flood order: memory is read in sequence, and the result
-    // does not depend on where a flood started.
+    // does not depend on where a flood started. Each open face's centroid is kept for the seeds.
     std::vector<PatchSums> sums(static_cast<std::size_t>(patches));
-    for (std::size_t f = 0; f < n; ++f) {
-        if (label[f] < 0)
-            continue;
-        const auto face = static_cast<std::int32_t>(f);
-        PatchSums& p = sums[label[f]];
-        const double a = mesh.faceArea(face) * static_cast<double>(faceMissing[f]);
+    std::vector<Vec3> centroids(faces.size());
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        const std::int32_t face = faces[k];
+        PatchSums& p = sums[label[face]];
+        const double a = mesh.faceArea(face) * static_cast<double>(faceMissing[face]);
         const Vec3 c = faceCentroid(mesh, face);
+        centroids[k] = c;
         p.area += a;
         p.weighted += a * c;
         p.plain += c;
@@ -109,15 +108,12 @@ std::vector<UncoveredRegion> findUncoveredRegions(const geometry::PanelMesh& mes
                                          : Vec3(p.plain / static_cast<double>(p.region.faceCount));
     }
     // The seed: the patch's face nearest its centroid (the first such face on ties).
-    for (std::size_t f = 0; f < n; ++f) {
-        if (label[f] < 0)
-            continue;
-        PatchSums& p = sums[label[f]];
-        const double d =
-            (faceCentroid(mesh, static_cast<std::int32_t>(f)) - p.region.centroid).squaredNorm();
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        PatchSums& p = sums[label[faces[k]]];
+        const double d = (centroids[k] - p.region.centroid).squaredNorm();
         if (d < p.best) {
             p.best = d;
-            p.region.seedFace = static_cast<std::int32_t>(f);
+            p.region.seedFace = faces[k];
         }
     }
     std::vector<UncoveredRegion> regions;

@@ -3,6 +3,7 @@
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -114,8 +115,11 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
     const geometry::LargeVector<std::int32_t> k = chooseSubdivisions(mesh, spacing, faceMask);
     CoverageSamples s;
     s.faceStart.assign(mesh.faceCount() + 1, 0);
-    for (std::size_t f = 0; f < k.size(); ++f)
-        s.faceStart[f + 1] = s.faceStart[f] + static_cast<std::uint32_t>(k[f] * k[f]);
+    for (std::size_t f = 0; f < k.size(); ++f) {
+        const auto count = static_cast<std::uint32_t>(k[f] * k[f]);
+        s.faceStart[f + 1] = s.faceStart[f] + count;
+        s.mostInFace = std::max(s.mostInFace, count);
+    }
     const std::size_t n = s.faceStart.back();
     const GridShape grid = chooseGrid(mesh.bounds(), cellSize, n);
     s.origin = grid.origin;

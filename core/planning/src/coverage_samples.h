@@ -40,6 +40,9 @@ struct CoverageSamples {
     /// Entries of cell c are cellStart[c] .. cellStart[c+1]-1.
     geometry::LargeVector<std::uint32_t> cellStart;
 
+    /// The most samples any face has (1 on a fine tessellation: no heat map by sample).
+    std::uint32_t mostInFace = 0;
+
     std::size_t size() const { return point.size(); }
     std::uint32_t sampleCount(std::int32_t f) const { return faceStart[f + 1] - faceStart[f]; }
 };
