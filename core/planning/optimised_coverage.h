@@ -39,10 +39,11 @@ struct OptimiseOptions {
     /// Wall seconds the whole run may take, the geodesic seed included (0: no budget). The
     /// stages up to the plan and its evaluation (with the top-up) always run; the bound comes
     /// last, so nothing is left to run after it: CBC and then the bound get what those leave
-    /// (each within its own limit above), and the dual stops before a step that would pass the
-    /// budget, or earlier once it has converged (any of its values is a valid bound, so a
-    /// budget makes the bound weaker, never wrong). Planning past the budget leaves the dual
-    /// one step (the budget is then overrun by planning alone, reported as such).
+    /// (each within its own limit above), less a margin for freeing the candidates at return
+    /// (1 % of the budget + 5 ms per million candidate–sample entries), and the dual stops
+    /// before a step that would pass that, or earlier once it has converged (any of its values is a
+    /// valid bound, so a budget makes the bound weaker, never wrong). Planning past the budget
+    /// leaves the dual one step (the budget is then overrun by planning alone, reported as such).
     double timeBudgetS = 5.0;
     /// CBC stops this much before the budget, so the bound has time left.
     double minBoundS = 0.5;

@@ -581,9 +581,15 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     result.heuristicsMs =
         result.greedyMs + result.pruneMs + result.localSearchMs + result.alignedMs;
     checkProgress(progress, 0.7);
-    // The wall seconds the budget leaves now (no budget: +inf).
+    // The wall seconds the budget leaves now (no budget: +inf), less a margin for what the
+    // call still does after the bound: returning frees the candidates' visible samples (32M
+    // entries at 1M samples, ~10 ms), so 1 % of the budget and 5 ms per million entries.
+    std::size_t entries = 0;
+    for (const auto& set : merged.sets)
+        entries += set.size();
+    const double margin = 0.01 * options.timeBudgetS + 5e-3 * static_cast<double>(entries) / 1e6;
     const auto left = [&] {
-        return options.timeBudgetS > 0.0 ? options.timeBudgetS - watch.elapsedS()
+        return options.timeBudgetS > 0.0 ? options.timeBudgetS - margin - watch.elapsedS()
                                          : std::numeric_limits<double>::infinity();
     };
     // CBC leaves the bound at least minBoundS.

@@ -623,10 +623,11 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     std::vector<double> bestAt; // the best value after each step
     double lastStepS = 0.0;
     for (int it = 0; it < maxIterations; ++it) {
-        // Stop before a step that would end past the limit (the last step's duration as its
-        // estimate), so the dual ends inside its time; the first step always runs.
+        // Stop before a step that would end past the limit (1.5 × the last step's duration as
+        // its estimate: steps vary on a loaded machine), so the dual ends inside its time; the
+        // first step always runs.
         const auto stepBegan = std::chrono::steady_clock::now();
-        if (it > 0 && secondsSince(began) + lastStepS > timeLimitS) {
+        if (it > 0 && secondsSince(began) + 1.5 * lastStepS > timeLimitS) {
             report.stopReason = "time";
             break;
         }
