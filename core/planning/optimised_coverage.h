@@ -3,6 +3,7 @@
 #include "planning/coverage.h"
 #include "planning/node.h"
 #include "planning/node_insertion.h"
+#include "planning/set_cover.h"
 #include "planning/stoppage_criterion.h"
 #include "planning/viewpoint_filter.h"
 
@@ -65,6 +66,9 @@ struct OptimiseOptions {
     /// of the problem, so the bound is that of the restricted plan.
     ViewpointFilter admissible;
     const AdmissibleZone* zone = nullptr;
+    /// Called with the merged set-cover problem once it is built (offline analysis, e.g. the
+    /// exact LP in bench_complete_coverage); empty: not called.
+    std::function<void(const SetCoverProblem&)> inspectProblem;
 };
 
 /// One set of the optimised plan: the chosen nodes of one candidate grid (keeping its i, j, so

@@ -59,6 +59,14 @@ SetCoverProblem mergeIdenticalElements(SetCoverProblem&& problem,
 SetCoverProblem relaxByGroups(const SetCoverProblem& problem,
                               const std::vector<std::uint32_t>& groupOf, std::uint32_t groups);
 
+/// The same problem without dominated candidates: a set whose elements all lie in another
+/// kept set is dropped (of identical sets the first stays). Neither the optimum nor the LP
+/// changes, for a full or a partial target alike: in any solution, integral or fractional,
+/// moving a dropped set's x onto the set containing it (capped at 1) keeps every row's cover
+/// Σ x ≥ y and never adds to Σ x. `kept` gets the original index of each set left.
+SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
+                                     std::vector<std::uint32_t>* kept = nullptr);
+
 /// The LP relaxation's optimum: no choice from these candidates reaches the target with fewer
 /// sets (rounded up). Solved with CLP; negative when the solver failed.
 double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS = 30.0);

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -273,6 +274,38 @@ void BM_OptimiserReference(benchmark::State& state) {
                    ", bound stopped: " + r.boundStopReason);
 }
 BENCHMARK(BM_OptimiserReference)
+    ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// Offline (minutes): the exact LP of a reference panel's set cover — the problem the
+// optimiser bounds (its merged rows), dominated candidates removed (withoutDominatedSets: the
+// same LP) — by CLP, against the optimiser's Lagrangian bound in its budget. How far the dual
+// is from the LP, and how far the plan is from the LP (integrality gap + heuristics).
+void BM_ExactLpOfReference(benchmark::State& state) {
+    double ideal = 0;
+    SetCoverProblem problem;
+    const OptimiseResult r = planReference<OptimiseOptions>(
+        state, ideal,
+        [&problem](const CoverageModel& model, const StoppageCriterion& criterion,
+                   OptimiseOptions options) {
+            options.inspectProblem = [&problem](const SetCoverProblem& p) { problem = p; };
+            return optimiseCoverage(model, criterion, {}, options);
+        });
+    const SetCoverProblem reduced = withoutDominatedSets(problem);
+    const auto began = std::chrono::steady_clock::now();
+    const double lp = setCoverLowerBound(reduced, 1800.0);
+    state.counters["lp_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    state.counters["rows"] = static_cast<double>(problem.weight.size());
+    state.counters["sets"] = static_cast<double>(problem.sets.size());
+    state.counters["undominated"] = static_cast<double>(reduced.sets.size());
+    state.counters["lp"] = lp;
+    state.counters["lagrangian"] = r.lowerBound;
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
+}
+BENCHMARK(BM_ExactLpOfReference)
     ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

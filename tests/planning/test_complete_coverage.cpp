@@ -327,6 +327,17 @@ private slots:
             QVERIFY(merged.weight.size() <= p.weight.size());
             QCOMPARE(bruteForce(merged), optimum);
             QVERIFY(std::abs(setCoverLowerBound(merged) - bound) < 1e-6);
+            // Nor does dropping dominated sets (full and partial targets alike).
+            SetCoverProblem withCopies = p; // a duplicate and a subset of set 0 join
+            withCopies.sets.push_back(p.sets[0]);
+            withCopies.sets.push_back({p.sets[0].begin(), p.sets[0].begin() + 1});
+            std::vector<std::uint32_t> kept;
+            const SetCoverProblem lean = withoutDominatedSets(withCopies, &kept);
+            QVERIFY(lean.sets.size() < withCopies.sets.size() - 1);
+            QCOMPARE(lean.sets.size(), kept.size());
+            QVERIFY(std::find(kept.begin(), kept.end(), p.sets.size()) == kept.end());
+            QCOMPARE(bruteForce(lean), optimum);
+            QVERIFY(std::abs(setCoverLowerBound(lean) - bound) < 1e-6);
         }
     }
 

@@ -522,6 +522,8 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     const std::vector<double> sampleWeight = problem.weight;
     // The problem's sets become the merged ones (no copy: 32M entries at 1M samples).
     const SetCoverProblem merged = mergeIdenticalElements(std::move(problem), &atomOf);
+    if (options.inspectProblem)
+        options.inspectProblem(merged);
     result.mergeMs = watch.lapMs();
     result.candidatesMs =
         result.seedMs + result.gridsMs + result.singlesMs + result.visibilityMs + result.mergeMs;

@@ -524,6 +524,53 @@ SetCoverProblem mergeBySignatures(const SetCoverProblem& problem,
 
 } // namespace
 
+SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
+                                     std::vector<std::uint32_t>* kept) {
+    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    std::vector<std::vector<std::uint32_t>> containing(n);
+    for (std::uint32_t s = 0; s < m; ++s)
+        for (const std::uint32_t e : problem.sets[s])
+            containing[e].push_back(s);
+    // A is dropped when a set B holds all of it and more, or the same and B comes first: every
+    // dropped set then lies in one that is not dropped (follow the chain to a maximal one).
+    std::vector<std::uint8_t> dominated(m, 0);
+    tbb::parallel_for(
+        tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(m), 8), [&](const auto& r) {
+            for (std::uint32_t a = r.begin(); a != r.end(); ++a) {
+                const auto& A = problem.sets[a];
+                if (A.empty()) {
+                    dominated[a] = 1;
+                    continue;
+                }
+                std::uint32_t rarest = A.front();
+                for (const std::uint32_t e : A)
+                    if (containing[e].size() < containing[rarest].size())
+                        rarest = e;
+                for (const std::uint32_t b : containing[rarest]) {
+                    const auto& B = problem.sets[b];
+                    if (b == a || B.size() < A.size() || (B.size() == A.size() && b > a))
+                        continue;
+                    if (std::includes(B.begin(), B.end(), A.begin(), A.end())) {
+                        dominated[a] = 1;
+                        break;
+                    }
+                }
+            }
+        });
+    SetCoverProblem out;
+    out.weight = problem.weight;
+    out.target = problem.target;
+    if (kept)
+        kept->clear();
+    for (std::uint32_t s = 0; s < m; ++s)
+        if (!dominated[s]) {
+            out.sets.push_back(problem.sets[s]);
+            if (kept)
+                kept->push_back(s);
+        }
+    return out;
+}
+
 // The Lagrangian bound. Write the partial-cover LP as
 //
 //     LP = min Σ_s x_s  s.t.  y_e − Σ_{s∋e} x_s ≤ 0 (every e),  Σ_e w_e·y_e ≥ T,  0 ≤ x, y ≤ 1.
