@@ -22,7 +22,8 @@ class CoverageModel;
 /// keeps the probe answers it has settled (docs/design.md), so a re-evaluation traces fewer rays.
 /// Keyed by the mesh object (a PanelMesh never changes: an edited panel is a new one) and by
 /// the whole camera and options (zone, side, sample spacing, limits): any change builds anew.
-/// Thread-safe; a model handed out stays valid (it holds its mesh) after the cache moves on.
+/// Thread-safe (a build runs outside the lock: no caller waits for another's build); a model
+/// handed out stays valid (it holds its mesh) after the cache moves on.
 class CoverageModelCache {
 public:
     /// The kept model when mesh, camera and options are those it was built for, else a new one

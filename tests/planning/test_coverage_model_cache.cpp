@@ -12,7 +12,11 @@
 
 #include <QTest>
 #include <algorithm>
+#include <chrono>
+#include <future>
 #include <memory>
+#include <thread>
+#include <utility>
 
 using namespace geocover;
 using namespace geocover::planning;
@@ -192,6 +196,37 @@ private slots:
         QCOMPARE(held->sampleCount(), samples);
         QVERIFY(held->mesh().faceCount() > 0);
         QVERIFY(!evaluateCoverage(*held, {lookingDown(300, 200, 300)}).faceCoverage.empty());
+    }
+
+    void noCallerWaitsForAnothersBuild() {
+        // A build held at its first progress call; another caller's build still finishes.
+        const LidScene s = lidScene();
+        CoverageModelCache cache;
+        std::promise<void> started, release;
+        std::shared_future<void> released = release.get_future().share();
+        std::thread slow([&] {
+            bool signalled = false;
+            cache.model(s.mesh, CameraModel{}, s.options, [&](double) {
+                if (!std::exchange(signalled, true))
+                    started.set_value();
+                released.wait();
+                return true;
+            });
+        });
+        started.get_future().wait();
+        CoverageOptions other = s.options;
+        other.sampleSpacingMm = 8.0;
+        auto quick = std::async(std::launch::async,
+                                [&] { return cache.model(s.mesh, CameraModel{}, other); });
+        const bool finished = quick.wait_for(std::chrono::seconds(20)) == std::future_status::ready;
+        release.set_value();
+        slow.join();
+        QVERIFY(finished);
+        QVERIFY(quick.get()->sampleCount() > 0);
+        QCOMPARE(cache.builds(), std::size_t{2});
+        // The later store wins: the slow build's inputs are kept now.
+        QVERIFY(cache.model(s.mesh, CameraModel{}, s.options) != nullptr);
+        QCOMPARE(cache.builds(), std::size_t{2});
     }
 
     void cancelledOrRefusedBuildKeepsNothing() {

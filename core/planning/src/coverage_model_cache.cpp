@@ -25,19 +25,24 @@ CoverageModelCache::model(const std::shared_ptr<const geometry::PanelMesh>& mesh
                           const std::function<bool(double)>& keepGoing) {
     if (!mesh)
         throw InputError("coverage: there is no panel mesh");
-    // Held while building: a second caller with the same inputs waits and then shares it.
-    const std::lock_guard lock(m_mutex);
-    if (m_model && m_mesh == mesh && m_camera == camera && m_options == options)
-        return m_model;
-    m_model.reset(); // its memory is free for the new one (unless a caller still holds it)
-    m_mesh.reset();
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_model && m_mesh == mesh && m_camera == camera && m_options == options)
+            return m_model;
+        m_model.reset(); // its memory is free for the new one (unless a caller still holds it)
+        m_mesh.reset();
+    }
+    // Built outside the lock, so a caller with other inputs (or one that is cancelled) never
+    // waits for this build; two callers with the same inputs at once may both build.
     auto held = std::make_shared<const HeldModel>(mesh, camera, options, keepGoing);
-    m_model = std::shared_ptr<const CoverageModel>(held, &held->model);
+    std::shared_ptr<const CoverageModel> built(held, &held->model);
+    std::lock_guard lock(m_mutex);
+    m_model = built;
     m_mesh = mesh;
     m_camera = camera;
     m_options = options;
     ++m_builds;
-    return m_model;
+    return built;
 }
 
 void CoverageModelCache::clear() {
