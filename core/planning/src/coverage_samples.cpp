@@ -21,7 +21,10 @@ std::int32_t subdivisions(const geometry::PanelMesh& mesh, std::int32_t f, doubl
     const Vec3& a = mesh.position(t[0]);
     const Vec3& b = mesh.position(t[1]);
     const Vec3& c = mesh.position(t[2]);
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    // One square root, not three: √ is monotone and correctly rounded, so the longest of the
+    // norms is exactly the root of the longest squared norm.
+    const double longest =
+        std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
     const double k = std::ceil(longest / spacing);
     return std::isfinite(k) ? static_cast<std::int32_t>(std::clamp(k, 1.0, kMaxSubdivision)) : 1;
 }
