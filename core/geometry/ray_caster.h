@@ -55,6 +55,11 @@ public:
     /// 16 rays: faster when neighbouring segments are alike (many from nearby points to one
     /// camera), and the same answers as one by one.
     void occluded(const Segment* segments, std::size_t count, std::uint8_t* blocked) const;
+    /// The same for the segments from points[indices[k]] (k < count) to `target`, each from
+    /// `offset` (mm) along it: exactly the rays occluded() makes of the Segments {p, target − p,
+    /// 1, offset / |target − p|}, set up once each (coverage's rays from samples to a camera).
+    void occludedTowards(const Vec3* points, const std::uint32_t* indices, std::size_t count,
+                         const Vec3& target, double offset, std::uint8_t* blocked) const;
     /// The point of the mesh closest to p (always found for a non-empty mesh).
     ClosestPoint closestPoint(const Vec3& p) const;
 

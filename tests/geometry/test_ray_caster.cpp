@@ -5,6 +5,7 @@
 #include "geometry/ray_caster.h"
 
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -154,6 +155,41 @@ private slots:
             hits += one;
         }
         QVERIFY(hits > 100 && hits < segments.size() - 100); // both answers well represented
+    }
+
+    void occludedTowardsMatchesItsSegments() {
+        // Points above, on and below a folded surface, towards one camera; picked through an
+        // index list (not in order, some twice), one on the camera itself, one non-finite.
+        TriangleMesh mesh = plate(24, 100.0, 0.0);
+        for (Vec3& p : mesh.positions)
+            p.z() = -std::abs(p.x() - 50.0) * 0.5 + 3.0 * std::sin(p.y() * 0.2);
+        const RayCaster caster(mesh);
+        std::mt19937 rng(18);
+        std::uniform_real_distribution<double> coord(-20.0, 120.0), uni(0.0, 1.0);
+        const Vec3 camera(40.0, 60.0, 80.0);
+        std::vector<Vec3> points;
+        for (int i = 0; i < 1200; ++i)
+            points.emplace_back(coord(rng), coord(rng), 40.0 * uni(rng) - 30.0);
+        points.push_back(camera);
+        points.emplace_back(std::nan(""), 0.0, 0.0);
+        std::vector<std::uint32_t> indices;
+        for (std::uint32_t i = 0; i < points.size(); ++i)
+            indices.push_back((i * 7u) % static_cast<std::uint32_t>(points.size()));
+        indices.push_back(3);
+        const double offset = 0.05;
+        std::vector<std::uint8_t> blocked(indices.size(), 7);
+        caster.occludedTowards(points.data(), indices.data(), indices.size(), camera, offset,
+                               blocked.data());
+        std::vector<Segment> segments;
+        for (const std::uint32_t i : indices) {
+            const Vec3 toCamera = camera - points[i];
+            segments.push_back({points[i], toCamera, 1.0, offset / toCamera.norm()});
+        }
+        std::vector<std::uint8_t> expected(segments.size(), 7);
+        caster.occluded(segments.data(), segments.size(), expected.data());
+        QCOMPARE(blocked, expected);
+        const auto hits = std::count(blocked.begin(), blocked.end(), std::uint8_t{1});
+        QVERIFY(hits > 100 && hits < static_cast<long>(blocked.size()) - 100);
     }
 
     void panelMeshBuildsCasterOnce() {

@@ -240,6 +240,46 @@ void RayCaster::occluded(const Segment* segments, std::size_t count, std::uint8_
     }
 }
 
+void RayCaster::occludedTowards(const Vec3* points, const std::uint32_t* indices, std::size_t count,
+                                const Vec3& target, double offset, std::uint8_t* blocked) const {
+    constexpr std::size_t kLanes = 16;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t begin = 0; begin < count; begin += kLanes) {
+        const std::size_t lanes = std::min(kLanes, count - begin);
+        alignas(64) int valid[kLanes] = {};
+        RTCRay16 rays{};
+        for (std::size_t k = 0; k < lanes; ++k) {
+            // The arithmetic of occluded(Segment*) for {p, target − p, 1, offset / len}.
+            const Vec3& p = points[indices[begin + k]];
+            const Vec3 direction = target - p;
+            const double len = direction.norm();
+            if (!(len > 0.0) || !p.allFinite() || !direction.allFinite())
+                continue;
+            const double tMin = offset / len;
+            const Vec3 dir = direction / len;
+            const Vec3 o = p - m_impl->origin;
+            if (!embreeCanTrace(o, tMin, 1.0))
+                continue;
+            valid[k] = -1;
+            rays.org_x[k] = static_cast<float>(o.x());
+            rays.org_y[k] = static_cast<float>(o.y());
+            rays.org_z[k] = static_cast<float>(o.z());
+            rays.dir_x[k] = static_cast<float>(dir.x());
+            rays.dir_y[k] = static_cast<float>(dir.y());
+            rays.dir_z[k] = static_cast<float>(dir.z());
+            rays.tnear[k] = static_cast<float>(std::max(0.0, tMin * len));
+            rays.tfar[k] = static_cast<float>(1.0 * len);
+            rays.mask[k] = 0xFFFFFFFFu;
+        }
+        rtcOccluded16(valid, m_impl->scene, &context, &rays);
+        for (std::size_t k = 0; k < lanes; ++k)
+            blocked[begin + k] =
+                valid[k] && rays.tfar[k] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+    }
+}
+
 namespace {
 
 struct PointQueryState {

@@ -199,16 +199,12 @@ void forEachUnoccluded(const CoverageModelData& d, const Frustum& f, const std::
         return;
     }
     constexpr std::size_t kChunk = 256;
-    std::array<geometry::Segment, kChunk> segments;
     std::array<std::uint8_t, kChunk> blocked;
     for (std::size_t begin = 0; begin < count; begin += kChunk) {
         const std::size_t n = std::min(kChunk, count - begin);
-        for (std::size_t k = 0; k < n; ++k) {
-            const Vec3& point = d.samples.point[entries[begin + k]];
-            const Vec3 toCamera = f.pose.position - point;
-            segments[k] = {point, toCamera, 1.0, d.offsetMm / toCamera.norm()};
-        }
-        d.rays->occluded(segments.data(), n, blocked.data());
+        // The segments {point, camera − point, 1, offset / |camera − point|}, set up once each.
+        d.rays->occludedTowards(d.samples.point.data(), entries + begin, n, f.pose.position,
+                                d.offsetMm, blocked.data());
         for (std::size_t k = 0; k < n; ++k)
             if (!blocked[k])
                 onFree(entries[begin + k]);
