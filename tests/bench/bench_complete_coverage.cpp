@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <random>
 #include <string>
@@ -295,7 +296,10 @@ void BM_ExactLpOfReference(benchmark::State& state) {
         });
     const SetCoverProblem reduced = withoutDominatedSets(problem);
     const auto began = std::chrono::steady_clock::now();
-    const double lp = setCoverLowerBound(reduced, 1800.0);
+    // GEOCOVER_EXACT_LP_S: CLP's limit in seconds (default 1800; CLP did not honour 1 s here:
+    // the flat plate took 1,772 s to its LP of 39.16).
+    const char* limit = std::getenv("GEOCOVER_EXACT_LP_S");
+    const double lp = setCoverLowerBound(reduced, limit ? std::atof(limit) : 1800.0);
     state.counters["lp_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     state.counters["rows"] = static_cast<double>(problem.weight.size());
