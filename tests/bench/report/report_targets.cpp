@@ -184,26 +184,30 @@ TargetRow loadRow(const BenchResults& r, int millions) {
     row.what = QStringLiteral("Opening a %1M-triangle binary STL: read, clean-up, PanelMesh with "
                               "topology and Embree scene (`bench_load`)")
                    .arg(millions);
-    const auto cpu = loadValue(r, millions, "cpu_time");
-    const auto peak = loadValue(r, millions, "peak_B_per_tri");
-    if (!cpu || !peak) {
+    const auto phase = [&](const char* field) { return loadValue(r, millions, field); };
+    const auto read = phase("read_s"), cleanup = phase("cleanup_s"), panel = phase("panel_s");
+    const auto peak = phase("peak_B_per_tri");
+    if (!read || !cleanup || !panel || !peak) {
         row.measured = kNotRun;
         return row;
     }
-    auto seconds = [&](const char* field) {
-        return formatNumber(loadValue(r, millions, field).value_or(NAN), 2);
-    };
+    // BM_Load's own CPU time also holds the walk layout, built after the open (the GUI builds it
+    // on a worker once the panel shows): the open is the sum of the phases up to the ray index.
+    const double openS = *read + *cleanup + *panel + phase("rayindex_s").value_or(0.0);
+    const auto seconds = [](std::optional<double> v) { return formatNumber(v.value_or(NAN), 2); };
     row.measured =
-        QStringLiteral("%1 CPU (read %2, clean-up %3, PanelMesh with its ray index %4, after it "
-                       "%5 s); peak %6 MB = **%7 bytes/triangle**, %8 once loaded")
-            .arg(formatMs(*cpu), seconds("read_s"), seconds("cleanup_s"), seconds("panel_s"),
-                 seconds("rayindex_s"),
-                 formatNumber(loadValue(r, millions, "peak_MB").value_or(NAN)), formatNumber(*peak),
-                 formatNumber(loadValue(r, millions, "resident_B_per_tri").value_or(NAN)));
+        QStringLiteral("%1 CPU to the ray index (read %2, clean-up %3, PanelMesh with its ray "
+                       "index %4 s; %5 s wall); peak %6 MB = **%7 bytes/triangle**, %8 once "
+                       "loaded; then the walk layout %9 s CPU, %10 bytes/triangle more")
+            .arg(formatMs(1000.0 * openS), seconds(read), seconds(cleanup), seconds(panel),
+                 seconds(phase("open_wall_s")), formatNumber(phase("peak_MB").value_or(NAN)),
+                 formatNumber(*peak), formatNumber(phase("resident_B_per_tri").value_or(NAN)),
+                 seconds(phase("walk_s")))
+            .arg(formatNumber(phase("walk_B_per_tri").value_or(NAN)));
     row.target = QStringLiteral("bounded memory (bytes per triangle)");
     if (millions == 5) { // issue #18
         row.target = QStringLiteral("≤ 3 s CPU, ≤ 200 bytes/triangle");
-        row.status = status(*cpu <= 3000.0 && *peak <= 200.0);
+        row.status = status(openS <= 3.0 && *peak <= 200.0);
         return row;
     }
     const auto small = loadValue(r, 1, "peak_B_per_tri");
@@ -256,8 +260,12 @@ QList<TargetRow> targetRows(const BenchResults& r) {
          << geodesicRow(r, 1000000, "~1M triangles") << equalSizeRow(r);
     rows << timedRow(r, "bench_coverage", "^BM_Coverage/1000000/400/",
                      "Coverage of 400 viewpoints on a 1M-triangle hemisphere, occlusion on "
+                     "(`bench_coverage`; issue #18's target, #8's was < 1 s)",
+                     150)
+         << timedRow(r, "bench_coverage", "^BM_CoverageOnModel/1000000/400/",
+                     "The same on the samples the Document keeps between evaluations "
                      "(`bench_coverage`)",
-                     1000)
+                     0)
          << timedRow(r, "bench_coverage", "^BM_PanelMeshAndRayIndex/1000000/",
                      "Cold start before coverage: PanelMesh and Embree index, 1M triangles "
                      "(`bench_coverage`)",
