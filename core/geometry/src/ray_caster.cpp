@@ -67,6 +67,45 @@ bool embreeCanTrace(const Vec3& origin, double tMin, double tMax) {
     return origin.cwiseAbs().maxCoeff() <= kEmbreeLarge && !std::isnan(tMin) && !std::isnan(tMax);
 }
 
+/// Lane k of a packet: the ray from o (relative to the scene's origin) along the unit dir, over
+/// [tnear, tfar] in millimetres.
+void setLane(RTCRay16& rays, std::size_t k, const Vec3& o, const Vec3& dir, double tnear,
+             double tfar) {
+    rays.org_x[k] = static_cast<float>(o.x());
+    rays.org_y[k] = static_cast<float>(o.y());
+    rays.org_z[k] = static_cast<float>(o.z());
+    rays.dir_x[k] = static_cast<float>(dir.x());
+    rays.dir_y[k] = static_cast<float>(dir.y());
+    rays.dir_z[k] = static_cast<float>(dir.z());
+    rays.tnear[k] = static_cast<float>(tnear);
+    rays.tfar[k] = static_cast<float>(tfar);
+    rays.mask[k] = 0xFFFFFFFFu;
+}
+
+/// Occlusion of `count` rays, 16 a packet, marked coherent (a viewpoint's rays start close
+/// together and meet at its camera): laneFor(i, rays, k) puts ray i in lane k, or returns false
+/// for a ray that cannot be traced, which is then reported free. blocked[i] = 1 where something
+/// lies on ray i.
+template <typename LaneFor>
+void occludedInPackets(RTCScene scene, std::size_t count, std::uint8_t* blocked,
+                       LaneFor&& laneFor) {
+    constexpr std::size_t kLanes = 16;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t begin = 0; begin < count; begin += kLanes) {
+        const std::size_t lanes = std::min(kLanes, count - begin);
+        alignas(64) int valid[kLanes] = {};
+        RTCRay16 rays{};
+        for (std::size_t k = 0; k < lanes; ++k)
+            valid[k] = laneFor(begin + k, rays, k) ? -1 : 0;
+        rtcOccluded16(valid, scene, &context, &rays);
+        for (std::size_t k = 0; k < lanes; ++k)
+            blocked[begin + k] =
+                valid[k] && rays.tfar[k] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+    }
+}
+
 } // namespace
 
 struct RayCaster::Impl {
@@ -204,80 +243,41 @@ bool RayCaster::occluded(const Vec3& origin, const Vec3& direction, double tMax,
 }
 
 void RayCaster::occluded(const Segment* segments, std::size_t count, std::uint8_t* blocked) const {
-    constexpr std::size_t kLanes = 16;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    for (std::size_t begin = 0; begin < count; begin += kLanes) {
-        const std::size_t lanes = std::min(kLanes, count - begin);
-        alignas(64) int valid[kLanes] = {};
-        RTCRay16 rays{};
-        for (std::size_t k = 0; k < lanes; ++k) {
-            // Each lane's ray made exactly as occluded() makes its one.
-            const Segment& seg = segments[begin + k];
-            const double len = seg.direction.norm();
-            if (!(len > 0.0) || !seg.origin.allFinite() || !seg.direction.allFinite())
-                continue;
-            const Vec3 dir = seg.direction / len;
-            const Vec3 o = seg.origin - m_impl->origin;
-            if (!embreeCanTrace(o, seg.tMin, seg.tMax))
-                continue;
-            valid[k] = -1;
-            rays.org_x[k] = static_cast<float>(o.x());
-            rays.org_y[k] = static_cast<float>(o.y());
-            rays.org_z[k] = static_cast<float>(o.z());
-            rays.dir_x[k] = static_cast<float>(dir.x());
-            rays.dir_y[k] = static_cast<float>(dir.y());
-            rays.dir_z[k] = static_cast<float>(dir.z());
-            rays.tnear[k] = static_cast<float>(std::max(0.0, seg.tMin * len));
-            rays.tfar[k] = static_cast<float>(seg.tMax * len);
-            rays.mask[k] = 0xFFFFFFFFu;
-        }
-        rtcOccluded16(valid, m_impl->scene, &context, &rays);
-        for (std::size_t k = 0; k < lanes; ++k)
-            blocked[begin + k] =
-                valid[k] && rays.tfar[k] == -std::numeric_limits<float>::infinity() ? 1 : 0;
-    }
+    occludedInPackets(m_impl->scene, count, blocked,
+                      [&](std::size_t i, RTCRay16& rays, std::size_t k) {
+                          // Each lane's ray made exactly as occluded() makes its one.
+                          const Segment& seg = segments[i];
+                          const double len = seg.direction.norm();
+                          if (!(len > 0.0) || !seg.origin.allFinite() || !seg.direction.allFinite())
+                              return false;
+                          const Vec3 dir = seg.direction / len;
+                          const Vec3 o = seg.origin - m_impl->origin;
+                          if (!embreeCanTrace(o, seg.tMin, seg.tMax))
+                              return false;
+                          setLane(rays, k, o, dir, std::max(0.0, seg.tMin * len), seg.tMax * len);
+                          return true;
+                      });
 }
 
 void RayCaster::occludedTowards(const Vec3* points, const std::uint32_t* indices, std::size_t count,
                                 const Vec3& target, double offset, std::uint8_t* blocked) const {
-    constexpr std::size_t kLanes = 16;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    for (std::size_t begin = 0; begin < count; begin += kLanes) {
-        const std::size_t lanes = std::min(kLanes, count - begin);
-        alignas(64) int valid[kLanes] = {};
-        RTCRay16 rays{};
-        for (std::size_t k = 0; k < lanes; ++k) {
-            // The arithmetic of occluded(Segment*) for {p, target − p, 1, offset / len}.
-            const Vec3& p = points[indices[begin + k]];
-            const Vec3 direction = target - p;
-            const double len = direction.norm();
-            if (!(len > 0.0) || !p.allFinite() || !direction.allFinite())
-                continue;
-            const double tMin = offset / len;
-            const Vec3 dir = direction / len;
-            const Vec3 o = p - m_impl->origin;
-            if (!embreeCanTrace(o, tMin, 1.0))
-                continue;
-            valid[k] = -1;
-            rays.org_x[k] = static_cast<float>(o.x());
-            rays.org_y[k] = static_cast<float>(o.y());
-            rays.org_z[k] = static_cast<float>(o.z());
-            rays.dir_x[k] = static_cast<float>(dir.x());
-            rays.dir_y[k] = static_cast<float>(dir.y());
-            rays.dir_z[k] = static_cast<float>(dir.z());
-            rays.tnear[k] = static_cast<float>(std::max(0.0, tMin * len));
-            rays.tfar[k] = static_cast<float>(1.0 * len);
-            rays.mask[k] = 0xFFFFFFFFu;
-        }
-        rtcOccluded16(valid, m_impl->scene, &context, &rays);
-        for (std::size_t k = 0; k < lanes; ++k)
-            blocked[begin + k] =
-                valid[k] && rays.tfar[k] == -std::numeric_limits<float>::infinity() ? 1 : 0;
-    }
+    occludedInPackets(m_impl->scene, count, blocked,
+                      [&](std::size_t i, RTCRay16& rays, std::size_t k) {
+                          // The arithmetic of occluded(Segment*) for {p, target − p, 1, offset /
+                          // len}.
+                          const Vec3& p = points[indices[i]];
+                          const Vec3 direction = target - p;
+                          const double len = direction.norm();
+                          if (!(len > 0.0) || !p.allFinite() || !direction.allFinite())
+                              return false;
+                          const double tMin = offset / len;
+                          const Vec3 dir = direction / len;
+                          const Vec3 o = p - m_impl->origin;
+                          if (!embreeCanTrace(o, tMin, 1.0))
+                              return false;
+                          setLane(rays, k, o, dir, std::max(0.0, tMin * len), 1.0 * len);
+                          return true;
+                      });
 }
 
 namespace {
