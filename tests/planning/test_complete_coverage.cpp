@@ -675,9 +675,13 @@ private slots:
         QCOMPARE(r.boundSteps, 1);
         QCOMPARE(r.boundStopReason, std::string("time"));
         QVERIFY(r.lowerBound > 0 && r.lowerBound <= static_cast<double>(r.viewpoints));
-        // No budget: the dual's own limit, and it ends by converging or meeting the plan.
+        // No budget: the dual's own limit, and it ends by converging or meeting the plan (a
+        // limit it never nears, so that a slow build, e.g. under a sanitizer, converges too).
         options.timeBudgetS = 0;
+        options.boundTimeLimitS = 600;
         r = optimiseCoverage(model, criterion, {}, options);
+        qInfo("the dual without a budget: %d steps in %.0f ms (%s)", r.boundSteps, r.boundMs,
+              r.boundStopReason.c_str());
         QVERIFY(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5);
         QCOMPARE(r.boundBudgetS, options.boundTimeLimitS);
         QVERIFY2(r.boundStopReason == "converged" || r.boundStopReason == "plan size reached" ||
