@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/mesh.h"
+#include "geometry/prefetch.h"
 
 #include <bit>
 #include <cstdint>
@@ -38,18 +39,10 @@ public:
         }
     }
 
-    /// Hints that (x, y, z) will be looked up soon: its slot is fetched meanwhile. On x86 an asm
-    /// statement: GCC 12 judges a function that only calls __builtin_prefetch free of side
-    /// effects and deletes its calls (the reader's prefetches were never issued before).
+    /// Hints that (x, y, z) will be looked up soon: its slot is fetched meanwhile
+    /// (geometry::prefetchLine, which the compiler keeps).
     void prefetch(float x, float y, float z) const {
-        const Slot* slot = &m_slots[hashOf(keyOf(x, y, z)) & m_mask];
-#if defined(__x86_64__) || defined(__i386__)
-        asm volatile("prefetcht0 %0" : : "m"(*reinterpret_cast<const char*>(slot)));
-#elif defined(__GNUC__)
-        __builtin_prefetch(slot);
-#else
-        (void)slot;
-#endif
+        geometry::prefetchLine(&m_slots[hashOf(keyOf(x, y, z)) & m_mask]);
     }
 
 private:

@@ -7,6 +7,7 @@
 #include "geometry/huge_page_allocator.h"
 #include "geometry/large_buffer.h"
 #include "geometry/panel_mesh.h"
+#include "geometry/prefetch.h"
 #include "geometry/ray_caster.h"
 
 #include <algorithm>
@@ -143,16 +144,6 @@ detail::CellCuller frustumCuller(const Frustum& f, double cell) {
     return c;
 }
 
-// A hint to load the cache line at p (an asm statement on x86: GCC 12 drops __builtin_prefetch
-// from a helper that does nothing else, see geometry's walk layout).
-inline void prefetchLine(const void* p) {
-#if defined(__x86_64__) || defined(__i386__)
-    asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
-#else
-    __builtin_prefetch(p);
-#endif
-}
-
 // How many samples ahead the scan asks for a face normal: a cell's samples come from a few runs
 // of faces far apart in the mesh's order, and the normal was a cache miss per new run.
 constexpr std::uint32_t kNormalAhead = 16;
@@ -168,7 +159,7 @@ void gatherCandidates(const CoverageModelData& d, const Frustum& f,
     detail::forEachRunInRegion(s, lo, hi, culler, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i) {
             if (i + kNormalAhead < end)
-                prefetchLine(&d.mesh->faceNormal(s.face[i + kNormalAhead]));
+                geometry::prefetchLine(&d.mesh->faceNormal(s.face[i + kNormalAhead]));
             if (only && !(*only)[i])
                 continue;
             const Vec3 v = s.point[i] - p.position;

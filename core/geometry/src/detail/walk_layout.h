@@ -6,23 +6,13 @@
 #include "geometry/huge_page_allocator.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_topology.h"
+#include "geometry/prefetch.h"
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace geocover::geometry::detail {
-
-/// A hint to load the cache line at p. On x86 an asm statement: GCC 12 takes a function that
-/// only prefetches for one without side effects and deletes its calls (__builtin_prefetch and
-/// _mm_prefetch both vanished from the walk).
-inline void prefetchLine(const void* p) {
-#if defined(__x86_64__) || defined(__i386__)
-    asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
-#else
-    __builtin_prefetch(p);
-#endif
-}
 
 /// One face as the walk reads it, in one aligned pair of cache lines (which the hardware fetches
 /// together): a crossing reads nothing else but the next face's pair. The user-ordered arrays
