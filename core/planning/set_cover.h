@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,12 @@ double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS = 30
 /// Negative when the target cannot be reached by all the sets together.
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound = 0.0,
                             double timeLimitS = 10.0, int maxIterations = 1000);
+/// The Lagrangian dual's value L(λ) at the given multipliers (one per element; λ < 0 read as 0),
+/// computed exactly as lagrangianLowerBound does for each step: a certified lower bound on the
+/// fewest sets for *any* λ ≥ 0, wherever it came from (an LP solver's duals, a first-order
+/// method). −inf when the sizes differ or even every element together misses the target.
+double lagrangianValue(const SetCoverProblem& problem, const std::vector<double>& multipliers);
+
 /// How a Lagrangian bound ended: the steps taken, their wall seconds and why they stopped —
 /// "time" (the next step would pass the time limit: each step is checked against the last
 /// one's duration, so the dual ends inside its limit), "converged" (best value up by < 1e-4
@@ -97,6 +104,33 @@ struct LagrangianStats {
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations, std::vector<double>* multipliers,
                             LagrangianStats* stats = nullptr);
+
+/// A bound through the LP's dual written as a packing over the sets (set_cover_exact.cpp),
+/// solved by CLP for a few prices of the target row: offline analysis (minutes on 10⁵ rows).
+struct PackingBoundOptions {
+    enum class Algorithm { Dual, Primal, Barrier };
+    Algorithm algorithm = Algorithm::Dual;
+    double timeLimitS = 600.0;
+    int maxSolves = 30;
+    double priceTolerance = 1e-3; ///< stop when the price is bracketed this closely (relative)
+    double startPrice = 0.0;      ///< 0: 2 / the heaviest set's weight (target 1)
+    int logLevel = 0;             ///< CLP's
+    /// Called after each LP: (solve, price, CLP's LP value at it, certified value, slope,
+    /// seconds, CLP status).
+    std::function<void(int, double, double, double, double, double, int)> log;
+    std::vector<double>* multipliers = nullptr; ///< gets the best λ (one per element)
+};
+struct PackingBoundStats {
+    int solves = 0;
+    double price = 0.0; ///< μ of the best certified value
+    double lp = 0.0;    ///< CLP's own best LP value (to its tolerances; not certified)
+    double seconds = 0.0;
+    std::string stopReason;
+};
+/// The certified value (lagrangianValue at the packing found) — never above the LP, however
+/// CLP ended; −1 when the sets cannot reach the target.
+double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptions& options,
+                         PackingBoundStats* stats = nullptr);
 
 /// The exact optimum by branch and cut (CBC) within the time limit, started from `incumbent`.
 /// Not optimal within the limit: the best solution found (never worse than the incumbent).

@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <random>
@@ -296,12 +297,39 @@ void BM_ExactLpOfReference(benchmark::State& state) {
         });
     const SetCoverProblem reduced = withoutDominatedSets(problem);
     const auto began = std::chrono::steady_clock::now();
-    // GEOCOVER_EXACT_LP_S: CLP's limit in seconds (default 1800; CLP did not honour 1 s here:
-    // the flat plate took 1,772 s to its LP of 39.16).
+    // GEOCOVER_EXACT_LP_S: the limit in seconds (default 1800; CLP did not honour 1 s on the
+    // original form: the flat plate took 1,772 s to its LP of 39.16).
+    // GEOCOVER_EXACT_LP_METHOD: "dual" (default), "primal" or "barrier" — CLP on the packing
+    // form, rows = sets (packingLowerBound) — or "original": CLP on the covering form.
     const char* limit = std::getenv("GEOCOVER_EXACT_LP_S");
-    const double lp = setCoverLowerBound(reduced, limit ? std::atof(limit) : 1800.0);
+    const char* method = std::getenv("GEOCOVER_EXACT_LP_METHOD");
+    const std::string how = method ? method : "dual";
+    const double limitS = limit ? std::atof(limit) : 1800.0;
+    double lp = -1, certified = -1;
+    if (how == "original") {
+        lp = certified = setCoverLowerBound(reduced, limitS);
+    } else {
+        PackingBoundOptions packing;
+        packing.timeLimitS = limitS;
+        packing.algorithm = how == "barrier"  ? PackingBoundOptions::Algorithm::Barrier
+                            : how == "primal" ? PackingBoundOptions::Algorithm::Primal
+                                              : PackingBoundOptions::Algorithm::Dual;
+        packing.log = [](int k, double mu, double value, double cert, double slope, double s,
+                         int status) {
+            std::fprintf(stderr,
+                         "  LP %d: price %.6g, LP %.4f, certified %.4f, slope %.3g, "
+                         "%.1f s, status %d\n",
+                         k, mu, value, cert, slope, s, status);
+        };
+        PackingBoundStats stats;
+        certified = packingLowerBound(reduced, packing, &stats);
+        lp = stats.lp;
+        state.counters["lp_solves"] = stats.solves;
+    }
     state.counters["lp_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    state.counters["certified"] = certified;
+    state.counters["x_lp"] = static_cast<double>(r.viewpoints) / certified;
     state.counters["rows"] = static_cast<double>(problem.weight.size());
     state.counters["sets"] = static_cast<double>(problem.sets.size());
     state.counters["undominated"] = static_cast<double>(reduced.sets.size());

@@ -344,7 +344,7 @@ private slots:
     void lagrangianBoundNeverExceedsTheOptimum() {
         // Tiny instances: the bound against brute force and against the LP it relaxes (CLP);
         // full and partial targets, skewed weights (the knapsack side matters for partial).
-        std::mt19937 rng(11);
+        std::mt19937 rng(11), draws(12);
         double worstGap = 0;
         for (int trial = 0; trial < 120; ++trial) {
             const double share = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.9 : 0.6);
@@ -369,6 +369,26 @@ private slots:
                 QVERIFY2(bound > 0, qPrintable(QString("trial %1: %2").arg(trial).arg(bound)));
                 worstGap = std::max(worstGap, (lp - bound) / lp);
             }
+            // The dual's value at any λ ≥ 0 is a bound, wherever λ came from.
+            std::uniform_real_distribution<double> any(0.0, 2.0);
+            std::vector<double> lambda(p.weight.size());
+            for (int draw = 0; draw < 5; ++draw) {
+                for (double& l : lambda)
+                    l = any(draws) * (draw % 2 ? 1.0 : 1.0 / static_cast<double>(p.weight.size()));
+                QVERIFY(lagrangianValue(p, lambda) <= lp + 1e-9 * lp);
+            }
+            // The packing form's bound meets the LP (CLP on the sets' rows, prices bisected).
+            PackingBoundOptions packing;
+            packing.priceTolerance = 1e-9;
+            packing.maxSolves = 200;
+            std::vector<double> best;
+            packing.multipliers = &best;
+            const double packed = packingLowerBound(p, packing);
+            QVERIFY2(
+                packed <= static_cast<double>(optimum) + 1e-9 && packed <= lp + 1e-6 * lp &&
+                    packed >= lp - 1e-6 * lp,
+                qPrintable(QString("trial %1: packing %2, LP %3").arg(trial).arg(packed).arg(lp)));
+            QVERIFY(std::abs(lagrangianValue(p, best) - packed) < 1e-12 + 1e-9 * packed);
         }
         qInfo("Lagrangian within %.1f %% of the LP on every tiny instance", 100 * worstGap);
         QVERIFY(worstGap < 0.1);

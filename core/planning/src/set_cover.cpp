@@ -522,6 +522,51 @@ SetCoverProblem mergeBySignatures(const SetCoverProblem& problem,
     return merged;
 }
 
+// The fractional knapsack min { Σ λ_e·y_e : 0 ≤ y ≤ 1, Σ w_e·y_e ≥ 1 } over the elements in
+// `order` (those with weight; reordered), exactly: the cheapest λ per weight first. Only the
+// cheapest prefix that reaches the target is needed in order: halves are split off by selection
+// (linear on average) while the cheaper half alone does not reach it, then the rest is sorted.
+// `y` (when given, sized to every element) gets the minimiser.
+double cheapestKnapsack(const std::vector<double>& lambda, const std::vector<double>& w,
+                        std::vector<std::uint32_t>& order, std::vector<double>* y) {
+    const auto cheaper = [&](std::uint32_t a, std::uint32_t b) {
+        const double ra = lambda[a] / w[a], rb = lambda[b] / w[b];
+        return ra < rb || (ra == rb && a < b);
+    };
+    std::size_t lo = 0, hi = order.size();
+    double before = 0.0; // weight of order[0, lo), all of it taken
+    while (hi - lo > 64) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        const auto at = [&](std::size_t k) { return order.begin() + static_cast<long>(k); };
+        std::nth_element(at(lo), at(mid), at(hi), cheaper);
+        double half = 0.0;
+        for (std::size_t k = lo; k < mid; ++k)
+            half += w[order[k]];
+        if (before + half >= 1.0) {
+            hi = mid;
+        } else {
+            before += half;
+            lo = mid;
+        }
+    }
+    std::sort(order.begin() + static_cast<long>(lo), order.begin() + static_cast<long>(hi),
+              cheaper);
+    if (y)
+        std::fill(y->begin(), y->end(), 0.0);
+    double filled = 0.0, value = 0.0;
+    for (std::size_t k = 0; k < hi; ++k) {
+        const std::uint32_t e = order[k];
+        if (filled >= 1.0)
+            break;
+        const double take = std::min(1.0, (1.0 - filled) / w[e]);
+        if (y)
+            (*y)[e] = take;
+        filled += take * w[e];
+        value += take * lambda[e];
+    }
+    return value;
+}
+
 } // namespace
 
 SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
@@ -588,6 +633,41 @@ SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
 // computed exactly for the λ at hand, so whatever the subgradient steps do, the best value seen
 // is a certified bound; only its tightness depends on them. The value returned is shaded by a
 // relative 1e-9 for the rounding of those sums.
+double lagrangianValue(const SetCoverProblem& problem, const std::vector<double>& multipliers) {
+    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    if (!(problem.target > 0.0))
+        return 0.0;
+    if (multipliers.size() != n)
+        return -std::numeric_limits<double>::infinity();
+    std::vector<double> w(n, 0.0), lambda(n, 0.0);
+    std::vector<std::uint32_t> order;
+    double total = 0.0;
+    for (std::size_t e = 0; e < n; ++e) {
+        lambda[e] = std::max(0.0, multipliers[e]); // λ < 0 is not a multiplier: read as 0
+        if (problem.weight[e] > 0.0) {
+            w[e] = problem.weight[e] / problem.target;
+            total += w[e];
+            order.push_back(static_cast<std::uint32_t>(e));
+        }
+    }
+    if (!reaches(total, 1.0))
+        return -std::numeric_limits<double>::infinity(); // no y reaches the target: L = +inf
+    std::vector<double> reduced(m, 0.0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+        for (std::size_t s = r.begin(); s != r.end(); ++s) {
+            double sum = 0.0;
+            for (const std::uint32_t e : problem.sets[s])
+                sum += lambda[e];
+            reduced[s] = std::min(0.0, 1.0 - sum);
+        }
+    });
+    double value = 0.0;
+    for (const double r : reduced)
+        value += r;
+    value += cheapestKnapsack(lambda, w, order, nullptr);
+    return value - 1e-9 * std::max(1.0, std::abs(value));
+}
+
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations) {
     return lagrangianLowerBound(problem, upperBound, timeLimitS, maxIterations, nullptr);
@@ -696,42 +776,7 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
                 for (const std::uint32_t e : problem.sets[s])
                     g[e] -= 1.0;
             }
-        // The knapsack: cheapest λ per weight first. Only the cheapest prefix that reaches the
-        // target is needed in order: halves are split off by selection (linear on average)
-        // while the cheaper half alone does not reach it, then the rest is sorted.
-        const auto cheaper = [&](std::uint32_t a, std::uint32_t b) {
-            const double ra = lambda[a] / w[a], rb = lambda[b] / w[b];
-            return ra < rb || (ra == rb && a < b);
-        };
-        std::size_t lo = 0, hi = order.size();
-        double before = 0.0; // weight of order[0, lo), all of it taken
-        while (hi - lo > 64) {
-            const std::size_t mid = lo + (hi - lo) / 2;
-            const auto at = [&](std::size_t k) { return order.begin() + static_cast<long>(k); };
-            std::nth_element(at(lo), at(mid), at(hi), cheaper);
-            double half = 0.0;
-            for (std::size_t k = lo; k < mid; ++k)
-                half += w[order[k]];
-            if (before + half >= 1.0) {
-                hi = mid;
-            } else {
-                before += half;
-                lo = mid;
-            }
-        }
-        std::sort(order.begin() + static_cast<long>(lo), order.begin() + static_cast<long>(hi),
-                  cheaper);
-        std::fill(y.begin(), y.end(), 0.0);
-        double filled = 0.0;
-        for (std::size_t k = 0; k < hi; ++k) {
-            const std::uint32_t e = order[k];
-            if (filled >= 1.0)
-                break;
-            const double take = std::min(1.0, (1.0 - filled) / w[e]);
-            y[e] = take;
-            filled += take * w[e];
-            value += take * lambda[e];
-        }
+        value += cheapestKnapsack(lambda, w, order, &y);
         if (it == 0 || value > best + 1e-12 * std::max(1.0, std::abs(best))) {
             best = value;
             sinceBest = 0;
