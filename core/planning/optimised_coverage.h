@@ -7,7 +7,9 @@
 #include "planning/stoppage_criterion.h"
 #include "planning/viewpoint_filter.h"
 
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,9 @@ struct OptimiseOptions {
     /// valid bound, so a budget makes the bound weaker, never wrong). Planning past the budget
     /// leaves the dual one step (the budget is then overrun by planning alone, reported as such).
     double timeBudgetS = 5.0;
+    /// When the run began, if before the call (e.g. the plugin's admissible zone, computed
+    /// first): the budget counts from there, so that work is spent from it too. Unset: the call.
+    std::optional<std::chrono::steady_clock::time_point> runStart;
     /// CBC stops this much before the budget, so the bound has time left.
     double minBoundS = 0.5;
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
@@ -118,9 +123,10 @@ struct OptimiseResult {
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
     double alignedMs = 0.0; ///< the plans seeded by each rim grid (in heuristicsMs too)
     /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
-    /// Every phase adds up to elapsedMs: coverModelMs + candidatesMs + heuristicsMs + exactMs +
-    /// evaluationMs + boundMs, in that order (the bound last).
+    /// Every phase adds up to elapsedMs: beforeCallMs + coverModelMs + candidatesMs +
+    /// heuristicsMs + exactMs + evaluationMs + boundMs, in that order (the bound last).
     double coverModelMs = 0.0, evaluationMs = 0.0;
+    double beforeCallMs = 0.0; ///< from OptimiseOptions::runStart to the call (0 without it)
 };
 
 /// The optimising coverage planner (paper §7's "alternative method using optimization"):

@@ -18,6 +18,7 @@
 
 #include <QTest>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -685,8 +686,8 @@ private slots:
         options.timeBudgetS = 1e-3;   // spent by planning already
         OptimiseResult r = optimiseCoverage(model, criterion, {}, options);
         const auto phases = [](const OptimiseResult& x) {
-            return x.coverModelMs + x.candidatesMs + x.heuristicsMs + x.exactMs + x.evaluationMs +
-                   x.boundMs;
+            return x.beforeCallMs + x.coverModelMs + x.candidatesMs + x.heuristicsMs + x.exactMs +
+                   x.evaluationMs + x.boundMs;
         };
         QVERIFY2(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5,
                  qPrintable(QString("%1 vs %2 ms").arg(phases(r)).arg(r.elapsedMs)));
@@ -695,6 +696,19 @@ private slots:
         QCOMPARE(r.boundSteps, 1);
         QCOMPARE(r.boundStopReason, std::string("time"));
         QVERIFY(r.lowerBound > 0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        // A run that began before the call (the plugin's admissible zone): that time is spent
+        // from the budget too — here an hour ago, so a 5 s budget leaves the bound nothing.
+        QCOMPARE(r.beforeCallMs, 0.0);
+        options.timeBudgetS = 5;
+        options.runStart = std::chrono::steady_clock::now() - std::chrono::hours(1);
+        r = optimiseCoverage(model, criterion, {}, options);
+        QVERIFY(r.beforeCallMs >= 3.6e6);
+        QVERIFY(r.elapsedMs >= r.beforeCallMs);
+        QVERIFY(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5);
+        QCOMPARE(r.boundBudgetS, 0.0);
+        QCOMPARE(r.boundSteps, 1);
+        QVERIFY(r.lowerBound > 0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        options.runStart.reset();
         // No budget: the dual's own limit, and it ends by converging or meeting the plan (a
         // limit it never nears, so that a slow build, e.g. under a sanitizer, converges too).
         options.timeBudgetS = 0;

@@ -231,6 +231,26 @@ private slots:
         QVERIFY(*plan.lowerBound > 0.0);
         QVERIFY(static_cast<double>(plan.viewpoints()) >= std::ceil(*plan.lowerBound - 1e-6));
     }
+
+    void optimiseSpendsTheZoneFromItsBudget() {
+        // With a filter the plugin computes the admissible zone first: that is part of the run
+        // the budget is for, so the plan's time and the planning share include it.
+        const planning::CoverageModel model(*m_plate, m_insertion.camera);
+        const auto& plugin = host::pluginById<pluginapi::CoveragePlannerPlugin>(
+            m_plugins, QStringLiteral("optimise"));
+        pluginapi::CoverageRequest filtered = request(model);
+        filtered.admissible = [](const planning::ViewpointPose&) { return true; };
+        const pluginapi::CoveragePlan plan =
+            plugin.plan(filtered, pluginapi::parseParameterAssignments(
+                                      plugin.parameters(), {"time_budget=0"}, "optimise"));
+        QVERIFY(plan.figures.contains(QStringLiteral("zone_s")));
+        const double zoneS = plan.figures.value(QStringLiteral("zone_s")).toDouble();
+        QVERIFY(zoneS > 0.0);
+        QVERIFY(plan.elapsedMs >= 1000.0 * zoneS);
+        QVERIFY(plan.figures.value(QStringLiteral("planning_s")).toDouble() >= zoneS);
+        QVERIFY(plan.admissible);
+        QVERIFY(plan.coverage.coverableCoverage >= 0.995);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCoveragePlanners)

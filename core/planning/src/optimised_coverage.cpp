@@ -370,9 +370,15 @@ std::vector<OptimisedSet> groupIntoSets(const std::vector<Candidate>& candidates
     return sets;
 }
 
-// Wall time since the start and since the last lap.
+// Wall time since the start (the run's, when it began before the call) and since the last lap
+// (the first lap from the call).
 class Stopwatch {
 public:
+    explicit Stopwatch(std::optional<std::chrono::steady_clock::time_point> began)
+        : m_began(began.value_or(m_lap))
+        , m_beforeMs(
+              std::max(0.0, std::chrono::duration<double, std::milli>(m_lap - m_began).count())) {}
+    double beforeMs() const { return m_beforeMs; } // from the run's start to the call
     double lapMs() {
         const auto now = std::chrono::steady_clock::now();
         const double ms = std::chrono::duration<double, std::milli>(now - m_lap).count();
@@ -386,8 +392,10 @@ public:
     }
 
 private:
-    std::chrono::steady_clock::time_point m_began = std::chrono::steady_clock::now();
-    std::chrono::steady_clock::time_point m_lap = m_began;
+    // In this order: m_began defaults to m_lap.
+    std::chrono::steady_clock::time_point m_lap = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point m_began;
+    double m_beforeMs = 0.0;
 };
 
 // A model of the same panel on about options.maxCoverSamples samples when `full` has more
@@ -419,8 +427,9 @@ std::unique_ptr<CoverageModel> coverModel(const CoverageModel& full, const Optim
 OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriterion& criterion,
                                 const std::vector<Node>& existing, const OptimiseOptions& options,
                                 const std::function<bool(double)>& progress) {
-    Stopwatch watch;
+    Stopwatch watch(options.runStart);
     OptimiseResult result;
+    result.beforeCallMs = watch.beforeMs();
     if (!(options.targetCoverage > 0.0 && options.targetCoverage <= 1.0))
         throw InputError("optimiser: the target coverage must lie in (0, 1]");
     checkProgress(progress, 0.0);

@@ -2,6 +2,7 @@
 
 #include "planning/optimised_coverage.h"
 
+#include <chrono>
 #include <optional>
 
 namespace geocover::plugins {
@@ -29,6 +30,8 @@ pluginapi::CoveragePlan
 OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
                              const pluginapi::ParameterValues& values) const {
     planning::OptimiseOptions options;
+    // The budget is the user's wall time for the whole run: from here, the zone included.
+    options.runStart = std::chrono::steady_clock::now();
     options.insertion = request.insertion;
     options.targetCoverage = request.targetCoverage;
     options.seedWithGeodesic = values.value(QStringLiteral("seed_geodesic")).toBool();
@@ -71,10 +74,11 @@ OptimiseCoveragePlugin::plan(const pluginapi::CoverageRequest& request,
     plan.figures.insert(QStringLiteral("greedy_viewpoints"),
                         static_cast<qlonglong>(r.greedyViewpoints));
     plan.figures.insert(QStringLiteral("optimal"), r.optimal);
-    // How the time budget was split: planning (everything before the bound), the bound's share
-    // and how its dual stopped.
+    // How the time budget was split: planning (everything before the bound, the admissible zone
+    // included), the bound's share and how its dual stopped; the zone's own share.
     plan.figures.insert(QStringLiteral("planning_s"), (r.elapsedMs - r.boundMs) / 1000.0);
     plan.figures.insert(QStringLiteral("lower_bound_s"), r.boundMs / 1000.0);
+    plan.figures.insert(QStringLiteral("zone_s"), r.beforeCallMs / 1000.0);
     plan.figures.insert(QStringLiteral("lower_bound_budget_s"), r.boundBudgetS);
     plan.figures.insert(QStringLiteral("lower_bound_stop"),
                         QString::fromStdString(r.boundStopReason));
