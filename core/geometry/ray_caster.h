@@ -35,12 +35,35 @@ struct Segment {
     double tMin = 0.0;
 };
 
+/// How Embree lays out the ray index (all built by its SAH builder). Ties between faces are
+/// settled by RayCaster's own rule (below), so the layouts give the same answers; they differ in
+/// build time, memory and ray time (docs/performance.md, issue #18).
+enum class RayIndexLayout {
+    Copied,  ///< BVH8, each leaf holding copies of its triangles' corners (triangle4v)
+    Compact, ///< BVH4 whose leaves index the shared vertices (triangle4i, SCENE_FLAG_COMPACT)
+    Bvh4,    ///< BVH4 of copied corners (the device's tri_accel=bvh4.triangle4v)
+};
+
+struct RayIndexOptions {
+    RayIndexLayout layout = RayIndexLayout::Copied;
+};
+
+/// The layout PanelMesh's index uses (process-wide, read when the index is built;
+/// RayIndexOptions{}.layout unless changed, e.g. by a benchmark comparing layouts).
+RayIndexLayout defaultRayIndexLayout();
+void setDefaultRayIndexLayout(RayIndexLayout layout);
+
 /// Ray and closest-point queries on a mesh through Embree 3. Embree works in single precision,
 /// so hits are refined in double against the hit triangle before they are returned.
+///
+/// Ties do not depend on Embree's tree: a ray that meets several faces at one point (through a
+/// shared edge or vertex, within the refinement tolerance, a few of float's units of the scene)
+/// reports the lowest face number among them, and closestPoint the lowest among faces at the
+/// same distance. So any layout, builder or thread count gives the same answers.
 class RayCaster {
 public:
     /// Indexes mesh, which is referenced, not copied: it must outlive the caster unchanged.
-    explicit RayCaster(const TriangleMesh& mesh);
+    explicit RayCaster(const TriangleMesh& mesh, RayIndexOptions options = {});
     ~RayCaster();
     RayCaster(const RayCaster&) = delete;
     RayCaster& operator=(const RayCaster&) = delete;

@@ -10,6 +10,7 @@
 #include "planning/coverage_model.h"
 #include "planning/footprint.h"
 #include "planning/viewpoint.h"
+#include "ray_index_layout_env.h"
 #include "samples/samples.h"
 
 #include <benchmark/benchmark.h>
@@ -218,5 +219,7 @@ BENCHMARK(BM_Footprints)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
+
+[[maybe_unused]] const bool layoutFromEnvironment = bench::applyRayIndexLayoutFromEnvironment();
 
 BENCHMARK_MAIN();

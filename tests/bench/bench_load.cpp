@@ -20,6 +20,7 @@
 #include "geometry/ray_caster.h"
 #include "io/mesh_reader.h"
 #include "io/stl_writer.h"
+#include "ray_index_layout_env.h"
 #include "samples/samples.h"
 
 #include <benchmark/benchmark.h>
@@ -168,7 +169,7 @@ void BM_WalkLayout(benchmark::State& state) {
 void BM_RayIndex(benchmark::State& state) {
     const Stage& s = stage(state.range(0));
     for (auto _ : state) {
-        const geometry::RayCaster caster(s.clean);
+        const geometry::RayCaster caster(s.clean, {geometry::defaultRayIndexLayout()});
         benchmark::DoNotOptimize(&caster);
     }
     state.counters["triangles"] = static_cast<double>(s.clean.triangleCount());
@@ -260,5 +261,7 @@ bool registerAll() {
 [[maybe_unused]] const bool registered = registerAll();
 
 } // namespace
+
+[[maybe_unused]] const bool layoutFromEnvironment = bench::applyRayIndexLayoutFromEnvironment();
 
 BENCHMARK_MAIN();

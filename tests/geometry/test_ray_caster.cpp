@@ -29,6 +29,34 @@ TriangleMesh plate(int n, double size, double z) {
     return mesh;
 }
 
+// The same plate with its faces in a shuffled order, so that face numbers have nothing to do
+// with where a face sits in Embree's tree.
+TriangleMesh shuffledPlate(int n, double size, unsigned seed) {
+    TriangleMesh mesh = plate(n, size, 0.0);
+    std::mt19937 rng(seed);
+    std::shuffle(mesh.triangles.begin(), mesh.triangles.end(), rng);
+    return mesh;
+}
+
+// The lowest face of a flat mesh (z = 0) holding the point (x, y), exactly (grid coordinates).
+std::int32_t lowestFaceAt(const TriangleMesh& mesh, double x, double y) {
+    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+        const Triangle& t = mesh.triangles[f];
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) {
+            const Vec3& a = mesh.positions[t[k]];
+            const Vec3& b = mesh.positions[t[(k + 1) % 3]];
+            inside = inside && (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) >= 0;
+        }
+        if (inside)
+            return static_cast<std::int32_t>(f);
+    }
+    return -1;
+}
+
+constexpr RayIndexLayout kLayouts[] = {RayIndexLayout::Copied, RayIndexLayout::Compact,
+                                       RayIndexLayout::Bvh4};
+
 } // namespace
 
 class TestRayCaster : public QObject {
@@ -190,6 +218,81 @@ private slots:
         QCOMPARE(blocked, expected);
         const auto hits = std::count(blocked.begin(), blocked.end(), std::uint8_t{1});
         QVERIFY(hits > 100 && hits < static_cast<long>(blocked.size()) - 100);
+    }
+
+    // Rays through a shared vertex or edge meet several faces at one point: each layout reports
+    // the lowest face number among them (not whichever its traversal reached first), straight
+    // down and slanted, and closestPoint does the same for a point above a vertex.
+    void tiesGoToTheLowestFace() {
+        const TriangleMesh mesh = shuffledPlate(12, 120.0, 3);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> tilt(-30.0, 30.0);
+        for (const RayIndexLayout layout : kLayouts) {
+            const RayCaster caster(mesh, {layout});
+            for (int i = 1; i < 24; ++i)
+                for (int j = 1; j < 24; ++j) {
+                    // Vertices, and the midpoints of the edges along, across and diagonal.
+                    const double x = 5.0 * i, y = 5.0 * j;
+                    const std::int32_t want = lowestFaceAt(mesh, x, y);
+                    for (const Vec3& above : {Vec3(x, y, 40.0), Vec3(x + tilt(rng), y, 40.0)}) {
+                        const auto hit = caster.intersect(above, Vec3(x, y, 0.0) - above);
+                        QVERIFY(hit.has_value());
+                        QCOMPARE(hit->face, want);
+                        QVERIFY((hit->point - Vec3(x, y, 0.0)).norm() < 1e-9);
+                    }
+                    if (i % 2 == 0 && j % 2 == 0) // every face of the fan exactly 7 away
+                        QCOMPARE(caster.closestPoint({x, y, 7.0}).face, want);
+                }
+        }
+    }
+
+    // Every layout answers every query the same, bit for bit, on a bumpy roof: slanted random
+    // rays, rays straight down through vertices and slanted through edge midpoints (ties),
+    // occlusion and closest points. Where one layout misses and the other hits, nothing is
+    // compared: slanted rays aimed exactly at a vertex or an edge slip through the surface now
+    // and then in Embree's float test (at a vertex about one in 200 with the copied leaves, one
+    // in 600 with the compact or 4-wide trees), and no tie rule can mend a miss.
+    void everyLayoutGivesTheSameAnswers() {
+        TriangleMesh mesh = plate(30, 100.0, 0.0);
+        for (Vec3& p : mesh.positions)
+            p.z() = -std::abs(p.x() - 50.0) * 0.5 + 3.0 * std::sin(p.y() * 0.2);
+        std::mt19937 shuffle(9);
+        std::shuffle(mesh.triangles.begin(), mesh.triangles.end(), shuffle);
+        const RayCaster reference(mesh, {RayIndexLayout::Copied});
+        for (const RayIndexLayout layout : kLayouts) {
+            const RayCaster caster(mesh, {layout});
+            std::mt19937 rng(21);
+            std::uniform_real_distribution<double> coord(-20.0, 120.0);
+            std::uniform_int_distribution<std::size_t> vertex(0, mesh.positions.size() - 1);
+            int misses = 0, compared = 0;
+            for (int i = 0; i < 2000; ++i) {
+                Vec3 origin(coord(rng), coord(rng), 60.0 + coord(rng));
+                Vec3 target(coord(rng), coord(rng), -20.0);
+                const Triangle& t = mesh.triangles[vertex(rng) % mesh.triangleCount()];
+                if (i % 3 == 1) { // straight down through a vertex
+                    target = mesh.positions[t[0]];
+                    origin = target + Vec3(0, 0, 50.0);
+                } else if (i % 3 == 2) { // slanted through the middle of an edge
+                    target = 0.5 * (mesh.positions[t[1]] + mesh.positions[t[2]]);
+                }
+                const auto want = reference.intersect(origin, target - origin);
+                const auto got = caster.intersect(origin, target - origin);
+                misses += got.has_value() != want.has_value();
+                if (got && want) {
+                    QCOMPARE(got->face, want->face);
+                    QVERIFY(got->u == want->u && got->v == want->v); // bit for bit
+                    QVERIFY(got->distance == want->distance);
+                    QCOMPARE(caster.occluded(origin, target - origin, 0.999),
+                             reference.occluded(origin, target - origin, 0.999));
+                    ++compared;
+                }
+                const ClosestPoint near = caster.closestPoint(origin - Vec3(0, 0, 60.0));
+                const ClosestPoint nearWant = reference.closestPoint(origin - Vec3(0, 0, 60.0));
+                QCOMPARE(near.face, nearWant.face);
+                QVERIFY(near.point == nearWant.point);
+            }
+            QVERIFY2(misses < 20 && compared > 1000, qPrintable(QString::number(misses)));
+        }
     }
 
     void panelMeshBuildsCasterOnce() {

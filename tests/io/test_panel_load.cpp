@@ -6,6 +6,14 @@
 // angles, ray hits, closest points and geodesic traces, bit for bit, as the code before that
 // work. The expected digests were printed by this test built against the code of a185040 (main
 // before the work); GEOCOVER_PRINT_DIGESTS=1 prints them again after a deliberate change.
+//
+// One deliberate change since: the ray digests (the fourth of each mesh) were printed again
+// when RayCaster began to settle ties by a rule of its own (issue #18, 2026-12-17). A ray through
+// a shared edge or vertex meets several faces at one point; Embree reported whichever its tree
+// reached first, so a faster tree or leaf layout changed the face (half of the digest's rays are
+// aimed at vertices, and closest points above a vertex tie too). Now the lowest face number
+// among them is reported, whatever the tree: sameRayAnswersWithEveryIndexLayout checks that the
+// other layouts answer the same. Every other digest is unchanged.
 #include "geometry/geodesic_trace.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
@@ -19,6 +27,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -130,12 +139,25 @@ Vec3 pointOn(const PanelMesh& panel, std::int32_t f, double u, double v) {
            v * panel.position(t[2]);
 }
 
-// Rays from outside the bounding box at points on faces (and at vertices, where shared edges
-// make ties), plus closest points to points off the surface.
-std::string rayDigest(const PanelMesh& panel) {
+// The ray queries: rays from outside the bounding box at points on faces and at vertices (where
+// shared edges make ties), each ray(origin, target), and closest(point) to points off the surface.
+template <class Ray, class Closest>
+void forEachRayQuery(const PanelMesh& panel, Ray&& ray, Closest&& closest) {
     std::mt19937_64 rng(7);
-    const RayCaster& rays = panel.rayCaster();
     const double reach = 2.0 * panel.bounds().diagonal() + 1.0;
+    for (int i = 0; i < 300; ++i) {
+        const auto [f, u, v] = randomFacePoint(panel, rng);
+        const Vec3 target = pointOn(panel, f, u, v);
+        const Vec3 origin = target + reach * testing::randomUnit(rng);
+        ray(origin, target);
+        const Vec3 atVertex = panel.position(panel.triangle(f)[i % 3]);
+        ray(atVertex + panel.faceNormal(f) * reach + Vec3(1e-3, 0, 0) * (i % 2), atVertex);
+        closest(origin);
+    }
+}
+
+std::string rayDigest(const PanelMesh& panel) {
+    const RayCaster& rays = panel.rayCaster();
     Digest d;
     auto addHit = [&](const Vec3& origin, const Vec3& target) {
         const Vec3 dir = (target - origin).normalized();
@@ -149,17 +171,12 @@ std::string rayDigest(const PanelMesh& panel) {
         }
         d.add(rays.occluded(origin, dir, (target - origin).norm() * 0.999));
     };
-    for (int i = 0; i < 300; ++i) {
-        const auto [f, u, v] = randomFacePoint(panel, rng);
-        const Vec3 target = pointOn(panel, f, u, v);
-        const Vec3 origin = target + reach * testing::randomUnit(rng);
-        addHit(origin, target);
-        const Vec3 atVertex = panel.position(panel.triangle(f)[i % 3]);
-        addHit(atVertex + panel.faceNormal(f) * reach + Vec3(1e-3, 0, 0) * (i % 2), atVertex);
-        const ClosestPoint closest = rays.closestPoint(origin);
+    auto addClosest = [&](const Vec3& p) {
+        const ClosestPoint closest = rays.closestPoint(p);
         d.add(closest.face);
         d.add(closest.point);
-    }
+    };
+    forEachRayQuery(panel, addHit, addClosest);
     return d.hex();
 }
 
@@ -263,98 +280,99 @@ std::vector<Case> corpus(const QTemporaryDir& dir) {
     return c;
 }
 
-// Printed by this test built against a185040 (GEOCOVER_PRINT_DIGESTS=1).
+// Printed by this test built against a185040 (GEOCOVER_PRINT_DIGESTS=1); the ray digests again
+// with the tie rule (see the top of the file).
 const std::map<std::string, Digests>& expectedDigests() {
     static const std::map<std::string, Digests> expected = {
         {"flat grid 60k",
-         {"3b923c166f6f11b2", "6b3814424eee9829", "c27eeee1688f7f3b", "df969fcb5e3f5bd0",
+         {"3b923c166f6f11b2", "6b3814424eee9829", "c27eeee1688f7f3b", "6c14771d1f06d5f0",
           "792fd39287dca6e2"}},
         {"cylinder-cutouts 50k",
-         {"5143713cb08615ee", "db4f0de3f6367002", "11bffe5d719d356f", "3e13b22dfa08f982",
+         {"5143713cb08615ee", "db4f0de3f6367002", "11bffe5d719d356f", "31619ac2532fa6b3",
           "6bc88c05318fd3a7"}},
         {"flat grid",
-         {"8adea5f1ed5871b8", "c69b22d4e87adbe9", "9c7d57dda5a0eb4e", "648bf4791d1014a5",
+         {"8adea5f1ed5871b8", "c69b22d4e87adbe9", "9c7d57dda5a0eb4e", "6ab6938a89bd1fd6",
           "fe78ef12529617b7"}},
         {"closed cylinder",
-         {"c796439e70360397", "fed7325e106d0581", "0cf1cf33ca1718a2", "aa49fbd931228733",
+         {"c796439e70360397", "fed7325e106d0581", "0cf1cf33ca1718a2", "561af249558e208d",
           "3ced255148e57cd3"}},
         {"closed sphere",
-         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "26b457378a458be1",
+         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
           "bc6d135e8c245eef"}},
         {"thin slab",
-         {"ef04401e1ec0b59e", "9e40c42274a2a470", "44862625578bf80d", "29a041c44e09bf61",
+         {"ef04401e1ec0b59e", "9e40c42274a2a470", "44862625578bf80d", "64a0dba26273a4fd",
           "d629c0ccc909a630"}},
         {"folded 40°",
-         {"3dfdd1f7e1860071", "7d89cab1a61610e6", "342aad86777c76fc", "9b73ece4a513101a",
+         {"3dfdd1f7e1860071", "7d89cab1a61610e6", "342aad86777c76fc", "be0269dc22cff466",
           "45909e0172677fe6"}},
         {"saddle apex",
-         {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "fa4c5efadaae5661",
+         {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "c76c16f964534fc4",
           "2c387ca7496d9c1c"}},
         {"slivers raw",
-         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "18c1d0c69aaa9c93",
+         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "31bc5b9603a07a08",
           "e9f84f8263e865ce"}},
         {"slivers cleaned",
-         {"2cb397aea6784a9f", "f614071e51d2b3c6", "fba71ff188032f89", "68b3672932f83ac5",
+         {"2cb397aea6784a9f", "f614071e51d2b3c6", "fba71ff188032f89", "f5f1dd3cd8063b99",
           "926c0be585c0c5a9"}},
         {"fin raw (non-manifold)",
-         {"774e2ac4b6bb0cf2", "43d5d9bb364a3948", "8a3139db72bb395b", "93c1b5e0bf622854",
+         {"774e2ac4b6bb0cf2", "43d5d9bb364a3948", "8a3139db72bb395b", "00da8682353e3610",
           "6395da888ecf6021"}},
         {"fin cleaned",
-         {"677d302cd47c8291", "a4e98df06cde67a6", "8a3139db72bb395b", "93c1b5e0bf622854",
+         {"677d302cd47c8291", "a4e98df06cde67a6", "8a3139db72bb395b", "00da8682353e3610",
           "6395da888ecf6021"}},
         {"flipped raw",
-         {"70412144dc9e45f9", "15cc72a0618024ea", "dcb79e0959ddc968", "1ac71dec8400bbb7",
+         {"70412144dc9e45f9", "15cc72a0618024ea", "dcb79e0959ddc968", "1219f2ba870a27bd",
           "ba79251f979de071"}},
         {"flipped cleaned",
-         {"33b396ea9b1826fc", "4772e61e34030c49", "e117a16fb0ce7288", "ea76282e0dbc0964",
+         {"33b396ea9b1826fc", "4772e61e34030c49", "e117a16fb0ce7288", "27c9ecf66d7fcc48",
           "489757b754b323a8"}},
         {"flipped through STL",
-         {"e5f8e2a29005b015", "4772e61e34030c49", "6664c2c4f37db82a", "92af690b8cdd603e",
+         {"e5f8e2a29005b015", "4772e61e34030c49", "6664c2c4f37db82a", "cb440065f2e0fe64",
           "8999171187786093"}},
         {"fin through STL",
-         {"5368bb176f18079c", "a4e98df06cde67a6", "368a1244670a6644", "f8a5dd30a42f5687",
+         {"5368bb176f18079c", "a4e98df06cde67a6", "368a1244670a6644", "036eb4a06a4a2fb8",
           "ef60b5f257a13f61"}},
         {"sphere in metres",
-         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "26b457378a458be1",
+         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
           "bc6d135e8c245eef"}},
         {"real wing (metres)",
-         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "eb0e1a08ed9f4532",
+         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "4e6b48c980ac66f1",
           "d69d73e3fa37bebf"}},
         {"real wing (mm)",
-         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "f78f8e642b2e9f0c",
+         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "a352e85860b983f3",
           "f34b2ce3e827bb99"}},
         {"real sphere",
-         {"392a20c0693618ff", "6e9b1ed6277fbe48", "0ead2c5b188e4975", "99691ac26bd58037",
+         {"392a20c0693618ff", "6e9b1ed6277fbe48", "0ead2c5b188e4975", "5c0574c01d188d2e",
           "a5fbf8cfa5e83a5c"}},
         {"real wing body",
-         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "be5e2365461ff3c5",
+         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "f483d17306f259e7",
           "62ee05ffd68fc072"}},
         {"sample cylinder-cutouts",
-         {"779dfd6bb1c8a2b3", "9db54c50e1577aa0", "2fa2fe854fa6930f", "81cc900ed4eea387",
+         {"779dfd6bb1c8a2b3", "9db54c50e1577aa0", "2fa2fe854fa6930f", "449bffe419daf38c",
           "786fd01a84451186"}},
         {"sample cylinder-cutouts-concave",
-         {"21c0afa0aa883ca2", "036218c968c7ed05", "362ec99b573bda27", "c37dc1945cfa7122",
+         {"21c0afa0aa883ca2", "036218c968c7ed05", "362ec99b573bda27", "d3d13358dabec3f0",
           "7af9570493c20590"}},
         {"sample octant",
-         {"e1de39874770c9ed", "04427880e8be9ebc", "6623d5ea1460650a", "7deafd2011201cb5",
+         {"e1de39874770c9ed", "04427880e8be9ebc", "6623d5ea1460650a", "6f867dcc97c5e2ea",
           "d7fafbe157ea329f"}},
         {"sample octant-concave",
-         {"c3a8acca5c049428", "e675ee0cd859db32", "96b9bbe14c285cee", "cdcaa644d1c88773",
+         {"c3a8acca5c049428", "e675ee0cd859db32", "96b9bbe14c285cee", "defc6a51542aeb21",
           "46b8adb46cbfaa16"}},
         {"sample hemisphere",
-         {"863cb0b046f1fa4e", "d7acc08efe5cfe6e", "4a5faf0f0d88a6b8", "20f2d54333ad89c9",
+         {"863cb0b046f1fa4e", "d7acc08efe5cfe6e", "4a5faf0f0d88a6b8", "266ffcfdec3edcc6",
           "397d0edbb567da98"}},
         {"sample nose-cone",
-         {"4ebf4db082e319f8", "5e9b1f2cb0d1cafd", "80123670b472caa8", "d08e285f6075fb24",
+         {"4ebf4db082e319f8", "5e9b1f2cb0d1cafd", "80123670b472caa8", "aeaa71acc0cb78f4",
           "bc327008319f3a91"}},
         {"sample saddle",
-         {"c0bf8623f440e339", "f13d434275b7b2b4", "71f11c46b4916826", "4d0584e68d335cad",
+         {"c0bf8623f440e339", "f13d434275b7b2b4", "71f11c46b4916826", "a0b925384469adc3",
           "435c53a3e78aed76"}},
         {"sample flat-plate",
-         {"e694d12d1c2e7d34", "85612220bea66fc7", "523a6db9c82f1c84", "51f1457440cf2a1b",
+         {"e694d12d1c2e7d34", "85612220bea66fc7", "523a6db9c82f1c84", "2357529d286f050e",
           "9b88431330661fea"}},
         {"cylinder-cutouts through STL",
-         {"8d4074a1c10aa6ab", "9db54c50e1577aa0", "6af3868aa0fc7d16", "59cda35aba95454d",
+         {"8d4074a1c10aa6ab", "9db54c50e1577aa0", "6af3868aa0fc7d16", "5d96233b99fb295e",
           "a056d0720195c07b"}},
     };
     return expected;
@@ -367,6 +385,7 @@ class TestPanelLoad : public QObject {
 private slots:
     void sameAnswersAsBefore();
     void sameAnswersWithTheRayIndexBuiltWithThePanel();
+    void sameRayAnswersWithEveryIndexLayout();
 
 private:
     void compareWithBefore(RayIndexBuild rayIndex);
@@ -380,6 +399,57 @@ void TestPanelLoad::sameAnswersAsBefore() {
 // per-face quantities; the same answers.
 void TestPanelLoad::sameAnswersWithTheRayIndexBuiltWithThePanel() {
     compareWithBefore(RayIndexBuild::WithPanel);
+}
+
+// Embree's other trees and leaves (4-wide, indexed) answer the digest's queries as
+// the default layout does, bit for bit: ties are settled by the ray caster's rule, not by the
+// tree. Not compared: a ray that one layout finds at the aimed point and the other does not
+// (a slanted ray aimed exactly at a vertex slips through Embree's float test now and then, in a
+// different place for each tree), at most 1 in 30 of the rays here.
+void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    for (const Case& c : corpus(dir)) {
+        TriangleMesh mesh = c.mesh();
+        if (c.clean)
+            cleanupMesh(mesh);
+        const PanelMesh panel(std::move(mesh));
+        const RayCaster& reference = panel.rayCaster();
+        const double slack = 1e-6 * (panel.bounds().diagonal() + 1.0);
+        for (const RayIndexLayout layout :
+             {RayIndexLayout::Copied, RayIndexLayout::Compact, RayIndexLayout::Bvh4}) {
+            if (layout == defaultRayIndexLayout())
+                continue;
+            const RayCaster other(panel.mesh(), {layout});
+            int rays = 0, slips = 0, different = 0;
+            auto compareRay = [&](const Vec3& origin, const Vec3& target) {
+                const Vec3 dir = (target - origin).normalized();
+                const auto want = reference.intersect(origin, dir);
+                const auto got = other.intersect(origin, dir);
+                ++rays;
+                if (want.has_value() != got.has_value() ||
+                    (want && std::abs(want->distance - got->distance) > slack)) {
+                    ++slips;
+                    return;
+                }
+                const double length = (target - origin).norm() * 0.999;
+                different += want && (got->face != want->face || got->u != want->u ||
+                                      got->v != want->v || got->distance != want->distance);
+                different +=
+                    other.occluded(origin, dir, length) != reference.occluded(origin, dir, length);
+            };
+            auto compareClosest = [&](const Vec3& p) {
+                const ClosestPoint want = reference.closestPoint(p);
+                const ClosestPoint got = other.closestPoint(p);
+                different += got.face != want.face || got.point != want.point;
+            };
+            forEachRayQuery(panel, compareRay, compareClosest);
+            const QByteArray what = QByteArray::fromStdString(c.name) + ", layout " +
+                                    QByteArray::number(static_cast<int>(layout));
+            QVERIFY2(different == 0, what + ": " + QByteArray::number(different) + " differ");
+            QVERIFY2(slips * 30 <= rays, what + ": " + QByteArray::number(slips) + " slips");
+        }
+    }
 }
 
 void TestPanelLoad::compareWithBefore(RayIndexBuild rayIndex) {

@@ -103,7 +103,9 @@ std::size_t PanelMesh::sharpEdgeCount(double angle) const {
 }
 
 const RayCaster& PanelMesh::rayCaster() const {
-    std::call_once(m_rayOnce, [this] { m_rayCaster = std::make_unique<RayCaster>(m_mesh); });
+    std::call_once(m_rayOnce, [this] {
+        m_rayCaster = std::make_unique<RayCaster>(m_mesh, RayIndexOptions{defaultRayIndexLayout()});
+    });
     return *m_rayCaster;
 }
 

@@ -4,20 +4,43 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
+#include <cfloat>
 #include <cmath>
 #include <embree3/rtcore.h>
 
 namespace geocover::geometry {
 namespace {
 
-// One Embree device for the process: creating one spins up its thread pool.
-RTCDevice sharedDevice() {
-    static RTCDevice device = [] {
-        RTCDevice d = rtcNewDevice("verbose=0");
-        if (!d)
-            throw std::runtime_error("Embree could not create a device");
-        return d;
-    }();
+std::atomic<RayIndexLayout> g_defaultLayout{RayIndexOptions{}.layout};
+
+} // namespace
+
+RayIndexLayout defaultRayIndexLayout() {
+    return g_defaultLayout.load(std::memory_order_relaxed);
+}
+
+void setDefaultRayIndexLayout(RayIndexLayout layout) {
+    g_defaultLayout.store(layout, std::memory_order_relaxed);
+}
+
+namespace {
+
+// One Embree device for the process (creating one spins up its thread pool), and one more for
+// the 4-wide layout, which Embree takes from the device's configuration only.
+RTCDevice newDevice(const char* config) {
+    RTCDevice d = rtcNewDevice(config);
+    if (!d)
+        throw std::runtime_error("Embree could not create a device");
+    return d;
+}
+
+RTCDevice deviceFor(RayIndexLayout layout) {
+    if (layout == RayIndexLayout::Bvh4) {
+        static RTCDevice bvh4 = newDevice("verbose=0,tri_accel=bvh4.triangle4v");
+        return bvh4;
+    }
+    static RTCDevice device = newDevice("verbose=0");
     return device;
 }
 
@@ -106,45 +129,140 @@ void occludedInPackets(RTCScene scene, std::size_t count, std::uint8_t* blocked,
     }
 }
 
+// The ray o + t·dir (dir unit) against a face in double (Möller–Trumbore): the weights u, v of
+// its 2nd and 3rd corner, unclamped, t, and how far the crossing lies outside the triangle in
+// its plane, in millimetres (the largest signed distance beyond an edge's line: < 0 inside).
+struct FaceCrossing {
+    bool solved = false; // false for a ray in the face's plane
+    bool valid = false;  // solved, and the face is not degenerate: `outside` holds
+    double u = 0.0, v = 0.0, t = 0.0;
+    double outside = 0.0;
+};
+
+FaceCrossing crossFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o,
+                       const Vec3& dir) {
+    FaceCrossing x;
+    const Vec3 e1 = b - a, e2 = c - a;
+    const Vec3 pvec = dir.cross(e2);
+    const double det = e1.dot(pvec);
+    if (!(std::abs(det) > 1e-300))
+        return x;
+    const Vec3 tvec = o - a;
+    x.u = tvec.dot(pvec) / det;
+    const Vec3 qvec = tvec.cross(e1);
+    x.v = dir.dot(qvec) / det;
+    x.t = e2.dot(qvec) / det;
+    x.solved = std::isfinite(x.t);
+    const double twiceArea = e1.cross(e2).norm();
+    const double lengths[3] = {(c - b).norm(), e2.norm(), e1.norm()}; // opposite each corner
+    const double weights[3] = {1.0 - x.u - x.v, x.u, x.v};
+    if (!x.solved || !(twiceArea > 0.0))
+        return x;
+    x.outside = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) // weight × altitude = signed distance from the opposite edge
+        x.outside = std::max(x.outside, -weights[k] * twiceArea / lengths[k]);
+    x.valid = true;
+    return x;
+}
+
+struct TieCandidates {
+    std::vector<std::int32_t> faces;
+};
+
+bool collectCandidate(RTCPointQueryFunctionArguments* args) {
+    static_cast<TieCandidates*>(args->userPtr)
+        ->faces.push_back(static_cast<std::int32_t>(args->primID));
+    return false; // the query's radius stays
+}
+
 } // namespace
 
 struct RayCaster::Impl {
     const TriangleMesh* mesh = nullptr;
     Vec3 origin = Vec3::Zero(); // Embree sees positions relative to this, for float precision
+    double extent = 0.0;        // the largest coordinate Embree sees, in millimetres
     RTCScene scene = nullptr;
 
     Vec3 corner(std::int32_t f, int k) const { return mesh->positions[mesh->triangles[f][k]]; }
 
-    // Exact ray–plane distance of the hit triangle in double: Embree's float answer is only
-    // good to ~1e-7 of the scene size.
-    bool refine(const Vec3& o, const Vec3& dir, RayHit& hit) const {
-        const Vec3 a = corner(hit.face, 0), b = corner(hit.face, 1), c = corner(hit.face, 2);
-        const Vec3 e1 = b - a, e2 = c - a;
-        const Vec3 pvec = dir.cross(e2);
-        const double det = e1.dot(pvec);
-        if (!(std::abs(det) > 1e-300))
-            return false;
-        const Vec3 tvec = o - a;
-        const double u = tvec.dot(pvec) / det;
-        const Vec3 qvec = tvec.cross(e1);
-        const double v = dir.dot(qvec) / det;
-        const double t = e2.dot(qvec) / det;
-        if (!std::isfinite(t))
+    FaceCrossing cross(std::int32_t f, const Vec3& o, const Vec3& dir) const {
+        return crossFace(corner(f, 0), corner(f, 1), corner(f, 2), o, dir);
+    }
+
+    // How far Embree's single-precision answer may be from the exact one (mm): a few of float's
+    // units of the largest coordinate in the sum (ray origin, distance, the scene). Embree's
+    // watertight test settles a ray within about one unit of an edge by the order it visits the
+    // faces; this tolerance keeps those rays, whatever the tree, inside the tie rule.
+    double tolerance(const Vec3& o, double t) const {
+        return 16.0 * FLT_EPSILON * ((o - origin).cwiseAbs().maxCoeff() + std::abs(t) + extent);
+    }
+
+    struct Settled {
+        std::int32_t face;
+        FaceCrossing crossing; // the ray against that face
+    };
+    Settled settleTie(const Vec3& o, const Vec3& dir, std::int32_t face, double t, double tNear,
+                      double tFar) const;
+
+    // Exact ray–plane distance of the hit triangle in double (x, the ray against hit.face):
+    // Embree's float answer is only good to ~1e-7 of the scene size.
+    bool refine(const FaceCrossing& x, RayHit& hit) const {
+        if (!x.solved)
             return false;
         // Clamp into the triangle: the hit is known to be on it, only rounding may push it out.
-        hit.u = std::clamp(u, 0.0, 1.0);
-        hit.v = std::clamp(v, 0.0, 1.0 - hit.u);
-        hit.distance = t;
-        hit.point = a + hit.u * e1 + hit.v * e2;
+        const Vec3 a = corner(hit.face, 0), b = corner(hit.face, 1), c = corner(hit.face, 2);
+        hit.u = std::clamp(x.u, 0.0, 1.0);
+        hit.v = std::clamp(x.v, 0.0, 1.0 - hit.u);
+        hit.distance = x.t;
+        hit.point = a + hit.u * (b - a) + hit.v * (c - a);
         return true;
     }
 };
 
-RayCaster::RayCaster(const TriangleMesh& mesh)
+// The tie rule: Embree hit `face` at t. When the exact crossing lies within the tolerance of the
+// face's boundary, every face that the ray meets within the tolerance at that distance (found by
+// a point query around the crossing, so soups and non-manifold fans count too) is a candidate,
+// and the lowest face number wins: the answer no longer depends on which of them Embree's
+// traversal happened to reach first.
+RayCaster::Impl::Settled RayCaster::Impl::settleTie(const Vec3& o, const Vec3& dir,
+                                                    std::int32_t face, double t, double tNear,
+                                                    double tFar) const {
+    const FaceCrossing hit = cross(face, o, dir);
+    if (hit.solved)
+        t = hit.t;
+    const double tol = tolerance(o, t);
+    if (hit.valid && hit.outside < -tol)
+        return {face, hit}; // well inside its face: no other face meets the ray there
+    const Vec3 at = o + t * dir - origin;
+    RTCPointQuery query{};
+    query.x = static_cast<float>(at.x());
+    query.y = static_cast<float>(at.y());
+    query.z = static_cast<float>(at.z());
+    query.radius = static_cast<float>(4.0 * tol);
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    TieCandidates candidates;
+    rtcPointQuery(scene, &query, &context, collectCandidate, &candidates);
+    Settled best{face, hit};
+    bool found = false;
+    for (const std::int32_t f : candidates.faces) {
+        if (found && f >= best.face)
+            continue;
+        const FaceCrossing x = f == face ? hit : cross(f, o, dir);
+        if (x.valid && x.outside <= tol && std::abs(x.t - t) <= 2.0 * tol && x.t >= tNear &&
+            x.t <= tFar) {
+            best = {f, x};
+            found = true;
+        }
+    }
+    return best;
+}
+
+RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     : m_impl(std::make_unique<Impl>()) {
     m_impl->mesh = &mesh;
     m_impl->origin = boundingBox(mesh).center();
-    RTCDevice device = sharedDevice();
+    RTCDevice device = deviceFor(options.layout);
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -153,9 +271,13 @@ RayCaster::RayCaster(const TriangleMesh& mesh)
         rtcReleaseGeometry(geometry);
         throw std::runtime_error("Embree could not allocate the ray index");
     }
+    float extent = 0.0f;
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
             vertices[3 * i + k] = static_cast<float>(mesh.positions[i][k] - m_impl->origin[k]);
+            extent = std::max(extent, std::abs(vertices[3 * i + k]));
+        }
+    m_impl->extent = extent;
     // Embree reads the triangles where they are (non-negative int32 triples are UINT3):
     // 12 bytes a triangle less than a copy, at the price the mesh already pays, outliving us.
     static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
@@ -163,10 +285,13 @@ RayCaster::RayCaster(const TriangleMesh& mesh)
                                mesh.triangles.data(), 0, sizeof(Triangle), mesh.triangles.size());
     rtcCommitGeometry(geometry);
     m_impl->scene = rtcNewScene(device);
-    rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
     // Robust mode: a ray through a shared edge or vertex must hit one of the faces there, or a
     // footprint on a structured mesh shows false misses and occlusion rays slip through.
-    rtcSetSceneFlags(m_impl->scene, RTC_SCENE_FLAG_ROBUST);
+    int flags = RTC_SCENE_FLAG_ROBUST;
+    if (options.layout == RayIndexLayout::Compact)
+        flags |= RTC_SCENE_FLAG_COMPACT;
+    rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneFlags(m_impl->scene, static_cast<RTCSceneFlags>(flags));
     rtcAttachGeometry(m_impl->scene, geometry);
     rtcReleaseGeometry(geometry);
     rtcCommitScene(m_impl->scene);
@@ -193,9 +318,11 @@ std::optional<RayHit> RayCaster::intersect(const Vec3& origin, const Vec3& direc
     rh.ray.dir_x = static_cast<float>(dir.x());
     rh.ray.dir_y = static_cast<float>(dir.y());
     rh.ray.dir_z = static_cast<float>(dir.z());
-    rh.ray.tnear = static_cast<float>(std::max(0.0, tMin * len));
-    rh.ray.tfar = std::isfinite(tMax) ? static_cast<float>(tMax * len)
-                                      : std::numeric_limits<float>::infinity();
+    const double tNear = std::max(0.0, tMin * len);
+    const double tFar = tMax * len;
+    rh.ray.tnear = static_cast<float>(tNear);
+    rh.ray.tfar =
+        std::isfinite(tMax) ? static_cast<float>(tFar) : std::numeric_limits<float>::infinity();
     rh.ray.mask = 0xFFFFFFFFu;
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -205,9 +332,11 @@ std::optional<RayHit> RayCaster::intersect(const Vec3& origin, const Vec3& direc
     rtcIntersect1(m_impl->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
         return std::nullopt;
+    const Impl::Settled settled = m_impl->settleTie(
+        origin, dir, static_cast<std::int32_t>(rh.hit.primID), rh.ray.tfar, tNear, tFar);
     RayHit hit;
-    hit.face = static_cast<std::int32_t>(rh.hit.primID);
-    if (!m_impl->refine(origin, dir, hit)) {
+    hit.face = settled.face;
+    if (!m_impl->refine(settled.crossing, hit)) {
         hit.u = rh.hit.u;
         hit.v = rh.hit.v;
         hit.distance = rh.ray.tfar;
@@ -299,7 +428,9 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
     const Eigen::Vector2d uv = closestOnTriangle(state->query, a, b, c);
     const Vec3 p = a + uv[0] * (b - a) + uv[1] * (c - a);
     const double d2 = (p - state->query).squaredNorm();
-    if (d2 >= state->bestDistance2)
+    // Equally close faces (a vertex or edge nearest): the lowest face number, whatever order
+    // the tree hands them over in.
+    if (d2 > state->bestDistance2 || (d2 == state->bestDistance2 && f > state->best.face))
         return false;
     state->bestDistance2 = d2;
     state->best.face = f;
