@@ -130,13 +130,33 @@ void occludedInPackets(RTCScene scene, std::size_t count, std::uint8_t* blocked,
 }
 
 // The ray o + t·dir (dir unit) against a face in double (Möller–Trumbore): the weights u, v of
-// its 2nd and 3rd corner, unclamped, t, and how far the crossing lies outside the triangle in
-// its plane, in millimetres (the largest signed distance beyond an edge's line: < 0 inside).
+// its 2nd and 3rd corner, unclamped, and t; and what tells how far the crossing lies from the
+// triangle's edges in its plane (weight × altitude is the signed distance from the opposite
+// edge's line), kept squared so that an interior hit, nearly every one, takes no square root.
 struct FaceCrossing {
     bool solved = false; // false for a ray in the face's plane
-    bool valid = false;  // solved, and the face is not degenerate: `outside` holds
+    bool valid = false;  // solved, and the face is not degenerate: the fields below hold
     double u = 0.0, v = 0.0, t = 0.0;
-    double outside = 0.0;
+    double weights[3] = {0, 0, 0};   // of each corner
+    double twiceArea2 = 0.0;         // |e1 × e2|²
+    double opposite2[3] = {0, 0, 0}; // squared length of the edge opposite each corner
+
+    // Inside, farther than `margin` from every edge.
+    bool insideBy(double margin) const {
+        for (int k = 0; k < 3; ++k)
+            if (!(weights[k] > 0.0) ||
+                !(weights[k] * weights[k] * twiceArea2 > margin * margin * opposite2[k]))
+                return false;
+        return true;
+    }
+    // Inside, or outside by at most `margin`.
+    bool within(double margin) const {
+        for (int k = 0; k < 3; ++k)
+            if (weights[k] < 0.0 &&
+                !(weights[k] * weights[k] * twiceArea2 <= margin * margin * opposite2[k]))
+                return false;
+        return true;
+    }
 };
 
 FaceCrossing crossFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& o,
@@ -153,14 +173,15 @@ FaceCrossing crossFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
     x.v = dir.dot(qvec) / det;
     x.t = e2.dot(qvec) / det;
     x.solved = std::isfinite(x.t);
-    const double twiceArea = e1.cross(e2).norm();
-    const double lengths[3] = {(c - b).norm(), e2.norm(), e1.norm()}; // opposite each corner
-    const double weights[3] = {1.0 - x.u - x.v, x.u, x.v};
-    if (!x.solved || !(twiceArea > 0.0))
+    x.twiceArea2 = e1.cross(e2).squaredNorm();
+    if (!x.solved || !(x.twiceArea2 > 0.0))
         return x;
-    x.outside = -std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k) // weight × altitude = signed distance from the opposite edge
-        x.outside = std::max(x.outside, -weights[k] * twiceArea / lengths[k]);
+    x.weights[0] = 1.0 - x.u - x.v;
+    x.weights[1] = x.u;
+    x.weights[2] = x.v;
+    x.opposite2[0] = (c - b).squaredNorm();
+    x.opposite2[1] = e2.squaredNorm();
+    x.opposite2[2] = e1.squaredNorm();
     x.valid = true;
     return x;
 }
@@ -231,7 +252,7 @@ RayCaster::Impl::Settled RayCaster::Impl::settleTie(const Vec3& o, const Vec3& d
     if (hit.solved)
         t = hit.t;
     const double tol = tolerance(o, t);
-    if (hit.valid && hit.outside < -tol)
+    if (hit.valid && hit.insideBy(tol))
         return {face, hit}; // well inside its face: no other face meets the ray there
     const Vec3 at = o + t * dir - origin;
     RTCPointQuery query{};
@@ -249,7 +270,7 @@ RayCaster::Impl::Settled RayCaster::Impl::settleTie(const Vec3& o, const Vec3& d
         if (found && f >= best.face)
             continue;
         const FaceCrossing x = f == face ? hit : cross(f, o, dir);
-        if (x.valid && x.outside <= tol && std::abs(x.t - t) <= 2.0 * tol && x.t >= tNear &&
+        if (x.valid && x.within(tol) && std::abs(x.t - t) <= 2.0 * tol && x.t >= tNear &&
             x.t <= tFar) {
             best = {f, x};
             found = true;
