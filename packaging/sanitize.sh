@@ -33,7 +33,7 @@ TESTS=(
   test_step_importer test_criteria test_coverage_planners
   test_travel_planning test_travel_frames test_travel_plugins test_travel_cli
   test_post_processors test_cli test_report test_report_heatmap test_report_programs
-  test_report_renderer_hook
+  test_report_renderer_hook test_report_kept_samples
   test_document_exports
   test_collision test_sequencing test_controller_config test_playback test_simulate_cli
   test_export_robot_cli test_program_moves_cli test_reachability test_reachable_coverage

@@ -4,6 +4,8 @@
 #include "document/file_hash.h"
 #include "geometry/error.h"
 #include "geometry/panel_mesh.h"
+#include "planning/coverage_model.h"
+#include "planning/coverage_model_cache.h"
 #include "report/panel_render.h"
 #include "report/report_plots.h"
 #include "report/viewing_statistics.h"
@@ -124,6 +126,7 @@ ReportSource snapshotOf(const document::Document& document) {
     source.customZone = document.hasCustomZone();
     source.reach = document.reachability(); // immutable, shared with the worker
     source.simulation = document.simulation();
+    source.coverageModels = document.sharedCoverageModels();
     return source;
 }
 
@@ -149,8 +152,14 @@ ReportData buildReport(ReportSource source, ReportContext context, const ReportP
     step(progress, 0.0);
 
     ReportData r;
-    r.coverage = planning::evaluateCoverage(
-        mesh, poses, camera, options, [&](double p) { return !progress || progress(0.7 * p); });
+    const auto keepGoing = [&](double p) { return !progress || progress(0.7 * p); };
+    if (source.coverageModels) {
+        const auto model =
+            source.coverageModels->model(source.data.panel.mesh, camera, options, keepGoing);
+        r.coverage = planning::evaluateCoverage(*model, poses, keepGoing);
+    } else {
+        r.coverage = planning::evaluateCoverage(mesh, poses, camera, options, keepGoing);
+    }
     r.zoneFaces = static_cast<std::size_t>(
         std::count(options.faceMask.begin(), options.faceMask.end(), std::uint8_t{1}));
     r.idealViewpoints =

@@ -19,6 +19,9 @@
 namespace geocover::document {
 class Document;
 }
+namespace geocover::planning {
+class CoverageModelCache;
+}
 
 namespace geocover::report {
 
@@ -35,6 +38,9 @@ struct ReportSource {
     std::shared_ptr<const document::CellReachability> reach;
     /// The robot cell's last simulation of the travel path (null: none, or no cell).
     std::shared_ptr<const document::CellSimulation> simulation;
+    /// The document's kept coverage samples (null: the report builds its own): a report made
+    /// after Evaluate Coverage or automatic coverage does not sample the panel again.
+    std::shared_ptr<planning::CoverageModelCache> coverageModels;
 };
 
 /// The snapshot of a document (call on the document's thread).

@@ -290,6 +290,11 @@ public:
     /// (planning::CoverageModelCache: rebuilt when the mesh, zone, side, camera or the coverage
     /// options change; let go when the panel changes or the document is reset).
     const planning::CoverageModelCache& coverageModels() const { return *m_coverageModels; }
+    /// The same cache, shared: for work on other threads that outlives a snapshot of the
+    /// document (the report). The cache is thread-safe and only a memo of the panel's samples.
+    std::shared_ptr<planning::CoverageModelCache> sharedCoverageModels() const {
+        return m_coverageModels;
+    }
 
     // --- Robot cell (document_cell.cpp, document_robot_jobs.cpp) -----------------------------
     /// The robot cell (docs/design.md, "The robot cell"); empty when no robot is chosen.

@@ -50,6 +50,12 @@ geocover_add_test(test_report_renderer_hook SOURCES test_report_renderer_hook.cp
 target_include_directories(test_report_renderer_hook PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_report_renderer_hook geocover_cli geocover_criterion_indirect)
 
+# The report on the Document's kept coverage samples: no second sampling, the same figures.
+geocover_add_test(test_report_kept_samples SOURCES test_report_kept_samples.cpp
+                  LIBRARIES geocover::report Qt6::Gui TIMEOUT 300)
+target_include_directories(test_report_kept_samples PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+add_dependencies(test_report_kept_samples geocover_cli geocover_criterion_indirect)
+
 # The report's Qt 3D pictures (gui::ReportPictures) against its software renderer under Xvfb:
 # the same silhouette and the heat-map colours in the same proportions.
 geocover_add_render_test(test_report_qt3d_picture SOURCES test_report_qt3d_picture.cpp
