@@ -1,18 +1,13 @@
 #include "exact_welder.h"
 
-#include "file_access.h"
-#include "geometry/large_buffer.h"
-
-#include <limits>
+#include "welder_table.h"
 
 namespace geocover::io::detail {
 namespace {
 
-std::size_t tableSizeFor(std::size_t vertices) {
-    std::size_t size = 1024;
-    while (size < 2 * vertices)
-        size *= 2;
-    return size;
+/// Kept at most half full.
+bool tooFull(std::size_t used, std::size_t slots) {
+    return 2 * used > slots;
 }
 
 } // namespace
@@ -21,34 +16,23 @@ ExactWelder::ExactWelder(std::vector<geometry::Vec3>& positions, std::size_t exp
                          std::string_view name)
     : m_positions(positions)
     , m_name(name)
-    , m_mask(tableSizeFor(expectedVertices) - 1) {
+    , m_mask(welderTableSize(expectedVertices, tooFull) - 1) {
     geometry::assignLarge(m_slots, m_mask + 1, Slot{});
 }
 
 std::int32_t ExactWelder::insert(std::size_t slot, std::uint32_t tag, const geometry::Vec3& p) {
-    const std::size_t vertex = m_positions.size();
-    if (vertex >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-        fail(m_name, "more than 2^31 vertices, too large to read");
+    const std::uint32_t vertex = nextVertexNumber(m_positions.size(), m_name);
     m_positions.push_back(p);
-    m_slots[slot] = {static_cast<std::uint32_t>(vertex + 1), tag};
-    if (2 * m_positions.size() > m_slots.size())
+    m_slots[slot] = {vertex + 1, tag};
+    if (tooFull(m_positions.size(), m_slots.size()))
         grow();
     return static_cast<std::int32_t>(vertex);
 }
 
 void ExactWelder::grow() {
-    std::vector<Slot> old;
-    geometry::assignLarge(old, m_slots.size() * 2, Slot{});
-    old.swap(m_slots);
-    m_mask = m_slots.size() - 1;
-    for (const Slot& s : old) {
-        if (s.vertexPlusOne == 0)
-            continue;
-        std::size_t slot = keyOf(m_positions[s.vertexPlusOne - 1]).hash & m_mask;
-        while (m_slots[slot].vertexPlusOne != 0)
-            slot = (slot + 1) & m_mask;
-        m_slots[slot] = s;
-    }
+    doubleWelderTable(m_slots, m_mask, [this](const Slot& s) {
+        return keyOf(m_positions[s.vertexPlusOne - 1]).hash;
+    });
 }
 
 } // namespace geocover::io::detail
