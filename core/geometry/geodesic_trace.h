@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace geocover::geometry {
@@ -56,5 +57,21 @@ struct TraceResult {
 /// negative or non-finite length. Thread-safe: the mesh is only read.
 TraceResult traceGeodesic(const PanelMesh& mesh, const SurfacePoint& start, const Vec3& direction,
                           double length, const TraceOptions& options = {});
+
+/// One trace of a batch: traceGeodesic's arguments.
+struct TraceRequest {
+    SurfacePoint start;
+    Vec3 direction = Vec3::Zero();
+    double length = 0.0;
+};
+
+/// traceGeodesic for each request, the results in request order and bit for bit those of one
+/// call each. Several walks are interleaved a face at a time in the calling thread, so that on a
+/// large mesh (where a step waits for its next face to come from memory) the loads of one overlap
+/// the others' work: for callers with many independent traces at hand. Throws as traceGeodesic
+/// does, for the first invalid request, before tracing any.
+std::vector<TraceResult> traceGeodesics(const PanelMesh& mesh,
+                                        std::span<const TraceRequest> requests,
+                                        const TraceOptions& options = {});
 
 } // namespace geocover::geometry

@@ -5,7 +5,9 @@
 //   bench_geodesic --benchmark_counters_tabular=true
 //
 // Counters: traces/s and faces/s (faces crossed per second, the cost measure that should not
-// depend on the mesh size), faces/trace.
+// depend on the mesh size), faces/trace. trace-batch: the same traces through traceGeodesics,
+// 64 a call (walks interleaved in one thread), on the million-triangle panels, which have the
+// walk layout (below it a batch is traced one at a time).
 
 #include "bench_workloads.h"
 #include "geometry/geodesic_trace.h"
@@ -21,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -99,6 +102,27 @@ void BM_Trace(benchmark::State& state, const std::string& sample) {
     reportRates(state, i, faces, w.mesh->faceCount());
 }
 
+void BM_TraceBatch(benchmark::State& state, const std::string& sample) {
+    const double triangles = static_cast<double>(state.range(0));
+    const double length = static_cast<double>(state.range(1));
+    const auto batch = static_cast<std::size_t>(state.range(2));
+    Workload& w = workload(sample, triangles);
+    std::vector<geometry::TraceRequest> requests;
+    for (std::size_t k = 0; k < w.starts.size(); ++k)
+        requests.push_back({w.starts[k], w.directions[k], length});
+    std::size_t i = 0, traces = 0, faces = 0;
+    for (auto _ : state) {
+        const std::span<const geometry::TraceRequest> some(requests.data() + i, batch);
+        i = (i + batch) % (requests.size() - requests.size() % batch);
+        for (const TraceResult& r : geometry::traceGeodesics(*w.mesh, some)) {
+            faces += r.facesCrossed;
+            benchmark::DoNotOptimize(r.end.data());
+        }
+        traces += batch;
+    }
+    reportRates(state, traces, faces, w.mesh->faceCount());
+}
+
 void BM_BaselineTrace(benchmark::State& state, const std::string& sample) {
     const double triangles = static_cast<double>(state.range(0));
     const double length = static_cast<double>(state.range(1));
@@ -169,8 +193,16 @@ void registerAll() {
                     ->ArgNames({"tris", "L"})
                     ->MinTime(0.3)
                     ->Unit(benchmark::kMicrosecond);
-            if (tris == 1'000'000)
+            if (tris == 1'000'000) {
+                for (const std::int64_t length : {100, 1000})
+                    benchmark::RegisterBenchmark(("trace-batch/" + panel).c_str(), BM_TraceBatch,
+                                                 panel)
+                        ->Args({tris, length, 64})
+                        ->ArgNames({"tris", "L", "batch"})
+                        ->MinTime(0.3)
+                        ->Unit(benchmark::kMicrosecond);
                 continue;
+            }
             // The baseline costs O(mesh) per step: a few traces are enough.
             for (const std::int64_t length : {100, 1000}) {
                 if (tris == 100'000 && length == 1000)

@@ -3,7 +3,9 @@
 // a plain half-edge walk of the same algorithm (halfedge_baseline.h). Issue #18's targets: the
 // rate at 2M within 1.5 × of the rate at 20k, and ≥ 6 × the baseline. walk/crossover runs the
 // walk with and without the walk layout at sizes between (40k to 630k triangles), to place the
-// layout's threshold (kWalkLayoutMinFaces, docs/performance.md).
+// layout's threshold (kWalkLayoutMinFaces, docs/performance.md). walk-batch traces the same
+// traces through traceGeodesics, `batch` at a time (4: what node insertion hands it, a parent's
+// four expansions; 64: a larger caller), the walks interleaved in one thread.
 //
 //   bench_walk --benchmark_counters_tabular=true
 //
@@ -23,6 +25,8 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <span>
+#include <utility>
 #include <vector>
 
 using namespace geocover;
@@ -96,16 +100,23 @@ Workload makeWorkload(int cells, bool shuffle, int layout) {
     return w;
 }
 
+// The last few workloads are kept (a 2M one takes seconds to make), so that rows on different
+// meshes can run interleaved (--benchmark_enable_random_interleaving): the figures compared then
+// come from the same stretch of time on a shared machine.
 Workload& workload(int cells, bool shuffle, int layout = -1) {
-    static int key = 0;
-    static Workload current;
+    constexpr std::size_t kKept = 3;
+    static std::vector<std::pair<int, std::unique_ptr<Workload>>> kept; // most recent last
     const int wanted = cells * 8 + shuffle * 4 + layout + 1;
-    if (key != wanted) {
-        current = Workload{};
-        current = makeWorkload(cells, shuffle, layout);
-        key = wanted;
+    const auto it = std::find_if(kept.begin(), kept.end(),
+                                 [&](const auto& entry) { return entry.first == wanted; });
+    if (it != kept.end()) {
+        std::rotate(it, it + 1, kept.end());
+        return *kept.back().second;
     }
-    return current;
+    if (kept.size() == kKept)
+        kept.erase(kept.begin());
+    kept.emplace_back(wanted, std::make_unique<Workload>(makeWorkload(cells, shuffle, layout)));
+    return *kept.back().second;
 }
 
 void report(benchmark::State& state, std::size_t traces, std::size_t faces, std::size_t tris) {
@@ -132,6 +143,29 @@ void BM_Walk(benchmark::State& state) {
     }
     report(state, i, faces, w.mesh->faceCount());
     state.counters["layout"] = benchmark::Counter(w.mesh->walkLayout() ? 1.0 : 0.0);
+}
+
+// The same traces, `batch` consecutive ones a call of traceGeodesics (interleaved walks).
+void BM_WalkBatch(benchmark::State& state) {
+    Workload& w = workload(static_cast<int>(state.range(0)), state.range(1) != 0);
+    const auto batch = static_cast<std::size_t>(state.range(2));
+    std::vector<geometry::TraceRequest> requests;
+    for (const Trace& t : w.traces)
+        requests.push_back({geometry::SurfacePoint{t.face, t.u, t.v}, t.direction, t.length});
+    geometry::TraceOptions options;
+    options.recordPolyline = false;
+    std::size_t i = 0, traces = 0, faces = 0;
+    for (auto _ : state) {
+        const std::span<const geometry::TraceRequest> some(requests.data() + i, batch);
+        i = (i + batch) % (kTraces - kTraces % batch);
+        for (const geometry::TraceResult& r : geometry::traceGeodesics(*w.mesh, some, options)) {
+            faces += r.facesCrossed;
+            benchmark::DoNotOptimize(r.end.data());
+        }
+        traces += batch;
+    }
+    report(state, traces, faces, w.mesh->faceCount());
+    state.counters["batch"] = benchmark::Counter(static_cast<double>(batch));
 }
 
 void BM_HalfedgeBaseline(benchmark::State& state) {
@@ -182,6 +216,14 @@ void registerAll() {
                     ->MinTime(0.5)
                     ->Unit(benchmark::kMicrosecond);
         }
+    for (const std::int64_t shuffle : {0, 1})
+        for (const std::int64_t cells : {100, 1000})
+            for (const std::int64_t batch : {4, 64})
+                benchmark::RegisterBenchmark("walk-batch/cylinder", BM_WalkBatch)
+                    ->Args({cells, shuffle, batch})
+                    ->ArgNames({"cells", "shuffled", "batch"})
+                    ->MinTime(0.5)
+                    ->Unit(benchmark::kMicrosecond);
     // 40k to 630k triangles (2·cells²), both orders, with and without the layout.
     for (const std::int64_t shuffle : {0, 1})
         for (const std::int64_t cells : {141, 200, 283, 400, 562})

@@ -3,7 +3,9 @@
 // same, bit for bit and in the user's numbering, from the reordered copy, from a copy in the
 // mesh's own order and from the arrays themselves, on every mesh of the corpus (curved, closed,
 // folded, apexes, slivers, non-manifold). The corpus is small, so the threshold is moved to put
-// each mesh on both sides of it.
+// each mesh on both sides of it. traceGeodesics, which interleaves several walks in one thread,
+// must give each trace exactly what traceGeodesic gives it, on all three.
+#include "geometry/error.h"
 #include "geometry/geodesic_trace.h"
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
@@ -16,6 +18,7 @@
 #include <QTest>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -122,6 +125,9 @@ class TestWalkOrder : public QObject {
 private slots:
     void tracesAreIdenticalInEitherOrder_data();
     void tracesAreIdenticalInEitherOrder();
+    void batchesMatchOneByOne_data() { tracesAreIdenticalInEitherOrder_data(); }
+    void batchesMatchOneByOne();
+    void batchRejectsBadRequests();
     void defaultOrderIsLocality();
     void layoutOnlyFromTheThresholdUp();
 };
@@ -160,6 +166,65 @@ void TestWalkOrder::tracesAreIdenticalInEitherOrder() {
         faces += a.facesCrossed;
     }
     QVERIFY(faces > 400); // the traces walked, not only started
+}
+
+// Each option set of the requests as one batch (more requests than walks interleaved, so lanes
+// are handed on), with starts that end at once (no direction, no length) among them.
+void TestWalkOrder::batchesMatchOneByOne() {
+    QFETCH(int, index);
+    const TriangleMesh mesh = corpus()[std::size_t(index)].mesh();
+    setWalkLayoutMinFaces(0);
+    const PanelMesh reordered(mesh, WalkOrder::Locality);
+    const PanelMesh given(mesh, WalkOrder::Input);
+    setWalkLayoutMinFaces(mesh.triangleCount() + 1);
+    const PanelMesh direct(mesh, WalkOrder::Locality);
+    setWalkLayoutMinFaces(kWalkLayoutMinFaces);
+    const std::vector<Request> all = requests(given, 400);
+    std::size_t compared = 0;
+    for (const PanelMesh* panel : {&reordered, &given, &direct}) {
+        for (const bool polyline : {true, false}) {
+            for (const std::size_t cap : {std::size_t{0}, std::size_t{5}}) {
+                TraceOptions options;
+                options.recordPolyline = polyline;
+                options.maxSteps = cap;
+                std::vector<TraceRequest> batch;
+                for (const Request& r : all)
+                    batch.push_back({r.start, r.direction, r.length});
+                batch[3].direction = Vec3::Zero();
+                batch[7].length = 0.0;
+                const std::vector<TraceResult> got = traceGeodesics(*panel, batch, options);
+                QCOMPARE(got.size(), batch.size());
+                for (std::size_t i = 0; i < batch.size(); ++i) {
+                    const TraceRequest& r = batch[i];
+                    const TraceResult one =
+                        traceGeodesic(*panel, r.start, r.direction, r.length, options);
+                    const QString diff = difference(got[i], one);
+                    QVERIFY2(diff.isEmpty(),
+                             qPrintable(QString("request %1 (face %2): %3 differs in a batch")
+                                            .arg(i)
+                                            .arg(r.start.face)
+                                            .arg(diff)));
+                    compared += one.facesCrossed > 1 ? 1 : 0;
+                }
+            }
+        }
+    }
+    QVERIFY(compared > 400); // most traces crossed edges
+    QVERIFY(traceGeodesics(given, std::vector<TraceRequest>{}).empty());
+}
+
+// A bad request anywhere in the batch throws what traceGeodesic throws for it.
+void TestWalkOrder::batchRejectsBadRequests() {
+    const PanelMesh panel(testing::makePanel(testing::flatGrid(30, 20, 1000, 600))->mesh());
+    std::vector<TraceRequest> batch(
+        10, {classifySurfacePoint(panel, 0, 0.2, 0.2), Vec3::UnitX(), 100.0});
+    batch[6].length = -1.0;
+    QVERIFY_THROWS_EXCEPTION(InputError, traceGeodesics(panel, batch));
+    batch[6].length = 100.0;
+    batch[8].start.face = std::int32_t(panel.faceCount());
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, traceGeodesics(panel, batch));
+    batch[8].start.face = 0;
+    QCOMPARE(traceGeodesics(panel, batch).size(), batch.size());
 }
 
 void TestWalkOrder::defaultOrderIsLocality() {

@@ -13,62 +13,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
 namespace geocover::geometry {
-namespace detail {
-
-Continuation startOnEdge(const PanelMesh& mesh, std::int32_t h, double s, const Vec3& tangent,
-                         const Vec3& normal) {
-    Continuation out;
-    const std::int32_t f = MeshTopology::face(h);
-    const int j = h % 3;
-    const Triangle& tri = mesh.triangle(f);
-    const Vec3 e = (mesh.position(tri[(j + 1) % 3]) - mesh.position(tri[j])).normalized();
-    // The direction's components along the edge and across it (positive: into f); in the
-    // chosen face the same angle with the edge is kept, so the start unfolds like a crossing.
-    const double along = tangent.dot(e);
-    const double across = tangent.dot(normal.cross(e));
-    WalkState& st = out.state;
-    if (across >= 0.0) {
-        if (!(mesh.faceArea(f) > 0.0)) {
-            out.blockingHalfedge = h;
-            return out;
-        }
-        st.face = f;
-        st.dir = along * e + across * mesh.faceNormal(f).cross(e);
-        st.b[j] = 1.0 - s;
-        st.b[(j + 1) % 3] = s;
-        st.b[(j + 2) % 3] = 0.0;
-        st.onEdgeMask = 1u << ((j + 2) % 3);
-    } else {
-        const std::int32_t twin = mesh.topology().twin(h);
-        if (twin < 0 || !(mesh.faceArea(MeshTopology::face(twin)) > 0.0)) {
-            out.blockingHalfedge = h;
-            return out;
-        }
-        const std::int32_t g = MeshTopology::face(twin);
-        const int jg = twin % 3; // the twin runs from h's end vertex to its start vertex
-        st.face = g;
-        st.dir = along * e + across * mesh.faceNormal(g).cross(e);
-        st.b[jg] = s;
-        st.b[(jg + 1) % 3] = 1.0 - s;
-        st.b[(jg + 2) % 3] = 0.0;
-        st.onEdgeMask = 1u << ((jg + 2) % 3);
-    }
-    const double len = st.dir.norm();
-    if (!(len > 0.0)) {
-        out.blockingHalfedge = h;
-        return out;
-    }
-    st.dir /= len;
-    out.onSurface = true;
-    return out;
-}
-
-} // namespace detail
-
 namespace {
 
 using detail::Continuation;
@@ -113,17 +63,22 @@ struct FaceExit {
 // Straight across the current face: each barycentric changes linearly along the direction
 // (its gradient is n × E_k / 2A, E_k the edge opposite corner k), so the exit is the first
 // that reaches zero: an exact 2-D line/edge intersection in the face's own frame. s.face is
-// numbered as the view numbers faces (WalkLayout or UserArrays).
-template <class View> FaceExit walkFace(const View& view, const WalkState& s, double remaining) {
+// numbered as the view numbers faces (WalkLayout or UserArrays). kLookAhead: ask for the faces
+// the walk may reach in one and two steps (a walk alone; interleaved walks ask for the one face
+// they do reach, once they know it).
+template <bool kLookAhead, class View>
+[[gnu::always_inline]] inline FaceExit walkFace(const View& view, const WalkState& s,
+                                                double remaining) {
     const Vec3& p0 = view.corner(s.face, 0);
     const Vec3& p1 = view.corner(s.face, 1);
     const Vec3& p2 = view.corner(s.face, 2);
     const Vec3& normal = view.normal(s.face);
     // The faces beyond the edges the walk may leave by (not the one it came in by), loading
     // while this one's exit is worked out.
-    for (int k = 0; k < 3; ++k)
-        if (!((s.onEdgeMask >> k) & 1u))
-            view.prefetchAhead(s.face, (k + 1) % 3);
+    if constexpr (kLookAhead)
+        for (int k = 0; k < 3; ++k)
+            if (!((s.onEdgeMask >> k) & 1u))
+                view.prefetchAhead(s.face, (k + 1) % 3);
     const std::array<Vec3, 3> edges{p2 - p1, p0 - p2, p1 - p0};
     // Rates scaled by 2A (the division is deferred to the one exit that wins).
     const Vec3 w = s.dir.cross(normal);
@@ -176,7 +131,9 @@ template <class View> FaceExit walkFace(const View& view, const WalkState& s, do
 }
 
 // detail::isCrossable on the view (its half-edge h): the same test on the same normals.
-template <class View> bool isCrossable(const View& view, std::int32_t h, double cosFoldLimit) {
+template <class View>
+[[gnu::always_inline]] inline bool isCrossable(const View& view, std::int32_t h,
+                                               double cosFoldLimit) {
     const std::int32_t twin = view.twin(h);
     if (twin < 0)
         return false;
@@ -188,7 +145,8 @@ template <class View> bool isCrossable(const View& view, std::int32_t h, double 
 // unfolded about the shared edge, the direction rotated about it (its angle with the edge is
 // kept).
 template <class View>
-void crossEdge(const View& view, WalkState& s, std::int32_t h, const Vec3& e, double s01) {
+[[gnu::always_inline]] inline void crossEdge(const View& view, WalkState& s, std::int32_t h,
+                                             const Vec3& e, double s01) {
     const std::int32_t twin = view.twin(h);
     const std::int32_t g = MeshTopology::face(twin);
     // Components along the edge and across it (< 0: leaving s.face), both scaled by |e|; the
@@ -280,8 +238,10 @@ public:
         m_maxSteps = options.maxSteps > 0 ? options.maxSteps : automaticStepCap(mesh, length);
     }
 
-    double cosFoldLimit() const { return m_cosFoldLimit; }
-
+    /// Everything before the walk: the start classified and recorded, the result's fallbacks
+    /// set. True with the first face (user numbering) in `first` when there is a walk to do;
+    /// false when the result is already final (no direction, no length, blocked at the start).
+    bool start(const SurfacePoint& start, const Vec3& direction, WalkState& first);
     /// Walks from s (a user-order face): each step on the panel's walk layout when it has one
     /// (large panels), on its own arrays otherwise; the rare vertex and boundary events, and
     /// everything recorded, in the user's numbering.
@@ -291,6 +251,70 @@ public:
         else
             run(UserArrays(m_mesh), s);
     }
+    /// What the last turn left to the next: an edge the walk has reached and will cross if
+    /// it can (the view's half-edge h), or the end it has reached in userFace (barycentrics
+    /// b), classified two turns later, once the face's triangle and then its corners have come.
+    struct Pending {
+        enum class Kind { None, Edge, End, EndCorners };
+        Kind kind = Kind::None;
+        std::int32_t h = -1;
+        std::int32_t userFace = -1;
+        int edge = -1;
+        double s = 0.0;
+        Vec3 position;
+        Vec3 edgeVector;
+        std::array<double, 3> b;
+    };
+    /// The walk one face at a time, for interleaving several: s from start() goes through
+    /// enter() once, then turn() is called until it returns false (the end). A turn crosses
+    /// the edge the last one reached (the next face's record, asked for then, has arrived
+    /// meanwhile), walks across that face and asks for the face beyond.
+    template <class View> void enter(const View& view, WalkState& s) const {
+        s.face = view.walkFace(s.face);
+    }
+    template <class View> bool turn(const View& view, WalkState& s, Pending& pending) {
+        switch (pending.kind) {
+        case Pending::Kind::None:
+            break;
+        case Pending::Kind::Edge:
+            if (!cross(view, s, pending.h, pending.userFace, pending.edge, pending.s,
+                       pending.position, pending.edgeVector))
+                return false;
+            break;
+        case Pending::Kind::End:
+            for (const std::int32_t v : m_mesh.triangle(pending.userFace))
+                prefetchLine(&m_mesh.position(v));
+            pending.kind = Pending::Kind::EndCorners;
+            return true;
+        case Pending::Kind::EndCorners:
+            finishOnSurface(pending.userFace, s, pending.b, false);
+            return false;
+        }
+        return step<true>(view, s, pending, m_steps);
+    }
+
+private:
+    template <class View> void run(const View& view, WalkState s) {
+        enter(view, s);
+        Pending next;
+        std::size_t steps = 0;
+        while (step<false>(view, s, next, steps)) {
+        }
+    }
+    /// One face: walks across it to the end or to an edge (next); kDefer leaves the crossing
+    /// of that edge, or the end's classification, to the next turns, else does it now. Both
+    /// inlined into the loops, as are the helpers they call: out of line, the walk's state went
+    /// through memory at every face (13 % more instructions a trace at 20k triangles).
+    template <bool kDefer, class View>
+    [[gnu::always_inline]] inline bool step(const View& view, WalkState& s, Pending& next,
+                                            std::size_t& steps);
+    /// Across the view's half-edge h (the edge-th of userFace) at s01, if it is crossable.
+    template <class View>
+    [[gnu::always_inline]] inline bool cross(const View& view, WalkState& s, std::int32_t h,
+                                             std::int32_t userFace, int edge, double s01,
+                                             const Vec3& position, const Vec3& edgeVector);
+    void finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
+                         bool capped);
     void stopAtBoundary(const SurfacePoint& where, const Vec3& position, std::int32_t face,
                         std::int32_t halfedge, const Vec3& dir, bool recordExit);
     void record(const Vec3& p, std::int32_t face) {
@@ -305,73 +329,88 @@ public:
         m_result.polyline.reserve(std::min(static_cast<std::size_t>(estimate), m_maxSteps + 3));
     }
 
-private:
-    template <class View> void run(const View& layout, WalkState s);
-    void finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
-                         bool capped);
-
     const PanelMesh& m_mesh;
     const TraceOptions& m_options;
     double m_length;
     double m_remaining;
     double m_cosFoldLimit = 1.0;
     std::size_t m_maxSteps = 0;
+    std::size_t m_steps = 0; ///< faces walked by turn()
     TraceResult& m_result;
 };
 
-template <class View> void Walker::run(const View& view, WalkState s) {
-    s.face = view.walkFace(s.face);
-    std::size_t steps = 0;
-    for (;;) {
-        const std::int32_t userFace = view.userFace(s.face);
-        if (steps++ >= m_maxSteps) {
-            finishOnSurface(userFace, s, s.b, true);
-            return;
+template <bool kDefer, class View>
+bool Walker::step(const View& view, WalkState& s, Pending& next, std::size_t& steps) {
+    const std::int32_t userFace = view.userFace(s.face);
+    if (steps++ >= m_maxSteps) {
+        finishOnSurface(userFace, s, s.b, true);
+        return false;
+    }
+    ++m_result.facesCrossed;
+    const FaceExit ex = walkFace<!kDefer>(view, s, m_remaining);
+    switch (ex.kind) {
+    case FaceExit::Kind::Inside:
+        m_remaining = 0.0;
+        if constexpr (kDefer) {
+            next.kind = Pending::Kind::End;
+            next.userFace = userFace;
+            next.b = ex.b;
+            prefetchLine(&m_mesh.triangle(userFace));
+            return true;
         }
-        ++m_result.facesCrossed;
-        const FaceExit ex = walkFace(view, s, m_remaining);
-        switch (ex.kind) {
-        case FaceExit::Kind::Inside:
-            m_remaining = 0.0;
-            finishOnSurface(userFace, s, ex.b, false);
-            return;
-        case FaceExit::Kind::Stuck: {
-            const SurfacePoint here = classifySurfacePoint(m_mesh, userFace, s.b[1], s.b[2]);
-            stopAtBoundary(here, facePoint(m_mesh, userFace, s.b), userFace, -1, s.dir, true);
-            return;
-        }
-        case FaceExit::Kind::Edge: {
-            m_remaining -= ex.t;
-            const int k = (ex.edge + 1) % 3;
-            const std::int32_t h = 3 * s.face + k;
-            const Vec3& a = view.corner(s.face, k);
-            const Vec3 p = a + ex.s * (view.corner(s.face, (ex.edge + 2) % 3) - a);
-            if (!isCrossable(view, h, m_cosFoldLimit)) {
-                stopAtBoundary(edgePoint(userFace, ex.edge, ex.s), p, userFace, 3 * userFace + k,
-                               s.dir, true);
-                return;
-            }
-            crossEdge(view, s, h, ex.edgeVector, ex.s);
-            record(p, view.userFace(s.face));
-            break;
-        }
-        case FaceExit::Kind::Corner: {
-            m_remaining -= ex.t;
-            const Vec3& p = view.corner(s.face, ex.corner);
-            const Continuation c =
-                detail::passThroughVertex(m_mesh, userFace, ex.corner, s.dir, m_cosFoldLimit);
-            if (!c.onSurface) {
-                stopAtBoundary(cornerPoint(m_mesh, userFace, ex.corner), p, userFace,
-                               c.blockingHalfedge, s.dir, true);
-                return;
-            }
-            s = c.state;
-            record(p, s.face);
-            s.face = view.walkFace(s.face);
-            break;
-        }
+        finishOnSurface(userFace, s, ex.b, false);
+        return false;
+    case FaceExit::Kind::Stuck: {
+        const SurfacePoint here = classifySurfacePoint(m_mesh, userFace, s.b[1], s.b[2]);
+        stopAtBoundary(here, facePoint(m_mesh, userFace, s.b), userFace, -1, s.dir, true);
+        return false;
+    }
+    case FaceExit::Kind::Edge: {
+        m_remaining -= ex.t;
+        const int k = (ex.edge + 1) % 3;
+        const Vec3& a = view.corner(s.face, k);
+        const std::int32_t h = 3 * s.face + k;
+        const Vec3 p = a + ex.s * (view.corner(s.face, (ex.edge + 2) % 3) - a);
+        if constexpr (kDefer) {
+            next = {Pending::Kind::Edge, h, userFace, ex.edge, ex.s, p, ex.edgeVector, {}};
+            if (const std::int32_t twin = view.twin(h); twin >= 0)
+                view.prefetchFace(MeshTopology::face(twin));
+            return true;
+        } else {
+            return cross(view, s, h, userFace, ex.edge, ex.s, p, ex.edgeVector);
         }
     }
+    case FaceExit::Kind::Corner: {
+        m_remaining -= ex.t;
+        next.kind = Pending::Kind::None;
+        const Vec3& p = view.corner(s.face, ex.corner);
+        const Continuation c =
+            detail::passThroughVertex(m_mesh, userFace, ex.corner, s.dir, m_cosFoldLimit);
+        if (!c.onSurface) {
+            stopAtBoundary(cornerPoint(m_mesh, userFace, ex.corner), p, userFace,
+                           c.blockingHalfedge, s.dir, true);
+            return false;
+        }
+        s = c.state;
+        record(p, s.face);
+        s.face = view.walkFace(s.face);
+        return true;
+    }
+    }
+    return false;
+}
+
+template <class View>
+bool Walker::cross(const View& view, WalkState& s, std::int32_t h, std::int32_t userFace, int edge,
+                   double s01, const Vec3& position, const Vec3& edgeVector) {
+    if (!isCrossable(view, h, m_cosFoldLimit)) {
+        stopAtBoundary(edgePoint(userFace, edge, s01), position, userFace, 3 * userFace + h % 3,
+                       s.dir, true);
+        return false;
+    }
+    crossEdge(view, s, h, edgeVector, s01);
+    record(position, view.userFace(s.face));
+    return true;
 }
 
 void Walker::finishOnSurface(std::int32_t face, const WalkState& s, const std::array<double, 3>& b,
@@ -434,39 +473,132 @@ Continuation chooseStart(const PanelMesh& mesh, const SurfacePoint& p, const Vec
     return out;
 }
 
-} // namespace
+bool Walker::start(const SurfacePoint& start, const Vec3& direction, WalkState& first) {
+    const SurfacePoint sp = normaliseStart(m_mesh, start);
+    const Vec3 startPosition = surfacePosition(m_mesh, sp);
+    const Vec3 normal = tessellationNormal(m_mesh, sp);
+    const Vec3 tangent = projectOntoTangentPlane(m_mesh, sp, direction);
+    m_result.endPoint = sp;
+    m_result.end = startPosition;
+    m_result.endDirection = tangent.isZero() ? fallbackDirection(m_mesh, sp) : tangent;
+    // No tangent component, or nothing to walk: the start itself, Completed, zero length.
+    if (tangent.isZero() || m_length == 0.0) {
+        record(startPosition, sp.face);
+        return false;
+    }
+    const Continuation c = chooseStart(m_mesh, sp, tangent, normal, m_cosFoldLimit);
+    reserve();
+    record(startPosition, c.onSurface ? c.state.face : sp.face);
+    if (!c.onSurface) {
+        stopAtBoundary(sp, startPosition, sp.face, c.blockingHalfedge, tangent, false);
+        return false;
+    }
+    first = c.state;
+    return true;
+}
 
-TraceResult traceGeodesic(const PanelMesh& mesh, const SurfacePoint& start, const Vec3& direction,
-                          double length, const TraceOptions& options) {
+void checkRequest(const PanelMesh& mesh, const SurfacePoint& start, double length) {
     if (!std::isfinite(length) || length < 0.0)
         throw InputError("geodesic length must be a finite, non-negative number of mm (got " +
                          std::to_string(length) + ")");
     if (start.face < 0 || static_cast<std::size_t>(start.face) >= mesh.faceCount())
         throw std::out_of_range("traceGeodesic: start face " + std::to_string(start.face) +
                                 " is out of range");
+}
+
+// A start face's data, asked for ahead of its trace's turn: the first stage what depends on the
+// face number alone, the second what the first brought the addresses of.
+void prefetchStart(const WalkLayout& layout, const PanelMesh& mesh, std::int32_t face,
+                   bool second) {
+    if (!second) {
+        prefetchLine(&mesh.triangle(face));
+        prefetchLine(&mesh.faceNormal(face));
+        layout.prefetchWalkFaceOf(face);
+        return;
+    }
+    for (const std::int32_t v : mesh.triangle(face))
+        prefetchLine(&mesh.position(v));
+    layout.prefetchFace(layout.walkFace(face));
+}
+
+// How many traces a batch walks at once: each step's record has this many other steps' time to
+// arrive from memory.
+constexpr std::size_t kInterleaved = 8;
+
+// The requests walked kInterleaved at a time, one face each in turn; a trace that ends hands
+// its lane to the next request. Each trace does exactly what traceGeodesic does with it.
+void traceInterleaved(const WalkLayout& layout, const PanelMesh& mesh,
+                      std::span<const TraceRequest> requests, const TraceOptions& options,
+                      std::vector<TraceResult>& results) {
+    struct Lane {
+        std::optional<Walker> walker;
+        WalkState state;
+        Walker::Pending pending;
+    };
+    std::array<Lane, kInterleaved> lanes;
+    std::size_t next = 0;
+    // The lane takes the next request with a walk to do (those that end at their start are
+    // finished here); false when none is left.
+    const auto refill = [&](Lane& lane) {
+        while (next < requests.size()) {
+            if (next + kInterleaved < requests.size())
+                prefetchStart(layout, mesh, requests[next + kInterleaved].start.face, false);
+            if (next + kInterleaved / 2 < requests.size())
+                prefetchStart(layout, mesh, requests[next + kInterleaved / 2].start.face, true);
+            const TraceRequest& r = requests[next];
+            Walker& walker = lane.walker.emplace(mesh, options, r.length, results[next++]);
+            if (walker.start(r.start, r.direction, lane.state)) {
+                walker.enter(layout, lane.state);
+                lane.pending.kind = Walker::Pending::Kind::None;
+                return true;
+            }
+        }
+        lane.walker.reset();
+        return false;
+    };
+    std::size_t active = 0;
+    for (Lane& lane : lanes)
+        active += refill(lane) ? 1 : 0;
+    while (active > 0)
+        for (Lane& lane : lanes)
+            if (lane.walker && !lane.walker->turn(layout, lane.state, lane.pending) &&
+                !refill(lane))
+                --active;
+}
+
+void traceOne(const PanelMesh& mesh, const TraceRequest& r, const TraceOptions& options,
+              TraceResult& result) {
+    Walker walker(mesh, options, r.length, result);
+    WalkState first;
+    if (walker.start(r.start, r.direction, first))
+        walker.run(first);
+}
+
+} // namespace
+
+TraceResult traceGeodesic(const PanelMesh& mesh, const SurfacePoint& start, const Vec3& direction,
+                          double length, const TraceOptions& options) {
+    checkRequest(mesh, start, length);
     TraceResult result;
-    const SurfacePoint sp = normaliseStart(mesh, start);
-    const Vec3 startPosition = surfacePosition(mesh, sp);
-    const Vec3 normal = tessellationNormal(mesh, sp);
-    const Vec3 tangent = projectOntoTangentPlane(mesh, sp, direction);
-    result.endPoint = sp;
-    result.end = startPosition;
-    result.endDirection = tangent.isZero() ? fallbackDirection(mesh, sp) : tangent;
-    Walker walker(mesh, options, length, result);
-    // No tangent component, or nothing to walk: the start itself, Completed, zero length.
-    if (tangent.isZero() || length == 0.0) {
-        walker.record(startPosition, sp.face);
-        return result;
-    }
-    const Continuation c = chooseStart(mesh, sp, tangent, normal, walker.cosFoldLimit());
-    walker.reserve();
-    walker.record(startPosition, c.onSurface ? c.state.face : sp.face);
-    if (!c.onSurface) {
-        walker.stopAtBoundary(sp, startPosition, sp.face, c.blockingHalfedge, tangent, false);
-        return result;
-    }
-    walker.run(c.state);
+    traceOne(mesh, {start, direction, length}, options, result);
     return result;
+}
+
+std::vector<TraceResult> traceGeodesics(const PanelMesh& mesh,
+                                        std::span<const TraceRequest> requests,
+                                        const TraceOptions& options) {
+    for (const TraceRequest& r : requests)
+        checkRequest(mesh, r.start, r.length);
+    std::vector<TraceResult> results(requests.size());
+    // On the walk layout (the panels whose faces outgrow the caches) interleaved; below it a
+    // step has nothing to wait for, and the traces go one at a time.
+    if (const WalkLayout* layout = mesh.walkLayout()) {
+        traceInterleaved(*layout, mesh, requests, options, results);
+        return results;
+    }
+    for (std::size_t i = 0; i < requests.size(); ++i)
+        traceOne(mesh, requests[i], options, results[i]);
+    return results;
 }
 
 } // namespace geocover::geometry

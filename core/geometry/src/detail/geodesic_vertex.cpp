@@ -1,5 +1,6 @@
 // Vertices in a straightest-geodesic walk (Polthier & Schmies 1998): passing through one with
-// equal angles on both sides, and choosing the face a walk starting at one enters.
+// equal angles on both sides, and choosing the face a walk starting at one (or on an edge)
+// enters.
 
 #include "geodesic_walk.h"
 
@@ -330,6 +331,54 @@ Continuation startAtVertex(const PanelMesh& mesh, std::int32_t face, int corner,
     }
     if (!startInAnyFace(mesh, fan, tangent, out))
         out.blockingHalfedge = fan.lastBlock >= 0 ? fan.lastBlock : fan.firstBlock;
+    return out;
+}
+
+Continuation startOnEdge(const PanelMesh& mesh, std::int32_t h, double s, const Vec3& tangent,
+                         const Vec3& normal) {
+    Continuation out;
+    const std::int32_t f = MeshTopology::face(h);
+    const int j = h % 3;
+    const Triangle& tri = mesh.triangle(f);
+    const Vec3 e = (mesh.position(tri[(j + 1) % 3]) - mesh.position(tri[j])).normalized();
+    // The direction's components along the edge and across it (positive: into f); in the
+    // chosen face the same angle with the edge is kept, so the start unfolds like a crossing.
+    const double along = tangent.dot(e);
+    const double across = tangent.dot(normal.cross(e));
+    WalkState& st = out.state;
+    if (across >= 0.0) {
+        if (!(mesh.faceArea(f) > 0.0)) {
+            out.blockingHalfedge = h;
+            return out;
+        }
+        st.face = f;
+        st.dir = along * e + across * mesh.faceNormal(f).cross(e);
+        st.b[j] = 1.0 - s;
+        st.b[(j + 1) % 3] = s;
+        st.b[(j + 2) % 3] = 0.0;
+        st.onEdgeMask = 1u << ((j + 2) % 3);
+    } else {
+        const std::int32_t twin = mesh.topology().twin(h);
+        if (twin < 0 || !(mesh.faceArea(MeshTopology::face(twin)) > 0.0)) {
+            out.blockingHalfedge = h;
+            return out;
+        }
+        const std::int32_t g = MeshTopology::face(twin);
+        const int jg = twin % 3; // the twin runs from h's end vertex to its start vertex
+        st.face = g;
+        st.dir = along * e + across * mesh.faceNormal(g).cross(e);
+        st.b[jg] = s;
+        st.b[(jg + 1) % 3] = 1.0 - s;
+        st.b[(jg + 2) % 3] = 0.0;
+        st.onEdgeMask = 1u << ((jg + 2) % 3);
+    }
+    const double len = st.dir.norm();
+    if (!(len > 0.0)) {
+        out.blockingHalfedge = h;
+        return out;
+    }
+    st.dir /= len;
+    out.onSurface = true;
     return out;
 }
 

@@ -59,15 +59,26 @@ public:
             return;
         const WalkFace& face = m_faces[walkFace];
         if (face.twin[k] >= 0)
-            prefetchFace(face.twin[k] / 3);
+            prefetchRecord(face.twin[k] / 3);
         for (int i = 2 * k; i < 2 * k + 2; ++i)
             if (face.ahead[i] != 0)
-                prefetchFace(walkFace + face.ahead[i]);
+                prefetchRecord(walkFace + face.ahead[i]);
+    }
+
+    /// Starts loading the walk number of a user face.
+    void prefetchWalkFaceOf(std::int32_t userFace) const {
+        if (m_prefetch)
+            prefetchLine(&m_walkFaceOf[userFace]);
+    }
+    /// Starts loading the face's record (where the records outgrow the caches).
+    void prefetchFace(std::int32_t walkFace) const {
+        if (m_prefetch)
+            prefetchRecord(walkFace);
     }
 
 private:
     void setAheadHints(std::size_t walkFace);
-    void prefetchFace(std::int32_t walkFace) const {
+    void prefetchRecord(std::int32_t walkFace) const {
         const char* line = reinterpret_cast<const char*>(m_faces.data() + walkFace);
         prefetchLine(line);
         prefetchLine(line + 64);
