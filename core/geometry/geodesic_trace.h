@@ -68,8 +68,8 @@ struct TraceRequest {
 /// traceGeodesic for each request, the results in request order and bit for bit those of one
 /// call each. Several walks are interleaved a face at a time in the calling thread, so that on a
 /// large mesh (where a step waits for its next face to come from memory) the loads of one overlap
-/// the others' work: for callers with many independent traces at hand. Throws as traceGeodesic
-/// does, for the first invalid request, before tracing any.
+/// the others' work: for callers with many independent traces at hand. Throws what
+/// traceGeodesic throws for a request: for a bad length or start face before tracing any.
 std::vector<TraceResult> traceGeodesics(const PanelMesh& mesh,
                                         std::span<const TraceRequest> requests,
                                         const TraceOptions& options = {});
