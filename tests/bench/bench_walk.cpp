@@ -104,7 +104,7 @@ Workload makeWorkload(int cells, bool shuffle, int layout) {
 // meshes can run interleaved (--benchmark_enable_random_interleaving): the figures compared then
 // come from the same stretch of time on a shared machine.
 Workload& workload(int cells, bool shuffle, int layout = -1) {
-    constexpr std::size_t kKept = 3;
+    constexpr std::size_t kKept = 4; // both orders at both sizes: 1.5 GB resident
     static std::vector<std::pair<int, std::unique_ptr<Workload>>> kept; // most recent last
     const int wanted = cells * 8 + shuffle * 4 + layout + 1;
     const auto it = std::find_if(kept.begin(), kept.end(),
