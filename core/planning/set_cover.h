@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -96,14 +97,18 @@ struct LagrangianStats {
     int steps = 0;
     double seconds = 0.0;
     std::string stopReason;
+    double endPassGain = 0.0; ///< what the end's packing pass added to the best step's value
 };
 
 /// The same from the multipliers in `multipliers` (one per element, when it has that size),
 /// which gets the best multipliers found (a warm start for a finer problem); `stats` (when
 /// given) says how it ended. The first step always runs: its value is a valid bound too.
+/// `raisePasses`: the cold start is raised by that many passes towards a maximal packing
+/// (λ_e divided by the largest load of a set holding it), and the best multipliers get one such
+/// pass at the end (0: neither, the plain dual).
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations, std::vector<double>* multipliers,
-                            LagrangianStats* stats = nullptr);
+                            LagrangianStats* stats = nullptr, int raisePasses = 3);
 
 /// A bound through the LP's dual written as a packing over the sets (set_cover_exact.cpp),
 /// solved by CLP for a few prices of the target row: offline analysis (minutes on 10⁵ rows).
@@ -124,6 +129,9 @@ struct PackingBoundStats {
     int solves = 0;
     double price = 0.0; ///< μ of the best certified value
     double lp = 0.0;    ///< CLP's own best LP value (to its tolerances; not certified)
+    /// The smallest Σ x of a fractional cover reaching the target (the rows' duals, clipped
+    /// to [0, 1], checked): an upper bound on the LP; +inf when none reached it.
+    double upper = std::numeric_limits<double>::infinity();
     double seconds = 0.0;
     std::string stopReason;
 };

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <random>
 #include <string>
@@ -285,16 +286,21 @@ BENCHMARK(BM_OptimiserReference)
 // optimiser bounds (its merged rows), dominated candidates removed (withoutDominatedSets: the
 // same LP) — by CLP, against the optimiser's Lagrangian bound in its budget. How far the dual
 // is from the LP, and how far the plan is from the LP (integrality gap + heuristics).
-void BM_ExactLpOfReference(benchmark::State& state) {
+// The optimiser's run on the reference panel, with the merged problem it bounded in `problem`.
+OptimiseResult optimiseCapturing(benchmark::State& state, SetCoverProblem& problem) {
     double ideal = 0;
-    SetCoverProblem problem;
-    const OptimiseResult r = planReference<OptimiseOptions>(
+    return planReference<OptimiseOptions>(
         state, ideal,
         [&problem](const CoverageModel& model, const StoppageCriterion& criterion,
                    OptimiseOptions options) {
             options.inspectProblem = [&problem](const SetCoverProblem& p) { problem = p; };
             return optimiseCoverage(model, criterion, {}, options);
         });
+}
+
+void BM_ExactLpOfReference(benchmark::State& state) {
+    SetCoverProblem problem;
+    const OptimiseResult r = optimiseCapturing(state, problem);
     const SetCoverProblem reduced = withoutDominatedSets(problem);
     const auto began = std::chrono::steady_clock::now();
     // GEOCOVER_EXACT_LP_S: the limit in seconds (default 1800; CLP did not honour 1 s on the
@@ -339,6 +345,102 @@ void BM_ExactLpOfReference(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactLpOfReference)
     ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// The Lagrangian dual on a reference panel's merged problem for a fixed number of steps (no
+// clock: the same figures at any load), plain and with the packing passes (raisePasses 3): the
+// bound each reaches and its CPU seconds.
+void BM_DualStepsOfReference(benchmark::State& state) {
+    SetCoverProblem problem;
+    const OptimiseResult r = optimiseCapturing(state, problem);
+    const int steps = static_cast<int>(state.range(1));
+    const double upper = static_cast<double>(r.viewpoints);
+    for (const int passes : {0, 3}) {
+        LagrangianStats stats;
+        const std::clock_t began = std::clock();
+        const double bound =
+            lagrangianLowerBound(problem, upper, 1e9, steps, nullptr, &stats, passes);
+        const std::string tag = passes ? "packed" : "plain";
+        state.counters[tag] = bound;
+        state.counters[tag + "_cpu_s"] = static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC;
+        state.counters[tag + "_steps"] = stats.steps;
+        if (passes)
+            state.counters["end_gain"] = stats.endPassGain;
+    }
+    state.counters["rows"] = static_cast<double>(problem.weight.size());
+    state.counters["viewpoints"] = upper;
+}
+// Offline: the LP of a reference panel bracketed. Below: the Lagrangian dual after
+// state.range(1) steps (certified). Above: a fractional cover from the candidates the dual
+// prices cheapest (reduced cost 1 − Σλ smallest; 2 × the plan's size of them) and a greedy,
+// pruned and swapped plan's (so it reaches the target), by CLP's barrier
+// on that restricted problem's packing form: fewer candidates can only need more, so its cover
+// bounds the full LP from above. Where the two meet, the LP is pinned: the gap from plan to
+// bound is then the plan's (integrality and heuristics), not the bound's.
+void BM_LpBracketOfReference(benchmark::State& state) {
+    SetCoverProblem problem;
+    const OptimiseResult r = optimiseCapturing(state, problem);
+    std::vector<double> lambda;
+    const double below = lagrangianLowerBound(problem, static_cast<double>(r.viewpoints), 1e9,
+                                              static_cast<int>(state.range(1)), &lambda);
+    std::vector<std::pair<double, std::uint32_t>> priced;
+    for (std::uint32_t s = 0; s < problem.sets.size(); ++s) {
+        double sum = 0;
+        for (const std::uint32_t e : problem.sets[s])
+            sum += lambda[e];
+        priced.emplace_back(1.0 - sum, s);
+    }
+    const std::size_t keep = std::min(priced.size(), 2 * r.viewpoints);
+    std::partial_sort(priced.begin(), priced.begin() + static_cast<std::ptrdiff_t>(keep),
+                      priced.end());
+    // With a greedy plan's candidates, so the restricted problem reaches the target too.
+    std::vector<std::uint8_t> in(problem.sets.size(), 0);
+    for (std::size_t k = 0; k < keep; ++k)
+        in[priced[k].second] = 1;
+    const SetCoverSolution plan =
+        pruneCover(problem, swapImprove(problem, pruneCover(problem, lazyGreedyCover(problem))));
+    for (const std::uint32_t s : plan.chosen)
+        in[s] = 1;
+    SetCoverProblem restricted;
+    restricted.weight = problem.weight;
+    restricted.target = problem.target;
+    for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
+        if (in[s])
+            restricted.sets.push_back(problem.sets[s]);
+    PackingBoundOptions packing;
+    packing.algorithm = PackingBoundOptions::Algorithm::Barrier;
+    packing.timeLimitS = 1200;
+    packing.priceTolerance = 1e-2;
+    packing.log = [](int k, double mu, double value, double cert, double slope, double s,
+                     int status) {
+        std::fprintf(stderr,
+                     "  restricted LP %d: price %.6g, LP %.4f, certified %.4f, "
+                     "slope %.3g, %.1f s, status %d\n",
+                     k, mu, value, cert, slope, s, status);
+    };
+    PackingBoundStats stats;
+    const double restrictedLp = packingLowerBound(restricted, packing, &stats);
+    state.counters["below"] = below;
+    state.counters["above"] = stats.upper;
+    state.counters["restricted_lp"] = restrictedLp;
+    state.counters["restricted_sets"] = static_cast<double>(restricted.sets.size());
+    state.counters["rows"] = static_cast<double>(problem.weight.size());
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
+    state.counters["x_below"] = static_cast<double>(r.viewpoints) / below;
+    state.counters["x_above"] = static_cast<double>(r.viewpoints) / stats.upper;
+    state.counters["lp_s"] = stats.seconds;
+    state.counters["restricted_plan"] = static_cast<double>(plan.chosen.size());
+}
+BENCHMARK(BM_LpBracketOfReference)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {50, 400}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+BENCHMARK(BM_DualStepsOfReference)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {1, 50, 400}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -370,6 +370,11 @@ private slots:
                 QVERIFY2(bound > 0, qPrintable(QString("trial %1: %2").arg(trial).arg(bound)));
                 worstGap = std::max(worstGap, (lp - bound) / lp);
             }
+            // The start raised towards a maximal packing only raises the first step's value.
+            const double plainStart = lagrangianLowerBound(p, 0.0, 60.0, 1, nullptr, nullptr, 0);
+            const double raisedStart = lagrangianLowerBound(p, 0.0, 60.0, 1, nullptr, nullptr, 3);
+            QVERIFY(raisedStart >= plainStart - 1e-9 * plainStart);
+            QVERIFY(raisedStart <= lp + 1e-6 * lp);
             // The dual's value at any λ ≥ 0 is a bound, wherever λ came from.
             std::uniform_real_distribution<double> any(0.0, 2.0);
             std::vector<double> lambda(p.weight.size());

@@ -567,6 +567,38 @@ double cheapestKnapsack(const std::vector<double>& lambda, const std::vector<dou
     return value;
 }
 
+// One pass towards a packing: λ_e ← λ_e / (the largest load Σ_{f∈s} λ_f of a set s holding e).
+// Whatever λ ≥ 0 was, every set's load is ≤ 1 after it (each of its elements is divided by at
+// least the set's own load), so no reduced cost is negative and L(λ) is the knapsack alone;
+// from a packing the pass only raises λ (every divisor ≤ 1), so repeated passes climb towards
+// a maximal packing — each element in a set at load 1. Elements in no set keep their λ.
+void scaleToPacking(const SetCoverProblem& problem, std::vector<double>& lambda) {
+    const std::size_t n = lambda.size(), m = problem.sets.size();
+    std::vector<double> load(m, 0.0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+        for (std::size_t s = r.begin(); s != r.end(); ++s) {
+            double sum = 0.0;
+            for (const std::uint32_t e : problem.sets[s])
+                sum += lambda[e];
+            load[s] = sum;
+        }
+    });
+    tbb::enumerable_thread_specific<std::vector<double>> partial(
+        [n] { return std::vector<double>(n, 0.0); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+        std::vector<double>& most = partial.local();
+        for (std::size_t s = r.begin(); s != r.end(); ++s)
+            for (const std::uint32_t e : problem.sets[s])
+                most[e] = std::max(most[e], load[s]);
+    });
+    std::vector<double> most(n, 0.0);
+    for (const std::vector<double>& part : partial)
+        for (std::size_t e = 0; e < n; ++e)
+            most[e] = std::max(most[e], part[e]);
+    for (std::size_t e = 0; e < n; ++e)
+        if (most[e] > 0.0)
+            lambda[e] /= most[e];
+}
 } // namespace
 
 SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
@@ -675,7 +707,7 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
 
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations, std::vector<double>* multipliers,
-                            LagrangianStats* stats) {
+                            LagrangianStats* stats, int raisePasses) {
     const auto began = std::chrono::steady_clock::now();
     const auto secondsSince = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -733,9 +765,18 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     if (multipliers && multipliers->size() == n)
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = std::max(0.0, (*multipliers)[e]);
-    else
+    else {
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = w[e] / (heaviestOf[e] > 0.0 ? heaviestOf[e] : heaviest);
+        // Raised towards a maximal packing (scaleToPacking), while the time allows: sets
+        // lighter than the heaviest of their elements' were left below load 1.
+        for (int pass = 0; pass < raisePasses; ++pass) {
+            const auto passBegan = std::chrono::steady_clock::now();
+            scaleToPacking(problem, lambda);
+            if (secondsSince(began) + 2.0 * secondsSince(passBegan) > timeLimitS)
+                break;
+        }
+    }
     std::vector<double> bestLambda;
     std::vector<double> reduced(m, 0.0), g(n, 0.0), y(n, 0.0);
     std::vector<std::uint32_t> order = weighted;
@@ -749,12 +790,15 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     constexpr double kConvergedGain = 1e-4;
     std::vector<double> bestAt; // the best value after each step
     double lastStepS = 0.0;
+    // The best multipliers get one scaleToPacking pass at the end (about two steps' work): the
+    // steps stop that much earlier.
+    const double kEndPassSteps = raisePasses > 0 ? 2.0 : 0.0;
     for (int it = 0; it < maxIterations; ++it) {
         // Stop before a step that would end past the limit (1.5 × the last step's duration as
         // its estimate: steps vary on a loaded machine), so the dual ends inside its time; the
         // first step always runs.
         const auto stepBegan = std::chrono::steady_clock::now();
-        if (it > 0 && secondsSince(began) + 1.5 * lastStepS > timeLimitS) {
+        if (it > 0 && secondsSince(began) + (1.5 + kEndPassSteps) * lastStepS > timeLimitS) {
             report.stopReason = "time";
             break;
         }
@@ -780,7 +824,7 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
         if (it == 0 || value > best + 1e-12 * std::max(1.0, std::abs(best))) {
             best = value;
             sinceBest = 0;
-            if (multipliers)
+            if (multipliers || raisePasses > 0)
                 bestLambda = lambda;
         } else if (++sinceBest >= 20) {
             mu /= 2.0;
@@ -819,6 +863,22 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = std::max(0.0, lambda[e] + step * g[e]);
         lastStepS = secondsSince(stepBegan);
+    }
+    if (raisePasses > 0 && bestLambda.size() == n) {
+        // Overloaded sets scaled down, slack ones' elements up: often a better point, and its
+        // value is exact (lagrangianValue), so the larger of the two is as certified.
+        std::vector<double> packed = bestLambda;
+        scaleToPacking(problem, packed);
+        const double value = lagrangianValue(problem, packed);
+        if (value > best - 1e-9 * std::max(1.0, std::abs(best))) {
+            report.endPassGain = value - best;
+            if (multipliers)
+                bestLambda = std::move(packed);
+            report.seconds = secondsSince(began);
+            if (multipliers)
+                *multipliers = std::move(bestLambda);
+            return value; // lagrangianValue is shaded already
+        }
     }
     report.seconds = secondsSince(began);
     if (multipliers)

@@ -181,19 +181,25 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
         }
         report.lp = std::max(report.lp, lp.objectiveValue() - mu * (total - 1.0));
         // The slope: the weight the penalised cover x (the rows' duals) leaves out, less W − 1.
+        // The same x, clipped to [0, 1], is a fractional cover: where it reaches the target,
+        // Σ x is an upper bound on the LP (checked here, not taken from CLP).
         std::vector<double> coverOf(static_cast<std::size_t>(cols), 0.0);
+        double size = 0.0;
         for (std::size_t s = 0; s < m; ++s) {
-            const double xs = std::abs(x[s]);
+            const double xs = std::min(1.0, std::abs(x[s]));
+            size += xs;
             if (xs > 0.0)
                 for (const std::uint32_t e : problem.sets[s])
                     if (column[e] >= 0)
                         coverOf[static_cast<std::size_t>(column[e])] += xs;
         }
-        double left_out = 0.0;
+        double leftOut = 0.0;
         for (int c = 0; c < cols; ++c)
-            left_out += w[static_cast<std::size_t>(c)] *
-                        std::max(0.0, 1.0 - coverOf[static_cast<std::size_t>(c)]);
-        const double slope = left_out - (total - 1.0);
+            leftOut += w[static_cast<std::size_t>(c)] *
+                       std::max(0.0, 1.0 - coverOf[static_cast<std::size_t>(c)]);
+        if (total - leftOut >= 1.0 - 1e-12)
+            report.upper = std::min(report.upper, size);
+        const double slope = leftOut - (total - 1.0);
         if (options.log)
             options.log(solve, mu, lp.objectiveValue() - mu * (total - 1.0), value, slope,
                         elapsed(), lp.status());
