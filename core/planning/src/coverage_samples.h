@@ -87,9 +87,9 @@ void forEachRunInRegion(const CoverageSamples& s, const Vec3& lo, const Vec3& hi
     // Cells are numbered x fastest, so a row of x cells is one contiguous run of entries.
     // The edge cells hold the samples clamped into the grid (CoverageSamples' cellOf): their
     // boxes reach out to infinity on the clamped side.
-    const auto cellRange = [&](int k, std::int64_t c, double& lo, double& hi) {
-        lo = c == 0 ? -1e300 : s.origin[k] + static_cast<double>(c) * s.cell;
-        hi = c == s.dims[k] - 1 ? 1e300 : s.origin[k] + static_cast<double>(c + 1) * s.cell;
+    const auto cellRange = [&](int k, std::int64_t c, double& from, double& to) {
+        from = c == 0 ? -1e300 : s.origin[k] + static_cast<double>(c) * s.cell;
+        to = c == s.dims[k] - 1 ? 1e300 : s.origin[k] + static_cast<double>(c + 1) * s.cell;
     };
     for (std::int64_t z = a[2]; z <= b[2]; ++z)
         for (std::int64_t y = a[1]; y <= b[1]; ++y) {
