@@ -97,15 +97,17 @@ struct LagrangianStats {
     int steps = 0;
     double seconds = 0.0;
     std::string stopReason;
-    double endPassGain = 0.0; ///< what the end's packing pass added to the best step's value
+    /// What the raised start and the end's packing pass added to the best step's value.
+    double endPassGain = 0.0;
 };
 
 /// The same from the multipliers in `multipliers` (one per element, when it has that size),
 /// which gets the best multipliers found (a warm start for a finer problem); `stats` (when
 /// given) says how it ended. The first step always runs: its value is a valid bound too.
-/// `raisePasses`: the cold start is raised by that many passes towards a maximal packing
-/// (λ_e divided by the largest load of a set holding it), and the best multipliers get one such
-/// pass at the end (0: neither, the plain dual).
+/// `raisePasses`: the cold start raised by that many passes towards a maximal packing (λ_e
+/// divided by the largest load of a set holding it) is a floor for the result (the steps start
+/// from the plain start), and the best multipliers get one such pass at the end (0: neither, the
+/// plain dual).
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations, std::vector<double>* multipliers,
                             LagrangianStats* stats = nullptr, int raisePasses = 3);

@@ -765,17 +765,25 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     if (multipliers && multipliers->size() == n)
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = std::max(0.0, (*multipliers)[e]);
-    else {
+    else
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = w[e] / (heaviestOf[e] > 0.0 ? heaviestOf[e] : heaviest);
-        // Raised towards a maximal packing (scaleToPacking), while the time allows: sets
-        // lighter than the heaviest of their elements' were left below load 1.
+    // The cold start raised towards a maximal packing (scaleToPacking), while the time allows:
+    // sets lighter than the heaviest of their elements' were left below load 1. Its value is a
+    // floor for the result only; the steps still start from the plain start, as steps from the
+    // raised one improved on it less often, halved their factor sooner and ended lower (nose
+    // cone 107.1 after 400 steps against 109.4).
+    std::vector<double> raised;
+    double raisedValue = -std::numeric_limits<double>::infinity();
+    if (raisePasses > 0 && !(multipliers && multipliers->size() == n)) {
+        raised = lambda;
         for (int pass = 0; pass < raisePasses; ++pass) {
             const auto passBegan = std::chrono::steady_clock::now();
-            scaleToPacking(problem, lambda);
+            scaleToPacking(problem, raised);
             if (secondsSince(began) + 2.0 * secondsSince(passBegan) > timeLimitS)
                 break;
         }
+        raisedValue = lagrangianValue(problem, raised);
     }
     std::vector<double> bestLambda;
     std::vector<double> reduced(m, 0.0), g(n, 0.0), y(n, 0.0);
@@ -864,26 +872,29 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
             lambda[e] = std::max(0.0, lambda[e] + step * g[e]);
         lastStepS = secondsSince(stepBegan);
     }
+    // The steps' best, shaded for rounding, against the raised start and the best multipliers
+    // given one more packing pass (overloaded sets scaled down, slack ones' elements up): each
+    // value is exact for its λ (lagrangianValue, shaded already), so the largest is certified.
+    double result = best - 1e-9 * std::max(1.0, std::abs(best));
+    const double stepsBest = result;
+    if (raisedValue > result) {
+        result = raisedValue;
+        bestLambda = raised;
+    }
     if (raisePasses > 0 && bestLambda.size() == n) {
-        // Overloaded sets scaled down, slack ones' elements up: often a better point, and its
-        // value is exact (lagrangianValue), so the larger of the two is as certified.
         std::vector<double> packed = bestLambda;
         scaleToPacking(problem, packed);
         const double value = lagrangianValue(problem, packed);
-        if (value > best - 1e-9 * std::max(1.0, std::abs(best))) {
-            report.endPassGain = value - best;
-            if (multipliers)
-                bestLambda = std::move(packed);
-            report.seconds = secondsSince(began);
-            if (multipliers)
-                *multipliers = std::move(bestLambda);
-            return value; // lagrangianValue is shaded already
+        if (value > result) {
+            result = value;
+            bestLambda = std::move(packed);
         }
     }
+    report.endPassGain = result - stepsBest;
     report.seconds = secondsSince(began);
     if (multipliers)
         *multipliers = std::move(bestLambda);
-    return best - 1e-9 * std::max(1.0, std::abs(best));
+    return result;
 }
 
 } // namespace geocover::planning
