@@ -775,12 +775,13 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     // cone 107.1 after 400 steps against 109.4).
     std::vector<double> raised;
     double raisedValue = -std::numeric_limits<double>::infinity();
-    if (raisePasses > 0 && !(multipliers && multipliers->size() == n)) {
+    // At most a quarter of the time, none when there is none (the budget spent: one step).
+    if (raisePasses > 0 && timeLimitS > 0.0 && !(multipliers && multipliers->size() == n)) {
         raised = lambda;
         for (int pass = 0; pass < raisePasses; ++pass) {
             const auto passBegan = std::chrono::steady_clock::now();
             scaleToPacking(problem, raised);
-            if (secondsSince(began) + 2.0 * secondsSince(passBegan) > timeLimitS)
+            if (secondsSince(began) + 2.0 * secondsSince(passBegan) > 0.25 * timeLimitS)
                 break;
         }
         raisedValue = lagrangianValue(problem, raised);
@@ -881,7 +882,9 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
         result = raisedValue;
         bestLambda = raised;
     }
-    if (raisePasses > 0 && bestLambda.size() == n) {
+    // The end pass in the time the steps left it (about two steps' work).
+    if (raisePasses > 0 && bestLambda.size() == n &&
+        secondsSince(began) + kEndPassSteps * lastStepS <= timeLimitS) {
         std::vector<double> packed = bestLambda;
         scaleToPacking(problem, packed);
         const double value = lagrangianValue(problem, packed);
