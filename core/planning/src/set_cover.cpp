@@ -768,24 +768,9 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     else
         for (std::size_t e = 0; e < n; ++e)
             lambda[e] = w[e] / (heaviestOf[e] > 0.0 ? heaviestOf[e] : heaviest);
-    // The cold start raised towards a maximal packing (scaleToPacking), while the time allows:
-    // sets lighter than the heaviest of their elements' were left below load 1. Its value is a
-    // floor for the result only; the steps still start from the plain start, as steps from the
-    // raised one improved on it less often, halved their factor sooner and ended lower (nose
-    // cone 107.1 after 400 steps against 109.4).
-    std::vector<double> raised;
-    double raisedValue = -std::numeric_limits<double>::infinity();
-    // At most a quarter of the time, none when there is none (the budget spent: one step).
-    if (raisePasses > 0 && timeLimitS > 0.0 && !(multipliers && multipliers->size() == n)) {
-        raised = lambda;
-        for (int pass = 0; pass < raisePasses; ++pass) {
-            const auto passBegan = std::chrono::steady_clock::now();
-            scaleToPacking(problem, raised);
-            if (secondsSince(began) + 2.0 * secondsSince(passBegan) > 0.25 * timeLimitS)
-                break;
-        }
-        raisedValue = lagrangianValue(problem, raised);
-    }
+    // The cold start, for a copy raised towards a maximal packing after the steps.
+    const bool cold = !(multipliers && multipliers->size() == n);
+    const std::vector<double> start = raisePasses > 0 && cold ? lambda : std::vector<double>{};
     std::vector<double> bestLambda;
     std::vector<double> reduced(m, 0.0), g(n, 0.0), y(n, 0.0);
     std::vector<std::uint32_t> order = weighted;
@@ -799,9 +784,9 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     constexpr double kConvergedGain = 1e-4;
     std::vector<double> bestAt; // the best value after each step
     double lastStepS = 0.0;
-    // The best multipliers get one scaleToPacking pass at the end (about two steps' work): the
-    // steps stop that much earlier.
-    const double kEndPassSteps = raisePasses > 0 ? 2.0 : 0.0;
+    // After the steps, the raised start and one scaleToPacking pass on the best multipliers
+    // (each a pass and an evaluation, about three steps' work): the steps stop that much earlier.
+    const double kEndPassSteps = raisePasses > 0 ? 6.0 : 0.0;
     for (int it = 0; it < maxIterations; ++it) {
         // Stop before a step that would end past the limit (1.5 × the last step's duration as
         // its estimate: steps vary on a loaded machine), so the dual ends inside its time; the
@@ -878,13 +863,23 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     // value is exact for its λ (lagrangianValue, shaded already), so the largest is certified.
     double result = best - 1e-9 * std::max(1.0, std::abs(best));
     const double stepsBest = result;
-    if (raisedValue > result) {
-        result = raisedValue;
-        bestLambda = raised;
+    // Each in the time the steps left for it; none when there was none (a spent budget: one
+    // step). The raised start is a floor only: steps started from it improved on it less often,
+    // halved their factor sooner and ended lower (nose cone 107.1 after 400 steps, not 109.6).
+    const auto fits = [&] {
+        return timeLimitS > 0.0 && secondsSince(began) + 3.0 * lastStepS <= timeLimitS;
+    };
+    if (!start.empty() && fits()) {
+        std::vector<double> raised = start;
+        for (int pass = 0; pass < raisePasses && (pass == 0 || fits()); ++pass)
+            scaleToPacking(problem, raised);
+        const double raisedValue = lagrangianValue(problem, raised);
+        if (raisedValue > result) {
+            result = raisedValue;
+            bestLambda = std::move(raised);
+        }
     }
-    // The end pass in the time the steps left it (about two steps' work).
-    if (raisePasses > 0 && bestLambda.size() == n &&
-        secondsSince(began) + kEndPassSteps * lastStepS <= timeLimitS) {
+    if (raisePasses > 0 && bestLambda.size() == n && fits()) {
         std::vector<double> packed = bestLambda;
         scaleToPacking(problem, packed);
         const double value = lagrangianValue(problem, packed);
