@@ -298,6 +298,16 @@ OptimiseResult optimiseCapturing(benchmark::State& state, SetCoverProblem& probl
         });
 }
 
+// packingLowerBound's log: each LP, named `what`, on stderr.
+auto packingLog(const char* what) {
+    return [what](int k, double mu, double value, double cert, double slope, double s, int status) {
+        std::fprintf(stderr,
+                     "  %s %d: price %.6g, LP %.4f, certified %.4f, slope %.3g, %.1f s, "
+                     "status %d\n",
+                     what, k, mu, value, cert, slope, s, status);
+    };
+}
+
 void BM_ExactLpOfReference(benchmark::State& state) {
     SetCoverProblem problem;
     const OptimiseResult r = optimiseCapturing(state, problem);
@@ -320,13 +330,7 @@ void BM_ExactLpOfReference(benchmark::State& state) {
         packing.algorithm = how == "barrier"  ? PackingBoundOptions::Algorithm::Barrier
                             : how == "primal" ? PackingBoundOptions::Algorithm::Primal
                                               : PackingBoundOptions::Algorithm::Dual;
-        packing.log = [](int k, double mu, double value, double cert, double slope, double s,
-                         int status) {
-            std::fprintf(stderr,
-                         "  LP %d: price %.6g, LP %.4f, certified %.4f, slope %.3g, "
-                         "%.1f s, status %d\n",
-                         k, mu, value, cert, slope, s, status);
-        };
+        packing.log = packingLog("LP");
         PackingBoundStats stats;
         certified = packingLowerBound(reduced, packing, &stats);
         lp = stats.lp;
@@ -413,13 +417,7 @@ void BM_LpBracketOfReference(benchmark::State& state) {
     packing.algorithm = PackingBoundOptions::Algorithm::Barrier;
     packing.timeLimitS = 1200;
     packing.priceTolerance = 1e-2;
-    packing.log = [](int k, double mu, double value, double cert, double slope, double s,
-                     int status) {
-        std::fprintf(stderr,
-                     "  restricted LP %d: price %.6g, LP %.4f, certified %.4f, "
-                     "slope %.3g, %.1f s, status %d\n",
-                     k, mu, value, cert, slope, s, status);
-    };
+    packing.log = packingLog("restricted LP");
     PackingBoundStats stats;
     const double restrictedLp = packingLowerBound(restricted, packing, &stats);
     state.counters["below"] = below;

@@ -567,15 +567,10 @@ double cheapestKnapsack(const std::vector<double>& lambda, const std::vector<dou
     return value;
 }
 
-// One pass towards a packing: λ_e ← λ_e / (the largest load Σ_{f∈s} λ_f of a set s holding e).
-// Whatever λ ≥ 0 was, every set's load is ≤ 1 after it (each of its elements is divided by at
-// least the set's own load), so no reduced cost is negative and L(λ) is the knapsack alone;
-// from a packing the pass only raises λ (every divisor ≤ 1), so repeated passes climb towards
-// a maximal packing — each element in a set at load 1. Elements in no set keep their λ.
-void scaleToPacking(const SetCoverProblem& problem, std::vector<double>& lambda) {
-    const std::size_t n = lambda.size(), m = problem.sets.size();
-    std::vector<double> load(m, 0.0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
+// Each set's load Σ_{e∈s} λ_e, one set per task (deterministic: no shared sums).
+std::vector<double> loadsOf(const SetCoverProblem& problem, const std::vector<double>& lambda) {
+    std::vector<double> load(problem.sets.size(), 0.0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, load.size(), 64), [&](const auto& r) {
         for (std::size_t s = r.begin(); s != r.end(); ++s) {
             double sum = 0.0;
             for (const std::uint32_t e : problem.sets[s])
@@ -583,6 +578,17 @@ void scaleToPacking(const SetCoverProblem& problem, std::vector<double>& lambda)
             load[s] = sum;
         }
     });
+    return load;
+}
+
+// One pass towards a packing: λ_e ← λ_e / (the largest load Σ_{f∈s} λ_f of a set s holding e).
+// Whatever λ ≥ 0 was, every set's load is ≤ 1 after it (each of its elements is divided by at
+// least the set's own load), so no reduced cost is negative and L(λ) is the knapsack alone;
+// from a packing the pass only raises λ (every divisor ≤ 1), so repeated passes climb towards
+// a maximal packing — each element in a set at load 1. Elements in no set keep their λ.
+void scaleToPacking(const SetCoverProblem& problem, std::vector<double>& lambda) {
+    const std::size_t n = lambda.size(), m = problem.sets.size();
+    const std::vector<double> load = loadsOf(problem, lambda);
     tbb::enumerable_thread_specific<std::vector<double>> partial(
         [n] { return std::vector<double>(n, 0.0); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
@@ -666,7 +672,7 @@ SetCoverProblem withoutDominatedSets(const SetCoverProblem& problem,
 // is a certified bound; only its tightness depends on them. The value returned is shaded by a
 // relative 1e-9 for the rounding of those sums.
 double lagrangianValue(const SetCoverProblem& problem, const std::vector<double>& multipliers) {
-    const std::size_t n = problem.weight.size(), m = problem.sets.size();
+    const std::size_t n = problem.weight.size();
     if (!(problem.target > 0.0))
         return 0.0;
     if (multipliers.size() != n)
@@ -684,18 +690,9 @@ double lagrangianValue(const SetCoverProblem& problem, const std::vector<double>
     }
     if (!reaches(total, 1.0))
         return -std::numeric_limits<double>::infinity(); // no y reaches the target: L = +inf
-    std::vector<double> reduced(m, 0.0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 64), [&](const auto& r) {
-        for (std::size_t s = r.begin(); s != r.end(); ++s) {
-            double sum = 0.0;
-            for (const std::uint32_t e : problem.sets[s])
-                sum += lambda[e];
-            reduced[s] = std::min(0.0, 1.0 - sum);
-        }
-    });
     double value = 0.0;
-    for (const double r : reduced)
-        value += r;
+    for (const double load : loadsOf(problem, lambda))
+        value += std::min(0.0, 1.0 - load);
     value += cheapestKnapsack(lambda, w, order, nullptr);
     return value - 1e-9 * std::max(1.0, std::abs(value));
 }
