@@ -131,6 +131,65 @@ TargetRow equalSizeRow(const BenchResults& r) {
     return row;
 }
 
+// ---- the walk alone (bench_walk) ----
+
+// faces/s of a bench_walk run: kind "walk", "walk-batch" or "halfedge-baseline"; `extra` the
+// rest of its name after the order (layout or batch size).
+std::optional<double> walkRate(const BenchResults& r, const QString& kind, int cells, int shuffled,
+                               const QString& extra) {
+    const QString run = r.first("bench_walk", QStringLiteral("^%1/cylinder/cells:%2/shuffled:%3/%4")
+                                                  .arg(kind)
+                                                  .arg(cells)
+                                                  .arg(shuffled)
+                                                  .arg(extra));
+    return r.value("bench_walk", run, "faces/s");
+}
+
+// Issue #18: the walk at 2M triangles within 1.5 x of its rate at 20k, in row order and in a
+// scanner's shuffled order. `batch` 0 reads the one-at-a-time walk at 2M, else traceGeodesics
+// in batches of that size (against the one-at-a-time rate at 20k, the faster one there).
+TargetRow walkRow(const BenchResults& r, int batch) {
+    TargetRow row;
+    row.what = batch == 0 ? QStringLiteral("Geodesic walk alone, one trace at a time, 2M against "
+                                           "20k triangles, row order / shuffled (`bench_walk`)")
+                          : QStringLiteral("The same, the 2M traces in batches of %1 "
+                                           "(`traceGeodesics`) against one at a time at 20k")
+                                .arg(batch);
+    row.target = QStringLiteral("2M within 1.5 × of 20k");
+    QStringList small, large, slowdown, base, ratios;
+    bool met = true;
+    for (const int shuffled : {0, 1}) {
+        const auto at20k = walkRate(r, "walk", 100, shuffled, "layout:-1");
+        const auto at2m = batch == 0 ? walkRate(r, "walk", 1000, shuffled, "layout:-1")
+                                     : walkRate(r, "walk-batch", 1000, shuffled,
+                                                QStringLiteral("batch:%1").arg(batch));
+        if (!at20k || !at2m) {
+            row.measured = kNotRun;
+            return row;
+        }
+        small << formatRate(*at20k);
+        large << formatRate(*at2m);
+        slowdown << formatRatio(*at20k / *at2m);
+        met = met && *at20k <= 1.5 * *at2m;
+        if (batch != 0)
+            continue;
+        for (const int cells : {100, 1000})
+            if (const auto b = walkRate(r, "halfedge-baseline", cells, shuffled, "layout:-1")) {
+                base << formatRate(*b);
+                ratios << formatRatio(*(cells == 100 ? at20k : at2m) / *b);
+            }
+    }
+    row.measured = QStringLiteral("%1 at 20k, %2 at 2M: %3 slower")
+                       .arg(small.join(" / "), large.join(" / "), slowdown.join(" / "));
+    row.status = status(met);
+    if (!base.isEmpty()) {
+        row.baseline = QStringLiteral("plain half-edge walk: %1 (20k, 2M row; 20k, 2M shuffled)")
+                           .arg(base.join(" / "));
+        row.ratio = ratios.join(" / ");
+    }
+    return row;
+}
+
 // ---- coverage (bench_coverage) and travel (bench_travel) ----
 
 // targetMs 0: no target.
@@ -258,6 +317,7 @@ QList<TargetRow> targetRows(const BenchResults& r) {
          << previewRow(r, 10000, "~1M triangles, after load", 50);
     rows << geodesicRow(r, 10000, "~10k triangles") << geodesicRow(r, 100000, "~100k triangles")
          << geodesicRow(r, 1000000, "~1M triangles") << equalSizeRow(r);
+    rows << walkRow(r, 0) << walkRow(r, 64);
     rows << timedRow(r, "bench_coverage", "^BM_Coverage/1000000/400/",
                      "Coverage of 400 viewpoints on a 1M-triangle hemisphere, occlusion on "
                      "(`bench_coverage`; issue #18's target, #8's was < 1 s)",
