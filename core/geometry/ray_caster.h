@@ -35,13 +35,14 @@ struct Segment {
     double tMin = 0.0;
 };
 
-/// How Embree lays out the ray index (all built by its SAH builder). Ties between faces are
-/// settled by RayCaster's own rule (below), so the layouts give the same answers; they differ in
-/// build time, memory and ray time (docs/performance.md, issue #18).
+/// How Embree lays out the ray index (built by its SAH builder but for Morton). Ties between faces
+/// are settled by RayCaster's own rule (below), so the layouts give the same answers; they differ
+/// in build time, memory and ray time (docs/performance.md, issue #18).
 enum class RayIndexLayout {
     Copied,  ///< BVH8, each leaf holding copies of its triangles' corners (triangle4v)
     Compact, ///< BVH4 whose leaves index the shared vertices (triangle4i, SCENE_FLAG_COMPACT)
     Bvh4,    ///< BVH4 of copied corners (the device's tri_accel=bvh4.triangle4v)
+    Morton,  ///< BVH8 of copied corners by the Morton builder (SCENE_FLAG_DYNAMIC, quality LOW)
 };
 
 struct RayIndexOptions {

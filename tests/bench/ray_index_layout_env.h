@@ -1,6 +1,6 @@
 #pragma once
 
-// GEOCOVER_RAY_INDEX_LAYOUT=copied|compact|bvh4 sets the ray index layout new panels use
+// GEOCOVER_RAY_INDEX_LAYOUT=copied|compact|bvh4|morton sets the ray index layout new panels use
 // (geometry::setDefaultRayIndexLayout) for a whole benchmark run, so that the build and the
 // rays of each layout are timed by the same benchmarks (docs/performance.md, issue #18).
 
@@ -19,7 +19,8 @@ inline bool applyRayIndexLayoutFromEnvironment() {
         return false;
     const std::pair<const char*, RayIndexLayout> layouts[] = {{"copied", RayIndexLayout::Copied},
                                                               {"compact", RayIndexLayout::Compact},
-                                                              {"bvh4", RayIndexLayout::Bvh4}};
+                                                              {"bvh4", RayIndexLayout::Bvh4},
+                                                              {"morton", RayIndexLayout::Morton}};
     for (const auto& [key, layout] : layouts)
         if (std::strcmp(name, key) == 0) {
             geometry::setDefaultRayIndexLayout(layout);

@@ -55,7 +55,7 @@ std::int32_t lowestFaceAt(const TriangleMesh& mesh, double x, double y) {
 }
 
 constexpr RayIndexLayout kLayouts[] = {RayIndexLayout::Copied, RayIndexLayout::Compact,
-                                       RayIndexLayout::Bvh4};
+                                       RayIndexLayout::Bvh4, RayIndexLayout::Morton};
 
 } // namespace
 
@@ -243,6 +243,27 @@ private slots:
                     if (i % 2 == 0 && j % 2 == 0) // every face of the fan exactly 7 away
                         QCOMPARE(caster.closestPoint({x, y, 7.0}).face, want);
                 }
+        }
+    }
+
+    // A needle face pointing at a tie does not take part in it: the crossing lies within the
+    // tolerance of its two long edges' lines (they meet at an angle of ~1e-7 rad), but 45 mm
+    // beyond its tip. It has the lowest number and shares the leaf, so a rule testing the edge
+    // lines alone reported it, and which far faces a leaf holds depends on the layout.
+    void aNeedlePointingAtATieIsNotInIt() {
+        TriangleMesh mesh;
+        mesh.positions = {{-100.0, 5.0 - 3e-6, 0.0}, {-40.0, 5.0, 0.0}, {-100.0, 5.0 + 3e-6, 0.0},
+                          {0.0, 0.0, 0.0},           {10.0, 0.0, 0.0},  {10.0, 10.0, 0.0},
+                          {0.0, 10.0, 0.0}};
+        mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {3, 5, 6}};
+        for (const RayIndexLayout layout : kLayouts) {
+            const RayCaster caster(mesh, {layout});
+            for (const Vec3& above : {Vec3(5.0, 5.0, 30.0), Vec3(-5.0, 5.0, 30.0)}) {
+                const auto hit = caster.intersect(above, Vec3(5.0, 5.0, 0.0) - above);
+                QVERIFY(hit.has_value());
+                QCOMPARE(hit->face, 1); // the lower of the two plate faces meeting there
+                QVERIFY((hit->point - Vec3(5.0, 5.0, 0.0)).norm() < 1e-9);
+            }
         }
     }
 

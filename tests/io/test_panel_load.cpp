@@ -14,6 +14,12 @@
 // aimed at vertices, and closest points above a vertex tie too). Now the lowest face number
 // among them is reported, whatever the tree: sameRayAnswersWithEveryIndexLayout checks that the
 // other layouts answer the same. Every other digest is unchanged.
+//
+// A second, for three meshes' ray digests (raw slivers, the real wing in mm and in metres):
+// the rule took a face whose edge lines the crossing lay within the tolerance of, which beyond a
+// needle face's sharp corner reaches far out (faces 70-230 mm from the crossing were reported);
+// now a candidate must lie within the tolerance of the crossing. Which far faces the point
+// query's leaves happened to hold depended on the tree, so the Morton layout answered otherwise.
 #include "geometry/geodesic_trace.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
@@ -309,7 +315,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "c76c16f964534fc4",
           "2c387ca7496d9c1c"}},
         {"slivers raw",
-         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "31bc5b9603a07a08",
+         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "62f48ac30e731eac",
           "e9f84f8263e865ce"}},
         {"slivers cleaned",
          {"2cb397aea6784a9f", "f614071e51d2b3c6", "fba71ff188032f89", "f5f1dd3cd8063b99",
@@ -336,10 +342,10 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
           "bc6d135e8c245eef"}},
         {"real wing (metres)",
-         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "4e6b48c980ac66f1",
+         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "70abec0bdeb9c360",
           "d69d73e3fa37bebf"}},
         {"real wing (mm)",
-         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "a352e85860b983f3",
+         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "eb6ad67807051f40",
           "f34b2ce3e827bb99"}},
         {"real sphere",
          {"392a20c0693618ff", "6e9b1ed6277fbe48", "0ead2c5b188e4975", "5c0574c01d188d2e",
@@ -416,8 +422,8 @@ void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
         const PanelMesh panel(std::move(mesh));
         const RayCaster& reference = panel.rayCaster();
         const double slack = 1e-6 * (panel.bounds().diagonal() + 1.0);
-        for (const RayIndexLayout layout :
-             {RayIndexLayout::Copied, RayIndexLayout::Compact, RayIndexLayout::Bvh4}) {
+        for (const RayIndexLayout layout : {RayIndexLayout::Copied, RayIndexLayout::Compact,
+                                            RayIndexLayout::Bvh4, RayIndexLayout::Morton}) {
             if (layout == defaultRayIndexLayout())
                 continue;
             const RayCaster other(panel.mesh(), {layout});

@@ -149,7 +149,10 @@ struct FaceCrossing {
                 return false;
         return true;
     }
-    // Inside, or outside by at most `margin`.
+    bool inside() const { return weights[0] >= 0.0 && weights[1] >= 0.0 && weights[2] >= 0.0; }
+    // Inside, or within `margin` of each edge's line outside it: necessary for lying within
+    // `margin` of the face, not sufficient (beyond a sharp corner the two lines' strips overlap
+    // far out: along a needle face's axis, margin / sin(angle / 2) away).
     bool within(double margin) const {
         for (int k = 0; k < 3; ++k)
             if (weights[k] < 0.0 &&
@@ -208,6 +211,12 @@ struct RayCaster::Impl {
 
     FaceCrossing cross(std::int32_t f, const Vec3& o, const Vec3& dir) const {
         return crossFace(corner(f, 0), corner(f, 1), corner(f, 2), o, dir);
+    }
+
+    double distanceToFace(std::int32_t f, const Vec3& p) const {
+        const Vec3 a = corner(f, 0), b = corner(f, 1), c = corner(f, 2);
+        const Eigen::Vector2d uv = closestOnTriangle(p, a, b, c);
+        return (a + uv[0] * (b - a) + uv[1] * (c - a) - p).norm();
     }
 
     // How far Embree's single-precision answer may be from the exact one (mm): a few of float's
@@ -271,7 +280,7 @@ RayCaster::Impl::Settled RayCaster::Impl::settleTie(const Vec3& o, const Vec3& d
             continue;
         const FaceCrossing x = f == face ? hit : cross(f, o, dir);
         if (x.valid && x.within(tol) && std::abs(x.t - t) <= 2.0 * tol && x.t >= tNear &&
-            x.t <= tFar) {
+            x.t <= tFar && (x.inside() || distanceToFace(f, o + x.t * dir) <= tol)) {
             best = {f, x};
             found = true;
         }
@@ -304,6 +313,10 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                mesh.triangles.data(), 0, sizeof(Triangle), mesh.triangles.size());
+    // Embree builds a geometry's tree by its Morton builder only in a dynamic scene (two-level)
+    // whose geometry and scene both ask for the low quality; otherwise it is the SAH build.
+    if (options.layout == RayIndexLayout::Morton)
+        rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);
     rtcCommitGeometry(geometry);
     m_impl->scene = rtcNewScene(device);
     // Robust mode: a ray through a shared edge or vertex must hit one of the faces there, or a
@@ -311,7 +324,11 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     int flags = RTC_SCENE_FLAG_ROBUST;
     if (options.layout == RayIndexLayout::Compact)
         flags |= RTC_SCENE_FLAG_COMPACT;
-    rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
+    if (options.layout == RayIndexLayout::Morton)
+        flags |= RTC_SCENE_FLAG_DYNAMIC;
+    rtcSetSceneBuildQuality(m_impl->scene, options.layout == RayIndexLayout::Morton
+                                               ? RTC_BUILD_QUALITY_LOW
+                                               : RTC_BUILD_QUALITY_HIGH);
     rtcSetSceneFlags(m_impl->scene, static_cast<RTCSceneFlags>(flags));
     rtcAttachGeometry(m_impl->scene, geometry);
     rtcReleaseGeometry(geometry);
