@@ -74,4 +74,8 @@ std::vector<TraceResult> traceGeodesics(const PanelMesh& mesh,
                                         std::span<const TraceRequest> requests,
                                         const TraceOptions& options = {});
 
+/// Whether traceGeodesics interleaves its walks on this panel (one with a walk layout, which
+/// this builds if it is due): elsewhere a batch is traced one at a time and gains nothing.
+bool tracesInterleaved(const PanelMesh& mesh);
+
 } // namespace geocover::geometry

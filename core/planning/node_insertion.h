@@ -35,6 +35,10 @@ struct InsertionOptions {
     /// its grid neighbour is rejected: keeps a grid that wraps around a closed surface from
     /// stacking viewpoints on top of each other.
     double selfOverlapFraction = 0.5;
+    /// Parents at the front of the expansion whose steps are traced together, ahead of their
+    /// turn, on panels where geometry::traceGeodesics interleaves the walks (large ones); the
+    /// nodes come out the same. 0: each step traced when its turn comes, one at a time.
+    std::size_t traceBatchParents = 64;
 };
 
 struct InsertionStats {
@@ -44,8 +48,11 @@ struct InsertionStats {
     std::size_t rejectedNearSaved = 0;
     std::size_t rejectedByCriterion = 0;
     std::size_t rejectedOverlap = 0;
-    std::size_t traces = 0;
-    std::size_t facesCrossed = 0;
+    std::size_t traces = 0;       ///< traces whose result was used
+    std::size_t facesCrossed = 0; ///< by those traces
+    std::size_t tracesAhead = 0;  ///< of `traces`, those walked ahead in a batch
+    /// Traced ahead in a batch and then not needed (the set reached maxNodes first).
+    std::size_t tracesDiscarded = 0;
     bool capped = false; ///< stopped at maxNodes
     double elapsedMs = 0.0;
 };
@@ -62,7 +69,9 @@ Node makeStartNode(const geometry::PanelMesh& mesh, const StartSpec& start,
 
 /// Paper Algorithm 7 with straightest geodesics: FIFO expansion right, up, left, down from the
 /// start, frames carried along the geodesics, off-mesh and near-saved rules, then the
-/// criterion. `cancelled`, polled per node, stops early (throws Cancelled).
+/// criterion. `cancelled`, polled per node, stops early (throws Cancelled). The steps of up to
+/// traceBatchParents parents are traced ahead in one batch, each on the first parent that will
+/// reach its grid index; a step whose index that one did not fill is traced when its turn comes.
 InsertionResult insertNodes(const geometry::PanelMesh& mesh, const StartSpec& start,
                             const StoppageCriterion& criterion, const SavedNodeIndex& saved,
                             const InsertionOptions& options,

@@ -44,7 +44,8 @@ endif()
 if(TARGET geocover_paper_baseline)
     add_executable(bench_planning bench_planning.cpp)
     target_link_libraries(bench_planning PRIVATE geocover::planning geocover::samples
-                          geocover::host geocover_paper_baseline benchmark::benchmark Qt6::Core)
+                          geocover::host geocover_paper_baseline geocover_geometry_testkit
+                          benchmark::benchmark Qt6::Core)
     target_compile_definitions(bench_planning PRIVATE
         GEOCOVER_PLUGIN_DIR="${GEOCOVER_PLUGIN_BUILD_DIR}")
     add_dependencies(bench_planning geocover_criterion_direct)

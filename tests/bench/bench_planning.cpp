@@ -1,6 +1,11 @@
 // One viewpoint preview (node insertion from one start, direct criterion, pf 1.1) on the
-// `cylinder-cutouts` panel at ~10k, ~100k and ~1M triangles, against the paper's O(n² M)
-// approach rebuilt in paper_baseline.cpp, in one run.
+// `cylinder-cutouts` panel at ~10k, ~100k, ~1M and ~2M triangles, against the paper's O(n² M)
+// approach rebuilt in paper_baseline.cpp, in one run; the same previews with every step traced
+// when its turn comes (BM_PreviewOneAtATime: InsertionOptions::traceBatchParents = 0). And
+// insert/cylinder: node insertion with no stopping rule over bench_walk's closed cylinder of
+// 10 mm cells at 20k and 2M triangles, the grid filling it (~50 and ~5,300 nodes): faces
+// crossed per second of the whole insertion, issue #18's tracing rate from the product's own
+// tracer, with batches (batch:64, the default) and one trace at a time (batch:0).
 //
 //   bench_planning --benchmark_counters_tabular=true
 
@@ -13,12 +18,13 @@
 #include "planning/node_insertion.h"
 #include "pluginapi/criterion_plugin.h"
 #include "samples/samples.h"
+#include "test_meshes.h"
 
 #include <QCoreApplication>
-
 #include <benchmark/benchmark.h>
 #include <map>
 #include <memory>
+#include <numbers>
 
 using namespace geocover;
 
@@ -57,12 +63,13 @@ const planning::StoppageCriterion& directCriterion() {
     return *criterion;
 }
 
-void BM_Preview(benchmark::State& state) {
+void preview(benchmark::State& state, std::size_t batchParents) {
     Panel& p = panel(static_cast<double>(state.range(0)) / 100.0);
     const planning::StoppageCriterion& criterion = directCriterion();
     planning::StartSpec start;
     start.point = p.start;
     planning::InsertionOptions options; // pf 1.1
+    options.traceBatchParents = batchParents;
     std::size_t nodes = 0, faces = 0;
     for (auto _ : state) {
         const planning::InsertionResult r =
@@ -74,6 +81,59 @@ void BM_Preview(benchmark::State& state) {
     state.counters["triangles"] = static_cast<double>(p.mesh->faceCount());
     state.counters["nodes"] = static_cast<double>(nodes);
     state.counters["faces_crossed"] = static_cast<double>(faces);
+}
+
+void BM_Preview(benchmark::State& state) {
+    preview(state, planning::InsertionOptions{}.traceBatchParents);
+}
+void BM_PreviewOneAtATime(benchmark::State& state) {
+    preview(state, 0);
+}
+
+struct AlwaysContinue final : planning::StoppageCriterion {
+    planning::Verdict evaluate(const planning::Node&,
+                               const planning::CriterionContext&) const override {
+        return planning::Verdict::Continue;
+    }
+};
+
+// bench_walk's workload: a closed ring of cells × cells quads 10 mm on a side, welded along its
+// seam, the walk layout built before the timing (the panel's default order).
+const geometry::PanelMesh& cylinder(int cells) {
+    static std::map<int, std::unique_ptr<geometry::PanelMesh>> cache;
+    std::unique_ptr<geometry::PanelMesh>& p = cache[cells];
+    if (!p) {
+        const double size = 10.0 * cells;
+        p = std::make_unique<geometry::PanelMesh>(
+            testing::makePanel(testing::cylinderSheet(size / (2 * std::numbers::pi),
+                                                      2 * std::numbers::pi, size, cells, cells))
+                ->mesh());
+        p->prepareWalkLayout();
+    }
+    return *p;
+}
+
+void BM_InsertionRate(benchmark::State& state) {
+    const geometry::PanelMesh& mesh = cylinder(static_cast<int>(state.range(0)));
+    planning::StartSpec start;
+    start.point = geometry::locateOnSurface(mesh, {0.0, 0.0, mesh.bounds().max.z()});
+    planning::InsertionOptions options; // pf 1.1, the path from each parent recorded
+    options.traceBatchParents = static_cast<std::size_t>(state.range(1));
+    std::size_t faces = 0, nodes = 0, traces = 0;
+    for (auto _ : state) {
+        const planning::InsertionResult r = planning::insertNodes(
+            mesh, start, AlwaysContinue{}, planning::SavedNodeIndex{}, options);
+        faces += r.stats.facesCrossed;
+        traces += r.stats.traces;
+        nodes = r.nodes.size();
+        benchmark::DoNotOptimize(r.nodes.data());
+    }
+    using benchmark::Counter;
+    state.counters["faces/s"] = Counter(static_cast<double>(faces), Counter::kIsRate);
+    state.counters["faces/trace"] =
+        Counter(static_cast<double>(faces) / static_cast<double>(traces));
+    state.counters["nodes"] = Counter(static_cast<double>(nodes));
+    state.counters["mesh_tris"] = Counter(static_cast<double>(mesh.faceCount()));
 }
 
 void BM_PaperPreview(benchmark::State& state) {
@@ -90,8 +150,20 @@ void BM_PaperPreview(benchmark::State& state) {
 
 } // namespace
 
-// density × 100: 100 ≈ 10k triangles, 1000 ≈ 100k, 10000 ≈ 1M.
-BENCHMARK(BM_Preview)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+// density × 100: 100 ≈ 10k triangles, 1000 ≈ 100k, 10000 ≈ 1M, 20000 ≈ 2M.
+BENCHMARK(BM_Preview)->Arg(100)->Arg(1000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PreviewOneAtATime)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(20000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InsertionRate)
+    ->Name("insert/cylinder")
+    ->ArgsProduct({{100, 1000}, {0, 64}})
+    ->ArgNames({"cells", "batch"})
+    ->MinTime(0.5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperPreview)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {

@@ -601,4 +601,6 @@ std::vector<TraceResult> traceGeodesics(const PanelMesh& mesh,
     return results;
 }
 
+bool tracesInterleaved(const PanelMesh& mesh) { return mesh.walkLayout() != nullptr; }
+
 } // namespace geocover::geometry

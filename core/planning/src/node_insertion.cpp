@@ -6,12 +6,13 @@
 #include "planning/cancel.h"
 
 #include <Eigen/Geometry>
-
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <numbers>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace geocover::planning {
 namespace {
@@ -82,16 +83,28 @@ public:
         return id;
     }
 
-    // Traces from `parent` one step in the given direction and builds the candidate node with
-    // its frame, or nothing when the geodesic leaves the surface.
-    std::optional<Node> candidate(std::int32_t parentId, const Expansion& e, InsertionStats& stats) {
+    // The trace of `parent`'s step in direction e: it depends on the parent alone.
+    geometry::TraceRequest request(std::int32_t parentId, const Expansion& e) const {
         const Node& parent = m_nodes[static_cast<std::size_t>(parentId)];
         const Vec3 dir = e.sign * (e.alongTangent ? parent.tangent : parent.binormal);
-        geometry::TraceOptions traceOptions;
-        traceOptions.searchAngleDeg = m_options.searchAngleDeg;
-        traceOptions.recordPolyline = m_options.recordGeodesics;
-        const geometry::TraceResult trace = geometry::traceGeodesic(
-            m_mesh, parent.surfacePoint, dir, e.alongTangent ? m_ph : m_pv, traceOptions);
+        return {parent.surfacePoint, dir, e.alongTangent ? m_ph : m_pv};
+    }
+    geometry::TraceOptions traceOptions() const {
+        geometry::TraceOptions options;
+        options.searchAngleDeg = m_options.searchAngleDeg;
+        options.recordPolyline = m_options.recordGeodesics;
+        return options;
+    }
+    geometry::TraceResult trace(std::int32_t parentId, const Expansion& e) const {
+        const geometry::TraceRequest r = request(parentId, e);
+        return geometry::traceGeodesic(m_mesh, r.start, r.direction, r.length, traceOptions());
+    }
+
+    // The candidate node `trace` (parent's step e) reaches, with its frame, or nothing when
+    // the geodesic left the surface.
+    std::optional<Node> candidate(std::int32_t parentId, const Expansion& e,
+                                  const geometry::TraceResult& trace, InsertionStats& stats) {
+        const Node& parent = m_nodes[static_cast<std::size_t>(parentId)];
         ++stats.traces;
         stats.facesCrossed += trace.facesCrossed;
         if (!trace.onSurface)
@@ -142,6 +155,7 @@ public:
 
     std::vector<Node> takeNodes() { return std::move(m_nodes); }
     Node& node(std::int32_t id) { return m_nodes[static_cast<std::size_t>(id)]; }
+    const Node& node(std::int32_t id) const { return m_nodes[static_cast<std::size_t>(id)]; }
     std::size_t size() const { return m_nodes.size(); }
     double pv() const { return m_pv; }
 
@@ -154,6 +168,153 @@ private:
     std::vector<Node> m_nodes;
     std::unordered_map<std::uint64_t, std::int32_t> m_byIndex;
     NodeHash m_hash;
+};
+
+GridIndex stepTarget(const Node& parent, const Expansion& e) {
+    return {parent.index.i + e.di, parent.index.j + e.dj};
+}
+
+// The steps of the next parents at the front of the expansion, traced ahead in one batch: a
+// step's trace depends on its parent alone, so it can be walked before its turn. A grid index
+// free when the batch is made is traced for the first of its parents to step there (in the
+// order they are expanded), the one whose turn finds it still free. Steps not traced here (an
+// earlier parent's node was rejected there, or the batch stopped at the nodes still allowed)
+// are traced when their turn comes.
+class TraceBatch {
+public:
+    /// Traces ahead the steps of the first `count` parents in `active`, at most `limit`.
+    void prepare(const Insertion& grid, const std::deque<std::int32_t>& active, std::size_t count,
+                 std::size_t limit, InsertionStats& stats) {
+        stats.tracesDiscarded += unused();
+        m_parents.assign(active.begin(), active.begin() + static_cast<std::ptrdiff_t>(count));
+        m_slots.assign(4 * count, -1);
+        m_claimed.clear();
+        std::vector<geometry::TraceRequest> requests;
+        for (std::size_t k = 0; k < count; ++k)
+            for (std::size_t e = 0; e < 4 && requests.size() < limit; ++e) {
+                const GridIndex index = stepTarget(grid.node(m_parents[k]), kExpansions[e]);
+                if (grid.nodeAt(index) || !m_claimed.insert(gridKey(index)).second)
+                    continue;
+                m_slots[4 * k + e] = static_cast<std::int32_t>(requests.size());
+                requests.push_back(grid.request(m_parents[k], kExpansions[e]));
+            }
+        m_results = geometry::traceGeodesics(grid.mesh(), requests, grid.traceOptions());
+        m_used = 0;
+        m_next = 0;
+    }
+    bool exhausted() const { return m_next == m_parents.size(); }
+    /// Moves to the batch's next parent, the one the expansion has just taken from the front.
+    void beginParent([[maybe_unused]] std::int32_t parent) {
+        assert(m_parents[m_next] == parent);
+        m_current = m_next++;
+    }
+    /// The current parent's step e if it was traced ahead, else null.
+    const geometry::TraceResult* ahead(std::size_t e) {
+        const std::int32_t slot = m_slots[4 * m_current + e];
+        if (slot < 0)
+            return nullptr;
+        ++m_used;
+        return &m_results[static_cast<std::size_t>(slot)];
+    }
+    std::size_t unused() const { return m_results.size() - m_used; }
+
+private:
+    std::vector<std::int32_t> m_parents;
+    std::vector<std::int32_t> m_slots; // 4 a parent: index into m_results, -1 not traced
+    std::unordered_set<std::uint64_t> m_claimed;
+    std::vector<geometry::TraceResult> m_results;
+    std::size_t m_used = 0;
+    std::size_t m_next = 0;
+    std::size_t m_current = 0;
+};
+
+// Algorithm 7's loop: parents taken from the front, each expanded right, up, left, down.
+class Expander {
+public:
+    Expander(Insertion& grid, const StoppageCriterion& criterion, const SavedNodeIndex& saved,
+             const InsertionOptions& options, InsertionStats& stats)
+        : m_grid(grid)
+        , m_criterion(criterion)
+        , m_saved(saved)
+        , m_options(options)
+        , m_stats(stats) {}
+
+    void run(const std::function<bool()>& cancelled) {
+        // Below the walk layout a batch would trace one at a time: nothing to gain, and holding
+        // its results costs (BM_Preview at 10k triangles, docs/performance.md).
+        const bool batched =
+            m_options.traceBatchParents > 0 && geometry::tracesInterleaved(m_grid.mesh());
+        while (!m_active.empty()) {
+            if (cancelled && cancelled())
+                throw Cancelled();
+            if (batched && m_batch.exhausted())
+                m_batch.prepare(
+                    m_grid, m_active, std::min(m_options.traceBatchParents, m_active.size()),
+                    m_options.maxNodes - std::min(m_options.maxNodes, m_grid.size()), m_stats);
+            const std::int32_t parent = m_active.front();
+            m_active.pop_front();
+            if (batched)
+                m_batch.beginParent(parent);
+            expand(parent, batched);
+            m_grid.node(parent).active = false;
+        }
+        m_stats.tracesDiscarded += m_batch.unused();
+    }
+
+private:
+    void expand(std::int32_t parent, bool batched) {
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Expansion& e = kExpansions[k];
+            if (m_grid.nodeAt(stepTarget(m_grid.node(parent), e)))
+                continue;
+            if (m_grid.size() >= m_options.maxNodes) {
+                m_stats.capped = true;
+                break;
+            }
+            const geometry::TraceResult* ahead = batched ? m_batch.ahead(k) : nullptr;
+            std::optional<Node> node =
+                ahead ? m_grid.candidate(parent, e, *ahead, m_stats)
+                      : m_grid.candidate(parent, e, m_grid.trace(parent, e), m_stats);
+            m_stats.tracesAhead += ahead ? 1 : 0;
+            if (!node)
+                ++m_stats.rejectedOffMesh;
+            else if (accept(*node)) {
+                const std::int32_t id = m_grid.add(std::move(*node));
+                if (m_grid.node(id).active)
+                    m_active.push_back(id);
+            }
+        }
+    }
+
+    // The rules after the trace: near a saved set, on top of this set, then the criterion,
+    // which marks the node active or a leaf.
+    bool accept(Node& node) {
+        if (m_saved.anyWithin(node.position, m_grid.pv())) {
+            ++m_stats.rejectedNearSaved;
+            return false;
+        }
+        if (m_grid.overlapsSet(node)) {
+            ++m_stats.rejectedOverlap;
+            return false;
+        }
+        const Verdict verdict = m_criterion.evaluate(node, m_grid);
+        if (verdict == Verdict::Reject) {
+            ++m_stats.rejectedByCriterion;
+            return false;
+        }
+        node.active = verdict == Verdict::Continue;
+        node.leaf = !node.active;
+        m_stats.leaves += node.leaf ? 1 : 0;
+        return true;
+    }
+
+    Insertion& m_grid;
+    const StoppageCriterion& m_criterion;
+    const SavedNodeIndex& m_saved;
+    const InsertionOptions& m_options;
+    InsertionStats& m_stats;
+    std::deque<std::int32_t> m_active{0};
+    TraceBatch m_batch;
 };
 
 } // namespace
@@ -191,48 +352,7 @@ InsertionResult insertNodes(const geometry::PanelMesh& mesh, const StartSpec& st
     Insertion grid(mesh, options);
     grid.add(makeStartNode(mesh, start, options));
 
-    std::deque<std::int32_t> active{0};
-    while (!active.empty()) {
-        if (cancelled && cancelled())
-            throw Cancelled();
-        const std::int32_t parent = active.front();
-        active.pop_front();
-        for (const Expansion& e : kExpansions) {
-            const Node& p = grid.node(parent);
-            const GridIndex index{p.index.i + e.di, p.index.j + e.dj};
-            if (grid.nodeAt(index))
-                continue;
-            if (grid.size() >= options.maxNodes) {
-                stats.capped = true;
-                break;
-            }
-            std::optional<Node> node = grid.candidate(parent, e, stats);
-            if (!node) {
-                ++stats.rejectedOffMesh;
-                continue;
-            }
-            if (saved.anyWithin(node->position, grid.pv())) {
-                ++stats.rejectedNearSaved;
-                continue;
-            }
-            if (grid.overlapsSet(*node)) {
-                ++stats.rejectedOverlap;
-                continue;
-            }
-            const Verdict verdict = criterion.evaluate(*node, grid);
-            if (verdict == Verdict::Reject) {
-                ++stats.rejectedByCriterion;
-                continue;
-            }
-            node->active = verdict == Verdict::Continue;
-            node->leaf = !node->active;
-            stats.leaves += node->leaf ? 1 : 0;
-            const std::int32_t id = grid.add(std::move(*node));
-            if (grid.node(id).active)
-                active.push_back(id);
-        }
-        grid.node(parent).active = false;
-    }
+    Expander(grid, criterion, saved, options, stats).run(cancelled);
     result.nodes = grid.takeNodes();
     stats.nodes = result.nodes.size();
     stats.elapsedMs =
