@@ -177,13 +177,14 @@ void BM_RayIndex(benchmark::State& state) {
 
 // What opening a panel costs, as `geocover-cli` and the GUI do it: read, clean up, PanelMesh
 // with its ray index (RayIndexBuild::WithPanel: Embree beside the topology), then the walk
-// layout. Counters: CPU seconds per phase (rayindex_s is what rayCaster() still takes after the
-// panel: nothing), the wall time, and the memory at the peak and once loaded.
+// layout. Counters: CPU and wall seconds per phase (rayindex_s is what rayCaster() still takes
+// after the panel: nothing), the open's wall time, and the memory at the peak and once loaded.
 void BM_Load(benchmark::State& state) {
     const std::filesystem::path file = stlFile(state.range(0));
     currentStage().reset(); // the one-phase benchmarks' meshes would blur the baseline
     constexpr int kPhases = 5;
     double phase[kPhases] = {0, 0, 0, 0, 0};
+    double phaseWall[kPhases] = {0, 0, 0, 0, 0};
     double wall = 0.0;
     double peakKb = 0.0, residentKb = 0.0, walkKb = 0.0;
     std::size_t triangles = 0;
@@ -199,10 +200,14 @@ void BM_Load(benchmark::State& state) {
         }
         const auto wallStart = std::chrono::steady_clock::now();
         double t = cpuSeconds();
+        auto lapWall = wallStart;
         auto lap = [&](int k) {
             const double now = cpuSeconds();
+            const auto nowWall = std::chrono::steady_clock::now();
             phase[k] += now - t;
+            phaseWall[k] += std::chrono::duration<double>(nowWall - lapWall).count();
             t = now;
+            lapWall = nowWall;
         };
         io::ReadResult read = io::readMeshFile(file);
         lap(0);
@@ -225,8 +230,15 @@ void BM_Load(benchmark::State& state) {
     const auto runs =
         static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
     const char* names[kPhases] = {"read_s", "cleanup_s", "panel_s", "rayindex_s", "walk_s"};
-    for (int k = 0; k < kPhases; ++k)
+    // Each phase's wall time beside its CPU time: more CPU than wall is threads working (or
+    // spinning), less is the process waiting for a core on a loaded machine.
+    const char* wallNames[kPhases] = {"read_wall_s", "cleanup_wall_s", "panel_wall_s", "",
+                                      "walk_wall_s"};
+    for (int k = 0; k < kPhases; ++k) {
         state.counters[names[k]] = phase[k] / runs;
+        if (*wallNames[k])
+            state.counters[wallNames[k]] = phaseWall[k] / runs;
+    }
     state.counters["open_wall_s"] = wall / runs; // read to ray index, wall-clock
     state.counters["walk_B_per_tri"] = walkKb * 1024.0 / std::max<double>(triangles, 1.0);
     const double n = static_cast<double>(std::max<std::size_t>(triangles, 1));
