@@ -19,8 +19,10 @@ add_library(geocover_planning STATIC
     src/viewpoint_filter.cpp
     src/set_cover.cpp
     src/set_cover_exact.cpp
+    src/set_cover_search.cpp
     src/optimised_coverage.cpp
     src/coverage_samples.cpp
+    src/coverage_occlusion_free.cpp
     src/coverage_regions.cpp
     src/robot_frames.cpp
     src/travel_path.cpp

@@ -51,6 +51,10 @@ public:
     double sampleWeight(std::uint32_t i) const;
     /// Total area of the zone (the sampled faces).
     double zoneAreaMm2() const;
+    /// True when occlusion is checked but no sample can be hidden from an admissible camera or
+    /// probe pose: the panel is proved a concave height field over a convex outline on the
+    /// inspected side (a convex panel), so the samples' occlusion rays are not traced.
+    bool occlusionFree() const;
     /// Per sample its weight where `mask` is set, 0 elsewhere; `total` gets their sum.
     std::vector<double> maskedWeights(const std::vector<std::uint8_t>& mask, double& total) const;
     /// The samples set in `mask` thinned to about one per cube of the given size, ascending.

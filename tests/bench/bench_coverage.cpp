@@ -109,6 +109,8 @@ void BM_CoverageOnModel(benchmark::State& state) {
         result = evaluateCoverage(model, poses);
         benchmark::DoNotOptimize(result.faceCoverage.data());
     }
+    // 1 when the panel is proved to hide no sample, so no sample ray is traced (the hemisphere).
+    state.counters["occlusion_free"] = model.occlusionFree() ? 1.0 : 0.0;
     state.counters["samples"] = static_cast<double>(result.samples);
     state.counters["coverage"] = result.coverage;
     state.counters["overlap"] = result.meanOverlap;

@@ -1,6 +1,7 @@
 #include "planning/coverage_model.h"
 
 #include "camera_frame.h"
+#include "coverage_occlusion_free.h"
 #include "coverage_regions.h"
 #include "coverage_samples.h"
 #include "geometry/error.h"
@@ -62,6 +63,9 @@ struct CoverageModelData {
     double cosMax = 0.5;
     double side = 1.0; ///< −1 when the inspected side is opposite to the face normals
     const geometry::RayCaster* rays = nullptr; ///< null: no occlusion tests
+    /// The same for the rays from the samples: also null when the panel is proved to hide no
+    /// sample from an admissible camera (coverage_occlusion_free.h).
+    const geometry::RayCaster* sampleRays = nullptr;
     double offsetMm = 0.0;                     ///< occlusion rays start this far from the surface
     double zoneArea = 0.0;
     mutable geometry::LargeVector<std::uint8_t> probe; ///< ProbeState per sample, settled lazily
@@ -71,10 +75,10 @@ struct CoverageModelData {
         const std::int32_t f = samples.face[i];
         return mesh->faceArea(f) / samples.sampleCount(f);
     }
-    bool free(const Vec3& point, const Vec3& toCamera) const {
-        if (!rays)
+    bool free(const Vec3& point, const Vec3& toCamera, const geometry::RayCaster* by) const {
+        if (!by)
             return true;
-        return !rays->occluded(point, toCamera, 1.0, offsetMm / toCamera.norm());
+        return !by->occluded(point, toCamera, 1.0, offsetMm / toCamera.norm());
     }
     Frustum frustum(const ViewpointPose& pose) const {
         return {orthonormalFrame(pose, "coverage viewpoint"), fov.tanH, fov.tanV,
@@ -184,7 +188,7 @@ void gatherCandidates(const CoverageModelData& d, const Frustum& f,
 template <class OnFree>
 void forEachUnoccluded(const CoverageModelData& d, const Frustum& f, const std::uint32_t* entries,
                        std::size_t count, OnFree&& onFree) {
-    if (!d.rays) {
+    if (!d.sampleRays) {
         for (std::size_t k = 0; k < count; ++k)
             onFree(entries[k]);
         return;
@@ -194,8 +198,8 @@ void forEachUnoccluded(const CoverageModelData& d, const Frustum& f, const std::
     for (std::size_t begin = 0; begin < count; begin += kChunk) {
         const std::size_t n = std::min(kChunk, count - begin);
         // The segments {point, camera − point, 1, offset / |camera − point|}, set up once each.
-        d.rays->occludedTowards(d.samples.point.data(), entries + begin, n, f.pose.position,
-                                d.offsetMm, blocked.data());
+        d.sampleRays->occludedTowards(d.samples.point.data(), entries + begin, n, f.pose.position,
+                                      d.offsetMm, blocked.data());
         for (std::size_t k = 0; k < n; ++k)
             if (!blocked[k])
                 onFree(entries[begin + k]);
@@ -230,23 +234,23 @@ void tangentBasis(const Vec3& n, Vec3& u, Vec3& v) {
     v = n.cross(u);
 }
 
-// The first probe direction at point p with normal n whose ray to the camera is free, or −1;
-// the directions before `first` are known to be blocked.
-int firstFreeProbe(const CoverageModelData& d, const Vec3& p, const Vec3& n,
-                   std::size_t first = 0) {
+// The first probe direction at point p with normal n whose ray to the camera is free (traced
+// by `rays`), or −1; the directions before `first` are known to be blocked.
+int firstFreeProbe(const CoverageModelData& d, const geometry::RayCaster* rays, const Vec3& p,
+                   const Vec3& n, std::size_t first = 0) {
     Vec3 u, v;
     tangentBasis(n, u, v);
     for (std::size_t k = first; k < detail::kProbes.size(); ++k) {
         const detail::ProbeDirection& pr = detail::kProbes[k];
         const Vec3 dir = pr.n * n + pr.u * u + pr.v * v;
-        if (d.free(p, d.camera.standoffMm * dir))
+        if (d.free(p, d.camera.standoffMm * dir, rays))
             return static_cast<int>(k);
     }
     return -1;
 }
 
 int firstFreeProbe(const CoverageModelData& d, std::uint32_t i) {
-    return firstFreeProbe(d, d.samples.point[i], d.normal(i));
+    return firstFreeProbe(d, d.sampleRays, d.samples.point[i], d.normal(i));
 }
 
 Vec3 probeDirection(const Vec3& n, int k) {
@@ -264,6 +268,23 @@ std::uint8_t settleProbe(const CoverageModelData& d, std::uint32_t i) {
         state.store(s, std::memory_order_relaxed);
     }
     return s;
+}
+
+// Whether no ray from a sample to an admissible camera or probe pose can be blocked. Such a ray
+// from p (inspected-side normal n) ends at the camera and starts offsetMm along it, and each of
+// its points q rises above p's face plane at least as steeply as c = min(cos of the incidence
+// limit (gatherCandidates), cos 45° (the probes)): (q − p)·n ≥ c·|q − p|, |q − p| ≥ offsetMm.
+// When every mesh point x rises less steeply, (x − p)·n ≤ (c/2)·|x − p|, then, the height
+// being 1-Lipschitz, |q − x| ≥ c·|q − p| / (2 + c) ≥ c·offsetMm / (2 + c): every ray clears the
+// whole mesh by that much, as it clears the sample's own face (in the plane) by c·offsetMm on
+// every traced ray today. Asking for at least a tenth of the offset keeps that margin ten times
+// Embree's float rounding (~1e-7 of the scene against 1e-5 of its diagonal), so skipping these
+// rays changes no answer.
+bool samplesCannotBeHidden(const CoverageModelData& d) {
+    const double c = std::min(d.cosMax, std::cos(45.0 * std::numbers::pi / 180.0));
+    if (c / (2.0 + c) < 0.1)
+        return false;
+    return detail::steepestRiseAboveFacePlanes(*d.mesh, d.side) <= 0.5 * c;
 }
 
 } // namespace
@@ -312,6 +333,9 @@ CoverageModel::CoverageModel(const geometry::PanelMesh& mesh, const CameraModel&
         d.rays = &mesh.rayCaster();
     // Past Embree's single-precision rounding (~1e-7 of the scene) even at grazing rays.
     d.offsetMm = 1e-5 * std::max(mesh.bounds().diagonal(), 1e-3);
+    d.sampleRays = d.rays;
+    if (d.rays && !options.bothSides && samplesCannotBeHidden(d))
+        d.sampleRays = nullptr;
     d.probe.assign(d.samples.size(), detail::kUnknown);
     for (std::size_t f = 0; f < mesh.faceCount(); ++f)
         if (d.samples.sampleCount(static_cast<std::int32_t>(f)) > 0)
@@ -346,6 +370,9 @@ double CoverageModel::sampleWeight(std::uint32_t i) const {
 }
 double CoverageModel::zoneAreaMm2() const {
     return m_data->zoneArea;
+}
+bool CoverageModel::occlusionFree() const {
+    return m_data->rays && !m_data->sampleRays;
 }
 
 std::vector<double> CoverageModel::maskedWeights(const std::vector<std::uint8_t>& mask,
@@ -430,7 +457,7 @@ std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
                                                    const ViewpointFilter& admissible) const {
     const CoverageModelData& d = *m_data;
     if (!admissible) {
-        const int k = firstFreeProbe(d, p, n);
+        const int k = firstFreeProbe(d, d.rays, p, n);
         if (k < 0)
             return std::nullopt;
         return aimedPose(p, probeDirection(n, k), d.camera.standoffMm, right);
@@ -439,7 +466,7 @@ std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
     tangentBasis(n, u, v);
     for (const detail::ProbeDirection& pr : detail::kProbes) {
         const Vec3 dir = pr.n * n + pr.u * u + pr.v * v;
-        if (!d.free(p, d.camera.standoffMm * dir))
+        if (!d.free(p, d.camera.standoffMm * dir, d.rays))
             continue;
         const ViewpointPose pose = aimedPose(p, dir, d.camera.standoffMm, right);
         if (admissible(pose))
@@ -451,7 +478,7 @@ std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
 void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) const {
     const CoverageModelData& d = *m_data;
     const auto n = static_cast<std::uint32_t>(d.samples.size());
-    if (!d.rays) { // every probe is free
+    if (!d.sampleRays) { // every probe is free
         tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& r) {
             for (std::uint32_t i = r.begin(); i != r.end(); ++i)
                 if (views[i] == 0)
@@ -470,11 +497,11 @@ void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) c
         std::array<std::uint8_t, kChunk> blocked;
         std::size_t count = 0;
         const auto flush = [&] {
-            d.rays->occluded(segments.data(), count, blocked.data());
+            d.sampleRays->occluded(segments.data(), count, blocked.data());
             for (std::size_t k = 0; k < count; ++k) {
                 const std::uint32_t i = todo[k];
-                const bool free =
-                    !blocked[k] || firstFreeProbe(d, d.samples.point[i], d.normal(i), 1) >= 0;
+                const bool free = !blocked[k] || firstFreeProbe(d, d.sampleRays, d.samples.point[i],
+                                                                d.normal(i), 1) >= 0;
                 std::atomic_ref<std::uint8_t>(d.probe[i])
                     .store(free ? detail::kCoverable : detail::kUncoverable,
                            std::memory_order_relaxed);
