@@ -15,9 +15,11 @@
 
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <numbers>
+#include <oneapi/tbb/global_control.h>
 
 using namespace geocover;
 using namespace geocover::planning;
@@ -223,5 +225,15 @@ BENCHMARK(BM_Footprints)
     ->UseRealTime();
 
 [[maybe_unused]] const bool layoutFromEnvironment = bench::applyRayIndexLayoutFromEnvironment();
+
+// GEOCOVER_BENCH_THREADS=n caps TBB at n threads for the run: the CPU time of one thread against
+// that of the default shows how much of it the parallel loops' splitting and idle workers cost.
+const std::unique_ptr<tbb::global_control> threadLimit = [] {
+    const char* n = std::getenv("GEOCOVER_BENCH_THREADS");
+    return n ? std::make_unique<tbb::global_control>(
+                   tbb::global_control::max_allowed_parallelism,
+                   static_cast<std::size_t>(std::max(1, std::atoi(n))))
+             : nullptr;
+}();
 
 BENCHMARK_MAIN();

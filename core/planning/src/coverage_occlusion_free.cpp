@@ -99,9 +99,12 @@ double sumOfUpwardKinks(const geometry::PanelMesh& mesh, const Frame& frame, dou
                 const double longest = std::max({(corner[1] - corner[0]).squaredNorm(),
                                                  (corner[2] - corner[1]).squaredNorm(),
                                                  (corner[0] - corner[2]).squaredNorm()});
-                const double theta = 16.0 * kEpsilon * longest / (2.0 * mesh.faceArea(f));
-                const double g = std::sqrt(tx * tx + ty * ty) / facing;
-                const double error = theta * (1.0 + g) / facing + 4.0 * kEpsilon * g;
+                // θ_f (1 + |∇u_f|) / facing + 4 ε |∇u_f|, θ_f = 16 ε L² / (2·area), with
+                // |∇u_f| ≤ (|tx| + |ty|) / facing: in one division.
+                const double area = mesh.faceArea(f), slope = std::abs(tx) + std::abs(ty);
+                const double error =
+                    kEpsilon * (8.0 * longest * (facing + slope) + 4.0 * slope * facing * area) /
+                    (area * facing * facing);
                 if (!std::isfinite(error))
                     return kInfinity;
                 sum += 3.0 * error;
