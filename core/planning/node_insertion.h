@@ -7,6 +7,7 @@
 #include "planning/stoppage_criterion.h"
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -37,8 +38,9 @@ struct InsertionOptions {
     double selfOverlapFraction = 0.5;
     /// Parents at the front of the expansion whose steps are traced together, ahead of their
     /// turn, on panels where geometry::traceGeodesics interleaves the walks (large ones); the
-    /// nodes come out the same. 0: each step traced when its turn comes, one at a time.
-    std::size_t traceBatchParents = 64;
+    /// nodes come out the same. Default: the whole front (bench_planning's insert/cylinder: the
+    /// fastest of 8 to 4096 parents at 2M triangles). 0: each step traced when its turn comes.
+    std::size_t traceBatchParents = std::numeric_limits<std::size_t>::max();
 };
 
 struct InsertionStats {

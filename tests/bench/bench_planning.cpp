@@ -5,7 +5,8 @@
 // insert/cylinder: node insertion with no stopping rule over bench_walk's closed cylinder of
 // 10 mm cells at 20k and 2M triangles, the grid filling it (~50 and ~5,300 nodes): faces
 // crossed per second of the whole insertion, issue #18's tracing rate from the product's own
-// tracer, with batches (batch:64, the default) and one trace at a time (batch:0).
+// tracer, in batches of the whole front (batch:-1, the default) or of 64 parents, and one trace
+// at a time (batch:0).
 //
 //   bench_planning --benchmark_counters_tabular=true
 
@@ -118,7 +119,8 @@ void BM_InsertionRate(benchmark::State& state) {
     planning::StartSpec start;
     start.point = geometry::locateOnSurface(mesh, {0.0, 0.0, mesh.bounds().max.z()});
     planning::InsertionOptions options; // pf 1.1, the path from each parent recorded
-    options.traceBatchParents = static_cast<std::size_t>(state.range(1));
+    if (state.range(1) >= 0)            // -1: the default, the whole front
+        options.traceBatchParents = static_cast<std::size_t>(state.range(1));
     std::size_t faces = 0, nodes = 0, traces = 0;
     for (auto _ : state) {
         const planning::InsertionResult r = planning::insertNodes(
@@ -160,7 +162,7 @@ BENCHMARK(BM_PreviewOneAtATime)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InsertionRate)
     ->Name("insert/cylinder")
-    ->ArgsProduct({{100, 1000}, {0, 64}})
+    ->ArgsProduct({{100, 1000}, {0, 64, -1}})
     ->ArgNames({"cells", "batch"})
     ->MinTime(0.5)
     ->Unit(benchmark::kMillisecond);
