@@ -11,6 +11,7 @@
 #include "planning/viewpoint.h"
 #include "samples/samples.h"
 #include "test_meshes.h"
+#include "traced_coverage.h"
 
 #include <QTest>
 #include <cmath>
@@ -285,11 +286,6 @@ private slots:
         const geometry::Aabb& box = mesh->bounds();
         const Vec3 centre(box.center().x(), box.center().y(), box.min.z());
         const double radius = 0.5 * box.size().x();
-        const double tanH = std::tan(cam.hfovDeg() * kDeg / 2),
-                     tanV = std::tan(cam.vfovDeg * kDeg / 2);
-        const double zMin = 0.75 * cam.standoffMm, zMax = 1.25 * cam.standoffMm;
-        const double offset = 1e-5 * std::max(box.diagonal(), 1e-3);
-        const double cosMax = std::cos(60.0 * kDeg);
         std::mt19937 rng(18);
         std::uniform_real_distribution<double> unit(-1.0, 1.0);
         const auto randomUnit = [&] {
@@ -316,23 +312,9 @@ private slots:
             pose.right = axis.cross(randomUnit()).normalized();
             pose.up = pose.right.cross(pose.axis);
             poses.push_back(pose);
-            std::vector<std::uint32_t> brute;
-            for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
-                const Vec3 v = model.samplePoint(i) - pose.position;
-                const double z = v.dot(axis);
-                if (z < zMin || z > zMax || std::abs(v.dot(pose.right)) > z * tanH ||
-                    std::abs(v.dot(pose.up)) > z * tanV)
-                    continue;
-                const double facing = -model.sampleNormal(i).dot(v);
-                if (!(facing > 0.0) || facing < cosMax * v.norm())
-                    continue;
-                const Vec3 toCamera = -v;
-                if (mesh->rayCaster().occluded(model.samplePoint(i), toCamera, 1.0,
-                                               offset / toCamera.norm()))
-                    continue;
-                brute.push_back(i);
+            const std::vector<std::uint32_t> brute = testing::tracedVisible(model, pose);
+            for (const std::uint32_t i : brute)
                 ++expected[i];
-            }
             model.visibleSamples(pose, seen);
             QCOMPARE(seen, brute);
             total += brute.size();

@@ -9,6 +9,7 @@
 #include "planning/coverage_model.h"
 #include "samples/samples.h"
 #include "test_meshes.h"
+#include "traced_coverage.h"
 
 #include <QTest>
 #include <cmath>
@@ -38,42 +39,15 @@ TriangleMesh vee(double w, int n, double slope) {
     return m;
 }
 
-// The samples a pose sees by the rules of evaluateCoverage, each occlusion ray traced.
-std::vector<std::uint32_t> tracedVisible(const CoverageModel& model, const ViewpointPose& pose) {
-    const CameraModel& cam = model.camera();
-    const double tanH = std::tan(cam.hfovDeg() * kDeg / 2), tanV = std::tan(cam.vfovDeg * kDeg / 2);
-    const double tol = model.options().depthTolerance;
-    const double zMin = (1 - tol) * cam.standoffMm, zMax = (1 + tol) * cam.standoffMm;
-    const double cosMax = std::cos(model.options().maxIncidenceDeg * kDeg);
-    const double offset = 1e-5 * std::max(model.mesh().bounds().diagonal(), 1e-3);
-    std::vector<std::uint32_t> seen;
-    for (std::uint32_t i = 0; i < model.sampleCount(); ++i) {
-        const Vec3 v = model.samplePoint(i) - pose.position;
-        const double z = v.dot(pose.axis);
-        if (z < zMin || z > zMax || std::abs(v.dot(pose.right)) > z * tanH ||
-            std::abs(v.dot(pose.up)) > z * tanV)
-            continue;
-        const double facing = -model.sampleNormal(i).dot(v);
-        if (!(facing > 0.0) || facing < cosMax * v.norm())
-            continue;
-        if (!model.mesh().rayCaster().occluded(model.samplePoint(i), -v, 1.0, offset / v.norm()))
-            seen.push_back(i);
-    }
-    return seen;
-}
-
-// Poses aimed at random samples from up to ~55° off their normal, at 0.8–1.2 d0.
+// Poses aimed at random samples from up to ~45° off their normal, at 0.8–1.2 d0.
 std::vector<ViewpointPose> tiltedPoses(const CoverageModel& model, int count) {
     std::mt19937 rng(18);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::normal_distribution<double> gauss;
     std::uniform_int_distribution<std::uint32_t> sample(
         0, static_cast<std::uint32_t>(model.sampleCount() - 1));
-    const auto randomUnit = [&] {
-        Vec3 v;
-        do
-            v = Vec3(unit(rng), unit(rng), unit(rng));
-        while (v.norm() < 0.1 || v.norm() > 1.0);
-        return Vec3(v.normalized());
+    const auto randomUnit = [&] { // isotropic: a normalised Gaussian vector
+        return Vec3(Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
     };
     std::vector<ViewpointPose> poses;
     for (int k = 0; k < count; ++k) {
@@ -95,7 +69,7 @@ std::size_t compareWithRays(const CoverageModel& model) {
     std::vector<std::uint32_t> expected(model.sampleCount(), 0), seen;
     std::size_t total = 0;
     for (const ViewpointPose& pose : poses) {
-        const std::vector<std::uint32_t> traced = tracedVisible(model, pose);
+        const std::vector<std::uint32_t> traced = testing::tracedVisible(model, pose);
         model.visibleSamples(pose, seen);
         if (seen != traced)
             return 0;
@@ -177,7 +151,6 @@ private slots:
         const CameraModel cam;
         const auto mesh = panel(vee(400, 40, 1.0));
         const CoverageModel model(*mesh, cam);
-        QVERIFY(!model.occlusionFree());
         CoverageOptions noRays;
         noRays.checkOcclusion = false;
         const CoverageModel unblocked(*mesh, cam, noRays);
@@ -187,7 +160,8 @@ private slots:
         for (std::size_t i = 0; i < blocked.size(); ++i)
             hidden += free[i] - blocked[i];
         QVERIFY2(hidden > 100, qPrintable(QString::number(hidden)));
-        QVERIFY(compareWithRays(model) > 1000);
+        QVERIFY(compareWithRays(model) > 1000); // fails first if the panel were "proved"
+        QVERIFY(!model.occlusionFree());
     }
 };
 
