@@ -53,6 +53,13 @@ struct OptimiseOptions {
     std::optional<std::chrono::steady_clock::time_point> runStart;
     /// CBC stops this much before the budget, so the bound has time left.
     double minBoundS = 0.5;
+    /// Large-neighbourhood search on the plan (neighbourhoodSearch: windows of the plan
+    /// re-solved by CBC) after the heuristics, in this share of what the budget leaves then
+    /// (less minBoundS, and at most `search.timeLimitS`); the bound gets the rest. 0: none —
+    /// the default, as it found no smaller plan on the reference panels (docs/results.md) and
+    /// its share only weakens the bound.
+    double searchShare = 0.0;
+    NeighbourhoodSearchOptions search{.timeLimitS = 10.0};
     /// The exact solver runs only on problems up to this size (candidates, sample groups);
     /// beyond it the heuristics' answer stands (CBC's LPs grow too slow).
     std::size_t maxExactCandidates = 3000;
@@ -111,6 +118,9 @@ struct OptimiseResult {
     int boundSteps = 0;
     std::string boundStopReason;
     bool optimal = false; ///< CBC proved the choice optimal for these candidates
+    /// The plan before the neighbourhood search, and how the search went.
+    std::size_t beforeSearchViewpoints = 0;
+    NeighbourhoodSearchStats search;
     std::string stopReason;
     double elapsedMs = 0.0;
     /// Where the time went: candidates and their visible samples, greedy + pruning + local
@@ -121,6 +131,7 @@ struct OptimiseResult {
     /// heuristicsMs is lazy greedy, pruning, the 2-for-1 local search and the rim grids' plans.
     double seedMs = 0.0, gridsMs = 0.0, singlesMs = 0.0, visibilityMs = 0.0, mergeMs = 0.0;
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
+    double searchMs = 0.0;  ///< the neighbourhood search (in heuristicsMs too)
     double alignedMs = 0.0; ///< the plans seeded by each rim grid (in heuristicsMs too)
     /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
     /// Every phase adds up to elapsedMs: beforeCallMs + coverModelMs + candidatesMs +

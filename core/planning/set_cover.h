@@ -43,6 +43,33 @@ SetCoverSolution pruneCover(const SetCoverProblem& problem, SetCoverSolution sol
 SetCoverSolution swapImprove(const SetCoverProblem& problem, SetCoverSolution solution,
                              int maxPasses = 3);
 
+/// Large-neighbourhood search (set_cover_search.cpp): repeatedly a window of the chosen sets
+/// (`windowSets` of them grown from a seed through the elements they share, seeds taken by
+/// overlap, heaviest first, and sweeping the plan), every chosen set outside it fixed, and the
+/// window's part of the problem — the elements no fixed set covers, the candidates seeing any of
+/// those the window covers, the target less what the fixed sets cover — solved by CBC
+/// (exactCover) in at most `windowTimeLimitS`. An exchange is taken only when it needs fewer
+/// sets and the full problem still reaches its target, so the solution never grows and never
+/// misses the target. A round without a gain makes the windows half as large again.
+struct NeighbourhoodSearchOptions {
+    double timeLimitS = 1.0; ///< wall seconds for the whole search
+    double windowTimeLimitS = 0.25;
+    std::size_t windowSets = 12;
+    /// Of the candidates seeing the window, the ones seeing most of it (and its own sets).
+    std::size_t windowCandidates = 120;
+    int rounds = 4;
+};
+struct NeighbourhoodSearchStats {
+    int windows = 0, improvedWindows = 0, optimalWindows = 0, rounds = 0;
+    std::size_t removed = 0;                   ///< sets saved in all
+    std::size_t largestWindowSets = 0;         ///< candidates of the largest window problem
+    std::size_t windowRows = 0;                ///< merged rows of the largest window problem
+    double seconds = 0.0, solverSeconds = 0.0; ///< all, and CBC's part
+};
+SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSolution solution,
+                                     const NeighbourhoodSearchOptions& options,
+                                     NeighbourhoodSearchStats* stats = nullptr);
+
 /// Elements with the same candidate list merged into one (weights added): the same optimum with
 /// far fewer rows for the exact solver and the LP.
 SetCoverProblem mergeIdenticalElements(const SetCoverProblem& problem);

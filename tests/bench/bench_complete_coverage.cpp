@@ -186,6 +186,39 @@ BENCHMARK(BM_CompleteCoverageReference)
     ->UseRealTime()
     ->Iterations(1);
 
+// GEOCOVER_SEARCH_SHARE (when set): the neighbourhood search's share of the budget, for A/B
+// runs against 0 (none) in the same load.
+// GEOCOVER_SEARCH_S (when set): no budget, the search this many seconds (what it can do
+// at all, whatever the load leaves).
+double searchShare(double fallback) {
+    const char* share = std::getenv("GEOCOVER_SEARCH_SHARE");
+    return share ? std::atof(share) : fallback;
+}
+void unbudgetedSearch(OptimiseOptions& options) {
+    if (const char* seconds = std::getenv("GEOCOVER_SEARCH_S")) {
+        options.timeBudgetS = 0.0;
+        options.search.timeLimitS = std::atof(seconds);
+        options.boundTimeLimitS = 0.5;
+    }
+    if (const char* sets = std::getenv("GEOCOVER_WINDOW_SETS"))
+        options.search.windowSets = static_cast<std::size_t>(std::atoi(sets));
+    if (const char* most = std::getenv("GEOCOVER_WINDOW_CANDIDATES"))
+        options.search.windowCandidates = static_cast<std::size_t>(std::atoi(most));
+}
+
+// The plan before and after the neighbourhood search, and what the search did.
+void searchCounters(benchmark::State& state, const OptimiseResult& r) {
+    state.counters["before_search"] = static_cast<double>(r.beforeSearchViewpoints);
+    state.counters["search_s"] = r.searchMs / 1000;
+    state.counters["windows"] = r.search.windows;
+    state.counters["windows_better"] = r.search.improvedWindows;
+    state.counters["windows_optimal"] = r.search.optimalWindows;
+    state.counters["window_cands"] = static_cast<double>(r.search.largestWindowSets);
+    state.counters["window_rows"] = static_cast<double>(r.search.windowRows);
+    state.counters["cbc_s"] = r.search.solverSeconds;
+    state.counters["elapsed_s"] = r.elapsedMs / 1000;
+}
+
 // The case: plan, gap fill and optimisation (optimiseCoverage from nothing: the geodesic
 // seed, candidates, set cover, the bound) on a ~5 m² panel — the hemisphere scaled to 5 m² —
 // with coverage sampled at the automatic spacing and at about 1M points, with the optimiser's
@@ -208,9 +241,12 @@ void BM_Optimise5m2(benchmark::State& state) {
     coverage.sampleSpacingMm = static_cast<double>(state.range(0)) / 10.0; // 0: the default
     const CoverageModel model(mesh, options.insertion.camera, coverage);
     const NeighbourSpacing criterion;
+    options.searchShare = searchShare(options.searchShare);
+    unbudgetedSearch(options);
     OptimiseResult r;
     for (auto _ : state)
         r = optimiseCoverage(model, criterion, {}, options);
+    searchCounters(state, r);
     const CameraModel& c = options.insertion.camera;
     const double ideal = r.coverage.areaMm2 / (c.footprintWidthMm() * c.footprintHeightMm());
     state.counters["area_m2"] = r.coverage.areaMm2 / 1e6;
@@ -258,9 +294,12 @@ void BM_OptimiserReference(benchmark::State& state) {
     const OptimiseResult r = planReference<OptimiseOptions>(
         state, ideal,
         [](const CoverageModel& model, const StoppageCriterion& criterion,
-           const OptimiseOptions& options) {
+           OptimiseOptions options) {
+            options.searchShare = searchShare(options.searchShare);
+            unbudgetedSearch(options);
             return optimiseCoverage(model, criterion, {}, options);
         });
+    searchCounters(state, r);
     state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
     state.counters["x_ideal"] = static_cast<double>(r.viewpoints) / ideal;
     state.counters["bound"] = r.lowerBound;

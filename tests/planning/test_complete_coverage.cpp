@@ -306,6 +306,50 @@ private slots:
         QVERIFY2(std::abs(a - b) < 0.001, qPrintable(QString("%1 vs %2").arg(a).arg(b)));
     }
 
+    void neighbourhoodSearchKeepsTheTargetAndReachesTheOptimum() {
+        std::mt19937 rng(23);
+        int improvedSomewhere = 0;
+        for (int trial = 0; trial < 40; ++trial) {
+            const double share = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.9 : 0.7);
+            const SetCoverProblem p = randomProblem(rng, 12, 18, share);
+            const std::size_t optimum = bruteForce(p);
+            // From every set (a plan far from the optimum) and from greedy.
+            SetCoverSolution all;
+            for (std::uint32_t s = 0; s < p.sets.size(); ++s)
+                all.chosen.push_back(s);
+            all.coveredWeight = coveredWeight(p, all.chosen);
+            all.reachedTarget = true;
+            for (const SetCoverSolution& start : {all, lazyGreedyCover(p)}) {
+                // Small windows: never larger, never short of the target.
+                NeighbourhoodSearchOptions small;
+                small.windowSets = 3;
+                small.rounds = 2;
+                small.timeLimitS = 60.0;
+                const SetCoverSolution local = neighbourhoodSearch(p, start, small);
+                QVERIFY(local.reachedTarget);
+                QVERIFY(coveredWeight(p, local.chosen) >= p.target * (1 - 1e-12));
+                QVERIFY(local.chosen.size() <= start.chosen.size());
+                QVERIFY(local.chosen.size() >= optimum);
+                improvedSomewhere += local.chosen.size() < start.chosen.size() ? 1 : 0;
+                // One window holding the whole plan: the exact optimum.
+                NeighbourhoodSearchOptions whole = small;
+                whole.windowSets = p.sets.size();
+                whole.windowTimeLimitS = 30.0;
+                const SetCoverSolution best = neighbourhoodSearch(p, start, whole);
+                QVERIFY(best.reachedTarget);
+                QCOMPARE(best.chosen.size(), optimum);
+            }
+        }
+        QVERIFY(improvedSomewhere > 0); // the small windows do exchange sets
+        // A solution short of the target is returned as it is.
+        const SetCoverProblem p = randomProblem(rng, 6, 10, 1.0);
+        SetCoverSolution shortOf;
+        shortOf.chosen = {0};
+        shortOf.coveredWeight = coveredWeight(p, shortOf.chosen);
+        NeighbourhoodSearchOptions any;
+        QCOMPARE(neighbourhoodSearch(p, shortOf, any).chosen, shortOf.chosen);
+    }
+
     void exactEqualsBruteForceAndBoundsHold() {
         std::mt19937 rng(7);
         for (int trial = 0; trial < 40; ++trial) {

@@ -589,8 +589,6 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
             solution = std::move(improved);
     }
     result.alignedMs = watch.lapMs();
-    result.heuristicsMs =
-        result.greedyMs + result.pruneMs + result.localSearchMs + result.alignedMs;
     checkProgress(progress, 0.7);
     // The wall seconds the budget leaves now (no budget: +inf), less a margin for what the
     // call still does after the bound: returning frees the candidates' visible samples (32M
@@ -603,6 +601,18 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
         return options.timeBudgetS > 0.0 ? options.timeBudgetS - margin - watch.elapsedS()
                                          : std::numeric_limits<double>::infinity();
     };
+    result.beforeSearchViewpoints = solution.chosen.size();
+    if (const double searchS =
+            std::min(options.search.timeLimitS, options.searchShare * (left() - options.minBoundS));
+        searchS > 0.0 && solution.reachedTarget) {
+        NeighbourhoodSearchOptions search = options.search;
+        search.timeLimitS = searchS;
+        solution =
+            pruneCover(merged, neighbourhoodSearch(merged, solution, search, &result.search));
+    }
+    result.searchMs = watch.lapMs();
+    result.heuristicsMs = result.greedyMs + result.pruneMs + result.localSearchMs +
+                          result.alignedMs + result.searchMs;
     // CBC leaves the bound at least minBoundS.
     if (const double exactS = std::min(options.exactTimeLimitS, left()) - options.minBoundS;
         options.exact && exactS > 0.0 && candidates.size() <= options.maxExactCandidates &&

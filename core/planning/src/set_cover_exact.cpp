@@ -233,6 +233,8 @@ SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSoluti
     const int ny = static_cast<int>(problem.weight.size());
     for (int s = 0; s < nx; ++s)
         solver.setInteger(s);
+    // The root LP too (CBC's limit is checked between its own steps only).
+    solver.getModelPtr()->setMaximumSeconds(timeLimitS);
     CbcModel model(solver);
     model.setLogLevel(0);
     model.messageHandler()->setLogLevel(0);
