@@ -47,12 +47,9 @@ private slots:
     void initTestCase() {
         QVERIFY(m_dir.isValid());
         m_project = m_dir.filePath("plate.cppproj");
-        const auto made = testing::runCli({"project", "new", "--sample", "flat-plate", "--start",
-                                           "0,0,0", "--criterion", "indirect", "-o", m_project},
-                                          300000);
-        QVERIFY2(made.status == 0, made.err.constData());
-        const auto planned = testing::runCli({"project", "run", m_project}, 300000);
-        QVERIFY2(planned.status == 0, planned.err.constData());
+        const QByteArray failed =
+            testing::writePlannedProject({"--sample", "flat-plate"}, m_project);
+        QVERIFY2(failed.isEmpty(), failed.constData());
     }
 
     void reportAfterAnEvaluationUsesItsSamples() {

@@ -32,8 +32,6 @@ using planning::HeatClass;
 
 namespace {
 
-using Run = geocover::testing::CliRun;
-
 constexpr std::array<HeatClass, 6> kClasses = {HeatClass::OutsideZone, HeatClass::Uncoverable,
                                                HeatClass::Uncovered,   HeatClass::Once,
                                                HeatClass::Twice,       HeatClass::ThreeOrMore};
@@ -92,14 +90,9 @@ private slots:
         gui::test::isolateSettings();
         QVERIFY(m_dir.isValid());
         const QString plate = gui::test::writeSampleStl(m_dir, "flat-plate");
-        const Run made =
-            geocover::testing::runCli({"project", "new", "--panel", plate, "--start", "0,0,0",
-                                       "--criterion", "indirect", "-o", path("plate.cppproj")},
-                                      300000);
-        QVERIFY2(made.status == 0, made.err.constData());
-        const Run planned =
-            geocover::testing::runCli({"project", "run", path("plate.cppproj")}, 300000);
-        QVERIFY2(planned.status == 0, planned.err.constData());
+        const QByteArray failed =
+            geocover::testing::writePlannedProject({"--panel", plate}, path("plate.cppproj"));
+        QVERIFY2(failed.isEmpty(), failed.constData());
     }
 
     void obliqueViewsAreQt3dAndMatchTheSoftwareOnes() {

@@ -48,12 +48,8 @@ private slots:
     void initTestCase() {
         QVERIFY(m_dir.isValid());
         const QString project = m_dir.filePath("plate.cppproj");
-        const auto made = testing::runCli({"project", "new", "--sample", "flat-plate", "--start",
-                                           "0,0,0", "--criterion", "indirect", "-o", project},
-                                          300000);
-        QVERIFY2(made.status == 0, made.err.constData());
-        const auto planned = testing::runCli({"project", "run", project}, 300000);
-        QVERIFY2(planned.status == 0, planned.err.constData());
+        const QByteArray failed = testing::writePlannedProject({"--sample", "flat-plate"}, project);
+        QVERIFY2(failed.isEmpty(), failed.constData());
         document::Document document;
         document.load(project);
         m_source = report::snapshotOf(document);

@@ -40,4 +40,18 @@ inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
     return runProgram(QStringLiteral(GEOCOVER_BIN_DIR "/geocover-cli"), args, timeoutMs);
 }
 
+/// A project planned as the report tests need it: `project new` on `panel` (e.g.
+/// {"--sample", "flat-plate"} or {"--panel", file}) with one indirect grid from the panel's
+/// top, then `project run`, written to `project`. What went wrong, or empty when it worked.
+inline QByteArray writePlannedProject(const QStringList& panel, const QString& project) {
+    const CliRun made =
+        runCli(QStringList{"project", "new"} + panel +
+                   QStringList{"--start", "0,0,0", "--criterion", "indirect", "-o", project},
+               300000);
+    if (made.status != 0)
+        return "project new: " + made.err;
+    const CliRun planned = runCli({"project", "run", project}, 300000);
+    return planned.status == 0 ? QByteArray() : "project run: " + planned.err;
+}
+
 } // namespace geocover::testing
