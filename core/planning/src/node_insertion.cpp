@@ -35,23 +35,40 @@ constexpr Expansion kExpansions[4] = {
 class NodeHash {
 public:
     explicit NodeHash(double cell) : m_cell(cell) {}
-    void insert(const Vec3& p, std::int32_t node) { m_cells[key(p, 0, 0, 0)].push_back(node); }
-    template <class Fn> void forNear(const Vec3& p, Fn&& fn) const {
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz)
-                    if (auto it = m_cells.find(key(p, dx, dy, dz)); it != m_cells.end())
+    void insert(const Vec3& p, std::int32_t node) {
+        m_cells[key(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()))].push_back(node);
+    }
+    /// Calls fn for every node closer than `radius` to p (and some farther): those of the cells
+    /// the cube of that half-width meets, 8 of them when radius <= cell / 2 (the overlap
+    /// rule's default) where the 27 about p's own cell were read before.
+    template <class Fn> void forNear(const Vec3& p, double radius, Fn&& fn) const {
+        // Widened by a little more than the rounding of the subtraction and the division, so
+        // that a node just inside the radius is never in a cell left out.
+        // At most the 27 cells about p's own (a radius beyond the cell: the rule's fraction
+        // above max / min step, which the hash's cell does not serve).
+        const double r = std::min(radius * (1.0 + 1e-12) + 1e-12 * p.cwiseAbs().maxCoeff(), m_cell);
+        if (!(r >= 0.0))
+            return;
+        std::array<std::int64_t, 3> lo, hi;
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = cellOf(p[a] - r);
+            hi[a] = cellOf(p[a] + r);
+        }
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+            for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+                for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+                    if (auto it = m_cells.find(key(x, y, z)); it != m_cells.end())
                         for (std::int32_t n : it->second)
                             fn(n);
     }
 
 private:
-    std::uint64_t key(const Vec3& p, int dx, int dy, int dz) const {
-        auto c = [this](double x, int d) {
-            return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / m_cell)) + d) &
-                   0x1FFFFF;
-        };
-        return (c(p.x(), dx) << 42) | (c(p.y(), dy) << 21) | c(p.z(), dz);
+    std::int64_t cellOf(double x) const {
+        return static_cast<std::int64_t>(std::floor(x / m_cell));
+    }
+    static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
+        const auto c = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1FFFFF; };
+        return (c(x) << 42) | (c(y) << 21) | c(z);
     }
     double m_cell;
     std::unordered_map<std::uint64_t, std::vector<std::int32_t>> m_cells;
@@ -143,7 +160,7 @@ public:
     bool overlapsSet(const Node& node) const {
         const double limit = m_options.selfOverlapFraction * std::min(m_ph, m_pv);
         bool overlaps = false;
-        m_hash.forNear(node.position, [&](std::int32_t other) {
+        m_hash.forNear(node.position, limit, [&](std::int32_t other) {
             const Node& o = m_nodes[static_cast<std::size_t>(other)];
             const int manhattan =
                 std::abs(o.index.i - node.index.i) + std::abs(o.index.j - node.index.j);
