@@ -121,12 +121,13 @@ void BM_InsertionRate(benchmark::State& state) {
     planning::InsertionOptions options; // pf 1.1, the path from each parent recorded
     if (state.range(1) >= 0)            // -1: the default, the whole front
         options.traceBatchParents = static_cast<std::size_t>(state.range(1));
-    std::size_t faces = 0, nodes = 0, traces = 0;
+    std::size_t faces = 0, nodes = 0, traces = 0, ahead = 0;
     for (auto _ : state) {
         const planning::InsertionResult r = planning::insertNodes(
             mesh, start, AlwaysContinue{}, planning::SavedNodeIndex{}, options);
         faces += r.stats.facesCrossed;
         traces += r.stats.traces;
+        ahead += r.stats.tracesAhead;
         nodes = r.nodes.size();
         benchmark::DoNotOptimize(r.nodes.data());
     }
@@ -136,6 +137,8 @@ void BM_InsertionRate(benchmark::State& state) {
         Counter(static_cast<double>(faces) / static_cast<double>(traces));
     state.counters["nodes"] = Counter(static_cast<double>(nodes));
     state.counters["mesh_tris"] = Counter(static_cast<double>(mesh.faceCount()));
+    // The share of the traces used that were walked ahead in batches.
+    state.counters["ahead"] = Counter(static_cast<double>(ahead) / static_cast<double>(traces));
 }
 
 void BM_PaperPreview(benchmark::State& state) {
