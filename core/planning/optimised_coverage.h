@@ -133,6 +133,8 @@ struct OptimiseResult {
     double greedyMs = 0.0, pruneMs = 0.0, localSearchMs = 0.0;
     double searchMs = 0.0;  ///< the neighbourhood search (in heuristicsMs too)
     double alignedMs = 0.0; ///< the plans seeded by each rim grid (in heuristicsMs too)
+    /// Rim grids that seeded a plan (fewer than the rim grids when the budget ran out first).
+    std::size_t rimPlans = 0;
     /// The coarser cover samples' model, and the plan's evaluation (and top-up) on the model.
     /// Every phase adds up to elapsedMs: beforeCallMs + coverModelMs + candidatesMs +
     /// heuristicsMs + exactMs + evaluationMs + boundMs, in that order (the bound last).

@@ -202,6 +202,8 @@ void unbudgetedSearch(OptimiseOptions& options) {
     }
     if (const char* sets = std::getenv("GEOCOVER_WINDOW_SETS"))
         options.search.windowSets = static_cast<std::size_t>(std::atoi(sets));
+    if (const char* seconds = std::getenv("GEOCOVER_WINDOW_S"))
+        options.search.windowTimeLimitS = std::atof(seconds);
     if (const char* most = std::getenv("GEOCOVER_WINDOW_CANDIDATES"))
         options.search.windowCandidates = static_cast<std::size_t>(std::atoi(most));
 }
@@ -217,6 +219,7 @@ void searchCounters(benchmark::State& state, const OptimiseResult& r) {
     state.counters["window_rows"] = static_cast<double>(r.search.windowRows);
     state.counters["cbc_s"] = r.search.solverSeconds;
     state.counters["elapsed_s"] = r.elapsedMs / 1000;
+    state.counters["rim_plans"] = static_cast<double>(r.rimPlans);
 }
 
 // The case: plan, gap fill and optimisation (optimiseCoverage from nothing: the geodesic

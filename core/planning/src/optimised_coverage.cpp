@@ -560,12 +560,27 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
             (!solution.reachedTarget || seeded.chosen.size() <= solution.chosen.size()))
             solution = std::move(seeded);
     }
+    // The wall seconds the budget leaves now (no budget: +inf), less a margin for what the
+    // call still does after the bound: returning frees the candidates' visible samples (32M
+    // entries at 1M samples, ~10 ms), so 1 % of the budget and 5 ms per million entries.
+    std::size_t entries = 0;
+    for (const auto& set : merged.sets)
+        entries += set.size();
+    const double margin = 0.01 * options.timeBudgetS + 5e-3 * static_cast<double>(entries) / 1e6;
+    const auto left = [&] {
+        return options.timeBudgetS > 0.0 ? options.timeBudgetS - margin - watch.elapsedS()
+                                         : std::numeric_limits<double>::infinity();
+    };
     // Each rim grid as a start of its own: its nodes, completed by lazy greedy and pruned; the
     // two smallest of these plans then get the 2-for-1 search (the costly part). A grid in
     // phase with the rims is rarely what greedy picks node by node (its rim nodes see less
-    // than an overhanging one), but as a whole it can need fewer.
+    // than an overhanging one), but as a whole it can need fewer. These plans are the optional
+    // part of the heuristics: once the budget is down to what the bound needs, the rest are
+    // skipped (at load 6-8 the stages before the bound ran the call to 5.5-9.5 s).
+    const auto spent = [&] { return left() < options.minBoundS; };
     std::vector<SetCoverSolution> fromRims;
-    for (std::size_t g = firstAligned; g < grids.size(); ++g) {
+    for (std::size_t g = firstAligned; g < grids.size() && !spent(); ++g) {
+        ++result.rimPlans;
         SetCoverSolution start;
         std::vector<std::uint8_t> covered(merged.weight.size(), 0);
         for (std::uint32_t c = 0; c < candidates.size(); ++c)
@@ -582,7 +597,7 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     }
     std::sort(fromRims.begin(), fromRims.end(),
               [](const auto& x, const auto& y) { return x.chosen.size() < y.chosen.size(); });
-    for (std::size_t k = 0; k < std::min<std::size_t>(fromRims.size(), 2); ++k) {
+    for (std::size_t k = 0; k < std::min<std::size_t>(fromRims.size(), 2) && !spent(); ++k) {
         SetCoverSolution improved = pruneCover(merged, swapImprove(merged, fromRims[k]));
         if (improved.reachedTarget &&
             (!solution.reachedTarget || improved.chosen.size() < solution.chosen.size()))
@@ -590,17 +605,6 @@ OptimiseResult optimiseCoverage(const CoverageModel& full, const StoppageCriteri
     }
     result.alignedMs = watch.lapMs();
     checkProgress(progress, 0.7);
-    // The wall seconds the budget leaves now (no budget: +inf), less a margin for what the
-    // call still does after the bound: returning frees the candidates' visible samples (32M
-    // entries at 1M samples, ~10 ms), so 1 % of the budget and 5 ms per million entries.
-    std::size_t entries = 0;
-    for (const auto& set : merged.sets)
-        entries += set.size();
-    const double margin = 0.01 * options.timeBudgetS + 5e-3 * static_cast<double>(entries) / 1e6;
-    const auto left = [&] {
-        return options.timeBudgetS > 0.0 ? options.timeBudgetS - margin - watch.elapsedS()
-                                         : std::numeric_limits<double>::infinity();
-    };
     result.beforeSearchViewpoints = solution.chosen.size();
     if (const double searchS =
             std::min(options.search.timeLimitS, options.searchShare * (left() - options.minBoundS));
