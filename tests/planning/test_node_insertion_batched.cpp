@@ -4,6 +4,7 @@
 // panel, with and without the walk layout (whose batches interleave the walks), under the
 // direct, indirect and no stopping rule, at several pf, with a saved set that rejects
 // candidates and with maxNodes caps, for batches of one parent to more than the front holds.
+// And the self-overlap rule's postcondition on grids that wrap round, by a scan of the plan.
 #include "geometry/panel_mesh.h"
 #include "geometry/surface_point.h"
 #include "neighbour_spacing.h"
@@ -175,6 +176,34 @@ private slots:
         QVERIFY(capped > 0);
         QVERIFY(ahead > 0);
         QVERIFY(comparisons > 100);
+    }
+
+    // The self-overlap rule's postcondition, checked by a scan: no node lies closer than its
+    // limit to a node inserted before it that is not its grid neighbour (a spatial hash that
+    // left out a cell the limit reaches would let one through), while some were rejected.
+    void overlapRuleHoldsOnWrappingGrids() {
+        for (const double fraction : {0.3, 0.5, 1.0, 1.6}) {
+            for (auto triangles :
+                 {testing::icosphere(1000, 3),
+                  testing::cylinderSheet(160, 2 * std::numbers::pi, 1000, 60, 40)}) {
+                const geometry::PanelMesh mesh(testing::makePanel(std::move(triangles))->mesh());
+                InsertionOptions options;
+                options.selfOverlapFraction = fraction;
+                options.camera.projectionFactor = 0.8;
+                const InsertionResult r =
+                    insertNodes(mesh, startOn(mesh, 7, 10.0), AlwaysContinue{}, {}, options);
+                QVERIFY(r.stats.rejectedOverlap > 0);
+                const double limit = fraction * std::min(options.camera.stepHorizontalMm(),
+                                                         options.camera.stepVerticalMm());
+                for (std::size_t k = 1; k < r.nodes.size(); ++k)
+                    for (std::size_t m = 0; m < k; ++m) {
+                        const Node &a = r.nodes[k], &b = r.nodes[m];
+                        const int manhattan =
+                            std::abs(a.index.i - b.index.i) + std::abs(a.index.j - b.index.j);
+                        QVERIFY(manhattan <= 1 || (a.position - b.position).norm() >= limit);
+                    }
+            }
+        }
     }
 
     void cancelledDuringABatchThrows() {
