@@ -190,6 +190,38 @@ TargetRow walkRow(const BenchResults& r, int batch) {
     return row;
 }
 
+// faces/s of bench_planning's insert/cylinder: node insertion over the same cylinder, `batch`
+// parents a trace call (-1 the whole front, the default; 0 one trace at a time).
+std::optional<double> insertionRate(const BenchResults& r, int cells, int batch) {
+    const QString run =
+        r.first("bench_planning",
+                QStringLiteral("^insert/cylinder/cells:%1/batch:%2(/|$)").arg(cells).arg(batch));
+    return r.value("bench_planning", run, "faces/s");
+}
+
+// Issue #18's tracing target from the product's own tracer: node insertion, which traces its
+// front in batches, at 2M against 20k (where it runs the same path: no walk layout's batches).
+TargetRow insertionRow(const BenchResults& r) {
+    TargetRow row;
+    row.what = QStringLiteral("Node insertion's tracing rate (the planners' tracer, the front "
+                              "in batches), 2M against 20k triangles (`bench_planning`, "
+                              "insert/cylinder)");
+    row.target = QStringLiteral("2M within 1.5 × of 20k");
+    const auto at20k = insertionRate(r, 100, -1);
+    const auto at2m = insertionRate(r, 1000, -1);
+    if (!at20k || !at2m) {
+        row.measured = kNotRun;
+        return row;
+    }
+    row.measured = QStringLiteral("%1 at 20k, %2 at 2M: %3 slower")
+                       .arg(formatRate(*at20k), formatRate(*at2m), formatRatio(*at20k / *at2m));
+    if (const auto single = insertionRate(r, 1000, 0))
+        row.measured += QStringLiteral(" (one trace at a time at 2M: %1, %2)")
+                            .arg(formatRate(*single), formatRatio(*at20k / *single));
+    row.status = status(*at20k <= 1.5 * *at2m);
+    return row;
+}
+
 // ---- coverage (bench_coverage) and travel (bench_travel) ----
 
 // targetMs 0: no target.
@@ -317,7 +349,7 @@ QList<TargetRow> targetRows(const BenchResults& r) {
          << previewRow(r, 10000, "~1M triangles, after load", 50);
     rows << geodesicRow(r, 10000, "~10k triangles") << geodesicRow(r, 100000, "~100k triangles")
          << geodesicRow(r, 1000000, "~1M triangles") << equalSizeRow(r);
-    rows << walkRow(r, 0) << walkRow(r, 64);
+    rows << walkRow(r, 0) << walkRow(r, 64) << insertionRow(r);
     rows << timedRow(r, "bench_coverage", "^BM_Coverage/1000000/400/",
                      "Coverage of 400 viewpoints on a 1M-triangle hemisphere, occlusion on "
                      "(`bench_coverage`; issue #18's target, #8's was < 1 s)",
