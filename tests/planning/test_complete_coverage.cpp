@@ -745,6 +745,10 @@ private slots:
         QCOMPARE(r.boundSteps, 1);
         QCOMPARE(r.boundStopReason, std::string("time"));
         QVERIFY(r.lowerBound > 0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        // The rim grids' plans are the optional part: a spent budget skips them, and the plan
+        // still reaches the target.
+        QCOMPARE(r.rimPlans, std::size_t(0));
+        QVERIFY(r.coverage.coverableCoverage >= options.targetCoverage);
         // A run that began before the call (the plugin's admissible zone): that time is spent
         // from the budget too — here an hour ago, so a 5 s budget leaves the bound nothing.
         QCOMPARE(r.beforeCallMs, 0.0);
@@ -767,11 +771,20 @@ private slots:
               r.boundStopReason.c_str());
         QVERIFY(std::abs(phases(r) - r.elapsedMs) <= 0.01 * r.elapsedMs + 0.5);
         QCOMPARE(r.boundBudgetS, options.boundTimeLimitS);
+        QVERIFY(r.rimPlans > 0); // the plate's four corners, along both rims, at each pf
         QVERIFY2(r.boundStopReason == "converged" || r.boundStopReason == "plan size reached" ||
                      r.boundStopReason == "step size exhausted",
                  r.boundStopReason.c_str());
         QVERIFY(r.boundSteps > 1);
         QVERIFY(r.lowerBound > 11.0 && r.lowerBound <= static_cast<double>(r.viewpoints));
+        // The neighbourhood search in the run: never a larger plan, the target still met.
+        options.searchShare = 0.5;
+        options.search.timeLimitS = 60;
+        const OptimiseResult searched = optimiseCoverage(model, criterion, {}, options);
+        QVERIFY(searched.search.windows > 0);
+        QVERIFY(searched.viewpoints <= searched.beforeSearchViewpoints);
+        QVERIFY(searched.coverage.coverableCoverage >= options.targetCoverage);
+        options.searchShare = 0;
         // Small enough for CLP: its LP, no dual (coarse samples, few candidates and time to
         // spare, so CLP finishes under a sanitizer too: half the bound's limit is CLP's).
         CoverageOptions coarse;
