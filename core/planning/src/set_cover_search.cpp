@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 namespace geocover::planning {
@@ -185,6 +186,74 @@ SetCoverProblem windowProblem(const Incumbent& inc, const Containing& containing
     return sub;
 }
 
+// The chosen sets by overlap, heaviest first (the window seeds of a round).
+std::vector<std::uint32_t> seedsByOverlap(const Incumbent& inc) {
+    std::vector<std::uint32_t> seeds;
+    std::vector<double> overlap(inc.p.sets.size(), 0.0);
+    for (std::uint32_t s = 0; s < inc.p.sets.size(); ++s)
+        if (inc.chosen[s]) {
+            seeds.push_back(s);
+            overlap[s] = inc.overlapOf(s);
+        }
+    std::stable_sort(seeds.begin(), seeds.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return overlap[a] > overlap[b]; });
+    return seeds;
+}
+
+// The window's problem solved by CBC in `seconds`: the sets (original indices) that replace
+// the window's, or nothing when CBC found no smaller choice.
+std::optional<std::vector<std::uint32_t>> solveWindow(const Incumbent& inc, SetCoverProblem sub,
+                                                      const std::vector<std::uint32_t>& candidates,
+                                                      std::size_t windowSize, double seconds,
+                                                      NeighbourhoodSearchStats& report) {
+    // A little above the window's share (not above all it can reach): CBC's tolerances on the
+    // target row must not let a solution through that the full problem refuses.
+    const double reachable = std::accumulate(sub.weight.begin(), sub.weight.end(), 0.0);
+    sub.target =
+        std::min(reachable, std::max(0.0, sub.target) * (1.0 + 2e-7) + 1e-12 * inc.p.target);
+    std::vector<std::uint32_t> kept;
+    const SetCoverProblem lean = withoutDominatedSets(mergeIdenticalElements(sub), &kept);
+    // The window's own sets as the incumbent, where they survived the dominance test (a
+    // dropped one lies in a kept set, which does at least as well).
+    SetCoverSolution start;
+    for (std::uint32_t k = 0; k < kept.size(); ++k)
+        if (inc.chosen[candidates[kept[k]]])
+            start.chosen.push_back(k);
+    start.coveredWeight = coveredWeight(lean, start.chosen);
+    start.reachedTarget = start.coveredWeight >= lean.target;
+    ++report.windows;
+    report.largestWindowSets = std::max(report.largestWindowSets, lean.sets.size());
+    report.windowRows = std::max(report.windowRows, lean.weight.size());
+    const auto began = std::chrono::steady_clock::now();
+    const SetCoverSolution found = exactCover(lean, start, seconds);
+    report.solverSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    report.optimalWindows += found.optimal ? 1 : 0;
+    if (!found.reachedTarget || found.chosen.size() >= windowSize)
+        return std::nullopt;
+    std::vector<std::uint32_t> replacement;
+    for (const std::uint32_t k : found.chosen)
+        replacement.push_back(candidates[kept[k]]);
+    return replacement;
+}
+
+// The window's sets exchanged for the replacement when the full problem still reaches its
+// target (else undone); says which.
+bool exchange(Incumbent& inc, const std::vector<std::uint32_t>& window,
+              const std::vector<std::uint32_t>& replacement) {
+    for (const std::uint32_t s : window)
+        inc.toggle(s, false);
+    for (const std::uint32_t s : replacement)
+        inc.toggle(s, true);
+    if (inc.covered >= inc.p.target * (1.0 - 1e-12))
+        return true;
+    for (const std::uint32_t s : replacement)
+        inc.toggle(s, false);
+    for (const std::uint32_t s : window)
+        inc.toggle(s, true);
+    return false;
+}
+
 } // namespace
 
 SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSolution solution,
@@ -201,28 +270,17 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
         return solution;
     const Containing containing(problem);
     Incumbent inc(problem, solution.chosen);
-    std::vector<std::uint32_t> stamp(problem.sets.size(), 0);
+    std::vector<std::uint32_t> stamp(problem.sets.size(), 0), candidates;
     Scratch scratch(problem.weight.size());
-    std::vector<std::uint32_t> candidates;
     std::uint32_t mark = 0;
     // A window's CBC run is cut to what is left; below this it is not worth starting one.
     constexpr double kShortestWindowS = 0.02;
     std::size_t windowSets = std::max<std::size_t>(2, options.windowSets);
     for (int round = 0; round < options.rounds; ++round) {
-        // Seeds: the chosen sets by overlap, heaviest first; a set already in a window this
-        // round seeds none, so the windows sweep the plan.
-        std::vector<std::uint32_t> seeds;
-        for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
-            if (inc.chosen[s])
-                seeds.push_back(s);
-        std::vector<double> overlap(problem.sets.size(), 0.0);
-        for (const std::uint32_t s : seeds)
-            overlap[s] = inc.overlapOf(s);
-        std::stable_sort(seeds.begin(), seeds.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return overlap[a] > overlap[b]; });
+        // A set already in a window this round seeds none, so the windows sweep the plan.
         std::vector<std::uint8_t> visited(problem.sets.size(), 0);
         bool improvedThisRound = false;
-        for (const std::uint32_t seed : seeds) {
+        for (const std::uint32_t seed : seedsByOverlap(inc)) {
             const double left = options.timeLimitS - elapsed();
             if (left < kShortestWindowS)
                 break;
@@ -232,50 +290,18 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
                 windowAround(inc, containing, seed, windowSets, stamp, ++mark);
             for (const std::uint32_t s : window)
                 visited[s] = 1;
-            SetCoverProblem sub = windowProblem(inc, containing, window, options.windowCandidates,
-                                                candidates, scratch, stamp, ++mark);
-            // A little above the window's share (not above all it can reach): CBC's tolerances
-            // on the target row must not let a solution through that the full problem refuses.
-            const double reachable = std::accumulate(sub.weight.begin(), sub.weight.end(), 0.0);
-            sub.target = std::min(reachable, std::max(0.0, sub.target) * (1.0 + 2e-7) +
-                                                 1e-12 * problem.target);
-            std::vector<std::uint32_t> kept;
-            const SetCoverProblem lean = withoutDominatedSets(mergeIdenticalElements(sub), &kept);
-            // The window's own sets as the incumbent, where they survived the dominance test
-            // (a dropped one lies in a kept set, which does at least as well).
-            SetCoverSolution start;
-            for (std::uint32_t k = 0; k < kept.size(); ++k)
-                if (inc.chosen[candidates[kept[k]]])
-                    start.chosen.push_back(k);
-            start.coveredWeight = coveredWeight(lean, start.chosen);
-            start.reachedTarget = start.coveredWeight >= lean.target;
-            ++report.windows;
-            report.largestWindowSets = std::max(report.largestWindowSets, lean.sets.size());
-            const double solveBegan = elapsed();
-            report.windowRows = std::max(report.windowRows, lean.weight.size());
-            const SetCoverSolution found = exactCover(
-                lean, start, std::min(options.windowTimeLimitS, options.timeLimitS - elapsed()));
-            report.optimalWindows += found.optimal ? 1 : 0;
-            report.solverSeconds += elapsed() - solveBegan;
-            if (!found.reachedTarget || found.chosen.size() >= window.size())
+            const auto replacement = solveWindow(
+                inc,
+                windowProblem(inc, containing, window, options.windowCandidates, candidates,
+                              scratch, stamp, ++mark),
+                candidates, window.size(), std::min(options.windowTimeLimitS, left), report);
+            if (!replacement || !exchange(inc, window, *replacement))
                 continue;
-            // The exchange, checked on the full problem (and undone if it ever misses).
-            for (const std::uint32_t s : window)
-                inc.toggle(s, false);
-            for (const std::uint32_t k : found.chosen)
-                inc.toggle(candidates[kept[k]], true);
-            if (inc.covered >= problem.target * (1.0 - 1e-12)) {
-                report.removed += window.size() - found.chosen.size();
-                ++report.improvedWindows;
-                improvedThisRound = true;
-                for (const std::uint32_t k : found.chosen)
-                    visited[candidates[kept[k]]] = 1;
-                continue;
-            }
-            for (const std::uint32_t k : found.chosen)
-                inc.toggle(candidates[kept[k]], false);
-            for (const std::uint32_t s : window)
-                inc.toggle(s, true);
+            report.removed += window.size() - replacement->size();
+            ++report.improvedWindows;
+            improvedThisRound = true;
+            for (const std::uint32_t s : *replacement)
+                visited[s] = 1;
         }
         report.rounds = round + 1;
         // The same windows would find nothing again: larger ones (when the plan has more).
