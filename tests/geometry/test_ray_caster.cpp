@@ -267,6 +267,34 @@ private slots:
         }
     }
 
+    // The point reported for a tie's winner lies on the ray, within the tolerance, when the
+    // winner is a needle whose tip only comes within the tolerance of the crossing: the face's
+    // point closest to the crossing, not its (u, v) clamped one after the other (which put it at
+    // the needle's far end, 50 mm away; found in review).
+    void aTiesNeedleReportsItsPointNearestTheRay() {
+        for (const double width : {1e-6, 2e-4}) {
+            const double gap = 1e-4, length = 50.0; // the tolerance here is about 1.7e-4 mm
+            TriangleMesh mesh;
+            mesh.positions = {{5.0, 5.0 + gap, 0.0},
+                              {5.0 + length, 5.0 + gap, 0.0},
+                              {5.0 + length, 5.0 + gap + width, 0.0},
+                              {0.0, 0.0, 0.0},
+                              {10.0, 0.0, 0.0},
+                              {10.0, 10.0, 0.0},
+                              {0.0, 10.0, 0.0}};
+            mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {3, 5, 6}};
+            for (const RayIndexLayout layout : kLayouts) {
+                const RayCaster caster(mesh, {layout});
+                const Vec3 above(5.0, 5.0, 30.0), down = Vec3(5.0, 5.0, 0.0) - above;
+                const auto hit = caster.intersect(above, down);
+                QVERIFY(hit.has_value());
+                QVERIFY2((hit->point - (above + hit->distance * down)).norm() < 1e-3,
+                         qPrintable(QString::number(hit->face)));
+                QVERIFY((hit->point - Vec3(5.0, 5.0, 0.0)).norm() < 1e-3);
+            }
+        }
+    }
+
     // Every layout answers every query the same, bit for bit, on a bumpy roof: slanted random
     // rays, rays straight down through vertices and slanted through edge midpoints (ties),
     // occlusion and closest points. Where one layout misses and the other hits, nothing is

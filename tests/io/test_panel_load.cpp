@@ -20,6 +20,12 @@
 // needle face's sharp corner reaches far out (faces 70-230 mm from the crossing were reported);
 // now a candidate must lie within the tolerance of the crossing. Which far faces the point
 // query's leaves happened to hold depended on the tree, so the Morton layout answered otherwise.
+//
+// A third, for 16 meshes' ray digests: the point and (u, v) reported for a winner whose crossing
+// lies beyond its boundary (a tie's face up to the tolerance away, or a crossing Embree's float
+// test put on the wrong side of an edge) are the face's point closest to the crossing where
+// clamping u, then v, would move them more than the tolerance (on a needle, the whole face's
+// length; aTiesNeedleReportsItsPointNearestTheRay in test_ray_caster). Faces are unchanged.
 #include "geometry/geodesic_trace.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
@@ -294,7 +300,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"3b923c166f6f11b2", "6b3814424eee9829", "c27eeee1688f7f3b", "6c14771d1f06d5f0",
           "792fd39287dca6e2"}},
         {"cylinder-cutouts 50k",
-         {"5143713cb08615ee", "db4f0de3f6367002", "11bffe5d719d356f", "31619ac2532fa6b3",
+         {"5143713cb08615ee", "db4f0de3f6367002", "11bffe5d719d356f", "e3797e2ddfb059ec",
           "6bc88c05318fd3a7"}},
         {"flat grid",
          {"8adea5f1ed5871b8", "c69b22d4e87adbe9", "9c7d57dda5a0eb4e", "6ab6938a89bd1fd6",
@@ -315,55 +321,55 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "c76c16f964534fc4",
           "2c387ca7496d9c1c"}},
         {"slivers raw",
-         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "62f48ac30e731eac",
+         {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "d26b8c46497e22fd",
           "e9f84f8263e865ce"}},
         {"slivers cleaned",
-         {"2cb397aea6784a9f", "f614071e51d2b3c6", "fba71ff188032f89", "f5f1dd3cd8063b99",
+         {"2cb397aea6784a9f", "f614071e51d2b3c6", "fba71ff188032f89", "ada0f04f23eed380",
           "926c0be585c0c5a9"}},
         {"fin raw (non-manifold)",
-         {"774e2ac4b6bb0cf2", "43d5d9bb364a3948", "8a3139db72bb395b", "00da8682353e3610",
+         {"774e2ac4b6bb0cf2", "43d5d9bb364a3948", "8a3139db72bb395b", "8080982fd1375a2c",
           "6395da888ecf6021"}},
         {"fin cleaned",
-         {"677d302cd47c8291", "a4e98df06cde67a6", "8a3139db72bb395b", "00da8682353e3610",
+         {"677d302cd47c8291", "a4e98df06cde67a6", "8a3139db72bb395b", "8080982fd1375a2c",
           "6395da888ecf6021"}},
         {"flipped raw",
-         {"70412144dc9e45f9", "15cc72a0618024ea", "dcb79e0959ddc968", "1219f2ba870a27bd",
+         {"70412144dc9e45f9", "15cc72a0618024ea", "dcb79e0959ddc968", "f3cc0b771466745a",
           "ba79251f979de071"}},
         {"flipped cleaned",
-         {"33b396ea9b1826fc", "4772e61e34030c49", "e117a16fb0ce7288", "27c9ecf66d7fcc48",
+         {"33b396ea9b1826fc", "4772e61e34030c49", "e117a16fb0ce7288", "96cf76ddde4a207f",
           "489757b754b323a8"}},
         {"flipped through STL",
-         {"e5f8e2a29005b015", "4772e61e34030c49", "6664c2c4f37db82a", "cb440065f2e0fe64",
+         {"e5f8e2a29005b015", "4772e61e34030c49", "6664c2c4f37db82a", "8c0f3803b85ae2a2",
           "8999171187786093"}},
         {"fin through STL",
-         {"5368bb176f18079c", "a4e98df06cde67a6", "368a1244670a6644", "036eb4a06a4a2fb8",
+         {"5368bb176f18079c", "a4e98df06cde67a6", "368a1244670a6644", "bdd97ef6af79b170",
           "ef60b5f257a13f61"}},
         {"sphere in metres",
          {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
           "bc6d135e8c245eef"}},
         {"real wing (metres)",
-         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "70abec0bdeb9c360",
+         {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "2647623301a56474",
           "d69d73e3fa37bebf"}},
         {"real wing (mm)",
-         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "eb6ad67807051f40",
+         {"cc25e2f85e8cfd3e", "5b6e85c930acc79a", "9f99b0611373a486", "965975dd4a58d0c3",
           "f34b2ce3e827bb99"}},
         {"real sphere",
          {"392a20c0693618ff", "6e9b1ed6277fbe48", "0ead2c5b188e4975", "5c0574c01d188d2e",
           "a5fbf8cfa5e83a5c"}},
         {"real wing body",
-         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "f483d17306f259e7",
+         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "87b089e3e3e8143e",
           "62ee05ffd68fc072"}},
         {"sample cylinder-cutouts",
          {"779dfd6bb1c8a2b3", "9db54c50e1577aa0", "2fa2fe854fa6930f", "449bffe419daf38c",
           "786fd01a84451186"}},
         {"sample cylinder-cutouts-concave",
-         {"21c0afa0aa883ca2", "036218c968c7ed05", "362ec99b573bda27", "d3d13358dabec3f0",
+         {"21c0afa0aa883ca2", "036218c968c7ed05", "362ec99b573bda27", "ddf3024ab39917a2",
           "7af9570493c20590"}},
         {"sample octant",
-         {"e1de39874770c9ed", "04427880e8be9ebc", "6623d5ea1460650a", "6f867dcc97c5e2ea",
+         {"e1de39874770c9ed", "04427880e8be9ebc", "6623d5ea1460650a", "77bde9ab6c037241",
           "d7fafbe157ea329f"}},
         {"sample octant-concave",
-         {"c3a8acca5c049428", "e675ee0cd859db32", "96b9bbe14c285cee", "defc6a51542aeb21",
+         {"c3a8acca5c049428", "e675ee0cd859db32", "96b9bbe14c285cee", "14ce1c7045d5372c",
           "46b8adb46cbfaa16"}},
         {"sample hemisphere",
          {"863cb0b046f1fa4e", "d7acc08efe5cfe6e", "4a5faf0f0d88a6b8", "266ffcfdec3edcc6",
@@ -372,7 +378,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"4ebf4db082e319f8", "5e9b1f2cb0d1cafd", "80123670b472caa8", "aeaa71acc0cb78f4",
           "bc327008319f3a91"}},
         {"sample saddle",
-         {"c0bf8623f440e339", "f13d434275b7b2b4", "71f11c46b4916826", "a0b925384469adc3",
+         {"c0bf8623f440e339", "f13d434275b7b2b4", "71f11c46b4916826", "0bbc4211b19c404b",
           "435c53a3e78aed76"}},
         {"sample flat-plate",
          {"e694d12d1c2e7d34", "85612220bea66fc7", "523a6db9c82f1c84", "2357529d286f050e",
@@ -429,9 +435,9 @@ void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
             const RayCaster other(panel.mesh(), {layout});
             int rays = 0, slips = 0, different = 0;
             auto compareRay = [&](const Vec3& origin, const Vec3& target) {
-                const Vec3 dir = (target - origin).normalized();
-                const auto want = reference.intersect(origin, dir);
-                const auto got = other.intersect(origin, dir);
+                const Vec3 towards = (target - origin).normalized();
+                const auto want = reference.intersect(origin, towards);
+                const auto got = other.intersect(origin, towards);
                 ++rays;
                 if (want.has_value() != got.has_value() ||
                     (want && std::abs(want->distance - got->distance) > slack)) {
@@ -441,8 +447,8 @@ void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
                 const double length = (target - origin).norm() * 0.999;
                 different += want && (got->face != want->face || got->u != want->u ||
                                       got->v != want->v || got->distance != want->distance);
-                different +=
-                    other.occluded(origin, dir, length) != reference.occluded(origin, dir, length);
+                different += other.occluded(origin, towards, length) !=
+                             reference.occluded(origin, towards, length);
             };
             auto compareClosest = [&](const Vec3& p) {
                 const ClosestPoint want = reference.closestPoint(p);

@@ -8,6 +8,8 @@
 #include <cfloat>
 #include <cmath>
 #include <embree3/rtcore.h>
+#include <stdexcept>
+#include <string>
 
 namespace geocover::geometry {
 namespace {
@@ -234,16 +236,25 @@ struct RayCaster::Impl {
     Settled settleTie(const Vec3& o, const Vec3& dir, std::int32_t face, double t, double tNear,
                       double tFar) const;
 
-    // Exact ray–plane distance of the hit triangle in double (x, the ray against hit.face):
-    // Embree's float answer is only good to ~1e-7 of the scene size.
-    bool refine(const FaceCrossing& x, RayHit& hit) const {
+    // Exact ray–plane distance of the hit triangle in double (x, the ray against hit.face from
+    // o along dir): Embree's float answer is only good to ~1e-7 of the scene size.
+    bool refine(const FaceCrossing& x, const Vec3& o, const Vec3& dir, RayHit& hit) const {
         if (!x.solved)
             return false;
-        // Clamp into the triangle: the hit is known to be on it, only rounding may push it out.
         const Vec3 a = corner(hit.face, 0), b = corner(hit.face, 1), c = corner(hit.face, 2);
+        hit.distance = x.t;
+        // A crossing outside its face only by rounding is clamped into it. A tie's winner may
+        // lie up to the tolerance beyond its boundary, where clamping u then v is no projection
+        // (on a needle it moved the point along the whole face, tens of millimetres): there the
+        // face's point closest to the crossing is taken.
         hit.u = std::clamp(x.u, 0.0, 1.0);
         hit.v = std::clamp(x.v, 0.0, 1.0 - hit.u);
-        hit.distance = x.t;
+        const Vec3 crossing = o + x.t * dir;
+        if ((a + hit.u * (b - a) + hit.v * (c - a) - crossing).norm() > tolerance(o, x.t)) {
+            const Eigen::Vector2d uv = closestOnTriangle(crossing, a, b, c);
+            hit.u = uv[0];
+            hit.v = uv[1];
+        }
         hit.point = a + hit.u * (b - a) + hit.v * (c - a);
         return true;
     }
@@ -333,6 +344,14 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     rtcAttachGeometry(m_impl->scene, geometry);
     rtcReleaseGeometry(geometry);
     rtcCommitScene(m_impl->scene);
+    // Embree reports a failed build (out of memory, say) only through the device's error code,
+    // leaving an empty scene that every ray misses: say so instead of answering "not seen".
+    if (const RTCError error = rtcGetDeviceError(device); error != RTC_ERROR_NONE) {
+        rtcReleaseScene(m_impl->scene);
+        m_impl->scene = nullptr;
+        throw std::runtime_error("Embree could not build the ray index (error " +
+                                 std::to_string(static_cast<int>(error)) + ")");
+    }
 }
 
 RayCaster::~RayCaster() {
@@ -374,7 +393,7 @@ std::optional<RayHit> RayCaster::intersect(const Vec3& origin, const Vec3& direc
         origin, dir, static_cast<std::int32_t>(rh.hit.primID), rh.ray.tfar, tNear, tFar);
     RayHit hit;
     hit.face = settled.face;
-    if (!m_impl->refine(settled.crossing, hit)) {
+    if (!m_impl->refine(settled.crossing, origin, dir, hit)) {
         hit.u = rh.hit.u;
         hit.v = rh.hit.v;
         hit.distance = rh.ray.tfar;
