@@ -61,6 +61,7 @@ struct NeighbourhoodSearchOptions {
 };
 struct NeighbourhoodSearchStats {
     int windows = 0, improvedWindows = 0, optimalWindows = 0, rounds = 0;
+    int slackWindows = 0; ///< exchanges of as many sets covering more (a plateau move)
     std::size_t removed = 0;                   ///< sets saved in all
     std::size_t largestWindowSets = 0;         ///< candidates of the largest window problem
     std::size_t windowRows = 0;                ///< merged rows of the largest window problem
@@ -171,8 +172,9 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
 
 /// The exact optimum by branch and cut (CBC) within the time limit, started from `incumbent`.
 /// Not optimal within the limit: the best solution found (never worse than the incumbent).
+/// `mostCovered`: of the fewest sets, one covering the most weight (a secondary objective).
 SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSolution& incumbent,
-                            double timeLimitS = 10.0);
+                            double timeLimitS = 10.0, bool mostCovered = false);
 
 /// Weight of the union of the chosen sets (elements in `covered` counted once as well).
 double coveredWeight(const SetCoverProblem& problem, const std::vector<std::uint32_t>& chosen);

@@ -215,6 +215,7 @@ void searchCounters(benchmark::State& state, const OptimiseResult& r) {
     state.counters["windows"] = r.search.windows;
     state.counters["windows_better"] = r.search.improvedWindows;
     state.counters["windows_optimal"] = r.search.optimalWindows;
+    state.counters["windows_slack"] = r.search.slackWindows;
     state.counters["window_cands"] = static_cast<double>(r.search.largestWindowSets);
     state.counters["window_rows"] = static_cast<double>(r.search.windowRows);
     state.counters["cbc_s"] = r.search.solverSeconds;

@@ -341,6 +341,25 @@ private slots:
             }
         }
         QVERIFY(improvedSomewhere > 0); // the small windows do exchange sets
+        // exactCover's secondary objective: of the fewest sets, the most covered weight.
+        for (int trial = 0; trial < 20; ++trial) {
+            const SetCoverProblem p = randomProblem(rng, 9, 14, 0.6);
+            const std::size_t optimum = bruteForce(p);
+            double most = 0;
+            for (std::uint32_t mask = 0; mask < (1u << p.sets.size()); ++mask) {
+                std::vector<std::uint32_t> chosen;
+                for (std::uint32_t s = 0; s < p.sets.size(); ++s)
+                    if (mask & (1u << s))
+                        chosen.push_back(s);
+                if (chosen.size() == optimum)
+                    most = std::max(most, coveredWeight(p, chosen));
+            }
+            const SetCoverSolution best = exactCover(p, lazyGreedyCover(p), 30.0, true);
+            QVERIFY(best.optimal);
+            QCOMPARE(best.chosen.size(), optimum);
+            QVERIFY2(best.coveredWeight >= most * (1 - 1e-9),
+                     qPrintable(QString("%1 < %2").arg(best.coveredWeight).arg(most)));
+        }
         // A solution short of the target is returned as it is.
         const SetCoverProblem p = randomProblem(rng, 6, 10, 1.0);
         SetCoverSolution shortOf;

@@ -18,7 +18,9 @@ namespace geocover::planning {
 namespace {
 
 // The model of the problem in `solver`; x columns first, then y.
-void loadModel(const SetCoverProblem& p, OsiClpSolverInterface& solver) {
+// `slackPrice` > 0: each counted element's y earns that much per unit of its (scaled) weight,
+// less than half a set in all, so among the fewest sets the one covering most is preferred.
+void loadModel(const SetCoverProblem& p, OsiClpSolverInterface& solver, double slackPrice = 0.0) {
     const int nx = static_cast<int>(p.sets.size());
     const int ny = static_cast<int>(p.weight.size());
     const double scale = p.target > 0.0 ? 1.0 / p.target : 1.0;
@@ -51,6 +53,9 @@ void loadModel(const SetCoverProblem& p, OsiClpSolverInterface& solver) {
     std::vector<double> colHi(static_cast<std::size_t>(nx + ny), 1.0);
     std::vector<double> obj(static_cast<std::size_t>(nx + ny), 0.0);
     std::fill(obj.begin(), obj.begin() + nx, 1.0);
+    for (int e = 0; e < ny; ++e)
+        obj[static_cast<std::size_t>(nx + e)] =
+            -slackPrice * p.weight[static_cast<std::size_t>(e)] * scale;
     solver.loadProblem(matrix, colLo.data(), colHi.data(), obj.data(), rowLo.data(), rowHi.data());
     solver.messageHandler()->setLogLevel(0);
     solver.getModelPtr()->messageHandler()->setLogLevel(0);
@@ -222,13 +227,17 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
 }
 
 SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSolution& incumbent,
-                            double timeLimitS) {
+                            double timeLimitS, bool mostCovered) {
     SetCoverSolution best = incumbent;
     best.optimal = false;
     if (problem.sets.empty())
         return best;
     OsiClpSolverInterface solver;
-    loadModel(problem, solver);
+    double total = 0.0;
+    for (const double w : problem.weight)
+        total += w;
+    const double scaledTotal = problem.target > 0.0 ? total / problem.target : total;
+    loadModel(problem, solver, mostCovered && scaledTotal > 0.0 ? 0.4 / scaledTotal : 0.0);
     const int nx = static_cast<int>(problem.sets.size());
     const int ny = static_cast<int>(problem.weight.size());
     for (int s = 0; s < nx; ++s)
@@ -248,8 +257,10 @@ SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSoluti
             for (const std::uint32_t e : problem.sets[s])
                 start[static_cast<std::size_t>(nx) + e] = 1.0;
         }
-        model.setBestSolution(start.data(), nx + ny, static_cast<double>(incumbent.chosen.size()),
-                              true);
+        double value = static_cast<double>(incumbent.chosen.size()); // its objective
+        for (int c = nx; c < nx + ny; ++c)
+            value += solver.getObjCoefficients()[c] * start[static_cast<std::size_t>(c)];
+        model.setBestSolution(start.data(), nx + ny, value, true);
     }
     model.branchAndBound();
     const double* x = model.bestSolution();

@@ -225,11 +225,16 @@ std::optional<std::vector<std::uint32_t>> solveWindow(const Incumbent& inc, SetC
     report.largestWindowSets = std::max(report.largestWindowSets, lean.sets.size());
     report.windowRows = std::max(report.windowRows, lean.weight.size());
     const auto began = std::chrono::steady_clock::now();
-    const SetCoverSolution found = exactCover(lean, start, seconds);
+    const SetCoverSolution found = exactCover(lean, start, seconds, true);
     report.solverSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     report.optimalWindows += found.optimal ? 1 : 0;
-    if (!found.reachedTarget || found.chosen.size() >= windowSize)
+    // Fewer sets, or as many covering more (slack the next windows can spend).
+    const bool fewer = found.chosen.size() < windowSize;
+    const bool slack = found.chosen.size() == windowSize && start.reachedTarget &&
+                       start.chosen.size() == windowSize &&
+                       found.coveredWeight > start.coveredWeight * (1.0 + 1e-9);
+    if (!found.reachedTarget || !(fewer || slack))
         return std::nullopt;
     std::vector<std::uint32_t> replacement;
     for (const std::uint32_t k : found.chosen)
@@ -298,6 +303,10 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
             if (!replacement || !exchange(inc, window, *replacement))
                 continue;
             report.removed += window.size() - replacement->size();
+            if (replacement->size() == window.size()) {
+                ++report.slackWindows;
+                continue;
+            }
             ++report.improvedWindows;
             improvedThisRound = true;
             for (const std::uint32_t s : *replacement)
