@@ -11,6 +11,7 @@
 #include "test_meshes.h"
 #include "traced_coverage.h"
 
+#include <Eigen/Geometry>
 #include <QTest>
 #include <cmath>
 #include <memory>
@@ -36,6 +37,15 @@ TriangleMesh vee(double w, int n, double slope) {
     TriangleMesh m = testing::plate(-w, w, -w, w, n, n);
     for (Vec3& p : m.positions)
         p.z() = slope * std::abs(p.x());
+    return m;
+}
+
+// The mesh turned and shifted by a fixed, arbitrary rigid motion.
+TriangleMesh moved(TriangleMesh m) {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(0.7, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+    for (Vec3& p : m.positions)
+        p = turn * p + Vec3(123.4, -56.7, 890.1);
     return m;
 }
 
@@ -90,17 +100,25 @@ private slots:
         struct Case {
             const char* name;
             TriangleMesh mesh;
+            CoverageOptions options;
         };
+        CoverageOptions flipped;
+        flipped.flipOuterSide = true;
         std::vector<Case> cases;
-        cases.push_back({"hemisphere", samples::makeSample("hemisphere", {0.0, 1.0})});
-        cases.push_back({"plate", testing::plate(0, 1000, 0, 600, 40, 24)});
-        cases.push_back({"ridge", vee(400, 20, -0.5)});
+        cases.push_back({"hemisphere", samples::makeSample("hemisphere", {0.0, 1.0}), {}});
+        cases.push_back({"plate", testing::plate(0, 1000, 0, 600, 40, 24), {}});
+        cases.push_back({"ridge", vee(400, 20, -0.5), {}});
         // Folded towards the cameras, but by a slope jump of 0.005 along 20 edges: K = 0.1,
         // under half the 0.5 of the 60° incidence limit, so no ray can meet the other side.
-        cases.push_back({"shallow valley", vee(400, 20, 0.0025)});
+        cases.push_back({"shallow valley", vee(400, 20, 0.0025), {}});
+        // The other side inspected: the plate's underside, a valley seen from below (a ridge).
+        cases.push_back({"plate, flipped", testing::plate(0, 1000, 0, 600, 40, 24), flipped});
+        cases.push_back({"valley from below", vee(400, 20, 0.5), flipped});
+        // Moved off the axes: its straight rims' vertices turn by rounding either way.
+        cases.push_back({"plate, moved", moved(testing::plate(0, 1000, 0, 600, 40, 24)), {}});
         for (Case& c : cases) {
             const auto mesh = panel(std::move(c.mesh));
-            const CoverageModel model(*mesh, cam);
+            const CoverageModel model(*mesh, cam, c.options);
             QVERIFY2(model.occlusionFree(), c.name);
             const std::size_t seen = compareWithRays(model);
             QVERIFY2(seen > 1000, qPrintable(QString("%1: %2").arg(c.name).arg(seen)));
@@ -138,6 +156,7 @@ private slots:
         cases.push_back({"both sides", testing::plate(0, 1000, 0, 600, 40, 24), both});
         cases.push_back({"grazing limit", testing::plate(0, 1000, 0, 600, 40, 24), wide});
         cases.push_back({"no occlusion", testing::plate(0, 1000, 0, 600, 40, 24), off});
+        cases.push_back({"ridge from below", vee(400, 20, -0.5), inside});
         for (Case& c : cases) {
             const auto mesh = panel(std::move(c.mesh));
             const CoverageModel model(*mesh, cam, c.options);

@@ -12,8 +12,9 @@
 #include <oneapi/tbb/parallel_reduce.h>
 #include <vector>
 
-// The proof. Let m be a unit direction, (e1, e2, m) a right-handed frame, P(x) = (x·e1, x·e2)
-// the projection along m and z(x) = x·m the height. Suppose
+// The proof. Let m be a unit direction, e1, e2 unit vectors with e1 × e2 = side·m (so that a
+// face's winding, whose normal times `side` is the inspected side's, projects with its own
+// orientation), P(x) = (x·e1, x·e2) the projection along m and z(x) = x·m the height. Suppose
 //  (1) every face's normal on the inspected side, ν, has ν·m > 0: each face projects onto a
 //      triangle of positive orientation;
 //  (2) the mesh has no non-manifold edge, so every interior edge is used once in each
@@ -67,7 +68,10 @@ bool chooseFrame(const geometry::PanelMesh& mesh, double side, Frame& frame) {
     frame.m = sum.normalized();
     const Vec3 helper = std::abs(frame.m.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     frame.e1 = (helper - helper.dot(frame.m) * frame.m).normalized();
-    frame.e2 = frame.m.cross(frame.e1);
+    // e1 × e2 = side·m: seen from the inspected side, faces project counter-clockwise (left of
+    // their half-edges) whichever way the mesh's winding points. (A right-handed frame about m
+    // made every face clockwise on the flipped side, and no flipped panel was ever proved.)
+    frame.e2 = side * frame.m.cross(frame.e1);
     return true;
 }
 
@@ -176,7 +180,13 @@ bool convexOutline(const geometry::PanelMesh& mesh, const Frame& frame) {
         const double ax = frame.x(q) - frame.x(p), ay = frame.y(q) - frame.y(p);
         const double bx = frame.x(r) - frame.x(q), by = frame.y(r) - frame.y(q);
         const double cross = ax * by - ay * bx, dot = ax * bx + ay * by;
-        if (cross < 0.0 || (cross == 0.0 && !(dot > 0.0))) // a right turn, a reversal, a repeat
+        // A right turn, a reversal or a repeat. A straight edge cut into several boundary edges
+        // turns by rounding, either way, once it is not axis-aligned: a right turn of at most
+        // 1e-12 (relative) counts as straight. The outline then differs from a convex one by
+        // under 1e-12 of an edge's length, far inside the rays' clearance (a tenth of their
+        // offset, itself 1e-5 of the panel's diagonal).
+        const double lengths = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+        if (cross < -1e-12 * lengths || (!(cross > 0.0) && !(dot > 0.0)))
             return false;
         turning += std::atan2(cross, dot);
     }
