@@ -61,6 +61,15 @@ void loadModel(const SetCoverProblem& p, OsiClpSolverInterface& solver, double s
     solver.getModelPtr()->messageHandler()->setLogLevel(0);
 }
 
+// CLP's own limit on a solve: its wall clock as well as its CPU clock (summed over the process's
+// threads, so it runs out early while others work), and never zero or negative, which CLP
+// reads as no limit at all.
+void limitClp(OsiClpSolverInterface& solver, double seconds) {
+    const double limit = std::max(seconds, 1e-3);
+    solver.getModelPtr()->setMaximumSeconds(limit);
+    solver.getModelPtr()->setMaximumWallSeconds(limit);
+}
+
 } // namespace
 
 double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS) {
@@ -68,7 +77,7 @@ double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS) {
         return problem.target > 0.0 ? -1.0 : 0.0;
     OsiClpSolverInterface solver;
     loadModel(problem, solver);
-    solver.getModelPtr()->setMaximumSeconds(timeLimitS);
+    limitClp(solver, timeLimitS);
     solver.setHintParam(OsiDoPresolveInInitial, true, OsiHintDo);
     solver.setHintParam(OsiDoDualInInitial, true, OsiHintDo);
     solver.initialSolve();
@@ -243,7 +252,7 @@ SetCoverSolution exactCover(const SetCoverProblem& problem, const SetCoverSoluti
     for (int s = 0; s < nx; ++s)
         solver.setInteger(s);
     // The root LP too (CBC's limit is checked between its own steps only).
-    solver.getModelPtr()->setMaximumSeconds(timeLimitS);
+    limitClp(solver, timeLimitS);
     CbcModel model(solver);
     model.setLogLevel(0);
     model.messageHandler()->setLogLevel(0);

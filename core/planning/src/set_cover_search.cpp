@@ -295,11 +295,15 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
                 windowAround(inc, containing, seed, windowSets, stamp, ++mark);
             for (const std::uint32_t s : window)
                 visited[s] = 1;
-            const auto replacement = solveWindow(
-                inc,
-                windowProblem(inc, containing, window, options.windowCandidates, candidates,
-                              scratch, stamp, ++mark),
-                candidates, window.size(), std::min(options.windowTimeLimitS, left), report);
+            SetCoverProblem sub = windowProblem(inc, containing, window, options.windowCandidates,
+                                                candidates, scratch, stamp, ++mark);
+            // What is left once the window's problem is built, which takes time too.
+            const double solveS =
+                std::min(options.windowTimeLimitS, options.timeLimitS - elapsed());
+            if (solveS < kShortestWindowS)
+                break;
+            const auto replacement =
+                solveWindow(inc, std::move(sub), candidates, window.size(), solveS, report);
             if (!replacement || !exchange(inc, window, *replacement))
                 continue;
             report.removed += window.size() - replacement->size();
@@ -320,15 +324,18 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
             windowSets += windowSets / 2;
         }
     }
-    solution.chosen.clear();
+    report.seconds = elapsed();
+    if (report.removed == 0 && report.slackWindows == 0)
+        return solution; // nothing exchanged: the plan as it came
+    SetCoverSolution searched;
     for (std::uint32_t s = 0; s < problem.sets.size(); ++s)
         if (inc.chosen[s])
-            solution.chosen.push_back(s);
-    solution.coveredWeight = coveredWeight(problem, solution.chosen);
-    solution.reachedTarget = solution.coveredWeight >= problem.target * (1.0 - 1e-12);
-    solution.optimal = false;
-    report.seconds = elapsed();
-    return solution;
+            searched.chosen.push_back(s);
+    searched.coveredWeight = coveredWeight(problem, searched.chosen);
+    searched.reachedTarget = searched.coveredWeight >= problem.target * (1.0 - 1e-12);
+    // The exchanges were taken on the running total; recounted from scratch it could in theory
+    // fall short by rounding, and then the plan as it came is the answer.
+    return searched.reachedTarget ? searched : solution;
 }
 
 } // namespace geocover::planning
