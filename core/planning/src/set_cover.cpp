@@ -1,5 +1,7 @@
 #include "planning/set_cover.h"
 
+#include "seconds_since.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -706,9 +708,7 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
                             int maxIterations, std::vector<double>* multipliers,
                             LagrangianStats* stats, int raisePasses) {
     const auto began = std::chrono::steady_clock::now();
-    const auto secondsSince = [](std::chrono::steady_clock::time_point t) {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-    };
+    using detail::secondsSince;
     LagrangianStats local;
     LagrangianStats& report = stats ? *stats : local;
     report = {};

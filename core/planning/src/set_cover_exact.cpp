@@ -2,6 +2,7 @@
 // (CBC) for the optimum. Columns x_s (candidate s chosen) and y_e (element e counted); rows
 // y_e − Σ_{s ∋ e} x_s ≤ 0 and Σ w_e·y_e ≥ target. Weights are scaled so the target is 1.
 #include "planning/set_cover.h"
+#include "seconds_since.h"
 
 #include <CbcModel.hpp>
 #include <ClpSimplex.hpp>
@@ -102,9 +103,6 @@ double setCoverLowerBound(const SetCoverProblem& problem, double timeLimitS) {
 double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptions& options,
                          PackingBoundStats* stats) {
     const auto began = std::chrono::steady_clock::now();
-    const auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    };
     PackingBoundStats local;
     PackingBoundStats& report = stats ? *stats : local;
     report = {};
@@ -167,7 +165,7 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
             lambda[e] = static_cast<double>(m) + 1.0;
     report.stopReason = "solves";
     for (int solve = 0; solve < options.maxSolves; ++solve) {
-        const double left = options.timeLimitS - elapsed();
+        const double left = options.timeLimitS - detail::secondsSince(began);
         if (solve > 0 && left <= 0.0) {
             report.stopReason = "time";
             break;
@@ -216,7 +214,7 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
         const double slope = leftOut - (total - 1.0);
         if (options.log)
             options.log(solve, mu, lp.objectiveValue() - mu * (total - 1.0), value, slope,
-                        elapsed(), lp.status());
+                        detail::secondsSince(began), lp.status());
         if (slope > 0.0)
             lo = mu;
         else
@@ -231,7 +229,7 @@ double packingLowerBound(const SetCoverProblem& problem, const PackingBoundOptio
         } else
             mu = std::sqrt(lo * hi);
     }
-    report.seconds = elapsed();
+    report.seconds = detail::secondsSince(began);
     return best;
 }
 

@@ -3,6 +3,7 @@
 // of the problem solved exactly by CBC under a short time limit. A k-for-(k − j) exchange of any
 // shape inside the window, where the 2-for-1 search only tries pairs against one candidate.
 #include "planning/set_cover.h"
+#include "seconds_since.h"
 
 #include <algorithm>
 #include <chrono>
@@ -265,9 +266,6 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
                                      const NeighbourhoodSearchOptions& options,
                                      NeighbourhoodSearchStats* stats) {
     const auto began = std::chrono::steady_clock::now();
-    const auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    };
     NeighbourhoodSearchStats local;
     NeighbourhoodSearchStats& report = stats ? *stats : local;
     report = {};
@@ -286,7 +284,7 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
         std::vector<std::uint8_t> visited(problem.sets.size(), 0);
         bool improvedThisRound = false;
         for (const std::uint32_t seed : seedsByOverlap(inc)) {
-            const double left = options.timeLimitS - elapsed();
+            const double left = options.timeLimitS - detail::secondsSince(began);
             if (left < kShortestWindowS)
                 break;
             if (!inc.chosen[seed] || visited[seed])
@@ -298,8 +296,8 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
             SetCoverProblem sub = windowProblem(inc, containing, window, options.windowCandidates,
                                                 candidates, scratch, stamp, ++mark);
             // What is left once the window's problem is built, which takes time too.
-            const double solveS =
-                std::min(options.windowTimeLimitS, options.timeLimitS - elapsed());
+            const double solveS = std::min(options.windowTimeLimitS,
+                                           options.timeLimitS - detail::secondsSince(began));
             if (solveS < kShortestWindowS)
                 break;
             const auto replacement =
@@ -324,7 +322,7 @@ SetCoverSolution neighbourhoodSearch(const SetCoverProblem& problem, SetCoverSol
             windowSets += windowSets / 2;
         }
     }
-    report.seconds = elapsed();
+    report.seconds = detail::secondsSince(began);
     if (report.removed == 0 && report.slackWindows == 0)
         return solution; // nothing exchanged: the plan as it came
     SetCoverSolution searched;
