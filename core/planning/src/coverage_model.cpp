@@ -336,10 +336,10 @@ CoverageModel::CoverageModel(const geometry::PanelMesh& mesh, const CameraModel&
     d.sampleRays = d.rays;
     if (d.rays && !options.bothSides && samplesCannotBeHidden(d))
         d.sampleRays = nullptr;
-    d.probe.assign(d.samples.size(), detail::kUnknown);
-    for (std::size_t f = 0; f < mesh.faceCount(); ++f)
-        if (d.samples.sampleCount(static_cast<std::int32_t>(f)) > 0)
-            d.zoneArea += mesh.faceArea(static_cast<std::int32_t>(f));
+    // With no sample ray to trace every probe is free: each sample is settled coverable here
+    // (what settleProbe would find), and classifyUncovered has nothing left to do.
+    d.probe.assign(d.samples.size(), d.sampleRays ? detail::kUnknown : detail::kCoverable);
+    d.zoneArea = d.samples.zoneArea;
 }
 
 CoverageModel::~CoverageModel() = default;
@@ -477,15 +477,9 @@ std::optional<ViewpointPose> CoverageModel::poseAt(const Vec3& p, const Vec3& n,
 
 void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) const {
     const CoverageModelData& d = *m_data;
-    const auto n = static_cast<std::uint32_t>(d.samples.size());
-    if (!d.sampleRays) { // every probe is free
-        tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& r) {
-            for (std::uint32_t i = r.begin(); i != r.end(); ++i)
-                if (views[i] == 0)
-                    settleProbe(d, i);
-        });
+    if (!d.sampleRays) // every probe is free: each sample was settled coverable at the start
         return;
-    }
+    const auto n = static_cast<std::uint32_t>(d.samples.size());
     // The normal probe of the unsettled samples traced in packets (neighbouring samples in grid
     // order, near-parallel rays): it is the one free for most samples. The segments are made
     // exactly as firstFreeProbe makes that probe's, so the answers are the same; a blocked
@@ -576,12 +570,15 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     hidden.assign(faces, 0);
     std::vector<double> histogram(kMaxOverlapBucket + 1, 0.0);
     double overlapArea = 0.0;
+    std::uint32_t hiddenSamples = 0;
     for (std::uint32_t i = 0; i < d.samples.size(); ++i) {
         const std::int32_t f = d.samples.face[i];
         const std::uint32_t v = views[i];
         const double weight = d.weight(i);
+        const bool isHidden = v == 0 && d.probe[i] == detail::kUncoverable;
         seen[f] += v > 0;
-        hidden[f] += v == 0 && d.probe[i] == detail::kUncoverable;
+        hidden[f] += isHidden;
+        hiddenSamples += isHidden;
         most[f] = std::max(most[f], v);
         histogram[std::min<std::size_t>(v, kMaxOverlapBucket)] += weight;
         overlapArea += weight * v;
@@ -623,7 +620,8 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     r.overlapHistogramMm2 = std::move(histogram);
     r.sampleHeat = sampleHeat(d, views);
     r.uncovered = detail::findUncoveredRegions(mesh, missing, d.options.faceMask);
-    r.uncoverable = detail::findUncoveredRegions(mesh, r.faceUncoverable, d.options.faceMask);
+    if (hiddenSamples > 0) // else no face is uncoverable, and no patch: skip the pass
+        r.uncoverable = detail::findUncoveredRegions(mesh, r.faceUncoverable, d.options.faceMask);
     return r;
 }
 

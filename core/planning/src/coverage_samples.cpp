@@ -80,9 +80,11 @@ struct GridShape {
 
     std::uint32_t cellOf(const Vec3& p) const {
         std::int64_t idx[3];
+        // Clamped first, then truncated: the same cell as floor-then-clamp (a coordinate below 0
+        // goes to 0 either way), without floor's rounding sequence.
         for (int k = 0; k < 3; ++k)
-            idx[k] = static_cast<std::int64_t>(std::clamp(std::floor((p[k] - origin[k]) / cell),
-                                                          0.0, static_cast<double>(dims[k] - 1)));
+            idx[k] = static_cast<std::int64_t>(
+                std::clamp((p[k] - origin[k]) / cell, 0.0, static_cast<double>(dims[k] - 1)));
         return static_cast<std::uint32_t>((idx[2] * dims[1] + idx[1]) * dims[0] + idx[0]);
     }
     std::size_t cellCount() const { return static_cast<std::size_t>(dims[0] * dims[1] * dims[2]); }
@@ -122,6 +124,8 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
         const auto count = static_cast<std::uint32_t>(k[f] * k[f]);
         s.faceStart[f + 1] = s.faceStart[f] + count;
         s.mostInFace = std::max(s.mostInFace, count);
+        if (count > 0)
+            s.zoneArea += mesh.faceArea(static_cast<std::int32_t>(f));
     }
     const std::size_t n = s.faceStart.back();
     const GridShape grid = chooseGrid(mesh.bounds(), cellSize, n);

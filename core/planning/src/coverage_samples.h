@@ -42,6 +42,8 @@ struct CoverageSamples {
 
     /// The most samples any face has (1 on a fine tessellation: no heat map by sample).
     std::uint32_t mostInFace = 0;
+    /// The area of the sampled faces, summed in face order.
+    double zoneArea = 0.0;
 
     std::size_t size() const { return point.size(); }
     std::uint32_t sampleCount(std::int32_t f) const { return faceStart[f + 1] - faceStart[f]; }
