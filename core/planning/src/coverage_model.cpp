@@ -73,8 +73,11 @@ struct CoverageModelData {
     Vec3 normal(std::uint32_t i) const { return side * mesh->faceNormal(samples.face[i]); }
     double weight(std::uint32_t i) const {
         const std::int32_t f = samples.face[i];
-        return mesh->faceArea(f) / samples.sampleCount(f);
+        return shareOf(mesh->faceArea(f), samples.sampleCount(f));
     }
+    /// value / n; a division by one is exact, so a fine tessellation's one sample a face (the
+    /// common case at a million faces) skips the division and gets the same bits.
+    static double shareOf(double value, std::uint32_t n) { return n == 1 ? value : value / n; }
     bool free(const Vec3& point, const Vec3& toCamera, const geometry::RayCaster* by) const {
         if (!by)
             return true;
@@ -521,6 +524,11 @@ void CoverageModel::classifyUncovered(const std::vector<std::uint32_t>& views) c
 
 namespace {
 
+// A face's samples: how many are seen, how many are hidden from every probe, the most views.
+struct FaceViews {
+    std::uint32_t seen = 0, hidden = 0, most = 0;
+};
+
 /// Per face cut into several samples, each sample's views in subTriangle order (the order the
 /// samples were made in, kept by CoverageSamples::indexInFace).
 std::vector<FaceSampleHeat> sampleHeat(const CoverageModelData& d,
@@ -563,11 +571,10 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
     classifyUncovered(views);
     const geometry::PanelMesh& mesh = *d.mesh;
     const std::size_t faces = mesh.faceCount();
-    // Megabytes of fresh memory on a large panel, each array written once: on huge pages.
-    geometry::LargeVector<std::uint32_t> seen, most, hidden;
-    seen.assign(faces, 0);
-    most.assign(faces, 0);
-    hidden.assign(faces, 0);
+    // Megabytes of fresh memory on a large panel, written once: on huge pages. One record a
+    // face, as the samples visit their faces in grid order: one cache line, not three.
+    geometry::LargeVector<FaceViews> perFace;
+    perFace.assign(faces, FaceViews{});
     std::vector<double> histogram(kMaxOverlapBucket + 1, 0.0);
     double overlapArea = 0.0;
     std::uint32_t hiddenSamples = 0;
@@ -576,10 +583,11 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
         const std::uint32_t v = views[i];
         const double weight = d.weight(i);
         const bool isHidden = v == 0 && d.probe[i] == detail::kUncoverable;
-        seen[f] += v > 0;
-        hidden[f] += isHidden;
+        FaceViews& face = perFace[f];
+        face.seen += v > 0;
+        face.hidden += isHidden;
         hiddenSamples += isHidden;
-        most[f] = std::max(most[f], v);
+        face.most = std::max(face.most, v);
         histogram[std::min<std::size_t>(v, kMaxOverlapBucket)] += weight;
         overlapArea += weight * v;
     }
@@ -599,15 +607,16 @@ CoverageResult CoverageModel::summarize(const std::vector<std::uint32_t>& views)
         if (n == 0)
             continue;
         const double area = mesh.faceArea(face);
+        const FaceViews& c = perFace[f];
         r.faceInZone[f] = 1;
         r.areaMm2 += area;
-        r.coveredAreaMm2 += area * seen[f] / n;
-        uncoverableArea += area * hidden[f] / n;
-        r.faceCoverage[f] = static_cast<float>(static_cast<double>(seen[f]) / n);
-        r.faceUncoverable[f] = static_cast<float>(static_cast<double>(hidden[f]) / n);
-        missing[f] = static_cast<float>(static_cast<double>(n - seen[f] - hidden[f]) / n);
-        r.faceViewCount[f] = static_cast<std::uint16_t>(std::min<std::uint32_t>(most[f], 65535));
-        maxViews = std::max(maxViews, most[f]);
+        r.coveredAreaMm2 += CoverageModelData::shareOf(area * c.seen, n);
+        uncoverableArea += CoverageModelData::shareOf(area * c.hidden, n);
+        r.faceCoverage[f] = static_cast<float>(CoverageModelData::shareOf(c.seen, n));
+        r.faceUncoverable[f] = static_cast<float>(CoverageModelData::shareOf(c.hidden, n));
+        missing[f] = static_cast<float>(CoverageModelData::shareOf(n - c.seen - c.hidden, n));
+        r.faceViewCount[f] = static_cast<std::uint16_t>(std::min<std::uint32_t>(c.most, 65535));
+        maxViews = std::max(maxViews, c.most);
     }
     r.coverage = r.areaMm2 > 0.0 ? r.coveredAreaMm2 / r.areaMm2 : 0.0;
     r.coverableAreaMm2 = std::max(0.0, r.areaMm2 - uncoverableArea);
