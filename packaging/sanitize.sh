@@ -25,7 +25,7 @@ TESTS=(
   test_geodesic_fuzz test_walk_order test_document_walk_order
   test_io_stl_reader test_io_mesh_reader test_io_stl_writer
   test_samples test_footprint test_coverage test_coverage_model_cache test_coverage_occlusion_free
-  test_complete_coverage
+  test_complete_coverage test_set_cover_row_generation
   test_node_insertion test_node_insertion_batched
   test_document_commands test_document_property test_document_file test_document_preview
   test_document_autosave test_document_kill test_project_cli test_document_zone

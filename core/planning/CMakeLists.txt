@@ -20,6 +20,7 @@ add_library(geocover_planning STATIC
     src/set_cover.cpp
     src/set_cover_exact.cpp
     src/set_cover_search.cpp
+    src/set_cover_row_generation.cpp
     src/optimised_coverage.cpp
     src/coverage_samples.cpp
     src/coverage_occlusion_free.cpp

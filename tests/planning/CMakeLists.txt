@@ -12,5 +12,7 @@ geocover_add_test(test_node_insertion_batched SOURCES test_node_insertion_batche
                   LIBRARIES geocover::planning geocover::samples geocover_geometry_testkit)
 geocover_add_test(test_complete_coverage SOURCES test_complete_coverage.cpp
                   LIBRARIES geocover::planning geocover::samples geocover_geometry_testkit)
+geocover_add_test(test_set_cover_row_generation SOURCES test_set_cover_row_generation.cpp
+                  LIBRARIES geocover::planning)
 geocover_add_test(test_reachable_coverage SOURCES test_reachable_coverage.cpp
                   LIBRARIES geocover::planning geocover_geometry_testkit)

@@ -14,6 +14,7 @@
 #include "planning/optimised_coverage.h"
 #include "planning/set_cover.h"
 #include "samples/samples.h"
+#include "set_cover_instances.h"
 #include "test_meshes.h"
 
 #include <QTest>
@@ -27,6 +28,8 @@
 using namespace geocover;
 using namespace geocover::planning;
 using geometry::TriangleMesh;
+using testing::bruteForce;
+using testing::randomProblem;
 
 namespace {
 
@@ -68,44 +71,6 @@ std::vector<ViewpointPose> posesOf(const std::vector<Node>& nodes) {
     for (const Node& n : nodes)
         poses.push_back(n.viewpoint);
     return poses;
-}
-
-// The fewest sets reaching the target, by trying every subset.
-std::size_t bruteForce(const SetCoverProblem& p) {
-    std::size_t best = p.sets.size() + 1;
-    for (std::uint32_t mask = 0; mask < (1u << p.sets.size()); ++mask) {
-        std::vector<std::uint32_t> chosen;
-        for (std::uint32_t s = 0; s < p.sets.size(); ++s)
-            if (mask & (1u << s))
-                chosen.push_back(s);
-        if (chosen.size() < best && coveredWeight(p, chosen) >= p.target * (1 - 1e-12))
-            best = chosen.size();
-    }
-    return best;
-}
-
-SetCoverProblem randomProblem(std::mt19937& rng, int sets, int elements, double share) {
-    SetCoverProblem p;
-    std::uniform_real_distribution<double> w(0.5, 2.0), u(0.0, 1.0);
-    for (int e = 0; e < elements; ++e)
-        p.weight.push_back(w(rng));
-    p.sets.resize(static_cast<std::size_t>(sets));
-    for (int s = 0; s < sets; ++s)
-        for (int e = 0; e < elements; ++e)
-            if (u(rng) < 0.3)
-                p.sets[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(e));
-    // Every element in at least one set, so the full target is reachable.
-    for (int e = 0; e < elements; ++e)
-        p.sets[static_cast<std::size_t>(e % sets)].push_back(static_cast<std::uint32_t>(e));
-    for (auto& s : p.sets) {
-        std::sort(s.begin(), s.end());
-        s.erase(std::unique(s.begin(), s.end()), s.end());
-    }
-    double total = 0;
-    for (double x : p.weight)
-        total += x;
-    p.target = share * total;
-    return p;
 }
 
 class StartAt : public StoppageCriterion {
