@@ -699,6 +699,22 @@ double lagrangianValue(const SetCoverProblem& problem, const std::vector<double>
     return value - 1e-9 * std::max(1.0, std::abs(value));
 }
 
+namespace {
+// `lambda` given `passes` packing passes (the later ones while `more` says there is time), kept
+// with its value as the best when its exact value beats `best`.
+void keepIfHigher(const SetCoverProblem& problem, std::vector<double> lambda, int passes,
+                  const std::function<bool()>& more, double& best,
+                  std::vector<double>& bestLambda) {
+    for (int pass = 0; pass < passes && (pass == 0 || more()); ++pass)
+        scaleToPacking(problem, lambda);
+    const double value = lagrangianValue(problem, lambda);
+    if (value > best) {
+        best = value;
+        bestLambda = std::move(lambda);
+    }
+}
+} // namespace
+
 double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, double timeLimitS,
                             int maxIterations) {
     return lagrangianLowerBound(problem, upperBound, timeLimitS, maxIterations, nullptr);
@@ -866,25 +882,10 @@ double lagrangianLowerBound(const SetCoverProblem& problem, double upperBound, d
     const auto fits = [&] {
         return timeLimitS > 0.0 && secondsSince(began) + 3.0 * lastStepS <= timeLimitS;
     };
-    if (!start.empty() && fits()) {
-        std::vector<double> raised = start;
-        for (int pass = 0; pass < raisePasses && (pass == 0 || fits()); ++pass)
-            scaleToPacking(problem, raised);
-        const double raisedValue = lagrangianValue(problem, raised);
-        if (raisedValue > result) {
-            result = raisedValue;
-            bestLambda = std::move(raised);
-        }
-    }
-    if (raisePasses > 0 && bestLambda.size() == n && fits()) {
-        std::vector<double> packed = bestLambda;
-        scaleToPacking(problem, packed);
-        const double value = lagrangianValue(problem, packed);
-        if (value > result) {
-            result = value;
-            bestLambda = std::move(packed);
-        }
-    }
+    if (!start.empty() && fits())
+        keepIfHigher(problem, start, raisePasses, fits, result, bestLambda);
+    if (raisePasses > 0 && bestLambda.size() == n && fits())
+        keepIfHigher(problem, bestLambda, 1, fits, result, bestLambda);
     report.endPassGain = result - stepsBest;
     report.seconds = secondsSince(began);
     if (multipliers)
