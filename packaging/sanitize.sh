@@ -21,8 +21,8 @@ FUZZERS=(fuzz_stl fuzz_assimp fuzz_project fuzz_plugin_metadata)
 # test_panel_load, whose fingerprints of ray hits at exact ties (rays aimed at vertices) are the
 # release build's floating point: the ASan build's -O1 code breaks some ties the other way.
 TESTS=(
-  test_mesh_core test_ray_caster test_surface_point test_geodesic_trace test_geodesic_curved
-  test_geodesic_fuzz test_walk_order test_document_walk_order
+  test_mesh_core test_ray_caster test_ray_caster_quads test_surface_point test_geodesic_trace
+  test_geodesic_curved test_geodesic_fuzz test_walk_order test_document_walk_order
   test_io_stl_reader test_io_mesh_reader test_io_stl_writer
   test_samples test_footprint test_coverage test_coverage_model_cache test_coverage_occlusion_free
   test_complete_coverage test_set_cover_row_generation

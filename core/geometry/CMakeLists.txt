@@ -11,6 +11,7 @@ add_library(geocover_geometry STATIC
     src/surface_point.cpp
     src/geodesic_trace.cpp
     src/detail/geodesic_vertex.cpp
+    src/detail/quad_pairing.cpp
     src/detail/walk_layout.cpp
 )
 add_library(geocover::geometry ALIAS geocover_geometry)

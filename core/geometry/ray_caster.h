@@ -43,6 +43,7 @@ enum class RayIndexLayout {
     Compact, ///< BVH4 whose leaves index the shared vertices (triangle4i, SCENE_FLAG_COMPACT)
     Bvh4,    ///< BVH4 of copied corners (the device's tri_accel=bvh4.triangle4v)
     Morton,  ///< BVH8 of copied corners by the Morton builder (SCENE_FLAG_DYNAMIC, quality LOW)
+    Quads,   ///< BVH8 of pairs of faces sharing an edge as Embree quads, copied corners (quad4v)
 };
 
 struct RayIndexOptions {

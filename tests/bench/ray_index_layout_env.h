@@ -1,7 +1,7 @@
 #pragma once
 
-// GEOCOVER_RAY_INDEX_LAYOUT=copied|compact|bvh4|morton sets the ray index layout new panels use
-// (geometry::setDefaultRayIndexLayout) for a whole benchmark run, so that the build and the
+// GEOCOVER_RAY_INDEX_LAYOUT=copied|compact|bvh4|morton|quads sets the ray index layout new panels
+// use (geometry::setDefaultRayIndexLayout) for a whole benchmark run, so that the build and the
 // rays of each layout are timed by the same benchmarks (docs/performance.md, issue #18).
 
 #include "geometry/ray_caster.h"
@@ -20,7 +20,8 @@ inline bool applyRayIndexLayoutFromEnvironment() {
     const std::pair<const char*, RayIndexLayout> layouts[] = {{"copied", RayIndexLayout::Copied},
                                                               {"compact", RayIndexLayout::Compact},
                                                               {"bvh4", RayIndexLayout::Bvh4},
-                                                              {"morton", RayIndexLayout::Morton}};
+                                                              {"morton", RayIndexLayout::Morton},
+                                                              {"quads", RayIndexLayout::Quads}};
     for (const auto& [key, layout] : layouts)
         if (std::strcmp(name, key) == 0) {
             geometry::setDefaultRayIndexLayout(layout);

@@ -43,3 +43,7 @@ geocover_add_test(test_mesh_core SOURCES test_mesh_core.cpp LIBRARIES geocover::
     LABELS geometry)
 geocover_add_test(test_ray_caster SOURCES test_ray_caster.cpp LIBRARIES geocover::geometry
     LABELS geometry)
+# The quad layout's pairing is an internal of geometry (src/detail), tested directly.
+geocover_add_test(test_ray_caster_quads SOURCES test_ray_caster_quads.cpp
+    LIBRARIES geocover::geometry geocover_geometry_testkit LABELS geometry)
+target_include_directories(test_ray_caster_quads PRIVATE "${PROJECT_SOURCE_DIR}/core/geometry/src")

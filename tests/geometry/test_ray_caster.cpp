@@ -55,7 +55,8 @@ std::int32_t lowestFaceAt(const TriangleMesh& mesh, double x, double y) {
 }
 
 constexpr RayIndexLayout kLayouts[] = {RayIndexLayout::Copied, RayIndexLayout::Compact,
-                                       RayIndexLayout::Bvh4, RayIndexLayout::Morton};
+                                       RayIndexLayout::Bvh4, RayIndexLayout::Morton,
+                                       RayIndexLayout::Quads};
 
 } // namespace
 

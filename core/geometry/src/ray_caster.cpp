@@ -1,9 +1,11 @@
 #include "geometry/ray_caster.h"
 
+#include "detail/quad_pairing.h"
 #include "geometry/error.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cfloat>
 #include <cmath>
@@ -191,13 +193,28 @@ FaceCrossing crossFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
     return x;
 }
 
+// Calls visit(face) for each face of Embree's primitive primID: the face itself, or the one or
+// two faces of a quad.
+template <typename Visit>
+void forFacesOf(const detail::QuadPairing* quads, unsigned primID, Visit&& visit) {
+    if (!quads) {
+        visit(static_cast<std::int32_t>(primID));
+        return;
+    }
+    visit(quads->first(primID));
+    if (const std::int32_t other = quads->second(primID); other >= 0)
+        visit(other);
+}
+
 struct TieCandidates {
+    const detail::QuadPairing* quads;
     std::vector<std::int32_t> faces;
 };
 
 bool collectCandidate(RTCPointQueryFunctionArguments* args) {
-    static_cast<TieCandidates*>(args->userPtr)
-        ->faces.push_back(static_cast<std::int32_t>(args->primID));
+    auto* candidates = static_cast<TieCandidates*>(args->userPtr);
+    forFacesOf(candidates->quads, args->primID,
+               [&](std::int32_t f) { candidates->faces.push_back(f); });
     return false; // the query's radius stays
 }
 
@@ -207,6 +224,7 @@ struct RayCaster::Impl {
     const TriangleMesh* mesh = nullptr;
     Vec3 origin = Vec3::Zero(); // Embree sees positions relative to this, for float precision
     double extent = 0.0;        // the largest coordinate Embree sees, in millimetres
+    std::unique_ptr<const detail::QuadPairing> quads; // Embree's primitives, in the Quads layout
     RTCScene scene = nullptr;
 
     Vec3 corner(std::int32_t f, int k) const { return mesh->positions[mesh->triangles[f][k]]; }
@@ -282,7 +300,7 @@ RayCaster::Impl::Settled RayCaster::Impl::settleTie(const Vec3& o, const Vec3& d
     query.radius = static_cast<float>(4.0 * tol);
     RTCPointQueryContext context;
     rtcInitPointQueryContext(&context);
-    TieCandidates candidates;
+    TieCandidates candidates{quads.get(), {}};
     rtcPointQuery(scene, &query, &context, collectCandidate, &candidates);
     Settled best{face, hit};
     bool found = false;
@@ -304,7 +322,11 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     m_impl->mesh = &mesh;
     m_impl->origin = boundingBox(mesh).center();
     RTCDevice device = deviceFor(options.layout);
-    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const bool quads = options.layout == RayIndexLayout::Quads;
+    if (quads)
+        m_impl->quads = std::make_unique<const detail::QuadPairing>(mesh);
+    RTCGeometry geometry =
+        rtcNewGeometry(device, quads ? RTC_GEOMETRY_TYPE_QUAD : RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                 3 * sizeof(float), mesh.positions.size()));
@@ -321,9 +343,17 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     m_impl->extent = extent;
     // Embree reads the triangles where they are (non-negative int32 triples are UINT3):
     // 12 bytes a triangle less than a copy, at the price the mesh already pays, outliving us.
+    // The quads are our own array, 16 bytes a pair of faces, kept as long as the scene.
     static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                               mesh.triangles.data(), 0, sizeof(Triangle), mesh.triangles.size());
+    static_assert(sizeof(detail::Quad) == 4 * sizeof(unsigned));
+    if (quads)
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                                   m_impl->quads->quads().data(), 0, sizeof(detail::Quad),
+                                   m_impl->quads->quadCount());
+    else
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh.triangles.data(), 0, sizeof(Triangle),
+                                   mesh.triangles.size());
     // Embree builds a geometry's tree by its Morton builder only in a dynamic scene (two-level)
     // whose geometry and scene both ask for the low quality; otherwise it is the SAH build.
     if (options.layout == RayIndexLayout::Morton)
@@ -389,13 +419,23 @@ std::optional<RayHit> RayCaster::intersect(const Vec3& origin, const Vec3& direc
     rtcIntersect1(m_impl->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
         return std::nullopt;
-    const Impl::Settled settled = m_impl->settleTie(
-        origin, dir, static_cast<std::int32_t>(rh.hit.primID), rh.ray.tfar, tNear, tFar);
+    // A quad's hit is on one of its two faces, told apart by (u, v); on the diagonal either
+    // one, whose tie the rule settles like any shared edge's.
+    const detail::QuadPairing* quads = m_impl->quads.get();
+    const std::int32_t embreeFace = quads ? quads->faceAt(rh.hit.primID, rh.hit.u, rh.hit.v)
+                                          : static_cast<std::int32_t>(rh.hit.primID);
+    const Impl::Settled settled =
+        m_impl->settleTie(origin, dir, embreeFace, rh.ray.tfar, tNear, tFar);
     RayHit hit;
     hit.face = settled.face;
     if (!m_impl->refine(settled.crossing, origin, dir, hit)) {
-        hit.u = rh.hit.u;
-        hit.v = rh.hit.v;
+        // A ray in the plane of the face Embree hit, and no other face meeting it there: that
+        // face, with Embree's own weights.
+        const std::array<float, 2> uv =
+            quads ? quads->faceWeights(*m_impl->mesh, rh.hit.primID, rh.hit.u, rh.hit.v)
+                  : std::array<float, 2>{rh.hit.u, rh.hit.v};
+        hit.u = uv[0];
+        hit.v = uv[1];
         hit.distance = rh.ray.tfar;
         hit.point = origin + hit.distance * dir;
     }
@@ -470,14 +510,14 @@ namespace {
 
 struct PointQueryState {
     const TriangleMesh* mesh;
+    const detail::QuadPairing* quads;
     Vec3 query;
     ClosestPoint best;
     double bestDistance2;
 };
 
-bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
-    auto* state = static_cast<PointQueryState*>(args->userPtr);
-    const auto f = static_cast<std::int32_t>(args->primID);
+// Face f as a candidate closest point: true when it is the best so far.
+bool considerClosest(PointQueryState* state, std::int32_t f) {
     const Triangle& t = state->mesh->triangles[f];
     const Vec3& a = state->mesh->positions[t[0]];
     const Vec3& b = state->mesh->positions[t[1]];
@@ -494,15 +534,25 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
     state->best.u = uv[0];
     state->best.v = uv[1];
     state->best.point = p;
-    // Shrink the search radius (slightly padded for Embree's float bounds).
-    args->query->radius = static_cast<float>(std::sqrt(d2) * (1.0 + 1e-6) + 1e-6);
     return true;
+}
+
+bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
+    auto* state = static_cast<PointQueryState*>(args->userPtr);
+    bool better = false;
+    forFacesOf(state->quads, args->primID,
+               [&](std::int32_t f) { better = considerClosest(state, f) || better; });
+    if (better) // shrink the search radius (slightly padded for Embree's float bounds)
+        args->query->radius =
+            static_cast<float>(std::sqrt(state->bestDistance2) * (1.0 + 1e-6) + 1e-6);
+    return better;
 }
 
 } // namespace
 
 ClosestPoint RayCaster::closestPoint(const Vec3& p) const {
-    PointQueryState state{m_impl->mesh, p, {}, std::numeric_limits<double>::infinity()};
+    PointQueryState state{
+        m_impl->mesh, m_impl->quads.get(), p, {}, std::numeric_limits<double>::infinity()};
     if (!p.allFinite() || m_impl->mesh->triangles.empty())
         throw InputError("closest point query with a non-finite point or on an empty mesh");
     const Vec3 q = p - m_impl->origin;
