@@ -144,17 +144,18 @@ CoverageSamples buildCoverageSamples(const geometry::PanelMesh& mesh, double spa
             sampleFace(mesh, f, k[f], [&](const Vec3& p) { slotOfSample[i++] = grid.cellOf(p); });
         }
     });
-    s.cellStart.assign(grid.cellCount() + 1, 0);
+    // The one serial step: each sample's place, its cell's next free slot in sample order.
+    // Counted one entry up, cellStart[c + 1] is cell c's start after the prefix sum, its next
+    // free slot while places are handed out, and cell c + 1's start at the end: no second
+    // array of cursors (megabytes, copied) is needed.
+    s.cellStart.assign(grid.cellCount() + 2, 0);
     for (const std::uint32_t c : slotOfSample)
-        ++s.cellStart[c + 1];
-    for (std::size_t c = 1; c < s.cellStart.size(); ++c)
+        ++s.cellStart[c + 2];
+    for (std::size_t c = 2; c < s.cellStart.size(); ++c)
         s.cellStart[c] += s.cellStart[c - 1];
-    {
-        // The one serial step: each sample's place, its cell's next free slot in sample order.
-        geometry::LargeVector<std::uint32_t> next(s.cellStart.begin(), s.cellStart.end() - 1);
-        for (std::uint32_t& slot : slotOfSample)
-            slot = next[slot]++;
-    }
+    for (std::uint32_t& slot : slotOfSample)
+        slot = s.cellStart[slot + 1]++;
+    s.cellStart.pop_back();
     s.point.resize(n); // default-initialised: every entry is written below
     s.face.resize(n);
     s.indexInFace.resize(n);
