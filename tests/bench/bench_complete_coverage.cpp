@@ -4,11 +4,14 @@
 #include "../planning/neighbour_spacing.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
+#include "io/mesh_reader.h"
 #include "planning/auto_coverage.h"
 #include "planning/coverage_model.h"
 #include "planning/gap_filling.h"
+#include "planning/inspection_zone.h"
 #include "planning/optimised_coverage.h"
 #include "planning/set_cover.h"
+#include "planning/set_cover_row_generation.h"
 #include "planning/stoppage_criterion.h"
 #include "samples/samples.h"
 
@@ -392,6 +395,96 @@ void BM_ExactLpOfReference(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactLpOfReference)
     ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size()) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// The shared real meshes `geocover-cli results --real` compares on, in metres, from the folder
+// GEOCOVER_REAL_DIR names.
+constexpr const char* kRealMeshes[] = {"straight_wing.stl", "supersonic_wing_body.stl"};
+
+// The optimiser as `results` runs it on real mesh k (metres, the default inspection zone), the
+// merged problem it bounded in `problem`; empty when GEOCOVER_REAL_DIR is not set.
+OptimiseResult optimiseRealCapturing(benchmark::State& state, std::size_t k,
+                                     SetCoverProblem& problem) {
+    const char* dir = std::getenv("GEOCOVER_REAL_DIR");
+    if (!dir)
+        return {};
+    state.SetLabel(kRealMeshes[k]);
+    io::ReadOptions read;
+    read.units = io::LengthUnit::Metre;
+    geometry::TriangleMesh m = io::readMeshFile(std::string(dir) + "/" + kRealMeshes[k], read).mesh;
+    geometry::cleanupMesh(m);
+    const geometry::PanelMesh mesh(std::move(m));
+    OptimiseOptions options;
+    options.insertion.camera.projectionFactor = 0.9;
+    options.targetCoverage = 0.995;
+    options.inspectProblem = [&problem](const SetCoverProblem& p) { problem = p; };
+    CoverageOptions coverage;
+    coverage.faceMask = defaultInspectionZone(mesh);
+    const CoverageModel model(mesh, options.insertion.camera, coverage);
+    const NeighbourSpacing criterion;
+    OptimiseResult r;
+    for (auto _ : state)
+        r = optimiseCoverage(model, criterion, {}, options);
+    return r;
+}
+
+// Offline (no budget): the exact LP of the optimiser's set cover by row generation (CLP on the
+// rows the last LP's cover leaves short, warm-started), on reference panel range(0) or, past
+// the catalogue, the real meshes (GEOCOVER_REAL_DIR). Each round on stderr. Where the gap is:
+// x_lp (the plan over the exact LP) against x_lagrangian (over the optimiser's bound in its
+// budget). GEOCOVER_ROWGEN_S: the limit (default 3600 s); GEOCOVER_ROWGEN_ROWS: rows added a
+// round and in the first LP (default 2000).
+void BM_RowGenerationLpOfReference(benchmark::State& state) {
+    SetCoverProblem problem;
+    const auto k = static_cast<std::size_t>(state.range(0));
+    const std::size_t references = samples::sampleCatalog().size();
+    const OptimiseResult r = k < references ? optimiseCapturing(state, problem)
+                                            : optimiseRealCapturing(state, k - references, problem);
+    if (problem.sets.empty()) {
+        state.SkipWithError("GEOCOVER_REAL_DIR not set");
+        return;
+    }
+    const SetCoverProblem reduced = withoutDominatedSets(problem);
+    RowGenerationOptions options;
+    const char* limit = std::getenv("GEOCOVER_ROWGEN_S");
+    const char* rows = std::getenv("GEOCOVER_ROWGEN_ROWS");
+    options.timeLimitS = limit ? std::atof(limit) : 3600.0;
+    options.initialRows = options.rowsPerRound = rows ? std::strtoul(rows, nullptr, 10) : 2000;
+    options.log = [](const RowGenerationRound& round) {
+        std::fprintf(stderr,
+                     "  round %d: %zu rows, LP %.4f, certified %.4f, %zu short, %d iterations, "
+                     "%.1f s\n",
+                     round.round, round.rows, round.lp, round.certified, round.shortRows,
+                     round.iterations, round.seconds);
+    };
+    // GEOCOVER_ROWGEN_WARM: the first rows those the Lagrangian dual weighs most after this
+    // many steps (its CPU counted in cpu_s).
+    const std::clock_t began = std::clock();
+    std::vector<double> lambda;
+    if (const char* steps = std::getenv("GEOCOVER_ROWGEN_WARM")) {
+        lagrangianLowerBound(reduced, static_cast<double>(r.viewpoints), 1e9, std::atoi(steps),
+                             &lambda);
+        options.startMultipliers = &lambda;
+    }
+    RowGenerationStats stats;
+    const double certified = rowGenerationLowerBound(reduced, options, &stats);
+    state.counters["cpu_s"] = static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC;
+    state.counters["lp_s"] = stats.seconds;
+    state.counters["certified"] = certified;
+    state.counters["exact"] = stats.exact ? 1 : 0;
+    state.counters["rounds"] = static_cast<double>(stats.rounds.size());
+    state.counters["rows_used"] = static_cast<double>(stats.rounds.back().rows);
+    state.counters["rows"] = static_cast<double>(problem.weight.size());
+    state.counters["undominated"] = static_cast<double>(reduced.sets.size());
+    state.counters["lagrangian"] = r.lowerBound;
+    state.counters["viewpoints"] = static_cast<double>(r.viewpoints);
+    state.counters["x_lp"] = static_cast<double>(r.viewpoints) / certified;
+    state.counters["x_lagrangian"] = static_cast<double>(r.viewpoints) / r.lowerBound;
+}
+BENCHMARK(BM_RowGenerationLpOfReference)
+    ->DenseRange(0, static_cast<int>(samples::sampleCatalog().size() + std::size(kRealMeshes)) - 1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -7,5 +7,5 @@ geocover_set_warnings(bench_coverage)
 
 add_executable(bench_complete_coverage ${CMAKE_CURRENT_LIST_DIR}/bench_complete_coverage.cpp)
 target_link_libraries(bench_complete_coverage PRIVATE geocover::planning geocover::samples
-                                                      benchmark::benchmark)
+                                                      geocover::io benchmark::benchmark)
 geocover_set_warnings(bench_complete_coverage)
