@@ -177,6 +177,27 @@ private slots:
         QVERIFY(evaluateCoverage(*fine, poses, cam).sampleHeat.empty());
     }
 
+    void faceIsCutByItsLongestEdgeOverTheSpacing() {
+        // A 30-40-50 triangle is cut k × k, k = ⌈50 / spacing⌉: one sample up to a spacing of
+        // exactly 50, four just below it (by 10⁻¹³: the shortcut that settles one sample
+        // without a root must not round that up), nine below 25.
+        TriangleMesh m;
+        m.positions = {{0, 0, 0}, {40, 0, 0}, {0, 30, 0}};
+        m.triangles = {{0, 1, 2}};
+        const auto mesh = panel(m);
+        const CameraModel cam;
+        const auto samplesAt = [&](double spacing) {
+            CoverageOptions o;
+            o.sampleSpacingMm = spacing;
+            return CoverageModel(*mesh, cam, o).sampleCount();
+        };
+        QCOMPARE(samplesAt(50.0 * (1.0 + 1e-9)), std::size_t{1});
+        QCOMPARE(samplesAt(50.0), std::size_t{1});
+        QCOMPARE(samplesAt(50.0 * (1.0 - 1e-13)), std::size_t{4});
+        QCOMPARE(samplesAt(25.0), std::size_t{4});
+        QCOMPARE(samplesAt(25.0 * (1.0 - 1e-13)), std::size_t{9});
+    }
+
     void partialCoverageIsMeasuredAcrossFaces() {
         // Footprint borders crossing the faces: the sampled area converges on the exact one.
         CameraModel cam;

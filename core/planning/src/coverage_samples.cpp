@@ -16,16 +16,28 @@ namespace {
 constexpr double kMaxSamples = 1.6e7;
 constexpr double kMaxSubdivision = 2048.0;
 
-std::int32_t subdivisions(const geometry::PanelMesh& mesh, std::int32_t f, double spacing) {
+// Below this squared edge a face gets one sample, settled without the root and the division:
+// for L² ≤ s²(1 − 10⁻¹²) the true √L² / s is below 1 − 4·10⁻¹³, and three roundings (the
+// product here, the root, the quotient) of at most 2⁻⁵² each keep the computed quotient ≤ 1,
+// whose ceiling, clamped, is 1. A fine tessellation's faces (every face of the 1M-triangle
+// benchmark) all take this path.
+double oneSampleBelow(double spacing) {
+    return spacing * spacing * (1.0 - 1e-12);
+}
+
+std::int32_t subdivisions(const geometry::PanelMesh& mesh, std::int32_t f, double spacing,
+                          double oneSample) {
     const auto& t = mesh.triangle(f);
     const Vec3& a = mesh.position(t[0]);
     const Vec3& b = mesh.position(t[1]);
     const Vec3& c = mesh.position(t[2]);
+    const double longestSquared =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (longestSquared <= oneSample)
+        return 1;
     // One square root, not three: √ is monotone and correctly rounded, so the longest of the
     // norms is exactly the root of the longest squared norm.
-    const double longest =
-        std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
-    const double k = std::ceil(longest / spacing);
+    const double k = std::ceil(std::sqrt(longestSquared) / spacing);
     return std::isfinite(k) ? static_cast<std::int32_t>(std::clamp(k, 1.0, kMaxSubdivision)) : 1;
 }
 
@@ -36,9 +48,10 @@ geometry::LargeVector<std::int32_t> chooseSubdivisions(const geometry::PanelMesh
     const auto faces = static_cast<std::int32_t>(mesh.faceCount());
     geometry::LargeVector<std::int32_t> k(mesh.faceCount()); // each entry set below
     for (int attempt = 0;; ++attempt) {
+        const double oneSample = oneSampleBelow(spacing);
         tbb::parallel_for(tbb::blocked_range<std::int32_t>(0, faces, 4096), [&](const auto& r) {
             for (std::int32_t f = r.begin(); f != r.end(); ++f)
-                k[f] = (mask.empty() || mask[f]) ? subdivisions(mesh, f, spacing) : 0;
+                k[f] = (mask.empty() || mask[f]) ? subdivisions(mesh, f, spacing, oneSample) : 0;
         });
         double total = 0.0;
         std::int32_t most = 0;
