@@ -24,7 +24,7 @@ struct Case {
     TriangleMesh mesh;
 };
 
-// A mesh with one face whose corner repeats (a line): it must stay alone.
+// A mesh with one face whose corner repeats (a line, face 3): it must stay alone.
 TriangleMesh withRepeatedCorner() {
     TriangleMesh m = flatGrid(4, 4, 40.0, 40.0);
     m.triangles.insert(m.triangles.begin() + 3, {m.triangles[3][0], m.triangles[3][0], 7});
@@ -94,40 +94,46 @@ Vec3 faceNormal(const TriangleMesh& m, std::int32_t f) {
 class TestRayCasterQuads : public QObject {
     Q_OBJECT
 private slots:
-    // Every face is in exactly one quad, as its first half (v0, v1, v3) with its own corners in
-    // its own turning order, or as the second half (v2, v3, v1) of a quad whose first half
-    // shares the diagonal v1 v3 with it; a face alone is the quad (a, b, c, c).
+    // Every face is in exactly one quad: the quad in its own slot, as its first half (v0, v1,
+    // v3) with its own corners in its own turning order, or as the second half (v2, v3, v1) of
+    // the quad in the slot before, sharing the diagonal v1 v3 with it, its own slot then
+    // invalid; a face alone is the quad (a, b, c, c).
     void everyFaceIsInExactlyOneQuad() {
+        constexpr std::uint32_t none = QuadPairing::kNoVertex;
         for (const Case& c : corpus()) {
             const QuadPairing pairing(c.mesh);
             const QByteArray what = QByteArray::fromStdString(c.name);
+            QCOMPARE(pairing.slotCount(), c.mesh.triangleCount());
             std::vector<int> seen(c.mesh.triangleCount(), 0);
-            std::size_t alone = 0;
-            for (std::uint32_t q = 0; q < pairing.quadCount(); ++q) {
+            std::size_t pairs = 0;
+            for (std::uint32_t q = 0; q < pairing.slotCount(); ++q) {
                 const Quad& quad = pairing.quads()[q];
-                const std::int32_t first = pairing.first(q), second = pairing.second(q);
-                QVERIFY2(first >= 0 && first < static_cast<std::int32_t>(seen.size()), what);
-                ++seen[first];
-                QVERIFY2(sameCornersTurned({quad[0], quad[1], quad[3]}, c.mesh.triangles[first]),
-                         what);
-                if (second < 0) {
-                    ++alone;
-                    QCOMPARE(quad[3], quad[2]);
-                    QCOMPARE(quad[0], static_cast<std::uint32_t>(c.mesh.triangles[first][0]));
+                if (quad[0] == none) { // the second half of the quad before
+                    QVERIFY2(q > 0 && pairing.paired(q - 1) && !pairing.paired(q), what);
+                    QVERIFY2(quad == (Quad{none, none, none, none}), what);
                     continue;
                 }
-                QVERIFY2(second > first && second - first <= 7, what);
-                ++seen[second];
-                QVERIFY2(sameCornerSet({quad[2], quad[3], quad[1]}, c.mesh.triangles[second]),
-                         what);
-                QVERIFY2(!repeatsCorner(c.mesh.triangles[first]) &&
-                             !repeatsCorner(c.mesh.triangles[second]),
-                         what);
+                const Triangle& first = c.mesh.triangles[q];
+                ++seen[q];
+                QVERIFY2(sameCornersTurned({quad[0], quad[1], quad[3]}, first), what);
+                if (!pairing.paired(q)) {
+                    QCOMPARE(quad[3], quad[2]);
+                    QCOMPARE(quad[0], static_cast<std::uint32_t>(first[0]));
+                    continue;
+                }
+                ++pairs;
+                QVERIFY2(q + 1 < pairing.slotCount(), what);
+                const Triangle& second = c.mesh.triangles[q + 1];
+                ++seen[q + 1];
+                QVERIFY2(sameCornerSet({quad[2], quad[3], quad[1]}, second), what);
+                QVERIFY2(!repeatsCorner(first) && !repeatsCorner(second), what);
             }
             QVERIFY2(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }), what);
-            QCOMPARE(pairing.quadCount(), c.mesh.triangleCount() - (pairing.quadCount() - alone));
+            QCOMPARE(pairing.pairCount(), pairs);
             if (c.name == "grid" || c.name == "bumpy roof") // written quad by quad: all paired
-                QCOMPARE(alone, std::size_t{0});
+                QCOMPARE(2 * pairs, c.mesh.triangleCount());
+            if (c.name == "repeated corner") // the line (face 3) stays alone, and so does 2
+                QVERIFY(!pairing.paired(2) && !pairing.paired(3));
         }
     }
 
@@ -136,8 +142,9 @@ private slots:
     void embreeWeightsMapToTheFace() {
         const TriangleMesh m = flatGrid(2, 1, 20.0, 10.0);
         const QuadPairing pairing(m);
-        QCOMPARE(pairing.quadCount(), std::size_t{2});
-        for (std::uint32_t q = 0; q < 2; ++q) {
+        QCOMPARE(pairing.pairCount(), std::size_t{2});
+        for (const std::uint32_t q : {0u, 2u}) {
+            QVERIFY(pairing.paired(q));
             const Quad& quad = pairing.quads()[q];
             const Vec3 &p0 = m.positions[quad[0]], &p1 = m.positions[quad[1]],
                        &p3 = m.positions[quad[3]];
@@ -149,7 +156,7 @@ private slots:
                                        ? Vec3(p0 + u * (p1 - p0) + v * (p3 - p0))
                                        : Vec3(p2 + (1 - u) * (p3 - p2) + (1 - v) * (p1 - p2));
                 const std::int32_t face = pairing.faceAt(q, u, v);
-                QCOMPARE(face, u + v <= 1.0f ? pairing.first(q) : pairing.second(q));
+                QCOMPARE(face, static_cast<std::int32_t>(u + v <= 1.0f ? q : q + 1));
                 const std::array<float, 2> w = pairing.faceWeights(m, q, u, v);
                 QVERIFY((pointOn(m, face, w[0], w[1]) - point).norm() < 1e-5);
             }
@@ -166,8 +173,11 @@ private slots:
             const RayCaster quads(m, {RayIndexLayout::Quads});
             const RayCaster triangles(m, {RayIndexLayout::Copied});
             const QByteArray what = QByteArray::fromStdString(c.name);
-            for (std::uint32_t q = 0; q < pairing.quadCount(); ++q) {
-                for (const std::int32_t f : {pairing.first(q), pairing.second(q)}) {
+            for (std::uint32_t q = 0; q < pairing.slotCount(); ++q) {
+                if (pairing.quads()[q][0] == QuadPairing::kNoVertex)
+                    continue;
+                const auto first = static_cast<std::int32_t>(q);
+                for (const std::int32_t f : {first, pairing.paired(q) ? first + 1 : -1}) {
                     if (f < 0 || repeatsCorner(m.triangles[f]))
                         continue;
                     const Vec3 target = pointOn(m, f, 1.0 / 3.0, 1.0 / 3.0);
@@ -180,12 +190,11 @@ private slots:
                     QCOMPARE(got->v, want->v);
                     QCOMPARE(got->distance, want->distance);
                 }
-                if (pairing.second(q) < 0)
+                if (!pairing.paired(q))
                     continue;
                 const Quad& quad = pairing.quads()[q];
                 const Vec3 mid = 0.5 * (m.positions[quad[1]] + m.positions[quad[3]]);
-                const Vec3 origin =
-                    mid + 50.0 * faceNormal(m, pairing.first(q)) + Vec3(1e-3, 2e-3, 0.0);
+                const Vec3 origin = mid + 50.0 * faceNormal(m, first) + Vec3(1e-3, 2e-3, 0.0);
                 const auto got = quads.intersect(origin, mid - origin);
                 const auto want = triangles.intersect(origin, mid - origin);
                 QCOMPARE(got.has_value(), want.has_value());

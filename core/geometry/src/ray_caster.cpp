@@ -201,9 +201,9 @@ void forFacesOf(const detail::QuadPairing* quads, unsigned primID, Visit&& visit
         visit(static_cast<std::int32_t>(primID));
         return;
     }
-    visit(quads->first(primID));
-    if (const std::int32_t other = quads->second(primID); other >= 0)
-        visit(other);
+    visit(static_cast<std::int32_t>(primID));
+    if (quads->paired(primID))
+        visit(static_cast<std::int32_t>(primID) + 1);
 }
 
 struct TieCandidates {
@@ -343,13 +343,13 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
     m_impl->extent = extent;
     // Embree reads the triangles where they are (non-negative int32 triples are UINT3):
     // 12 bytes a triangle less than a copy, at the price the mesh already pays, outliving us.
-    // The quads are our own array, 16 bytes a pair of faces, kept as long as the scene.
+    // The quads are our own array, 16 bytes a face (a slot each), kept as long as the scene.
     static_assert(sizeof(Triangle) == 3 * sizeof(unsigned));
     static_assert(sizeof(detail::Quad) == 4 * sizeof(unsigned));
     if (quads)
         rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
                                    m_impl->quads->quads().data(), 0, sizeof(detail::Quad),
-                                   m_impl->quads->quadCount());
+                                   m_impl->quads->slotCount());
     else
         rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                    mesh.triangles.data(), 0, sizeof(Triangle),

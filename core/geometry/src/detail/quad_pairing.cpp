@@ -2,8 +2,6 @@
 
 #include "geometry/large_buffer.h"
 
-#include <stdexcept>
-
 namespace geocover::geometry::detail {
 namespace {
 
@@ -31,54 +29,48 @@ std::uint32_t cornerOff(const Triangle& b, std::int32_t p, std::int32_t q) {
     return static_cast<std::uint32_t>(b[0]); // not reached: b has three distinct corners
 }
 
+// Face a as the first half and b as the second of one quad: (v0, v1, v3) is a turned so that
+// the edge it shares with b, from corner k, is v1 v3; v2 is b's third corner.
+Quad pairOf(const Triangle& a, int k, const Triangle& b) {
+    const std::int32_t p = a[k], q = a[(k + 1) % 3], opposite = a[(k + 2) % 3];
+    return {static_cast<std::uint32_t>(opposite), static_cast<std::uint32_t>(p), cornerOff(b, p, q),
+            static_cast<std::uint32_t>(q)};
+}
+
 } // namespace
 
 QuadPairing::QuadPairing(const TriangleMesh& mesh) {
     const std::vector<Triangle>& tris = mesh.triangles;
     const std::size_t faces = tris.size();
-    if (faces >= (std::size_t{1} << 29))
-        throw std::length_error("too many faces for the quad ray index");
-    // At most one quad a face; the room a well-paired mesh leaves unused is never written, so
-    // it is never resident.
-    reserveLarge(m_quads, faces);
-    reserveLarge(m_faces, faces);
-    std::uint32_t taken = 0; // bit i: face f + i is already the second half of a quad
-    for (std::size_t f = 0; f < faces; ++f, taken >>= 1) {
-        if (taken & 1u)
-            continue;
+    resizeLarge(m_quads, faces);
+    m_paired.assign((faces + 63) / 64, 0);
+    for (std::size_t f = 0; f < faces; ++f) {
         const Triangle& a = tris[f];
-        const auto face = static_cast<std::uint32_t>(f);
-        std::uint32_t offset = 0;
-        int k = -1;
-        if (!hasRepeatedCorner(a))
-            for (std::uint32_t i = 1; i <= kWindow && f + i < faces && k < 0; ++i)
-                if (!(taken >> i & 1u) && !hasRepeatedCorner(tris[f + i]) &&
-                    (k = sharedEdge(a, tris[f + i])) >= 0)
-                    offset = i;
+        const int k = f + 1 < faces && !hasRepeatedCorner(a) && !hasRepeatedCorner(tris[f + 1])
+                          ? sharedEdge(a, tris[f + 1])
+                          : -1;
         if (k < 0) {
             const auto c = [&](int j) { return static_cast<std::uint32_t>(a[j]); };
-            m_quads.push_back({c(0), c(1), c(2), c(2)});
-            m_faces.push_back(face << 3);
+            m_quads[f] = {c(0), c(1), c(2), c(2)};
             continue;
         }
-        // (v0, v1, v3) = a turned so that its shared edge is v1 v3; v2 = b's third corner.
-        const std::int32_t p = a[k], q = a[(k + 1) % 3], opposite = a[(k + 2) % 3];
-        m_quads.push_back({static_cast<std::uint32_t>(opposite), static_cast<std::uint32_t>(p),
-                           cornerOff(tris[f + offset], p, q), static_cast<std::uint32_t>(q)});
-        m_faces.push_back(face << 3 | offset);
-        taken |= 1u << offset;
+        m_quads[f] = pairOf(a, k, tris[f + 1]);
+        m_quads[f + 1] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+        m_paired[f >> 6] |= std::uint64_t{1} << (f & 63);
+        ++m_pairs;
+        ++f;
     }
 }
 
 std::array<float, 2> QuadPairing::faceWeights(const TriangleMesh& mesh, std::uint32_t q, float u,
                                               float v) const {
     const std::int32_t face = faceAt(q, u, v);
-    if (second(q) < 0)
+    if (!paired(q))
         return {u, v}; // a lone triangle: (v0, v1, v3) is the face itself
     // Each half's corners in Embree's order, with their weights; the second half's own (u', v')
     // are 1 − u, 1 − v.
     const Quad& quad = m_quads[q];
-    const bool firstHalf = face == first(q);
+    const bool firstHalf = face == static_cast<std::int32_t>(q);
     const std::uint32_t corners[3] = {quad[firstHalf ? 0 : 2], quad[firstHalf ? 1 : 3],
                                       quad[firstHalf ? 3 : 1]};
     const float hu = firstHalf ? u : 1.0f - u, hv = firstHalf ? v : 1.0f - v;

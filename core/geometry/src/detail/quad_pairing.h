@@ -16,31 +16,31 @@ namespace geocover::geometry::detail {
 /// that no ray hits, with the triangle's own parametrisation.
 using Quad = std::array<std::uint32_t, 4>;
 
-/// The faces of the quads: quad q's first half is face first(q), its second half face
-/// second(q), or no face (-1) for a lone triangle. Both halves keep their face's orientation.
+/// One quad slot a face, so that Embree's primitive number is a face number and a hit needs no
+/// table to find its face (a table of quads' faces cost a cache miss a ray: 12 % of the
+/// footprints' time at 1M faces). Slot f holds face f, paired with face f + 1 when the two
+/// share an edge (either orientation; faces with a repeated corner stay alone, as the quad
+/// a b c c); the slot of a face that is a quad's second half holds an invalid quad (indices out
+/// of range), which Embree leaves out of its tree.
 class QuadPairing {
 public:
-    /// Pairs each face, in face order, with the first face of the next kWindow that is not yet
-    /// paired and shares an edge with it (either orientation); faces with a repeated corner stay
-    /// alone. Neighbours in the face order are what a mesh written row by row or along a
-    /// space-filling curve pairs; a shuffled soup leaves more faces alone, which costs speed,
-    /// never an answer.
+    /// Pairs each face, in face order, with the next one when they share an edge: what a mesh
+    /// written quad by quad, row by row or along a space-filling curve pairs; a shuffled soup
+    /// leaves more faces alone, which costs speed, never an answer.
     explicit QuadPairing(const TriangleMesh& mesh);
 
-    static constexpr std::uint32_t kWindow = 7; // the partner's offset fits in 3 bits
+    static constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
 
     const std::vector<Quad>& quads() const { return m_quads; }
-    std::size_t quadCount() const { return m_quads.size(); }
-    std::int32_t first(std::uint32_t q) const { return static_cast<std::int32_t>(m_faces[q] >> 3); }
-    std::int32_t second(std::uint32_t q) const {
-        const std::uint32_t offset = m_faces[q] & 7u;
-        return offset == 0 ? -1 : first(q) + static_cast<std::int32_t>(offset);
-    }
-    /// The face Embree's hit (u, v) on quad q lies on: the first half where u + v <= 1 (its own
-    /// parametrisation), else the second (whose u', v' Embree reports as 1 − u', 1 − v').
+    std::size_t slotCount() const { return m_quads.size(); }
+    std::size_t pairCount() const { return m_pairs; }
+    /// Whether slot q's quad holds faces q and q + 1.
+    bool paired(std::uint32_t q) const { return m_paired[q >> 6] >> (q & 63) & 1u; }
+    /// The face Embree's hit (u, v) on quad q lies on: the first half (face q) where u + v <= 1
+    /// (its own parametrisation), else the second (whose u', v' Embree reports as 1 − u', 1 − v').
     std::int32_t faceAt(std::uint32_t q, float u, float v) const {
-        const std::int32_t other = second(q);
-        return other >= 0 && u + v > 1.0f ? other : first(q);
+        const auto face = static_cast<std::int32_t>(q);
+        return u + v > 1.0f && paired(q) ? face + 1 : face;
     }
     /// Embree's (u, v) on quad q as the weights of face's 2nd and 3rd corner, face being
     /// faceAt(q, u, v).
@@ -49,7 +49,8 @@ public:
 
 private:
     std::vector<Quad> m_quads;
-    std::vector<std::uint32_t> m_faces; // first face << 3 | offset of the second (0: none)
+    std::vector<std::uint64_t> m_paired; // a bit a slot: 1 for a pair (0.6 MB at 5M faces)
+    std::size_t m_pairs = 0;
 };
 
 } // namespace geocover::geometry::detail
