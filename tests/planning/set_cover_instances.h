@@ -54,4 +54,19 @@ inline SetCoverProblem randomProblem(std::mt19937& rng, int sets, int elements, 
     return p;
 }
 
+// Trial k of a series mixing targets and weights: a full target, 90 % or 60 % in turn, and
+// every fourth a few heavy elements (where the knapsack side of a partial target matters).
+inline SetCoverProblem mixedProblem(std::mt19937& rng, int k, int sets, int elements) {
+    const double share = k % 3 == 0 ? 1.0 : (k % 3 == 1 ? 0.9 : 0.6);
+    SetCoverProblem p = randomProblem(rng, sets, elements, share);
+    if (k % 4 == 3)
+        for (std::size_t e = 0; e < p.weight.size(); e += 3)
+            p.weight[e] *= 10;
+    double total = 0;
+    for (const double w : p.weight)
+        total += w;
+    p.target = share * total;
+    return p;
+}
+
 } // namespace geocover::testing

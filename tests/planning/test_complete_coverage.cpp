@@ -29,6 +29,7 @@ using namespace geocover;
 using namespace geocover::planning;
 using geometry::TriangleMesh;
 using testing::bruteForce;
+using testing::mixedProblem;
 using testing::randomProblem;
 
 namespace {
@@ -376,15 +377,7 @@ private slots:
         std::mt19937 rng(11), draws(12);
         double worstGap = 0;
         for (int trial = 0; trial < 120; ++trial) {
-            const double share = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.9 : 0.6);
-            SetCoverProblem p = randomProblem(rng, 4 + trial % 7, 6 + trial % 11, share);
-            if (trial % 4 == 3) // a few heavy elements
-                for (std::size_t e = 0; e < p.weight.size(); e += 3)
-                    p.weight[e] *= 10;
-            double total = 0;
-            for (const double w : p.weight)
-                total += w;
-            p.target = share * total;
+            const SetCoverProblem p = mixedProblem(rng, trial, 4 + trial % 7, 6 + trial % 11);
             const std::size_t optimum = bruteForce(p);
             const double lp = setCoverLowerBound(p);
             // With and without the optimum as the step's aim.

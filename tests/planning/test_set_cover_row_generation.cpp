@@ -11,6 +11,7 @@
 
 using namespace geocover::planning;
 using geocover::testing::bruteForce;
+using geocover::testing::mixedProblem;
 using geocover::testing::randomProblem;
 
 namespace {
@@ -62,15 +63,7 @@ private slots:
         std::mt19937 rng(21);
         int severalRounds = 0;
         for (int trial = 0; trial < 80; ++trial) {
-            const double share = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.9 : 0.6);
-            SetCoverProblem p = randomProblem(rng, 4 + trial % 9, 8 + trial % 13, share);
-            if (trial % 4 == 3)
-                for (std::size_t e = 0; e < p.weight.size(); e += 3)
-                    p.weight[e] *= 10;
-            double total = 0;
-            for (const double w : p.weight)
-                total += w;
-            p.target = share * total;
+            const SetCoverProblem p = mixedProblem(rng, trial, 4 + trial % 9, 8 + trial % 13);
             const double lp = setCoverLowerBound(p);
             const std::size_t optimum = bruteForce(p);
             RowGenerationOptions options;
