@@ -460,10 +460,10 @@ void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
             const QByteArray what = QByteArray::fromStdString(c.name) + ", layout " +
                                     QByteArray::number(static_cast<int>(layout));
             QVERIFY2(different == 0, what + ": " + QByteArray::number(different) + " differ");
-            // Embree's quad kernel lets more of the rays aimed exactly at the saddle's vertices
-            // slip through: 38 of its 600, the budget 1 in 30 (docs/performance.md).
+            // The default (Copied) lets 38 of the saddle's 600 rays, aimed exactly at its vertices,
+            // slip through that the quads hit: over the budget of 1 in 30 (docs/performance.md).
             if (layout == RayIndexLayout::Quads && c.name == "saddle apex")
-                QEXPECT_FAIL("", "slips of the quad kernel at the saddle's vertices", Continue);
+                QEXPECT_FAIL("", "the default's slips at the saddle's vertices", Continue);
             QVERIFY2(slips * 30 <= rays, what + ": " + QByteArray::number(slips) + " slips");
         }
     }
