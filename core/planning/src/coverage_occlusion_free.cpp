@@ -87,22 +87,27 @@ double sumOfUpwardKinks(const geometry::PanelMesh& mesh, const Frame& frame, dou
     const auto faces = static_cast<std::int32_t>(mesh.faceCount());
     // The rounding of a projected edge vector: of its end points' coordinates, and relative.
     const double directionError = 8.0 * kEpsilon * coordinateScale;
+    // The stored normals dotted with the frame times `side`: (side·n)·e = n·(side·e) exactly
+    // (a sign), so the inspected side's normals are never formed.
+    const Frame sided{side * frame.m, side * frame.e1, side * frame.e2};
     // Deterministic: the same bound, so the same decision, on every run and thread count.
     return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::int32_t>(0, faces, 4096), 0.0,
         [&](const tbb::blocked_range<std::int32_t>& r, double sum) {
             for (std::int32_t f = r.begin(); f != r.end(); ++f) {
-                const Vec3 nu = side * mesh.faceNormal(f);
-                const double facing = nu.dot(frame.m);
+                const Vec3& n = mesh.faceNormal(f);
+                const double facing = n.dot(sided.m);
                 if (!(facing >= kMinFacing))
                     return kInfinity;
-                const double tx = nu.dot(frame.e1), ty = nu.dot(frame.e2); // ∇u_f = −t / facing
+                const double tx = n.dot(sided.e1), ty = n.dot(sided.e2); // ∇u_f = −t / facing
                 const auto& tri = mesh.triangle(f);
-                const std::array<Vec3, 3> corner{mesh.position(tri[0]), mesh.position(tri[1]),
-                                                 mesh.position(tri[2])};
-                const double longest = std::max({(corner[1] - corner[0]).squaredNorm(),
-                                                 (corner[2] - corner[1]).squaredNorm(),
-                                                 (corner[0] - corner[2]).squaredNorm()});
+                const Vec3& c0 = mesh.position(tri[0]);
+                const Vec3& c1 = mesh.position(tri[1]);
+                const Vec3& c2 = mesh.position(tri[2]);
+                // Half-edge k's vector, made once for the longest edge and the folds.
+                const std::array<Vec3, 3> edges{c1 - c0, c2 - c1, c0 - c2};
+                const double longest = std::max(
+                    {edges[0].squaredNorm(), edges[1].squaredNorm(), edges[2].squaredNorm()});
                 // θ_f (1 + |∇u_f|) / facing + 4 ε |∇u_f|, θ_f = 16 ε L² / (2·area), with
                 // |∇u_f| ≤ (|tx| + |ty|) / facing: in one division.
                 const double area = mesh.faceArea(f), slope = std::abs(tx) + std::abs(ty);
@@ -117,15 +122,14 @@ double sumOfUpwardKinks(const geometry::PanelMesh& mesh, const Frame& frame, dou
                     const std::int32_t twin = topo.twin(h);
                     if (twin < h) // a boundary edge, or the twin's face counts this edge
                         continue;
-                    const Vec3 mu = side * mesh.faceNormal(MeshTopology::face(twin));
-                    const double twinFacing = mu.dot(frame.m);
+                    const Vec3& mu = mesh.faceNormal(MeshTopology::face(twin));
+                    const double twinFacing = mu.dot(sided.m);
                     if (!(twinFacing >= kMinFacing))
                         return kInfinity;
                     // (∇u_g − ∇u_f) · facing · twinFacing, and the projected edge.
-                    const double jx = tx * twinFacing - mu.dot(frame.e1) * facing;
-                    const double jy = ty * twinFacing - mu.dot(frame.e2) * facing;
-                    const Vec3 edge = corner[(k + 1) % 3] - corner[k];
-                    const double dx = frame.x(edge), dy = frame.y(edge);
+                    const double jx = tx * twinFacing - mu.dot(sided.e1) * facing;
+                    const double jy = ty * twinFacing - mu.dot(sided.e2) * facing;
+                    const double dx = frame.x(edges[k]), dy = frame.y(edges[k]);
                     // f lies left of its half-edge in the projection, the twin's face right.
                     const double across = jx * dy - jy * dx;
                     const double slack = (std::abs(jx) + std::abs(jy)) *
