@@ -47,7 +47,9 @@ enum class RayIndexLayout {
 };
 
 struct RayIndexOptions {
-    RayIndexLayout layout = RayIndexLayout::Copied;
+    // Quads: half the primitives, so half the build, the same ray time, and fewer vertex-aimed
+    // rays slipping through Embree's float test than Copied (docs/performance.md, issue #18).
+    RayIndexLayout layout = RayIndexLayout::Quads;
 };
 
 /// The layout PanelMesh's index uses (process-wide, read when the index is built;

@@ -26,6 +26,13 @@
 // test put on the wrong side of an edge) are the face's point closest to the crossing where
 // clamping u, then v, would move them more than the tolerance (on a needle, the whole face's
 // length; aTiesNeedleReportsItsPointNearestTheRay in test_ray_caster). Faces are unchanged.
+//
+// A fourth, for 4 meshes' ray digests (closed sphere, sphere in metres, saddle apex, real wing
+// body): the default ray index became RayIndexLayout::Quads (2026-12-18). Every ray both
+// layouts hit answers the same (sameRayAnswersWithEveryIndexLayout); what changed is which rays
+// aimed exactly at a vertex slip through Embree's float test: on the saddle apex 38 of 600 that
+// the triangle layout let through are hit now, and on the spheres and the wing single rays go
+// either way.
 #include "geometry/geodesic_trace.h"
 #include "geometry/mesh_cleanup.h"
 #include "geometry/panel_mesh.h"
@@ -309,7 +316,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"c796439e70360397", "fed7325e106d0581", "0cf1cf33ca1718a2", "561af249558e208d",
           "3ced255148e57cd3"}},
         {"closed sphere",
-         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
+         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "0b974a5c0425e3d6",
           "bc6d135e8c245eef"}},
         {"thin slab",
          {"ef04401e1ec0b59e", "9e40c42274a2a470", "44862625578bf80d", "64a0dba26273a4fd",
@@ -318,7 +325,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"3dfdd1f7e1860071", "7d89cab1a61610e6", "342aad86777c76fc", "be0269dc22cff466",
           "45909e0172677fe6"}},
         {"saddle apex",
-         {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "c76c16f964534fc4",
+         {"06a5ac0349e9cd4d", "d28ec72ecd826f25", "52458523161935a5", "99f132dd77ab91e9",
           "2c387ca7496d9c1c"}},
         {"slivers raw",
          {"a3c3693a10e28411", "f32a39f263bc3595", "95baea7693ec0595", "d26b8c46497e22fd",
@@ -345,7 +352,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"5368bb176f18079c", "a4e98df06cde67a6", "368a1244670a6644", "bdd97ef6af79b170",
           "ef60b5f257a13f61"}},
         {"sphere in metres",
-         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "084ec47d3c8af4d2",
+         {"af2214f8b510e1c6", "bfdee47e8107e597", "e25275d1494bde3e", "0b974a5c0425e3d6",
           "bc6d135e8c245eef"}},
         {"real wing (metres)",
          {"0c860fd99ecdfcd6", "5b6e85c930acc79a", "685e7a73175e3e25", "2647623301a56474",
@@ -357,7 +364,7 @@ const std::map<std::string, Digests>& expectedDigests() {
          {"392a20c0693618ff", "6e9b1ed6277fbe48", "0ead2c5b188e4975", "5c0574c01d188d2e",
           "a5fbf8cfa5e83a5c"}},
         {"real wing body",
-         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "87b089e3e3e8143e",
+         {"bbf58d8059b2d902", "f27d61fb32362bbd", "5e537fe9f15d6cf8", "e6a95fe11ea5ead9",
           "62ee05ffd68fc072"}},
         {"sample cylinder-cutouts",
          {"779dfd6bb1c8a2b3", "9db54c50e1577aa0", "2fa2fe854fa6930f", "449bffe419daf38c",
@@ -460,10 +467,11 @@ void TestPanelLoad::sameRayAnswersWithEveryIndexLayout() {
             const QByteArray what = QByteArray::fromStdString(c.name) + ", layout " +
                                     QByteArray::number(static_cast<int>(layout));
             QVERIFY2(different == 0, what + ": " + QByteArray::number(different) + " differ");
-            // The default (Copied) lets 38 of the saddle's 600 rays, aimed exactly at its vertices,
-            // slip through that the quads hit: over the budget of 1 in 30 (docs/performance.md).
-            if (layout == RayIndexLayout::Quads && c.name == "saddle apex")
-                QEXPECT_FAIL("", "the default's slips at the saddle's vertices", Continue);
+            // Every triangle layout lets more of the saddle's 600 rays, aimed exactly at its
+            // vertices, slip through than the default (Quads) does (Copied 38, Compact 34): over
+            // the budget of 1 in 30 (docs/performance.md).
+            if (c.name == "saddle apex")
+                QEXPECT_FAIL("", "the triangle layouts' slips at the saddle's vertices", Continue);
             QVERIFY2(slips * 30 <= rays, what + ": " + QByteArray::number(slips) + " slips");
         }
     }
