@@ -52,6 +52,9 @@ struct InsertionStats {
     std::size_t rejectedOverlap = 0;
     std::size_t traces = 0;       ///< traces whose result was used
     std::size_t facesCrossed = 0; ///< by those traces
+    // The two below say how the walks were scheduled, not what was planned: they are not saved
+    // in .cppproj (a project must read the same with the walk layout on or off, which
+    // test_document_walk_order compares) and read 0 on a set loaded from a file.
     std::size_t tracesAhead = 0;  ///< of `traces`, those walked ahead in a batch
     /// Traced ahead in a batch and then not needed (the set reached maxNodes first).
     std::size_t tracesDiscarded = 0;
