@@ -99,9 +99,10 @@ private slots:
     // the quad in the slot before, sharing the diagonal v1 v3 with it, its own slot then
     // invalid; a face alone is the quad (a, b, c, c).
     void everyFaceIsInExactlyOneQuad() {
-        constexpr std::uint32_t none = QuadPairing::kNoVertex;
         for (const Case& c : corpus()) {
             const QuadPairing pairing(c.mesh);
+            const std::uint32_t none = pairing.unusedVertex();
+            QCOMPARE(none, static_cast<std::uint32_t>(c.mesh.positions.size()));
             const QByteArray what = QByteArray::fromStdString(c.name);
             QCOMPARE(pairing.slotCount(), c.mesh.triangleCount());
             std::vector<int> seen(c.mesh.triangleCount(), 0);
@@ -174,7 +175,7 @@ private slots:
             const RayCaster triangles(m, {RayIndexLayout::Copied});
             const QByteArray what = QByteArray::fromStdString(c.name);
             for (std::uint32_t q = 0; q < pairing.slotCount(); ++q) {
-                if (pairing.quads()[q][0] == QuadPairing::kNoVertex)
+                if (pairing.quads()[q][0] == pairing.unusedVertex())
                     continue;
                 const auto first = static_cast<std::int32_t>(q);
                 for (const std::int32_t f : {first, pairing.paired(q) ? first + 1 : -1}) {

@@ -10,6 +10,7 @@
 #include <cfloat>
 #include <cmath>
 #include <embree3/rtcore.h>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -329,7 +330,7 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
         rtcNewGeometry(device, quads ? RTC_GEOMETRY_TYPE_QUAD : RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                3 * sizeof(float), mesh.positions.size()));
+                                3 * sizeof(float), mesh.positions.size() + (quads ? 1 : 0)));
     if (!vertices) {
         rtcReleaseGeometry(geometry);
         throw std::runtime_error("Embree could not allocate the ray index");
@@ -341,6 +342,9 @@ RayCaster::RayCaster(const TriangleMesh& mesh, RayIndexOptions options)
             extent = std::max(extent, std::abs(vertices[3 * i + k]));
         }
     m_impl->extent = extent;
+    if (quads) // the NaN corner of every second half's slot (QuadPairing::unusedVertex)
+        std::fill_n(vertices + 3 * mesh.positions.size(), 3,
+                    std::numeric_limits<float>::quiet_NaN());
     // Embree reads the triangles where they are (non-negative int32 triples are UINT3):
     // 12 bytes a triangle less than a copy, at the price the mesh already pays, outliving us.
     // The quads are our own array, 16 bytes a face (a slot each), kept as long as the scene.

@@ -42,6 +42,7 @@ Quad pairOf(const Triangle& a, int k, const Triangle& b) {
 QuadPairing::QuadPairing(const TriangleMesh& mesh) {
     const std::vector<Triangle>& tris = mesh.triangles;
     const std::size_t faces = tris.size();
+    m_unusedVertex = static_cast<std::uint32_t>(mesh.positions.size());
     resizeLarge(m_quads, faces);
     m_paired.assign((faces + 63) / 64, 0);
     for (std::size_t f = 0; f < faces; ++f) {
@@ -55,7 +56,7 @@ QuadPairing::QuadPairing(const TriangleMesh& mesh) {
             continue;
         }
         m_quads[f] = pairOf(a, k, tris[f + 1]);
-        m_quads[f + 1] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+        m_quads[f + 1] = {m_unusedVertex, m_unusedVertex, m_unusedVertex, m_unusedVertex};
         m_paired[f >> 6] |= std::uint64_t{1} << (f & 63);
         ++m_pairs;
         ++f;

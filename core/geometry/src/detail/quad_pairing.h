@@ -20,8 +20,10 @@ using Quad = std::array<std::uint32_t, 4>;
 /// table to find its face (a table of quads' faces cost a cache miss a ray: 12 % of the
 /// footprints' time at 1M faces). Slot f holds face f, paired with face f + 1 when the two
 /// share an edge (either orientation; faces with a repeated corner stay alone, as the quad
-/// a b c c); the slot of a face that is a quad's second half holds an invalid quad (indices out
-/// of range), which Embree leaves out of its tree.
+/// a b c c); the slot of a face that is a quad's second half names only unusedVertex(), which
+/// the ray caster's vertex buffer holds as NaN: Embree leaves primitives with a NaN corner out of
+/// its tree (documented in rtcCommitScene; out-of-range indices are merely skipped by its build
+/// today, and rejected by its verify()).
 class QuadPairing {
 public:
     /// Pairs each face, in face order, with the next one when they share an edge: what a mesh
@@ -29,7 +31,8 @@ public:
     /// leaves more faces alone, which costs speed, never an answer.
     explicit QuadPairing(const TriangleMesh& mesh);
 
-    static constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+    /// One past the mesh's vertices: the corner of every second half's slot.
+    std::uint32_t unusedVertex() const { return m_unusedVertex; }
 
     const std::vector<Quad>& quads() const { return m_quads; }
     std::size_t slotCount() const { return m_quads.size(); }
@@ -51,6 +54,7 @@ private:
     std::vector<Quad> m_quads;
     std::vector<std::uint64_t> m_paired; // a bit a slot: 1 for a pair (0.6 MB at 5M faces)
     std::size_t m_pairs = 0;
+    std::uint32_t m_unusedVertex = 0;
 };
 
 } // namespace geocover::geometry::detail
