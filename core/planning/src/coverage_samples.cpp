@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <string>
@@ -20,9 +21,11 @@ constexpr double kMaxSubdivision = 2048.0;
 // for L² ≤ s²(1 − 10⁻¹²) the true √L² / s is below 1 − 4·10⁻¹³, and three roundings (the
 // product here, the root, the quotient) of at most 2⁻⁵² each keep the computed quotient ≤ 1,
 // whose ceiling, clamped, is 1. A fine tessellation's faces (every face of the 1M-triangle
-// benchmark) all take this path.
+// benchmark) all take this path. The rounding bound holds for normal doubles only: a spacing so
+// small that s² is subnormal (below 1e-154 mm) takes the root and the division.
 double oneSampleBelow(double spacing) {
-    return spacing * spacing * (1.0 - 1e-12);
+    const double product = spacing * spacing * (1.0 - 1e-12);
+    return product >= std::numeric_limits<double>::min() ? product : -1.0;
 }
 
 std::int32_t subdivisions(const geometry::PanelMesh& mesh, std::int32_t f, double spacing,
