@@ -63,7 +63,11 @@ void setDefaultRayIndexLayout(RayIndexLayout layout);
 /// Ties do not depend on Embree's tree: a ray that meets several faces at one point (through a
 /// shared edge or vertex, within the refinement tolerance, a few of float's units of the scene)
 /// reports the lowest face number among them, and closestPoint the lowest among faces at the
-/// same distance. So any layout, builder or thread count gives the same answers.
+/// same distance. So any layout, builder or thread count gives the same answers. Not settled:
+/// faces overlapping in one plane on vertices of their own (a doubler modelled on a skin; the
+/// clean-up removes only faces on the same three vertices), where a crossing well inside one
+/// face is taken as no tie, so which of them a ray reports depends on the tree; whether it is
+/// occluded does not.
 class RayCaster {
 public:
     /// Indexes mesh, which is referenced, not copied: it must outlive the caster unchanged.
