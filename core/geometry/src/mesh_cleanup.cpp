@@ -88,20 +88,34 @@ void removeBadTriangles(TriangleMesh& mesh, CleanupReport& report) {
     triangles.resize(kept);
 }
 
+// Renumbers the vertices in order of first use, dropping those no triangle uses. A file's
+// reader numbers them so already (the STL reader does), and when nothing was welded or removed
+// the numbering is the identity: then neither the triangles nor the positions change, and the
+// copy of the positions (24 bytes a vertex of fresh memory) is not made.
 void removeUnreferencedVertices(TriangleMesh& mesh, CleanupReport& report) {
+    const std::size_t vertexCount = mesh.positions.size();
     std::vector<std::int32_t> newIndex;
-    assignLarge(newIndex, mesh.positions.size(), -1);
-    std::vector<Vec3> positions;
-    reserveLarge(positions, mesh.positions.size());
-    for (Triangle& t : mesh.triangles)
-        for (std::int32_t& v : t) {
+    assignLarge(newIndex, vertexCount, -1);
+    std::int32_t used = 0;
+    bool identity = true;
+    for (const Triangle& t : mesh.triangles)
+        for (const std::int32_t v : t)
             if (newIndex[v] < 0) {
-                newIndex[v] = static_cast<std::int32_t>(positions.size());
-                positions.push_back(mesh.positions[v]);
+                identity = identity && v == used;
+                newIndex[v] = used++;
             }
+    const auto kept = static_cast<std::size_t>(used);
+    report.unreferencedVertices = vertexCount - kept - report.weldedVertices;
+    if (identity && kept == vertexCount)
+        return;
+    for (Triangle& t : mesh.triangles)
+        for (std::int32_t& v : t)
             v = newIndex[v];
-        }
-    report.unreferencedVertices = mesh.positions.size() - positions.size() - report.weldedVertices;
+    std::vector<Vec3> positions;
+    resizeLarge(positions, kept); // Eigen's vectors are left unset: each is written once below
+    for (std::size_t v = 0; v < vertexCount; ++v)
+        if (newIndex[v] >= 0)
+            positions[static_cast<std::size_t>(newIndex[v])] = mesh.positions[v];
     mesh.positions = std::move(positions);
 }
 
@@ -113,18 +127,24 @@ double signedVolume(const TriangleMesh& mesh, std::int32_t f) {
 
 constexpr std::int32_t kOpenEdge = -1;   // no other face on the edge
 constexpr std::int32_t kSharedEdge = -2; // more than two faces on the edge
+constexpr std::int32_t kSameWay = -3;    // partner p running the same way: kSameWay - p
 
-// For each half-edge, the half-edge of the one other face on its edge (whichever way the two
-// run), or kOpenEdge / kSharedEdge. MeshTopology calls an edge whose two halves run the same
-// way non-manifold, which is exactly what orientation has to see through.
+// For each half-edge, the half-edge of the one other face on its edge, p when the two run
+// opposite ways and kSameWay - p when they run the same way, or kOpenEdge / kSharedEdge.
+// MeshTopology calls an edge whose two halves run the same way non-manifold, which is exactly
+// what orientation has to see through. The direction is settled here, in edge order, because
+// the breadth-first walk would otherwise load both faces' corners at random (an eighth of the
+// clean-up's own time at 5M faces); no face is flipped before its component's walk ends.
 std::vector<std::int32_t> edgePartners(const TriangleMesh& mesh) {
     std::vector<std::int32_t> partner;
     assignLarge(partner, 3 * mesh.triangles.size(), kOpenEdge);
+    auto from = [&](std::int32_t h) { return mesh.triangles[h / 3][h % 3]; };
     detail::forEachEdge(mesh.triangles, mesh.positions.size(),
                         [&](std::span<const std::int32_t> halves) {
                             if (halves.size() == 2) {
-                                partner[halves[0]] = halves[1];
-                                partner[halves[1]] = halves[0];
+                                const bool sameWay = from(halves[0]) == from(halves[1]);
+                                partner[halves[0]] = sameWay ? kSameWay - halves[1] : halves[1];
+                                partner[halves[1]] = sameWay ? kSameWay - halves[0] : halves[0];
                             } else if (halves.size() > 2) {
                                 for (const std::int32_t h : halves)
                                     partner[h] = kSharedEdge;
@@ -140,23 +160,21 @@ struct ComponentWalk {
 
 // Breadth-first from seed across edges with exactly two faces: component receives the faces in
 // visiting order (it doubles as the queue), flip[f] whether f must turn to agree with the seed.
-ComponentWalk walkComponent(const TriangleMesh& mesh, const std::vector<std::int32_t>& partner,
-                            std::int32_t seed, std::vector<std::int8_t>& flip,
-                            std::vector<std::int32_t>& component) {
+ComponentWalk walkComponent(const std::vector<std::int32_t>& partner, std::int32_t seed,
+                            std::vector<std::int8_t>& flip, std::vector<std::int32_t>& component) {
     ComponentWalk walk;
     component.assign(1, seed);
     flip[seed] = 0;
     for (std::size_t next = 0; next < component.size(); ++next) {
         const std::int32_t f = component[next];
         for (int k = 0; k < 3; ++k) {
-            const std::int32_t p = partner[3 * f + k];
-            if (p == kOpenEdge)
+            const std::int32_t code = partner[3 * f + k];
+            if (code == kOpenEdge)
                 walk.closed = false;
-            if (p < 0)
+            if (code == kOpenEdge || code == kSharedEdge)
                 continue; // boundary or non-manifold: orientation does not propagate
-            const std::int32_t other = p / 3;
-            // The two halves run the same way when they start at the same vertex.
-            const bool sameDirection = mesh.triangles[other][p % 3] == mesh.triangles[f][k];
+            const bool sameDirection = code <= kSameWay;
+            const std::int32_t other = (sameDirection ? kSameWay - code : code) / 3;
             const auto wanted = static_cast<std::int8_t>(flip[f] ^ (sameDirection ? 1 : 0));
             if (flip[other] < 0) {
                 flip[other] = wanted;
@@ -181,7 +199,7 @@ void orientComponents(TriangleMesh& mesh, CleanupReport& report) {
         if (flip[seed] >= 0)
             continue;
         const ComponentWalk walk =
-            walkComponent(mesh, partner, static_cast<std::int32_t>(seed), flip, component);
+            walkComponent(partner, static_cast<std::int32_t>(seed), flip, component);
         if (walk.conflict)
             ++report.nonOrientableComponents;
         double flippedArea = 0.0, keptArea = 0.0, volume = 0.0;

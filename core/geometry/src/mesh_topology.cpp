@@ -77,12 +77,15 @@ MeshTopology::MeshTopology(const std::vector<Triangle>& triangles, std::size_t v
         for (std::int32_t v : triangles[f])
             m_vertexFaces[fill[v]++] = static_cast<std::int32_t>(f);
 
-    // Components, numbered densely in order of first appearance.
-    assignLarge(m_component, faceCount, -1);
-    std::vector<std::int32_t> idOfRoot;
-    assignLarge(idOfRoot, faceCount, -1);
+    // Components, numbered densely in order of first appearance. Once every face holds its
+    // root, the forest's array serves as the id of each root (no second array of faces).
+    resizeLarge(m_component, faceCount);
+    for (std::size_t f = 0; f < faceCount; ++f)
+        m_component[f] = components.find(static_cast<std::int32_t>(f));
+    std::vector<std::int32_t>& idOfRoot = components.parent;
+    std::fill(idOfRoot.begin(), idOfRoot.end(), -1);
     for (std::size_t f = 0; f < faceCount; ++f) {
-        const std::int32_t root = components.find(static_cast<std::int32_t>(f));
+        const std::int32_t root = m_component[f];
         if (idOfRoot[root] < 0)
             idOfRoot[root] = static_cast<std::int32_t>(m_componentCount++);
         m_component[f] = idOfRoot[root];
