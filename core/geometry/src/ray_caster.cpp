@@ -198,12 +198,8 @@ FaceCrossing crossFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 // two faces of a quad.
 template <typename Visit>
 void forFacesOf(const detail::QuadPairing* quads, unsigned primID, Visit&& visit) {
-    if (!quads) {
-        visit(static_cast<std::int32_t>(primID));
-        return;
-    }
     visit(static_cast<std::int32_t>(primID));
-    if (quads->paired(primID))
+    if (quads && quads->paired(primID))
         visit(static_cast<std::int32_t>(primID) + 1);
 }
 
